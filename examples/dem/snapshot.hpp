@@ -1,0 +1,54 @@
+#pragma once
+// Interface between the DEM engine (simulation) and the analysis of a measured state.
+// The engine fills a StateIncrement; the analysis turns it into per-contact rollkin measures,
+// tables, CSV and VTK. Both sides include only this header to talk to each other.
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <vector>
+
+namespace dem {
+
+template <int Dim>
+using Vec = Eigen::Matrix<double, Dim, 1>;
+template <int Dim>
+using Mat = Eigen::Matrix<double, Dim, Dim>;
+/// Rotation (increment) of one particle: a scalar (about e3) in 2D, a vector in 3D.
+template <int Dim>
+using Rot = Eigen::Matrix<double, Dim == 2 ? 1 : 3, 1>;
+
+/// One contact of the packing, as the engine sees it at the start of the increment.
+/// Particle j's image touching i sits at x[j] + cell * image (cell = current cell matrix).
+template <int Dim>
+struct ContactRecord {
+  std::int32_t i = 0, j = 0;
+  Eigen::Matrix<int, Dim, 1> image = Eigen::Matrix<int, Dim, 1>::Zero();
+  Vec<Dim> force_n = Vec<Dim>::Zero();  ///< normal force on j from i (global axes)
+  Vec<Dim> force_t = Vec<Dim>::Zero();  ///< tangential force on j from i
+  bool sliding = false;                 ///< at the Coulomb limit
+};
+
+/// A measured state: geometry at the start of a small strain increment d_eps, and the
+/// increments of every particle over it. Positions are the centres (reference points) wrapped
+/// into the cell at the start; du are the true (unwrapped) displacements over the increment.
+template <int Dim>
+struct StateIncrement {
+  const char* label = "";          ///< "zero", "peak", "steady"
+  double strain = 0;               ///< vertical (engineering) strain at the start, compression < 0
+  double d_eps = 0;                ///< vertical strain increment (signed, < 0 in compression)
+  double mean_diameter = 1;        ///< D-bar
+  double p0 = 0;                   ///< confining pressure
+  double q_over_p0 = 0;            ///< deviator stress / p0 at the start
+  double void_ratio = 0;
+  Mat<Dim> cell = Mat<Dim>::Identity();      ///< cell matrix at the start (columns = edges)
+  Mat<Dim> d_cell = Mat<Dim>::Zero();        ///< change of the cell matrix over the increment
+  std::vector<Vec<Dim>> x;                   ///< centres at the start
+  std::vector<double> radius;
+  std::vector<Vec<Dim>> velocity;            ///< at the start (for VTK output)
+  std::vector<Rot<Dim>> spin;                ///< angular velocity at the start (for VTK)
+  std::vector<Vec<Dim>> du;                  ///< displacement of each centre over the increment
+  std::vector<Rot<Dim>> dtheta;              ///< rotation of each particle over the increment
+  std::vector<ContactRecord<Dim>> contacts;  ///< contacts at the start
+};
+
+}  // namespace dem

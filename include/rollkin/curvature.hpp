@@ -1,0 +1,169 @@
+#pragma once
+/// @file curvature.hpp
+/// @brief Curvature tensors in the library's sign convention (spec §1): `K = −S`, minus the
+/// shape operator w.r.t. the body's own outward normal; negative semidefinite for convex
+/// bodies, `K N = 0`, symmetric. Global axes. Works for Dim = 2 (curves) and 3 (surfaces).
+///
+/// Each body's K is computed with its own outward normal: for q that is −n. (Robotics/Montana
+/// curvature forms are positive for convex bodies: flip their sign before use, spec §1.)
+
+#include <Eigen/Core>
+
+#include "config.hpp"
+#include "status.hpp"
+#include "types.hpp"
+
+ROLLKIN_BEGIN_NAMESPACE
+
+/// @brief A point of a body's surface with its outward unit normal and curvature tensor.
+template <class Scalar, int Dim>
+struct SurfacePoint {
+  Vec<Scalar, Dim> point;   ///< relative to the body's centre, global axes
+  Vec<Scalar, Dim> normal;  ///< outward unit normal, global axes
+  Mat<Scalar, Dim> K;       ///< curvature tensor (spec §1 sign)
+};
+
+/// @brief Sphere or disk of radius ρ: `K = −P/ρ`, `P = I − N Nᵀ` (2D: `−(1/ρ) t tᵀ`).
+/// Independent of the sign of N. @pre ρ > 0 and finite; otherwise every entry is NaN, which
+/// `make_contact` reports as `non_finite_input`.
+template <class Derived>
+Mat<typename Derived::Scalar, Derived::RowsAtCompileTime> sphere_curvature(
+    const typename Derived::Scalar& radius, const Eigen::MatrixBase<Derived>& N) {
+  using S = typename Derived::Scalar;
+  constexpr int D = Derived::RowsAtCompileTime;
+  detail::check_dim<D>();
+  using M = Mat<S, D>;
+  if (!(radius > S(0)) || !detail::is_finite(radius))
+    return M::Constant(S(std::numeric_limits<double>::quiet_NaN()));
+  return -(M::Identity() - N * N.transpose()) / radius;
+}
+
+/// @brief Concave spherical cup (or circular hole) of radius ρ: `K = +P/ρ`. @pre as
+/// `sphere_curvature`.
+template <class Derived>
+Mat<typename Derived::Scalar, Derived::RowsAtCompileTime> cup_curvature(
+    const typename Derived::Scalar& radius, const Eigen::MatrixBase<Derived>& N) {
+  return -sphere_curvature(radius, N);
+}
+
+/// @brief A plane (or straight edge): `K = 0`.
+template <class Scalar, int Dim>
+Mat<Scalar, Dim> plane_curvature() {
+  detail::check_dim<Dim>();
+  return Mat<Scalar, Dim>::Zero();
+}
+
+/// @brief General implicit body `F(x) ≤ 0` inside, F increasing outward (spec §1):
+/// `N = ∇F/|∇F|`, `K = −P_N ∇²F P_N / |∇F|`.
+/// @return `invalid_size` for a zero gradient, `non_finite_input` for NaN/Inf (K = 0).
+template <class D1, class D2>
+Checked<Mat<typename D1::Scalar, D1::RowsAtCompileTime>> implicit_surface_curvature(
+    const Eigen::MatrixBase<D1>& gradient, const Eigen::MatrixBase<D2>& hessian) {
+  using S = typename D1::Scalar;
+  constexpr int D = D1::RowsAtCompileTime;
+  detail::check_dim<D>();
+  using std::sqrt;
+  using M = Mat<S, D>;
+  if (!detail::all_finite(gradient) || !detail::all_finite(hessian))
+    return {M::Zero(), Status::non_finite_input};
+  const S g2 = gradient.squaredNorm();
+  if (!(g2 > S(0))) return {M::Zero(), Status::invalid_size};
+  const S g = sqrt(g2);
+  const Vec<S, D> N = gradient / g;
+  const M P = M::Identity() - N * N.transpose();
+  const M H = (hessian + hessian.transpose()) / S(2);
+  return {M(-P * H * P / g), Status::ok};
+}
+
+namespace detail {
+template <class S, int D>
+Status check_semi_axes(const Vec<S, D>& A) {
+  if (!all_finite(A)) return Status::non_finite_input;
+  for (int i = 0; i < D; ++i)
+    if (!(A(i) > S(0))) return Status::invalid_size;
+  return Status::ok;
+}
+/// Ellipsoid `Xᵀ M X = 1`, M = diag(A⁻²), at a body-frame surface point X.
+template <class S, int D>
+SurfacePoint<S, D> ellipsoid_body_point(const Vec<S, D>& A, const Mat<S, D>& R,
+                                        const Vec<S, D>& X) {
+  using std::sqrt;
+  const Vec<S, D> Minv_diag = A.cwiseProduct(A);
+  const Vec<S, D> MX = X.cwiseQuotient(Minv_diag);
+  const S g = sqrt(MX.squaredNorm());
+  const Vec<S, D> N = MX / g;
+  const Mat<S, D> P = Mat<S, D>::Identity() - N * N.transpose();
+  const Mat<S, D> Kb = -P * Minv_diag.cwiseInverse().asDiagonal() * P / g;
+  return SurfacePoint<S, D>{R * X, R * N, R * Kb * R.transpose()};
+}
+}  // namespace detail
+
+/// @brief Ellipsoid (3D) or ellipse (2D) with semi-axes A along the columns of the rotation R
+/// (body → global), at the body-frame surface point X (spec §1: `K_body = −P M P/|M X|`,
+/// `M = diag(A⁻²)`, `K = R K_body Rᵀ`).
+/// @return `invalid_size` (A_i ≤ 0), `non_finite_input`, or `point_not_on_surface` when
+/// `|Xᵀ M X − 1| > Tolerance::unit()`.
+template <class D1, class D2, class D3>
+Checked<SurfacePoint<typename D1::Scalar, D1::RowsAtCompileTime>> ellipsoid_at_point(
+    const Eigen::MatrixBase<D1>& semi_axes, const Eigen::MatrixBase<D2>& R,
+    const Eigen::MatrixBase<D3>& X_body) {
+  using S = typename D1::Scalar;
+  constexpr int D = D1::RowsAtCompileTime;
+  detail::check_dim<D>();
+  using std::abs;
+  using SP = SurfacePoint<S, D>;
+  const SP zero{Vec<S, D>::Zero(), Vec<S, D>::Unit(0), Mat<S, D>::Zero()};
+  const Vec<S, D> A = semi_axes, X = X_body;
+  const Mat<S, D> Rm = R;
+  const Status s = detail::check_semi_axes<S, D>(A);
+  if (s != Status::ok) return {zero, s};
+  if (!detail::all_finite(X) || !detail::all_finite(Rm)) return {zero, Status::non_finite_input};
+  const S level = X.cwiseQuotient(A).squaredNorm();
+  if (abs(level - S(1)) > S(Tolerance<S>::unit())) return {zero, Status::point_not_on_surface};
+  return {detail::ellipsoid_body_point<S, D>(A, Rm, X), Status::ok};
+}
+
+/// @brief Ellipsoid (3D) or ellipse (2D) at the surface point whose outward unit normal is
+/// `normal` (global axes): body frame `X = (A² ∘ m)/√(Σ A_i² m_i²)`, `m = Rᵀ normal` (spec §1).
+/// For body q of a contact pass its own outward normal, −n.
+/// @return `invalid_size`, `non_finite_input`, `zero_normal`, `non_unit_normal`.
+template <class D1, class D2, class D3>
+Checked<SurfacePoint<typename D1::Scalar, D1::RowsAtCompileTime>> ellipsoid_at_normal(
+    const Eigen::MatrixBase<D1>& semi_axes, const Eigen::MatrixBase<D2>& R,
+    const Eigen::MatrixBase<D3>& normal) {
+  using S = typename D1::Scalar;
+  constexpr int D = D1::RowsAtCompileTime;
+  detail::check_dim<D>();
+  using std::abs;
+  using std::sqrt;
+  using SP = SurfacePoint<S, D>;
+  const SP zero{Vec<S, D>::Zero(), Vec<S, D>::Unit(0), Mat<S, D>::Zero()};
+  const Vec<S, D> A = semi_axes, nrm = normal;
+  const Mat<S, D> Rm = R;
+  const Status s = detail::check_semi_axes<S, D>(A);
+  if (s != Status::ok) return {zero, s};
+  if (!detail::all_finite(nrm) || !detail::all_finite(Rm)) return {zero, Status::non_finite_input};
+  const S nn = nrm.squaredNorm();
+  if (nn == S(0)) return {zero, Status::zero_normal};
+  if (abs(sqrt(nn) - S(1)) > S(Tolerance<S>::unit())) return {zero, Status::non_unit_normal};
+  const Vec<S, D> m = Rm.transpose() * nrm;
+  const Vec<S, D> A2 = A.cwiseProduct(A);
+  const Vec<S, D> X = A2.cwiseProduct(m) / sqrt(A2.dot(m.cwiseProduct(m)));
+  return {detail::ellipsoid_body_point<S, D>(A, Rm, X), Status::ok};
+}
+
+/// @brief 2D ellipse `(a cos s, b sin s)` in its body frame, rotated by `angle` (counter-
+/// clockwise): point, outward normal and `K = −κ t tᵀ`, `κ = ab/(a² sin²s + b² cos²s)^{3/2}`.
+template <class Scalar>
+Checked<SurfacePoint<Scalar, 2>> ellipse_at_parameter(const Scalar& a, const Scalar& b,
+                                                      const Scalar& angle, const Scalar& s) {
+  using std::cos;
+  using std::sin;
+  const Vec<Scalar, 2> A(a, b);
+  const Scalar ca = cos(angle), sa = sin(angle);
+  Mat<Scalar, 2> R;
+  R << ca, -sa, sa, ca;
+  return ellipsoid_at_point(A, R, Vec<Scalar, 2>(a * cos(s), b * sin(s)));
+}
+
+ROLLKIN_END_NAMESPACE

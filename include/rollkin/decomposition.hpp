@@ -1,0 +1,97 @@
+#pragma once
+/// @file decomposition.hpp
+/// @brief The 12-mode (6 in 2D) decomposition of a pair motion and its closed-form inverse
+/// (spec §8.2, §10).
+
+#include "contact.hpp"
+#include "deformation.hpp"
+#include "modes.hpp"
+#include "motion.hpp"
+#include "rigid.hpp"
+#include "rolling.hpp"
+
+ROLLKIN_BEGIN_NAMESPACE
+
+/// @brief Splits a pair motion into mode coordinates `y = T m` (spec §8.2) on a given tangent
+/// basis: deformation (n, t_i), rolling (Type 3 or Type 1) along t_i, twist (3D), and the rigid
+/// coordinates (Option C or B).
+///
+/// A superposed rigid motion changes only the rigid coordinates, by exactly that motion
+/// (weakened objectivity, spec §2); `reconstruct` inverts it.
+/// @return `ok`; `non_finite_input` (y = 0); or, for Type 3 coordinates,
+/// `singular_curvature_sum` with the pseudo-inverse rolling as fallback (the map is then
+/// rank-deficient: flat–flat rank 10, parallel cylinders rank 11).
+template <class S, int D>
+Checked<Modes<S, D>> decompose(const Contact<S, D>& c, const PairMotion<S, D>& m,
+                               const TangentBasis<S, D>& basis,
+                               const DecompositionOptions& options = {}) {
+  using M = Modes<S, D>;
+  M modes;
+  modes.basis = basis;
+  modes.options = options;
+  if (!m.finite()) return {modes, Status::non_finite_input};
+  const ObjectiveCore<S, D> core = objective_core(c, m);
+  const bool type3 = options.rolling == RollingCoordinates::type3;
+  const Vec<S, D> u = type3 ? detail::type3_from_core(c, core)
+                            : Vec<S, D>(detail::rot_cross<S, D>(core.dth_rel, c.n()));
+  modes.y(M::i_normal) = c.n().dot(core.du_def);
+  modes.y.template segment<D - 1>(M::i_tangential) = basis.matrix.transpose() * core.du_def;
+  modes.y.template segment<D - 1>(M::i_rolling) = basis.matrix.transpose() * u;
+  if constexpr (D == 3) modes.y(M::i_twist) = core.dth_rel.dot(c.n());
+  const RigidMotion<S, D> r = rigid_coordinates(c, m, options.rigid);
+  modes.y.template segment<D>(M::i_translation) = r.dw_c;
+  modes.y.template segment<rot_dim(D)>(M::i_rotation) = r.dOmega;
+  return {modes, type3 ? c.type3_status() : Status::ok};
+}
+
+/// @brief `decompose` on the robust basis `tangent_basis(c.n())` (spec §12).
+template <class S, int D>
+Checked<Modes<S, D>> decompose(const Contact<S, D>& c, const PairMotion<S, D>& m,
+                               const DecompositionOptions& options = {}) {
+  return decompose(c, m, tangent_basis(c.n()), options);
+}
+
+/// @brief The closed-form inverse of `decompose` (spec §8.2): the pair motion whose mode
+/// coordinates are `modes.y` on `modes.basis` with `modes.options`.
+///
+/// Option C: `dθ^{p,q} = dΩ ∓ ½ dθ^rel`, `du^{p,q} = dw_c ∓ ½ du^def − dθ^{p,q} × r^{p,q}`, with
+/// `dθ^rel × n = −(K^p+K^q) u − ½(K^p−K^q) P du^def` (Type 3) or `= u` (Type 1). Option B adds
+/// the rigid motion that sets its rigid coordinates (any left inverse P of W works: P W = I).
+/// @return `ok`; `non_finite_input` (zero motion); or `singular_curvature_sum` (Type 3 on a
+/// singular geometry: the returned motion has the given coordinates but is not unique).
+template <class S, int D>
+Checked<PairMotion<S, D>> reconstruct(const Contact<S, D>& c, const Modes<S, D>& modes) {
+  using M = Modes<S, D>;
+  if (!detail::all_finite(modes.y)) return {PairMotion<S, D>{}, Status::non_finite_input};
+  const auto& y = modes.y;
+  const auto& T = modes.basis.matrix;
+  const Vec<S, D> n = c.n();
+  const Vec<S, D> d = y(M::i_normal) * n + T * y.template segment<D - 1>(M::i_tangential);
+  const Vec<S, D> u = T * y.template segment<D - 1>(M::i_rolling);
+  const bool type3 = modes.options.rolling == RollingCoordinates::type3;
+  const Vec<S, D> wxn =
+      type3 ? Vec<S, D>(-(c.K_p() + c.K_q()) * u - (c.K_p() - c.K_q()) * (c.projector() * d) / S(2))
+            : u;
+  Rot<S, D> w = detail::vec_cross<S, D>(n, wxn);  // n × (w × n) = P w
+  if constexpr (D == 3) w += y(M::i_twist) * n;
+  RigidMotion<S, D> r{y.template segment<D>(M::i_translation),
+                      y.template segment<rot_dim(D)>(M::i_rotation)};
+  const bool option_b = modes.options.rigid == RigidCoordinates::branch;
+  if (option_b) r = RigidMotion<S, D>{};  // first build with zero Option C rigid part
+  PairMotion<S, D> m;
+  m.dth_p = r.dOmega - w / S(2);
+  m.dth_q = r.dOmega + w / S(2);
+  m.du_p = r.dw_c - d / S(2) - detail::rot_cross<S, D>(m.dth_p, c.r_p());
+  m.du_q = r.dw_c + d / S(2) - detail::rot_cross<S, D>(m.dth_q, c.r_q());
+  if (option_b) {
+    const RigidMotion<S, D> have = rigid_coordinates(c, m, RigidCoordinates::branch);
+    const RigidMotion<S, D> add{Vec<S, D>(y.template segment<D>(M::i_translation) - have.dw_c),
+                                Rot<S, D>(y.template segment<rot_dim(D)>(M::i_rotation) - have.dOmega)};
+    const PairMotion<S, D> rigid = rigid_pair_motion(c, add);
+    m = PairMotion<S, D>{m.du_p + rigid.du_p, m.du_q + rigid.du_q, m.dth_p + rigid.dth_p,
+                         m.dth_q + rigid.dth_q};
+  }
+  return {m, type3 ? c.type3_status() : Status::ok};
+}
+
+ROLLKIN_END_NAMESPACE

@@ -1,0 +1,72 @@
+#pragma once
+/// @file deformation.hpp
+/// @brief The objective core of a pair motion (spec §2–§3): contact deformation du^def (eq. 1),
+/// its normal/tangential split, and the relative rotation dθ^rel (eq. 2).
+///
+/// All are objective and independent of the choice of reference points (spec §3). They change
+/// sign under p ↔ q relabelling, except the scalar `normal_deformation` (spec §9).
+/// @pre (all functions) the motion is finite (`make_motion` checks it; debug builds assert).
+
+#include "contact.hpp"
+#include "motion.hpp"
+
+ROLLKIN_BEGIN_NAMESPACE
+
+/// @brief The objective core `(du^def, dθ^rel) = B m` (spec §2): every objective linear measure
+/// is a linear combination of these 6 (3 in 2D) numbers.
+template <class Scalar, int Dim>
+struct ObjectiveCore {
+  Vec<Scalar, Dim> du_def;   ///< contact deformation, eq. (1)
+  Rot<Scalar, Dim> dth_rel;  ///< relative rotation, eq. (2)
+};
+
+/// @brief Velocity (increment) of the material point of p at the contact point:
+/// `dv^p = du^p + dθ^p × r^p` (spec §1).
+template <class S, int D>
+Vec<S, D> contact_velocity_p(const Contact<S, D>& c, const PairMotion<S, D>& m) {
+  ROLLKIN_ASSERT(m.finite(), "rollkin: non-finite motion");
+  return m.du_p + detail::rot_cross<S, D>(m.dth_p, c.r_p());
+}
+
+/// @brief Velocity (increment) of the material point of q at the contact point:
+/// `dv^q = du^q + dθ^q × r^q` (spec §1).
+template <class S, int D>
+Vec<S, D> contact_velocity_q(const Contact<S, D>& c, const PairMotion<S, D>& m) {
+  ROLLKIN_ASSERT(m.finite(), "rollkin: non-finite motion");
+  return m.du_q + detail::rot_cross<S, D>(m.dth_q, c.r_q());
+}
+
+/// @brief Contact deformation `du^def = dv^q − dv^p` (eq. 1): the motion of q's material at the
+/// contact relative to p's. `n·du^def > 0`: the surfaces separate; `< 0`: they approach.
+template <class S, int D>
+Vec<S, D> deformation(const Contact<S, D>& c, const PairMotion<S, D>& m) {
+  return contact_velocity_q(c, m) - contact_velocity_p(c, m);
+}
+
+/// @brief Relative rotation `dθ^rel = dθ^q − dθ^p` (eq. 2).
+template <class S, int D>
+Rot<S, D> relative_rotation(const Contact<S, D>& c, const PairMotion<S, D>& m) {
+  (void)c;
+  ROLLKIN_ASSERT(m.finite(), "rollkin: non-finite motion");
+  return m.dth_q - m.dth_p;
+}
+
+/// @brief Both objective core quantities at once (spec §2).
+template <class S, int D>
+ObjectiveCore<S, D> objective_core(const Contact<S, D>& c, const PairMotion<S, D>& m) {
+  return {deformation(c, m), relative_rotation(c, m)};
+}
+
+/// @brief Normal deformation `n·du^def` (spec §3): > 0 separation, < 0 approach (overlap grows).
+template <class S, int D>
+S normal_deformation(const Contact<S, D>& c, const PairMotion<S, D>& m) {
+  return c.n().dot(deformation(c, m));
+}
+
+/// @brief Tangential deformation (sliding) `dū^def = P du^def` (spec §3).
+template <class S, int D>
+Vec<S, D> tangential_deformation(const Contact<S, D>& c, const PairMotion<S, D>& m) {
+  return c.projector() * deformation(c, m);
+}
+
+ROLLKIN_END_NAMESPACE

@@ -1,0 +1,91 @@
+#pragma once
+/// @file rolling.hpp
+/// @brief Type 1 rolling and twist (spec §3, eqs. 3–6), Type 3 rolling (eq. 11) and the travel
+/// of the contact point over each surface (spec §4).
+
+#include "contact.hpp"
+#include "deformation.hpp"
+#include "motion.hpp"
+
+ROLLKIN_BEGIN_NAMESPACE
+
+/// @brief Type 1 rolling `dθ^roll,1 = P dθ^rel` (eq. 3), in rotation units. 2D: the scalar
+/// dθ^rel (every planar rotation is a rolling rotation). Changes sign under p ↔ q.
+template <class S, int D>
+Rot<S, D> rolling_type1(const Contact<S, D>& c, const PairMotion<S, D>& m) {
+  if constexpr (D == 2) {
+    return relative_rotation(c, m);
+  } else {
+    return c.projector() * relative_rotation(c, m);
+  }
+}
+
+/// @brief Order-free Type 1 rolling `dθ^rel × n` (eq. 5), a tangent vector (rotation units);
+/// unchanged under p ↔ q. 2D: `dθ^rel perp(n)`.
+template <class S, int D>
+Vec<S, D> rolling_type1_cross_n(const Contact<S, D>& c, const PairMotion<S, D>& m) {
+  return detail::rot_cross<S, D>(relative_rotation(c, m), c.n());
+}
+
+/// @brief Order-free twist `dθ^rel · n` (eq. 6); unchanged under p ↔ q. 3D only: there is no
+/// twist in 2D (a compile-time error).
+template <class S, int D>
+S twist(const Contact<S, D>& c, const PairMotion<S, D>& m) {
+  static_assert(D == 3, "rollkin::twist: there is no twist mode in 2D");
+  return relative_rotation(c, m).dot(c.n());
+}
+
+/// @brief Twist vector `(dθ^rel · n) n` (eq. 4); changes sign under p ↔ q. 3D only.
+template <class S, int D>
+Vec<S, D> twist_vector(const Contact<S, D>& c, const PairMotion<S, D>& m) {
+  static_assert(D == 3, "rollkin::twist_vector: there is no twist mode in 2D");
+  return twist(c, m) * c.n();
+}
+
+namespace detail {
+template <class S, int D>
+Vec<S, D> type3_from_core(const Contact<S, D>& c, const ObjectiveCore<S, D>& core) {
+  const Vec<S, D> wxn = rot_cross<S, D>(core.dth_rel, c.n());
+  const Vec<S, D> slide = c.projector() * core.du_def;
+  return -c.curvature_sum_inverse() * (wxn + (c.K_p() - c.K_q()) * slide / S(2));
+}
+}  // namespace detail
+
+/// @brief Type 3 rolling (eq. 11): the mean travel of the contact point over the two surfaces,
+/// `du^roll,3 = −(K^p+K^q)⁺ [dθ^rel × n + ½(K^p − K^q) dū^def]`, a tangent vector in length
+/// units; objective, independent of the reference points, unchanged under p ↔ q (spec §4).
+///
+/// Spheres: `R*(dθ^rel × n) + ½(ρp−ρq)/(ρp+ρq) dū^def`. Uses the curvature sign convention of
+/// spec §1 (negative for convex).
+/// @return `ok`; `non_finite_input` (value 0); or `singular_curvature_sum` (flat on flat,
+/// parallel cylinders, conforming surfaces) with the pseudo-inverse value as fallback — the
+/// minimum-norm solution, zero along the null direction of K^p + K^q.
+template <class S, int D>
+Checked<Vec<S, D>> rolling_type3(const Contact<S, D>& c, const PairMotion<S, D>& m) {
+  if (!m.finite()) return {Vec<S, D>::Zero(), Status::non_finite_input};
+  return {detail::type3_from_core(c, objective_core(c, m)), c.type3_status()};
+}
+
+/// @brief Movement of the contact point relative to the material of each body (spec §4),
+/// expressed in current spatial axes: `dx^c = dv^p + dr_p = dv^q + dr_q`.
+template <class Scalar, int Dim>
+struct ContactTravel {
+  Vec<Scalar, Dim> dr_p;  ///< over p: Type 3 + ½ du^def (tangential part Type 3 + ½ dū^def)
+  Vec<Scalar, Dim> dr_q;  ///< over q: Type 3 − ½ du^def
+};
+
+/// @brief Contact-point travel over each surface (spec §4): tangential parts
+/// `δr^p_t = du^roll,3 + ½ dū^def`, `δr^q_t = du^roll,3 − ½ dū^def`; normal parts
+/// `±½ (n·du^def) n` (the contact point stays mid-way in the overlap). The status and
+/// fallback are those of `rolling_type3`.
+template <class S, int D>
+Checked<ContactTravel<S, D>> contact_travel(const Contact<S, D>& c, const PairMotion<S, D>& m) {
+  if (!m.finite())
+    return {ContactTravel<S, D>{Vec<S, D>::Zero(), Vec<S, D>::Zero()}, Status::non_finite_input};
+  const ObjectiveCore<S, D> core = objective_core(c, m);
+  const Vec<S, D> u = detail::type3_from_core(c, core);
+  const Vec<S, D> half = core.du_def / S(2);
+  return {ContactTravel<S, D>{u + half, u - half}, c.type3_status()};
+}
+
+ROLLKIN_END_NAMESPACE

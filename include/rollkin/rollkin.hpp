@@ -1,0 +1,25 @@
+#pragma once
+/// @file rollkin.hpp
+/// @brief Umbrella header: every measure, the decomposition and the curvature helpers.
+/// The objectivity toolkit is separate: `<rollkin/testing.hpp>`.
+///
+/// @mainpage rollkin — objective contact kinematics for DEM
+/// See README.md and docs/. Configuration macros: `ROLLKIN_NO_ASSERT` (or `NDEBUG`) compiles
+/// away the debug assertions of the unchecked fast paths.
+
+#include "version.hpp"
+#include "config.hpp"
+#include "status.hpp"
+#include "types.hpp"
+#include "contact.hpp"
+#include "motion.hpp"
+#include "curvature.hpp"
+#include "deformation.hpp"
+#include "rolling.hpp"
+#include "rolling_type2.hpp"
+#include "reference_measures.hpp"
+#include "rigid.hpp"
+#include "modes.hpp"
+#include "decomposition.hpp"
+#include "matrices.hpp"
+#include "embedding.hpp"

@@ -1,0 +1,279 @@
+#pragma once
+/// @file testing.hpp
+/// @brief The objectivity toolkit, for the test suites of DEM codes: superposed rigid motions,
+/// p ↔ q relabelling, reference-point shifts, the worst-case objectivity defect of any measure
+/// over seeded random rigid motions, and an absolute/relative tolerance helper. Framework
+/// neutral; thin adapters in testing/catch2.hpp and testing/gtest.hpp.
+///
+/// A *measure* is any callable `f(const Contact<S,D>&, const PairMotion<S,D>&)` returning a
+/// scalar, an Eigen matrix/vector, or a `Checked<...>` of those (its fallback value is used).
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <sstream>
+#include <string>
+#include <type_traits>
+#include <utility>
+
+#include "contact.hpp"
+#include "motion.hpp"
+#include "rigid.hpp"
+#include "status.hpp"
+
+ROLLKIN_BEGIN_NAMESPACE
+namespace testing {
+
+/// @brief Default relative tolerance for identities of O(1) inputs: 1000 ε (2.2e-13 double,
+/// 1.2e-4 float).
+template <class Scalar>
+double default_tolerance() {
+  return 1000.0 * static_cast<double>(Tolerance<Scalar>::epsilon());
+}
+
+/// @brief Outcome of a comparison: `ok`, the largest error and what was allowed, and a message.
+struct NearResult {
+  bool ok = true;
+  double max_error = 0;
+  double allowed = 0;
+  std::string message;
+  explicit operator bool() const { return ok; }
+};
+
+namespace detail {
+template <class T>
+struct is_checked : std::false_type {};
+template <class T>
+struct is_checked<Checked<T>> : std::true_type {};
+
+/// Any measure value as a vector of doubles.
+template <class T>
+Eigen::VectorXd flatten(const T& x) {
+  if constexpr (is_checked<T>::value) {
+    return flatten(x.value_or_fallback());
+  } else if constexpr (std::is_base_of_v<Eigen::EigenBase<T>, T>) {
+    const auto e = x.eval();
+    Eigen::VectorXd v(e.size());
+    Eigen::Index k = 0;
+    for (Eigen::Index j = 0; j < e.cols(); ++j)
+      for (Eigen::Index i = 0; i < e.rows(); ++i) v(k++) = static_cast<double>(e(i, j));
+    return v;
+  } else {
+    Eigen::VectorXd v(1);
+    v(0) = static_cast<double>(x);
+    return v;
+  }
+}
+
+inline double inf_norm(const Eigen::VectorXd& v) { return v.size() ? v.cwiseAbs().maxCoeff() : 0.0; }
+
+inline std::string to_string(const Eigen::VectorXd& v) {
+  std::ostringstream os;
+  os.precision(17);
+  os << "[";
+  for (Eigen::Index i = 0; i < v.size(); ++i) os << (i ? ", " : "") << v(i);
+  os << "]";
+  return os.str();
+}
+
+/// Portable seeded uniform numbers in [−1, 1) (splitmix64; no std distributions, whose output
+/// differs between standard libraries).
+class Random {
+ public:
+  explicit Random(std::uint64_t seed) : state_(seed) {}
+  double uniform() {
+    std::uint64_t z = (state_ += 0x9E3779B97F4A7C15ull);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    z ^= z >> 31;
+    return 2.0 * static_cast<double>(z >> 11) * 0x1.0p-53 - 1.0;
+  }
+  template <class V>
+  V vector() {
+    V v;
+    for (Eigen::Index i = 0; i < v.size(); ++i) v(i) = typename V::Scalar(uniform());
+    return v;
+  }
+
+ private:
+  std::uint64_t state_;
+};
+}  // namespace detail
+
+/// @brief Compares two values (scalars or Eigen objects of equal size):
+/// `‖a − b‖∞ ≤ max(abs_tol, rel_tol · max(‖a‖∞, ‖b‖∞))` — absolute near zero, relative
+/// elsewhere.
+template <class A, class B>
+NearResult near(const A& a, const B& b, double rel_tol, double abs_tol = 0.0) {
+  const Eigen::VectorXd va = detail::flatten(a), vb = detail::flatten(b);
+  NearResult r;
+  if (va.size() != vb.size()) {
+    r.ok = false;
+    r.message = "sizes differ: " + std::to_string(va.size()) + " vs " + std::to_string(vb.size());
+    return r;
+  }
+  r.max_error = detail::inf_norm(va - vb);
+  if (!std::isfinite(r.max_error)) r.max_error = INFINITY;
+  r.allowed = std::max(abs_tol, rel_tol * std::max(detail::inf_norm(va), detail::inf_norm(vb)));
+  r.ok = r.max_error <= r.allowed;
+  std::ostringstream os;
+  os.precision(6);
+  os << (r.ok ? "near" : "NOT near") << ": max error " << r.max_error << " (allowed "
+     << r.allowed << ")\n  a = " << detail::to_string(va) << "\n  b = " << detail::to_string(vb);
+  r.message = os.str();
+  return r;
+}
+
+/// @brief Options of the objectivity and reference-point checks.
+struct CheckOptions {
+  int trials = 64;                  ///< random superposed motions (plus pure spin about n, pure translation)
+  std::uint64_t seed = 20261212;    ///< never from time
+  double translation_scale = 0;     ///< size of dw (0: the motion's own ‖m‖∞, or 1 if m = 0)
+  double rotation_scale = 0;        ///< size of dΩ (0: translation_scale / ℓ)
+  double tolerance = 0;             ///< relative defect allowed by `ok` (0: default_tolerance<S>)
+};
+
+/// @brief Worst case found by `objectivity_defect` or `reference_point_defect`.
+template <class Scalar, int Dim>
+struct DefectReport {
+  bool ok = true;                   ///< relative_defect ≤ tolerance
+  double max_defect = 0;            ///< max ‖f(changed) − f(original)‖∞
+  double relative_defect = 0;       ///< max_defect / max(‖f‖∞, ‖Δm‖∞)
+  double tolerance = 0;
+  int trials = 0;
+  Vec<Scalar, Dim> dw = Vec<Scalar, Dim>::Zero();          ///< worst superposed translation / shift of p
+  Rot<Scalar, Dim> dOmega = Rot<Scalar, Dim>::Zero();      ///< worst superposed rotation
+  Vec<Scalar, Dim> shift_q = Vec<Scalar, Dim>::Zero();     ///< worst shift of q (reference-point check)
+  Eigen::VectorXd before, after;    ///< the measure at the worst case
+  std::string message() const {
+    std::ostringstream os;
+    os.precision(6);
+    os << (ok ? "objective" : "NOT objective") << ": relative defect " << relative_defect
+       << " (absolute " << max_defect << ", tolerance " << tolerance << ", " << trials
+       << " trials)\n  before = " << detail::to_string(before)
+       << "\n  after  = " << detail::to_string(after);
+    return os.str();
+  }
+};
+
+/// @brief The change of a measure under one superposed rigid motion (dw, dΩ) (spec §2):
+/// `f(c, superpose_rigid(c, m, dw, dΩ)) − f(c, m)`, flattened.
+template <class F, class S, int D, class D1, class D2>
+Eigen::VectorXd rigid_motion_change(F&& f, const Contact<S, D>& c, const PairMotion<S, D>& m,
+                                    const Eigen::MatrixBase<D1>& dw,
+                                    const Eigen::MatrixBase<D2>& dOmega) {
+  return detail::flatten(f(c, superpose_rigid(c, m, dw, dOmega))) - detail::flatten(f(c, m));
+}
+
+/// @brief Worst objectivity defect of a measure over seeded random superposed rigid motions
+/// (plus a pure spin about n and a pure translation). An objective measure has a relative
+/// defect of rounding size; a non-objective one of order 1.
+template <class F, class S, int D>
+DefectReport<S, D> objectivity_defect(F&& f, const Contact<S, D>& c, const PairMotion<S, D>& m,
+                                      const CheckOptions& options = {}) {
+  detail::Random rng(options.seed);
+  const double mscale = detail::inf_norm(detail::flatten(m.vector()));
+  const double ts = options.translation_scale > 0 ? options.translation_scale
+                                                  : (mscale > 0 ? mscale : 1.0);
+  const double ell = static_cast<double>(c.l().norm());
+  const double rs = options.rotation_scale > 0 ? options.rotation_scale : ts / ell;
+  DefectReport<S, D> rep;
+  rep.tolerance = options.tolerance > 0 ? options.tolerance : default_tolerance<S>();
+  const Eigen::VectorXd f0 = detail::flatten(f(c, m));
+  const double fscale = detail::inf_norm(f0);
+  for (int k = 0; k < options.trials + 2; ++k) {
+    Vec<S, D> dw = (rng.template vector<Vec<S, D>>() * S(ts)).eval();
+    Rot<S, D> dO = (rng.template vector<Rot<S, D>>() * S(rs)).eval();
+    if (k == options.trials) {  // pure spin about the normal
+      dw.setZero();
+      if constexpr (D == 3) dO = (S(rs) * c.n()).eval();
+    } else if (k == options.trials + 1) {  // pure translation
+      dO.setZero();
+    }
+    const PairMotion<S, D> mm = superpose_rigid(c, m, dw, dO);
+    const Eigen::VectorXd f1 = detail::flatten(f(c, mm));
+    const double dm = detail::inf_norm(detail::flatten(Eigen::Matrix<S, motion_dim(D), 1>(mm.vector() - m.vector())));
+    double defect = detail::inf_norm(f1 - f0);
+    if (!std::isfinite(defect)) defect = INFINITY;
+    const double rel = defect / std::max({fscale, dm, 1e-300});
+    if (k == 0 || rel > rep.relative_defect) {
+      rep.relative_defect = rel;
+      rep.max_defect = defect;
+      rep.dw = dw;
+      rep.dOmega = dO;
+      rep.before = f0;
+      rep.after = f1;
+    }
+  }
+  rep.trials = options.trials + 2;
+  rep.ok = rep.relative_defect <= rep.tolerance;
+  return rep;
+}
+
+/// @brief The contact and motion described with other reference points: χ^p moved by s_p and
+/// χ^q by s_q (material points of the same bodies): `x^p += s_p`, `du^p += dθ^p × s_p`
+/// (likewise q); contact point, normal and curvatures unchanged (spec §3).
+template <class S, int D, class D1, class D2>
+std::pair<Contact<S, D>, PairMotion<S, D>> shift_reference_points(
+    const Contact<S, D>& c, const PairMotion<S, D>& m, const Eigen::MatrixBase<D1>& s_p,
+    const Eigen::MatrixBase<D2>& s_q) {
+  const Vec<S, D> sp = s_p, sq = s_q;
+  const auto cc = make_contact(Vec<S, D>(c.x_p() + sp), Vec<S, D>(c.x_q() + sq), c.x_c(), c.n(),
+                               c.K_p(), c.K_q());
+  PairMotion<S, D> mm = m;
+  mm.du_p += rollkin::detail::rot_cross<S, D>(m.dth_p, sp);
+  mm.du_q += rollkin::detail::rot_cross<S, D>(m.dth_q, sq);
+  return {cc.value(), mm};
+}
+
+/// @brief Worst change of a measure when both reference points are moved at random (by up to
+/// ℓ/2 each, seeded). Deformation, relative rotation, Types 1 and 3, twist and the Option C
+/// rigid coordinates are reference-point independent; Type 2 and Option B are not (spec §5, §8).
+template <class F, class S, int D>
+DefectReport<S, D> reference_point_defect(F&& f, const Contact<S, D>& c, const PairMotion<S, D>& m,
+                                          const CheckOptions& options = {}) {
+  detail::Random rng(options.seed);
+  const double ell = static_cast<double>(c.l().norm());
+  DefectReport<S, D> rep;
+  rep.tolerance = options.tolerance > 0 ? options.tolerance : default_tolerance<S>();
+  const Eigen::VectorXd f0 = detail::flatten(f(c, m));
+  const double scale = std::max({detail::inf_norm(f0), detail::inf_norm(detail::flatten(m.vector())), 1e-300});
+  int done = 0;
+  for (int k = 0; k < options.trials; ++k) {
+    const Vec<S, D> sp = (rng.template vector<Vec<S, D>>() * S(ell / 2)).eval();
+    const Vec<S, D> sq = (rng.template vector<Vec<S, D>>() * S(ell / 2)).eval();
+    if (Contact<S, D>::validate(Vec<S, D>(c.x_p() + sp), Vec<S, D>(c.x_q() + sq), c.x_c(), c.n(),
+                                c.K_p(), c.K_q()) != Status::ok)
+      continue;
+    const auto [cc, mm] = shift_reference_points(c, m, sp, sq);
+    const Eigen::VectorXd f1 = detail::flatten(f(cc, mm));
+    double defect = detail::inf_norm(f1 - f0);
+    if (!std::isfinite(defect)) defect = INFINITY;
+    ++done;
+    if (done == 1 || defect / scale > rep.relative_defect) {
+      rep.relative_defect = defect / scale;
+      rep.max_defect = defect;
+      rep.dw = sp;
+      rep.shift_q = sq;
+      rep.before = f0;
+      rep.after = f1;
+    }
+  }
+  rep.trials = done;
+  rep.ok = rep.relative_defect <= rep.tolerance;
+  return rep;
+}
+
+/// @brief Checks the p ↔ q behaviour of a measure (spec §9): `f(swapped) = sign · f`, with
+/// sign +1 (order-free measures) or −1 (those that change sign).
+template <class F, class S, int D>
+NearResult relabel_check(F&& f, const Contact<S, D>& c, const PairMotion<S, D>& m, double sign,
+                         double rel_tol = default_tolerance<S>()) {
+  const Eigen::VectorXd f0 = detail::flatten(f(c, m));
+  const Eigen::VectorXd f1 = detail::flatten(f(swapped(c), swapped(m)));
+  const double scale = std::max(detail::inf_norm(f0), detail::inf_norm(detail::flatten(m.vector())));
+  return near(f1, Eigen::VectorXd(sign * f0), rel_tol, rel_tol * scale);
+}
+
+}  // namespace testing
+ROLLKIN_END_NAMESPACE

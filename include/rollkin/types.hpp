@@ -1,0 +1,96 @@
+#pragma once
+/// @file types.hpp
+/// @brief Fixed-size vector aliases for `Scalar` × `Dim` and the planar/spatial cross products.
+///
+/// In 2D (plane x–y) a rotation is a scalar about e3, counter-clockwise positive, held in a
+/// 1-vector `Rot`; `perp(a) = e3 × a = (−a2, a1)`. In 3D `Rot` is a 3-vector.
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "config.hpp"
+
+ROLLKIN_BEGIN_NAMESPACE
+
+/// Number of rotational degrees of freedom of one body: 1 in 2D, 3 in 3D.
+constexpr int rot_dim(int dim) { return dim == 2 ? 1 : 3; }
+/// Number of motion components of a pair: 6 in 2D, 12 in 3D (spec §1, §10).
+constexpr int motion_dim(int dim) { return 2 * dim + 2 * rot_dim(dim); }
+/// Number of objective components (du^def, dθ^rel): 3 in 2D, 6 in 3D (spec §2).
+constexpr int core_dim(int dim) { return dim + rot_dim(dim); }
+
+template <class Scalar, int Dim>
+using Vec = Eigen::Matrix<Scalar, Dim, 1>;
+template <class Scalar, int Dim>
+using Mat = Eigen::Matrix<Scalar, Dim, Dim>;
+template <class Scalar, int Dim>
+using Rot = Eigen::Matrix<Scalar, rot_dim(Dim), 1>;
+
+namespace detail {
+
+template <int Dim>
+constexpr void check_dim() {
+  static_assert(Dim == 2 || Dim == 3, "rollkin: Dim must be 2 (disks, planar curves) or 3");
+}
+
+/// `x` is neither NaN nor infinite; works for autodiff scalars (compares values only).
+template <class Scalar>
+bool is_finite(const Scalar& x) {
+  return (x - x) == Scalar(0);
+}
+template <class Derived>
+bool all_finite(const Eigen::MatrixBase<Derived>& m) {
+  for (Eigen::Index j = 0; j < m.cols(); ++j)
+    for (Eigen::Index i = 0; i < m.rows(); ++i)
+      if (!is_finite(m(i, j))) return false;
+  return true;
+}
+
+/// e3 × a in 2D.
+template <class Scalar>
+Vec<Scalar, 2> perp(const Vec<Scalar, 2>& a) {
+  return Vec<Scalar, 2>(-a(1), a(0));
+}
+
+/// Rotation × vector: w × r (3D), w e3 × r = w perp(r) (2D).
+template <class Scalar, int Dim>
+Vec<Scalar, Dim> rot_cross(const Rot<Scalar, Dim>& w, const Vec<Scalar, Dim>& r) {
+  if constexpr (Dim == 2) {
+    return w(0) * perp<Scalar>(r);
+  } else {
+    return w.cross(r);
+  }
+}
+
+/// Vector × vector as a rotation-type quantity: a × b (3D), (a × b)·e3 (2D).
+template <class Scalar, int Dim>
+Rot<Scalar, Dim> vec_cross(const Vec<Scalar, Dim>& a, const Vec<Scalar, Dim>& b) {
+  if constexpr (Dim == 2) {
+    return Rot<Scalar, 2>(a(0) * b(1) - a(1) * b(0));
+  } else {
+    return a.cross(b);
+  }
+}
+
+/// Matrix of r ↦ (w ↦ r × w) acting on rotations: [r]× in 3D, the column −perp(r) in 2D
+/// (r × w e3 = −w perp(r)). Used in W (spec §2).
+template <class Scalar, int Dim>
+Eigen::Matrix<Scalar, Dim, rot_dim(Dim)> cross_rot_matrix(const Vec<Scalar, Dim>& r) {
+  Eigen::Matrix<Scalar, Dim, rot_dim(Dim)> M;
+  if constexpr (Dim == 2) {
+    M << r(1), -r(0);
+  } else {
+    M << Scalar(0), -r(2), r(1), r(2), Scalar(0), -r(0), -r(1), r(0), Scalar(0);
+  }
+  return M;
+}
+
+/// Matrix of w ↦ w × r on rotations (= −cross_rot_matrix(r)).
+template <class Scalar, int Dim>
+Eigen::Matrix<Scalar, Dim, rot_dim(Dim)> rot_cross_matrix(const Vec<Scalar, Dim>& r) {
+  return -cross_rot_matrix<Scalar, Dim>(r);
+}
+
+}  // namespace detail
+
+ROLLKIN_END_NAMESPACE
