@@ -11,6 +11,8 @@
 /// The reference points are any material points of the two bodies (centres are usual).
 
 #include <Eigen/Core>
+#include <initializer_list>
+#include <utility>
 
 #include "config.hpp"
 #include "status.hpp"

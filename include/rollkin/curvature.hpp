@@ -8,6 +8,8 @@
 /// curvature forms are positive for convex bodies: flip their sign before use, spec §1.)
 
 #include <Eigen/Core>
+#include <cmath>
+#include <limits>
 
 #include "config.hpp"
 #include "status.hpp"

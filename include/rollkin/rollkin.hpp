@@ -23,3 +23,4 @@
 #include "decomposition.hpp"
 #include "matrices.hpp"
 #include "embedding.hpp"
+#include "increments.hpp"

@@ -144,6 +144,8 @@ struct DefectReport {
   Vec<Scalar, Dim> dw = Vec<Scalar, Dim>::Zero();          ///< worst superposed translation / shift of p
   Rot<Scalar, Dim> dOmega = Rot<Scalar, Dim>::Zero();      ///< worst superposed rotation
   Vec<Scalar, Dim> shift_q = Vec<Scalar, Dim>::Zero();     ///< worst shift of q (reference-point check)
+  Contact<Scalar, Dim> contact;     ///< the (possibly shifted) contact at the worst case
+  PairMotion<Scalar, Dim> motion;   ///< the superposed (or shifted) motion at the worst case
   Eigen::VectorXd before, after;    ///< the measure at the worst case
   std::string message() const {
     std::ostringstream os;
@@ -201,6 +203,8 @@ DefectReport<S, D> objectivity_defect(F&& f, const Contact<S, D>& c, const PairM
       rep.max_defect = defect;
       rep.dw = dw;
       rep.dOmega = dO;
+      rep.contact = c;
+      rep.motion = mm;
       rep.before = f0;
       rep.after = f1;
     }
@@ -255,6 +259,8 @@ DefectReport<S, D> reference_point_defect(F&& f, const Contact<S, D>& c, const P
       rep.max_defect = defect;
       rep.dw = sp;
       rep.shift_q = sq;
+      rep.contact = cc;
+      rep.motion = mm;
       rep.before = f0;
       rep.after = f1;
     }
