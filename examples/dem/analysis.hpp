@@ -1,0 +1,522 @@
+#pragma once
+/// @file analysis.hpp
+/// @brief Analysis of a measured state: rollkin's measures at every contact, the summary row of
+/// the paper's tables, and the per-state output files (CSV, VTK XML, metadata).
+///
+/// Contact geometry (the choices made here, applied identically to every contact):
+/// - p = particle i, q = the image of particle j that touches i:
+///   x^p = x[i], x^q = x[j] + cell·image; reference points = the centres.
+/// - branch l = x^q − x^p, normal n = l/|l| (outward from p), overlap δ = r_i + r_j − |l|.
+/// - contact point at mid-overlap: x^c = x^p + (r_i − δ/2) n (rollkin's documented placement:
+///   the contact point stays mid-way in the overlap). The lever arms r^p = (r_i − δ/2) n and
+///   r^q = −(r_j − δ/2) n then differ from the curvature radii by δ/2, so Type 2 = −Type 3 only
+///   up to O(δ/r) (spec §7); the tables report that difference.
+/// - curvatures K^p = sphere_curvature(r_i, n), K^q = sphere_curvature(r_j, n) (negative
+///   semidefinite for convex bodies, spec §1).
+/// - a record with overlap δ < −10⁻³ (r_i + r_j) is flagged "geometry:separated" (not measured).
+/// - motion: du^p = du[i], du^q = du[j] + d_cell·image (the image moves with the cell),
+///   dθ^p = dtheta[i], dθ^q = dtheta[j] (2D: scalars about e3).
+///
+/// Files written per state into out_dir (label = s.label, sanitised to [A-Za-z0-9_-]):
+/// `contacts_<label>.csv`, `particles_<label>.csv`, `particles_<label>.vtp`,
+/// `contacts_<label>.vtp`, `state_<label>.json`, and `states.pvd` (updated: one time step per
+/// state, time = −strain; part 0 = particles, part 1 = contacts).
+
+#include <Eigen/Core>
+#include <cctype>
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <rollkin/rollkin.hpp>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "snapshot.hpp"
+#include "table.hpp"
+#include "vtk.hpp"
+
+namespace dem {
+
+/// A contact record whose gap exceeds this fraction of r_i + r_j is reported as
+/// "geometry:separated" (status != ok) and left out of the statistics: the particles do not
+/// touch, which points to a wrong image vector in the engine's contact list.
+inline constexpr double kSeparatedTolerance = 1e-3;
+
+/// Every rollkin measure at one contact (raw, not normalised).
+template <int Dim>
+struct ContactMeasures {
+  Vec<Dim> x_p = Vec<Dim>::Zero();               ///< centre of p
+  Vec<Dim> x_q = Vec<Dim>::Zero();               ///< centre of q's image touching p
+  Vec<Dim> n = Vec<Dim>::Zero();                 ///< unit normal, outward from p
+  Vec<Dim> x_c = Vec<Dim>::Zero();               ///< contact point (mid-overlap)
+  double overlap = 0;                            ///< δ = r_i + r_j − |l|
+  double def_n = NAN;                            ///< n·du^def (> 0: surfaces separate)
+  Vec<Dim> def_t = Vec<Dim>::Constant(NAN);      ///< P du^def (tangential deformation, sliding)
+  Vec<Dim> type1_x_n = Vec<Dim>::Constant(NAN);  ///< Type 1 rolling × n = dθ^rel × n
+  double twist = NAN;                            ///< dθ^rel·n (3D only; NaN in 2D)
+  Vec<Dim> type2 = Vec<Dim>::Constant(NAN);      ///< Type 2 vector (rollkin's geometric basis)
+  Vec<Dim> type3 = Vec<Dim>::Constant(NAN);      ///< Type 3 rolling du^roll,3
+  bool geometry_ok = false;                      ///< contact built (n defined, make_contact ok)
+  bool type2_ok = false;
+  bool type3_ok = false;
+  std::string status = "ok";  ///< "ok", or the first failure as "<step>:<status>"
+  bool ok() const { return geometry_ok && type2_ok && type3_ok; }
+};
+
+namespace detail {
+
+/// Short machine-readable name of a rollkin status (the enumerator's name).
+inline std::string status_text(rollkin::Status st) {
+  using S = rollkin::Status;
+  switch (st) {
+    case S::ok:
+      return "ok";
+    case S::non_finite_input:
+      return "non_finite_input";
+    case S::zero_normal:
+      return "zero_normal";
+    case S::non_unit_normal:
+      return "non_unit_normal";
+    case S::coincident_reference_points:
+      return "coincident_reference_points";
+    case S::curvature_not_tangent:
+      return "curvature_not_tangent";
+    case S::invalid_size:
+      return "invalid_size";
+    case S::singular_curvature_sum:
+      return "singular_curvature_sum";
+    case S::direction_parallel_to_branch:
+      return "direction_parallel_to_branch";
+    case S::point_not_on_surface:
+      return "point_not_on_surface";
+    default:  // a status added to rollkin later: keep compiling (-Werror=switch), print its code
+      break;
+  }
+  return "status_" + std::to_string(static_cast<int>(st));
+}
+
+inline std::string sanitize_label(const std::string& s) {
+  std::string o = s.empty() ? std::string("state") : s;
+  for (char& c : o)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-')) c = '_';
+  return o;
+}
+
+/// Embeds a Dim-vector in 3D (z = 0 in 2D).
+template <int Dim>
+Eigen::Vector3d to3(const Vec<Dim>& v) {
+  Eigen::Vector3d o = Eigen::Vector3d::Zero();
+  o.head<Dim>() = v;
+  return o;
+}
+/// A rotation (scalar about e3 in 2D) as a 3-vector.
+template <int Dim>
+Eigen::Vector3d rot3(const Rot<Dim>& r) {
+  if constexpr (Dim == 2)
+    return Eigen::Vector3d(0, 0, r(0));
+  else
+    return r;
+}
+
+inline void push3(std::vector<double>& v, const Eigen::Vector3d& a) {
+  v.push_back(a.x());
+  v.push_back(a.y());
+  v.push_back(a.z());
+}
+
+/// Accumulates mean-vector and magnitude statistics (two passes for the std).
+template <int Dim>
+VectorStats vector_stats(const std::vector<Vec<Dim>>& v) {
+  VectorStats st;
+  st.count = static_cast<long>(v.size());
+  if (v.empty()) return st;
+  Vec<Dim> sum = Vec<Dim>::Zero();
+  double mag = 0;
+  for (const Vec<Dim>& a : v) {
+    sum += a;
+    mag += a.norm();
+  }
+  const double nn = static_cast<double>(v.size());
+  st.abs_mean = (sum / nn).norm();
+  st.mean_mag = mag / nn;
+  double var = 0;
+  for (const Vec<Dim>& a : v) var += (a.norm() - st.mean_mag) * (a.norm() - st.mean_mag);
+  st.std_mag = std::sqrt(var / nn);
+  return st;
+}
+
+inline VectorStats scalar_stats(const std::vector<double>& v) {
+  std::vector<Eigen::Matrix<double, 1, 1>> w(v.size());
+  for (std::size_t k = 0; k < v.size(); ++k) w[k](0) = v[k];
+  return vector_stats<1>(w);
+}
+
+template <int Dim>
+void check_state(const StateIncrement<Dim>& s) {
+  const std::size_t n = s.x.size();
+  auto need = [&](std::size_t got, const char* what, bool optional) {
+    if (got != n && !(optional && got == 0))
+      throw std::invalid_argument(std::string("analyse_state: '") + what + "' has " +
+                                  std::to_string(got) + " entries for " + std::to_string(n) +
+                                  " particles");
+  };
+  need(s.radius.size(), "radius", false);
+  need(s.du.size(), "du", false);
+  need(s.dtheta.size(), "dtheta", false);
+  need(s.velocity.size(), "velocity", true);
+  need(s.spin.size(), "spin", true);
+  if (!(s.mean_diameter > 0) || !std::isfinite(s.mean_diameter))
+    throw std::invalid_argument("analyse_state: mean_diameter must be > 0");
+  if (!(std::abs(s.d_eps) > 0) || !std::isfinite(s.d_eps))
+    throw std::invalid_argument("analyse_state: d_eps must be non-zero (rates are per |dε|)");
+  for (const ContactRecord<Dim>& c : s.contacts)
+    if (c.i < 0 || c.j < 0 || static_cast<std::size_t>(c.i) >= n ||
+        static_cast<std::size_t>(c.j) >= n)
+      throw std::invalid_argument("analyse_state: contact (" + std::to_string(c.i) + ", " +
+                                  std::to_string(c.j) + ") refers to a missing particle");
+}
+
+/// Number of contacts of every particle.
+template <int Dim>
+std::vector<int> contact_counts(const StateIncrement<Dim>& s) {
+  std::vector<int> count(s.x.size(), 0);
+  for (const ContactRecord<Dim>& c : s.contacts) {
+    ++count[static_cast<std::size_t>(c.i)];
+    ++count[static_cast<std::size_t>(c.j)];
+  }
+  return count;
+}
+
+}  // namespace detail
+
+/// Computes every rollkin measure at one contact of the state (see the file comment for the
+/// geometry). Never throws for degenerate geometry: failures are reported in `status`.
+template <int Dim>
+ContactMeasures<Dim> measure_contact(const StateIncrement<Dim>& s, const ContactRecord<Dim>& c) {
+  static_assert(Dim == 2 || Dim == 3, "Dim must be 2 or 3");
+  ContactMeasures<Dim> out;
+  const Vec<Dim> shift = s.cell * c.image.template cast<double>();
+  const auto i = static_cast<std::size_t>(c.i), j = static_cast<std::size_t>(c.j);
+  out.x_p = s.x[i];
+  out.x_q = s.x[j] + shift;
+  const Vec<Dim> l = out.x_q - out.x_p;
+  const double len = l.norm();
+  const double ri = s.radius[i], rj = s.radius[j];
+  out.overlap = ri + rj - len;
+  if (!(len > 0) || !(ri > 0) || !(rj > 0)) {
+    out.status = "geometry:coincident_or_bad_radius";
+    return out;
+  }
+  out.n = l / len;
+  if (out.overlap < -kSeparatedTolerance * (ri + rj)) {
+    out.status = "geometry:separated";  // not touching: most likely a wrong image vector
+    return out;
+  }
+  out.x_c = out.x_p + (ri - 0.5 * out.overlap) * out.n;
+  const Mat<Dim> K_p = rollkin::sphere_curvature(ri, out.n);
+  const Mat<Dim> K_q = rollkin::sphere_curvature(rj, out.n);
+  const auto contact = rollkin::make_contact(out.x_p, out.x_q, out.x_c, out.n, K_p, K_q);
+  if (!contact.ok()) {
+    out.status = "make_contact:" + detail::status_text(contact.status());
+    return out;
+  }
+  out.geometry_ok = true;
+  const auto& geo = contact.value();
+  // q's image moves with the cell: du^q = du[j] + d_cell·image.
+  const Vec<Dim> du_q = s.du[j] + s.d_cell * c.image.template cast<double>();
+  const rollkin::PairMotion<double, Dim> m{s.du[i], du_q, s.dtheta[i], s.dtheta[j]};
+  out.def_n = rollkin::normal_deformation(geo, m);
+  out.def_t = rollkin::tangential_deformation(geo, m);
+  out.type1_x_n = rollkin::rolling_type1_cross_n(geo, m);      // 2D: dθ^rel perp(n)
+  if constexpr (Dim == 3) out.twist = rollkin::twist(geo, m);  // no twist in 2D
+  const auto t3 = rollkin::rolling_type3(geo, m);
+  out.type3_ok = t3.ok();
+  if (t3.ok())
+    out.type3 = t3.value();
+  else if (out.status == "ok")
+    out.status = "type3:" + detail::status_text(t3.status());
+  const auto t2 = rollkin::rolling_type2_vector(geo, m);
+  out.type2_ok = t2.ok();
+  if (t2.ok())
+    out.type2 = t2.value();
+  else if (out.status == "ok")
+    out.status = "type2:" + detail::status_text(t2.status());
+  return out;
+}
+
+/// Summary row from the per-contact measures (no file output). `measures[k]` belongs to
+/// `s.contacts[k]`.
+template <int Dim>
+StateSummary summarise(const StateIncrement<Dim>& s,
+                       const std::vector<ContactMeasures<Dim>>& measures) {
+  StateSummary r;
+  r.label = s.label ? s.label : "";
+  r.dim = Dim;
+  r.strain = s.strain;
+  r.d_eps = s.d_eps;
+  r.mean_diameter = s.mean_diameter;
+  r.p0 = s.p0;
+  r.q_over_p0 = s.q_over_p0;
+  r.void_ratio = s.void_ratio;
+  r.particles = static_cast<long>(s.x.size());
+  r.contacts = static_cast<long>(s.contacts.size());
+  for (int k : detail::contact_counts(s)) r.effective_particles += (k >= 2);
+  const double m2 = 2.0 * static_cast<double>(r.contacts);
+  r.coordination = r.particles > 0 ? m2 / static_cast<double>(r.particles) : 0.0;
+  r.effective_coordination =
+      r.effective_particles > 0 ? m2 / static_cast<double>(r.effective_particles) : 0.0;
+
+  const double len_scale = s.mean_diameter * std::abs(s.d_eps);  // D̄|dε|
+  const double rot_scale = std::abs(s.d_eps);                    // |dε|
+  std::vector<Vec<Dim>> t3, t2, t1;
+  std::vector<double> tw;
+  double sum_diff = 0, sum_t3 = 0;
+  long both = 0, fast = 0, slow = 0;
+  for (const ContactMeasures<Dim>& m : measures) {
+    if (!m.ok()) ++r.not_ok;
+    if (!m.geometry_ok) continue;
+    if constexpr (Dim == 3) {
+      tw.push_back(m.twist / rot_scale);
+      t1.push_back(m.type1_x_n / rot_scale);
+    }
+    if (m.type3_ok) {
+      const Vec<Dim> v = m.type3 / len_scale;
+      t3.push_back(v);
+      fast += v.norm() > 5.0;
+      slow += v.norm() < 0.5;
+    }
+    if (m.type2_ok) t2.push_back(m.type2 / len_scale);
+    if (m.type3_ok && m.type2_ok) {
+      const double d = (m.type2 + m.type3).norm() / len_scale;
+      r.t2t3_max = std::max(r.t2t3_max, d);
+      sum_diff += d;
+      sum_t3 += m.type3.norm() / len_scale;
+      ++both;
+    }
+  }
+  r.type3 = detail::vector_stats<Dim>(t3);
+  r.type2 = detail::vector_stats<Dim>(t2);
+  if constexpr (Dim == 3) {
+    r.twist = detail::scalar_stats(tw);
+    r.type1 = detail::vector_stats<Dim>(t1);
+  }
+  r.t2t3_mean = both > 0 ? sum_diff / static_cast<double>(both) : 0.0;
+  r.t2t3_rel = sum_t3 > 0 ? sum_diff / sum_t3 : 0.0;
+  r.fast_fraction = t3.empty() ? 0.0 : double(fast) / double(t3.size());
+  r.slow_fraction = t3.empty() ? 0.0 : double(slow) / double(t3.size());
+  return r;
+}
+
+namespace detail {
+
+template <int Dim>
+void append_vec(std::ostringstream& os, const Vec<Dim>& v) {
+  for (int k = 0; k < Dim; ++k) os << "," << csv_value(v(k));
+}
+inline const char* axis(int k) { return k == 0 ? "x" : k == 1 ? "y" : "z"; }
+inline void append_header(std::ostringstream& os, const char* name, int dim) {
+  for (int k = 0; k < dim; ++k) os << "," << name << "_" << axis(k);
+}
+
+template <int Dim>
+std::string contacts_csv(const StateIncrement<Dim>& s,
+                         const std::vector<ContactMeasures<Dim>>& ms) {
+  std::ostringstream os;
+  os << "i,j";
+  append_header(os, "image", Dim);
+  append_header(os, "n", Dim);
+  append_header(os, "xc", Dim);
+  os << ",overlap,fn,ft,sliding,def_n";
+  append_header(os, "def_t", Dim);
+  append_header(os, "type1xn", Dim);
+  if (Dim == 3) os << ",twist";
+  append_header(os, "type2", Dim);
+  append_header(os, "type3", Dim);
+  os << ",type2_rate,type3_rate,status\n";
+  const double len_scale = s.mean_diameter * std::abs(s.d_eps);
+  for (std::size_t k = 0; k < ms.size(); ++k) {
+    const ContactRecord<Dim>& c = s.contacts[k];
+    const ContactMeasures<Dim>& m = ms[k];
+    os << c.i << "," << c.j;
+    for (int a = 0; a < Dim; ++a) os << "," << c.image(a);
+    append_vec<Dim>(os, m.n);
+    append_vec<Dim>(os, m.x_c);
+    os << "," << csv_value(m.overlap) << "," << csv_value(c.force_n.norm()) << ","
+       << csv_value(c.force_t.norm()) << "," << (c.sliding ? 1 : 0) << "," << csv_value(m.def_n);
+    append_vec<Dim>(os, m.def_t);
+    append_vec<Dim>(os, m.type1_x_n);
+    if (Dim == 3) os << "," << csv_value(m.twist);
+    append_vec<Dim>(os, m.type2);
+    append_vec<Dim>(os, m.type3);
+    os << "," << csv_value(m.type2_ok ? m.type2.norm() / len_scale : NAN) << ","
+       << csv_value(m.type3_ok ? m.type3.norm() / len_scale : NAN) << "," << m.status << "\n";
+  }
+  return os.str();
+}
+
+template <int Dim>
+std::string particles_csv(const StateIncrement<Dim>& s) {
+  std::ostringstream os;
+  const int nr = Dim == 2 ? 1 : 3;
+  os << "id";
+  append_header(os, "x", Dim);
+  os << ",radius";
+  append_header(os, "v", Dim);
+  if (Dim == 2)
+    os << ",spin";
+  else
+    append_header(os, "spin", 3);
+  append_header(os, "du", Dim);
+  if (Dim == 2)
+    os << ",dtheta";
+  else
+    append_header(os, "dtheta", 3);
+  os << ",contacts\n";
+  const std::vector<int> count = contact_counts(s);
+  for (std::size_t p = 0; p < s.x.size(); ++p) {
+    os << p;
+    append_vec<Dim>(os, s.x[p]);
+    os << "," << csv_value(s.radius[p]);
+    append_vec<Dim>(os, s.velocity.empty() ? Vec<Dim>::Zero().eval() : s.velocity[p]);
+    for (int a = 0; a < nr; ++a) os << "," << csv_value(s.spin.empty() ? 0.0 : s.spin[p](a));
+    append_vec<Dim>(os, s.du[p]);
+    for (int a = 0; a < nr; ++a) os << "," << csv_value(s.dtheta[p](a));
+    os << "," << count[p] << "\n";
+  }
+  return os.str();
+}
+
+template <int Dim>
+vtk::PolyData particles_vtp(const StateIncrement<Dim>& s) {
+  vtk::PolyData pd;
+  pd.vertices = true;
+  vtk::DataArray id{"id", 1, true, {}}, rad{"radius", 1, false, {}}, vel{"velocity", 3, false, {}},
+      spin{"spin", 3, false, {}}, du{"du", 3, false, {}}, dth{"dtheta", 3, false, {}},
+      cnt{"contacts", 1, true, {}};
+  const std::vector<int> count = contact_counts(s);
+  for (std::size_t p = 0; p < s.x.size(); ++p) {
+    push3(pd.points, to3<Dim>(s.x[p]));
+    id.values.push_back(double(p));
+    rad.values.push_back(s.radius[p]);
+    push3(vel.values,
+          s.velocity.empty() ? Eigen::Vector3d::Zero().eval() : to3<Dim>(s.velocity[p]));
+    push3(spin.values, s.spin.empty() ? Eigen::Vector3d::Zero().eval() : rot3<Dim>(s.spin[p]));
+    push3(du.values, to3<Dim>(s.du[p]));
+    push3(dth.values, rot3<Dim>(s.dtheta[p]));
+    cnt.values.push_back(count[p]);
+  }
+  pd.point_data = {id, rad, vel, spin, du, dth, cnt};
+  return pd;
+}
+
+template <int Dim>
+vtk::PolyData contacts_vtp(const StateIncrement<Dim>& s,
+                           const std::vector<ContactMeasures<Dim>>& ms) {
+  vtk::PolyData pd;
+  pd.vertices = false;
+  using A = vtk::DataArray;
+  A ai{"i", 1, true, {}}, aj{"j", 1, true, {}}, fnv{"force_n", 3, false, {}},
+      ftv{"force_t", 3, false, {}}, fn{"fn", 1, false, {}}, ft{"ft", 1, false, {}},
+      sl{"sliding", 1, true, {}}, ov{"overlap", 1, false, {}}, nv{"normal", 3, false, {}},
+      xc{"contact_point", 3, false, {}}, dn{"deformation_normal", 1, false, {}},
+      dt{"deformation_tangential", 3, false, {}}, t1{"type1_cross_n", 3, false, {}},
+      tw{"twist", 1, false, {}}, t2{"type2", 3, false, {}}, t3{"type3", 3, false, {}},
+      r3{"type3_rate", 1, false, {}}, st{"status_ok", 1, true, {}};
+  const double len_scale = s.mean_diameter * std::abs(s.d_eps);
+  for (std::size_t k = 0; k < ms.size(); ++k) {
+    const ContactRecord<Dim>& c = s.contacts[k];
+    const ContactMeasures<Dim>& m = ms[k];
+    push3(pd.points, to3<Dim>(m.x_p));
+    push3(pd.points, to3<Dim>(m.x_q));  // the image position for a contact across the boundary
+    pd.lines.push_back(static_cast<std::int64_t>(2 * k));
+    pd.lines.push_back(static_cast<std::int64_t>(2 * k + 1));
+    ai.values.push_back(c.i);
+    aj.values.push_back(c.j);
+    push3(fnv.values, to3<Dim>(c.force_n));
+    push3(ftv.values, to3<Dim>(c.force_t));
+    fn.values.push_back(c.force_n.norm());
+    ft.values.push_back(c.force_t.norm());
+    sl.values.push_back(c.sliding ? 1 : 0);
+    ov.values.push_back(m.overlap);
+    push3(nv.values, to3<Dim>(m.n));
+    push3(xc.values, to3<Dim>(m.x_c));
+    dn.values.push_back(m.def_n);
+    push3(dt.values, to3<Dim>(m.def_t));
+    push3(t1.values, to3<Dim>(m.type1_x_n));
+    tw.values.push_back(m.twist);
+    push3(t2.values, to3<Dim>(m.type2));
+    push3(t3.values, to3<Dim>(m.type3));
+    r3.values.push_back(m.type3_ok ? m.type3.norm() / len_scale : 0.0);
+    st.values.push_back(m.ok() ? 1 : 0);
+  }
+  pd.cell_data = {ai, aj, fnv, ftv, fn, ft, sl, ov, nv, xc, dn, dt, t1};
+  if (Dim == 3) pd.cell_data.push_back(tw);
+  pd.cell_data.insert(pd.cell_data.end(), {t2, t3, r3, st});
+  return pd;
+}
+
+inline std::string json_number(double v) { return std::isfinite(v) ? csv_value(v) : "null"; }
+inline std::string json_string(const std::string& s) {
+  std::string o = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') o += '\\';
+    o += c;
+  }
+  return o + "\"";
+}
+
+template <int Dim>
+std::string state_json(const StateIncrement<Dim>& s, const StateSummary& r,
+                       const std::string& label) {
+  std::ostringstream os;
+  os << "{\n  \"label\": " << json_string(label) << ",\n  \"dim\": " << Dim
+     << ",\n  \"vertical_axis\": " << Dim - 1 << ",\n  \"strain\": " << json_number(s.strain)
+     << ",\n  \"d_eps\": " << json_number(s.d_eps)
+     << ",\n  \"mean_diameter\": " << json_number(s.mean_diameter)
+     << ",\n  \"p0\": " << json_number(s.p0) << ",\n  \"q_over_p0\": " << json_number(s.q_over_p0)
+     << ",\n  \"void_ratio\": " << json_number(s.void_ratio)
+     << ",\n  \"particles\": " << r.particles << ",\n  \"contacts\": " << r.contacts
+     << ",\n  \"cell\": [";
+  for (int a = 0; a < Dim; ++a) {  // rows of the cell matrix (columns = cell edges)
+    os << (a ? ", [" : "[");
+    for (int b = 0; b < Dim; ++b) os << (b ? ", " : "") << json_number(s.cell(a, b));
+    os << "]";
+  }
+  os << "],\n  \"files\": {\"contacts_csv\": \"contacts_" << label << ".csv\", \"particles_csv\": "
+     << "\"particles_" << label << ".csv\", \"particles_vtp\": \"particles_" << label
+     << ".vtp\", \"contacts_vtp\": \"contacts_" << label << ".vtp\"}\n}\n";
+  return os.str();
+}
+
+}  // namespace detail
+
+/// Analyses one measured state: computes rollkin's measures at every contact, writes the
+/// per-state files into `out_dir` (created if needed; see the file comment) and returns the
+/// table row. Throws std::invalid_argument for inconsistent input (array sizes, indices,
+/// d_eps = 0, D̄ <= 0) and std::runtime_error if a file cannot be written.
+template <int Dim>
+StateSummary analyse_state(const StateIncrement<Dim>& s, const std::string& out_dir) {
+  detail::check_state(s);
+  std::vector<ContactMeasures<Dim>> ms;
+  ms.reserve(s.contacts.size());
+  for (const ContactRecord<Dim>& c : s.contacts) ms.push_back(measure_contact(s, c));
+  StateSummary r = summarise(s, ms);
+
+  std::filesystem::create_directories(out_dir);
+  const std::filesystem::path dir(out_dir);
+  const std::string label = detail::sanitize_label(r.label);
+  auto file = [&](const std::string& name) { return (dir / name).string(); };
+  vtk::write_file_atomic(file("contacts_" + label + ".csv"), detail::contacts_csv(s, ms));
+  vtk::write_file_atomic(file("particles_" + label + ".csv"), detail::particles_csv(s));
+  vtk::write_vtp(file("particles_" + label + ".vtp"), detail::particles_vtp(s));
+  vtk::write_vtp(file("contacts_" + label + ".vtp"), detail::contacts_vtp(s, ms));
+  vtk::write_file_atomic(file("state_" + label + ".json"), detail::state_json(s, r, label));
+  const double time = 0.0 - s.strain;  // compressive strain; 0.0 - 0.0 is +0, not -0
+  vtk::update_pvd(file("states.pvd"), {{time, 0, "particles_" + label + ".vtp"},
+                                       {time, 1, "contacts_" + label + ".vtp"}});
+  return r;
+}
+
+}  // namespace dem

@@ -1,0 +1,331 @@
+#pragma once
+/// @file table.hpp
+/// @brief One summary row per measured state (`StateSummary`) and the paper-style tables
+/// (seed Table 1 for disks, Table 2 for spheres): an aligned text table, `table.csv` and
+/// `table.md` (the latter beside the paper's values).
+///
+/// Normalisations (all use |dε|, so the rates are positive whatever the loading sign):
+/// - rolling (Types 2, 3; lengths): divided by D̄ |dε|;
+/// - twist dθ^rel·n and Type 1 rolling dθ^rel×n (rotations, dimensionless): divided by |dε|.
+///   The seed prints "/D̄/dε" for Type 1 (Table 2 rows g–i); that is only dimensionally
+///   consistent in units with D̄ = 1. Its values are ≈ 4 × rows b (D̄/R* ≈ 4 for near-equal
+///   spheres), which confirms the dimensionless reading.
+/// Statistics are over the contacts where the measure was computed (rollkin status ok);
+/// "std" is the population standard deviation (divide by the count).
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <functional>
+#include <iomanip>
+#include <ostream>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "vtk.hpp"
+
+namespace dem {
+
+/// Mean-vector and magnitude statistics of one measure over the contacts (already normalised).
+struct VectorStats {
+  long count = 0;       ///< contacts that entered the statistics
+  double abs_mean = 0;  ///< |mean of the vectors| (for a scalar: |mean of the values|)
+  double mean_mag = 0;  ///< mean of the magnitudes
+  double std_mag = 0;   ///< population standard deviation of the magnitudes
+};
+
+/// One column of the paper's tables: the fabric and rolling statistics of one measured state.
+struct StateSummary {
+  std::string label;         ///< "zero", "peak", "steady"
+  int dim = 0;               ///< 2 (disks) or 3 (spheres)
+  double strain = 0;         ///< vertical strain at the start of the increment (compression < 0)
+  double d_eps = 0;          ///< vertical strain increment (signed)
+  double mean_diameter = 0;  ///< D̄
+  double p0 = 0;
+  double q_over_p0 = 0;
+  double void_ratio = 0;
+  long contacts = 0;                  ///< M
+  long particles = 0;                 ///< N
+  long effective_particles = 0;       ///< N̄: particles with >= 2 contacts
+  double coordination = 0;            ///< 2M/N
+  double effective_coordination = 0;  ///< 2M/N̄
+  VectorStats type3;                  ///< Type 3 rolling du^roll,3 / (D̄|dε|)
+  VectorStats type2;         ///< Type 2 rolling vector (rollkin's geometric basis) / (D̄|dε|)
+  double t2t3_max = 0;       ///< max over contacts of |T2 + T3| / (D̄|dε|)
+  double t2t3_mean = 0;      ///< mean over contacts of |T2 + T3| / (D̄|dε|)
+  double t2t3_rel = 0;       ///< Σ|T2 + T3| / Σ|T3| (relative disagreement; 0 if no rolling)
+  VectorStats twist;         ///< 3D only: dθ^rel·n / |dε| (count = 0 in 2D)
+  VectorStats type1;         ///< 3D only: dθ^rel×n / |dε| (count = 0 in 2D)
+  double fast_fraction = 0;  ///< fraction of contacts with |du^roll,3| > 5 D̄|dε|
+  double slow_fraction = 0;  ///< fraction of contacts with |du^roll,3| < 0.5 D̄|dε|
+  long not_ok = 0;           ///< contacts where some rollkin call reported a status != ok
+};
+
+namespace detail {
+
+/// Display width of a UTF-8 string (code points, minus combining marks U+0300–U+036F).
+inline std::size_t display_width(const std::string& s) {
+  std::size_t w = 0;
+  for (std::size_t k = 0; k < s.size(); ++k) {
+    const unsigned char c = static_cast<unsigned char>(s[k]);
+    if ((c & 0xC0) == 0x80) continue;  // continuation byte
+    if ((c == 0xCC) ||
+        (c == 0xCD && k + 1 < s.size() && static_cast<unsigned char>(s[k + 1]) <= 0xAF))
+      continue;  // combining diacritical mark
+    ++w;
+  }
+  return w;
+}
+
+inline std::string pad_right(const std::string& s, std::size_t w) {
+  const std::size_t d = display_width(s);
+  return d >= w ? s : s + std::string(w - d, ' ');
+}
+inline std::string pad_left(const std::string& s, std::size_t w) {
+  const std::size_t d = display_width(s);
+  return d >= w ? s : std::string(w - d, ' ') + s;
+}
+
+enum class Fmt { integer, fixed4, sig3, sig4 };
+
+inline std::string format_value(double v, Fmt f) {
+  if (!std::isfinite(v)) return "nan";
+  char buf[64];
+  switch (f) {
+    case Fmt::integer:
+      std::snprintf(buf, sizeof buf, "%.0f", v);
+      break;
+    case Fmt::fixed4:
+      std::snprintf(buf, sizeof buf, "%.4f", v);
+      break;
+    case Fmt::sig3:
+      std::snprintf(buf, sizeof buf, "%.3g", v);
+      break;
+    default:
+      std::snprintf(buf, sizeof buf, "%.4g", v);
+      break;
+  }
+  return buf;
+}
+
+/// Full-precision representation for CSV.
+inline std::string csv_value(double v) {
+  if (!std::isfinite(v)) return "nan";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.10g", v);
+  return buf;
+}
+
+/// Escapes '|' for a Markdown table cell.
+inline std::string md_cell(const std::string& s) {
+  std::string o;
+  for (char c : s) o += (c == '|') ? std::string("\\|") : std::string(1, c);
+  return o;
+}
+
+inline std::string csv_quote(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string o = "\"";
+  for (char c : s) o += (c == '"') ? std::string("\"\"") : std::string(1, c);
+  return o + "\"";
+}
+
+/// One row of the tables.
+struct TableRow {
+  const char* key;    ///< machine key (first column of table.csv)
+  const char* label;  ///< human label
+  int dims;           ///< 0: both, 2 or 3: only that dimension
+  Fmt fmt;
+  std::function<double(const StateSummary&)> get;
+  const char* paper2d;  ///< seed Table 1 values "zero|peak|steady" (nullptr: none)
+  const char* paper3d;  ///< seed Table 2 values
+};
+
+inline const std::vector<TableRow>& table_rows() {
+  using S = StateSummary;
+  static const std::vector<TableRow> rows = {
+      {"strain", "Vertical strain", 0, Fmt::fixed4, [](const S& s) { return s.strain; },
+       "0|0.003|0.549", "0|0.003|0.549"},
+      {"d_eps", "Strain increment dε", 0, Fmt::sig3, [](const S& s) { return s.d_eps; }, nullptr,
+       nullptr},
+      {"q_over_p0", "Deviator stress q/p0", 0, Fmt::sig4, [](const S& s) { return s.q_over_p0; },
+       nullptr, nullptr},
+      {"particles", "Number of particles, N", 0, Fmt::integer,
+       [](const S& s) { return double(s.particles); }, "10816|10816|10816", "4096|4096|4096"},
+      {"contacts", "Number of contacts, M", 0, Fmt::integer,
+       [](const S& s) { return double(s.contacts); }, "20640|17460|15960", "11410|8330|8210"},
+      {"effective_particles", "Number effective particles, N̄ (≥2 contacts)", 0, Fmt::integer,
+       [](const S& s) { return double(s.effective_particles); }, "10120|9860|9720",
+       "3700|3550|3660"},
+      {"coordination", "Avg. coord. no., 2M/N", 0, Fmt::sig3,
+       [](const S& s) { return s.coordination; }, "3.82|3.23|2.95", "5.57|4.06|4.01"},
+      {"effective_coordination", "Avg. eff. coord. no., 2M/N̄", 0, Fmt::sig3,
+       [](const S& s) { return s.effective_coordination; }, "4.08|3.54|3.29", "6.17|4.69|4.49"},
+      {"void_ratio", "Void ratio, e", 0, Fmt::fixed4, [](const S& s) { return s.void_ratio; },
+       "0.1727|0.1727|0.2362", "0.509|0.515|0.693"},
+      {"type3_abs_mean", "a) |Mean(du^roll3)|/(D̄dε)", 0, Fmt::sig3,
+       [](const S& s) { return s.type3.abs_mean; }, "0.0013|0.014|0.059", "0.0009|0.066|0.051"},
+      {"type3_mean_mag", "b) Mean(|du^roll3|)/(D̄dε)", 0, Fmt::sig3,
+       [](const S& s) { return s.type3.mean_mag; }, "0.26|2.74|14.8", "0.24|5.05|11.2"},
+      {"type3_std_mag", "c) Std(|du^roll3|)/(D̄dε)", 0, Fmt::sig3,
+       [](const S& s) { return s.type3.std_mag; }, "0.23|4.08|31.2", "0.15|7.08|10.1"},
+      {"type2_abs_mean", "a) |Mean(du^roll2)|/(D̄dε)", 0, Fmt::sig3,
+       [](const S& s) { return s.type2.abs_mean; }, "0.0013|0.014|0.059", "0.0009|0.066|0.051"},
+      {"type2_mean_mag", "b) Mean(|du^roll2|)/(D̄dε)", 0, Fmt::sig3,
+       [](const S& s) { return s.type2.mean_mag; }, "0.26|2.74|14.8", "0.24|5.05|11.2"},
+      {"type2_std_mag", "c) Std(|du^roll2|)/(D̄dε)", 0, Fmt::sig3,
+       [](const S& s) { return s.type2.std_mag; }, "0.23|4.08|31.2", "0.15|7.08|10.1"},
+      {"t2t3_max", "Type 2 vs 3: max |T2+T3|/(D̄dε)", 0, Fmt::sig3,
+       [](const S& s) { return s.t2t3_max; }, nullptr, nullptr},
+      {"t2t3_mean", "Type 2 vs 3: mean |T2+T3|/(D̄dε)", 0, Fmt::sig3,
+       [](const S& s) { return s.t2t3_mean; }, nullptr, nullptr},
+      {"t2t3_rel", "Type 2 vs 3: Σ|T2+T3| / Σ|T3|", 0, Fmt::sig3,
+       [](const S& s) { return s.t2t3_rel; }, nullptr, nullptr},
+      {"twist_abs_mean", "d) |Mean(dθ^twist·n)|/dε", 3, Fmt::sig3,
+       [](const S& s) { return s.twist.abs_mean; }, nullptr, "0.006|0.214|0.147"},
+      {"twist_mean_mag", "e) Mean(|dθ^twist·n|)/dε", 3, Fmt::sig3,
+       [](const S& s) { return s.twist.mean_mag; }, nullptr, "0.56|12.2|27.5"},
+      {"twist_std_mag", "f) Std(|dθ^twist·n|)/dε", 3, Fmt::sig3,
+       [](const S& s) { return s.twist.std_mag; }, nullptr, "0.50|22.4|31.7"},
+      {"type1_abs_mean", "g) |Mean(dθ^roll1×n)|/dε", 3, Fmt::sig3,
+       [](const S& s) { return s.type1.abs_mean; }, nullptr, "0.003|0.300|0.319"},
+      {"type1_mean_mag", "h) Mean(|dθ^roll1×n|)/dε", 3, Fmt::sig3,
+       [](const S& s) { return s.type1.mean_mag; }, nullptr, "0.98|20.8|46.2"},
+      {"type1_std_mag", "i) Std(|dθ^roll1×n|)/dε", 3, Fmt::sig3,
+       [](const S& s) { return s.type1.std_mag; }, nullptr, "0.67|31.6|44.3"},
+      {"fast_fraction", "Fraction |du^roll3| > 5 D̄dε", 0, Fmt::sig3,
+       [](const S& s) { return s.fast_fraction; }, "|≈0.17|", nullptr},
+      {"slow_fraction", "Fraction |du^roll3| < 0.5 D̄dε", 0, Fmt::sig3,
+       [](const S& s) { return s.slow_fraction; }, "|<0.33|", nullptr},
+      {"not_ok", "Contacts with rollkin status != ok", 0, Fmt::integer,
+       [](const S& s) { return double(s.not_ok); }, nullptr, nullptr},
+  };
+  return rows;
+}
+
+inline std::vector<std::string> split_bar(const char* s) {
+  std::vector<std::string> out(3);
+  if (!s) return out;
+  std::string str(s);
+  std::size_t k = 0;
+  for (std::size_t part = 0; part < 3; ++part) {
+    const std::size_t e = str.find('|', k);
+    out[part] = str.substr(k, e == std::string::npos ? std::string::npos : e - k);
+    if (e == std::string::npos) break;
+    k = e + 1;
+  }
+  return out;
+}
+
+}  // namespace detail
+
+/// Notes printed under the tables (how to read the paper's columns).
+inline constexpr const char* table_notes =
+    "Notes: strains are signed (compression < 0); the paper prints its strains positive (and the\n"
+    "same 0, 0.003, 0.549 in both tables, spec §15.11). The paper gives one set of values for\n"
+    "Types 2 and 3 (equal and opposite for disks/spheres); here both are computed, their gap is\n"
+    "O(overlap) (mid-overlap contact point, spec §7). Twist and Type 1 are divided by |dε| only\n"
+    "(dimensionless; the paper's \"/D̄/dε\" for Type 1 holds in units with D̄ = 1).\n";
+
+/// Value of the table row `key` for one summary (throws std::out_of_range on unknown keys).
+inline double table_value(const StateSummary& s, const std::string& key) {
+  for (const detail::TableRow& r : detail::table_rows())
+    if (key == r.key) return r.get(s);
+  throw std::out_of_range("no table row '" + key + "'");
+}
+
+/// Prints the paper-style table (rows = quantities, columns = states, then the paper's values
+/// for zero | peak | steady) to `os`, and writes `out_dir/table.csv` (key, quantity, one column
+/// per state; full precision) and `out_dir/table.md` (Markdown, with the paper's values).
+inline void write_tables(const std::vector<StateSummary>& rows, int dim, const std::string& out_dir,
+                         std::ostream& os) {
+  if (dim != 2 && dim != 3) throw std::invalid_argument("write_tables: dim must be 2 or 3");
+  for (const StateSummary& s : rows)
+    if (s.dim != 0 && s.dim != dim)
+      throw std::invalid_argument("write_tables: state '" + s.label + "' has dim " +
+                                  std::to_string(s.dim) + ", table is " + std::to_string(dim) +
+                                  "D");
+  std::filesystem::create_directories(out_dir);
+  std::vector<const detail::TableRow*> sel;
+  for (const detail::TableRow& r : detail::table_rows())
+    if (r.dims == 0 || r.dims == dim) sel.push_back(&r);
+  const std::string title = dim == 2 ? "Table 1 (2D biaxial compression, disks)"
+                                     : "Table 2 (3D triaxial compression, spheres)";
+
+  // Aligned text table.
+  std::vector<std::vector<std::string>> cells;
+  std::vector<std::string> head{"State"};
+  for (const StateSummary& s : rows) head.push_back(s.label);
+  head.push_back("paper: zero | peak | steady");
+  cells.push_back(head);
+  for (const detail::TableRow* r : sel) {
+    std::vector<std::string> line{r->label};
+    for (const StateSummary& s : rows) line.push_back(detail::format_value(r->get(s), r->fmt));
+    const char* paper = dim == 2 ? r->paper2d : r->paper3d;
+    std::string p;
+    if (paper) {
+      const std::vector<std::string> v = detail::split_bar(paper);
+      p = (v[0].empty() ? "–" : v[0]) + " | " + (v[1].empty() ? "–" : v[1]) + " | " +
+          (v[2].empty() ? "–" : v[2]);
+    }
+    line.push_back(p);
+    cells.push_back(line);
+  }
+  std::vector<std::size_t> width(head.size(), 0);
+  for (const auto& line : cells)
+    for (std::size_t c = 0; c < line.size(); ++c)
+      width[c] = std::max(width[c], detail::display_width(line[c]));
+  std::size_t total = 0;
+  for (std::size_t w : width) total += w + 2;
+  os << title << ", reproduced with rollkin (rates normalised by |dε|; see table.hpp)\n";
+  os << std::string(total, '-') << "\n";
+  for (std::size_t l = 0; l < cells.size(); ++l) {
+    const auto& line = cells[l];
+    for (std::size_t c = 0; c < line.size(); ++c) {
+      if (c == 0)
+        os << detail::pad_right(line[c], width[c]);
+      else if (c + 1 == line.size())
+        os << "  " << line[c];
+      else
+        os << "  " << detail::pad_left(line[c], width[c]);
+    }
+    os << "\n";
+    if (l == 0) os << std::string(total, '-') << "\n";
+  }
+  os << std::string(total, '-') << "\n";
+  os << table_notes;
+
+  // Machine-readable CSV: one row per quantity, one column per state.
+  std::ostringstream csv;
+  csv << "key,quantity";
+  for (const StateSummary& s : rows) csv << "," << detail::csv_quote(s.label);
+  csv << "\n";
+  for (const detail::TableRow* r : sel) {
+    csv << r->key << "," << detail::csv_quote(r->label);
+    for (const StateSummary& s : rows) csv << "," << detail::csv_value(r->get(s));
+    csv << "\n";
+  }
+  vtk::write_file_atomic((std::filesystem::path(out_dir) / "table.csv").string(), csv.str());
+
+  // Markdown, the paper's values beside ours.
+  std::ostringstream md;
+  md << "| " << title << " |";
+  for (const StateSummary& s : rows) md << " " << detail::md_cell(s.label) << " |";
+  md << " paper zero | paper peak | paper steady |\n|---|";
+  for (std::size_t k = 0; k < rows.size(); ++k) md << "---|";
+  md << "---|---|---|\n";
+  for (const detail::TableRow* r : sel) {
+    md << "| " << detail::md_cell(r->label) << " |";
+    for (const StateSummary& s : rows) md << " " << detail::format_value(r->get(s), r->fmt) << " |";
+    const std::vector<std::string> v = detail::split_bar(dim == 2 ? r->paper2d : r->paper3d);
+    for (const std::string& p : v) md << " " << detail::md_cell(p) << " |";
+    md << "\n";
+  }
+  md << "\n" << table_notes;
+  vtk::write_file_atomic((std::filesystem::path(out_dir) / "table.md").string(), md.str());
+}
+
+}  // namespace dem
