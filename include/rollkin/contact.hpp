@@ -61,6 +61,36 @@ TangentBasis<typename Derived::Scalar, Derived::RowsAtCompileTime> tangent_basis
   return b;
 }
 
+/// @brief A checked tangent basis from the unit normal and a unit tangent t1 (3D: t2 = n × t1,
+/// so `t1 × t2 = n`; 2D: t1 must be ±perp(n)). Use it instead of filling `TangentBasis` by hand:
+/// `decompose`/`reconstruct` trust their basis.
+/// @return `non_finite_input`, `zero_normal`, `non_unit_normal` (n or t1), or `not_tangent`
+/// when |t1·n| > Tolerance::unit(); the fallback is `tangent_basis(e1)`-like and finite.
+template <class D1, class D2>
+Checked<TangentBasis<typename D1::Scalar, D1::RowsAtCompileTime>> make_tangent_basis(
+    const Eigen::MatrixBase<D1>& n_in, const Eigen::MatrixBase<D2>& t1_in) {
+  using Scalar = typename D1::Scalar;
+  constexpr int Dim = D1::RowsAtCompileTime;
+  detail::check_dim<Dim>();
+  EIGEN_STATIC_ASSERT_VECTOR_SPECIFIC_SIZE(D2, Dim);
+  using std::abs;
+  using std::sqrt;
+  const Vec<Scalar, Dim> n = n_in, t1 = t1_in;
+  const TangentBasis<Scalar, Dim> fallback = tangent_basis(Vec<Scalar, Dim>(Vec<Scalar, Dim>::Unit(0)));
+  if (!detail::all_finite(n) || !detail::all_finite(t1)) return {fallback, Status::non_finite_input};
+  for (const Vec<Scalar, Dim>* v : {&n, &t1}) {
+    const Scalar vv = v->squaredNorm();
+    if (vv == Scalar(0)) return {fallback, Status::zero_normal};
+    if (abs(sqrt(vv) - Scalar(1)) > Scalar(Tolerance<Scalar>::unit()))
+      return {fallback, Status::non_unit_normal};
+  }
+  if (abs(n.dot(t1)) > Scalar(Tolerance<Scalar>::unit())) return {fallback, Status::not_tangent};
+  TangentBasis<Scalar, Dim> b;
+  b.matrix.col(0) = t1;
+  if constexpr (Dim == 3) b.matrix.col(1) = n.cross(t1);
+  return {b, Status::ok};
+}
+
 /// @brief Contact geometry of a pair p, q at the current instant.
 ///
 /// Class invariant (when made by `make_contact`): all members finite, `|‖n‖ − 1| ≤

@@ -31,6 +31,7 @@ enum class Status {
   singular_curvature_sum,        ///< K^p + K^q singular on the tangent plane (Type 3 undefined)
   direction_parallel_to_branch,  ///< Type 2 direction t ∥ l (ℓ^{⊥t} = 0)
   point_not_on_surface,          ///< a surface point given to a curvature helper is off the surface
+  not_tangent,                   ///< a tangent vector given for a basis is not orthogonal to n
 };
 
 /// @brief A short English description of a status, for messages.
@@ -57,6 +58,8 @@ inline const char* describe(Status s) noexcept {
       return "the Type 2 direction is parallel to the branch vector (value: 0 fallback)";
     case Status::point_not_on_surface:
       return "the point given to the curvature helper does not lie on the surface";
+    case Status::not_tangent:
+      return "the tangent vector given for the basis is not orthogonal to the normal";
   }
   return "unknown status";
 }
@@ -89,12 +92,20 @@ class Checked {
   const char* message() const noexcept { return describe(status_); }
 
   /// @brief The value; throws `rollkin::Error` if the status is not `ok`.
-  const T& value() const {
+  const T& value() const& {
     if (!ok()) throw Error(status_);
     return value_;
   }
+  /// @brief The value moved out of a temporary (so `const auto& c = make_contact(...).value();`
+  /// does not dangle); throws `rollkin::Error` if the status is not `ok`.
+  T value() && {
+    if (!ok()) throw Error(status_);
+    return std::move(value_);
+  }
   /// @brief The value if `ok()`, else the documented (finite) fallback. Never throws.
-  const T& value_or_fallback() const noexcept { return value_; }
+  const T& value_or_fallback() const& noexcept { return value_; }
+  /// @brief As above, moved out of a temporary.
+  T value_or_fallback() && noexcept { return std::move(value_); }
 
  private:
   T value_;

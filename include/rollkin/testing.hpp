@@ -141,8 +141,12 @@ struct DefectReport {
   double relative_defect = 0;       ///< max_defect / max(‖f‖∞, ‖Δm‖∞)
   double tolerance = 0;
   int trials = 0;
-  Vec<Scalar, Dim> dw = Vec<Scalar, Dim>::Zero();          ///< worst superposed translation / shift of p
-  Rot<Scalar, Dim> dOmega = Rot<Scalar, Dim>::Zero();      ///< worst superposed rotation
+  const char* kind = "objective";   ///< what was checked, for the message
+  /// Objectivity: the worst superposed motion as `superpose_rigid`'s (dw, dΩ) — dw is the
+  /// velocity of the global origin; reference-point check: the shift of p.
+  Vec<Scalar, Dim> dw = Vec<Scalar, Dim>::Zero();
+  Vec<Scalar, Dim> dw_c = Vec<Scalar, Dim>::Zero();        ///< objectivity: the same motion's translation at x^c
+  Rot<Scalar, Dim> dOmega = Rot<Scalar, Dim>::Zero();      ///< objectivity: worst superposed rotation
   Vec<Scalar, Dim> shift_q = Vec<Scalar, Dim>::Zero();     ///< worst shift of q (reference-point check)
   Contact<Scalar, Dim> contact;     ///< the (possibly shifted) contact at the worst case
   PairMotion<Scalar, Dim> motion;   ///< the superposed (or shifted) motion at the worst case
@@ -150,7 +154,7 @@ struct DefectReport {
   std::string message() const {
     std::ostringstream os;
     os.precision(6);
-    os << (ok ? "objective" : "NOT objective") << ": relative defect " << relative_defect
+    os << (ok ? "" : "NOT ") << kind << ": relative defect " << relative_defect
        << " (absolute " << max_defect << ", tolerance " << tolerance << ", " << trials
        << " trials)\n  before = " << detail::to_string(before)
        << "\n  after  = " << detail::to_string(after);
@@ -168,8 +172,10 @@ Eigen::VectorXd rigid_motion_change(F&& f, const Contact<S, D>& c, const PairMot
 }
 
 /// @brief Worst objectivity defect of a measure over seeded random superposed rigid motions
-/// (plus a pure spin about n and a pure translation). An objective measure has a relative
-/// defect of rounding size; a non-objective one of order 1.
+/// (plus a pure spin about n and a pure translation). The relative defect is the change of
+/// the measure over max(‖f‖∞, ‖W[dw_c; dΩ]‖∞), the size of the superposed motion at the
+/// contact: an objective measure has a relative defect of rounding size, a non-objective one
+/// of order 1, wherever the contact is relative to the origin.
 template <class F, class S, int D>
 DefectReport<S, D> objectivity_defect(F&& f, const Contact<S, D>& c, const PairMotion<S, D>& m,
                                       const CheckOptions& options = {}) {
@@ -184,24 +190,30 @@ DefectReport<S, D> objectivity_defect(F&& f, const Contact<S, D>& c, const PairM
   const Eigen::VectorXd f0 = detail::flatten(f(c, m));
   const double fscale = detail::inf_norm(f0);
   for (int k = 0; k < options.trials + 2; ++k) {
-    Vec<S, D> dw = (rng.template vector<Vec<S, D>>() * S(ts)).eval();
+    // Draw the rigid motion about the contact point (dw_c, dΩ) and apply it as W [dw_c; dΩ]:
+    // the same set of superposed motions as superpose_rigid's (dw, dΩ) about the origin, but
+    // free of the cancellation of dΩ × x for contacts far from the origin.
+    Vec<S, D> dw_c = (rng.template vector<Vec<S, D>>() * S(ts)).eval();
     Rot<S, D> dO = (rng.template vector<Rot<S, D>>() * S(rs)).eval();
     if (k == options.trials) {  // pure spin about the normal
-      dw.setZero();
+      dw_c.setZero();
       if constexpr (D == 3) dO = (S(rs) * c.n()).eval();
     } else if (k == options.trials + 1) {  // pure translation
       dO.setZero();
     }
-    const PairMotion<S, D> mm = superpose_rigid(c, m, dw, dO);
+    const PairMotion<S, D> w = rigid_pair_motion(c, RigidMotion<S, D>{dw_c, dO});
+    const PairMotion<S, D> mm{m.du_p + w.du_p, m.du_q + w.du_q, m.dth_p + w.dth_p,
+                              m.dth_q + w.dth_q};
     const Eigen::VectorXd f1 = detail::flatten(f(c, mm));
-    const double dm = detail::inf_norm(detail::flatten(Eigen::Matrix<S, motion_dim(D), 1>(mm.vector() - m.vector())));
+    const double dm = detail::inf_norm(detail::flatten(w.vector()));
     double defect = detail::inf_norm(f1 - f0);
     if (!std::isfinite(defect)) defect = INFINITY;
     const double rel = defect / std::max({fscale, dm, 1e-300});
     if (k == 0 || rel > rep.relative_defect) {
       rep.relative_defect = rel;
       rep.max_defect = defect;
-      rep.dw = dw;
+      rep.dw_c = dw_c;
+      rep.dw = (dw_c - rollkin::detail::rot_cross<S, D>(dO, c.x_c())).eval();
       rep.dOmega = dO;
       rep.contact = c;
       rep.motion = mm;
@@ -239,6 +251,7 @@ DefectReport<S, D> reference_point_defect(F&& f, const Contact<S, D>& c, const P
   detail::Random rng(options.seed);
   const double ell = static_cast<double>(c.l().norm());
   DefectReport<S, D> rep;
+  rep.kind = "reference-point independent";
   rep.tolerance = options.tolerance > 0 ? options.tolerance : default_tolerance<S>();
   const Eigen::VectorXd f0 = detail::flatten(f(c, m));
   const double scale = std::max({detail::inf_norm(f0), detail::inf_norm(detail::flatten(m.vector())), 1e-300});
