@@ -24,6 +24,10 @@
 #define ROLLKIN_ASSERT(cond, msg) assert((cond) && (msg))
 #endif
 
+/// Forces inlining of the small per-contact helpers (GCC otherwise declines them on its
+/// size heuristics; measured in docs/performance.md).
+#define ROLLKIN_INLINE EIGEN_ALWAYS_INLINE
+
 ROLLKIN_BEGIN_NAMESPACE
 
 /// @brief Tolerances of the input checks, chosen per scalar type from its machine epsilon.

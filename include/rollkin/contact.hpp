@@ -36,7 +36,7 @@ struct TangentBasis {
 /// @brief The robust tangent basis of spec §12 for a unit normal: 2D `t1 = perp(n) = e3 × n`;
 /// 3D `t1 = unit(a − (a·n)n)` with `a` the coordinate axis of smallest |n_i|, `t2 = n × t1`.
 template <class Derived>
-TangentBasis<typename Derived::Scalar, Derived::RowsAtCompileTime> tangent_basis(
+ROLLKIN_INLINE TangentBasis<typename Derived::Scalar, Derived::RowsAtCompileTime> tangent_basis(
     const Eigen::MatrixBase<Derived>& n_in) {
   using Scalar = typename Derived::Scalar;
   constexpr int Dim = Derived::RowsAtCompileTime;
@@ -49,11 +49,13 @@ TangentBasis<typename Derived::Scalar, Derived::RowsAtCompileTime> tangent_basis
   } else {
     using std::abs;
     using std::sqrt;
-    int k = 0;
-    if (abs(n(1)) < abs(n(k))) k = 1;
-    if (abs(n(2)) < abs(n(k))) k = 2;
-    Vec<Scalar, 3> t = -n(k) * n;
-    t(k) += Scalar(1);
+    // Axis e_k of smallest |n_k| (ties: lowest k), selected without run-time indexing, which
+    // would force the vectors through memory (docs/performance.md).
+    const Scalar a0 = abs(n(0)), a1 = abs(n(1)), a2 = abs(n(2));
+    const bool k0 = a0 <= a1 && a0 <= a2, k1 = !k0 && a1 <= a2, k2 = !k0 && !k1;
+    const Vec<Scalar, 3> e(k0 ? Scalar(1) : Scalar(0), k1 ? Scalar(1) : Scalar(0),
+                           k2 ? Scalar(1) : Scalar(0));
+    Vec<Scalar, 3> t = e - n.dot(e) * n;
     t /= sqrt(t.squaredNorm());
     b.matrix.col(0) = t;
     b.matrix.col(1) = n.cross(t);
@@ -188,7 +190,7 @@ class Contact {
       return;
     }
     if constexpr (Dim == 2) {
-      A_inv_ = A / f2;  // rank 1: (λ t tᵀ)⁺ = t tᵀ/λ = A/λ²
+      A_inv_ = A * (Scalar(1) / f2);  // rank 1: (λ t tᵀ)⁺ = t tᵀ/λ = A/λ²
       type3_status_ = Status::ok;
     } else {
       const Scalar tr = A.trace();
@@ -197,7 +199,7 @@ class Contact {
         A_inv_ = A / f2;  // rank 1 (parallel cylinders): pseudo-inverse
         return;
       }
-      A_inv_ = (tr * P - A) / det;  // Cayley–Hamilton on the tangent plane
+      A_inv_ = (tr * P - A) * (Scalar(1) / det);  // Cayley–Hamilton on the tangent plane
       type3_status_ = Status::ok;
     }
   }

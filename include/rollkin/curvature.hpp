@@ -37,7 +37,7 @@ Mat<typename Derived::Scalar, Derived::RowsAtCompileTime> sphere_curvature(
   using M = Mat<S, D>;
   if (!(radius > S(0)) || !detail::is_finite(radius))
     return M::Constant(S(std::numeric_limits<double>::quiet_NaN()));
-  return -(M::Identity() - N * N.transpose()) / radius;
+  return (N * N.transpose() - M::Identity()) * (S(1) / radius);
 }
 
 /// @brief Concave spherical cup (or circular hole) of radius ρ: `K = +P/ρ`. @pre as

@@ -30,7 +30,10 @@ Checked<Modes<S, D>> decompose(const Contact<S, D>& c, const PairMotion<S, D>& m
   modes.basis = basis;
   modes.options = options;
   if (!m.finite()) return {modes, Status::non_finite_input};
-  const ObjectiveCore<S, D> core = objective_core(c, m);
+  // The contact-point velocities serve both the core (their difference) and the Option C rigid
+  // coordinates (their mean): compute them once.
+  const Vec<S, D> dv_p = contact_velocity_p(c, m), dv_q = contact_velocity_q(c, m);
+  const ObjectiveCore<S, D> core{dv_q - dv_p, m.dth_q - m.dth_p};
   const bool type3 = options.rolling == RollingCoordinates::type3;
   const Vec<S, D> u = type3 ? detail::type3_from_core(c, core)
                             : Vec<S, D>(detail::rot_cross<S, D>(core.dth_rel, c.n()));
@@ -38,7 +41,10 @@ Checked<Modes<S, D>> decompose(const Contact<S, D>& c, const PairMotion<S, D>& m
   modes.y.template segment<D - 1>(M::i_tangential) = basis.matrix.transpose() * core.du_def;
   modes.y.template segment<D - 1>(M::i_rolling) = basis.matrix.transpose() * u;
   if constexpr (D == 3) modes.y(M::i_twist) = core.dth_rel.dot(c.n());
-  const RigidMotion<S, D> r = rigid_coordinates(c, m, options.rigid);
+  const RigidMotion<S, D> r =
+      options.rigid == RigidCoordinates::contact_mean
+          ? RigidMotion<S, D>{Vec<S, D>((dv_p + dv_q) / S(2)), Rot<S, D>((m.dth_p + m.dth_q) / S(2))}
+          : rigid_coordinates(c, m, RigidCoordinates::branch);
   modes.y.template segment<D>(M::i_translation) = r.dw_c;
   modes.y.template segment<rot_dim(D)>(M::i_rotation) = r.dOmega;
   return {modes, type3 ? c.type3_status() : Status::ok};
@@ -46,8 +52,8 @@ Checked<Modes<S, D>> decompose(const Contact<S, D>& c, const PairMotion<S, D>& m
 
 /// @brief `decompose` on the robust basis `tangent_basis(c.n())` (spec §12).
 template <class S, int D>
-Checked<Modes<S, D>> decompose(const Contact<S, D>& c, const PairMotion<S, D>& m,
-                               const DecompositionOptions& options = {}) {
+ROLLKIN_INLINE Checked<Modes<S, D>> decompose(const Contact<S, D>& c, const PairMotion<S, D>& m,
+                                              const DecompositionOptions& options = {}) {
   return decompose(c, m, tangent_basis(c.n()), options);
 }
 

@@ -23,7 +23,7 @@ struct ObjectiveCore {
 /// @brief Velocity (increment) of the material point of p at the contact point:
 /// `dv^p = du^p + dθ^p × r^p` (spec §1).
 template <class S, int D>
-Vec<S, D> contact_velocity_p(const Contact<S, D>& c, const PairMotion<S, D>& m) {
+ROLLKIN_INLINE Vec<S, D> contact_velocity_p(const Contact<S, D>& c, const PairMotion<S, D>& m) {
   ROLLKIN_ASSERT(m.finite(), "rollkin: non-finite motion");
   return m.du_p + detail::rot_cross<S, D>(m.dth_p, c.r_p());
 }
@@ -31,7 +31,7 @@ Vec<S, D> contact_velocity_p(const Contact<S, D>& c, const PairMotion<S, D>& m) 
 /// @brief Velocity (increment) of the material point of q at the contact point:
 /// `dv^q = du^q + dθ^q × r^q` (spec §1).
 template <class S, int D>
-Vec<S, D> contact_velocity_q(const Contact<S, D>& c, const PairMotion<S, D>& m) {
+ROLLKIN_INLINE Vec<S, D> contact_velocity_q(const Contact<S, D>& c, const PairMotion<S, D>& m) {
   ROLLKIN_ASSERT(m.finite(), "rollkin: non-finite motion");
   return m.du_q + detail::rot_cross<S, D>(m.dth_q, c.r_q());
 }
@@ -39,13 +39,13 @@ Vec<S, D> contact_velocity_q(const Contact<S, D>& c, const PairMotion<S, D>& m) 
 /// @brief Contact deformation `du^def = dv^q − dv^p` (eq. 1): the motion of q's material at the
 /// contact relative to p's. `n·du^def > 0`: the surfaces separate; `< 0`: they approach.
 template <class S, int D>
-Vec<S, D> deformation(const Contact<S, D>& c, const PairMotion<S, D>& m) {
+ROLLKIN_INLINE Vec<S, D> deformation(const Contact<S, D>& c, const PairMotion<S, D>& m) {
   return contact_velocity_q(c, m) - contact_velocity_p(c, m);
 }
 
 /// @brief Relative rotation `dθ^rel = dθ^q − dθ^p` (eq. 2).
 template <class S, int D>
-Rot<S, D> relative_rotation(const Contact<S, D>& c, const PairMotion<S, D>& m) {
+ROLLKIN_INLINE Rot<S, D> relative_rotation(const Contact<S, D>& c, const PairMotion<S, D>& m) {
   (void)c;
   ROLLKIN_ASSERT(m.finite(), "rollkin: non-finite motion");
   return m.dth_q - m.dth_p;
@@ -53,7 +53,7 @@ Rot<S, D> relative_rotation(const Contact<S, D>& c, const PairMotion<S, D>& m) {
 
 /// @brief Both objective core quantities at once (spec §2).
 template <class S, int D>
-ObjectiveCore<S, D> objective_core(const Contact<S, D>& c, const PairMotion<S, D>& m) {
+ROLLKIN_INLINE ObjectiveCore<S, D> objective_core(const Contact<S, D>& c, const PairMotion<S, D>& m) {
   return {deformation(c, m), relative_rotation(c, m)};
 }
 

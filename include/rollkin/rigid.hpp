@@ -34,7 +34,7 @@ enum class RigidCoordinates {
 
 /// @brief The rigid coordinates of a motion (spec §8.1).
 template <class S, int D>
-RigidMotion<S, D> rigid_coordinates(const Contact<S, D>& c, const PairMotion<S, D>& m,
+ROLLKIN_INLINE RigidMotion<S, D> rigid_coordinates(const Contact<S, D>& c, const PairMotion<S, D>& m,
                                     RigidCoordinates which = RigidCoordinates::contact_mean) {
   RigidMotion<S, D> r;
   if (which == RigidCoordinates::contact_mean) {

@@ -44,7 +44,7 @@ Vec<S, D> twist_vector(const Contact<S, D>& c, const PairMotion<S, D>& m) {
 
 namespace detail {
 template <class S, int D>
-Vec<S, D> type3_from_core(const Contact<S, D>& c, const ObjectiveCore<S, D>& core) {
+ROLLKIN_INLINE Vec<S, D> type3_from_core(const Contact<S, D>& c, const ObjectiveCore<S, D>& core) {
   const Vec<S, D> wxn = rot_cross<S, D>(core.dth_rel, c.n());
   const Vec<S, D> slide = c.projector() * core.du_def;
   return -c.curvature_sum_inverse() * (wxn + (c.K_p() - c.K_q()) * slide / S(2));

@@ -35,26 +35,26 @@ constexpr void check_dim() {
 
 /// `x` is neither NaN nor infinite; works for autodiff scalars (compares values only).
 template <class Scalar>
-bool is_finite(const Scalar& x) {
+ROLLKIN_INLINE bool is_finite(const Scalar& x) {
   return (x - x) == Scalar(0);
 }
+/// All entries finite: x − x is 0 for finite x and NaN otherwise, so one sum decides (no branch
+/// per entry).
 template <class Derived>
-bool all_finite(const Eigen::MatrixBase<Derived>& m) {
-  for (Eigen::Index j = 0; j < m.cols(); ++j)
-    for (Eigen::Index i = 0; i < m.rows(); ++i)
-      if (!is_finite(m(i, j))) return false;
-  return true;
+ROLLKIN_INLINE bool all_finite(const Eigen::MatrixBase<Derived>& m) {
+  using S = typename Derived::Scalar;
+  return (m - m).sum() == S(0);
 }
 
 /// e3 × a in 2D.
 template <class Scalar>
-Vec<Scalar, 2> perp(const Vec<Scalar, 2>& a) {
+ROLLKIN_INLINE Vec<Scalar, 2> perp(const Vec<Scalar, 2>& a) {
   return Vec<Scalar, 2>(-a(1), a(0));
 }
 
 /// Rotation × vector: w × r (3D), w e3 × r = w perp(r) (2D).
 template <class Scalar, int Dim>
-Vec<Scalar, Dim> rot_cross(const Rot<Scalar, Dim>& w, const Vec<Scalar, Dim>& r) {
+ROLLKIN_INLINE Vec<Scalar, Dim> rot_cross(const Rot<Scalar, Dim>& w, const Vec<Scalar, Dim>& r) {
   if constexpr (Dim == 2) {
     return w(0) * perp<Scalar>(r);
   } else {
@@ -64,7 +64,7 @@ Vec<Scalar, Dim> rot_cross(const Rot<Scalar, Dim>& w, const Vec<Scalar, Dim>& r)
 
 /// Vector × vector as a rotation-type quantity: a × b (3D), (a × b)·e3 (2D).
 template <class Scalar, int Dim>
-Rot<Scalar, Dim> vec_cross(const Vec<Scalar, Dim>& a, const Vec<Scalar, Dim>& b) {
+ROLLKIN_INLINE Rot<Scalar, Dim> vec_cross(const Vec<Scalar, Dim>& a, const Vec<Scalar, Dim>& b) {
   if constexpr (Dim == 2) {
     return Rot<Scalar, 2>(a(0) * b(1) - a(1) * b(0));
   } else {
