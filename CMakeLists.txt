@@ -1,0 +1,70 @@
+cmake_minimum_required(VERSION 3.21) # PROJECT_IS_TOP_LEVEL
+
+# The version lives in include/rollkin/version.hpp (single source of truth, also for users who
+# just copy the headers); parse it here so project(VERSION) cannot drift from it.
+file(READ "${CMAKE_CURRENT_LIST_DIR}/include/rollkin/version.hpp" _rollkin_version_hpp)
+foreach(_part MAJOR MINOR PATCH)
+  if(NOT _rollkin_version_hpp MATCHES "#define ROLLKIN_VERSION_${_part} ([0-9]+)")
+    message(FATAL_ERROR "rollkin: cannot parse ROLLKIN_VERSION_${_part} from version.hpp")
+  endif()
+  set(_rollkin_version_${_part} "${CMAKE_MATCH_1}")
+endforeach()
+set(_rollkin_version
+    "${_rollkin_version_MAJOR}.${_rollkin_version_MINOR}.${_rollkin_version_PATCH}")
+if(NOT _rollkin_version_hpp MATCHES "#define ROLLKIN_VERSION_STRING \"${_rollkin_version}\"")
+  message(FATAL_ERROR
+    "rollkin: ROLLKIN_VERSION_STRING in version.hpp does not match ${_rollkin_version}")
+endif()
+
+project(rollkin
+  VERSION ${_rollkin_version}
+  DESCRIPTION "Header-only decomposition of relative particle motion into deformation, rolling and twist"
+  LANGUAGES CXX)
+
+option(ROLLKIN_BUILD_TESTS "Build rollkin's tests" ${PROJECT_IS_TOP_LEVEL})
+option(ROLLKIN_BUILD_EXAMPLES "Build rollkin's examples" ${PROJECT_IS_TOP_LEVEL})
+option(ROLLKIN_BUILD_BENCH "Build rollkin's benchmarks (never run by ctest)" OFF)
+option(ROLLKIN_INSTALL "Generate rollkin's install rules" ${PROJECT_IS_TOP_LEVEL})
+include(CMakeDependentOption)
+cmake_dependent_option(ROLLKIN_BUILD_PACKAGE_TESTS
+  "Add ctest tests that install rollkin and build consumer projects against it" ON
+  "ROLLKIN_BUILD_TESTS;ROLLKIN_INSTALL" OFF)
+
+include(GNUInstallDirs)
+
+if(NOT TARGET Eigen3::Eigen) # respect an Eigen a parent project already provides
+  find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+endif()
+
+# Consumers that add_subdirectory() us should not see warnings from our headers.
+if(PROJECT_IS_TOP_LEVEL)
+  set(_rollkin_warning_guard "")
+else()
+  set(_rollkin_warning_guard SYSTEM)
+endif()
+
+add_library(rollkin INTERFACE)
+add_library(rollkin::rollkin ALIAS rollkin)
+target_include_directories(rollkin ${_rollkin_warning_guard} INTERFACE
+  "$<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>"
+  "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
+target_link_libraries(rollkin INTERFACE Eigen3::Eigen)
+target_compile_features(rollkin INTERFACE cxx_std_17)
+
+if(ROLLKIN_INSTALL)
+  include(cmake/rollkinInstall.cmake)
+endif()
+
+if(ROLLKIN_BUILD_TESTS)
+  enable_testing()
+endif()
+
+if(ROLLKIN_BUILD_TESTS AND EXISTS "${PROJECT_SOURCE_DIR}/tests/CMakeLists.txt")
+  add_subdirectory(tests)
+endif()
+if(ROLLKIN_BUILD_EXAMPLES AND EXISTS "${PROJECT_SOURCE_DIR}/examples/CMakeLists.txt")
+  add_subdirectory(examples)
+endif()
+if(ROLLKIN_BUILD_BENCH AND EXISTS "${PROJECT_SOURCE_DIR}/bench/CMakeLists.txt")
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,209 @@
+#pragma once
+// Run parameters of the DEM driver: presets, validation (before any work is done) and the
+// derived quantities (time step, stability limit).
+#include <cmath>
+#include <cstdint>
+#include <fstream>
+#include <filesystem>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+namespace dem {
+
+/// Bad input: reported with a clear message before any work is done.
+struct ParameterError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct Params {
+  std::string preset = "quick";
+  int dim = 0;            ///< 2, 3, or 0 = both
+  int n2 = 1200;          ///< number of disks
+  int n3 = 500;           ///< number of spheres
+  std::uint64_t seed = 20261212;
+  // sizes, relative to the nominal mean diameter 1 (the sample mean D-bar is reported)
+  double d2_min = 0.56, d2_max = 1.7;
+  double d3_min = 0.49, d3_max = 1.35;
+  double density = 1;
+  // contact law
+  double kn = 1e5, kt = 1e5, mu = 0.5, gamma_n = 200, gamma_t = 100;
+  double p0 = 100;        ///< confining pressure (force/length in 2D, force/area in 3D)
+  double dt = 0;          ///< time step; 0 = dt_factor * stability limit
+  double dt_factor = 0.5; ///< fraction of the stability limit
+  double skin = 0.2;      ///< Verlet skin (length)
+  // compaction (frictionless)
+  double phi0_2 = 0.35, phi0_3 = 0.22;  ///< solid fraction of the random placement
+  double compaction_rate = 5e-4;        ///< max isotropic strain rate, per t_c
+  double compaction_drag = 0.02;        ///< global viscous damping, per t_c
+  double compaction_tol_p = 0.01;       ///< |sigma_kk/p0 - 1| to end the compaction
+  double compaction_tol_imb = 1e-2;     ///< force imbalance to end the compaction
+  std::int64_t compaction_max_steps = 2000000;
+  // loading
+  double strain_rate = 0.01;   ///< engineering vertical compression rate (1/time)
+  double final_strain = -0.59; ///< engineering vertical strain at the end
+  double loading_drag = 0;     ///< global viscous damping during loading, per t_c
+  double servo_gain = 0.01;    ///< servo: rate = gain/(M dt) (err + sum(err)/ti), M = kn/(p0 D^(d-2))
+  double servo_ti = 1000;      ///< integral time of the lateral servo, in steps (0: P only)
+  double servo_max_rate = 5;   ///< clamp of the lateral rate, in units of strain_rate
+  double d_eps = -1e-4;        ///< vertical strain increment at the measured states
+  double peak_drop = 0.05;     ///< peak confirmed once q < (1-drop) q_max ...
+  double peak_past = 0.01;     ///< ... and strain is this far past the maximum
+  // output and control
+  std::string out = "out/quick";
+  int history_points = 2000;   ///< rows of history.csv over the loading
+  std::int64_t checkpoint_every = 100000;  ///< steps
+  double status_every = 5;     ///< seconds between status lines
+  int threads = 0;             ///< 0 = auto (idle cores)
+  bool resume = false;
+  bool no_analysis = false;    ///< skip the analysis calls (benchmarks)
+  std::int64_t max_loading_steps = -1;  ///< stop the loading early (benchmarks), -1 = off
+
+  /// Parameters that change the physics (compared on --resume).
+  std::string physics_signature(int d) const {
+    std::ostringstream s;
+    s.precision(17);
+    s << d << ' ' << (d == 2 ? n2 : n3) << ' ' << seed << ' ' << d2_min << ' ' << d2_max << ' '
+      << d3_min << ' ' << d3_max << ' ' << density << ' ' << kn << ' ' << kt << ' ' << mu << ' '
+      << gamma_n << ' ' << gamma_t << ' ' << p0 << ' ' << dt << ' ' << dt_factor << ' ' << skin
+      << ' ' << phi0_2 << ' ' << phi0_3 << ' ' << compaction_rate << ' ' << compaction_drag << ' '
+      << compaction_tol_p << ' ' << compaction_tol_imb << ' ' << compaction_max_steps << ' '
+      << strain_rate << ' ' << final_strain << ' ' << loading_drag << ' ' << servo_gain << ' '
+      << servo_ti << ' ' << servo_max_rate << ' ' << d_eps << ' ' << peak_drop << ' '
+      << peak_past << ' ' << history_points;
+    return s.str();
+  }
+};
+
+/// Apply a named preset to p (only the preset's own fields change).
+inline void apply_preset(const std::string& name, Params& p) {
+  p.preset = name;
+  if (name == "quick") {
+    p.dim = 0;
+    p.n2 = 1200;
+    p.n3 = 500;
+    p.strain_rate = 0.01;
+    p.out = "out/quick";
+  } else if (name == "seed-2d") {
+    p.dim = 2;
+    p.n2 = 10816;
+    p.strain_rate = 2e-3;
+    p.out = "out/seed-2d";
+  } else if (name == "seed-3d") {
+    p.dim = 3;
+    p.n3 = 4096;
+    p.strain_rate = 2e-3;
+    p.out = "out/seed-3d";
+  } else if (name == "tiny") {  // tests and smoke checks
+    p.dim = 0;
+    p.n2 = 300;
+    p.n3 = 300;
+    p.strain_rate = 0.05;
+    p.final_strain = -0.05;
+    p.out = "out/tiny";
+  } else {
+    throw ParameterError("unknown preset '" + name + "' (known: quick, seed-2d, seed-3d, tiny)");
+  }
+}
+
+/// Diameter distribution: density proportional to D^alpha on [dmin, dmax], with alpha chosen
+/// so that the expected mean diameter is exactly 1 (the nominal D-bar).
+inline double power_mean(double a, double b, double alpha) {
+  auto integral = [&](double k) {  // int_a^b D^k dD
+    if (std::abs(k + 1) < 1e-12) return std::log(b / a);
+    return (std::pow(b, k + 1) - std::pow(a, k + 1)) / (k + 1);
+  };
+  return integral(alpha + 1) / integral(alpha);
+}
+inline double size_exponent(double a, double b) {
+  if (!(a < 1 && b > 1)) throw ParameterError("the diameter range must contain the mean 1");
+  double lo = -20, hi = 20;
+  for (int it = 0; it < 200; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (power_mean(a, b, mid) < 1 ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+inline double particle_mass(int d, double diameter, double rho) {
+  const double r = 0.5 * diameter;
+  return d == 2 ? rho * M_PI * r * r : rho * 4.0 / 3.0 * M_PI * r * r * r;
+}
+
+/// Stability limit of the explicit integration (Gershgorin bound of the stiffest mode of the
+/// smallest particle): 2 / omega_max with omega_max^2 = 2 z k_n (1 + (k_t/k_n) R^2 m / I) / m_min,
+/// z = 6 (2D) or 12 (3D) contacts, R^2 m / I = 2 (disk) or 2.5 (sphere).
+inline double stability_limit(const Params& p, int d) {
+  const double dmin = d == 2 ? p.d2_min : p.d3_min;
+  const double m = particle_mass(d, dmin, p.density);
+  const double z = d == 2 ? 6 : 12;
+  const double rot = d == 2 ? 2.0 : 2.5;
+  const double kmax = std::max(p.kn, p.kt);
+  const double w2 = 2 * z * (p.kn + p.kt * rot) / m;
+  (void)kmax;
+  return 2 / std::sqrt(w2);
+}
+inline double time_step(const Params& p, int d) {
+  return p.dt > 0 ? p.dt : p.dt_factor * stability_limit(p, d);
+}
+/// Characteristic contact time sqrt(m(D=1)/k_n) used to scale rates.
+inline double contact_time(const Params& p, int d) {
+  return std::sqrt(particle_mass(d, 1.0, p.density) / p.kn);
+}
+
+/// Check everything before any work is done; throws ParameterError with a clear message.
+inline void validate(const Params& p) {
+  auto need = [](bool ok, const std::string& msg) {
+    if (!ok) throw ParameterError(msg);
+  };
+  need(p.dim == 0 || p.dim == 2 || p.dim == 3, "dim must be 2, 3 or 0 (both)");
+  need(p.kn > 0, "normal stiffness kn must be positive (got " + std::to_string(p.kn) + ")");
+  need(p.kt > 0, "tangential stiffness kt must be positive (got " + std::to_string(p.kt) + ")");
+  need(p.mu >= 0, "friction coefficient mu must be >= 0 (got " + std::to_string(p.mu) + ")");
+  need(p.gamma_n >= 0 && p.gamma_t >= 0, "damping gamma_n, gamma_t must be >= 0");
+  need(p.density > 0, "density must be positive");
+  need(p.p0 > 0, "confining pressure p0 must be positive");
+  need(p.d2_min > 0 && p.d2_max > 0 && p.d3_min > 0 && p.d3_max > 0,
+       "particle sizes (diameters) must be positive");
+  need(p.d2_min < p.d2_max && p.d3_min < p.d3_max, "particle size range: min must be < max");
+  need(p.d2_min < 1 && p.d2_max > 1 && p.d3_min < 1 && p.d3_max > 1,
+       "particle size range must contain the nominal mean diameter 1");
+  const bool use2 = p.dim != 3, use3 = p.dim != 2;
+  need(!use2 || p.n2 >= 2, "number of disks n2 must be >= 2");
+  need(!use3 || p.n3 >= 2, "number of spheres n3 must be >= 2");
+  need(p.skin > 0, "neighbour skin must be positive");
+  need(p.phi0_2 > 0 && p.phi0_2 < 0.5 && p.phi0_3 > 0 && p.phi0_3 < 0.35,
+       "initial solid fraction must be in (0, 0.5) for disks and (0, 0.35) for spheres");
+  need(p.strain_rate > 0, "strain_rate must be positive");
+  need(p.final_strain < 0 && p.final_strain > -0.95, "final_strain must be in (-0.95, 0)");
+  need(p.d_eps < 0 && p.d_eps > -0.01, "d_eps must be in (-0.01, 0) (compression)");
+  need(p.compaction_rate > 0 && p.compaction_drag >= 0 && p.loading_drag >= 0,
+       "compaction_rate must be positive and drags >= 0");
+  need(p.servo_gain > 0 && p.servo_gain < 0.5 && p.servo_ti >= 0 && p.servo_max_rate > 0, "servo_gain must be in (0, 0.5), servo_ti and servo_max_rate >= 0 / > 0");
+  need(p.history_points > 0, "history_points must be positive");
+  need(p.checkpoint_every > 0, "checkpoint_every must be positive");
+  need(p.dt >= 0 && p.dt_factor > 0, "time step must be positive");
+  for (int d : {2, 3}) {
+    if ((d == 2 && !use2) || (d == 3 && !use3)) continue;
+    const double lim = stability_limit(p, d);
+    const double dt = time_step(p, d);
+    if (dt > lim) {
+      std::ostringstream s;
+      s << "time step " << dt << " is above the stability limit " << lim << " (" << d
+        << "D: 2/omega_max with k_n, k_t and the smallest particle)";
+      throw ParameterError(s.str());
+    }
+  }
+  // output folder must be writable
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::create_directories(p.out, ec);
+  const fs::path probe = fs::path(p.out) / ".write_test";
+  {
+    std::ofstream f(probe);
+    if (ec || !f || !(f << "ok")) throw ParameterError("output folder '" + p.out + "' is not writable");
+  }
+  fs::remove(probe, ec);
+}
+
+}  // namespace dem

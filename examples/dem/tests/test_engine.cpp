@@ -1,0 +1,445 @@
+// Tests of the DEM engine of the example driver (contact law, periodic cell, protocol,
+// checkpoints, parameter checks). Fast: the whole file runs in seconds in Release.
+#include "engine.hpp"
+#include "params.hpp"
+#include "protocol.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <random>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+#include <Eigen/Geometry>
+
+#include <cmath>
+#include <filesystem>
+#include <string>
+
+using namespace dem;
+
+namespace {
+
+std::string temp_dir(const std::string& name) {
+  const auto d = std::filesystem::temp_directory_path() / ("rollkin_dem_test_" + name);
+  std::filesystem::remove_all(d);
+  std::filesystem::create_directories(d);
+  return d.string();
+}
+
+template <int Dim>
+System<Dim> two_body(const Vec<Dim>& xi, const Vec<Dim>& xj, double L, double r = 0.5) {
+  System<Dim> s;
+  s.H = Mat<Dim>::Identity() * L;
+  s.add(xi, r, 1.0);
+  s.add(xj, r, 1.0);
+  s.law = {1e5, 1e5, 0.5, 0.0, 0.0};
+  s.dt = 1e-4;
+  s.skin = 0.2;
+  return s;
+}
+
+template <int Dim>
+double kinetic(const System<Dim>& s) {
+  double e = 0;
+  for (std::size_t i = 0; i < s.size(); ++i)
+    e += 0.5 * s.mass[i] * s.v[i].squaredNorm() + 0.5 / s.inv_I[i] * s.w[i].squaredNorm();
+  return e;
+}
+
+template <int Dim>
+Vec<Dim> momentum(const System<Dim>& s) {
+  Vec<Dim> p = Vec<Dim>::Zero();
+  for (std::size_t i = 0; i < s.size(); ++i) p += s.mass[i] * s.v[i];
+  return p;
+}
+
+/// Head-on collision without damping; returns the relative energy error after separation.
+template <int Dim>
+double collide(double dt, double* momentum_err) {
+  Vec<Dim> a = Vec<Dim>::Constant(5.0), b = a;
+  a(0) = 4.0;
+  b(0) = 5.05;
+  System<Dim> s = two_body<Dim>(a, b, 10.0);
+  s.rad[1] = 0.45;  // unequal sizes and masses
+  s.mass[1] = particle_mass(Dim, 0.9, 1.0);
+  s.inv_m[1] = 1.0 / s.mass[1];
+  s.dt = dt;
+  s.v[0](0) = 1.0;
+  s.v[1](0) = -0.7;
+  const Vec<Dim> p0 = momentum(s);
+  const double e0 = kinetic(s);
+  s.prepare();
+  bool touched = false;
+  for (int k = 0; k < 200000; ++k) {
+    s.step();
+    if (s.n_contacts > 0) touched = true;
+    if (touched && s.n_contacts == 0) break;
+    *momentum_err = std::max(*momentum_err, (momentum(s) - p0).norm() / p0.norm());
+  }
+  REQUIRE(touched);
+  REQUIRE(s.n_contacts == 0);
+  // separating after the bounce
+  REQUIRE(s.v[0](0) < 0);
+  return std::abs(kinetic(s) - e0) / e0;
+}
+
+}  // namespace
+
+TEMPLATE_TEST_CASE_SIG("head-on collision: momentum exact, energy conserved to O(dt^2)",
+                       "[dem][collision]", ((int Dim), Dim), 2, 3) {
+  double pm = 0;
+  const double e1 = collide<Dim>(2e-4, &pm);
+  const double e2 = collide<Dim>(1e-4, &pm);
+  CAPTURE(e1, e2, pm);
+  CHECK(pm < 1e-13);
+  CHECK(e1 < 5e-3);
+  CHECK(e2 < e1 / 3.0);  // second order: halving dt divides the error by ~4
+}
+
+TEST_CASE("damping dissipates energy in a collision", "[dem][collision]") {
+  System<3> s = two_body<3>(Vec<3>(4, 5, 5), Vec<3>(5.05, 5, 5), 10.0);
+  s.law.gamma_n = 200;
+  s.v[0](0) = 1;
+  const double e0 = kinetic(s);
+  s.prepare();
+  for (int k = 0; k < 20000; ++k) s.step();
+  CHECK(kinetic(s) < 0.95 * e0);
+}
+
+TEMPLATE_TEST_CASE_SIG("Coulomb limit on a sliding contact", "[dem][friction]", ((int Dim), Dim),
+                       2, 3) {
+  ContactLaw law{1e5, 1e5, 0.5, 50, 20};
+  Vec<Dim> l = Vec<Dim>::Zero();
+  l(0) = 0.99;  // overlap 0.01 for radii 0.5
+  Vec<Dim> dv = Vec<Dim>::Zero();
+  dv(1) = 0.3;  // steady sliding
+  const Rot<Dim> w0 = Rot<Dim>::Zero();
+  History<Dim> h;
+  ContactForce<Dim> c;
+  const double fn = 1e5 * 0.01;
+  double ft_first = 0;
+  for (int k = 0; k < 2000; ++k) {
+    contact_force<Dim>(l, l.norm(), 0.5, 0.5, dv, w0, w0, 0.5, law, 1e-4, h, c);
+    const double ft = std::abs(c.f(1));
+    if (k == 0) ft_first = ft;
+    CHECK(ft <= 0.5 * fn * (1 + 1e-12));
+    CHECK(c.f(0) == Approx(fn));
+  }
+  CHECK(ft_first < 0.5 * fn);  // elastic at first
+  CHECK(std::abs(c.f(1)) == Approx(0.5 * fn).epsilon(1e-12));
+  CHECK(c.f(1) < 0);  // opposes the sliding of j relative to i
+  CHECK(h.sliding == 1);
+  // torques: both equal -a (n x f_t), a = r - delta/2
+  if constexpr (Dim == 2) {
+    CHECK(c.ti(0) == Approx(-0.495 * c.f(1)));
+    CHECK(c.tj(0) == Approx(-0.495 * c.f(1)));
+  }
+  // reversing the sliding releases the spring first (no jump in force)
+  dv = -dv;
+  contact_force<Dim>(l, l.norm(), 0.5, 0.5, dv, w0, w0, 0.5, law, 1e-4, h, c);
+  CHECK(std::abs(c.f(1)) <= 0.5 * fn);
+}
+
+TEST_CASE("objective tangential history: rigid rotation of a loaded pair (3D)",
+          "[dem][objectivity]") {
+  ContactLaw law{1e5, 1e5, 10.0, 0, 0};  // no sliding, no damping: pure spring
+  const double ri = 0.5, rj = 0.6, dt = 1e-4;
+  Vec<3> l0(1.09, 0, 0);
+  History<3> h;
+  ContactForce<3> c;
+  // load the spring tangentially (j moves along y and z relative to i)
+  for (int k = 0; k < 50; ++k)
+    contact_force<3>(l0, l0.norm(), ri, rj, Vec<3>(0, 0.2, -0.1), Vec<3>::Zero(),
+                     Vec<3>::Zero(), 0.5, law, dt, h, c);
+  const Vec<3> ft0 = c.f - c.f.dot(l0.normalized()) * l0.normalized();
+  REQUIRE(ft0.norm() > 0);
+  // rigid rotation of the pair (positions, velocities, spins) about a skew axis
+  const Vec<3> Omega = Vec<3>(0.3, -1.0, 2.0).normalized() * 3.0;
+  const int nsteps = 5000;  // total angle 1.5 rad
+  for (int k = 1; k <= nsteps; ++k) {
+    const Eigen::AngleAxisd R(Omega.norm() * dt * k, Omega.normalized());
+    const Vec<3> l = R * l0;
+    contact_force<3>(l, l.norm(), ri, rj, Omega.cross(l), Omega, Omega, 0.5, law, dt, h, c);
+    const Vec<3> n = l.normalized();
+    const Vec<3> ft = c.f - c.f.dot(n) * n;
+    REQUIRE(ft.norm() == Approx(ft0.norm()).epsilon(1e-12));
+    if (k == nsteps) {
+      const Vec<3> expect = R * ft0;
+      CAPTURE(ft.transpose(), expect.transpose());
+      CHECK((ft - expect).norm() < 1e-3 * ft0.norm());
+    }
+  }
+}
+
+TEST_CASE("objective tangential history: rigid rotation of a loaded pair (2D)",
+          "[dem][objectivity]") {
+  ContactLaw law{1e5, 1e5, 10.0, 0, 0};
+  const double dt = 1e-4;
+  Vec<2> l0(0.98, 0);
+  History<2> h;
+  ContactForce<2> c;
+  const Rot<2> zero = Rot<2>::Zero();
+  for (int k = 0; k < 50; ++k)
+    contact_force<2>(l0, l0.norm(), 0.5, 0.5, Vec<2>(0, 0.2), zero, zero, 0.5, law, dt, h, c);
+  const double ft0 = c.f(1);
+  const double Om = 2.0;
+  Rot<2> w;
+  w(0) = Om;
+  for (int k = 1; k <= 5000; ++k) {
+    const Eigen::Rotation2Dd R(Om * dt * k);
+    const Vec<2> l = R * l0;
+    contact_force<2>(l, l.norm(), 0.5, 0.5, Om * detail::perp(l), w, w, 0.5, law, dt, h, c);
+    const Vec<2> expect = R * Vec<2>(c.fn, ft0);
+    REQUIRE((c.f - expect).norm() < 1e-9 * std::abs(ft0));
+  }
+}
+
+TEMPLATE_TEST_CASE_SIG("a pair across the periodic boundary equals the same pair inside",
+                       "[dem][periodic]", ((int Dim), Dim), 2, 3) {
+  const double L = 10;
+  Vec<Dim> d = Vec<Dim>::Zero();
+  d(0) = 0.93;
+  d(1) = 0.12;
+  Vec<Dim> in_i = Vec<Dim>::Constant(4.0);
+  Vec<Dim> across_i = Vec<Dim>::Constant(4.0);
+  across_i(0) = 9.6;  // j's image is across the x face (and the corner in y for the shift)
+  across_i(1) = 9.95;
+  System<Dim> a = two_body<Dim>(in_i, in_i + d, L);
+  Vec<Dim> xj = across_i + d;
+  for (int k = 0; k < Dim; ++k) xj(k) -= L * std::floor(xj(k) / L);  // wrapped into the cell
+  System<Dim> b = two_body<Dim>(across_i, xj, L);
+  Mat<Dim> rate = Mat<Dim>::Zero();
+  rate(0, 0) = -0.2;
+  rate(1, 1) = 0.1;
+  for (System<Dim>* s : {&a, &b}) {
+    s->law.gamma_n = 100;
+    s->law.gamma_t = 50;
+    s->rad[1] = 0.47;
+    s->v[0](1) = 0.3;
+    s->v[1](0) = -0.2;
+    s->w[0](0) = 1.0;
+    s->w[1](0) = -2.0;
+    s->Hdot = rate * s->H;  // deforming cell: the image velocity includes Hdot * image
+    s->prepare();
+  }
+  REQUIRE(a.entries.size() == 1);
+  REQUIRE(b.entries.size() == 1);
+  REQUIRE(a.n_contacts == 1);
+  CHECK(b.entries[0].image.cwiseAbs().sum() > 0);  // really across the boundary
+  for (int k = 0; k < 300; ++k) {
+    a.step();
+    b.step();
+    REQUIRE(a.n_contacts == b.n_contacts);
+    for (std::size_t i = 0; i < 2; ++i) {
+      const double tol = 1e-9 * (1 + a.f[i].norm());
+      REQUIRE((a.f[i] - b.f[i]).norm() < tol);
+      REQUIRE((a.t[i] - b.t[i]).norm() < tol);
+    }
+    REQUIRE((a.stress - b.stress).norm() < 1e-9 * (1 + a.stress.norm()));
+  }
+}
+
+TEMPLATE_TEST_CASE_SIG("frictionless compaction reaches p0", "[dem][compaction]",
+                       ((int Dim), Dim), 2, 3) {
+  Params p;
+  apply_preset("tiny", p);
+  p.n2 = 250;
+  p.n3 = 250;
+  p.out = temp_dir("compaction" + std::to_string(Dim));
+  validate(p);
+  Run<Dim> r(p, p.out);
+  r.quiet = true;
+  r.setup();
+  r.compact();
+  REQUIRE(r.phase == Run<Dim>::Loading);
+  REQUIRE(r.step < p.compaction_max_steps);
+  // at the end of the compaction (start of loading): isotropic stress p0, balanced packing
+  const auto& s0 = r.zero.sys;
+  for (int d = 0; d < Dim; ++d) CHECK(s0.stress(d, d) / p.p0 == Approx(1).epsilon(0.02));
+  CHECK(r.compaction.back().force_imbalance < p.compaction_tol_imb);
+  CHECK(r.void_ratio() < (Dim == 2 ? 0.25 : 0.7));
+  CHECK(2.0 * static_cast<double>(r.sys.n_contacts) / static_cast<double>(r.sys.size()) >
+        (Dim == 2 ? 3.0 : 4.5));
+}
+
+TEST_CASE("checkpoint resume equals an uninterrupted run (bitwise)", "[dem][checkpoint]") {
+  Params p;
+  apply_preset("tiny", p);
+  p.n2 = 250;
+  p.out = temp_dir("checkpoint");
+  p.checkpoint_every = 400;
+  validate(p);
+  Run<2> a(p, p.out);
+  a.quiet = true;
+  a.setup();
+  a.compact();
+  a.P.max_loading_steps = 600;  // checkpoint written at 400, the run stops at 600
+  a.load();
+  REQUIRE(a.step == a.load_step0 + 600);
+  a.save_checkpoint();  // "killed" here: resume from this file
+  Run<2> b(p, p.out);
+  b.quiet = true;
+  b.load_checkpoint();
+  a.P.max_loading_steps = 1500;
+  b.P.max_loading_steps = 1500;
+  a.load();
+  b.load();
+  REQUIRE(a.step == b.step);
+  CHECK(a.sys.x == b.sys.x);
+  CHECK(a.sys.v == b.sys.v);
+  CHECK(a.sys.w == b.sys.w);
+  CHECK(a.sys.H == b.sys.H);
+  REQUIRE(a.history.size() == b.history.size());
+  CHECK(std::memcmp(a.history.data(), b.history.data(),
+                    a.history.size() * sizeof(HistoryRow)) == 0);
+  CHECK(a.peak.strain == b.peak.strain);
+}
+
+TEST_CASE("a measured state: increments over d_eps, contacts and counts", "[dem][state]") {
+  Params p;
+  apply_preset("tiny", p);
+  p.n2 = 250;
+  p.out = temp_dir("state");
+  validate(p);
+  Run<2> r(p, p.out);
+  r.quiet = true;
+  r.setup();
+  r.compact();
+  const StateIncrement<2> s = r.measure("zero", r.zero.sys, r.zero.step, r.zero.servo_int);
+  CHECK(s.d_eps == Approx(p.d_eps).epsilon(0.05));
+  CHECK(s.contacts.size() == r.zero.sys.n_contacts);
+  CHECK(s.du.size() == s.x.size());
+  const StateCounts c = count_state(s);
+  CHECK(c.effective <= c.particles);
+  CHECK(c.effective > c.particles / 2);
+  // the mean displacement follows the cell: du ~ d_cell H^-1 x on average (fluctuations are small)
+  double err = 0, ref = 0;
+  const Mat<2> G = s.d_cell * s.cell.inverse();
+  for (std::size_t i = 0; i < s.x.size(); ++i) {
+    err += (s.du[i] - G * s.x[i]).norm();
+    ref += (G * s.x[i]).norm();
+  }
+  CHECK(err < ref);
+  for (const auto& k : s.contacts) {
+    // the image of j touches i
+    const Vec<2> l = s.x[static_cast<std::size_t>(k.j)] + s.cell * k.image.cast<double>() -
+                     s.x[static_cast<std::size_t>(k.i)];
+    REQUIRE(l.norm() < s.radius[static_cast<std::size_t>(k.i)] +
+                           s.radius[static_cast<std::size_t>(k.j)]);
+    REQUIRE(k.force_n.dot(l) >= 0);  // repulsive on j
+  }
+}
+
+TEST_CASE("bad parameters are rejected with a clear message", "[dem][params]") {
+  auto expect = [](auto mutate, const std::string& what) {
+    Params p;
+    apply_preset("tiny", p);
+    p.out = temp_dir("params");
+    mutate(p);
+    try {
+      validate(p);
+      FAIL("accepted bad parameters: expected '" << what << "'");
+    } catch (const ParameterError& e) {
+      CAPTURE(e.what());
+      CHECK(std::string(e.what()).find(what) != std::string::npos);
+    }
+  };
+  expect([](Params& p) { p.kn = 0; }, "normal stiffness");
+  expect([](Params& p) { p.kt = -1; }, "tangential stiffness");
+  expect([](Params& p) { p.d2_min = -0.5; }, "sizes");
+  expect([](Params& p) { p.d3_max = 0; }, "sizes");
+  expect([](Params& p) { p.mu = -0.1; }, "friction");
+  expect([](Params& p) { p.dt = 1e-2; }, "stability limit");
+  expect([](Params& p) { p.dt_factor = 1.5; }, "stability limit");
+  expect([](Params& p) { p.out = "/proc/rollkin-not-writable"; }, "not writable");
+  Params p;
+  CHECK_THROWS_WITH(apply_preset("seed-4d", p), Catch::Contains("unknown preset"));
+  // the defaults are valid
+  Params ok;
+  apply_preset("quick", ok);
+  ok.out = temp_dir("params_ok");
+  CHECK_NOTHROW(validate(ok));
+}
+
+TEST_CASE("size distribution has mean 1 inside the paper's range", "[dem][sizes]") {
+  for (auto [a, b] : {std::pair{0.56, 1.7}, std::pair{0.49, 1.35}}) {
+    const double alpha = size_exponent(a, b);
+    CHECK(power_mean(a, b, alpha) == Approx(1).epsilon(1e-10));
+  }
+}
+
+namespace {
+/// Random overlapping particles in a cell (n, widths), frictionless and at rest.
+template <int Dim>
+System<Dim> random_cloud(int n, const Vec<Dim>& widths, std::uint64_t seed) {
+  System<Dim> s;
+  s.H = widths.asDiagonal();
+  std::mt19937_64 g(seed);
+  for (int k = 0; k < n; ++k) {
+    Vec<Dim> x;
+    for (int d = 0; d < Dim; ++d) x(d) = uniform01(g) * widths(d);
+    s.add(x, 0.3 + 0.4 * uniform01(g), 1.0);
+  }
+  s.law = {1e5, 1e5, 0.0, 0.0, 0.0};
+  s.dt = 1e-5;
+  s.skin = 0.2;
+  return s;
+}
+}  // namespace
+
+TEMPLATE_TEST_CASE_SIG("the neighbour list finds every contact, in thick and thin cells",
+                       "[dem][neighbours]", ((int Dim), Dim), 2, 3) {
+  for (double thin : {8.0, 2.5, 1.7}) {  // 1.7: a single bin across (a pair can touch twice)
+    Vec<Dim> wd = Vec<Dim>::Constant(8.0);
+    wd(Dim - 1) = thin;
+    System<Dim> s = random_cloud<Dim>(Dim == 2 ? 60 : 150, wd, 7);
+    s.prepare();
+    // brute force over all pairs and the 3^Dim nearest images
+    std::size_t count = 0;
+    Mat<Dim> sig = Mat<Dim>::Zero();
+    const int nimg = Dim == 2 ? 9 : 27;
+    for (std::size_t i = 0; i < s.size(); ++i)
+      for (std::size_t j = i + 1; j < s.size(); ++j)
+        for (int c = 0; c < nimg; ++c) {
+          Vec<Dim> img;
+          int code = c;
+          for (int d = 0; d < Dim; ++d) {
+            img(d) = code % 3 - 1;
+            code /= 3;
+          }
+          const Vec<Dim> l = s.x[j] + s.H * img - s.x[i];
+          const double delta = s.rad[i] + s.rad[j] - l.norm();
+          if (delta > 0) {
+            ++count;
+            sig += 1e5 * delta * l.normalized() * l.transpose();
+          }
+        }
+    sig /= s.volume();
+    CAPTURE(thin);
+    CHECK(s.n_contacts == count);
+    CHECK((s.stress - sig).norm() < 1e-9 * sig.norm());
+  }
+}
+
+#ifdef _OPENMP
+TEST_CASE("results do not depend on the number of threads (bitwise)", "[dem][threads]") {
+  auto run = [](int threads) {
+    omp_set_num_threads(threads);
+    System<2> s = random_cloud<2>(1200, Vec<2>(40.0, 40.0), 11);
+    s.law = {1e5, 1e5, 0.5, 200, 100};
+    s.Hdot(0, 0) = -0.05 * s.H(0, 0);
+    s.prepare();
+    REQUIRE(s.parallel());
+    for (int k = 0; k < 100; ++k) s.step();
+    return s;
+  };
+  const System<2> a = run(1), b = run(2);
+  omp_set_num_threads(1);
+  CHECK(a.x == b.x);
+  CHECK(a.v == b.v);
+  CHECK(a.w == b.w);
+  CHECK(a.stress == b.stress);
+}
+#endif

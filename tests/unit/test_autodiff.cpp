@@ -1,0 +1,393 @@
+// Automatic differentiation: rollkin instantiated with Eigen::AutoDiffScalar (derivatives with
+// respect to the 12 (3D) or 6 (2D) motion components). The derivative of the mode coordinates
+// equals the decomposition matrix T computed in plain floating point, and the derivatives of
+// Type 2, twist, n·du^def, Type 1 and Type 3 equal the row forms of spec §3–§5 written out here.
+#include <rollkin/rollkin.hpp>
+#include <rollkin/testing.hpp>
+
+#include <unsupported/Eigen/AutoDiff>
+
+#include <cmath>
+
+#include "support/catch.hpp"
+
+// ---- helpers local to this file (anonymous namespace: no clash with other test files) ----
+namespace {
+namespace rk = rollkin;
+using Rng = rk::testing::detail::Random;
+
+template <class S, int D>
+using V = rk::Vec<S, D>;
+template <class S, int D>
+using Mt = rk::Mat<S, D>;
+template <class S, int D>
+using Rt = rk::Rot<S, D>;
+template <int D>
+using Vd = Eigen::Matrix<double, D, 1>;
+template <int D>
+using Md = Eigen::Matrix<double, D, D>;
+template <int D>
+using Rd = Eigen::Matrix<double, rk::rot_dim(D), 1>;
+
+/// Relative tolerance of identities for O(1) inputs: 1000 ε of S (rollkin's default).
+template <class S>
+double tol() {
+  return rk::testing::default_tolerance<S>();
+}
+
+/// In-plane vector (x, y) (z = 0 in 3D).
+template <class S, int D>
+V<S, D> vxy(double x, double y) {
+  V<S, D> v = V<S, D>::Zero();
+  v(0) = S(x);
+  v(1) = S(y);
+  return v;
+}
+/// Rotation w about e3 (2D: the scalar; 3D: (0, 0, w)).
+template <class S, int D>
+Rt<S, D> rz(double w) {
+  Rt<S, D> r = Rt<S, D>::Zero();
+  r(rk::rot_dim(D) - 1) = S(w);
+  return r;
+}
+
+template <int D>
+Vd<D> random_unit(Rng& g) {
+  for (;;) {
+    const Vd<D> v = g.vector<Vd<D>>();
+    if (v.norm() > 0.25) return v / v.norm();
+  }
+}
+
+template <int D>
+Md<D> random_rotation(Rng& g) {
+  if constexpr (D == 2) {
+    const double a = 3.141592653589793 * g.uniform();
+    Md<2> R;
+    R << std::cos(a), -std::sin(a), std::sin(a), std::cos(a);
+    return R;
+  } else {
+    const Eigen::Vector4d v = random_unit<4>(g);
+    return Eigen::Quaterniond(v(0), v(1), v(2), v(3)).toRotationMatrix();
+  }
+}
+
+enum class Shape { spheres, ellipsoids };
+
+/// Two convex bodies touching at a random contact point with a random normal n (outward from p):
+/// spheres of unequal radii in [0.5, 2] or ellipsoids (rollkin::ellipsoid_at_normal) with
+/// semi-axes in [0.5, 2] and random orientation; reference points at the centres moved by up
+/// to `offset` in each coordinate (off-centre reference points). Built in double, cast to S.
+template <class S, int D>
+rk::Contact<S, D> random_contact(Rng& g, Shape shape, double offset) {
+  const Vd<D> n = random_unit<D>(g);
+  const Vd<D> xc = g.vector<Vd<D>>();
+  Vd<D> xp, xq;
+  Md<D> Kp, Kq;
+  if (shape == Shape::spheres) {
+    const double rp = 1.25 + 0.75 * g.uniform(), rq = 1.25 + 0.75 * g.uniform();
+    xp = xc - rp * n;
+    xq = xc + rq * n;
+    Kp = rk::sphere_curvature(rp, n);
+    Kq = rk::sphere_curvature(rq, n);
+  } else {
+    const Vd<D> Ap = (Vd<D>::Constant(1.25) + 0.75 * g.vector<Vd<D>>()).eval();
+    const Vd<D> Aq = (Vd<D>::Constant(1.25) + 0.75 * g.vector<Vd<D>>()).eval();
+    const Md<D> Rp = random_rotation<D>(g), Rq = random_rotation<D>(g);
+    const auto sp = rk::ellipsoid_at_normal(Ap, Rp, n).value();
+    const auto sq = rk::ellipsoid_at_normal(Aq, Rq, Vd<D>(-n)).value();
+    xp = xc - sp.point;
+    xq = xc - sq.point;
+    Kp = sp.K;
+    Kq = sq.K;
+  }
+  xp += offset * g.vector<Vd<D>>();
+  xq += offset * g.vector<Vd<D>>();
+  return rk::make_contact(xp.template cast<S>(), xq.template cast<S>(), xc.template cast<S>(),
+                          n.template cast<S>(), Kp.template cast<S>(), Kq.template cast<S>())
+      .value();
+}
+
+template <class S, int D>
+rk::PairMotion<S, D> random_motion(Rng& g, double scale = 1.0) {
+  using Vm = Eigen::Matrix<double, rk::motion_dim(D), 1>;
+  const Vm v = scale * g.vector<Vm>();
+  return rk::PairMotion<S, D>::from_vector(v.template cast<S>());
+}
+
+// ---- independent double-precision reference formulas (written from the spec, not the library)
+inline Eigen::Vector2d perp2(const Eigen::Vector2d& a) { return Eigen::Vector2d(-a(1), a(0)); }
+/// rotation × vector: 3D w × r, 2D w e3 × r.
+inline Eigen::Vector3d rxv(const Eigen::Vector3d& w, const Eigen::Vector3d& r) { return w.cross(r); }
+inline Eigen::Vector2d rxv(const Eigen::Matrix<double, 1, 1>& w, const Eigen::Vector2d& r) {
+  return w(0) * perp2(r);
+}
+
+template <int D>
+struct RefContact {
+  Vd<D> xp, xq, xc, n;
+  Md<D> Kp, Kq;
+  Vd<D> rp() const { return xc - xp; }
+  Vd<D> rq() const { return xc - xq; }
+  Vd<D> l() const { return xq - xp; }
+  Md<D> P() const { return Md<D>::Identity() - n * n.transpose(); }
+};
+template <int D>
+struct RefMotion {
+  Vd<D> dup, duq;
+  Rd<D> dtp, dtq;
+};
+template <class S, int D>
+RefContact<D> ref(const rk::Contact<S, D>& c) {
+  return {c.x_p().template cast<double>(), c.x_q().template cast<double>(),
+          c.x_c().template cast<double>(), c.n().template cast<double>(),
+          c.K_p().template cast<double>(), c.K_q().template cast<double>()};
+}
+template <class S, int D>
+RefMotion<D> ref(const rk::PairMotion<S, D>& m) {
+  return {m.du_p.template cast<double>(), m.du_q.template cast<double>(),
+          m.dth_p.template cast<double>(), m.dth_q.template cast<double>()};
+}
+/// eq. (1), raw form.
+template <int D>
+Vd<D> ref_def(const RefContact<D>& c, const RefMotion<D>& m) {
+  return (m.duq - m.dup) + (rxv(m.dtq, c.rq()) - rxv(m.dtp, c.rp()));
+}
+/// (K^p + K^q)⁺ on the tangent plane, from an explicit tangent basis (independent of the library).
+template <int D>
+Md<D> ref_Ainv(const RefContact<D>& c) {
+  const Md<D> A = c.Kp + c.Kq;
+  if constexpr (D == 2) {
+    const Vd<2> t = perp2(c.n);
+    return t * t.transpose() / t.dot(A * t);
+  } else {
+    Eigen::Vector3d a = std::abs(c.n(0)) < 0.5 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+    const Eigen::Vector3d t1 = (a - a.dot(c.n) * c.n).normalized(), t2 = c.n.cross(t1);
+    Eigen::Matrix<double, 3, 2> T;
+    T << t1, t2;
+    const Eigen::Matrix2d A2 = T.transpose() * A * T;
+    return T * A2.inverse() * T.transpose();
+  }
+}
+/// eq. (11).
+template <int D>
+Vd<D> ref_type3(const RefContact<D>& c, const RefMotion<D>& m) {
+  const Vd<D> d = c.P() * ref_def(c, m);
+  const Vd<D> wxn = rxv(Rd<D>(m.dtq - m.dtp), c.n);
+  return -ref_Ainv(c) * (wxn + 0.5 * (c.Kp - c.Kq) * d);
+}
+
+/// CHECK that two values are near: H4_CHECK_NEAR(a, b, rel, abs) with relative tolerance rel
+/// and absolute tolerance abs (rollkin::testing::near; variadic because of template commas).
+#define H4_CHECK_NEAR(...)                                          \
+  do {                                                              \
+    const auto h4_near_ = rollkin::testing::near(__VA_ARGS__);      \
+    INFO(h4_near_.message);                                         \
+    CHECK(h4_near_.ok);                                             \
+  } while (0)
+
+}  // namespace
+
+namespace {
+template <class S, int D>
+using AD = Eigen::AutoDiffScalar<Eigen::Matrix<S, rk::motion_dim(D), 1>>;
+
+/// The contact with AD scalars (zero derivatives).
+template <class S, int D>
+rk::Contact<AD<S, D>, D> to_ad(const rk::Contact<S, D>& c) {
+  using A = AD<S, D>;
+  return rk::make_contact(c.x_p().template cast<A>(), c.x_q().template cast<A>(),
+                          c.x_c().template cast<A>(), c.n().template cast<A>(),
+                          c.K_p().template cast<A>(), c.K_q().template cast<A>())
+      .value();
+}
+/// The motion as AD variables: component i has derivative e_i.
+template <class S, int D>
+rk::PairMotion<AD<S, D>, D> to_ad(const rk::PairMotion<S, D>& m) {
+  constexpr int N = rk::motion_dim(D);
+  using A = AD<S, D>;
+  const Eigen::Matrix<S, N, 1> v = m.vector();
+  Eigen::Matrix<A, N, 1> va;
+  for (int i = 0; i < N; ++i) va(i) = A(v(i), N, i);
+  return rk::PairMotion<A, D>::from_vector(va);
+}
+template <class S, int D>
+rk::TangentBasis<AD<S, D>, D> to_ad(const rk::TangentBasis<S, D>& b) {
+  rk::TangentBasis<AD<S, D>, D> r;
+  r.matrix = b.matrix.template cast<AD<S, D>>();
+  return r;
+}
+/// Jacobian of an AD vector (rows = entries).
+template <class Derived>
+Eigen::MatrixXd jacobian(const Eigen::MatrixBase<Derived>& y) {
+  const Eigen::Index N = y(0).derivatives().size();
+  Eigen::MatrixXd J(y.size(), N);
+  for (Eigen::Index i = 0; i < y.size(); ++i)
+    for (Eigen::Index j = 0; j < N; ++j) J(i, j) = static_cast<double>(y(i).derivatives()(j));
+  return J;
+}
+template <class A>
+Eigen::RowVectorXd gradient(const A& x) {
+  return x.derivatives().template cast<double>().transpose();
+}
+
+/// [a]× (3D), and the 2D analogues used in B: the column of w ↦ w perp(r) is perp(r).
+inline Eigen::Matrix3d skew(const Eigen::Vector3d& a) {
+  Eigen::Matrix3d M;
+  M << 0, -a(2), a(1), a(2), 0, -a(0), -a(1), a(0), 0;
+  return M;
+}
+/// B of spec §2 written out (3D: [−I I [r^p]× −[r^q]×; 0 0 −I I]; 2D with w × r = w perp(r)).
+template <int D>
+Eigen::Matrix<double, rk::core_dim(D), rk::motion_dim(D)> ref_B(const RefContact<D>& c) {
+  constexpr int C = rk::core_dim(D), N = rk::motion_dim(D), R = rk::rot_dim(D);
+  Eigen::Matrix<double, C, N> B = Eigen::Matrix<double, C, N>::Zero();
+  B.template block<D, D>(0, 0) = -Md<D>::Identity();
+  B.template block<D, D>(0, D) = Md<D>::Identity();
+  if constexpr (D == 3) {
+    B.template block<3, 3>(0, 6) = skew(c.rp());   // −dθ^p × r^p = r^p × dθ^p
+    B.template block<3, 3>(0, 9) = -skew(c.rq());
+  } else {
+    B.template block<2, 1>(0, 4) = -perp2(c.rp());
+    B.template block<2, 1>(0, 5) = perp2(c.rq());
+  }
+  B.template block<R, R>(D, 2 * D) = -Eigen::Matrix<double, R, R>::Identity();
+  B.template block<R, R>(D, 2 * D + R) = Eigen::Matrix<double, R, R>::Identity();
+  return B;
+}
+}  // namespace
+
+TEMPLATE_TEST_CASE_SIG("autodiff: d(modes)/dm equals the decomposition matrix T", "[autodiff]",
+                       ((typename S, int D), S, D), (float, 2), (float, 3), (double, 2),
+                       (double, 3)) {
+  Rng g(0xad01u + static_cast<unsigned>(D));
+  const double rtol = 100 * tol<S>();
+  for (int k = 0; k < 12; ++k) {
+    CAPTURE(k);
+    const auto c = random_contact<S, D>(g, k % 2 ? Shape::ellipsoids : Shape::spheres, k % 3 ? 0.4 : 0.0);
+    const auto m = random_motion<S, D>(g);
+    const auto ca = to_ad(c);
+    const auto ma = to_ad(m);
+    const rk::TangentBasis<S, D> bases[] = {rk::tangent_basis(c.n()), rk::geometric_tangent_basis(c)};
+    for (const auto& b : bases) {
+      for (const auto rolling : {rk::RollingCoordinates::type3, rk::RollingCoordinates::type1}) {
+        for (const auto rigid : {rk::RigidCoordinates::contact_mean, rk::RigidCoordinates::branch}) {
+          CAPTURE(static_cast<int>(rolling), static_cast<int>(rigid));
+          const rk::DecompositionOptions opt{rolling, rigid};
+          const auto ya = rk::decompose(ca, ma, to_ad(b), opt);
+          REQUIRE(ya.ok());
+          const Eigen::MatrixXd J = jacobian(ya.value().y);
+          const auto T = rk::decomposition_matrix(c, b, opt).value();
+          H4_CHECK_NEAR(J, Eigen::MatrixXd(T.template cast<double>()), rtol, rtol);
+          // values are those of the plain-scalar decomposition
+          Eigen::VectorXd yv(ya.value().y.size());
+          for (Eigen::Index i = 0; i < yv.size(); ++i) yv(i) = static_cast<double>(ya.value().y(i).value());
+          H4_CHECK_NEAR(yv, rk::decompose(c, m, b, opt).value().y, rtol, rtol);
+          // and the AD reconstruction inverts it: d(reconstruct)/dy · T = I  via the chain rule
+          const auto back = rk::reconstruct(ca, ya.value()).value();
+          H4_CHECK_NEAR(jacobian(back.vector()),
+                        Eigen::MatrixXd(Eigen::MatrixXd::Identity(rk::motion_dim(D), rk::motion_dim(D))),
+                        rtol, rtol);
+        }
+      }
+    }
+  }
+}
+
+TEMPLATE_TEST_CASE_SIG("autodiff: row forms of spec 3-5 (Type 2, twist, n.du^def, Types 1 and 3)",
+                       "[autodiff]", ((typename S, int D), S, D), (float, 2), (float, 3),
+                       (double, 2), (double, 3)) {
+  constexpr int N = rk::motion_dim(D);
+  Rng g(0xad02u + static_cast<unsigned>(D));
+  const double rtol = 100 * tol<S>();
+  for (int k = 0; k < 20; ++k) {
+    CAPTURE(k);
+    const auto c = random_contact<S, D>(g, k % 2 ? Shape::ellipsoids : Shape::spheres, 0.4);
+    const auto m = random_motion<S, D>(g);
+    const auto ca = to_ad(c);
+    const auto ma = to_ad(m);
+    const auto rc = ref(c);
+    const Vd<D> n = rc.n, rp = rc.rp(), rq = rc.rq(), l = rc.l();
+    const auto B = ref_B<D>(rc);
+    // n·du^def = [−nᵀ, nᵀ, nᵀ[r^p]×, −nᵀ[r^q]×] m
+    Eigen::Matrix<double, 1, N> row_n = Eigen::Matrix<double, 1, N>::Zero();
+    row_n.template segment<D>(0) = -n.transpose();
+    row_n.template segment<D>(D) = n.transpose();
+    if constexpr (D == 3) {
+      row_n.template segment<3>(6) = n.transpose() * skew(rp);
+      row_n.template segment<3>(9) = -n.transpose() * skew(rq);
+    } else {
+      row_n(4) = -n.dot(perp2(rp));
+      row_n(5) = n.dot(perp2(rq));
+    }
+    H4_CHECK_NEAR(gradient(rk::normal_deformation(ca, ma)), row_n, rtol, rtol);
+    H4_CHECK_NEAR(row_n, Eigen::Matrix<double, 1, N>(n.transpose() * B.template topRows<D>()), 1e-12, 1e-12);
+    if constexpr (D == 3) {
+      // twist = [0, 0, −nᵀ, nᵀ] m
+      Eigen::Matrix<double, 1, 12> row_tw = Eigen::Matrix<double, 1, 12>::Zero();
+      row_tw.segment<3>(6) = -n.transpose();
+      row_tw.segment<3>(9) = n.transpose();
+      H4_CHECK_NEAR(gradient(rk::twist(ca, ma)), row_tw, rtol, rtol);
+      // Type 1: [0, 0, −P, P] m
+      Eigen::Matrix<double, 3, 12> T1 = Eigen::Matrix<double, 3, 12>::Zero();
+      T1.block<3, 3>(0, 6) = -rc.P();
+      T1.block<3, 3>(0, 9) = rc.P();
+      H4_CHECK_NEAR(jacobian(rk::rolling_type1(ca, ma)), Eigen::MatrixXd(T1), rtol, rtol);
+    }
+    // Type 3 row form [−½A⁺(K^p−K^q)P, A⁺[n]×]·B (3D); 2D with w × n = w perp(n)
+    {
+      const Md<D> Ai = ref_Ainv(rc);
+      Eigen::Matrix<double, D, rk::core_dim(D)> G3;
+      G3.template leftCols<D>() = -0.5 * Ai * (rc.Kp - rc.Kq) * rc.P();
+      if constexpr (D == 3) {
+        G3.template rightCols<3>() = Ai * skew(n);
+      } else {
+        G3.template rightCols<1>() = -Ai * perp2(n);  // −A⁺ (w perp(n)) per unit w
+      }
+      const auto u3 = rk::rolling_type3(ca, ma);
+      REQUIRE(u3.ok());
+      H4_CHECK_NEAR(jacobian(u3.value()), Eigen::MatrixXd(G3 * B), rtol, rtol);
+    }
+    // Type 2 along tangent and arbitrary directions: raw row form of eq. (8) and reduced form;
+    // j = 3, 4: the two geometric basis directions t1 = unit(P l), t2 = n × t1 (§5), whose rows
+    // assemble the Jacobian of the Type 2 vector Σ T2(t_i) t_i
+    const auto gb = rk::geometric_tangent_basis(c);
+    Eigen::Matrix<double, D, N> J2vec = Eigen::Matrix<double, D, N>::Zero();
+    for (int j = 0; j < 3 + (D - 1); ++j) {
+      Vd<D> t = random_unit<D>(g);
+      if (j < 2) t = (rc.P() * t).normalized();  // tangent directions; j = 2: any direction
+      if (j >= 3) t = gb.matrix.col(j - 3).template cast<double>();
+      CAPTURE(j);
+      const Vd<D> lp = l - l.dot(t) * t;
+      const double ell = lp.norm();
+      const Vd<D> lam = lp / ell;
+      const double a = rp.dot(lam), b = rq.dot(lam);
+      Eigen::Matrix<double, 1, N> raw = Eigen::Matrix<double, 1, N>::Zero();
+      Eigen::Matrix<double, 1, rk::core_dim(D)> red;
+      raw.template segment<D>(0) = 0.5 * (rp + rq).dot(lam) / ell * t.transpose();
+      raw.template segment<D>(D) = -0.5 * (rp + rq).dot(lam) / ell * t.transpose();
+      red.template head<D>() = -(a + b) / (2 * ell) * t.transpose();
+      if constexpr (D == 3) {
+        const Eigen::Vector3d z = lam.cross(t);
+        const double h = rp.dot(z);
+        CHECK(h == Catch::Approx(rq.dot(z)).margin(1e-6));
+        raw.template segment<3>(6) = 0.5 * a * z.transpose();
+        raw.template segment<3>(9) = 0.5 * b * z.transpose();
+        red.template tail<3>() = (a * b / ell) * z.transpose() - (a + b) * h / (2 * ell) * lam.transpose();
+      } else {
+        const double z = lam(0) * t(1) - lam(1) * t(0);  // (λ × t)·e3
+        raw(4) = 0.5 * a * z;
+        raw(5) = 0.5 * b * z;
+        red(2) = a * b / ell * z;
+      }
+      const auto t2 = rk::rolling_type2(ca, ma, t.template cast<AD<S, D>>());
+      REQUIRE(t2.ok());
+      H4_CHECK_NEAR(gradient(t2.value()), raw, rtol, rtol);
+      H4_CHECK_NEAR(Eigen::Matrix<double, 1, N>(red * B), raw, 1e-9, 1e-9);  // the two forms agree
+      if (j >= 3) J2vec += t * raw;
+    }
+    const auto t2v = rk::rolling_type2_vector(ca, ma);
+    REQUIRE(t2v.ok());
+    H4_CHECK_NEAR(jacobian(t2v.value()), Eigen::MatrixXd(J2vec), rtol, rtol);
+  }
+}

@@ -1,0 +1,296 @@
+// Reference-point (in)dependence (spec §3, §4, §5, §8): moving the reference point χ^p of p by
+// s (another material point of p) changes x^p by s and du^p by dθ^p × s; the physical motion
+// is the same. Deformation, dθ^rel, Types 1 and 3, twist, contact travel and the Option C
+// rigid coordinates must not change; Type 2 and Option B must change by O(1).
+
+#include <rollkin/rollkin.hpp>
+#include <rollkin/testing.hpp>
+
+#include <cmath>
+#include <string>
+
+#include "support/catch.hpp"
+
+namespace {
+
+namespace rk = rollkin;
+namespace rt = rollkin::testing;
+
+template <class S, int D>
+using V = rk::Vec<S, D>;
+template <class S, int D>
+using Mt = rk::Mat<S, D>;
+template <class S, int D>
+using Rv = rk::Rot<S, D>;
+
+template <class S>
+double tol() {
+  return rt::default_tolerance<S>();
+}
+
+template <class S, int D>
+V<S, D> rot_x(const Rv<S, D>& w, const V<S, D>& x) {
+  if constexpr (D == 2) {
+    return V<S, D>(-w(0) * x(1), w(0) * x(0));
+  } else {
+    return w.cross(x);
+  }
+}
+
+template <class S, int D>
+V<S, D> random_unit(rt::detail::Random& rng) {
+  V<S, D> v = rng.template vector<V<S, D>>();
+  while (v.squaredNorm() < S(0.04)) v = rng.template vector<V<S, D>>();
+  return v / std::sqrt(v.squaredNorm());
+}
+
+template <class S, int D>
+Mt<S, D> random_rotation(rt::detail::Random& rng) {
+  if constexpr (D == 2) {
+    const S a = S(3.0 * rng.uniform());
+    Mt<S, D> R;
+    R << std::cos(a), -std::sin(a), std::sin(a), std::cos(a);
+    return R;
+  } else {
+    Eigen::Matrix<S, 4, 1> q = rng.template vector<Eigen::Matrix<S, 4, 1>>();
+    while (q.squaredNorm() < S(0.04)) q = rng.template vector<Eigen::Matrix<S, 4, 1>>();
+    return Eigen::Quaternion<S>(q(0), q(1), q(2), q(3)).normalized().toRotationMatrix();
+  }
+}
+
+template <class S, int D>
+rk::PairMotion<S, D> random_motion(rt::detail::Random& rng) {
+  return rk::PairMotion<S, D>{rng.template vector<V<S, D>>(), rng.template vector<V<S, D>>(),
+                              rng.template vector<Rv<S, D>>(), rng.template vector<Rv<S, D>>()};
+}
+
+template <class S, int D>
+rk::Contact<S, D> sphere_pair(const V<S, D>& x0, const V<S, D>& n, S rp, S rq,
+                              const V<S, D>& ecc_p = V<S, D>::Zero(),
+                              const V<S, D>& ecc_q = V<S, D>::Zero()) {
+  const Mt<S, D> P = Mt<S, D>::Identity() - n * n.transpose();
+  const V<S, D> xc = x0 + rp * n;
+  const V<S, D> xq = xc + rq * n;
+  const auto c = rk::make_contact(V<S, D>(x0 + ecc_p), V<S, D>(xq + ecc_q), xc, n,
+                                  Mt<S, D>(-P / rp), Mt<S, D>(-P / rq));
+  REQUIRE(c.ok());
+  return c.value();
+}
+
+template <class S, int D>
+rk::Contact<S, D> ellipsoid_pair(rt::detail::Random& rng) {
+  const V<S, D> n = random_unit<S, D>(rng);
+  const V<S, D> Ap = (V<S, D>::Constant(S(1.25)) + S(0.75) * rng.template vector<V<S, D>>()).eval();
+  const V<S, D> Aq = (V<S, D>::Constant(S(1.25)) + S(0.75) * rng.template vector<V<S, D>>()).eval();
+  const auto sp = rk::ellipsoid_at_normal(Ap, random_rotation<S, D>(rng), n);
+  const auto sq = rk::ellipsoid_at_normal(Aq, random_rotation<S, D>(rng), V<S, D>(-n));
+  REQUIRE(sp.ok());
+  REQUIRE(sq.ok());
+  const V<S, D> xc = rng.template vector<V<S, D>>();
+  const auto c = rk::make_contact(V<S, D>(xc - sp.value().point), V<S, D>(xc - sq.value().point),
+                                  xc, n, sp.value().K, sq.value().K);
+  REQUIRE(c.ok());
+  return c.value();
+}
+
+/// Three kinds of geometry: spheres/disks 1:3 with centre references, the same with off-centre
+/// references, and ellipsoids/ellipses with centroid references.
+template <class S, int D>
+rk::Contact<S, D> geometry(int kind, rt::detail::Random& rng) {
+  switch (kind % 3) {
+    case 0:
+      return sphere_pair<S, D>(rng.template vector<V<S, D>>(), random_unit<S, D>(rng), S(1), S(3));
+    case 1:
+      return sphere_pair<S, D>(rng.template vector<V<S, D>>(), random_unit<S, D>(rng), S(1), S(2),
+                               (S(0.4) * rng.template vector<V<S, D>>()).eval(),
+                               (S(0.4) * rng.template vector<V<S, D>>()).eval());
+    default:
+      return ellipsoid_pair<S, D>(rng);
+  }
+}
+
+/// Own reference-point shift (spec §3), independent of testing::shift_reference_points.
+template <class S, int D>
+std::pair<rk::Contact<S, D>, rk::PairMotion<S, D>> shift(const rk::Contact<S, D>& c,
+                                                          const rk::PairMotion<S, D>& m,
+                                                          const V<S, D>& sp, const V<S, D>& sq) {
+  const auto cc = rk::make_contact(V<S, D>(c.x_p() + sp), V<S, D>(c.x_q() + sq), c.x_c(), c.n(),
+                                   c.K_p(), c.K_q());
+  REQUIRE(cc.ok());
+  rk::PairMotion<S, D> mm = m;
+  mm.du_p = m.du_p + rot_x<S, D>(m.dth_p, sp);
+  mm.du_q = m.du_q + rot_x<S, D>(m.dth_q, sq);
+  return {cc.value(), mm};
+}
+
+template <class S, int D, class F>
+void require_independent(const std::string& name, F f, const rk::Contact<S, D>& c,
+                         const rk::PairMotion<S, D>& m) {
+  INFO("measure: " << name);
+  const Eigen::VectorXd f0 = rt::detail::flatten(f(c, m));
+  CHECK(f0.cwiseAbs().maxCoeff() > 1e-3);  // not vacuous (|m| = O(1))
+  const auto rep = rt::reference_point_defect(f, c, m);
+  INFO(rep.message());
+  CHECK(rep.ok);
+  CHECK(rep.trials > rt::CheckOptions{}.trials / 2);
+  // direct loop with this file's own shift
+  rt::detail::Random rng(31337);
+  const double ell = static_cast<double>(c.l().norm());
+  for (int k = 0; k < 8; ++k) {
+    const V<S, D> sp = (S(0.4 * ell) * rng.template vector<V<S, D>>()).eval();
+    const V<S, D> sq = (S(0.4 * ell) * rng.template vector<V<S, D>>()).eval();
+    if (rk::Contact<S, D>::validate(V<S, D>(c.x_p() + sp), V<S, D>(c.x_q() + sq), c.x_c(), c.n(),
+                                    c.K_p(), c.K_q()) != rk::Status::ok)
+      continue;
+    const auto [cc, mm] = shift<S, D>(c, m, sp, sq);
+    const double scale = 10.0 * (1.0 + ell) * std::max(1.0, f0.cwiseAbs().maxCoeff());
+    const auto r = rt::near(f(cc, mm), f(c, m), tol<S>(), tol<S>() * scale);
+    INFO("shift " << k << ": " << r.message);
+    CHECK(r.ok);
+  }
+}
+
+template <class S, int D, class F>
+void require_dependent(const std::string& name, F f, const rk::Contact<S, D>& c,
+                       const rk::PairMotion<S, D>& m) {
+  INFO("measure: " << name);
+  const auto rep = rt::reference_point_defect(f, c, m);
+  INFO(rep.message());
+  CHECK_FALSE(rep.ok);
+  CHECK(rep.relative_defect > 1e-2);  // O(1), not rounding
+  // the report's worst shift reproduces the change, through the own shift
+  const auto [cc, mm] = shift<S, D>(c, m, rep.dw, rep.shift_q);
+  const Eigen::VectorXd d = rt::detail::flatten(f(cc, mm)) - rt::detail::flatten(f(c, m));
+  CHECK(rt::near(d, Eigen::VectorXd(rep.after - rep.before), tol<S>(), tol<S>() * 10 * (1.0 + rep.max_defect)).ok);
+}
+
+}  // namespace
+
+TEMPLATE_TEST_CASE_SIG("refpoints: deformation, rotation, Types 1 and 3, twist, travel and "
+                       "Option C are reference-point independent",
+                       "[reference-points]", ((typename S, int D), S, D), (float, 2), (float, 3),
+                       (double, 2), (double, 3)) {
+  using C = rk::Contact<S, D>;
+  using PM = rk::PairMotion<S, D>;
+  rt::detail::Random rng(3001);
+  for (int kind = 0; kind < 6; ++kind) {
+    CAPTURE(kind);
+    const auto c = geometry<S, D>(kind, rng);
+    const auto m = random_motion<S, D>(rng);
+    require_independent("deformation", [](const C& cc, const PM& mm) { return rk::deformation(cc, mm); }, c, m);
+    require_independent("normal_deformation", [](const C& cc, const PM& mm) { return rk::normal_deformation(cc, mm); }, c, m);
+    require_independent("tangential_deformation", [](const C& cc, const PM& mm) { return rk::tangential_deformation(cc, mm); }, c, m);
+    require_independent("relative_rotation", [](const C& cc, const PM& mm) { return rk::relative_rotation(cc, mm); }, c, m);
+    require_independent("rolling_type1", [](const C& cc, const PM& mm) { return rk::rolling_type1(cc, mm); }, c, m);
+    require_independent("rolling_type1_cross_n", [](const C& cc, const PM& mm) { return rk::rolling_type1_cross_n(cc, mm); }, c, m);
+    if constexpr (D == 3) {
+      require_independent("twist", [](const C& cc, const PM& mm) { return rk::twist(cc, mm); }, c, m);
+      require_independent("twist_vector", [](const C& cc, const PM& mm) { return rk::twist_vector(cc, mm); }, c, m);
+    }
+    require_independent("rolling_type3", [](const C& cc, const PM& mm) { return rk::rolling_type3(cc, mm); }, c, m);
+    require_independent("contact_travel", [](const C& cc, const PM& mm) {
+      const auto t = rk::contact_travel(cc, mm).value_or_fallback();
+      Eigen::Matrix<S, 2 * D, 1> v;
+      v << t.dr_p, t.dr_q;
+      return v;
+    }, c, m);
+    require_independent("contact velocities dv^p, dv^q", [](const C& cc, const PM& mm) {
+      Eigen::Matrix<S, 2 * D, 1> v;
+      v << rk::contact_velocity_p(cc, mm), rk::contact_velocity_q(cc, mm);
+      return v;
+    }, c, m);
+    require_independent("rigid_coordinates(C)", [](const C& cc, const PM& mm) {
+      const auto r = rk::rigid_coordinates(cc, mm, rk::RigidCoordinates::contact_mean);
+      Eigen::Matrix<S, rk::core_dim(D), 1> v;
+      v << r.dw_c, r.dOmega;
+      return v;
+    }, c, m);
+    require_independent("decompose(type3, C).y", [](const C& cc, const PM& mm) {
+      return rk::decompose(cc, mm).value_or_fallback().y;
+    }, c, m);
+    require_independent("decompose(type1, C).y", [](const C& cc, const PM& mm) {
+      rk::DecompositionOptions o;
+      o.rolling = rk::RollingCoordinates::type1;
+      return rk::decompose(cc, mm, o).value().y;
+    }, c, m);
+    require_independent("decompose(type3, B).objective", [](const C& cc, const PM& mm) {
+      rk::DecompositionOptions o;
+      o.rigid = rk::RigidCoordinates::branch;
+      return rk::decompose(cc, mm, o).value_or_fallback().objective();
+    }, c, m);
+  }
+}
+
+TEMPLATE_TEST_CASE_SIG("refpoints: Type 2 and Option B depend on the reference points",
+                       "[reference-points][type2][rigid]", ((typename S, int D), S, D),
+                       (float, 2), (float, 3), (double, 2), (double, 3)) {
+  using C = rk::Contact<S, D>;
+  using PM = rk::PairMotion<S, D>;
+  rt::detail::Random rng(3002);
+  for (int kind = 0; kind < 6; ++kind) {
+    CAPTURE(kind);
+    const auto c = geometry<S, D>(kind, rng);
+    const auto m = random_motion<S, D>(rng);
+    const V<S, D> t = rk::tangent_basis(c.n()).t1();
+    require_dependent("rolling_type2(t1)", [t](const C& cc, const PM& mm) { return rk::rolling_type2(cc, mm, t); }, c, m);
+    require_dependent("rolling_type2_vector", [](const C& cc, const PM& mm) { return rk::rolling_type2_vector(cc, mm); }, c, m);
+    require_dependent("rigid_coordinates(B)", [](const C& cc, const PM& mm) {
+      const auto r = rk::rigid_coordinates(cc, mm, rk::RigidCoordinates::branch);
+      Eigen::Matrix<S, rk::core_dim(D), 1> v;
+      v << r.dw_c, r.dOmega;
+      return v;
+    }, c, m);
+    require_dependent("decompose(type3, B).y", [](const C& cc, const PM& mm) {
+      rk::DecompositionOptions o;
+      o.rigid = rk::RigidCoordinates::branch;
+      return rk::decompose(cc, mm, o).value_or_fallback().y;
+    }, c, m);
+    require_dependent("iwashita_oda_rolling", [](const C& cc, const PM& mm) { return rk::iwashita_oda_rolling(cc, mm); }, c, m);
+  }
+}
+
+TEMPLATE_TEST_CASE_SIG("refpoints: Type 2 changes with the reference points in closed form",
+                       "[reference-points][type2][closed-form]", ((typename S, int D), S, D),
+                       (float, 2), (float, 3), (double, 2), (double, 3)) {
+  // Sphere/disk q (radius ρ) rolling by dx on a plane p: moving the plane's reference point
+  // along −n from depth 1 to depth D changes T2(e1) from −dx/(1+ρ) to −D dx/(D+ρ) (spec §7)
+  // while Type 3 stays dx e1 (spec §11 D3).
+  const S rho = S(0.5), dx = S(1e-3);
+  const V<S, D> n = V<S, D>::Unit(D - 1), e1 = V<S, D>::Unit(0);
+  rk::PairMotion<S, D> m;
+  m.du_q = dx * e1;
+  if constexpr (D == 3) {
+    m.dth_q = (dx / rho) * V<S, D>::Unit(1);
+  } else {
+    m.dth_q(0) = -dx / rho;
+  }
+  const auto c = rk::make_contact(V<S, D>(-n), V<S, D>(rho * n), V<S, D>::Zero(), n, Mt<S, D>::Zero(),
+                                  Mt<S, D>(-(Mt<S, D>::Identity() - n * n.transpose()) / rho)).value();
+  for (const S depth : {S(2), S(10), S(100)}) {
+    CAPTURE(depth);
+    const auto [cc, mm] = shift<S, D>(c, m, V<S, D>((S(1) - depth) * n), V<S, D>::Zero());  // plane fixed: du^p stays 0
+    CHECK(rt::near(rk::rolling_type2(cc, mm, e1).value(), -depth * dx / (depth + rho), 10 * tol<S>()).ok);
+    CHECK(rt::near(rk::rolling_type2(c, m, e1).value(), -dx / (S(1) + rho), 10 * tol<S>()).ok);
+    CHECK(rt::near(rk::rolling_type3(cc, mm).value(), V<S, D>(dx * e1), 10 * tol<S>()).ok);
+  }
+}
+
+TEMPLATE_TEST_CASE_SIG("refpoints: testing::shift_reference_points agrees with the own shift",
+                       "[reference-points][toolkit]", ((typename S, int D), S, D), (float, 2),
+                       (float, 3), (double, 2), (double, 3)) {
+  rt::detail::Random rng(3003);
+  const auto c = ellipsoid_pair<S, D>(rng);
+  const auto m = random_motion<S, D>(rng);
+  const V<S, D> sp = (S(0.3) * rng.template vector<V<S, D>>()).eval();
+  const V<S, D> sq = (S(0.3) * rng.template vector<V<S, D>>()).eval();
+  const auto [c1, m1] = rt::shift_reference_points(c, m, sp, sq);
+  const auto [c2, m2] = shift<S, D>(c, m, sp, sq);
+  CHECK(c1.x_p() == c2.x_p());
+  CHECK(c1.x_q() == c2.x_q());
+  CHECK(c1.x_c() == c.x_c());
+  CHECK(c1.n() == c.n());
+  CHECK(c1.K_p() == c.K_p());
+  CHECK(c1.K_q() == c.K_q());
+  CHECK(rt::near(m1.vector(), m2.vector(), tol<S>(), tol<S>()).ok);
+  CHECK((m1.vector() - m.vector()).cwiseAbs().maxCoeff() > S(1e-3));  // the motion did change
+}

@@ -1,0 +1,393 @@
+// Behaviour under p <-> q relabelling, every row of the table of spec §9, on random geometries
+// (unequal spheres, ellipsoids from rollkin::ellipsoid_at_normal, off-centre reference points)
+// in 2D and 3D: rollkin::testing::relabel_check plus direct comparisons against a relabelled
+// contact built by hand with make_contact (which also checks rollkin::swapped itself).
+#include <rollkin/rollkin.hpp>
+#include <rollkin/testing.hpp>
+
+#include <cmath>
+
+#include "support/catch.hpp"
+
+// ---- helpers local to this file (anonymous namespace: no clash with other test files) ----
+namespace {
+namespace rk = rollkin;
+using Rng = rk::testing::detail::Random;
+
+template <class S, int D>
+using V = rk::Vec<S, D>;
+template <class S, int D>
+using Mt = rk::Mat<S, D>;
+template <class S, int D>
+using Rt = rk::Rot<S, D>;
+template <int D>
+using Vd = Eigen::Matrix<double, D, 1>;
+template <int D>
+using Md = Eigen::Matrix<double, D, D>;
+template <int D>
+using Rd = Eigen::Matrix<double, rk::rot_dim(D), 1>;
+
+/// Relative tolerance of identities for O(1) inputs: 1000 ε of S (rollkin's default).
+template <class S>
+double tol() {
+  return rk::testing::default_tolerance<S>();
+}
+
+/// In-plane vector (x, y) (z = 0 in 3D).
+template <class S, int D>
+V<S, D> vxy(double x, double y) {
+  V<S, D> v = V<S, D>::Zero();
+  v(0) = S(x);
+  v(1) = S(y);
+  return v;
+}
+/// Rotation w about e3 (2D: the scalar; 3D: (0, 0, w)).
+template <class S, int D>
+Rt<S, D> rz(double w) {
+  Rt<S, D> r = Rt<S, D>::Zero();
+  r(rk::rot_dim(D) - 1) = S(w);
+  return r;
+}
+
+template <int D>
+Vd<D> random_unit(Rng& g) {
+  for (;;) {
+    const Vd<D> v = g.vector<Vd<D>>();
+    if (v.norm() > 0.25) return v / v.norm();
+  }
+}
+
+template <int D>
+Md<D> random_rotation(Rng& g) {
+  if constexpr (D == 2) {
+    const double a = 3.141592653589793 * g.uniform();
+    Md<2> R;
+    R << std::cos(a), -std::sin(a), std::sin(a), std::cos(a);
+    return R;
+  } else {
+    const Eigen::Vector4d v = random_unit<4>(g);
+    return Eigen::Quaterniond(v(0), v(1), v(2), v(3)).toRotationMatrix();
+  }
+}
+
+enum class Shape { spheres, ellipsoids };
+
+/// Two convex bodies touching at a random contact point with a random normal n (outward from p):
+/// spheres of unequal radii in [0.5, 2] or ellipsoids (rollkin::ellipsoid_at_normal) with
+/// semi-axes in [0.5, 2] and random orientation; reference points at the centres moved by up
+/// to `offset` in each coordinate (off-centre reference points). Built in double, cast to S.
+template <class S, int D>
+rk::Contact<S, D> random_contact(Rng& g, Shape shape, double offset) {
+  const Vd<D> n = random_unit<D>(g);
+  const Vd<D> xc = g.vector<Vd<D>>();
+  Vd<D> xp, xq;
+  Md<D> Kp, Kq;
+  if (shape == Shape::spheres) {
+    const double rp = 1.25 + 0.75 * g.uniform(), rq = 1.25 + 0.75 * g.uniform();
+    xp = xc - rp * n;
+    xq = xc + rq * n;
+    Kp = rk::sphere_curvature(rp, n);
+    Kq = rk::sphere_curvature(rq, n);
+  } else {
+    const Vd<D> Ap = (Vd<D>::Constant(1.25) + 0.75 * g.vector<Vd<D>>()).eval();
+    const Vd<D> Aq = (Vd<D>::Constant(1.25) + 0.75 * g.vector<Vd<D>>()).eval();
+    const Md<D> Rp = random_rotation<D>(g), Rq = random_rotation<D>(g);
+    const auto sp = rk::ellipsoid_at_normal(Ap, Rp, n).value();
+    const auto sq = rk::ellipsoid_at_normal(Aq, Rq, Vd<D>(-n)).value();
+    xp = xc - sp.point;
+    xq = xc - sq.point;
+    Kp = sp.K;
+    Kq = sq.K;
+  }
+  xp += offset * g.vector<Vd<D>>();
+  xq += offset * g.vector<Vd<D>>();
+  return rk::make_contact(xp.template cast<S>(), xq.template cast<S>(), xc.template cast<S>(),
+                          n.template cast<S>(), Kp.template cast<S>(), Kq.template cast<S>())
+      .value();
+}
+
+template <class S, int D>
+rk::PairMotion<S, D> random_motion(Rng& g, double scale = 1.0) {
+  using Vm = Eigen::Matrix<double, rk::motion_dim(D), 1>;
+  const Vm v = scale * g.vector<Vm>();
+  return rk::PairMotion<S, D>::from_vector(v.template cast<S>());
+}
+
+// ---- independent double-precision reference formulas (written from the spec, not the library)
+inline Eigen::Vector2d perp2(const Eigen::Vector2d& a) { return Eigen::Vector2d(-a(1), a(0)); }
+/// rotation × vector: 3D w × r, 2D w e3 × r.
+inline Eigen::Vector3d rxv(const Eigen::Vector3d& w, const Eigen::Vector3d& r) { return w.cross(r); }
+inline Eigen::Vector2d rxv(const Eigen::Matrix<double, 1, 1>& w, const Eigen::Vector2d& r) {
+  return w(0) * perp2(r);
+}
+
+template <int D>
+struct RefContact {
+  Vd<D> xp, xq, xc, n;
+  Md<D> Kp, Kq;
+  Vd<D> rp() const { return xc - xp; }
+  Vd<D> rq() const { return xc - xq; }
+  Vd<D> l() const { return xq - xp; }
+  Md<D> P() const { return Md<D>::Identity() - n * n.transpose(); }
+};
+template <int D>
+struct RefMotion {
+  Vd<D> dup, duq;
+  Rd<D> dtp, dtq;
+};
+template <class S, int D>
+RefContact<D> ref(const rk::Contact<S, D>& c) {
+  return {c.x_p().template cast<double>(), c.x_q().template cast<double>(),
+          c.x_c().template cast<double>(), c.n().template cast<double>(),
+          c.K_p().template cast<double>(), c.K_q().template cast<double>()};
+}
+template <class S, int D>
+RefMotion<D> ref(const rk::PairMotion<S, D>& m) {
+  return {m.du_p.template cast<double>(), m.du_q.template cast<double>(),
+          m.dth_p.template cast<double>(), m.dth_q.template cast<double>()};
+}
+/// eq. (1), raw form.
+template <int D>
+Vd<D> ref_def(const RefContact<D>& c, const RefMotion<D>& m) {
+  return (m.duq - m.dup) + (rxv(m.dtq, c.rq()) - rxv(m.dtp, c.rp()));
+}
+/// (K^p + K^q)⁺ on the tangent plane, from an explicit tangent basis (independent of the library).
+template <int D>
+Md<D> ref_Ainv(const RefContact<D>& c) {
+  const Md<D> A = c.Kp + c.Kq;
+  if constexpr (D == 2) {
+    const Vd<2> t = perp2(c.n);
+    return t * t.transpose() / t.dot(A * t);
+  } else {
+    Eigen::Vector3d a = std::abs(c.n(0)) < 0.5 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+    const Eigen::Vector3d t1 = (a - a.dot(c.n) * c.n).normalized(), t2 = c.n.cross(t1);
+    Eigen::Matrix<double, 3, 2> T;
+    T << t1, t2;
+    const Eigen::Matrix2d A2 = T.transpose() * A * T;
+    return T * A2.inverse() * T.transpose();
+  }
+}
+/// eq. (11).
+template <int D>
+Vd<D> ref_type3(const RefContact<D>& c, const RefMotion<D>& m) {
+  const Vd<D> d = c.P() * ref_def(c, m);
+  const Vd<D> wxn = rxv(Rd<D>(m.dtq - m.dtp), c.n);
+  return -ref_Ainv(c) * (wxn + 0.5 * (c.Kp - c.Kq) * d);
+}
+
+/// CHECK that two values are near: H4_CHECK_NEAR(a, b, rel, abs) with relative tolerance rel
+/// and absolute tolerance abs (rollkin::testing::near; variadic because of template commas).
+#define H4_CHECK_NEAR(...)                                          \
+  do {                                                              \
+    const auto h4_near_ = rollkin::testing::near(__VA_ARGS__);      \
+    INFO(h4_near_.message);                                         \
+    CHECK(h4_near_.ok);                                             \
+  } while (0)
+
+}  // namespace
+
+namespace {
+/// The relabelled contact built from scratch (spec §9): x^p <-> x^q, n -> −n, K^p <-> K^q.
+template <class S, int D>
+rk::Contact<S, D> relabelled_by_hand(const rk::Contact<S, D>& c) {
+  return rk::make_contact(c.x_q(), c.x_p(), c.x_c(), V<S, D>(-c.n()), c.K_q(), c.K_p()).value();
+}
+template <class S, int D>
+rk::PairMotion<S, D> relabelled_by_hand(const rk::PairMotion<S, D>& m) {
+  rk::PairMotion<S, D> s;
+  s.du_p = m.du_q;
+  s.du_q = m.du_p;
+  s.dth_p = m.dth_q;
+  s.dth_q = m.dth_p;
+  return s;
+}
+
+template <class S, int D>
+Eigen::Matrix<S, rk::core_dim(D), 1> stack(const rk::RigidMotion<S, D>& r) {
+  Eigen::Matrix<S, rk::core_dim(D), 1> v;
+  v << r.dw_c, r.dOmega;
+  return v;
+}
+
+template <class S, int D>
+V<S, D> random_tangent(Rng& g, const rk::Contact<S, D>& c) {
+  const Vd<D> n = c.n().template cast<double>();
+  for (;;) {
+    const Vd<D> v = g.vector<Vd<D>>();
+    const Vd<D> t = v - v.dot(n) * n;
+    if (t.norm() > 0.2) return t.normalized().template cast<S>();
+  }
+}
+
+/// Relabelling check: sign·f(c, m) == f(swapped) for the library's swapped() (relabel_check)
+/// and for the hand-built relabelled contact and motion (cs, ms).
+template <class F, class S, int D>
+void relabel(const char* what, F&& f, double sign, const rk::Contact<S, D>& c,
+             const rk::PairMotion<S, D>& m, const rk::Contact<S, D>& cs,
+             const rk::PairMotion<S, D>& ms, double rtol) {
+  INFO(what);
+  const auto r = rk::testing::relabel_check(f, c, m, sign, rtol);
+  INFO("relabel_check: " << r.message);
+  CHECK(r.ok);
+  const Eigen::VectorXd a = rk::testing::detail::flatten(f(c, m));
+  const Eigen::VectorXd b = rk::testing::detail::flatten(f(cs, ms));
+  H4_CHECK_NEAR(b, Eigen::VectorXd(sign * a), rtol,
+                rtol * std::max(1.0, rk::testing::detail::inf_norm(a)));
+}
+#define H4_RELABEL(...) relabel(#__VA_ARGS__, __VA_ARGS__, c, m, cs, ms, rtol)
+}  // namespace
+
+TEMPLATE_TEST_CASE_SIG("relabel: swapped() equals the relabelling of spec 9", "[relabel]",
+                       ((typename S, int D), S, D), (float, 2), (float, 3), (double, 2),
+                       (double, 3)) {
+  Rng g(0x5a9u + static_cast<unsigned>(D));
+  for (int k = 0; k < 10; ++k) {
+    const auto c = random_contact<S, D>(g, Shape::ellipsoids, 0.3);
+    const auto m = random_motion<S, D>(g);
+    const auto cs = rk::swapped(c), ch = relabelled_by_hand(c);
+    CHECK(cs.x_p() == ch.x_p());
+    CHECK(cs.x_q() == ch.x_q());
+    CHECK(cs.x_c() == ch.x_c());
+    CHECK(cs.n() == ch.n());
+    CHECK(cs.K_p() == ch.K_p());
+    CHECK(cs.K_q() == ch.K_q());
+    CHECK(cs.r_p() == c.r_q());
+    CHECK(cs.r_q() == c.r_p());
+    CHECK(cs.l() == V<S, D>(-c.l()));
+    CHECK(cs.type3_status() == ch.type3_status());
+    H4_CHECK_NEAR(cs.curvature_sum_inverse(), ch.curvature_sum_inverse(), tol<S>(), 0.0);
+    CHECK(rk::swapped(m).vector() == relabelled_by_hand(m).vector());
+    CHECK(rk::swapped(rk::swapped(m)).vector() == m.vector());
+  }
+}
+
+TEMPLATE_TEST_CASE_SIG("relabel: every row of the table of spec 9", "[relabel]",
+                       ((typename S, int D), S, D), (float, 2), (float, 3), (double, 2),
+                       (double, 3)) {
+  Rng g(0x7ab1e9u + static_cast<unsigned>(D));
+  const double rtol = 10 * tol<S>();
+  const Shape shapes[] = {Shape::spheres, Shape::ellipsoids};
+  const double offsets[] = {0.0, 0.4};
+  for (const Shape shape : shapes) {
+    for (const double off : offsets) {
+      for (int k = 0; k < 8; ++k) {
+        CAPTURE(static_cast<int>(shape), off, k);
+        const auto c = random_contact<S, D>(g, shape, off);
+        const auto m = random_motion<S, D>(g);
+        const auto cs = relabelled_by_hand(c);
+        const auto ms = relabelled_by_hand(m);
+        const V<S, D> t = random_tangent(g, c);
+        const V<S, D> w = random_unit<D>(g).template cast<S>();  // any unit direction
+        // basis used for an explicit Type 2 vector: the robust one rotated by a random angle
+        const auto tb = rk::tangent_basis(c.n());
+        Eigen::Matrix<S, D, D - 1> basis = tb.matrix;
+        if constexpr (D == 3) {
+          const double ang = 3 * g.uniform();
+          basis.col(0) = S(std::cos(ang)) * tb.t1() + S(std::sin(ang)) * tb.t2();
+          basis.col(1) = c.n().cross(V<S, D>(basis.col(0)));
+        }
+
+        // row 1: change sign
+        H4_RELABEL([](const auto& cc, const auto& mm) { return rk::deformation(cc, mm); }, -1.0);
+        H4_RELABEL([](const auto& cc, const auto& mm) { return rk::tangential_deformation(cc, mm); },
+                   -1.0);
+        H4_RELABEL([](const auto& cc, const auto& mm) { return rk::relative_rotation(cc, mm); }, -1.0);
+        H4_RELABEL([](const auto& cc, const auto& mm) { return rk::rolling_type1(cc, mm); }, -1.0);
+        if constexpr (D == 3)
+          H4_RELABEL([](const auto& cc, const auto& mm) { return rk::twist_vector(cc, mm); }, -1.0);
+        // row 2: unchanged
+        H4_RELABEL([](const auto& cc, const auto& mm) { return rk::normal_deformation(cc, mm); }, 1.0);
+        H4_RELABEL([](const auto& cc, const auto& mm) { return rk::rolling_type1_cross_n(cc, mm); },
+                   1.0);
+        if constexpr (D == 3)
+          H4_RELABEL([](const auto& cc, const auto& mm) { return rk::twist(cc, mm); }, 1.0);
+        // row 3: Type 3 unchanged, δr^p <-> δr^q
+        H4_RELABEL([](const auto& cc, const auto& mm) { return rk::rolling_type3(cc, mm); }, 1.0);
+        {
+          const auto a = rk::contact_travel(c, m).value();
+          const auto b = rk::contact_travel(cs, ms).value();
+          H4_CHECK_NEAR(b.dr_p, a.dr_q, rtol, rtol * 4);
+          H4_CHECK_NEAR(b.dr_q, a.dr_p, rtol, rtol * 4);
+          const auto b2 = rk::contact_travel(rk::swapped(c), rk::swapped(m)).value();
+          H4_CHECK_NEAR(b2.dr_p, a.dr_q, rtol, rtol * 4);
+        }
+        // row 4: T2(t) for fixed t (tangent, any direction); Type 2 vector in any basis; the
+        // geometric-basis vector of the library
+        H4_RELABEL([&t](const auto& cc, const auto& mm) { return rk::rolling_type2(cc, mm, t); }, 1.0);
+        H4_RELABEL([&w](const auto& cc, const auto& mm) { return rk::rolling_type2(cc, mm, w); }, 1.0);
+        H4_RELABEL(
+            [&basis](const auto& cc, const auto& mm) {
+              V<S, D> v = V<S, D>::Zero();
+              for (int i = 0; i < D - 1; ++i) {
+                const V<S, D> ti = basis.col(i);
+                v += rk::rolling_type2(cc, mm, ti).value() * ti;
+              }
+              return v;
+            },
+            1.0);
+        H4_RELABEL([](const auto& cc, const auto& mm) { return rk::rolling_type2_vector(cc, mm); },
+                   1.0);
+        // (consequence of oddness in t: the Type 2 measure along the normal changes sign, n -> −n)
+        if (shape == Shape::ellipsoids || off > 0)
+          H4_RELABEL([](const auto& cc, const auto& mm) { return rk::rolling_type2_normal(cc, mm); },
+                     -1.0);
+        // row 5: t-avr (fixed t), Iwashita–Oda vector (and the Luding velocity)
+        H4_RELABEL([&t](const auto& cc, const auto& mm) { return rk::tangential_average(cc, mm, t); },
+                   1.0);
+        H4_RELABEL([](const auto& cc, const auto& mm) { return rk::iwashita_oda_rolling(cc, mm); }, 1.0);
+        H4_RELABEL(
+            [](const auto& cc, const auto& mm) { return rk::rolling_velocity_luding(cc, mm, S(0.7)); },
+            1.0);
+        // row 6: rigid coordinates, both options
+        H4_RELABEL(
+            [](const auto& cc, const auto& mm) {
+              return stack(rk::rigid_coordinates(cc, mm, rk::RigidCoordinates::contact_mean));
+            },
+            1.0);
+        H4_RELABEL(
+            [](const auto& cc, const auto& mm) {
+              return stack(rk::rigid_coordinates(cc, mm, rk::RigidCoordinates::branch));
+            },
+            1.0);
+      }
+    }
+  }
+}
+
+// The objective decomposition coordinates under relabelling: with the basis (t1, t2) replaced
+// by (t1, −t2) so that t1 × t2 = −n stays right-handed in 3D (2D: t = perp(−n) = −perp(n)),
+// d_n and the twist are unchanged, du^def·t_i flips with −du^def, Type 3 components follow
+// the basis; the rigid part is unchanged (Options C and B, Types 1 and 3).
+TEMPLATE_TEST_CASE_SIG("relabel: decomposition coordinates", "[relabel][decomposition]",
+                       ((typename S, int D), S, D), (float, 2), (float, 3), (double, 2),
+                       (double, 3)) {
+  Rng g(0xdec0u + static_cast<unsigned>(D));
+  const double rtol = 10 * tol<S>();
+  for (int k = 0; k < 12; ++k) {
+    const auto c = random_contact<S, D>(g, k % 2 ? Shape::ellipsoids : Shape::spheres, 0.3);
+    const auto m = random_motion<S, D>(g);
+    const auto b = rk::tangent_basis(c.n());
+    rk::TangentBasis<S, D> bs = b;
+    bs.matrix.col(D - 2) = -b.matrix.col(D - 2);  // 3D: (t1, −t2); 2D: −t1 = perp(−n)
+    if constexpr (D == 2) REQUIRE(bs.t1() == rk::tangent_basis(V<S, D>(-c.n())).t1());
+    for (const auto rolling : {rk::RollingCoordinates::type3, rk::RollingCoordinates::type1}) {
+      for (const auto rigid : {rk::RigidCoordinates::contact_mean, rk::RigidCoordinates::branch}) {
+        const rk::DecompositionOptions opt{rolling, rigid};
+        const auto y = rk::decompose(c, m, b, opt).value().y;
+        const auto ys = rk::decompose(rk::swapped(c), rk::swapped(m), bs, opt).value().y;
+        Eigen::Matrix<S, rk::motion_dim(D), 1> expect = y;
+        using Mo = rk::Modes<S, D>;
+        // du^def -> −du^def; components on (t1, −t2): t1 flips, t2 keeps (3D); 2D: −t1 keeps
+        if constexpr (D == 3) {
+          expect(Mo::i_tangential) = -y(Mo::i_tangential);
+          expect(Mo::i_rolling + 1) = -y(Mo::i_rolling + 1);  // rolling vector unchanged
+        } else {
+          expect(Mo::i_rolling) = -y(Mo::i_rolling);
+        }
+        CAPTURE(k, static_cast<int>(rolling), static_cast<int>(rigid));
+        H4_CHECK_NEAR(ys, expect, rtol, rtol * std::max(1.0, rk::testing::detail::inf_norm(
+                                                                  rk::testing::detail::flatten(y))));
+      }
+    }
+  }
+}
