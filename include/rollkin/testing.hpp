@@ -65,7 +65,10 @@ Eigen::VectorXd flatten(const T& x) {
   }
 }
 
-inline double inf_norm(const Eigen::VectorXd& v) { return v.size() ? v.cwiseAbs().maxCoeff() : 0.0; }
+/// Max norm that propagates NaN (Eigen's plain maxCoeff() skips a NaN after the first entry).
+inline double inf_norm(const Eigen::VectorXd& v) {
+  return v.size() ? v.cwiseAbs().template maxCoeff<Eigen::PropagateNaN>() : 0.0;
+}
 
 inline std::string to_string(const Eigen::VectorXd& v) {
   std::ostringstream os;
@@ -115,7 +118,7 @@ NearResult near(const A& a, const B& b, double rel_tol, double abs_tol = 0.0) {
   r.max_error = detail::inf_norm(va - vb);
   if (!std::isfinite(r.max_error)) r.max_error = INFINITY;
   r.allowed = std::max(abs_tol, rel_tol * std::max(detail::inf_norm(va), detail::inf_norm(vb)));
-  r.ok = r.max_error <= r.allowed;
+  r.ok = std::isfinite(r.max_error) && r.max_error <= r.allowed;  // NaN/Inf never pass
   std::ostringstream os;
   os.precision(6);
   os << (r.ok ? "near" : "NOT near") << ": max error " << r.max_error << " (allowed "

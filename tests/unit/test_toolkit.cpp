@@ -142,11 +142,10 @@ TEST_CASE("toolkit: near() treats NaN and infinity as failure (scalars)", "[tool
   CHECK_FALSE(rt::near(inf, 0.0, 0.0, 1e300).ok);  // absolute tolerance only
 }
 
-// [!mayfail]: fails against include/rollkin/testing.hpp as of commit a46f6f7 (library bug,
-// reported to the lead; fix: `r.ok = std::isfinite(r.max_error) && r.max_error <= r.allowed;`).
-// Remove the tag once fixed.
+// Regression test: before the fix `r.ok = std::isfinite(r.max_error) && ...` an infinite value
+// passed any positive relative tolerance.
 TEST_CASE("toolkit: near() with a relative tolerance treats an infinite value as failure",
-          "[toolkit][near][inf][!mayfail]") {
+          "[toolkit][near][inf]") {
   // allowed = rel · max(‖a‖∞, ‖b‖∞) is infinite when one value is: inf was "near" 0.
   const double inf = std::numeric_limits<double>::infinity();
   CHECK_FALSE(rt::near(inf, 0.0, 1e-12).ok);
@@ -154,11 +153,10 @@ TEST_CASE("toolkit: near() with a relative tolerance treats an infinite value as
   CHECK_FALSE(rt::near(Eigen::Vector2d(1, inf), Eigen::Vector2d(1, 2), 1e-12).ok);
 }
 
-// [!mayfail]: fails against include/rollkin/testing.hpp as of commit a46f6f7 (library bug,
-// reported to the lead; fix: detail::inf_norm with `maxCoeff<Eigen::PropagateNaN>()`).
-// Remove the tag once fixed.
+// Regression test: before detail::inf_norm used `maxCoeff<Eigen::PropagateNaN>()`, a NaN after
+// the first entry was ignored.
 TEST_CASE("toolkit: near() treats NaN as failure at any position of a vector",
-          "[toolkit][near][nan][!mayfail]") {
+          "[toolkit][near][nan]") {
   // A NaN entry after the first was dropped by ‖·‖∞ (Eigen's maxCoeff ignores NaN operands
   // after the first), so near() reported "max error 0" and passed.
   const double nan = std::numeric_limits<double>::quiet_NaN();
