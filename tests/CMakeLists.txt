@@ -14,6 +14,10 @@ if(_rollkin_unit_sources)
   # tests/support/catch.hpp is the only file that includes Catch2 ("support/catch.hpp").
   target_include_directories(rollkin_unit_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
   target_link_libraries(rollkin_unit_tests PRIVATE rollkin::rollkin Catch2::Catch2WithMain)
+  # The typed tests instantiate every kernel for float/double x 2D/3D: at -O3 a single TU takes
+  # minutes and GiBs to compile. -O1 (last -O wins) keeps CI within budget; the tests run in
+  # about a second either way. Optimised builds of the kernels are covered by bench/ and examples/.
+  target_compile_options(rollkin_unit_tests PRIVATE -O1)
   target_compile_definitions(rollkin_unit_tests
     PRIVATE ROLLKIN_CATCH2_MAJOR=${Catch2_VERSION_MAJOR})
   # --warn NoTests: a registered test that matches no test case fails instead of passing. This
@@ -34,6 +38,7 @@ if(_rollkin_gtest_sources)
   add_executable(rollkin_gtest_tests ${_rollkin_gtest_sources})
   target_include_directories(rollkin_gtest_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
   target_link_libraries(rollkin_gtest_tests PRIVATE rollkin::rollkin GTest::gtest_main)
+  target_compile_options(rollkin_gtest_tests PRIVATE -O1)
   gtest_discover_tests(rollkin_gtest_tests DISCOVERY_TIMEOUT 60)
 endif()
 
