@@ -41,6 +41,14 @@ struct NearResult {
 };
 
 namespace detail {
+/// Eigen objects and expressions (also those whose EigenBase is that of another type, such as
+/// VectorBlock, whose base is Block's).
+template <class D>
+std::true_type is_eigen_impl(const Eigen::EigenBase<D>*);
+std::false_type is_eigen_impl(...);
+template <class T>
+constexpr bool is_eigen_v = decltype(is_eigen_impl(std::declval<const T*>()))::value;
+
 template <class T>
 struct is_checked : std::false_type {};
 template <class T>
@@ -51,7 +59,7 @@ template <class T>
 Eigen::VectorXd flatten(const T& x) {
   if constexpr (is_checked<T>::value) {
     return flatten(x.value_or_fallback());
-  } else if constexpr (std::is_base_of_v<Eigen::EigenBase<T>, T>) {
+  } else if constexpr (is_eigen_v<T>) {
     const auto e = x.eval();
     Eigen::VectorXd v(e.size());
     Eigen::Index k = 0;

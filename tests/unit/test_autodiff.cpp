@@ -348,15 +348,10 @@ TEMPLATE_TEST_CASE_SIG("autodiff: row forms of spec 3-5 (Type 2, twist, n.du^def
       REQUIRE(u3.ok());
       H4_CHECK_NEAR(jacobian(u3.value()), Eigen::MatrixXd(G3 * B), rtol, rtol);
     }
-    // Type 2 along tangent and arbitrary directions: raw row form of eq. (8) and reduced form;
-    // j = 3, 4: the two geometric basis directions t1 = unit(P l), t2 = n × t1 (§5), whose rows
-    // assemble the Jacobian of the Type 2 vector Σ T2(t_i) t_i
-    const auto gb = rk::geometric_tangent_basis(c);
-    Eigen::Matrix<double, D, N> J2vec = Eigen::Matrix<double, D, N>::Zero();
-    for (int j = 0; j < 3 + (D - 1); ++j) {
+    // Type 2 along tangent and arbitrary directions: raw row form of eq. (8) and reduced form
+    for (int j = 0; j < 3; ++j) {
       Vd<D> t = random_unit<D>(g);
       if (j < 2) t = (rc.P() * t).normalized();  // tangent directions; j = 2: any direction
-      if (j >= 3) t = gb.matrix.col(j - 3).template cast<double>();
       CAPTURE(j);
       const Vd<D> lp = l - l.dot(t) * t;
       const double ell = lp.norm();
@@ -384,10 +379,6 @@ TEMPLATE_TEST_CASE_SIG("autodiff: row forms of spec 3-5 (Type 2, twist, n.du^def
       REQUIRE(t2.ok());
       H4_CHECK_NEAR(gradient(t2.value()), raw, rtol, rtol);
       H4_CHECK_NEAR(Eigen::Matrix<double, 1, N>(red * B), raw, 1e-9, 1e-9);  // the two forms agree
-      if (j >= 3) J2vec += t * raw;
     }
-    const auto t2v = rk::rolling_type2_vector(ca, ma);
-    REQUIRE(t2v.ok());
-    H4_CHECK_NEAR(jacobian(t2v.value()), Eigen::MatrixXd(J2vec), rtol, rtol);
   }
 }

@@ -48,7 +48,7 @@ class NearMatcher : public ROLLKIN_CATCH_MATCHER_BASE<T> {
 /// type of `expected` once evaluated (e.g. both `Eigen::Vector3d`, or both `double`).
 template <class T>
 auto IsNear(const T& expected, double rel_tol, double abs_tol = 0.0) {
-  if constexpr (std::is_base_of_v<Eigen::EigenBase<T>, T>) {
+  if constexpr (detail::is_eigen_v<T>) {
     using P = typename T::PlainObject;
     return NearMatcher<P>(P(expected), rel_tol, abs_tol);
   } else {
