@@ -47,58 +47,60 @@ add_executable(rollkin_odr_test odr/odr_a.cpp odr/odr_b.cpp odr/odr_main.cpp)
 target_link_libraries(rollkin_odr_test PRIVATE rollkin::rollkin)
 add_test(NAME odr_two_translation_units COMMAND rollkin_odr_test)
 
-# ---- Every public header compiles on its own (it includes what it uses). The optional
-# adapters rollkin/testing/{catch2,gtest}.hpp get their framework's include path.
-file(GLOB_RECURSE _rollkin_public_headers CONFIGURE_DEPENDS
-  RELATIVE "${PROJECT_SOURCE_DIR}/include" "${PROJECT_SOURCE_DIR}/include/rollkin/*.hpp")
-set(_rollkin_header_tus "")
-foreach(_hdr IN LISTS _rollkin_public_headers)
-  string(MAKE_C_IDENTIFIER "${_hdr}" _id)
-  set(_tu "${CMAKE_CURRENT_BINARY_DIR}/header_check/${_id}.cpp")
-  set(_content "#include <${_hdr}>\n#include <${_hdr}>  // and twice (include guard)\n")
-  if(EXISTS "${_tu}")
-    file(READ "${_tu}" _old)
-  else()
-    set(_old "")
+if(ROLLKIN_COMPILE_CHECKS)
+  # ---- Every public header compiles on its own (it includes what it uses). The optional
+  # adapters rollkin/testing/{catch2,gtest}.hpp get their framework's include path.
+  file(GLOB_RECURSE _rollkin_public_headers CONFIGURE_DEPENDS
+    RELATIVE "${PROJECT_SOURCE_DIR}/include" "${PROJECT_SOURCE_DIR}/include/rollkin/*.hpp")
+  set(_rollkin_header_tus "")
+  foreach(_hdr IN LISTS _rollkin_public_headers)
+    string(MAKE_C_IDENTIFIER "${_hdr}" _id)
+    set(_tu "${CMAKE_CURRENT_BINARY_DIR}/header_check/${_id}.cpp")
+    set(_content "#include <${_hdr}>\n#include <${_hdr}>  // and twice (include guard)\n")
+    if(EXISTS "${_tu}")
+      file(READ "${_tu}" _old)
+    else()
+      set(_old "")
+    endif()
+    if(NOT _old STREQUAL _content)
+      file(WRITE "${_tu}" "${_content}")
+    endif()
+    list(APPEND _rollkin_header_tus "${_tu}")
+  endforeach()
+  if(_rollkin_header_tus)
+    add_library(rollkin_header_check OBJECT ${_rollkin_header_tus})
+    target_link_libraries(rollkin_header_check PRIVATE rollkin::rollkin Catch2::Catch2)
+    if(TARGET GTest::gtest)
+      target_link_libraries(rollkin_header_check PRIVATE GTest::gtest)
+    endif()
   endif()
-  if(NOT _old STREQUAL _content)
-    file(WRITE "${_tu}" "${_content}")
-  endif()
-  list(APPEND _rollkin_header_tus "${_tu}")
-endforeach()
-if(_rollkin_header_tus)
-  add_library(rollkin_header_check OBJECT ${_rollkin_header_tus})
-  target_link_libraries(rollkin_header_check PRIVATE rollkin::rollkin Catch2::Catch2)
-  if(TARGET GTest::gtest)
-    target_link_libraries(rollkin_header_check PRIVATE GTest::gtest)
-  endif()
-endif()
 
-# ---- Compile-fail tests: each tests/compile_fail/<name>.cpp must NOT compile, for the reason
-# given by its "// expect-error: <regex>" lines (checked by check_compile_fail.cmake). The same
-# sources built with -DROLLKIN_COMPILE_FAIL_CONTROL (valid Dim) form a positive control that is
-# part of the normal build, so a typo or a missing include cannot make a compile-fail test pass.
-file(GLOB _rollkin_compile_fail_sources CONFIGURE_DEPENDS
-  "${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/*.cpp")
-if(_rollkin_compile_fail_sources)
-  add_library(rollkin_compile_fail_controls OBJECT ${_rollkin_compile_fail_sources})
-  target_link_libraries(rollkin_compile_fail_controls PRIVATE rollkin::rollkin)
-  target_compile_definitions(rollkin_compile_fail_controls PRIVATE ROLLKIN_COMPILE_FAIL_CONTROL)
-endif()
-foreach(_src IN LISTS _rollkin_compile_fail_sources)
-  get_filename_component(_name "${_src}" NAME_WE)
-  set(_tgt "rollkin_compile_fail_${_name}")
-  add_library(${_tgt} OBJECT EXCLUDE_FROM_ALL "${_src}")
-  target_link_libraries(${_tgt} PRIVATE rollkin::rollkin)
-  add_test(NAME compile_fail_${_name}
-    COMMAND "${CMAKE_COMMAND}"
-      "-DBUILD_DIR=${CMAKE_BINARY_DIR}" "-DTARGET=${_tgt}" "-DCONFIG=$<CONFIG>"
-      "-DSOURCE=${_src}"
-      -P "${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/check_compile_fail.cmake")
-  # Several builds must not run in the same build tree at once.
-  set_tests_properties(compile_fail_${_name} PROPERTIES
-    RESOURCE_LOCK rollkin_build_tree TIMEOUT 300)
-endforeach()
+  # ---- Compile-fail tests: each tests/compile_fail/<name>.cpp must NOT compile, for the reason
+  # given by its "// expect-error: <regex>" lines (checked by check_compile_fail.cmake). The same
+  # sources built with -DROLLKIN_COMPILE_FAIL_CONTROL (valid Dim) form a positive control that is
+  # part of the normal build, so a typo or a missing include cannot make a compile-fail test pass.
+  file(GLOB _rollkin_compile_fail_sources CONFIGURE_DEPENDS
+    "${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/*.cpp")
+  if(_rollkin_compile_fail_sources)
+    add_library(rollkin_compile_fail_controls OBJECT ${_rollkin_compile_fail_sources})
+    target_link_libraries(rollkin_compile_fail_controls PRIVATE rollkin::rollkin)
+    target_compile_definitions(rollkin_compile_fail_controls PRIVATE ROLLKIN_COMPILE_FAIL_CONTROL)
+  endif()
+  foreach(_src IN LISTS _rollkin_compile_fail_sources)
+    get_filename_component(_name "${_src}" NAME_WE)
+    set(_tgt "rollkin_compile_fail_${_name}")
+    add_library(${_tgt} OBJECT EXCLUDE_FROM_ALL "${_src}")
+    target_link_libraries(${_tgt} PRIVATE rollkin::rollkin)
+    add_test(NAME compile_fail_${_name}
+      COMMAND "${CMAKE_COMMAND}"
+        "-DBUILD_DIR=${CMAKE_BINARY_DIR}" "-DTARGET=${_tgt}" "-DCONFIG=$<CONFIG>"
+        "-DSOURCE=${_src}"
+        -P "${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/check_compile_fail.cmake")
+    # Several builds must not run in the same build tree at once.
+    set_tests_properties(compile_fail_${_name} PROPERTIES
+      RESOURCE_LOCK rollkin_build_tree TIMEOUT 300)
+  endforeach()
+endif() # ROLLKIN_COMPILE_CHECKS
 
 # ---- Packaging: install, find_package, add_subdirectory and pkg-config consumers.
 if(ROLLKIN_BUILD_PACKAGE_TESTS)

@@ -19,7 +19,7 @@ TEST_CASE("rotation_increment is the log map of R1 R0^T", "[increments]") {
   CHECK(rollkin::rotation_increment(Eigen::Matrix3d::Identity(), Eigen::Matrix3d::Identity()).norm() == 0.0);
 }
 
-TEST_CASE("angle_increment wraps to (-pi, pi]", "[increments]") {
+TEST_CASE("angle_increment wraps to the interval from -pi to pi", "[increments]") {
   CHECK(rollkin::angle_increment(0.1, 0.3) == Catch::Approx(0.2).epsilon(1e-14));
   CHECK(rollkin::angle_increment(3.1, -3.1) == Catch::Approx(2 * M_PI - 6.2).epsilon(1e-12));
   CHECK(rollkin::angle_increment(-3.1, 3.1) == Catch::Approx(6.2 - 2 * M_PI).epsilon(1e-12));

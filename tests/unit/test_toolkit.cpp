@@ -225,7 +225,7 @@ TEMPLATE_TEST_CASE_SIG("toolkit: objectivity_defect flags du^q.t with the exact 
   CHECK(rl.ok);
 }
 
-TEMPLATE_TEST_CASE_SIG("toolkit: objectivity_defect is deterministic per seed; seeds differ",
+TEMPLATE_TEST_CASE_SIG("toolkit: objectivity_defect is deterministic per seed, seeds differ",
                        "[toolkit][objectivity][seed]", ((typename S, int D), S, D), (float, 2),
                        (float, 3), (double, 2), (double, 3)) {
   const auto c = test_contact<S, D>();
@@ -288,7 +288,7 @@ TEST_CASE("toolkit: objectivity_defect always tries a pure spin about n and a pu
 
 // ---- reference_point_defect, shift_reference_points ------------------------------------
 
-TEMPLATE_TEST_CASE_SIG("toolkit: reference_point_defect flags Type 2, passes Type 3; "
+TEMPLATE_TEST_CASE_SIG("toolkit: reference_point_defect flags Type 2, passes Type 3, "
                        "shift_reference_points keeps the physical motion",
                        "[toolkit][reference-points]", ((typename S, int D), S, D), (float, 2),
                        (float, 3), (double, 2), (double, 3)) {

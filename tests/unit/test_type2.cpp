@@ -227,7 +227,7 @@ TEMPLATE_TEST_CASE_SIG("type2: raw eq. (8) (own code) equals rolling_type2 for a
   }
 }
 
-TEST_CASE("type2: spec 2D formula T2 = 1/2[dth^p r^p.n + dth^q r^q.n - (du^q-du^p).t (r^p+r^q).n/(l.n)]",
+TEST_CASE("type2: spec 2D formula T2 = 1/2 (dth^p r^p.n + dth^q r^q.n - (du^q-du^p).t (r^p+r^q).n/(l.n))",
           "[type2][eq8][2d]") {
   // the 2D specialisation of spec §10 along t = perp(n), coded separately from raw_eq8
   rt::detail::Random rng(2002);
@@ -427,7 +427,7 @@ TEMPLATE_TEST_CASE_SIG("type2: overlapping spheres, proportional contact: T2 = -
 }
 
 TEMPLATE_TEST_CASE_SIG("type2: sphere/disk on a plane, plane reference at depth D: "
-                       "T2 = 1/2[-dx - dx(D-rho)/(D+rho)], Type 3 = dx",
+                       "T2 = 1/2 (-dx - dx(D-rho)/(D+rho)), Type 3 = dx",
                        "[type2][plane][closed-form]", ((typename S, int D), S, D), (float, 2),
                        (float, 3), (double, 2), (double, 3)) {
   const S rho = S(0.5), dx = S(1e-3);
@@ -505,7 +505,7 @@ TEST_CASE("type2: 2D ellipses with references at the centres of curvature: T2 = 
   }
 }
 
-TEST_CASE("type2: vector for ellipsoids depends on the tangent basis; geometric basis is "
+TEST_CASE("type2: vector for ellipsoids depends on the tangent basis, geometric basis is "
           "frame-indifferent, global-axes basis is not",
           "[type2][vector][basis][3d]") {
   using S = double;

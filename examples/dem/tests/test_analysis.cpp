@@ -565,7 +565,7 @@ TEMPLATE_TEST_CASE_SIG("analysis: a contact across the periodic boundary equals 
     CHECK(arr["Points"][3 + static_cast<std::size_t>(k)] == Approx(img_pos(k)));
 }
 
-TEST_CASE("analysis: the VTK XML files are well formed and complete; the .pvd is updated",
+TEST_CASE("analysis: the VTK XML files are well formed and complete, the .pvd is updated",
           "[analysis][dem][vtk]") {
   auto s = empty_state<2>(10.0, "zero");
   add_particle<2>(s, {0.5, 1.0}, 0.5);
