@@ -1,6 +1,10 @@
 # rollkin tests: Catch2 unit tests, optional GoogleTest tests, an ODR test, compile-fail tests,
 # header self-containment and packaging tests. Added only when ROLLKIN_BUILD_TESTS is ON.
 
+# Optimisation of the typed test executables (appended, so it wins over the build type's -O):
+# -O1 by default; the asan preset uses -O0, which halves the sanitizer build time.
+set(ROLLKIN_TEST_OPTIMIZATION "-O1" CACHE STRING "Optimisation flag of the unit-test executables")
+
 # ---- Catch2 (v3 if present, else Debian 12's v2.13; v2's AnyNewer version file rejects "3")
 find_package(Catch2 3 QUIET)
 if(NOT Catch2_FOUND)
@@ -17,7 +21,7 @@ if(_rollkin_unit_sources)
   # The typed tests instantiate every kernel for float/double x 2D/3D: at -O3 a single TU takes
   # minutes and GiBs to compile. -O1 (last -O wins) keeps CI within budget; the tests run in
   # about a second either way. Optimised builds of the kernels are covered by bench/ and examples/.
-  target_compile_options(rollkin_unit_tests PRIVATE -O1)
+  target_compile_options(rollkin_unit_tests PRIVATE ${ROLLKIN_TEST_OPTIMIZATION})
   target_compile_definitions(rollkin_unit_tests
     PRIVATE ROLLKIN_CATCH2_MAJOR=${Catch2_VERSION_MAJOR})
   # --warn NoTests: a registered test that matches no test case fails instead of passing. This
@@ -38,7 +42,7 @@ if(_rollkin_gtest_sources)
   add_executable(rollkin_gtest_tests ${_rollkin_gtest_sources})
   target_include_directories(rollkin_gtest_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
   target_link_libraries(rollkin_gtest_tests PRIVATE rollkin::rollkin GTest::gtest_main)
-  target_compile_options(rollkin_gtest_tests PRIVATE -O1)
+  target_compile_options(rollkin_gtest_tests PRIVATE ${ROLLKIN_TEST_OPTIMIZATION})
   gtest_discover_tests(rollkin_gtest_tests DISCOVERY_TIMEOUT 60)
 endif()
 
