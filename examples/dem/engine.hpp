@@ -119,17 +119,17 @@ DEM_INLINE void contact_force(const Vec<Dim>& l, double r, double ri, double rj,
     const Vec<3> vt = vc - vn * n;
     fn_mag = std::max(0.0, law.kn * delta - law.gamma_n * meff * vn);
     if (h.touching) {
-      // Objective update: rotate the stored spring with the contact frame (rotation of the
-      // normal, plus the mean spin about it), then project on the new tangent plane keeping
-      // its length. A rigidly rotating pair keeps |xi| and turns xi with it.
-      const double xi2 = h.xi.squaredNorm();
-      if (xi2 > 0) {
-        const Vec<3> dphi = h.n_old.cross(n) + (0.5 * dt * (wi + wj).dot(n)) * n;
-        Vec<3> x = h.xi + dphi.cross(h.xi);
-        x -= x.dot(n) * n;
-        const double x2 = x.squaredNorm();
-        h.xi = x2 > 0 ? Vec<3>(x * std::sqrt(xi2 / x2)) : Vec<3>(Vec<3>::Zero());
-      }
+      // Objective update: rotate the stored spring with the contact frame, by the rotation
+      // vector dphi = (rotation of the normal) + (mean spin about it) dt, using the Cayley
+      // form R x = x + 2/(1+|a|^2) (a x x + a x (a x x)), a = dphi/2, which is exactly
+      // orthogonal (|xi| kept to round-off, no sqrt); then drop the O(dphi^3) normal
+      // component left because the Cayley angle differs from |dphi| at third order (this
+      // changes |xi| only at O(dphi^6)). A rigidly rotating pair keeps |xi| and turns it with
+      // the pair.
+      const Vec<3> a = 0.5 * (h.n_old.cross(n) + (0.5 * dt * (wi + wj).dot(n)) * n);
+      const Vec<3> ax = a.cross(h.xi);
+      Vec<3> x = h.xi + (2.0 / (1.0 + a.squaredNorm())) * (ax + a.cross(ax));
+      h.xi = x - x.dot(n) * n;
     } else {
       h.xi.setZero();
     }
@@ -158,14 +158,42 @@ DEM_INLINE void contact_force(const Vec<Dim>& l, double r, double ri, double rj,
   h.touching = 1;
 }
 
-/// A neighbour-list entry: pair (i, j > i) with a fixed image shift, its history and results.
+/// Number of lattice images a list entry can refer to: shifts in {-1, 0, 1}^Dim.
+template <int Dim>
+constexpr int kImages = Dim == 2 ? 9 : 27;
+
+/// Lattice shift of image code c = sum_d (shift_d + 1) 3^d.
+template <int Dim>
+inline Vec<Dim> image_of_code(int c) {
+  Vec<Dim> v;
+  for (int d = 0; d < Dim; ++d, c /= 3) v(d) = c % 3 - 1;
+  return v;
+}
+template <int Dim>
+inline int code_of_image(const Vec<Dim>& img) {
+  int c = 0;
+  for (int d = Dim - 1; d >= 0; --d) c = 3 * c + static_cast<int>(img(d)) + 1;
+  return c;
+}
+
+/// A neighbour-list entry: pair (i, j > i) with a fixed image shift and its history. Kept
+/// small (the force loop streams through all entries every step); the force on j and the
+/// torque on j live in System::jside at position `slot` (the incidence order of j).
 template <int Dim>
 struct Entry {
-  Vec<Dim> image = Vec<Dim>::Zero();  ///< lattice shift of j (integers stored as doubles)
   std::int32_t j = 0;
-  double meff = 0;  ///< m_i m_j / (m_i + m_j)
+  std::int32_t slot = 0;  ///< index of this pair's j side in System::jside
+  double meff = 0;        ///< m_i m_j / (m_i + m_j)
   History<Dim> h;
-  ContactForce<Dim> c;
+  std::int32_t code = code_of_image<Dim>(Vec<Dim>::Zero());  ///< image code of j
+  Vec<Dim> image() const { return image_of_code<Dim>(code); }
+};
+
+/// The j side of a pair's action, stored in the order particles gather them.
+template <int Dim>
+struct JSide {
+  Vec<Dim> f = Vec<Dim>::Zero();  ///< force on j from i (zero if not touching)
+  Rot<Dim> t = Rot<Dim>::Zero();  ///< torque on j (zero if not touching)
 };
 
 /// Fixed block partition for deterministic parallel reductions: the result is the same for
@@ -189,7 +217,8 @@ class System {
   std::vector<double> rad, mass, inv_m, inv_I;
   std::vector<Entry<Dim>> entries;       ///< neighbour list (rows by i)
   std::vector<std::int32_t> row;         ///< entries of i: [row[i], row[i+1])
-  std::vector<std::int32_t> inc, inc_row;///< entries with j == p: inc[inc_row[p] .. inc_row[p+1])
+  std::vector<std::int32_t> inc_row;    ///< j sides of particle p: jside[inc_row[p] .. inc_row[p+1])
+  std::vector<JSide<Dim>> jside;         ///< per entry, at Entry::slot (incidence order of j)
   std::vector<V> x_build;                ///< positions at the last list build
   M H_build = M::Identity();
   std::int64_t builds = 0;
@@ -368,7 +397,7 @@ class System {
           if (l.squaredNorm() < rc * rc) {
             Entry<Dim> e;
             e.j = static_cast<std::int32_t>(j);
-            e.image = img;
+            e.code = code_of_image<Dim>(img);
             e.meff = mass[i] * mass[j] / (mass[i] + mass[j]);
             out.push_back(e);
           }
@@ -376,9 +405,7 @@ class System {
       }
       std::sort(out.begin(), out.end(), [](const Entry<Dim>& a, const Entry<Dim>& b) {
         if (a.j != b.j) return a.j < b.j;
-        for (int d = 0; d < Dim; ++d)
-          if (a.image(d) != b.image(d)) return a.image(d) < b.image(d);
-        return false;
+        return a.code < b.code;
       });
       // carry history over: old image (before this wrap) maps to image + shift_j - shift_i
       if (have_old) {
@@ -389,10 +416,9 @@ class System {
           for (auto k2 = k; k2 < kend && old_entries[static_cast<std::size_t>(k2)].j == e.j;
                ++k2) {
             const auto& o = old_entries[static_cast<std::size_t>(k2)];
-            const V img_old = o.image + shift[static_cast<std::size_t>(e.j)] - shift[i];
-            if ((img_old - e.image).cwiseAbs().maxCoeff() < 0.5) {
+            const V img_old = o.image() + shift[static_cast<std::size_t>(e.j)] - shift[i];
+            if ((img_old - e.image()).cwiseAbs().maxCoeff() < 0.5) {
               e.h = o.h;
-              e.c = o.c;
               break;
             }
           }
@@ -412,17 +438,17 @@ class System {
     }
     entries.swap(new_entries);
     row.swap(new_row);
-    // incidence of j sides (ascending entry index => deterministic order)
+    // incidence of j sides (ascending entry index => deterministic order): entry k writes its
+    // j side to jside[slot], so each particle gathers its j sides from one contiguous range
     inc_row.assign(n + 1, 0);
     for (const auto& e : entries) ++inc_row[static_cast<std::size_t>(e.j) + 1];
     for (std::size_t p = 0; p < n; ++p) inc_row[p + 1] += inc_row[p];
-    inc.assign(entries.size(), 0);
     {
       std::vector<std::int32_t> fill(inc_row.begin(), inc_row.end() - 1);
-      for (std::size_t k = 0; k < entries.size(); ++k)
-        inc[static_cast<std::size_t>(fill[static_cast<std::size_t>(entries[k].j)]++)] =
-            static_cast<std::int32_t>(k);
+      for (auto& e : entries) e.slot = fill[static_cast<std::size_t>(e.j)]++;
     }
+    jside.assign(entries.size(), JSide<Dim>{});
+    // (all zero: compute_forces, which always follows a build, fills the touching ones)
     x_build = x;
     H_build = H;
     ++builds;
@@ -449,6 +475,8 @@ class System {
     const ContactLaw lw = law;
     const double step = dt;
     const bool want_diag = diag;
+    V shift[kImages<Dim>];  // H * image for every image code
+    for (int c = 0; c < kImages<Dim>; ++c) shift[c] = H * image_of_code<Dim>(c);
     std::vector<M> blk_stress(kBlocks, M::Zero());
     std::vector<double> blk_fc(kBlocks, 0.0), blk_fi(kBlocks, 0.0);
     std::vector<std::size_t> blk_nc(kBlocks, 0);
@@ -471,23 +499,28 @@ class System {
         for (auto k = static_cast<std::size_t>(row[i]); k < kend; ++k) {
           Entry<Dim>& e = entries[k];
           const auto j = static_cast<std::size_t>(e.j);
-          const V l = x[j] + H * e.image - xi;
+          const V l = x[j] + shift[e.code] - xi;
           const double rs = ri + rad[j];
           const double r2 = l.squaredNorm();
+          JSide<Dim>& js = jside[static_cast<std::size_t>(e.slot)];
           if (r2 >= rs * rs) {
             if (e.h.touching) {  // write only on change (keeps far pairs' cache lines clean)
               e.h.touching = 0;
               e.h.sliding = 0;
+              js = JSide<Dim>{};
             }
             continue;
           }
           const double r = std::sqrt(r2);
           const V dv = v[j] - vi + L * l;
-          contact_force<Dim>(l, r, ri, rad[j], dv, wi, w[j], e.meff, lw, step, e.h, e.c);
-          fi -= e.c.f;
-          ti += e.c.ti;
-          sig.noalias() += e.c.f * l.transpose();
-          if (want_diag) fc += e.c.f.norm();
+          ContactForce<Dim> c;
+          contact_force<Dim>(l, r, ri, rad[j], dv, wi, w[j], e.meff, lw, step, e.h, c);
+          js.f = c.f;
+          js.t = c.tj;
+          fi -= c.f;
+          ti += c.ti;
+          sig.noalias() += c.f * l.transpose();
+          if (want_diag) fc += c.f.norm();
           ++nc;
         }
         f[i] = fi;
@@ -508,11 +541,8 @@ class System {
         R tp = t[p];
         const auto kend = static_cast<std::size_t>(inc_row[p + 1]);
         for (auto k = static_cast<std::size_t>(inc_row[p]); k < kend; ++k) {
-          const Entry<Dim>& e = entries[static_cast<std::size_t>(inc[k])];
-          if (e.h.touching) {
-            fp += e.c.f;
-            tp += e.c.tj;
-          }
+          fp += jside[k].f;  // zero for pairs not in contact
+          tp += jside[k].t;
         }
         f[p] = fp;
         t[p] = tp;

@@ -42,7 +42,7 @@ void save_system(Writer& w, const System<Dim>& s) {
   w.pod(s.H); w.pod(s.Hdot);
   w.vec(s.x); w.vec(s.v); w.vec(s.f); w.vec(s.w); w.vec(s.t);
   w.vec(s.rad); w.vec(s.mass); w.vec(s.inv_m); w.vec(s.inv_I);
-  w.vec(s.entries); w.vec(s.row); w.vec(s.inc); w.vec(s.inc_row); w.vec(s.x_build);
+  w.vec(s.entries); w.vec(s.row); w.vec(s.jside); w.vec(s.inc_row); w.vec(s.x_build);
   w.pod(s.H_build); w.pod(s.builds); w.pod(s.law); w.pod(s.dt); w.pod(s.skin); w.pod(s.drag);
   w.pod(s.stress); w.pod(s.n_contacts); w.pod(s.sum_fc); w.pod(s.sum_fi);
 }
@@ -51,7 +51,7 @@ void load_system(Reader& r, System<Dim>& s) {
   r.pod(s.H); r.pod(s.Hdot);
   r.vec(s.x); r.vec(s.v); r.vec(s.f); r.vec(s.w); r.vec(s.t);
   r.vec(s.rad); r.vec(s.mass); r.vec(s.inv_m); r.vec(s.inv_I);
-  r.vec(s.entries); r.vec(s.row); r.vec(s.inc); r.vec(s.inc_row); r.vec(s.x_build);
+  r.vec(s.entries); r.vec(s.row); r.vec(s.jside); r.vec(s.inc_row); r.vec(s.x_build);
   r.pod(s.H_build); r.pod(s.builds); r.pod(s.law); r.pod(s.dt); r.pod(s.skin); r.pod(s.drag);
   r.pod(s.stress); r.pod(s.n_contacts); r.pod(s.sum_fc); r.pod(s.sum_fi);
 }
@@ -176,7 +176,7 @@ class Run {
   std::string checkpoint_path() const { return dir + "/checkpoint.bin"; }
   /// Format tag: version plus the layouts of the raw records (same build/machine kind only).
   static std::string format_tag() {
-    return "rollkin-dem-checkpoint-2 " + std::to_string(Dim) + " " +
+    return "rollkin-dem-checkpoint-3 " + std::to_string(Dim) + " " +
            std::to_string(sizeof(Entry<Dim>)) + " " + std::to_string(sizeof(HistoryRow));
   }
 
@@ -466,11 +466,12 @@ class Run {
         ContactRecord<Dim> c;
         c.i = static_cast<std::int32_t>(i);
         c.j = e.j;
-        c.image = e.image.template cast<int>();
-        const Vec<Dim> l = start.x[static_cast<std::size_t>(e.j)] + start.H * e.image - start.x[i];
+        c.image = e.image().template cast<int>();
+        const Vec<Dim> l = start.x[static_cast<std::size_t>(e.j)] + start.H * e.image() - start.x[i];
         const Vec<Dim> nn = l.normalized();
-        c.force_n = e.c.f.dot(nn) * nn;
-        c.force_t = e.c.f - c.force_n;
+        const Vec<Dim>& fj = start.jside[static_cast<std::size_t>(e.slot)].f;
+        c.force_n = fj.dot(nn) * nn;
+        c.force_t = fj - c.force_n;
         c.sliding = e.h.sliding != 0;
         s.contacts.push_back(c);
       }

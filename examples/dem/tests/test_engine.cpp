@@ -227,7 +227,7 @@ TEMPLATE_TEST_CASE_SIG("a pair across the periodic boundary equals the same pair
   REQUIRE(a.entries.size() == 1);
   REQUIRE(b.entries.size() == 1);
   REQUIRE(a.n_contacts == 1);
-  CHECK(b.entries[0].image.cwiseAbs().sum() > 0);  // really across the boundary
+  CHECK(b.entries[0].image().cwiseAbs().sum() > 0);  // really across the boundary
   for (int k = 0; k < 300; ++k) {
     a.step();
     b.step();
