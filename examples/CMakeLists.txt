@@ -42,4 +42,20 @@ if(ROLLKIN_BUILD_TESTS)
     target_link_libraries(dem_analysis_tests PRIVATE rollkin_dem Catch2::Catch2WithMain)
     catch_discover_tests(dem_analysis_tests TEST_PREFIX "dem_analysis." EXTRA_ARGS --rng-seed 20261212)
   endif()
+  # the README's main job at the smallest size, figures included (needs Debian's matplotlib)
+  find_program(ROLLKIN_SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+  if(ROLLKIN_SYSTEM_PYTHON)
+    execute_process(COMMAND ${ROLLKIN_SYSTEM_PYTHON} -c "import matplotlib, numpy"
+                    RESULT_VARIABLE _no_mpl OUTPUT_QUIET ERROR_QUIET)
+  endif()
+  if(ROLLKIN_SYSTEM_PYTHON AND _no_mpl EQUAL 0)
+    add_test(NAME dem.end_to_end_tiny_with_figures
+             COMMAND ${CMAKE_COMMAND} -DDEM=$<TARGET_FILE:rollkin_dem_driver>
+                     -DPYTHON=${ROLLKIN_SYSTEM_PYTHON}
+                     -DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/plot_figures.py
+                     -DOUT=${CMAKE_CURRENT_BINARY_DIR}/end_to_end_tiny
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/dem/tests/end_to_end.cmake)
+  else()
+    message(STATUS "rollkin: /usr/bin/python3 with matplotlib not found; end-to-end figure test skipped")
+  endif()
 endif()

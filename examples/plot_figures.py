@@ -11,6 +11,8 @@ with such run folders in 2d/ and/or 3d/ (the driver's --out). Each run folder ge
   fig4a_rolling_histogram_peak.png   histogram of |Type 3 rolling| / (D-bar |d eps|) at the peak
   fig4b_rolling_vs_orientation.png   rolling rate against the orientation of the contact normal
   fig5_rolling_arrows_peak.png    (2D only) Type 3 rolling vectors in a sub-region of ~400 disks
+  fig5_stats.txt                  (2D only) the paper's Fig. 5 claim in numbers: is rolling
+                                  concentrated around a few particles, with one sense around each?
 
 and a parent folder with 2d/ and 3d/ also gets a combined fig3_stress_volume.png (as the paper).
 
@@ -293,6 +295,61 @@ def fig5(run, path, target=400):
     plt.close(fig)
 
 
+def rolling_around_particles(run, shuffles=20, seed=20261212):
+    """Fig. 5 of the seed in numbers (2D, peak state). Each contact's Type 3 rolling vector u is
+    tangential for disks; g = n x u (scalar) is its sense around particle i (n from i to j) and
+    -g its sense around j. For a particle p, A_p = sum |g| is its rolling activity and
+    C_p = |sum of its signed g| / A_p in [0, 1] the coherence of the sense (1: all clockwise or
+    all counter-clockwise). The null model keeps every |g| and draws each contact's sign at
+    random (seeded), which gives the coherence expected without any organisation."""
+    peak = next(s for s in run["states"] if s["label"] == "peak")
+    c = read_csv(peak["contacts_csv"], ("i", "j", "n_x", "n_y", "type3_x", "type3_y"))
+    ok = np.isfinite(c["type3_x"]) & np.isfinite(c["type3_y"])
+    i, j = c["i"][ok].astype(int), c["j"][ok].astype(int)
+    g = c["n_x"][ok] * c["type3_y"][ok] - c["n_y"][ok] * c["type3_x"][ok]
+    if g.size == 0:
+        die("no valid Type 3 rolling vectors in " + peak["contacts_csv"])
+    n = int(max(i.max(), j.max())) + 1
+    deg = np.bincount(i, minlength=n) + np.bincount(j, minlength=n)
+    act = np.bincount(i, np.abs(g), n) + np.bincount(j, np.abs(g), n)
+
+    def coherence(gs):
+        net = np.bincount(i, gs, n) - np.bincount(j, gs, n)
+        with np.errstate(invalid="ignore", divide="ignore"):
+            return np.where(act > 0, np.abs(net) / act, np.nan)
+
+    eff = deg >= 2
+    order = np.argsort(-np.where(eff, act, -1.0))
+    top = order[: max(1, int(0.1 * eff.sum()))]
+    share = act[top].sum() / act[eff].sum()
+    coh = coherence(g)
+    rng = np.random.default_rng(seed)
+    null_top, null_all = [], []
+    for _ in range(shuffles):
+        cn = coherence(np.abs(g) * rng.choice([-1.0, 1.0], size=g.size))
+        null_top.append(np.nanmean(cn[top]))
+        null_all.append(np.nanmean(cn[eff]))
+    lines = [
+        "Seed Fig. 5 in numbers: %dD peak state (strain %.4f), %d contacts, %d particles with >= 2"
+        % (run["dim"], peak["strain"], g.size, int(eff.sum())),
+        "share of the total rolling activity carried by the 10%% most active particles: %.1f%%"
+        " (equal activity would give 10%%)" % (100 * share),
+        "coherence of the rolling sense around a particle, mean over the 10%% most active: %.3f"
+        " (random signs: %.3f +- %.3f)" % (np.nanmean(coh[top]), np.mean(null_top), np.std(null_top)),
+        "the same over all particles with >= 2 contacts: %.3f (random signs: %.3f +- %.3f)"
+        % (np.nanmean(coh[eff]), np.mean(null_all), np.std(null_all)),
+        "fraction of the 10%% most active particles with coherence > 0.9: %.1f%% (random signs: %.1f%%)"
+        % (100 * np.mean(coh[top] > 0.9),
+           100 * np.mean(coherence(np.abs(g) * np.random.default_rng(seed + 1).choice(
+               [-1.0, 1.0], size=g.size))[top] > 0.9)),
+    ]
+    path = os.path.join(run["dir"], "fig5_stats.txt")
+    with open(path, "w") as f:
+        f.write("\n".join(lines) + "\n")
+    print("\n".join(lines))
+    return path
+
+
 def plot_run(run):
     d = run["dir"]
     out = []
@@ -307,6 +364,8 @@ def plot_run(run):
     if run["dim"] == 2:
         fig5(run, os.path.join(d, "fig5_rolling_arrows_peak.png"))
         out.append("fig5_rolling_arrows_peak.png")
+        rolling_around_particles(run)
+        out.append("fig5_stats.txt")
     for name in out:
         print(os.path.join(d, name))
 
