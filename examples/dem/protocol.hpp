@@ -586,7 +586,8 @@ RunResult run_dimension(const Params& P, const std::string& dir, std::ostream& t
                 << cpu * 1e9 / static_cast<double>(res.loading_steps_timed) /
                        static_cast<double>(run.sys.size())
                 << " CPU, all threads), " << run.sys.n_contacts << " contacts, "
-                << run.sys.builds << " list builds so far\n";
+                << run.sys.entries.size() << " list entries, " << run.sys.builds
+                << " list builds so far\n";
     }
     if (run.phase != Run<Dim>::Done) {
       run.save_checkpoint();
