@@ -10,6 +10,7 @@
 #include <string>
 
 #include "support/catch.hpp"
+#include "support/independent_helpers.hpp"
 
 namespace {
 
@@ -26,42 +27,6 @@ using Rv = rk::Rot<S, D>;
 template <class S>
 double tol() {
   return rt::default_tolerance<S>();
-}
-
-template <class S, int D>
-V<S, D> rot_x(const Rv<S, D>& w, const V<S, D>& x) {
-  if constexpr (D == 2) {
-    return V<S, D>(-w(0) * x(1), w(0) * x(0));
-  } else {
-    return w.cross(x);
-  }
-}
-
-template <class S, int D>
-V<S, D> random_unit(rt::detail::Random& rng) {
-  V<S, D> v = rng.template vector<V<S, D>>();
-  while (v.squaredNorm() < S(0.04)) v = rng.template vector<V<S, D>>();
-  return v / std::sqrt(v.squaredNorm());
-}
-
-template <class S, int D>
-Mt<S, D> random_rotation(rt::detail::Random& rng) {
-  if constexpr (D == 2) {
-    const S a = S(3.0 * rng.uniform());
-    Mt<S, D> R;
-    R << std::cos(a), -std::sin(a), std::sin(a), std::cos(a);
-    return R;
-  } else {
-    Eigen::Matrix<S, 4, 1> q = rng.template vector<Eigen::Matrix<S, 4, 1>>();
-    while (q.squaredNorm() < S(0.04)) q = rng.template vector<Eigen::Matrix<S, 4, 1>>();
-    return Eigen::Quaternion<S>(q(0), q(1), q(2), q(3)).normalized().toRotationMatrix();
-  }
-}
-
-template <class S, int D>
-rk::PairMotion<S, D> random_motion(rt::detail::Random& rng) {
-  return rk::PairMotion<S, D>{rng.template vector<V<S, D>>(), rng.template vector<V<S, D>>(),
-                              rng.template vector<Rv<S, D>>(), rng.template vector<Rv<S, D>>()};
 }
 
 template <class S, int D>
