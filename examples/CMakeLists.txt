@@ -55,6 +55,8 @@ if(ROLLKIN_BUILD_TESTS)
                      -DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/plot_figures.py
                      -DOUT=${CMAKE_CURRENT_BINARY_DIR}/end_to_end_tiny
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/dem/tests/end_to_end.cmake)
+    add_test(NAME dem.figure_script_fig5_statistics
+             COMMAND ${ROLLKIN_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_plot_figures.py)
   else()
     message(STATUS "rollkin: /usr/bin/python3 with matplotlib not found; end-to-end figure test skipped")
   endif()

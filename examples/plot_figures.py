@@ -295,6 +295,46 @@ def fig5(run, path, target=400):
     plt.close(fig)
 
 
+def rolling_coherence(i, j, g, shuffles=20, seed=20261212):
+    """The statistics of rolling_around_particles from arrays: contact k joins particles i[k]
+    and j[k] (normal from i to j) with signed tangential rolling g[k] = n x u. Returns a dict:
+    effective (particles with >= 2 contacts), share_top (share of the activity of the 10 %
+    most active of them), coherence_top / coherence_all (mean coherence over those / over all
+    effective), coherent_top (fraction of the top ones with coherence > 0.9), and the random-
+    sign null model: null_top, null_top_std, null_all, null_all_std (over `shuffles` seeded
+    draws) and null_coherent_top (one further seeded draw)."""
+    n = int(max(i.max(), j.max())) + 1
+    deg = np.bincount(i, minlength=n) + np.bincount(j, minlength=n)
+    act = np.bincount(i, np.abs(g), n) + np.bincount(j, np.abs(g), n)
+
+    def coherence(gs):
+        net = np.bincount(i, gs, n) - np.bincount(j, gs, n)
+        with np.errstate(invalid="ignore", divide="ignore"):
+            return np.where(act > 0, np.abs(net) / act, np.nan)
+
+    eff = deg >= 2
+    order = np.argsort(-np.where(eff, act, -1.0))
+    top = order[: max(1, int(0.1 * eff.sum()))]
+    coh = coherence(g)
+    rng = np.random.default_rng(seed)
+    null_top, null_all = [], []
+    for _ in range(shuffles):
+        cn = coherence(np.abs(g) * rng.choice([-1.0, 1.0], size=g.size))
+        null_top.append(np.nanmean(cn[top]))
+        null_all.append(np.nanmean(cn[eff]))
+    one = coherence(np.abs(g) * np.random.default_rng(seed + 1).choice([-1.0, 1.0], size=g.size))
+    return {
+        "effective": int(eff.sum()),
+        "share_top": act[top].sum() / act[eff].sum(),
+        "coherence_top": float(np.nanmean(coh[top])),
+        "coherence_all": float(np.nanmean(coh[eff])),
+        "coherent_top": float(np.mean(coh[top] > 0.9)),
+        "null_top": float(np.mean(null_top)), "null_top_std": float(np.std(null_top)),
+        "null_all": float(np.mean(null_all)), "null_all_std": float(np.std(null_all)),
+        "null_coherent_top": float(np.mean(one[top] > 0.9)),
+    }
+
+
 def rolling_around_particles(run, shuffles=20, seed=20261212):
     """Fig. 5 of the seed in numbers (2D, peak state). Each contact's Type 3 rolling vector u is
     tangential for disks; g = n x u (scalar) is its sense around particle i (n from i to j) and
@@ -309,39 +349,19 @@ def rolling_around_particles(run, shuffles=20, seed=20261212):
     g = c["n_x"][ok] * c["type3_y"][ok] - c["n_y"][ok] * c["type3_x"][ok]
     if g.size == 0:
         die("no valid Type 3 rolling vectors in " + peak["contacts_csv"])
-    n = int(max(i.max(), j.max())) + 1
-    deg = np.bincount(i, minlength=n) + np.bincount(j, minlength=n)
-    act = np.bincount(i, np.abs(g), n) + np.bincount(j, np.abs(g), n)
-
-    def coherence(gs):
-        net = np.bincount(i, gs, n) - np.bincount(j, gs, n)
-        with np.errstate(invalid="ignore", divide="ignore"):
-            return np.where(act > 0, np.abs(net) / act, np.nan)
-
-    eff = deg >= 2
-    order = np.argsort(-np.where(eff, act, -1.0))
-    top = order[: max(1, int(0.1 * eff.sum()))]
-    share = act[top].sum() / act[eff].sum()
-    coh = coherence(g)
-    rng = np.random.default_rng(seed)
-    null_top, null_all = [], []
-    for _ in range(shuffles):
-        cn = coherence(np.abs(g) * rng.choice([-1.0, 1.0], size=g.size))
-        null_top.append(np.nanmean(cn[top]))
-        null_all.append(np.nanmean(cn[eff]))
+    st = rolling_coherence(i, j, g, shuffles, seed)
+    eff_count = st["effective"]
     lines = [
         "Seed Fig. 5 in numbers: %dD peak state (strain %.4f), %d contacts, %d particles with >= 2"
-        % (run["dim"], peak["strain"], g.size, int(eff.sum())),
+        % (run["dim"], peak["strain"], g.size, eff_count),
         "share of the total rolling activity carried by the 10%% most active particles: %.1f%%"
-        " (equal activity would give 10%%)" % (100 * share),
+        " (equal activity would give 10%%)" % (100 * st["share_top"]),
         "coherence of the rolling sense around a particle, mean over the 10%% most active: %.3f"
-        " (random signs: %.3f +- %.3f)" % (np.nanmean(coh[top]), np.mean(null_top), np.std(null_top)),
+        " (random signs: %.3f +- %.3f)" % (st["coherence_top"], st["null_top"], st["null_top_std"]),
         "the same over all particles with >= 2 contacts: %.3f (random signs: %.3f +- %.3f)"
-        % (np.nanmean(coh[eff]), np.mean(null_all), np.std(null_all)),
+        % (st["coherence_all"], st["null_all"], st["null_all_std"]),
         "fraction of the 10%% most active particles with coherence > 0.9: %.1f%% (random signs: %.1f%%)"
-        % (100 * np.mean(coh[top] > 0.9),
-           100 * np.mean(coherence(np.abs(g) * np.random.default_rng(seed + 1).choice(
-               [-1.0, 1.0], size=g.size))[top] > 0.9)),
+        % (100 * st["coherent_top"], 100 * st["null_coherent_top"]),
     ]
     path = os.path.join(run["dir"], "fig5_stats.txt")
     with open(path, "w") as f:
