@@ -5,6 +5,7 @@ import sys
 
 import numpy as np
 
+sys.dont_write_bytecode = True  # keep the source tree clean when run by ctest
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import plot_figures as pf  # noqa: E402
 
