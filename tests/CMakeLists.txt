@@ -23,7 +23,8 @@ if(_rollkin_unit_sources)
   # about a second either way. Optimised builds of the kernels are covered by bench/ and examples/.
   target_compile_options(rollkin_unit_tests PRIVATE ${ROLLKIN_TEST_OPTIMIZATION})
   target_compile_definitions(rollkin_unit_tests
-    PRIVATE ROLLKIN_CATCH2_MAJOR=${Catch2_VERSION_MAJOR})
+    PRIVATE ROLLKIN_CATCH2_MAJOR=${Catch2_VERSION_MAJOR}
+            ROLLKIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   # --warn NoTests: a registered test that matches no test case fails instead of passing. This
   # catches Catch2 v2's discovery merging many tests into one bogus name (a test name with an
   # unbalanced '[' or ']' breaks CatchAddTests.cmake's list handling), which would otherwise

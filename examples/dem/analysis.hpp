@@ -67,36 +67,6 @@ struct ContactMeasures {
 
 namespace detail {
 
-/// Short machine-readable name of a rollkin status (the enumerator's name).
-inline std::string status_text(rollkin::Status st) {
-  using S = rollkin::Status;
-  switch (st) {
-    case S::ok:
-      return "ok";
-    case S::non_finite_input:
-      return "non_finite_input";
-    case S::zero_normal:
-      return "zero_normal";
-    case S::non_unit_normal:
-      return "non_unit_normal";
-    case S::coincident_reference_points:
-      return "coincident_reference_points";
-    case S::curvature_not_tangent:
-      return "curvature_not_tangent";
-    case S::invalid_size:
-      return "invalid_size";
-    case S::singular_curvature_sum:
-      return "singular_curvature_sum";
-    case S::direction_parallel_to_branch:
-      return "direction_parallel_to_branch";
-    case S::point_not_on_surface:
-      return "point_not_on_surface";
-    default:  // a status added to rollkin later: keep compiling (-Werror=switch), print its code
-      break;
-  }
-  return "status_" + std::to_string(static_cast<int>(st));
-}
-
 inline std::string sanitize_label(const std::string& s) {
   std::string o = s.empty() ? std::string("state") : s;
   for (char& c : o)
@@ -219,7 +189,7 @@ ContactMeasures<Dim> measure_contact(const StateIncrement<Dim>& s, const Contact
   const Mat<Dim> K_q = rollkin::sphere_curvature(rj, out.n);
   const auto contact = rollkin::make_contact(out.x_p, out.x_q, out.x_c, out.n, K_p, K_q);
   if (!contact.ok()) {
-    out.status = "make_contact:" + detail::status_text(contact.status());
+    out.status = "make_contact:" + rollkin::status_name(contact.status());
     return out;
   }
   out.geometry_ok = true;
@@ -236,13 +206,13 @@ ContactMeasures<Dim> measure_contact(const StateIncrement<Dim>& s, const Contact
   if (t3.ok())
     out.type3 = t3.value();
   else if (out.status == "ok")
-    out.status = "type3:" + detail::status_text(t3.status());
+    out.status = "type3:" + rollkin::status_name(t3.status());
   const auto t2 = rollkin::rolling_type2_vector(geo, m);
   out.type2_ok = t2.ok();
   if (t2.ok())
     out.type2 = t2.value();
   else if (out.status == "ok")
-    out.status = "type2:" + detail::status_text(t2.status());
+    out.status = "type2:" + rollkin::status_name(t2.status());
   return out;
 }
 

@@ -19,47 +19,67 @@
 
 ROLLKIN_BEGIN_NAMESPACE
 
-/// @brief What went wrong with an input, or why a measure is undefined.
+/// @brief The one list of statuses: `X(name, description)` for every `Status`, in enum order.
+/// The enum, `all_statuses`, `status_name` and `describe` are all generated from it, so a status
+/// added here is known everywhere (docs/api.md's table is checked against it by a test).
+#define ROLLKIN_STATUS_LIST(X)                                                                    \
+  X(ok, "ok")                                                                                     \
+  X(non_finite_input, "an input is NaN or infinite")                                              \
+  X(zero_normal, "the normal or direction vector has zero length")                                \
+  X(non_unit_normal,                                                                              \
+    "the normal or direction vector is not of unit length (normalise it first)")                  \
+  X(coincident_reference_points,                                                                  \
+    "the two reference points coincide, so the branch vector is undefined")                       \
+  X(curvature_not_tangent,                                                                        \
+    "a curvature tensor is not symmetric or does not annihilate the normal (K n != 0)")           \
+  X(invalid_size, "a radius, semi-axis or gradient is zero, negative or not finite")              \
+  X(singular_curvature_sum,                                                                       \
+    "K^p + K^q is singular on the tangent plane: Type 3 rolling is undefined along its null "     \
+    "direction (value: pseudo-inverse fallback)")                                                 \
+  X(direction_parallel_to_branch,                                                                 \
+    "the Type 2 direction is parallel to the branch vector (value: 0 fallback)")                  \
+  X(point_not_on_surface, "the point given to the curvature helper does not lie on the surface")  \
+  X(not_tangent, "the tangent vector given for the basis is not orthogonal to the normal")        \
+  X(non_finite_result,                                                                            \
+    "the inputs are finite but a result overflowed to Inf or NaN (magnitudes too large for the "  \
+    "scalar type; value: finite fallback)")
+
+/// @brief What went wrong with an input, or why a measure is undefined (descriptions: the list
+/// `ROLLKIN_STATUS_LIST` above; docs/api.md, "Every status and when it arises").
 enum class Status {
-  ok = 0,                        ///< valid input, value defined
-  non_finite_input,              ///< a NaN or Inf among the inputs
-  zero_normal,                   ///< the normal (or direction) has zero length
-  non_unit_normal,               ///< |‖n‖ − 1| > Tolerance::unit(): normalise it first
-  coincident_reference_points,   ///< x^p = x^q: the branch vector is undefined
-  curvature_not_tangent,         ///< K is not symmetric or K n ≠ 0 (not a tangent-plane tensor)
-  invalid_size,                  ///< a radius or semi-axis ≤ 0, or a zero gradient
-  singular_curvature_sum,        ///< K^p + K^q singular on the tangent plane (Type 3 undefined)
-  direction_parallel_to_branch,  ///< Type 2 direction t ∥ l (ℓ^{⊥t} = 0)
-  point_not_on_surface,          ///< a surface point given to a curvature helper is off the surface
-  not_tangent,                   ///< a tangent vector given for a basis is not orthogonal to n
+#define ROLLKIN_STATUS_ENUMERATOR(name, description) name,
+  ROLLKIN_STATUS_LIST(ROLLKIN_STATUS_ENUMERATOR)
+#undef ROLLKIN_STATUS_ENUMERATOR
 };
+
+/// @brief Every status, in enum order (`all_statuses[k]` has the value k).
+inline constexpr Status all_statuses[] = {
+#define ROLLKIN_STATUS_VALUE(name, description) Status::name,
+    ROLLKIN_STATUS_LIST(ROLLKIN_STATUS_VALUE)
+#undef ROLLKIN_STATUS_VALUE
+};
+
+/// @brief The enumerator's name of a status ("ok", "non_unit_normal", ...), for machine-readable
+/// output (CSV columns, logs).
+inline const char* status_name(Status s) noexcept {
+  switch (s) {
+#define ROLLKIN_STATUS_NAME(name, description) \
+  case Status::name:                           \
+    return #name;
+    ROLLKIN_STATUS_LIST(ROLLKIN_STATUS_NAME)
+#undef ROLLKIN_STATUS_NAME
+  }
+  return "unknown_status";
+}
 
 /// @brief A short English description of a status, for messages.
 inline const char* describe(Status s) noexcept {
   switch (s) {
-    case Status::ok:
-      return "ok";
-    case Status::non_finite_input:
-      return "an input is NaN or infinite";
-    case Status::zero_normal:
-      return "the normal or direction vector has zero length";
-    case Status::non_unit_normal:
-      return "the normal or direction vector is not of unit length (normalise it first)";
-    case Status::coincident_reference_points:
-      return "the two reference points coincide, so the branch vector is undefined";
-    case Status::curvature_not_tangent:
-      return "a curvature tensor is not symmetric or does not annihilate the normal (K n != 0)";
-    case Status::invalid_size:
-      return "a radius, semi-axis or gradient is zero, negative or not finite";
-    case Status::singular_curvature_sum:
-      return "K^p + K^q is singular on the tangent plane: Type 3 rolling is undefined along its "
-             "null direction (value: pseudo-inverse fallback)";
-    case Status::direction_parallel_to_branch:
-      return "the Type 2 direction is parallel to the branch vector (value: 0 fallback)";
-    case Status::point_not_on_surface:
-      return "the point given to the curvature helper does not lie on the surface";
-    case Status::not_tangent:
-      return "the tangent vector given for the basis is not orthogonal to the normal";
+#define ROLLKIN_STATUS_DESCRIPTION(name, description) \
+  case Status::name:                                  \
+    return description;
+    ROLLKIN_STATUS_LIST(ROLLKIN_STATUS_DESCRIPTION)
+#undef ROLLKIN_STATUS_DESCRIPTION
   }
   return "unknown status";
 }

@@ -15,16 +15,7 @@
 
 // ---- helpers local to this file (anonymous namespace: no clash with other test files) ----
 #include "support/random_geometry.hpp"
-constexpr rk::Status kAllStatuses[] = {rk::Status::ok,
-                                       rk::Status::non_finite_input,
-                                       rk::Status::zero_normal,
-                                       rk::Status::non_unit_normal,
-                                       rk::Status::coincident_reference_points,
-                                       rk::Status::curvature_not_tangent,
-                                       rk::Status::invalid_size,
-                                       rk::Status::singular_curvature_sum,
-                                       rk::Status::direction_parallel_to_branch,
-                                       rk::Status::point_not_on_surface};
+constexpr const auto& kAllStatuses = rk::all_statuses;  // the one list (status.hpp)
 
 template <class T>
 bool finite_value(const T& x) {
