@@ -189,7 +189,7 @@ ContactMeasures<Dim> measure_contact(const StateIncrement<Dim>& s, const Contact
   const Mat<Dim> K_q = rollkin::sphere_curvature(rj, out.n);
   const auto contact = rollkin::make_contact(out.x_p, out.x_q, out.x_c, out.n, K_p, K_q);
   if (!contact.ok()) {
-    out.status = "make_contact:" + rollkin::status_name(contact.status());
+    out.status = std::string("make_contact:") + rollkin::status_name(contact.status());
     return out;
   }
   out.geometry_ok = true;
@@ -206,13 +206,13 @@ ContactMeasures<Dim> measure_contact(const StateIncrement<Dim>& s, const Contact
   if (t3.ok())
     out.type3 = t3.value();
   else if (out.status == "ok")
-    out.status = "type3:" + rollkin::status_name(t3.status());
+    out.status = std::string("type3:") + rollkin::status_name(t3.status());
   const auto t2 = rollkin::rolling_type2_vector(geo, m);
   out.type2_ok = t2.ok();
   if (t2.ok())
     out.type2 = t2.value();
   else if (out.status == "ok")
-    out.status = "type2:" + rollkin::status_name(t2.status());
+    out.status = std::string("type2:") + rollkin::status_name(t2.status());
   return out;
 }
 
