@@ -5,26 +5,18 @@
 # -O1 by default; the asan preset uses -O0, which halves the sanitizer build time.
 set(ROLLKIN_TEST_OPTIMIZATION "-O1" CACHE STRING "Optimisation flag of the unit-test executables")
 
-# ---- Catch2 (v3 if present, else Debian 12's v2.13; v2's AnyNewer version file rejects "3")
-find_package(Catch2 3 QUIET)
-if(NOT Catch2_FOUND)
-  find_package(Catch2 2.13 REQUIRED)
-endif()
-include(Catch)
+include("${PROJECT_SOURCE_DIR}/cmake/rollkinCatch2.cmake")
 
 file(GLOB _rollkin_unit_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp")
 if(_rollkin_unit_sources)
   add_executable(rollkin_unit_tests ${_rollkin_unit_sources})
-  # tests/support/catch.hpp is the only file that includes Catch2 ("support/catch.hpp").
-  target_include_directories(rollkin_unit_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
-  target_link_libraries(rollkin_unit_tests PRIVATE rollkin::rollkin Catch2::Catch2WithMain)
+  target_link_libraries(rollkin_unit_tests PRIVATE rollkin::rollkin)
+  rollkin_use_catch2(rollkin_unit_tests)
   # The typed tests instantiate every kernel for float/double x 2D/3D: at -O3 a single TU takes
   # minutes and GiBs to compile. -O1 (last -O wins) keeps CI within budget; the tests run in
   # about a second either way. Optimised builds of the kernels are covered by bench/ and examples/.
   target_compile_options(rollkin_unit_tests PRIVATE ${ROLLKIN_TEST_OPTIMIZATION})
-  target_compile_definitions(rollkin_unit_tests
-    PRIVATE ROLLKIN_CATCH2_MAJOR=${Catch2_VERSION_MAJOR}
-            ROLLKIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_compile_definitions(rollkin_unit_tests PRIVATE ROLLKIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   # --warn NoTests: a registered test that matches no test case fails instead of passing. This
   # catches Catch2 v2's discovery merging many tests into one bogus name (a test name with an
   # unbalanced '[' or ']' breaks CatchAddTests.cmake's list handling), which would otherwise
