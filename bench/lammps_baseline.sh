@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Same-run speed comparison of the DEM driver's loading step with Debian's LAMMPS on the same
-# packing, contact law and loading (../shared/notes/peer-benchmark.md): ns per particle-step,
+# packing, contact law and loading (docs/reproduction.md, "Speed"): ns per particle-step,
 # one thread / one process, interleaved repetitions, medians and their ratio.
 #
 #   bash bench/lammps_baseline.sh DEM_BINARY RUN_DIR [--steps N] [--reps R]

@@ -99,6 +99,13 @@ if(ROLLKIN_COMPILE_CHECKS)
   endforeach()
 endif() # ROLLKIN_COMPILE_CHECKS
 
+# ---- The repository stands on its own: every "§N" cited is a section of docs/theory.md, and
+# nothing refers to design notes outside the repository.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME docs.citations
+  COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/docs/check_citations.py"
+          "${PROJECT_SOURCE_DIR}")
+
 # ---- Packaging: install, find_package, add_subdirectory and pkg-config consumers.
 if(ROLLKIN_BUILD_PACKAGE_TESTS)
   add_subdirectory(package)
