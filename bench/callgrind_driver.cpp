@@ -1,6 +1,6 @@
 // Fixed-workload driver for instruction counts under valgrind --tool=callgrind (see
-// bench/run_callgrind.sh and docs/performance.md). Same seeded batch and same kernels as
-// bench/bench_kernels.cpp (included below without its Google Benchmark registrations).
+// bench/run_callgrind.sh and docs/performance.md). Same seeded batch and same kernels as the
+// Google Benchmark executable: both run the entries of kernel_table() (bench/kernel_table.hpp).
 //
 //   callgrind_driver KERNEL TYPE DIM [REPS]   run KERNEL (float|double, 2|3) REPS times
 //   callgrind_driver --list                   print "KERNEL TYPE DIM" for every kernel
@@ -11,13 +11,11 @@
 // REPS timed passes, so the callgrind total divided by the printed `contacts_processed` is the
 // instruction count per contact of the kernel alone.
 
-#define ROLLKIN_BENCH_KERNELS_ONLY
-#include "bench_kernels.cpp"
+#include "kernel_table.hpp"
 
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <functional>
 #include <vector>
 #include <string>
 
@@ -34,38 +32,14 @@
 
 namespace {
 
-struct Entry {
-  std::string kernel, type;
-  int dim;
-  std::function<std::size_t(std::size_t)> run;  // reps -> contacts processed
-};
-
-template <class K, class S, int D>
-std::size_t run_kernel(std::size_t reps) {
-  const rkb::Workload<S, D>& w = rkb::workload<S, D>();
-  const std::size_t count = K::contacts(w.nc);
-  K::template run<S, D>(w, count);  // warm-up, not collected
+/// Runs entry e once (warm-up, not collected), then REPS passes with collection on.
+std::size_t run_kernel(const rkb::KernelEntry& e, std::size_t reps) {
+  const std::size_t count = e.contacts();
+  e.pass();
   CALLGRIND_TOGGLE_COLLECT;
-  for (std::size_t i = 0; i < reps; ++i) K::template run<S, D>(w, count);
+  for (std::size_t i = 0; i < reps; ++i) e.pass();
   CALLGRIND_TOGGLE_COLLECT;
   return reps * count;
-}
-
-template <class K, class S, int D>
-void add(std::vector<Entry>& table, const char* kernel, const char* type) {
-  if constexpr (rkb::has_dim<K, D>()) table.push_back({kernel, type, D, &run_kernel<K, S, D>});
-}
-
-std::vector<Entry> make_table() {
-  std::vector<Entry> t;
-#define RKB_ADD(K)                                 \
-  add<rkb::K, double, 3>(t, #K, "double");         \
-  add<rkb::K, float, 3>(t, #K, "float");           \
-  add<rkb::K, double, 2>(t, #K, "double");         \
-  add<rkb::K, float, 2>(t, #K, "float");
-  RKB_FOR_EACH_KERNEL(RKB_ADD)
-#undef RKB_ADD
-  return t;
 }
 
 int usage() {
@@ -78,13 +52,14 @@ int usage() {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const std::vector<Entry> table = make_table();
+  const std::vector<rkb::KernelEntry>& table = rkb::kernel_table();
   if (argc == 2 && std::strcmp(argv[1], "--list") == 0) {
-    for (const Entry& e : table) std::printf("%s %s %d\n", e.kernel.c_str(), e.type.c_str(), e.dim);
+    for (const auto& e : table) std::printf("%s %s %d\n", e.kernel.c_str(), e.type.c_str(), e.dim);
     return 0;
   }
   if (argc == 2 && std::strcmp(argv[1], "--info") == 0) {
-    std::printf("callgrind_client_requests=%d\ncontacts=%zu\n", RKB_HAVE_CALLGRIND, rkb::kContacts);
+    std::printf("callgrind_client_requests=%d\ncontacts=%zu\n", RKB_HAVE_CALLGRIND,
+                table.front().contacts());
     return 0;
   }
   if (argc < 4 || argc > 5) return usage();
@@ -92,9 +67,9 @@ int main(int argc, char** argv) {
   const int dim = std::atoi(argv[3]);
   const long reps = argc == 5 ? std::atol(argv[4]) : 2;
   if (reps < 1) return usage();
-  for (const Entry& e : table) {
+  for (const auto& e : table) {
     if (e.kernel == kernel && e.type == type && e.dim == dim) {
-      const std::size_t processed = e.run(static_cast<std::size_t>(reps));
+      const std::size_t processed = run_kernel(e, static_cast<std::size_t>(reps));
       std::printf("kernel=%s type=%s dim=%d reps=%ld contacts_processed=%zu\n", kernel.c_str(),
                   type.c_str(), dim, reps, processed);
       return 0;

@@ -11,9 +11,9 @@
 #        REPS        timed passes over the batch per run (default 2; the count is exact anyway)
 #        DRIVER      use this prebuilt driver instead of building one
 #
-# Build: the driver bench/callgrind_driver.cpp (same seeded 4096-contact batch and kernels as
-# bench/bench_kernels.cpp) with -std=c++17 -O3 -DNDEBUG (no -march), collection switched on only
-# around the timed passes (CALLGRIND_TOGGLE_COLLECT, --collect-atstart=no), so
+# Build: the driver bench/callgrind_driver.cpp + bench/kernel_table.cpp (same seeded
+# 4096-contact batch and kernels as the Google Benchmark executable) with -std=c++17 -O3
+# -DNDEBUG (no -march), collection switched on only around the timed passes (CALLGRIND_TOGGLE_COLLECT, --collect-atstart=no), so
 # Ir/contact = callgrind total / contacts processed, for the kernel alone.
 set -euo pipefail
 
@@ -34,7 +34,7 @@ if [[ -z "${DRIVER:-}" ]]; then
   echo "# building $driver" >&2
   # shellcheck disable=SC2086
   "$cxx" "${flags[@]}" ${CXXFLAGS_EXTRA:-} -I"$root/include" -isystem "$eigen" \
-    "$root/bench/callgrind_driver.cpp" -o "$driver" -lbenchmark -pthread
+    "$root/bench/callgrind_driver.cpp" "$root/bench/kernel_table.cpp" -o "$driver" -lbenchmark -pthread
 fi
 if ! "$driver" --info | grep -q '^callgrind_client_requests=1$'; then
   echo "run_callgrind.sh: driver built without <valgrind/callgrind.h> (install valgrind);" \
