@@ -1,21 +1,12 @@
 #pragma once
 /// @file analysis.hpp
-/// @brief Analysis of a measured state: rollkin's measures at every contact, the summary row of
-/// the paper's tables, and the per-state output files (CSV, VTK XML, metadata).
+/// @brief Analysis of one of the driver's measured states (`StateIncrement`): each contact
+/// handed to the measures of measure.hpp, the summary row of the paper's tables, and the
+/// per-state output files (CSV, VTK XML, metadata).
 ///
-/// Contact geometry (the choices made here, applied identically to every contact):
-/// - p = particle i, q = the image of particle j that touches i:
-///   x^p = x[i], x^q = x[j] + cell·image; reference points = the centres.
-/// - branch l = x^q − x^p, normal n = l/|l| (outward from p), overlap δ = r_i + r_j − |l|.
-/// - contact point at mid-overlap: x^c = x^p + (r_i − δ/2) n (rollkin's documented placement:
-///   the contact point stays mid-way in the overlap). The lever arms r^p = (r_i − δ/2) n and
-///   r^q = −(r_j − δ/2) n then differ from the curvature radii by δ/2, so Type 2 = −Type 3 only
-///   up to O(δ/r) (spec §7); the tables report that difference.
-/// - curvatures K^p = sphere_curvature(r_i, n), K^q = sphere_curvature(r_j, n) (negative
-///   semidefinite for convex bodies, spec §1).
-/// - a record with overlap δ < −10⁻³ (r_i + r_j) is flagged "geometry:separated" (not measured).
-/// - motion: du^p = du[i], du^q = du[j] + d_cell·image (the image moves with the cell),
-///   dθ^p = dtheta[i], dθ^q = dtheta[j] (2D: scalars about e3).
+/// The adapter: contact (i, j, image) of the state is p = particle i and q = the image of j
+/// that touches i, at x[j] + cell·image; q's image moves with the cell, du^q = du[j] +
+/// d_cell·image, and dθ^q = dtheta[j].
 ///
 /// Files written per state into out_dir (label = s.label, sanitised to [A-Za-z0-9_-]):
 /// `contacts_<label>.csv`, `particles_<label>.csv`, `particles_<label>.vtp`,
@@ -27,46 +18,22 @@
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
-#include <rollkin/rollkin.hpp>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "atomic_file.hpp"
+#include "measure.hpp"
 #include "snapshot.hpp"
 #include "table.hpp"
 #include "vtk.hpp"
 
 namespace dem {
 
-/// A contact record whose gap exceeds this fraction of r_i + r_j is reported as
-/// "geometry:separated" (status != ok) and left out of the statistics: the particles do not
-/// touch, which points to a wrong image vector in the engine's contact list.
-inline constexpr double kSeparatedTolerance = 1e-3;
-
-/// Every rollkin measure at one contact (raw, not normalised).
-template <int Dim>
-struct ContactMeasures {
-  Vec<Dim> x_p = Vec<Dim>::Zero();               ///< centre of p
-  Vec<Dim> x_q = Vec<Dim>::Zero();               ///< centre of q's image touching p
-  Vec<Dim> n = Vec<Dim>::Zero();                 ///< unit normal, outward from p
-  Vec<Dim> x_c = Vec<Dim>::Zero();               ///< contact point (mid-overlap)
-  double overlap = 0;                            ///< δ = r_i + r_j − |l|
-  double def_n = NAN;                            ///< n·du^def (> 0: surfaces separate)
-  Vec<Dim> def_t = Vec<Dim>::Constant(NAN);      ///< P du^def (tangential deformation, sliding)
-  Vec<Dim> type1_x_n = Vec<Dim>::Constant(NAN);  ///< Type 1 rolling × n = dθ^rel × n
-  double twist = NAN;                            ///< dθ^rel·n (3D only; NaN in 2D)
-  Vec<Dim> type2 = Vec<Dim>::Constant(NAN);      ///< Type 2 vector (rollkin's geometric basis)
-  Vec<Dim> type3 = Vec<Dim>::Constant(NAN);      ///< Type 3 rolling du^roll,3
-  bool geometry_ok = false;                      ///< contact built (n defined, make_contact ok)
-  bool type2_ok = false;
-  bool type3_ok = false;
-  std::string status = "ok";  ///< "ok", or the first failure as "<step>:<status>"
-  bool ok() const { return geometry_ok && type2_ok && type3_ok; }
-};
-
 namespace detail {
 
+/// The label as a file-name part: [A-Za-z0-9_-] only ("state" if empty).
 inline std::string sanitize_label(const std::string& s) {
   std::string o = s.empty() ? std::string("state") : s;
   for (char& c : o)
@@ -96,33 +63,6 @@ inline void push3(std::vector<double>& v, const Eigen::Vector3d& a) {
   v.push_back(a.z());
 }
 
-/// Accumulates mean-vector and magnitude statistics (two passes for the std).
-template <int Dim>
-VectorStats vector_stats(const std::vector<Vec<Dim>>& v) {
-  VectorStats st;
-  st.count = static_cast<long>(v.size());
-  if (v.empty()) return st;
-  Vec<Dim> sum = Vec<Dim>::Zero();
-  double mag = 0;
-  for (const Vec<Dim>& a : v) {
-    sum += a;
-    mag += a.norm();
-  }
-  const double nn = static_cast<double>(v.size());
-  st.abs_mean = (sum / nn).norm();
-  st.mean_mag = mag / nn;
-  double var = 0;
-  for (const Vec<Dim>& a : v) var += (a.norm() - st.mean_mag) * (a.norm() - st.mean_mag);
-  st.std_mag = std::sqrt(var / nn);
-  return st;
-}
-
-inline VectorStats scalar_stats(const std::vector<double>& v) {
-  std::vector<Eigen::Matrix<double, 1, 1>> w(v.size());
-  for (std::size_t k = 0; k < v.size(); ++k) w[k](0) = v[k];
-  return vector_stats<1>(w);
-}
-
 template <int Dim>
 void check_state(const StateIncrement<Dim>& s) {
   const std::size_t n = s.x.size();
@@ -148,72 +88,23 @@ void check_state(const StateIncrement<Dim>& s) {
                                   std::to_string(c.j) + ") refers to a missing particle");
 }
 
-/// Number of contacts of every particle.
-template <int Dim>
-std::vector<int> contact_counts(const StateIncrement<Dim>& s) {
-  std::vector<int> count(s.x.size(), 0);
-  for (const ContactRecord<Dim>& c : s.contacts) {
-    ++count[static_cast<std::size_t>(c.i)];
-    ++count[static_cast<std::size_t>(c.j)];
-  }
-  return count;
-}
-
 }  // namespace detail
 
-/// Computes every rollkin measure at one contact of the state (see the file comment for the
-/// geometry). Never throws for degenerate geometry: failures are reported in `status`.
+/// The measures' input for contact c of the state (see the file comment).
 template <int Dim>
-ContactMeasures<Dim> measure_contact(const StateIncrement<Dim>& s, const ContactRecord<Dim>& c) {
-  static_assert(Dim == 2 || Dim == 3, "Dim must be 2 or 3");
-  ContactMeasures<Dim> out;
-  const Vec<Dim> shift = s.cell * c.image.template cast<double>();
+ContactInput<Dim> contact_input(const StateIncrement<Dim>& s, const ContactRecord<Dim>& c) {
   const auto i = static_cast<std::size_t>(c.i), j = static_cast<std::size_t>(c.j);
-  out.x_p = s.x[i];
-  out.x_q = s.x[j] + shift;
-  const Vec<Dim> l = out.x_q - out.x_p;
-  const double len = l.norm();
-  const double ri = s.radius[i], rj = s.radius[j];
-  out.overlap = ri + rj - len;
-  if (!(len > 0) || !(ri > 0) || !(rj > 0)) {
-    out.status = "geometry:coincident_or_bad_radius";
-    return out;
-  }
-  out.n = l / len;
-  if (out.overlap < -kSeparatedTolerance * (ri + rj)) {
-    out.status = "geometry:separated";  // not touching: most likely a wrong image vector
-    return out;
-  }
-  out.x_c = out.x_p + (ri - 0.5 * out.overlap) * out.n;
-  const Mat<Dim> K_p = rollkin::sphere_curvature(ri, out.n);
-  const Mat<Dim> K_q = rollkin::sphere_curvature(rj, out.n);
-  const auto contact = rollkin::make_contact(out.x_p, out.x_q, out.x_c, out.n, K_p, K_q);
-  if (!contact.ok()) {
-    out.status = std::string("make_contact:") + rollkin::status_name(contact.status());
-    return out;
-  }
-  out.geometry_ok = true;
-  const auto& geo = contact.value();
-  // q's image moves with the cell: du^q = du[j] + d_cell·image.
-  const Vec<Dim> du_q = s.du[j] + s.d_cell * c.image.template cast<double>();
-  const rollkin::PairMotion<double, Dim> m{s.du[i], du_q, s.dtheta[i], s.dtheta[j]};
-  out.def_n = rollkin::normal_deformation(geo, m);
-  out.def_t = rollkin::tangential_deformation(geo, m);
-  out.type1_x_n = rollkin::rolling_type1_cross_n(geo, m);      // 2D: dθ^rel perp(n)
-  if constexpr (Dim == 3) out.twist = rollkin::twist(geo, m);  // no twist in 2D
-  const auto t3 = rollkin::rolling_type3(geo, m);
-  out.type3_ok = t3.ok();
-  if (t3.ok())
-    out.type3 = t3.value();
-  else if (out.status == "ok")
-    out.status = std::string("type3:") + rollkin::status_name(t3.status());
-  const auto t2 = rollkin::rolling_type2_vector(geo, m);
-  out.type2_ok = t2.ok();
-  if (t2.ok())
-    out.type2 = t2.value();
-  else if (out.status == "ok")
-    out.status = std::string("type2:") + rollkin::status_name(t2.status());
-  return out;
+  const Vec<Dim> image = c.image.template cast<double>();
+  ContactInput<Dim> in;
+  in.x_p = s.x[i];
+  in.x_q = s.x[j] + s.cell * image;
+  in.r_p = s.radius[i];
+  in.r_q = s.radius[j];
+  in.du_p = s.du[i];
+  in.du_q = s.du[j] + s.d_cell * image;
+  in.dtheta_p = s.dtheta[i];
+  in.dtheta_q = s.dtheta[j];
+  return in;
 }
 
 /// Summary row from the per-contact measures (no file output). `measures[k]` belongs to
@@ -230,52 +121,8 @@ StateSummary summarise(const StateIncrement<Dim>& s,
   r.p0 = s.p0;
   r.q_over_p0 = s.q_over_p0;
   r.void_ratio = s.void_ratio;
-  r.particles = static_cast<long>(s.x.size());
-  r.contacts = static_cast<long>(s.contacts.size());
-  for (int k : detail::contact_counts(s)) r.effective_particles += (k >= 2);
-  const double m2 = 2.0 * static_cast<double>(r.contacts);
-  r.coordination = r.particles > 0 ? m2 / static_cast<double>(r.particles) : 0.0;
-  r.effective_coordination =
-      r.effective_particles > 0 ? m2 / static_cast<double>(r.effective_particles) : 0.0;
-
-  const double len_scale = s.mean_diameter * std::abs(s.d_eps);  // D̄|dε|
-  const double rot_scale = std::abs(s.d_eps);                    // |dε|
-  std::vector<Vec<Dim>> t3, t2, t1;
-  std::vector<double> tw;
-  double sum_diff = 0, sum_t3 = 0;
-  long both = 0, fast = 0, slow = 0;
-  for (const ContactMeasures<Dim>& m : measures) {
-    if (!m.ok()) ++r.not_ok;
-    if (!m.geometry_ok) continue;
-    if constexpr (Dim == 3) {
-      tw.push_back(m.twist / rot_scale);
-      t1.push_back(m.type1_x_n / rot_scale);
-    }
-    if (m.type3_ok) {
-      const Vec<Dim> v = m.type3 / len_scale;
-      t3.push_back(v);
-      fast += v.norm() > 5.0;
-      slow += v.norm() < 0.5;
-    }
-    if (m.type2_ok) t2.push_back(m.type2 / len_scale);
-    if (m.type3_ok && m.type2_ok) {
-      const double d = (m.type2 + m.type3).norm() / len_scale;
-      r.t2t3_max = std::max(r.t2t3_max, d);
-      sum_diff += d;
-      sum_t3 += m.type3.norm() / len_scale;
-      ++both;
-    }
-  }
-  r.type3 = detail::vector_stats<Dim>(t3);
-  r.type2 = detail::vector_stats<Dim>(t2);
-  if constexpr (Dim == 3) {
-    r.twist = detail::scalar_stats(tw);
-    r.type1 = detail::vector_stats<Dim>(t1);
-  }
-  r.t2t3_mean = both > 0 ? sum_diff / static_cast<double>(both) : 0.0;
-  r.t2t3_rel = sum_t3 > 0 ? sum_diff / sum_t3 : 0.0;
-  r.fast_fraction = t3.empty() ? 0.0 : double(fast) / double(t3.size());
-  r.slow_fraction = t3.empty() ? 0.0 : double(slow) / double(t3.size());
+  static_cast<Fabric&>(r) = fabric(s.x.size(), s.contacts);
+  static_cast<RollingStats&>(r) = rolling_stats(measures, s.mean_diameter, s.d_eps);
   return r;
 }
 
@@ -344,7 +191,7 @@ std::string particles_csv(const StateIncrement<Dim>& s) {
   else
     append_header(os, "dtheta", 3);
   os << ",contacts\n";
-  const std::vector<int> count = contact_counts(s);
+  const std::vector<int> count = contact_counts(s.x.size(), s.contacts);
   for (std::size_t p = 0; p < s.x.size(); ++p) {
     os << p;
     append_vec<Dim>(os, s.x[p]);
@@ -365,7 +212,7 @@ vtk::PolyData particles_vtp(const StateIncrement<Dim>& s) {
   vtk::DataArray id{"id", 1, true, {}}, rad{"radius", 1, false, {}}, vel{"velocity", 3, false, {}},
       spin{"spin", 3, false, {}}, du{"du", 3, false, {}}, dth{"dtheta", 3, false, {}},
       cnt{"contacts", 1, true, {}};
-  const std::vector<int> count = contact_counts(s);
+  const std::vector<int> count = contact_counts(s.x.size(), s.contacts);
   for (std::size_t p = 0; p < s.x.size(); ++p) {
     push3(pd.points, to3<Dim>(s.x[p]));
     id.values.push_back(double(p));
@@ -471,18 +318,18 @@ StateSummary analyse_state(const StateIncrement<Dim>& s, const std::string& out_
   detail::check_state(s);
   std::vector<ContactMeasures<Dim>> ms;
   ms.reserve(s.contacts.size());
-  for (const ContactRecord<Dim>& c : s.contacts) ms.push_back(measure_contact(s, c));
+  for (const ContactRecord<Dim>& c : s.contacts) ms.push_back(measure_contact(contact_input(s, c)));
   StateSummary r = summarise(s, ms);
 
   std::filesystem::create_directories(out_dir);
   const std::filesystem::path dir(out_dir);
   const std::string label = detail::sanitize_label(r.label);
   auto file = [&](const std::string& name) { return (dir / name).string(); };
-  vtk::write_file_atomic(file("contacts_" + label + ".csv"), detail::contacts_csv(s, ms));
-  vtk::write_file_atomic(file("particles_" + label + ".csv"), detail::particles_csv(s));
+  write_file_atomic(file("contacts_" + label + ".csv"), detail::contacts_csv(s, ms));
+  write_file_atomic(file("particles_" + label + ".csv"), detail::particles_csv(s));
   vtk::write_vtp(file("particles_" + label + ".vtp"), detail::particles_vtp(s));
   vtk::write_vtp(file("contacts_" + label + ".vtp"), detail::contacts_vtp(s, ms));
-  vtk::write_file_atomic(file("state_" + label + ".json"), detail::state_json(s, r, label));
+  write_file_atomic(file("state_" + label + ".json"), detail::state_json(s, r, label));
   const double time = 0.0 - s.strain;  // compressive strain; 0.0 - 0.0 is +0, not -0
   vtk::update_pvd(file("states.pvd"), {{time, 0, "particles_" + label + ".vtp"},
                                        {time, 1, "contacts_" + label + ".vtp"}});

@@ -1,9 +1,11 @@
 #pragma once
 // Binary checkpoint streams (same machine/build: raw little-endian doubles), written atomically.
+#include "atomic_file.hpp"
+
 #include <cstdint>
 #include <cstring>
-#include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
@@ -29,16 +31,9 @@ class Writer {
     pod(static_cast<std::uint64_t>(s.size()));
     buf_.insert(buf_.end(), s.begin(), s.end());
   }
-  /// Write to path atomically: temp file in the same folder, then rename.
+  /// Write to path atomically.
   void commit(const std::string& path) const {
-    const std::string tmp = path + ".tmp";
-    {
-      std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-      f.write(buf_.data(), static_cast<std::streamsize>(buf_.size()));
-      f.flush();
-      if (!f) throw std::runtime_error("cannot write checkpoint " + tmp);
-    }
-    std::filesystem::rename(tmp, path);
+    write_file_atomic(path, buf_.data(), buf_.size());
   }
 
  private:

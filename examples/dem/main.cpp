@@ -1,7 +1,7 @@
 // rollkin example DEM driver: biaxial (disks) and triaxial (spheres) compression of periodic
 // packings, reproducing Kuhn & Bagi's rolling study (seed paper section 3). See docs/driver.md.
 #include "params.hpp"
-#include "protocol.hpp"
+#include "run.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -81,7 +81,8 @@ int main(int argc, char** argv) {
   ov.add(app, "--history-points", &P::history_points, "rows of history.csv");
   ov.add(app, "--checkpoint-every", &P::checkpoint_every, "steps between checkpoints");
   ov.add(app, "--status-every", &P::status_every, "seconds between status lines");
-  ov.add(app, "--threads", &P::threads, "OpenMP threads (0: the idle cores); results are the same for any count");
+  ov.add(app, "--threads", &P::threads,
+         "OpenMP threads (0: the idle cores); results are the same for any count");
   ov.add(app, "--max-loading-steps", &P::max_loading_steps, "stop the loading after N steps (benchmark)");
   ov.flag(app, "--resume", &P::resume, "continue from the last checkpoint in the output folder");
   ov.flag(app, "--no-analysis", &P::no_analysis, "skip the measured states");

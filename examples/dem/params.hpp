@@ -1,13 +1,18 @@
 #pragma once
 // Run parameters of the DEM driver: presets, validation (before any work is done) and the
-// derived quantities (time step, stability limit).
+// derived quantities (size distribution and the run's seeded diameters, time step, stability
+// limit).
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <fstream>
 #include <filesystem>
+#include <functional>
+#include <random>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace dem {
 
@@ -130,6 +135,41 @@ inline double particle_mass(int d, double diameter, double rho) {
   return d == 2 ? rho * M_PI * r * r : rho * 4.0 / 3.0 * M_PI * r * r * r;
 }
 
+/// Deterministic uniform [0,1) from a 64-bit engine (independent of the standard library).
+inline double uniform01(std::mt19937_64& g) {
+  return static_cast<double>(g() >> 11) * (1.0 / 9007199254740992.0);
+}
+
+/// Seed of the random placement in dimension d (diameters first, then positions).
+inline std::uint64_t placement_seed(std::uint64_t seed, int d) {
+  return seed * std::uint64_t{1000003} + static_cast<std::uint64_t>(d);
+}
+
+/// n diameters drawn from the size distribution on [a, b] (inverse CDF of D^alpha), largest
+/// first: the first n draws of the placement's engine g.
+inline std::vector<double> draw_diameters(std::mt19937_64& g, int n, double a, double b) {
+  const double alpha = size_exponent(a, b);
+  std::vector<double> diam(static_cast<std::size_t>(n));
+  for (auto& dd : diam) {
+    const double u = uniform01(g);
+    if (std::abs(alpha + 1) < 1e-12)
+      dd = a * std::pow(b / a, u);
+    else {
+      const double k = alpha + 1;
+      dd = std::pow(std::pow(a, k) + u * (std::pow(b, k) - std::pow(a, k)), 1.0 / k);
+    }
+  }
+  std::sort(diam.begin(), diam.end(), std::greater<double>());  // big first: easier placement
+  return diam;
+}
+
+/// Side of the square (d = 2) or cube (d = 3) that holds these particles at solid fraction phi.
+inline double placement_side(const std::vector<double>& diam, double phi, int d) {
+  double vs = 0;
+  for (double dd : diam) vs += particle_mass(d, dd, 1.0);
+  return std::pow(vs / phi, 1.0 / d);
+}
+
 /// Stability limit of the explicit integration (Gershgorin bound of the stiffest mode of the
 /// smallest particle): 2 / omega_max with omega_max^2 = 2 z k_n (1 + (k_t/k_n) R^2 m / I) / m_min,
 /// z = 6 (2D) or 12 (3D) contacts, R^2 m / I = 2 (disk) or 2.5 (sphere).
@@ -179,7 +219,8 @@ inline void validate(const Params& p) {
   need(p.d_eps < 0 && p.d_eps > -0.01, "d_eps must be in (-0.01, 0) (compression)");
   need(p.compaction_rate > 0 && p.compaction_drag >= 0 && p.loading_drag >= 0,
        "compaction_rate must be positive and drags >= 0");
-  need(p.servo_gain > 0 && p.servo_gain < 0.5 && p.servo_ti >= 0 && p.servo_max_rate > 0, "servo_gain must be in (0, 0.5), servo_ti and servo_max_rate >= 0 / > 0");
+  need(p.servo_gain > 0 && p.servo_gain < 0.5 && p.servo_ti >= 0 && p.servo_max_rate > 0,
+       "servo_gain must be in (0, 0.5), servo_ti and servo_max_rate >= 0 / > 0");
   need(p.history_points > 0, "history_points must be positive");
   need(p.checkpoint_every > 0, "checkpoint_every must be positive");
   need(p.dt >= 0 && p.dt_factor > 0, "time step must be positive");

@@ -1,141 +1,71 @@
 #pragma once
-// The test protocol of the example driver (seed paper section 3): random placement ->
-// frictionless isotropic compaction to p0 -> friction on -> vertical compression at constant
-// strain rate with servo-controlled lateral stress p0. Measured states (zero, peak, steady)
-// are found from the run and re-run over a small strain increment to get du and dtheta.
+// The test protocol of the driver (seed paper section 3): random placement -> frictionless
+// isotropic compaction to p0 -> friction on -> vertical compression at constant strain rate
+// with servo-controlled lateral stress p0. The zero and peak states are snapshotted as the run
+// goes (the steady state is its end); each measured state is re-run over a small strain
+// increment to get du and dtheta. All of the progress is checkpointed.
 #include "checkpoint.hpp"
-#include "engine.hpp"
 #include "params.hpp"
+#include "placement.hpp"
+#include "report.hpp"
 #include "snapshot.hpp"
+#include "system.hpp"
 
-#if __has_include("analysis.hpp") && !defined(DEM_NO_ANALYSIS)
-#include "analysis.hpp"
-#define DEM_HAVE_ANALYSIS 1
-#else
-#define DEM_HAVE_ANALYSIS 0
-#endif
-
-#include <chrono>
-#include <ctime>
-#include <cstdio>
-#include <filesystem>
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
 #include <fstream>
-#include <iomanip>
 #include <iostream>
-#include <random>
-#include <sstream>
 #include <string>
 #include <vector>
 
 namespace dem {
 
-/// One row of history.csv.
-struct HistoryRow {
-  std::int64_t step = 0;
-  double strain = 0, q_over_p0 = 0, p_over_p0 = 0, vol_strain = 0, void_ratio = 0;
-  std::int64_t contacts = 0;
-  double force_imbalance = 0;
-};
-
+/// Writes the whole system (state, list with history, parameters, diagnostics).
 template <int Dim>
 void save_system(Writer& w, const System<Dim>& s) {
   w.pod(s.H); w.pod(s.Hdot);
   w.vec(s.x); w.vec(s.v); w.vec(s.f); w.vec(s.w); w.vec(s.t);
   w.vec(s.rad); w.vec(s.mass); w.vec(s.inv_m); w.vec(s.inv_I);
-  w.vec(s.entries); w.vec(s.row); w.vec(s.jside); w.vec(s.inc_row); w.vec(s.x_build);
-  w.pod(s.H_build); w.pod(s.builds); w.pod(s.law); w.pod(s.dt); w.pod(s.skin); w.pod(s.drag);
+  w.vec(s.list.entries); w.vec(s.list.row); w.vec(s.list.jside); w.vec(s.list.inc_row);
+  w.vec(s.list.x_build); w.pod(s.list.H_build); w.pod(s.list.builds);
+  w.pod(s.law); w.pod(s.dt); w.pod(s.skin); w.pod(s.drag);
   w.pod(s.stress); w.pod(s.n_contacts); w.pod(s.sum_fc); w.pod(s.sum_fi);
 }
+/// Reads what save_system wrote.
 template <int Dim>
 void load_system(Reader& r, System<Dim>& s) {
   r.pod(s.H); r.pod(s.Hdot);
   r.vec(s.x); r.vec(s.v); r.vec(s.f); r.vec(s.w); r.vec(s.t);
   r.vec(s.rad); r.vec(s.mass); r.vec(s.inv_m); r.vec(s.inv_I);
-  r.vec(s.entries); r.vec(s.row); r.vec(s.jside); r.vec(s.inc_row); r.vec(s.x_build);
-  r.pod(s.H_build); r.pod(s.builds); r.pod(s.law); r.pod(s.dt); r.pod(s.skin); r.pod(s.drag);
+  r.vec(s.list.entries); r.vec(s.list.row); r.vec(s.list.jside); r.vec(s.list.inc_row);
+  r.vec(s.list.x_build); r.pod(s.list.H_build); r.pod(s.list.builds);
+  r.pod(s.law); r.pod(s.dt); r.pod(s.skin); r.pod(s.drag);
   r.pod(s.stress); r.pod(s.n_contacts); r.pod(s.sum_fc); r.pod(s.sum_fi);
 }
 
-/// Deterministic uniform [0,1) from a 64-bit engine (independent of the standard library).
-inline double uniform01(std::mt19937_64& g) {
-  return static_cast<double>(g() >> 11) * (1.0 / 9007199254740992.0);
-}
-
-/// Random sequential placement of n particles at solid fraction phi in a square/cubic cell.
+/// The touching pairs of a system as contact records (force on j split along the normal).
 template <int Dim>
-void place_random(System<Dim>& s, const Params& p, std::uint64_t seed) {
-  const int n = Dim == 2 ? p.n2 : p.n3;
-  const double a = Dim == 2 ? p.d2_min : p.d3_min, b = Dim == 2 ? p.d2_max : p.d3_max;
-  const double alpha = size_exponent(a, b);
-  std::mt19937_64 g(seed);
-  std::vector<double> diam(static_cast<std::size_t>(n));
-  // inverse CDF of D^alpha on [a, b]
-  for (auto& dd : diam) {
-    const double u = uniform01(g);
-    if (std::abs(alpha + 1) < 1e-12)
-      dd = a * std::pow(b / a, u);
-    else {
-      const double k = alpha + 1;
-      dd = std::pow(std::pow(a, k) + u * (std::pow(b, k) - std::pow(a, k)), 1.0 / k);
+std::vector<ContactRecord<Dim>> contact_records(const System<Dim>& s) {
+  std::vector<ContactRecord<Dim>> out;
+  for (std::size_t i = 0; i < s.size(); ++i)
+    for (auto k = static_cast<std::size_t>(s.list.row[i]);
+         k < static_cast<std::size_t>(s.list.row[i + 1]); ++k) {
+      const Entry<Dim>& e = s.list.entries[k];
+      if (!e.h.touching) continue;
+      ContactRecord<Dim> c;
+      c.i = static_cast<std::int32_t>(i);
+      c.j = e.j;
+      c.image = e.image().template cast<int>();
+      const Vec<Dim> l = s.x[static_cast<std::size_t>(e.j)] + s.H * e.image() - s.x[i];
+      const Vec<Dim> nn = l.normalized();
+      const Vec<Dim>& fj = s.list.jside[static_cast<std::size_t>(e.slot)].f;
+      c.force_n = fj.dot(nn) * nn;
+      c.force_t = fj - c.force_n;
+      c.sliding = e.h.sliding != 0;
+      out.push_back(c);
     }
-  }
-  std::sort(diam.begin(), diam.end(), std::greater<double>());  // big first: easier placement
-  double vs = 0;
-  for (double dd : diam) vs += particle_mass(Dim, dd, 1.0);
-  const double phi = Dim == 2 ? p.phi0_2 : p.phi0_3;
-  const double L = std::pow(vs / phi, 1.0 / Dim);
-  s.H = Mat<Dim>::Identity() * L;
-  // hash grid for overlap checks
-  const double cell = b;
-  const int nb = std::max(1, static_cast<int>(std::floor(L / cell)));
-  const double bw = L / nb;
-  std::size_t nbins = 1;
-  for (int d = 0; d < Dim; ++d) nbins *= static_cast<std::size_t>(nb);
-  std::vector<std::vector<std::int32_t>> grid(nbins);
-  auto bin_of = [&](const Vec<Dim>& x, Eigen::Matrix<int, Dim, 1>& c) {
-    std::size_t k = 0;
-    for (int d = Dim - 1; d >= 0; --d) {
-      c(d) = std::min(nb - 1, static_cast<int>(x(d) / bw));
-      k = k * static_cast<std::size_t>(nb) + static_cast<std::size_t>(c(d));
-    }
-    return k;
-  };
-  const int nst = Dim == 2 ? 9 : 27;
-  for (double dd : diam) {
-    const double r = 0.5 * dd;
-    bool ok = false;
-    for (int attempt = 0; attempt < 100000 && !ok; ++attempt) {
-      Vec<Dim> x;
-      for (int d = 0; d < Dim; ++d) x(d) = uniform01(g) * L;
-      Eigen::Matrix<int, Dim, 1> c;
-      bin_of(x, c);
-      ok = true;
-      for (int st = 0; st < nst && ok; ++st) {
-        int code = st;
-        std::size_t k = 0;
-        Eigen::Matrix<int, Dim, 1> cc;
-        for (int d = 0; d < Dim; ++d) {
-          cc(d) = ((c(d) + code % 3 - 1) % nb + nb) % nb;
-          code /= 3;
-        }
-        for (int d = Dim - 1; d >= 0; --d)
-          k = k * static_cast<std::size_t>(nb) + static_cast<std::size_t>(cc(d));
-        for (auto jj : grid[k]) {
-          const auto j = static_cast<std::size_t>(jj);
-          Vec<Dim> l = s.x[j] - x;
-          for (int d = 0; d < Dim; ++d) l(d) -= L * std::round(l(d) / L);
-          const double rs = r + s.rad[j];
-          if (l.squaredNorm() < rs * rs) { ok = false; break; }
-        }
-      }
-      if (ok) {
-        Eigen::Matrix<int, Dim, 1> c2;
-        grid[bin_of(x, c2)].push_back(static_cast<std::int32_t>(s.size()));
-        s.add(x, r, p.density);
-      }
-    }
-    if (!ok) throw std::runtime_error("random placement failed: lower the initial solid fraction");
-  }
+  return out;
 }
 
 /// Snapshot of the system at a candidate measured state.
@@ -148,6 +78,7 @@ struct Snap {
   System<Dim> sys;
 };
 
+/// The protocol in one dimension: its system, its progress, and the phases.
 template <int Dim>
 class Run {
  public:
@@ -167,6 +98,7 @@ class Run {
   bool peak_frozen = false;
   std::vector<HistoryRow> history, compaction;
   bool quiet = false;
+  StatusLine status_line;
 
   Run(const Params& p, std::string out_dir) : P(p), dir(std::move(out_dir)) {
     dt = time_step(P, Dim);
@@ -180,8 +112,9 @@ class Run {
            std::to_string(sizeof(Entry<Dim>)) + " " + std::to_string(sizeof(HistoryRow));
   }
 
+  /// Placement and the system's parameters for the compaction.
   void setup() {
-    place_random<Dim>(sys, P, P.seed * 1000003ULL + Dim);
+    place_random<Dim>(sys, P, placement_seed(P.seed, Dim));
     sys.law = {P.kn, P.kt, 0.0, P.gamma_n, P.gamma_t};
     sys.dt = dt;
     sys.skin = P.skin;
@@ -265,6 +198,8 @@ class Run {
     save_system(w, sys);
     w.commit(checkpoint_path());
   }
+  /// Continues from the checkpoint; throws if it is not one of this build or was made with
+  /// other physical parameters.
   void load_checkpoint() {
     Reader r(checkpoint_path());
     std::string magic, sig;
@@ -287,61 +222,38 @@ class Run {
     load_system(r, sys);
   }
 
-  // ---- output ----
-  static void write_rows(const std::string& path, const std::vector<HistoryRow>& rows) {
-    std::ofstream f(path, std::ios::trunc);
-    f << "step,strain,q_over_p0,p_over_p0,vol_strain,void_ratio,contacts,force_imbalance\n";
-    for (const auto& r : rows) append_row(f, r);
-  }
-  static void append_row(std::ostream& f, const HistoryRow& r) {
-    f << r.step << ',' << std::setprecision(9) << r.strain << ',' << r.q_over_p0 << ','
-      << r.p_over_p0 << ',' << r.vol_strain << ',' << r.void_ratio << ',' << r.contacts << ','
-      << std::setprecision(4) << r.force_imbalance << '\n';
-  }
-
   // ---- status line ----
-  using Clock = std::chrono::steady_clock;
-  Clock::time_point t_last = Clock::now(), t_start = Clock::now();
-  std::int64_t step_last = 0;
+  /// What the status line shows now.
+  Progress progress() const {
+    Progress p;
+    p.dim = Dim;
+    p.compaction = phase == Compaction;
+    p.step = step;
+    p.p_over_p0 = pressure() / P.p0;
+    p.void_ratio = void_ratio();
+    p.strain = strain();
+    p.q_over_p0 = deviator() / P.p0;
+    p.coordination =
+        2.0 * static_cast<double>(sys.n_contacts) / static_cast<double>(sys.size());
+    p.imbalance = sys.force_imbalance();
+    p.steps_left = load_step0 + load_steps - step;
+    return p;
+  }
+  /// A status line if P.status_every seconds have passed since the last one (or if forced).
   void status(bool force = false) {
-    if (quiet) return;
-    const auto now = Clock::now();
-    const double el = std::chrono::duration<double>(now - t_last).count();
-    if (!force && el < P.status_every) return;
-    const double sps = el > 0 ? static_cast<double>(step - step_last) / el : 0;
-    std::ostringstream s;
-    s << "[" << Dim << "D " << (phase == Compaction ? "compact" : "load") << "] step " << step;
-    if (phase == Compaction)
-      s << " p/p0 " << std::setprecision(4) << pressure() / P.p0 << " e "
-        << std::setprecision(4) << void_ratio();
-    else
-      s << " strain " << std::fixed << std::setprecision(4) << strain() << " q/p0 "
-        << std::setprecision(3) << deviator() / P.p0 << " p/p0 " << pressure() / P.p0
-        << std::defaultfloat;
-    s << " z " << std::setprecision(3) << 2.0 * static_cast<double>(sys.n_contacts) /
-                                              static_cast<double>(sys.size())
-      << " imb " << std::setprecision(2) << sys.force_imbalance() << " | "
-      << static_cast<long long>(sps) << " steps/s";
-    if (phase == Loading && sps > 0) {
-      const double left = static_cast<double>(load_step0 + load_steps - step) / sps;
-      s << " ETA " << static_cast<long long>(left) << " s";
-    }
-    std::cerr << s.str() << std::endl;
-    t_last = now;
-    step_last = step;
+    if (quiet || !(force || status_line.due(P.status_every))) return;
+    status_line.print(progress());
   }
 
   // ---- phases ----
   /// Frictionless compaction until the stress is p0 (all axes) and the packing is in balance.
   void compact() {
     const std::int64_t check = 200;
-    std::int64_t n = 0;
     while (phase == Compaction) {
       set_rates();
       sys.diag = (step + 1) % check == 0;
       sys.step();
       ++step;
-      ++n;
       if (step % check == 0) {
         double err = 0;
         for (int d = 0; d < Dim; ++d) err = std::max(err, std::abs(sys.stress(d, d) / P.p0 - 1));
@@ -361,8 +273,9 @@ class Run {
     }
   }
 
+  /// Friction on, velocities zeroed, the zero state snapshotted, the loading's history begun.
   void start_loading() {
-    write_rows(dir + "/compaction.csv", compaction);
+    write_history_csv(dir + "/compaction.csv", compaction);
     sys.Hdot.setZero();
     sys.spatial_sort();
     sys.law.mu = P.mu;
@@ -382,10 +295,11 @@ class Run {
     for (int d = 0; d < 3; ++d) servo_int[d] = 0;
     history.clear();
     history.push_back(row_now(V0));
-    write_rows(dir + "/history.csv", history);
+    write_history_csv(dir + "/history.csv", history);
     save_checkpoint();
   }
 
+  /// Vertical compression to the final strain (or P.max_loading_steps), history appended.
   void load() {
     std::ofstream hist(dir + "/history.csv", std::ios::app);
     const std::int64_t end = load_step0 + load_steps;
@@ -399,7 +313,7 @@ class Run {
       if ((step - load_step0) % sample_every == 0 || step == end) {
         const HistoryRow r = row_now(V0);
         history.push_back(r);
-        append_row(hist, r);
+        append_history_row(hist, r);
         track_peak(r);
         status();
       }
@@ -412,6 +326,8 @@ class Run {
     if (step >= end) phase = Done;
   }
 
+  /// Keeps the state of the largest q until the peak is confirmed (q fell peak_drop below it,
+  /// peak_past of strain later).
   void track_peak(const HistoryRow& r) {
     if (peak_frozen) return;
     if (!peak.valid || r.q_over_p0 > peak.q / P.p0) {
@@ -430,10 +346,10 @@ class Run {
     }
   }
 
-  /// Re-run a small strain increment from a saved state and fill the StateIncrement.
+  /// Re-runs a small strain increment from a saved state (same servo, same dynamics, in a
+  /// private Run: this one is not disturbed) and returns the measured state.
   StateIncrement<Dim> measure(const char* label, const System<Dim>& start, std::int64_t step0,
-                              const double* sint) {
-    // a private run object continuing from the snapshot (same servo, same dynamics)
+                              const double* sint) const {
     Run<Dim> r(P, dir);
     r.quiet = true;
     r.sys = start;
@@ -443,42 +359,11 @@ class Run {
     r.V0 = V0;
     r.dbar = dbar;
     for (int d = 0; d < 3; ++d) r.servo_int[d] = sint[d];
-    StateIncrement<Dim> s;
-    s.label = label;
-    s.strain = r.strain();
-    s.mean_diameter = dbar;
-    s.p0 = P.p0;
-    s.q_over_p0 = r.deviator() / P.p0;
-    s.void_ratio = r.void_ratio();
-    s.cell = start.H;
-    const std::size_t n = start.size();
-    const Mat<Dim> L = start.Hdot * start.H.inverse();
-    s.x = start.x;
-    s.radius = start.rad;
-    s.velocity.resize(n);
-    for (std::size_t i = 0; i < n; ++i) s.velocity[i] = start.v[i] + L * start.x[i];
-    s.spin = start.w;
-    for (std::size_t i = 0; i < n; ++i)
-      for (auto k = static_cast<std::size_t>(start.row[i]);
-           k < static_cast<std::size_t>(start.row[i + 1]); ++k) {
-        const Entry<Dim>& e = start.entries[k];
-        if (!e.h.touching) continue;
-        ContactRecord<Dim> c;
-        c.i = static_cast<std::int32_t>(i);
-        c.j = e.j;
-        c.image = e.image().template cast<int>();
-        const Vec<Dim> l = start.x[static_cast<std::size_t>(e.j)] + start.H * e.image() - start.x[i];
-        const Vec<Dim> nn = l.normalized();
-        const Vec<Dim>& fj = start.jside[static_cast<std::size_t>(e.slot)].f;
-        c.force_n = fj.dot(nn) * nn;
-        c.force_t = fj - c.force_n;
-        c.sliding = e.h.sliding != 0;
-        s.contacts.push_back(c);
-      }
+    StateIncrement<Dim> s = r.state_now(label);
     const auto nsteps = std::max<std::int64_t>(
         1, static_cast<std::int64_t>(std::llround(-P.d_eps / (P.strain_rate * dt))));
-    s.du.assign(n, Vec<Dim>::Zero());
-    s.dtheta.assign(n, Rot<Dim>::Zero());
+    s.du.assign(start.size(), Vec<Dim>::Zero());
+    s.dtheta.assign(start.size(), Rot<Dim>::Zero());
     r.sys.acc_du = &s.du;
     r.sys.acc_rot = &s.dtheta;
     for (std::int64_t k = 0; k < nsteps; ++k) {
@@ -494,160 +379,26 @@ class Run {
     return s;
   }
 
-  /// Linear-regression slope of y against x over rows with strain <= from (late part).
-  static double slope(const std::vector<HistoryRow>& h, double from, double HistoryRow::*y) {
-    double sx = 0, sy = 0, sxx = 0, sxy = 0, m = 0;
-    for (const auto& r : h)
-      if (r.strain <= from) {
-        sx += r.strain; sy += r.*y; sxx += r.strain * r.strain; sxy += r.strain * (r.*y); m += 1;
-      }
-    if (m < 3) return 0;
-    return (m * sxy - sx * sy) / (m * sxx - sx * sx);
+ private:
+  /// The current state as the start of a measured increment (no increments yet).
+  StateIncrement<Dim> state_now(const char* label) const {
+    StateIncrement<Dim> s;
+    s.label = label;
+    s.strain = strain();
+    s.mean_diameter = dbar;
+    s.p0 = P.p0;
+    s.q_over_p0 = deviator() / P.p0;
+    s.void_ratio = void_ratio();
+    s.cell = sys.H;
+    const Mat<Dim> L = sys.Hdot * sys.H.inverse();
+    s.x = sys.x;
+    s.radius = sys.rad;
+    s.velocity.resize(sys.size());
+    for (std::size_t i = 0; i < sys.size(); ++i) s.velocity[i] = sys.v[i] + L * sys.x[i];
+    s.spin = sys.w;
+    s.contacts = contact_records(sys);
+    return s;
   }
 };
-
-}  // namespace dem
-
-namespace dem {
-
-/// Counts of a measured state computed by the engine (for states.csv and consistency checks).
-struct StateCounts {
-  std::size_t contacts = 0, effective = 0, particles = 0;
-};
-template <int Dim>
-StateCounts count_state(const StateIncrement<Dim>& s) {
-  StateCounts c;
-  c.particles = s.x.size();
-  c.contacts = s.contacts.size();
-  std::vector<int> z(s.x.size(), 0);
-  for (const auto& k : s.contacts) {
-    ++z[static_cast<std::size_t>(k.i)];
-    ++z[static_cast<std::size_t>(k.j)];
-  }
-  for (int zi : z) c.effective += zi >= 2 ? 1 : 0;
-  return c;
-}
-
-/// Outcome of a run in one dimension.
-struct RunResult {
-  bool finished = false;
-  double ns_per_particle_step = 0;
-  std::int64_t loading_steps_timed = 0;
-  std::vector<std::string> state_lines;
-};
-
-/// Run (or resume) the whole protocol in one dimension, writing into dir.
-template <int Dim>
-RunResult run_dimension(const Params& P, const std::string& dir, std::ostream& table_os) {
-  namespace fs = std::filesystem;
-  fs::create_directories(dir);
-  Run<Dim> run(P, dir);
-  RunResult res;
-  const bool resumed = P.resume && fs::exists(run.checkpoint_path());
-  if (resumed) {
-    run.load_checkpoint();
-    Run<Dim>::write_rows(dir + "/history.csv", run.history);
-    std::cerr << "[" << Dim << "D] resumed from " << run.checkpoint_path() << " at step "
-              << run.step << "\n";
-  } else {
-    if (P.resume) std::cerr << "[" << Dim << "D] no checkpoint in " << dir << ": starting anew\n";
-    run.setup();
-    run.save_checkpoint();
-  }
-  std::cerr << "[" << Dim << "D] " << run.sys.size() << (Dim == 2 ? " disks" : " spheres")
-            << ", D-bar (sample mean diameter) " << run.dbar << ", dt " << run.dt
-            << " (stability limit " << stability_limit(P, Dim) << "), loading steps "
-            << run.load_steps << ", threads "
-#ifdef _OPENMP
-            << omp_get_max_threads()
-#else
-            << 1
-#endif
-            << "\n";
-  if (run.phase == Run<Dim>::Compaction) {
-    run.compact();
-    std::cerr << "[" << Dim << "D] compacted at step " << run.step << ": p/p0 "
-              << run.pressure() / P.p0 << ", void ratio " << run.void_ratio() << ", contacts "
-              << run.sys.n_contacts << ", imbalance " << run.sys.force_imbalance() << "\n";
-  }
-  if (run.phase == Run<Dim>::Loading) {
-    const auto t0 = std::chrono::steady_clock::now();
-    const std::clock_t c0 = std::clock();
-    const std::int64_t s0 = run.step;
-    run.load();
-    const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    const double cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
-    res.loading_steps_timed = run.step - s0;
-    if (res.loading_steps_timed > 0) {
-      res.ns_per_particle_step = el * 1e9 / static_cast<double>(res.loading_steps_timed) /
-                                 static_cast<double>(run.sys.size());
-      std::cerr << "[" << Dim << "D] loading: " << res.loading_steps_timed << " steps in " << el
-                << " s = " << res.ns_per_particle_step << " ns/particle-step wall ("
-                << cpu * 1e9 / static_cast<double>(res.loading_steps_timed) /
-                       static_cast<double>(run.sys.size())
-                << " CPU, all threads), " << run.sys.n_contacts << " contacts, "
-                << run.sys.entries.size() << " list entries, " << run.sys.builds
-                << " list builds so far\n";
-    }
-    if (run.phase != Run<Dim>::Done) {
-      run.save_checkpoint();
-      return res;  // stopped early (max_loading_steps)
-    }
-    run.save_checkpoint();
-  }
-  res.finished = true;
-  if (P.no_analysis) return res;
-
-  // steady state: the end of the run; stationarity reported over the last quarter of the strain
-  const double late = 0.75 * P.final_strain;
-  const double sq = Run<Dim>::slope(run.history, late, &HistoryRow::q_over_p0);
-  const double sv = Run<Dim>::slope(run.history, late, &HistoryRow::vol_strain);
-  std::cerr << "[" << Dim << "D] over strain <= " << late << ": d(q/p0)/d(strain) = " << sq
-            << ", d(vol_strain)/d(strain) = " << sv << " (steady if both ~0)\n";
-
-  Snap<Dim> steady;
-  steady.valid = true;
-  steady.step = run.step;
-  steady.strain = run.strain();
-  for (int d = 0; d < 3; ++d) steady.servo_int[d] = run.servo_int[d];
-  steady.sys = run.sys;
-  if (!run.peak.valid) run.peak = run.zero;
-  if (!run.peak_frozen)
-    std::cerr << "[" << Dim << "D] warning: no clear peak (q never dropped by "
-              << P.peak_drop * 100 << "% below its maximum); using the maximum\n";
-
-  std::ofstream sf(dir + "/states.csv", std::ios::trunc);
-  sf << "label,step,strain,d_eps,q_over_p0,void_ratio,contacts,effective_particles,"
-        "coordination_2M_over_N,effective_coordination_2M_over_Nbar,mean_diameter,"
-        "q_slope_late,vol_slope_late\n";
-#if DEM_HAVE_ANALYSIS
-  std::vector<StateSummary> rows;
-#endif
-  const Snap<Dim>* snaps[3] = {&run.zero, &run.peak, &steady};
-  const char* labels[3] = {"zero", "peak", "steady"};
-  for (int k = 0; k < 3; ++k) {
-    const StateIncrement<Dim> s =
-        run.measure(labels[k], snaps[k]->sys, snaps[k]->step, snaps[k]->servo_int);
-    const StateCounts c = count_state(s);
-    std::ostringstream line;
-    line << labels[k] << ',' << snaps[k]->step << ',' << std::setprecision(6) << s.strain << ','
-         << s.d_eps << ',' << s.q_over_p0 << ',' << s.void_ratio << ',' << c.contacts << ','
-         << c.effective << ',' << 2.0 * static_cast<double>(c.contacts) / static_cast<double>(c.particles)
-         << ',' << (c.effective ? 2.0 * static_cast<double>(c.contacts) / static_cast<double>(c.effective) : 0.0)
-         << ',' << s.mean_diameter << ',' << sq << ',' << sv;
-    sf << line.str() << '\n';
-    res.state_lines.push_back(line.str());
-#if DEM_HAVE_ANALYSIS
-    rows.push_back(analyse_state<Dim>(s, dir));
-#endif
-  }
-#if DEM_HAVE_ANALYSIS
-  write_tables(rows, Dim, dir, table_os);
-#else
-  table_os << "(analysis.hpp not available: states written to " << dir << "/states.csv)\n";
-  for (const auto& l : res.state_lines) table_os << "  " << l << '\n';
-#endif
-  return res;
-}
 
 }  // namespace dem

@@ -1,21 +1,16 @@
 #pragma once
-// Interface between the DEM engine (simulation) and the analysis of a measured state.
-// The engine fills a StateIncrement; the analysis turns it into per-contact rollkin measures,
-// tables, CSV and VTK. Both sides include only this header to talk to each other.
+// A measured state of the driver, as the protocol (protocol.hpp) hands it to the analysis
+// (analysis.hpp): the packing at the start of a small strain increment and every particle's
+// increments over it. analysis.hpp turns each contact into the plain per-contact inputs of the
+// measures (measure.hpp), which know nothing of this struct.
+#include "types.hpp"
+
 #include <Eigen/Core>
 
 #include <cstdint>
 #include <vector>
 
 namespace dem {
-
-template <int Dim>
-using Vec = Eigen::Matrix<double, Dim, 1>;
-template <int Dim>
-using Mat = Eigen::Matrix<double, Dim, Dim>;
-/// Rotation (increment) of one particle: a scalar (about e3) in 2D, a vector in 3D.
-template <int Dim>
-using Rot = Eigen::Matrix<double, Dim == 2 ? 1 : 3, 1>;
 
 /// One contact of the packing, as the engine sees it at the start of the increment.
 /// Particle j's image touching i sits at x[j] + cell * image (cell = current cell matrix).

@@ -4,14 +4,13 @@
 /// (seed Table 1 for disks, Table 2 for spheres): an aligned text table, `table.csv` and
 /// `table.md` (the latter beside the paper's values).
 ///
-/// Normalisations (all use |dε|, so the rates are positive whatever the loading sign):
-/// - rolling (Types 2, 3; lengths): divided by D̄ |dε|;
-/// - twist dθ^rel·n and Type 1 rolling dθ^rel×n (rotations, dimensionless): divided by |dε|.
-///   The seed prints "/D̄/dε" for Type 1 (Table 2 rows g–i); that is only dimensionally
-///   consistent in units with D̄ = 1. Its values are ≈ 4 × rows b (D̄/R* ≈ 4 for near-equal
-///   spheres), which confirms the dimensionless reading.
-/// Statistics are over the contacts where the measure was computed (rollkin status ok);
-/// "std" is the population standard deviation (divide by the count).
+/// The statistics and their normalisations are measure.hpp's (RollingStats): rolling (Types 2,
+/// 3; lengths) divided by D̄ |dε|, twist dθ^rel·n and Type 1 rolling dθ^rel×n (rotations,
+/// dimensionless) by |dε|. The seed prints "/D̄/dε" for Type 1 (Table 2 rows g–i); that is only
+/// dimensionally consistent in units with D̄ = 1. Its values are ≈ 4 × rows b (D̄/R* ≈ 4 for
+/// near-equal spheres), which confirms the dimensionless reading. Statistics are over the
+/// contacts where the measure was computed (rollkin status ok); "std" is the population
+/// standard deviation (divide by the count).
 
 #include <algorithm>
 #include <cmath>
@@ -25,20 +24,14 @@
 #include <string>
 #include <vector>
 
-#include "vtk.hpp"
+#include "atomic_file.hpp"
+#include "measure.hpp"
 
 namespace dem {
 
-/// Mean-vector and magnitude statistics of one measure over the contacts (already normalised).
-struct VectorStats {
-  long count = 0;       ///< contacts that entered the statistics
-  double abs_mean = 0;  ///< |mean of the vectors| (for a scalar: |mean of the values|)
-  double mean_mag = 0;  ///< mean of the magnitudes
-  double std_mag = 0;   ///< population standard deviation of the magnitudes
-};
-
-/// One column of the paper's tables: the fabric and rolling statistics of one measured state.
-struct StateSummary {
+/// One column of the paper's tables: a measured state, its fabric and its rolling statistics
+/// (measure.hpp).
+struct StateSummary : Fabric, RollingStats {
   std::string label;         ///< "zero", "peak", "steady"
   int dim = 0;               ///< 2 (disks) or 3 (spheres)
   double strain = 0;         ///< vertical strain at the start of the increment (compression < 0)
@@ -47,21 +40,6 @@ struct StateSummary {
   double p0 = 0;
   double q_over_p0 = 0;
   double void_ratio = 0;
-  long contacts = 0;                  ///< M
-  long particles = 0;                 ///< N
-  long effective_particles = 0;       ///< N̄: particles with >= 2 contacts
-  double coordination = 0;            ///< 2M/N
-  double effective_coordination = 0;  ///< 2M/N̄
-  VectorStats type3;                  ///< Type 3 rolling du^roll,3 / (D̄|dε|)
-  VectorStats type2;         ///< Type 2 rolling vector (rollkin's geometric basis) / (D̄|dε|)
-  double t2t3_max = 0;       ///< max over contacts of |T2 + T3| / (D̄|dε|)
-  double t2t3_mean = 0;      ///< mean over contacts of |T2 + T3| / (D̄|dε|)
-  double t2t3_rel = 0;       ///< Σ|T2 + T3| / Σ|T3| (relative disagreement; 0 if no rolling)
-  VectorStats twist;         ///< 3D only: dθ^rel·n / |dε| (count = 0 in 2D)
-  VectorStats type1;         ///< 3D only: dθ^rel×n / |dε| (count = 0 in 2D)
-  double fast_fraction = 0;  ///< fraction of contacts with |du^roll,3| > 5 D̄|dε|
-  double slow_fraction = 0;  ///< fraction of contacts with |du^roll,3| < 0.5 D̄|dε|
-  long not_ok = 0;           ///< contacts where some rollkin call reported a status != ok
 };
 
 namespace detail {
@@ -308,7 +286,7 @@ inline void write_tables(const std::vector<StateSummary>& rows, int dim, const s
     for (const StateSummary& s : rows) csv << "," << detail::csv_value(r->get(s));
     csv << "\n";
   }
-  vtk::write_file_atomic((std::filesystem::path(out_dir) / "table.csv").string(), csv.str());
+  write_file_atomic((std::filesystem::path(out_dir) / "table.csv").string(), csv.str());
 
   // Markdown, the paper's values beside ours.
   std::ostringstream md;
@@ -325,7 +303,7 @@ inline void write_tables(const std::vector<StateSummary>& rows, int dim, const s
     md << "\n";
   }
   md << "\n" << table_notes;
-  vtk::write_file_atomic((std::filesystem::path(out_dir) / "table.md").string(), md.str());
+  write_file_atomic((std::filesystem::path(out_dir) / "table.md").string(), md.str());
 }
 
 }  // namespace dem

@@ -5,7 +5,9 @@
 ///
 /// No VTK library is used. The output is plain ASCII XML (format="ascii"), which ParaView, VTK's
 /// `vtkXMLPolyDataReader` and meshio read. 2D data are written with z = 0 and 3-component vectors.
-/// Files are written to `<path>.tmp` first and renamed, so a reader never sees a half-written file.
+/// Files are written atomically (atomic_file.hpp), so a reader never sees a half-written file.
+
+#include "atomic_file.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -74,22 +76,6 @@ inline std::string xml_escape(const std::string& s) {
     }
   }
   return o;
-}
-
-/// Writes `content` to `path` atomically (temporary file + rename); throws on failure.
-inline void write_file_atomic(const std::string& path, const std::string& content) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    if (!f) throw std::runtime_error("cannot open '" + tmp + "' for writing");
-    f << content;
-    f.flush();
-    if (!f) throw std::runtime_error("write to '" + tmp + "' failed");
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec)
-    throw std::runtime_error("cannot rename '" + tmp + "' to '" + path + "': " + ec.message());
 }
 
 namespace detail {

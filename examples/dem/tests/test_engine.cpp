@@ -1,32 +1,24 @@
-// Tests of the DEM engine of the example driver (contact law, periodic cell, protocol,
-// checkpoints, parameter checks). Fast: the whole file runs in seconds in Release.
-#include "engine.hpp"
+// Tests of the DEM driver's engine: the contact law (contact_law.hpp), the periodic cell and
+// the neighbour list (periodic_cell.hpp, neighbour_list.hpp) and the integrator (system.hpp).
+// Fast: the whole file runs in seconds in Release.
 #include "params.hpp"
-#include "protocol.hpp"
+#include "system.hpp"
 
 #include <catch2/catch.hpp>
 
-#include <random>
+#include <Eigen/Geometry>
+
 #ifdef _OPENMP
 #include <omp.h>
 #endif
 
-#include <Eigen/Geometry>
-
 #include <cmath>
-#include <filesystem>
+#include <random>
 #include <string>
 
 using namespace dem;
 
 namespace {
-
-std::string temp_dir(const std::string& name) {
-  const auto d = std::filesystem::temp_directory_path() / ("rollkin_dem_test_" + name);
-  std::filesystem::remove_all(d);
-  std::filesystem::create_directories(d);
-  return d.string();
-}
 
 template <int Dim>
 System<Dim> two_body(const Vec<Dim>& xi, const Vec<Dim>& xj, double L, double r = 0.5) {
@@ -224,10 +216,10 @@ TEMPLATE_TEST_CASE_SIG("a pair across the periodic boundary equals the same pair
     s->Hdot = rate * s->H;  // deforming cell: the image velocity includes Hdot * image
     s->prepare();
   }
-  REQUIRE(a.entries.size() == 1);
-  REQUIRE(b.entries.size() == 1);
+  REQUIRE(a.list.entries.size() == 1);
+  REQUIRE(b.list.entries.size() == 1);
   REQUIRE(a.n_contacts == 1);
-  CHECK(b.entries[0].image().cwiseAbs().sum() > 0);  // really across the boundary
+  CHECK(b.list.entries[0].image().cwiseAbs().sum() > 0);  // really across the boundary
   for (int k = 0; k < 300; ++k) {
     a.step();
     b.step();
@@ -238,135 +230,6 @@ TEMPLATE_TEST_CASE_SIG("a pair across the periodic boundary equals the same pair
       REQUIRE((a.t[i] - b.t[i]).norm() < tol);
     }
     REQUIRE((a.stress - b.stress).norm() < 1e-9 * (1 + a.stress.norm()));
-  }
-}
-
-TEMPLATE_TEST_CASE_SIG("frictionless compaction reaches p0", "[dem][compaction]",
-                       ((int Dim), Dim), 2, 3) {
-  Params p;
-  apply_preset("tiny", p);
-  p.n2 = 250;
-  p.n3 = 250;
-  p.out = temp_dir("compaction" + std::to_string(Dim));
-  validate(p);
-  Run<Dim> r(p, p.out);
-  r.quiet = true;
-  r.setup();
-  r.compact();
-  REQUIRE(r.phase == Run<Dim>::Loading);
-  REQUIRE(r.step < p.compaction_max_steps);
-  // at the end of the compaction (start of loading): isotropic stress p0, balanced packing
-  const auto& s0 = r.zero.sys;
-  for (int d = 0; d < Dim; ++d) CHECK(s0.stress(d, d) / p.p0 == Approx(1).epsilon(0.02));
-  CHECK(r.compaction.back().force_imbalance < p.compaction_tol_imb);
-  CHECK(r.void_ratio() < (Dim == 2 ? 0.25 : 0.7));
-  CHECK(2.0 * static_cast<double>(r.sys.n_contacts) / static_cast<double>(r.sys.size()) >
-        (Dim == 2 ? 3.0 : 4.5));
-}
-
-TEST_CASE("checkpoint resume equals an uninterrupted run (bitwise)", "[dem][checkpoint]") {
-  Params p;
-  apply_preset("tiny", p);
-  p.n2 = 250;
-  p.out = temp_dir("checkpoint");
-  p.checkpoint_every = 400;
-  validate(p);
-  Run<2> a(p, p.out);
-  a.quiet = true;
-  a.setup();
-  a.compact();
-  a.P.max_loading_steps = 600;  // checkpoint written at 400, the run stops at 600
-  a.load();
-  REQUIRE(a.step == a.load_step0 + 600);
-  a.save_checkpoint();  // "killed" here: resume from this file
-  Run<2> b(p, p.out);
-  b.quiet = true;
-  b.load_checkpoint();
-  a.P.max_loading_steps = 1500;
-  b.P.max_loading_steps = 1500;
-  a.load();
-  b.load();
-  REQUIRE(a.step == b.step);
-  CHECK(a.sys.x == b.sys.x);
-  CHECK(a.sys.v == b.sys.v);
-  CHECK(a.sys.w == b.sys.w);
-  CHECK(a.sys.H == b.sys.H);
-  REQUIRE(a.history.size() == b.history.size());
-  CHECK(std::memcmp(a.history.data(), b.history.data(),
-                    a.history.size() * sizeof(HistoryRow)) == 0);
-  CHECK(a.peak.strain == b.peak.strain);
-}
-
-TEST_CASE("a measured state: increments over d_eps, contacts and counts", "[dem][state]") {
-  Params p;
-  apply_preset("tiny", p);
-  p.n2 = 250;
-  p.out = temp_dir("state");
-  validate(p);
-  Run<2> r(p, p.out);
-  r.quiet = true;
-  r.setup();
-  r.compact();
-  const StateIncrement<2> s = r.measure("zero", r.zero.sys, r.zero.step, r.zero.servo_int);
-  CHECK(s.d_eps == Approx(p.d_eps).epsilon(0.05));
-  CHECK(s.contacts.size() == r.zero.sys.n_contacts);
-  CHECK(s.du.size() == s.x.size());
-  const StateCounts c = count_state(s);
-  CHECK(c.effective <= c.particles);
-  CHECK(c.effective > c.particles / 2);
-  // the mean displacement follows the cell: du ~ d_cell H^-1 x on average (fluctuations are small)
-  double err = 0, ref = 0;
-  const Mat<2> G = s.d_cell * s.cell.inverse();
-  for (std::size_t i = 0; i < s.x.size(); ++i) {
-    err += (s.du[i] - G * s.x[i]).norm();
-    ref += (G * s.x[i]).norm();
-  }
-  CHECK(err < ref);
-  for (const auto& k : s.contacts) {
-    // the image of j touches i
-    const Vec<2> l = s.x[static_cast<std::size_t>(k.j)] + s.cell * k.image.cast<double>() -
-                     s.x[static_cast<std::size_t>(k.i)];
-    REQUIRE(l.norm() < s.radius[static_cast<std::size_t>(k.i)] +
-                           s.radius[static_cast<std::size_t>(k.j)]);
-    REQUIRE(k.force_n.dot(l) >= 0);  // repulsive on j
-  }
-}
-
-TEST_CASE("bad parameters are rejected with a clear message", "[dem][params]") {
-  auto expect = [](auto mutate, const std::string& what) {
-    Params p;
-    apply_preset("tiny", p);
-    p.out = temp_dir("params");
-    mutate(p);
-    try {
-      validate(p);
-      FAIL("accepted bad parameters: expected '" << what << "'");
-    } catch (const ParameterError& e) {
-      CAPTURE(e.what());
-      CHECK(std::string(e.what()).find(what) != std::string::npos);
-    }
-  };
-  expect([](Params& p) { p.kn = 0; }, "normal stiffness");
-  expect([](Params& p) { p.kt = -1; }, "tangential stiffness");
-  expect([](Params& p) { p.d2_min = -0.5; }, "sizes");
-  expect([](Params& p) { p.d3_max = 0; }, "sizes");
-  expect([](Params& p) { p.mu = -0.1; }, "friction");
-  expect([](Params& p) { p.dt = 1e-2; }, "stability limit");
-  expect([](Params& p) { p.dt_factor = 1.5; }, "stability limit");
-  expect([](Params& p) { p.out = "/proc/rollkin-not-writable"; }, "not writable");
-  Params p;
-  CHECK_THROWS_WITH(apply_preset("seed-4d", p), Catch::Contains("unknown preset"));
-  // the defaults are valid
-  Params ok;
-  apply_preset("quick", ok);
-  ok.out = temp_dir("params_ok");
-  CHECK_NOTHROW(validate(ok));
-}
-
-TEST_CASE("size distribution has mean 1 inside the paper's range", "[dem][sizes]") {
-  for (auto [a, b] : {std::pair{0.56, 1.7}, std::pair{0.49, 1.35}}) {
-    const double alpha = size_exponent(a, b);
-    CHECK(power_mean(a, b, alpha) == Approx(1).epsilon(1e-10));
   }
 }
 

@@ -1,0 +1,263 @@
+#pragma once
+/// @file measure.hpp
+/// @brief The measuring half of the analysis: rollkin's measures at one contact of two disks or
+/// spheres, and their statistics over the contacts of a state. No file output, and nothing of
+/// the driver's engine: the input of a contact is plain data (centres, radii, the motion of the
+/// pair) that any code can fill: the driver through analysis.hpp, a LAMMPS dump reader, an
+/// in-situ LAMMPS compute.
+///
+/// Contact geometry (the choices made here, applied identically to every contact):
+/// - p and q are the two particles; x_q is the centre of the image of q that touches p (its
+///   periodic shift included); the reference points are the centres.
+/// - normal, overlap and contact point are those of pair_geometry.hpp (the driver's contact law
+///   uses the same rule): n = (x_q − x_p)/|x_q − x_p| outward from p, δ = r_p + r_q − |x_q − x_p|,
+///   x^c = x_p + (r_p − δ/2) n, mid-way in the overlap. The lever arms r^p = (r_p − δ/2) n and
+///   r^q = −(r_q − δ/2) n then differ from the curvature radii by δ/2, so Type 2 = −Type 3 only
+///   up to O(δ/r) (spec §7); the tables report that difference.
+/// - curvatures K^p = sphere_curvature(r_p, n), K^q = sphere_curvature(r_q, n) (negative
+///   semidefinite for convex bodies, spec §1).
+/// - a contact with overlap δ < −10⁻³ (r_p + r_q) is flagged "geometry:separated" (not measured).
+/// - motion: displacements du and rotations dθ of both particles over an increment (2D: dθ a
+///   scalar about e3); q's are those of its touching image (in a deforming periodic cell the
+///   image also moves with the cell). Every measure is linear in the motion, so velocities and
+///   spins in give rates out.
+#include "pair_geometry.hpp"
+#include "types.hpp"
+
+#include <rollkin/rollkin.hpp>
+
+#include <Eigen/Core>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace dem {
+
+/// A contact whose gap exceeds this fraction of r_p + r_q is reported as "geometry:separated"
+/// (status != ok) and left out of the statistics: the particles do not touch, which points to a
+/// wrong image vector in the contact list.
+inline constexpr double kSeparatedTolerance = 1e-3;
+
+/// What the measures need at one contact (see the file comment).
+template <int Dim>
+struct ContactInput {
+  Vec<Dim> x_p = Vec<Dim>::Zero();       ///< centre of p
+  Vec<Dim> x_q = Vec<Dim>::Zero();       ///< centre of q's image touching p
+  double r_p = 0, r_q = 0;               ///< radii
+  Vec<Dim> du_p = Vec<Dim>::Zero();      ///< displacement (or velocity) of p's centre
+  Vec<Dim> du_q = Vec<Dim>::Zero();      ///< the same for q's image
+  Rot<Dim> dtheta_p = Rot<Dim>::Zero();  ///< rotation (or spin) of p
+  Rot<Dim> dtheta_q = Rot<Dim>::Zero();  ///< rotation (or spin) of q
+};
+
+/// Every rollkin measure at one contact (raw, not normalised).
+template <int Dim>
+struct ContactMeasures {
+  Vec<Dim> x_p = Vec<Dim>::Zero();               ///< centre of p
+  Vec<Dim> x_q = Vec<Dim>::Zero();               ///< centre of q's image touching p
+  Vec<Dim> n = Vec<Dim>::Zero();                 ///< unit normal, outward from p
+  Vec<Dim> x_c = Vec<Dim>::Zero();               ///< contact point (mid-overlap)
+  double overlap = 0;                            ///< δ = r_p + r_q − |l|
+  double def_n = NAN;                            ///< n·du^def (> 0: surfaces separate)
+  Vec<Dim> def_t = Vec<Dim>::Constant(NAN);      ///< P du^def (tangential deformation, sliding)
+  Vec<Dim> type1_x_n = Vec<Dim>::Constant(NAN);  ///< Type 1 rolling × n = dθ^rel × n
+  double twist = NAN;                            ///< dθ^rel·n (3D only; NaN in 2D)
+  Vec<Dim> type2 = Vec<Dim>::Constant(NAN);      ///< Type 2 vector (rollkin's geometric basis)
+  Vec<Dim> type3 = Vec<Dim>::Constant(NAN);      ///< Type 3 rolling du^roll,3
+  bool geometry_ok = false;                      ///< contact built (n defined, make_contact ok)
+  bool type2_ok = false;
+  bool type3_ok = false;
+  std::string status = "ok";  ///< "ok", or the first failure as "<step>:<status>"
+  bool ok() const { return geometry_ok && type2_ok && type3_ok; }
+};
+
+/// Computes every rollkin measure at one contact (see the file comment for the geometry).
+/// Never throws for degenerate geometry: failures are reported in `status`.
+template <int Dim>
+ContactMeasures<Dim> measure_contact(const ContactInput<Dim>& in) {
+  static_assert(Dim == 2 || Dim == 3, "Dim must be 2 or 3");
+  ContactMeasures<Dim> out;
+  out.x_p = in.x_p;
+  out.x_q = in.x_q;
+  const Vec<Dim> l = out.x_q - out.x_p;
+  const double len = l.norm();
+  const double ri = in.r_p, rj = in.r_q;
+  out.overlap = overlap(ri, rj, len);
+  if (!(len > 0) || !(ri > 0) || !(rj > 0)) {
+    out.status = "geometry:coincident_or_bad_radius";
+    return out;
+  }
+  const PairGeometry<Dim> g = pair_geometry<Dim>(l, len, ri, rj);
+  out.n = g.n;
+  if (out.overlap < -kSeparatedTolerance * (ri + rj)) {
+    out.status = "geometry:separated";  // not touching: most likely a wrong image vector
+    return out;
+  }
+  out.x_c = g.contact_point(out.x_p);
+  const Mat<Dim> K_p = rollkin::sphere_curvature(ri, out.n);
+  const Mat<Dim> K_q = rollkin::sphere_curvature(rj, out.n);
+  const auto contact = rollkin::make_contact(out.x_p, out.x_q, out.x_c, out.n, K_p, K_q);
+  if (!contact.ok()) {
+    out.status = std::string("make_contact:") + rollkin::status_name(contact.status());
+    return out;
+  }
+  out.geometry_ok = true;
+  const auto& geo = contact.value();
+  const rollkin::PairMotion<double, Dim> m{in.du_p, in.du_q, in.dtheta_p, in.dtheta_q};
+  out.def_n = rollkin::normal_deformation(geo, m);
+  out.def_t = rollkin::tangential_deformation(geo, m);
+  out.type1_x_n = rollkin::rolling_type1_cross_n(geo, m);      // 2D: dθ^rel perp(n)
+  if constexpr (Dim == 3) out.twist = rollkin::twist(geo, m);  // no twist in 2D
+  const auto t3 = rollkin::rolling_type3(geo, m);
+  out.type3_ok = t3.ok();
+  if (t3.ok())
+    out.type3 = t3.value();
+  else if (out.status == "ok")
+    out.status = std::string("type3:") + rollkin::status_name(t3.status());
+  const auto t2 = rollkin::rolling_type2_vector(geo, m);
+  out.type2_ok = t2.ok();
+  if (t2.ok())
+    out.type2 = t2.value();
+  else if (out.status == "ok")
+    out.status = std::string("type2:") + rollkin::status_name(t2.status());
+  return out;
+}
+
+/// Mean-vector and magnitude statistics of one measure over the contacts (already normalised).
+struct VectorStats {
+  long count = 0;       ///< contacts that entered the statistics
+  double abs_mean = 0;  ///< |mean of the vectors| (for a scalar: |mean of the values|)
+  double mean_mag = 0;  ///< mean of the magnitudes
+  double std_mag = 0;   ///< population standard deviation of the magnitudes
+};
+
+/// Statistics of a set of vectors (two passes for the std).
+template <int Dim>
+VectorStats vector_stats(const std::vector<Vec<Dim>>& v) {
+  VectorStats st;
+  st.count = static_cast<long>(v.size());
+  if (v.empty()) return st;
+  Vec<Dim> sum = Vec<Dim>::Zero();
+  double mag = 0;
+  for (const Vec<Dim>& a : v) {
+    sum += a;
+    mag += a.norm();
+  }
+  const double nn = static_cast<double>(v.size());
+  st.abs_mean = (sum / nn).norm();
+  st.mean_mag = mag / nn;
+  double var = 0;
+  for (const Vec<Dim>& a : v) var += (a.norm() - st.mean_mag) * (a.norm() - st.mean_mag);
+  st.std_mag = std::sqrt(var / nn);
+  return st;
+}
+
+/// Statistics of a set of scalars (as 1-vectors).
+inline VectorStats scalar_stats(const std::vector<double>& v) {
+  std::vector<Eigen::Matrix<double, 1, 1>> w(v.size());
+  for (std::size_t k = 0; k < v.size(); ++k) w[k](0) = v[k];
+  return vector_stats<1>(w);
+}
+
+/// The rolling statistics of a state (seed Tables 1 and 2, rows a–i, and more).
+/// Normalisations (|dε|, so the rates are positive whatever the loading sign): rolling
+/// (Types 2, 3: lengths) by D̄ |dε|; twist and Type 1 (rotations) by |dε|.
+struct RollingStats {
+  VectorStats type3;         ///< Type 3 rolling du^roll,3 / (D̄|dε|)
+  VectorStats type2;         ///< Type 2 rolling vector (rollkin's geometric basis) / (D̄|dε|)
+  double t2t3_max = 0;       ///< max over contacts of |T2 + T3| / (D̄|dε|)
+  double t2t3_mean = 0;      ///< mean over contacts of |T2 + T3| / (D̄|dε|)
+  double t2t3_rel = 0;       ///< Σ|T2 + T3| / Σ|T3| (relative disagreement; 0 if no rolling)
+  VectorStats twist;         ///< 3D only: dθ^rel·n / |dε| (count = 0 in 2D)
+  VectorStats type1;         ///< 3D only: dθ^rel×n / |dε| (count = 0 in 2D)
+  double fast_fraction = 0;  ///< fraction of contacts with |du^roll,3| > 5 D̄|dε|
+  double slow_fraction = 0;  ///< fraction of contacts with |du^roll,3| < 0.5 D̄|dε|
+  long not_ok = 0;           ///< contacts where some rollkin call reported a status != ok
+};
+
+/// Rolling statistics over the measured contacts of a state with mean diameter D̄ and strain
+/// increment (or rate) d_eps. Each measure enters over the contacts where it was computed.
+template <int Dim>
+RollingStats rolling_stats(const std::vector<ContactMeasures<Dim>>& measures,
+                           double mean_diameter, double d_eps) {
+  RollingStats r;
+  const double len_scale = mean_diameter * std::abs(d_eps);  // D̄|dε|
+  const double rot_scale = std::abs(d_eps);                  // |dε|
+  std::vector<Vec<Dim>> t3, t2, t1;
+  std::vector<double> tw;
+  double sum_diff = 0, sum_t3 = 0;
+  long both = 0, fast = 0, slow = 0;
+  for (const ContactMeasures<Dim>& m : measures) {
+    if (!m.ok()) ++r.not_ok;
+    if (!m.geometry_ok) continue;
+    if constexpr (Dim == 3) {
+      tw.push_back(m.twist / rot_scale);
+      t1.push_back(m.type1_x_n / rot_scale);
+    }
+    if (m.type3_ok) {
+      const Vec<Dim> v = m.type3 / len_scale;
+      t3.push_back(v);
+      fast += v.norm() > 5.0;
+      slow += v.norm() < 0.5;
+    }
+    if (m.type2_ok) t2.push_back(m.type2 / len_scale);
+    if (m.type3_ok && m.type2_ok) {
+      const double d = (m.type2 + m.type3).norm() / len_scale;
+      r.t2t3_max = std::max(r.t2t3_max, d);
+      sum_diff += d;
+      sum_t3 += m.type3.norm() / len_scale;
+      ++both;
+    }
+  }
+  r.type3 = vector_stats<Dim>(t3);
+  r.type2 = vector_stats<Dim>(t2);
+  if constexpr (Dim == 3) {
+    r.twist = scalar_stats(tw);
+    r.type1 = vector_stats<Dim>(t1);
+  }
+  r.t2t3_mean = both > 0 ? sum_diff / static_cast<double>(both) : 0.0;
+  r.t2t3_rel = sum_t3 > 0 ? sum_diff / sum_t3 : 0.0;
+  r.fast_fraction = t3.empty() ? 0.0 : double(fast) / double(t3.size());
+  r.slow_fraction = t3.empty() ? 0.0 : double(slow) / double(t3.size());
+  return r;
+}
+
+/// Number of contacts of each of n particles; `contacts` are records with particle indices
+/// i and j (each a valid index below n).
+template <class Contact>
+std::vector<int> contact_counts(std::size_t n, const std::vector<Contact>& contacts) {
+  std::vector<int> count(n, 0);
+  for (const Contact& c : contacts) {
+    ++count[static_cast<std::size_t>(c.i)];
+    ++count[static_cast<std::size_t>(c.j)];
+  }
+  return count;
+}
+
+/// The fabric counts of a state (seed Tables 1 and 2, the first rows).
+struct Fabric {
+  long contacts = 0;                  ///< M
+  long particles = 0;                 ///< N
+  long effective_particles = 0;       ///< N̄: particles with >= 2 contacts
+  double coordination = 0;            ///< 2M/N
+  double effective_coordination = 0;  ///< 2M/N̄
+};
+
+/// Fabric of n particles with these contacts (records with indices i and j).
+template <class Contact>
+Fabric fabric(std::size_t n, const std::vector<Contact>& contacts) {
+  Fabric r;
+  r.particles = static_cast<long>(n);
+  r.contacts = static_cast<long>(contacts.size());
+  for (int k : contact_counts(n, contacts)) r.effective_particles += (k >= 2);
+  const double m2 = 2.0 * static_cast<double>(r.contacts);
+  r.coordination = r.particles > 0 ? m2 / static_cast<double>(r.particles) : 0.0;
+  r.effective_coordination =
+      r.effective_particles > 0 ? m2 / static_cast<double>(r.effective_particles) : 0.0;
+  return r;
+}
+
+}  // namespace dem

@@ -1,0 +1,40 @@
+#pragma once
+// The geometry of two touching disks or spheres, the one rule shared by the contact law
+// (contact_law.hpp) and the measures (measure.hpp).
+//
+// For particle i at x_i and the image of j at x_j (the branch l = x_j - x_i, of length r):
+// the normal n = l / r points from i to j, the overlap is delta = R_i + R_j - r, and the contact
+// point sits at mid-overlap on the branch, at the lever lengths a_i = R_i - delta/2 from i and
+// a_j = R_j - delta/2 from j: x^c = x_i + a_i n. Since a_i + a_j = r, a rigid motion of the pair
+// moves both particles' material points at x^c alike (zero sliding velocity).
+#include "types.hpp"
+
+namespace dem {
+
+/// Overlap of two spheres of radii ri, rj whose centres are r apart (> 0: they overlap).
+DEM_INLINE double overlap(double ri, double rj, double r) { return ri + rj - r; }
+
+/// Normal, overlap and lever lengths of a touching pair (see the file comment).
+template <int Dim>
+struct PairGeometry {
+  Vec<Dim> n;     ///< unit normal, from i to j
+  double delta;   ///< overlap R_i + R_j - r
+  double a_i;     ///< distance from x_i to the contact point along n
+  double a_j;     ///< distance from x_j to the contact point along -n
+
+  /// The contact point, given the centre of i.
+  Vec<Dim> contact_point(const Vec<Dim>& x_i) const { return x_i + a_i * n; }
+};
+
+/// Pair geometry from the branch l = x_j - x_i and its length r > 0.
+template <int Dim>
+DEM_INLINE PairGeometry<Dim> pair_geometry(const Vec<Dim>& l, double r, double ri, double rj) {
+  PairGeometry<Dim> g;
+  g.n = l * (1.0 / r);
+  g.delta = overlap(ri, rj, r);
+  g.a_i = ri - 0.5 * g.delta;
+  g.a_j = rj - 0.5 * g.delta;
+  return g;
+}
+
+}  // namespace dem

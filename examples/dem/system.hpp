@@ -1,0 +1,272 @@
+#pragma once
+// The integrator of the driver: the particle system in its homogeneously deforming periodic
+// cell, its force loop and the velocity-Verlet step. One code for Dim = 2 (disks) and 3
+// (spheres).
+//
+// Conventions (see docs/driver.md):
+// - Particle j's image touching i sits at x[j] + H * image (periodic_cell.hpp).
+// - Velocities v are *fluctuations* about the affine field L x with L = dH/dt H^-1; the total
+//   velocity of a particle (or of an image) is v + L x.
+// - Contacts: contact_law.hpp; the force on j and torque on j are gathered from the list's
+//   j sides (neighbour_list.hpp).
+#include "contact_law.hpp"
+#include "neighbour_list.hpp"
+#include "periodic_cell.hpp"
+#include "types.hpp"
+
+#include <Eigen/LU>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+namespace dem {
+
+/// Fixed block partition for deterministic parallel reductions: the result is the same for
+/// any number of threads (blocks are summed in order).
+constexpr std::size_t kBlocks = 64;
+
+/// The particle system in its periodic cell.
+template <int Dim>
+class System {
+ public:
+  static_assert(Dim == 2 || Dim == 3, "Dim must be 2 or 3");
+  using V = Vec<Dim>;
+  using M = Mat<Dim>;
+  using R = Rot<Dim>;
+
+  // ---- state (all of it is checkpointed) ----
+  M H = M::Identity();         ///< cell matrix
+  M Hdot = M::Zero();          ///< cell rate used in the current step
+  std::vector<V> x, v, f;      ///< positions, fluctuating velocities, contact forces
+  std::vector<R> w, t;         ///< angular velocities, torques
+  std::vector<double> rad, mass, inv_m, inv_I;
+  NeighbourList<Dim> list;     ///< pairs with their contact history
+
+  // ---- parameters ----
+  ContactLaw law;
+  double dt = 1e-4;
+  double skin = 0.2;
+  double drag = 0;  ///< global viscous damping rate on fluctuating velocity and spin (1/time)
+
+  // ---- per-step diagnostics ----
+  M stress = M::Zero();  ///< Cauchy stress (compression positive)
+  std::size_t n_contacts = 0;
+  double sum_fc = 0;  ///< sum of contact force magnitudes
+  double sum_fi = 0;  ///< sum over particles of |net contact force|
+  bool diag = true;   ///< compute sum_fc and sum_fi at the next force evaluation
+
+  // ---- optional increment accumulators (not part of the state) ----
+  std::vector<V>* acc_du = nullptr;   ///< += unwrapped displacement of each step
+  std::vector<R>* acc_rot = nullptr;  ///< += rotation (mid-step spin * dt) of each step
+
+  std::size_t size() const { return x.size(); }
+  /// Threads only pay off for larger systems (and tiny ones suffer on a loaded machine).
+  bool parallel() const { return size() >= 1000; }
+  double volume() const { return std::abs(H.determinant()); }
+  double solid_volume() const {
+    double s = 0;
+    for (double r : rad) s += Dim == 2 ? M_PI * r * r : 4.0 / 3.0 * M_PI * r * r * r;
+    return s;
+  }
+  double max_radius() const { return *std::max_element(rad.begin(), rad.end()); }
+  double min_mass() const { return *std::min_element(mass.begin(), mass.end()); }
+  /// Distance below which the list keeps a pair: largest diameter + skin.
+  double list_cutoff() const { return 2 * max_radius() + skin; }
+
+  /// Add a particle of radius r and density rho at x0.
+  void add(const V& x0, double r, double rho) {
+    const double m = Dim == 2 ? rho * M_PI * r * r : rho * 4.0 / 3.0 * M_PI * r * r * r;
+    const double I = Dim == 2 ? 0.5 * m * r * r : 0.4 * m * r * r;
+    x.push_back(x0);
+    v.push_back(V::Zero());
+    f.push_back(V::Zero());
+    w.push_back(R::Zero());
+    t.push_back(R::Zero());
+    rad.push_back(r);
+    mass.push_back(m);
+    inv_m.push_back(1.0 / m);
+    inv_I.push_back(1.0 / I);
+  }
+
+  /// Reorder particles along bins (cache locality). Drops the neighbour list (history lost).
+  void spatial_sort() {
+    const std::vector<std::size_t> perm = spatial_order<Dim>(H, x);
+    auto apply = [&](auto& vec) {
+      auto old = vec;
+      for (std::size_t k = 0; k < perm.size(); ++k) vec[k] = old[perm[k]];
+    };
+    apply(x); apply(v); apply(f); apply(w); apply(t);
+    apply(rad); apply(mass); apply(inv_m); apply(inv_I);
+    list.clear();
+  }
+
+  /// Build the neighbour list at the current positions (wrapping them into the cell).
+  void build_list() { list.build(H, x, rad, mass, skin, list_cutoff(), parallel()); }
+  /// True if the list must be rebuilt before the next force evaluation.
+  bool list_stale() const { return list.stale(H, x, list_cutoff(), skin); }
+
+  /// Contact forces, torques, stress and diagnostics at the current positions and velocities.
+  /// Pass 1 goes through the rows: each touching pair's force is computed once, i's side
+  /// summed directly, j's side written to its slot; pass 2 gathers the slots of each particle
+  /// in a fixed order.
+  void compute_forces() {
+    const std::size_t n = size();
+    const M L = Hdot * H.inverse();
+    const ContactLaw lw = law;
+    const double step = dt;
+    const bool want_diag = diag;
+    V shift[kImages<Dim>];  // H * image for every image code
+    for (int c = 0; c < kImages<Dim>; ++c) shift[c] = H * image_of_code<Dim>(c);
+    std::vector<M> blk_stress(kBlocks, M::Zero());
+    std::vector<double> blk_fc(kBlocks, 0.0), blk_fi(kBlocks, 0.0);
+    std::vector<std::size_t> blk_nc(kBlocks, 0);
+    // pass 1: rows (entries owned by i), accumulating i's side directly
+#pragma omp parallel for schedule(static) if (parallel())
+    for (std::int64_t bb = 0; bb < static_cast<std::int64_t>(kBlocks); ++bb) {
+      const auto b = static_cast<std::size_t>(bb);
+      const std::size_t i0 = n * b / kBlocks, i1 = n * (b + 1) / kBlocks;
+      M sig = M::Zero();
+      double fc = 0;
+      std::size_t nc = 0;
+      for (std::size_t i = i0; i < i1; ++i) {
+        V fi = V::Zero();
+        R ti = R::Zero();
+        const V xi = x[i];
+        const V vi = v[i];
+        const R wi = w[i];
+        const double ri = rad[i];
+        const auto kend = static_cast<std::size_t>(list.row[i + 1]);
+        for (auto k = static_cast<std::size_t>(list.row[i]); k < kend; ++k) {
+          Entry<Dim>& e = list.entries[k];
+          const auto j = static_cast<std::size_t>(e.j);
+          const V l = x[j] + shift[e.code] - xi;
+          const double rs = ri + rad[j];
+          const double r2 = l.squaredNorm();
+          JSide<Dim>& js = list.jside[static_cast<std::size_t>(e.slot)];
+          if (r2 >= rs * rs) {
+            if (e.h.touching) {  // write only on change (keeps far pairs' cache lines clean)
+              e.h.touching = 0;
+              e.h.sliding = 0;
+              js = JSide<Dim>{};
+            }
+            continue;
+          }
+          const double r = std::sqrt(r2);
+          const V dv = v[j] - vi + L * l;
+          ContactForce<Dim> c;
+          contact_force<Dim>(l, r, ri, rad[j], dv, wi, w[j], e.meff, lw, step, e.h, c);
+          js.f = c.f;
+          js.t = c.tj;
+          fi -= c.f;
+          ti += c.ti;
+          sig.noalias() += c.f * l.transpose();
+          if (want_diag) fc += c.f.norm();
+          ++nc;
+        }
+        f[i] = fi;
+        t[i] = ti;
+      }
+      blk_stress[b] = sig;
+      blk_fc[b] = fc;
+      blk_nc[b] = nc;
+    }
+    // pass 2: j sides, gathered in a fixed order
+#pragma omp parallel for schedule(static) if (parallel())
+    for (std::int64_t bb = 0; bb < static_cast<std::int64_t>(kBlocks); ++bb) {
+      const auto b = static_cast<std::size_t>(bb);
+      blk_fi[b] = gather_j_sides(n * b / kBlocks, n * (b + 1) / kBlocks, want_diag);
+    }
+    M sig = M::Zero();
+    if (want_diag) {
+      sum_fc = 0;
+      sum_fi = 0;
+    }
+    n_contacts = 0;
+    for (std::size_t b = 0; b < kBlocks; ++b) {
+      sig += blk_stress[b];
+      if (want_diag) {
+        sum_fc += blk_fc[b];
+        sum_fi += blk_fi[b];
+      }
+      n_contacts += blk_nc[b];
+    }
+    stress = 0.5 * (sig + sig.transpose()) / volume();
+  }
+
+  /// Mean |net force| per particle relative to the mean contact force.
+  double force_imbalance() const {
+    if (n_contacts == 0 || sum_fc == 0) return 0;
+    return (sum_fi / static_cast<double>(size())) / (sum_fc / static_cast<double>(n_contacts));
+  }
+
+  /// First half of a velocity-Verlet step plus the drift and the cell update (with Hdot).
+  void first_half() {
+    const std::size_t n = size();
+    const double h = 0.5 * dt;
+    const double damp = 1.0 - h * drag;
+    const M Hn = H + dt * Hdot;
+    const M A = Hn * H.inverse();
+#pragma omp parallel for schedule(static) if (parallel())
+    for (std::int64_t ii = 0; ii < static_cast<std::int64_t>(n); ++ii) {
+      const auto i = static_cast<std::size_t>(ii);
+      v[i] = damp * v[i] + (h * inv_m[i]) * f[i];
+      w[i] = damp * w[i] + (h * inv_I[i]) * t[i];
+      const V xn = A * (x[i] + dt * v[i]);
+      if (acc_du) (*acc_du)[i] += xn - x[i];
+      if (acc_rot) (*acc_rot)[i] += dt * w[i];
+      x[i] = xn;
+    }
+    H = Hn;
+  }
+  /// Second half-kick.
+  void second_half() {
+    const std::size_t n = size();
+    const double h = 0.5 * dt;
+    const double damp = 1.0 / (1.0 + h * drag);
+#pragma omp parallel for schedule(static) if (parallel())
+    for (std::int64_t ii = 0; ii < static_cast<std::int64_t>(n); ++ii) {
+      const auto i = static_cast<std::size_t>(ii);
+      v[i] = damp * (v[i] + (h * inv_m[i]) * f[i]);
+      w[i] = damp * (w[i] + (h * inv_I[i]) * t[i]);
+    }
+  }
+
+  /// One time step: kick, drift + cell deformation (Hdot), list check, forces, kick.
+  void step() {
+    first_half();
+    if (list_stale()) build_list();
+    compute_forces();
+    second_half();
+  }
+
+  /// Make the list valid and the forces consistent with the current state.
+  void prepare() {
+    diag = true;
+    build_list();
+    compute_forces();
+  }
+
+ private:
+  /// Adds the j sides of particles [p0, p1) to their force and torque; returns the sum of
+  /// their |net force| if `want_diag` (else 0).
+  DEM_INLINE double gather_j_sides(std::size_t p0, std::size_t p1, bool want_diag) {
+    double fi_sum = 0;
+    for (std::size_t p = p0; p < p1; ++p) {
+      V fp = f[p];
+      R tp = t[p];
+      const auto kend = static_cast<std::size_t>(list.inc_row[p + 1]);
+      for (auto k = static_cast<std::size_t>(list.inc_row[p]); k < kend; ++k) {
+        fp += list.jside[k].f;  // zero for pairs not in contact
+        tp += list.jside[k].t;
+      }
+      f[p] = fp;
+      t[p] = tp;
+      if (want_diag) fi_sum += fp.norm();
+    }
+    return fi_sum;
+  }
+};
+
+}  // namespace dem
