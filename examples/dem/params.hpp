@@ -178,9 +178,7 @@ inline double stability_limit(const Params& p, int d) {
   const double m = particle_mass(d, dmin, p.density);
   const double z = d == 2 ? 6 : 12;
   const double rot = d == 2 ? 2.0 : 2.5;
-  const double kmax = std::max(p.kn, p.kt);
   const double w2 = 2 * z * (p.kn + p.kt * rot) / m;
-  (void)kmax;
   return 2 / std::sqrt(w2);
 }
 inline double time_step(const Params& p, int d) {
