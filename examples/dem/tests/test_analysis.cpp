@@ -1,8 +1,7 @@
-// Tests of the DEM example's analysis and output (examples/dem/analysis.hpp, table.hpp, vtk.hpp):
+// Tests of the DEM driver's analysis (measure.hpp through analysis.hpp, table.hpp, vtk.hpp):
 // hand-built states with known answers (rigid motions, meshing gears, sphere rolling on a sphere,
 // a pair across the periodic boundary), the table rows, and the VTK XML files read back.
 #include <Eigen/Geometry>
-#include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -12,7 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "../analysis.hpp"
+#include "analysis.hpp"
+#include "support/catch.hpp"
 
 namespace fs = std::filesystem;
 using dem::StateIncrement;
@@ -299,15 +299,15 @@ TEST_CASE("analysis 2D: a rigid motion of three touching disks gives zero object
   CHECK(sum.contacts == 3);
   CHECK(sum.particles == 4);
   CHECK(sum.effective_particles == 3);
-  CHECK(sum.coordination == Approx(1.5));
-  CHECK(sum.effective_coordination == Approx(2.0));
+  CHECK(sum.coordination == Catch::Approx(1.5));
+  CHECK(sum.effective_coordination == Catch::Approx(2.0));
   CHECK(sum.not_ok == 0);
   CHECK(sum.type3.count == 3);
-  CHECK(sum.type3.mean_mag == Approx(0).margin(1e-12));
-  CHECK(sum.type2.mean_mag == Approx(0).margin(1e-12));
-  CHECK(sum.t2t3_max == Approx(0).margin(1e-12));
-  CHECK(sum.slow_fraction == Approx(1.0));
-  CHECK(sum.fast_fraction == Approx(0.0));
+  CHECK(sum.type3.mean_mag == Catch::Approx(0).margin(1e-12));
+  CHECK(sum.type2.mean_mag == Catch::Approx(0).margin(1e-12));
+  CHECK(sum.t2t3_max == Catch::Approx(0).margin(1e-12));
+  CHECK(sum.slow_fraction == Catch::Approx(1.0));
+  CHECK(sum.fast_fraction == Catch::Approx(0.0));
   CHECK(sum.twist.count == 0);  // no twist in 2D
 
   const Csv c = read_csv(dir + "/contacts_rigid.csv");
@@ -315,8 +315,8 @@ TEST_CASE("analysis 2D: a rigid motion of three touching disks gives zero object
   for (std::size_t k = 0; k < 3; ++k) {
     for (const char* col : {"def_n", "def_t_x", "def_t_y", "type1xn_x", "type1xn_y", "type2_x",
                             "type2_y", "type3_x", "type3_y"})
-      CHECK(c.num(k, col) == Approx(0).margin(1e-14));
-    CHECK(c.num(k, "overlap") == Approx(0.01));
+      CHECK(c.num(k, col) == Catch::Approx(0).margin(1e-14));
+    CHECK(c.num(k, "overlap") == Catch::Approx(0.01));
     CHECK(c.rows[k].at("status") == "ok");
   }
   // The particle file carries the coordination of each particle.
@@ -353,22 +353,22 @@ TEST_CASE("analysis 2D: meshing gears (spec §11 D1) give Type 3 = -a w and Type
   const dem::StateSummary sum = dem::analyse_state(s, dir);
   const Csv c = read_csv(dir + "/contacts_gears.csv");
   REQUIRE(c.rows.size() == 1);
-  CHECK(c.num(0, "n_x") == Approx(1.0));
-  CHECK(c.num(0, "xc_x") == Approx(6.0));  // touching: contact point on p's surface
-  CHECK(c.num(0, "def_n") == Approx(0).margin(1e-15));
-  CHECK(c.num(0, "def_t_y") == Approx(0).margin(1e-15));
-  CHECK(c.num(0, "type3_x") == Approx(0).margin(1e-15));
-  CHECK(c.num(0, "type3_y") == Approx(-0.01));
-  CHECK(c.num(0, "type2_y") == Approx(+0.01));
-  CHECK(c.num(0, "type1xn_y") == Approx(-0.015));  // dθ^rel (e3 × n)
-  CHECK(c.num(0, "type3_rate") == Approx(0.5));    // 0.01 / (D̄ |dε|) = 0.01 / 0.02
-  CHECK(c.num(0, "type2_rate") == Approx(0.5));
-  CHECK(sum.type3.mean_mag == Approx(0.5));
-  CHECK(sum.type3.abs_mean == Approx(0.5));
-  CHECK(sum.type3.std_mag == Approx(0).margin(1e-12));
-  CHECK(sum.type2.mean_mag == Approx(0.5));
-  CHECK(sum.type2.abs_mean == Approx(0.5));
-  CHECK(sum.t2t3_max == Approx(0).margin(1e-12));
+  CHECK(c.num(0, "n_x") == Catch::Approx(1.0));
+  CHECK(c.num(0, "xc_x") == Catch::Approx(6.0));  // touching: contact point on p's surface
+  CHECK(c.num(0, "def_n") == Catch::Approx(0).margin(1e-15));
+  CHECK(c.num(0, "def_t_y") == Catch::Approx(0).margin(1e-15));
+  CHECK(c.num(0, "type3_x") == Catch::Approx(0).margin(1e-15));
+  CHECK(c.num(0, "type3_y") == Catch::Approx(-0.01));
+  CHECK(c.num(0, "type2_y") == Catch::Approx(+0.01));
+  CHECK(c.num(0, "type1xn_y") == Catch::Approx(-0.015));  // dθ^rel (e3 × n)
+  CHECK(c.num(0, "type3_rate") == Catch::Approx(0.5));    // 0.01 / (D̄ |dε|) = 0.01 / 0.02
+  CHECK(c.num(0, "type2_rate") == Catch::Approx(0.5));
+  CHECK(sum.type3.mean_mag == Catch::Approx(0.5));
+  CHECK(sum.type3.abs_mean == Catch::Approx(0.5));
+  CHECK(sum.type3.std_mag == Catch::Approx(0).margin(1e-12));
+  CHECK(sum.type2.mean_mag == Catch::Approx(0.5));
+  CHECK(sum.type2.abs_mean == Catch::Approx(0.5));
+  CHECK(sum.t2t3_max == Catch::Approx(0).margin(1e-12));
   CHECK(sum.not_ok == 0);
 }
 
@@ -389,15 +389,15 @@ TEST_CASE("analysis 2D: statistics of two gear pairs (mean vector, magnitudes, f
   s.dtheta[3](0) = 0.035;
   const dem::StateSummary sum = dem::analyse_state(s, fresh_dir("two2d"));
   CHECK(sum.type3.count == 2);
-  CHECK(sum.type3.abs_mean == Approx(3.4));  // |((0,-0.2) + (0,7)) / 2|
-  CHECK(sum.type3.mean_mag == Approx(3.6));
-  CHECK(sum.type3.std_mag == Approx(3.4));  // population std of {0.2, 7}
-  CHECK(sum.type2.abs_mean == Approx(3.4));
-  CHECK(sum.fast_fraction == Approx(0.5));
-  CHECK(sum.slow_fraction == Approx(0.5));
+  CHECK(sum.type3.abs_mean == Catch::Approx(3.4));  // |((0,-0.2) + (0,7)) / 2|
+  CHECK(sum.type3.mean_mag == Catch::Approx(3.6));
+  CHECK(sum.type3.std_mag == Catch::Approx(3.4));  // population std of {0.2, 7}
+  CHECK(sum.type2.abs_mean == Catch::Approx(3.4));
+  CHECK(sum.fast_fraction == Catch::Approx(0.5));
+  CHECK(sum.slow_fraction == Catch::Approx(0.5));
   CHECK(sum.effective_particles == 0);  // every particle has one contact
   CHECK(sum.effective_coordination == 0.0);
-  CHECK(sum.coordination == Approx(1.0));
+  CHECK(sum.coordination == Catch::Approx(1.0));
 }
 
 TEST_CASE("analysis 2D: overlapping gears - mid-overlap contact point, Type 2 vs Type 3 gap",
@@ -416,16 +416,16 @@ TEST_CASE("analysis 2D: overlapping gears - mid-overlap contact point, Type 2 vs
   const double delta = a + b - dist;
   const Ref2D ref = ref2d(a, b, a - delta / 2, b - delta / 2, 0.01, -0.005, 2e-4);
   const Csv c = read_csv(dir + "/contacts_overlap.csv");
-  CHECK(c.num(0, "overlap") == Approx(delta));
-  CHECK(c.num(0, "xc_x") == Approx(5.0 + a - delta / 2));
-  CHECK(c.num(0, "def_t_y") == Approx(ref.def_t));
-  CHECK(c.num(0, "type3_y") == Approx(ref.type3));
-  CHECK(c.num(0, "type2_y") == Approx(ref.type2));
+  CHECK(c.num(0, "overlap") == Catch::Approx(delta));
+  CHECK(c.num(0, "xc_x") == Catch::Approx(5.0 + a - delta / 2));
+  CHECK(c.num(0, "def_t_y") == Catch::Approx(ref.def_t));
+  CHECK(c.num(0, "type3_y") == Catch::Approx(ref.type3));
+  CHECK(c.num(0, "type2_y") == Catch::Approx(ref.type2));
   const double gap = std::abs(ref.type2 + ref.type3) / (s.mean_diameter * 0.01);
   REQUIRE(gap > 1e-3);  // O(δ) disagreement, visible
-  CHECK(sum.t2t3_max == Approx(gap));
-  CHECK(sum.t2t3_mean == Approx(gap));
-  CHECK(sum.t2t3_rel == Approx(std::abs(ref.type2 + ref.type3) / std::abs(ref.type3)));
+  CHECK(sum.t2t3_max == Catch::Approx(gap));
+  CHECK(sum.t2t3_mean == Catch::Approx(gap));
+  CHECK(sum.t2t3_rel == Catch::Approx(std::abs(ref.type2 + ref.type3) / std::abs(ref.type3)));
 }
 
 TEST_CASE("analysis 3D: sphere rolling on a sphere with twist (spec §11 D2 + D6)",
@@ -443,20 +443,20 @@ TEST_CASE("analysis 3D: sphere rolling on a sphere with twist (spec §11 D2 + D6
   const dem::StateSummary sum = dem::analyse_state(s, dir);
   const Csv c = read_csv(dir + "/contacts_roll3d.csv");
   REQUIRE(c.rows.size() == 1);
-  CHECK(c.num(0, "type3_x") == Approx(dx / 1.5));
-  CHECK(c.num(0, "type3_y") == Approx(0).margin(1e-15));
-  CHECK(c.num(0, "type3_z") == Approx(0).margin(1e-15));
-  CHECK(c.num(0, "type2_x") == Approx(-dx / 1.5));
-  CHECK(c.num(0, "type1xn_x") == Approx(2e-3));
-  CHECK(c.num(0, "twist") == Approx(3e-3));
+  CHECK(c.num(0, "type3_x") == Catch::Approx(dx / 1.5));
+  CHECK(c.num(0, "type3_y") == Catch::Approx(0).margin(1e-15));
+  CHECK(c.num(0, "type3_z") == Catch::Approx(0).margin(1e-15));
+  CHECK(c.num(0, "type2_x") == Catch::Approx(-dx / 1.5));
+  CHECK(c.num(0, "type1xn_x") == Catch::Approx(2e-3));
+  CHECK(c.num(0, "twist") == Catch::Approx(3e-3));
   for (const char* col : {"def_n", "def_t_x", "def_t_y", "def_t_z"})
-    CHECK(c.num(0, col) == Approx(0).margin(1e-15));
-  CHECK(sum.type3.mean_mag == Approx(dx / 1.5 / 2e-3));
+    CHECK(c.num(0, col) == Catch::Approx(0).margin(1e-15));
+  CHECK(sum.type3.mean_mag == Catch::Approx(dx / 1.5 / 2e-3));
   CHECK(sum.twist.count == 1);
-  CHECK(sum.twist.abs_mean == Approx(3.0));  // 3e-3 / |dε|
-  CHECK(sum.twist.mean_mag == Approx(3.0));
-  CHECK(sum.type1.mean_mag == Approx(2.0));  // |dθ^rel × n| / |dε|
-  CHECK(sum.t2t3_max == Approx(0).margin(1e-12));
+  CHECK(sum.twist.abs_mean == Catch::Approx(3.0));  // 3e-3 / |dε|
+  CHECK(sum.twist.mean_mag == Catch::Approx(3.0));
+  CHECK(sum.type1.mean_mag == Catch::Approx(2.0));  // |dθ^rel × n| / |dε|
+  CHECK(sum.t2t3_max == Catch::Approx(0).margin(1e-12));
 }
 
 TEST_CASE("analysis 3D: rigid rotation of a periodic cell with a boundary contact gives zero modes",
@@ -481,14 +481,14 @@ TEST_CASE("analysis 3D: rigid rotation of a periodic cell with a boundary contac
   const dem::StateSummary sum = dem::analyse_state(s, dir);
   CHECK(sum.not_ok == 0);
   CHECK(sum.type3.count == 3);
-  CHECK(sum.type3.mean_mag == Approx(0).margin(1e-12));
-  CHECK(sum.type2.mean_mag == Approx(0).margin(1e-12));
-  CHECK(sum.twist.mean_mag == Approx(0).margin(1e-12));
-  CHECK(sum.type1.mean_mag == Approx(0).margin(1e-12));
+  CHECK(sum.type3.mean_mag == Catch::Approx(0).margin(1e-12));
+  CHECK(sum.type2.mean_mag == Catch::Approx(0).margin(1e-12));
+  CHECK(sum.twist.mean_mag == Catch::Approx(0).margin(1e-12));
+  CHECK(sum.type1.mean_mag == Catch::Approx(0).margin(1e-12));
   const Csv c = read_csv(dir + "/contacts_rigid3d.csv");
   for (std::size_t k = 0; k < c.rows.size(); ++k)
     for (const char* col : {"def_n", "def_t_x", "def_t_y", "def_t_z"})
-      CHECK(c.num(k, col) == Approx(0).margin(1e-14));
+      CHECK(c.num(k, col) == Catch::Approx(0).margin(1e-14));
   // Without the cell's rotation the boundary contacts are deformed (d_cell·image matters).
   s.d_cell.setZero();
   const dem::StateSummary bad = dem::analyse_state(s, fresh_dir("rigid3d_bad"));
@@ -537,18 +537,18 @@ TEMPLATE_TEST_CASE_SIG("analysis: a contact across the periodic boundary equals 
   const Csv ca = read_csv(dir + "/contacts_across.csv"),
             cb = read_csv(dir + "/contacts_inside.csv");
   REQUIRE(ca.rows.size() == 1);
-  CHECK(ca.num(0, "overlap") == Approx(0.7 - (shift + xq - xp).norm()));
+  CHECK(ca.num(0, "overlap") == Catch::Approx(0.7 - (shift + xq - xp).norm()));
   CHECK(ca.num(0, "overlap") > 0);
   for (const std::string& col : ca.header) {
     if (col == "status" || col.rfind("image", 0) == 0 || col.rfind("xc", 0) == 0) continue;
     INFO("column " << col);
-    CHECK(ca.num(0, col) == Approx(cb.num(0, col)).margin(1e-15));
+    CHECK(ca.num(0, col) == Catch::Approx(cb.num(0, col)).margin(1e-15));
   }
-  CHECK(ca.num(0, "xc_x") == Approx(cb.num(0, "xc_x") - t(0)));
+  CHECK(ca.num(0, "xc_x") == Catch::Approx(cb.num(0, "xc_x") - t(0)));
   CHECK(sa.type3.mean_mag > 0.01);  // a non-trivial motion
-  CHECK(sa.type3.mean_mag == Approx(sb.type3.mean_mag));
-  CHECK(sa.type2.mean_mag == Approx(sb.type2.mean_mag));
-  CHECK(sa.t2t3_max == Approx(sb.t2t3_max));
+  CHECK(sa.type3.mean_mag == Catch::Approx(sb.type3.mean_mag));
+  CHECK(sa.type2.mean_mag == Catch::Approx(sb.type2.mean_mag));
+  CHECK(sa.t2t3_max == Catch::Approx(sb.t2t3_max));
   // Dropping the image's cell motion changes the answer: the d_cell·image term is needed.
   auto c = a;
   c.label = "nocell";
@@ -562,7 +562,7 @@ TEMPLATE_TEST_CASE_SIG("analysis: a contact across the periodic boundary equals 
   REQUIRE(nc == 1);
   const V img_pos = xq + shift;
   for (int k = 0; k < Dim; ++k)
-    CHECK(arr["Points"][3 + static_cast<std::size_t>(k)] == Approx(img_pos(k)));
+    CHECK(arr["Points"][3 + static_cast<std::size_t>(k)] == Catch::Approx(img_pos(k)));
 }
 
 TEST_CASE("analysis: the VTK XML files are well formed and complete, the .pvd is updated",
@@ -589,9 +589,9 @@ TEST_CASE("analysis: the VTK XML files are well formed and complete, the .pvd is
   CHECK(np == 3);
   CHECK(nc == 3);
   CHECK(parts["radius"] == std::vector<double>{0.5, 0.5, 0.35});
-  CHECK(parts["velocity"][3] == Approx(0.1));
-  CHECK(parts["velocity"][5] == Approx(0.0));  // z = 0 in 2D
-  CHECK(parts["spin"][5] == Approx(0.3));      // 2D spin about e3
+  CHECK(parts["velocity"][3] == Catch::Approx(0.1));
+  CHECK(parts["velocity"][5] == Catch::Approx(0.0));  // z = 0 in 2D
+  CHECK(parts["spin"][5] == Catch::Approx(0.3));      // 2D spin about e3
   CHECK(parts["contacts"] == std::vector<double>{2, 1, 1});
   CHECK(parts["Points"][2] == 0.0);
 
@@ -604,10 +604,10 @@ TEST_CASE("analysis: the VTK XML files are well formed and complete, the .pvd is
     CHECK(cont.count(name) == 1);
   CHECK(cont.count("twist") == 0);  // 2D
   CHECK(cont["sliding"] == std::vector<double>{0, 1});
-  CHECK(cont["ft"][1] == Approx(0.25));
+  CHECK(cont["ft"][1] == Catch::Approx(0.25));
   CHECK(cont["status_ok"] == std::vector<double>{1, 1});
-  CHECK(cont["Points"][9] == Approx(0.5 + 10.0));  // image of particle 0 at x + 10 e1
-  CHECK(cont["overlap"][1] == Approx(0.05));
+  CHECK(cont["Points"][9] == Catch::Approx(0.5 + 10.0));  // image of particle 0 at x + 10 e1
+  CHECK(cont["overlap"][1] == Catch::Approx(0.05));
   CHECK(cont["offsets"] == std::vector<double>{2, 4});
 
   const std::vector<XmlElement> pvd = parse_xml(slurp(dir + "/states.pvd"));
@@ -680,14 +680,14 @@ TEST_CASE("analysis: tables - rows, counts and CSV", "[analysis][dem][table]") {
     CHECK(at.count(key) == 1);
   CHECK(t.num(at["contacts"], "zero") == 11410);
   CHECK(t.num(at["coordination"], "zero") ==
-        Approx(2.0 * t.num(at["contacts"], "zero") / t.num(at["particles"], "zero")));
+        Catch::Approx(2.0 * t.num(at["contacts"], "zero") / t.num(at["particles"], "zero")));
   CHECK(t.num(at["effective_coordination"], "peak") ==
-        Approx(2.0 * t.num(at["contacts"], "peak") / t.num(at["effective_particles"], "peak")));
-  CHECK(t.num(at["strain"], "peak") == Approx(-0.003));
-  CHECK(t.num(at["type1_abs_mean"], "peak") == Approx(0.3));
-  CHECK(t.num(at["type1_abs_mean"], "zero") == Approx(0.0));
-  CHECK(t.num(at["twist_std_mag"], "zero") == Approx(0.5));
-  CHECK(dem::table_value(rows[0], "type3_mean_mag") == Approx(0.24));
+        Catch::Approx(2.0 * t.num(at["contacts"], "peak") / t.num(at["effective_particles"], "peak")));
+  CHECK(t.num(at["strain"], "peak") == Catch::Approx(-0.003));
+  CHECK(t.num(at["type1_abs_mean"], "peak") == Catch::Approx(0.3));
+  CHECK(t.num(at["type1_abs_mean"], "zero") == Catch::Approx(0.0));
+  CHECK(t.num(at["twist_std_mag"], "zero") == Catch::Approx(0.5));
+  CHECK(dem::table_value(rows[0], "type3_mean_mag") == Catch::Approx(0.24));
   CHECK(slurp(dir + "/table.md").find("| 0.24 |") != std::string::npos);
 
   // 2D tables have no twist / Type 1 rows; a 3D row in a 2D table is an error.
@@ -722,13 +722,13 @@ TEST_CASE("analysis: a consistent summary from analyse_state feeds write_tables"
   CHECK(t.num(at["contacts"], "zero") == 2);
   CHECK(t.num(at["particles"], "zero") == 4);
   CHECK(t.num(at["effective_particles"], "zero") == 1);
-  CHECK(t.num(at["coordination"], "zero") == Approx(1.0));
-  CHECK(t.num(at["effective_coordination"], "zero") == Approx(4.0));
+  CHECK(t.num(at["coordination"], "zero") == Catch::Approx(1.0));
+  CHECK(t.num(at["effective_coordination"], "zero") == Catch::Approx(4.0));
   // Table mean of |Type 3| equals the mean of the per-contact rates in the contacts CSV.
   const Csv c = read_csv(dir + "/contacts_zero.csv");
   const double mean_rate = 0.5 * (c.num(0, "type3_rate") + c.num(1, "type3_rate"));
   CHECK(mean_rate > 0.1);
-  CHECK(t.num(at["type3_mean_mag"], "zero") == Approx(mean_rate));
+  CHECK(t.num(at["type3_mean_mag"], "zero") == Catch::Approx(mean_rate));
 }
 
 TEST_CASE("analysis: bad input stops with a clear error", "[analysis][dem]") {

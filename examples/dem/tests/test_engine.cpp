@@ -2,9 +2,8 @@
 // the neighbour list (periodic_cell.hpp, neighbour_list.hpp) and the integrator (system.hpp).
 // Fast: the whole file runs in seconds in Release.
 #include "params.hpp"
+#include "support/catch.hpp"
 #include "system.hpp"
-
-#include <catch2/catch.hpp>
 
 #include <Eigen/Geometry>
 
@@ -117,16 +116,16 @@ TEMPLATE_TEST_CASE_SIG("Coulomb limit on a sliding contact", "[dem][friction]", 
     const double ft = std::abs(c.f(1));
     if (k == 0) ft_first = ft;
     CHECK(ft <= 0.5 * fn * (1 + 1e-12));
-    CHECK(c.f(0) == Approx(fn));
+    CHECK(c.f(0) == Catch::Approx(fn));
   }
   CHECK(ft_first < 0.5 * fn);  // elastic at first
-  CHECK(std::abs(c.f(1)) == Approx(0.5 * fn).epsilon(1e-12));
+  CHECK(std::abs(c.f(1)) == Catch::Approx(0.5 * fn).epsilon(1e-12));
   CHECK(c.f(1) < 0);  // opposes the sliding of j relative to i
   CHECK(h.sliding == 1);
   // torques: both equal -a (n x f_t), a = r - delta/2
   if constexpr (Dim == 2) {
-    CHECK(c.ti(0) == Approx(-0.495 * c.f(1)));
-    CHECK(c.tj(0) == Approx(-0.495 * c.f(1)));
+    CHECK(c.ti(0) == Catch::Approx(-0.495 * c.f(1)));
+    CHECK(c.tj(0) == Catch::Approx(-0.495 * c.f(1)));
   }
   // reversing the sliding releases the spring first (no jump in force)
   dv = -dv;
@@ -156,7 +155,7 @@ TEST_CASE("objective tangential history: rigid rotation of a loaded pair (3D)",
     contact_force<3>(l, l.norm(), ri, rj, Omega.cross(l), Omega, Omega, 0.5, law, dt, h, c);
     const Vec<3> n = l.normalized();
     const Vec<3> ft = c.f - c.f.dot(n) * n;
-    REQUIRE(ft.norm() == Approx(ft0.norm()).epsilon(1e-12));
+    REQUIRE(ft.norm() == Catch::Approx(ft0.norm()).epsilon(1e-12));
     if (k == nsteps) {
       const Vec<3> expect = R * ft0;
       CAPTURE(ft.transpose(), expect.transpose());

@@ -4,8 +4,7 @@
 #include "params.hpp"
 #include "protocol.hpp"
 #include "run.hpp"
-
-#include <catch2/catch.hpp>
+#include "support/catch.hpp"
 
 #include <cmath>
 #include <cstring>
@@ -41,7 +40,7 @@ TEMPLATE_TEST_CASE_SIG("frictionless compaction reaches p0", "[dem][compaction]"
   REQUIRE(r.step < p.compaction_max_steps);
   // at the end of the compaction (start of loading): isotropic stress p0, balanced packing
   const auto& s0 = r.zero.sys;
-  for (int d = 0; d < Dim; ++d) CHECK(s0.stress(d, d) / p.p0 == Approx(1).epsilon(0.02));
+  for (int d = 0; d < Dim; ++d) CHECK(s0.stress(d, d) / p.p0 == Catch::Approx(1).epsilon(0.02));
   CHECK(r.compaction.back().force_imbalance < p.compaction_tol_imb);
   CHECK(r.void_ratio() < (Dim == 2 ? 0.25 : 0.7));
   CHECK(2.0 * static_cast<double>(r.sys.n_contacts) / static_cast<double>(r.sys.size()) >
@@ -92,7 +91,7 @@ TEST_CASE("a measured state: increments over d_eps, contacts and counts", "[dem]
   r.setup();
   r.compact();
   const StateIncrement<2> s = r.measure("zero", r.zero.sys, r.zero.step, r.zero.servo_int);
-  CHECK(s.d_eps == Approx(p.d_eps).epsilon(0.05));
+  CHECK(s.d_eps == Catch::Approx(p.d_eps).epsilon(0.05));
   CHECK(s.contacts.size() == r.zero.sys.n_contacts);
   CHECK(s.du.size() == s.x.size());
   const Fabric c = fabric(s.x.size(), s.contacts);
@@ -139,7 +138,12 @@ TEST_CASE("bad parameters are rejected with a clear message", "[dem][params]") {
   expect([](Params& p) { p.dt_factor = 1.5; }, "stability limit");
   expect([](Params& p) { p.out = "/proc/rollkin-not-writable"; }, "not writable");
   Params p;
-  CHECK_THROWS_WITH(apply_preset("seed-4d", p), Catch::Contains("unknown preset"));
+  try {
+    apply_preset("seed-4d", p);
+    FAIL("accepted an unknown preset");
+  } catch (const ParameterError& e) {
+    CHECK(std::string(e.what()).find("unknown preset") != std::string::npos);
+  }
   // the defaults are valid
   Params ok;
   apply_preset("quick", ok);
@@ -150,7 +154,7 @@ TEST_CASE("bad parameters are rejected with a clear message", "[dem][params]") {
 TEST_CASE("size distribution has mean 1 inside the paper's range", "[dem][sizes]") {
   for (auto [a, b] : {std::pair{0.56, 1.7}, std::pair{0.49, 1.35}}) {
     const double alpha = size_exponent(a, b);
-    CHECK(power_mean(a, b, alpha) == Approx(1).epsilon(1e-10));
+    CHECK(power_mean(a, b, alpha) == Catch::Approx(1).epsilon(1e-10));
   }
 }
 
