@@ -2,6 +2,7 @@
 # Added by the top-level CMakeLists when ROLLKIN_BUILD_EXAMPLES is ON; links rollkin::rollkin.
 find_package(CLI11 CONFIG REQUIRED)
 find_package(OpenMP)
+find_package(ZLIB REQUIRED)  # CRC-32 of the driver's checkpoints
 
 add_executable(classic_contacts classic_contacts.cpp)
 target_link_libraries(classic_contacts PRIVATE rollkin::rollkin)
@@ -10,7 +11,7 @@ target_compile_features(classic_contacts PRIVATE cxx_std_17)
 # The driver's headers (engine, protocol, analysis), shared by the driver and its tests.
 add_library(rollkin_dem INTERFACE)
 target_include_directories(rollkin_dem INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/dem)
-target_link_libraries(rollkin_dem INTERFACE rollkin::rollkin)
+target_link_libraries(rollkin_dem INTERFACE rollkin::rollkin ZLIB::ZLIB)
 target_compile_features(rollkin_dem INTERFACE cxx_std_17)
 if(OpenMP_CXX_FOUND)
   target_link_libraries(rollkin_dem INTERFACE OpenMP::OpenMP_CXX)

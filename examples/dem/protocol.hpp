@@ -108,7 +108,7 @@ class Run {
   std::string checkpoint_path() const { return dir + "/checkpoint.bin"; }
   /// Format tag: version plus the layouts of the raw records (same build/machine kind only).
   static std::string format_tag() {
-    return "rollkin-dem-checkpoint-3 " + std::to_string(Dim) + " " +
+    return "rollkin-dem-checkpoint-4 " + std::to_string(Dim) + " " +
            std::to_string(sizeof(Entry<Dim>)) + " " + std::to_string(sizeof(HistoryRow));
   }
 
@@ -198,8 +198,8 @@ class Run {
     save_system(w, sys);
     w.commit(checkpoint_path());
   }
-  /// Continues from the checkpoint; throws if it is not one of this build or was made with
-  /// other physical parameters.
+  /// Continues from the checkpoint; throws (and changes nothing on disk) if it is not one of
+  /// this build, is truncated or damaged, or was made with other physical parameters.
   void load_checkpoint() {
     Reader r(checkpoint_path());
     std::string magic, sig;

@@ -1,6 +1,6 @@
 // Tests of the DEM driver's protocol and its parameters (protocol.hpp, params.hpp,
-// checkpoint.hpp): compaction, checkpoints, measured states, parameter checks. Fast: the whole
-// file runs in seconds in Release.
+// checkpoint.hpp): compaction, checkpoints and their integrity, measured states, parameter
+// checks. Fast: the whole file runs in seconds in Release.
 #include "params.hpp"
 #include "protocol.hpp"
 #include "run.hpp"
@@ -9,7 +9,11 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <sstream>
 #include <string>
+#include <vector>
 
 using namespace dem;
 
@@ -20,6 +24,50 @@ std::string temp_dir(const std::string& name) {
   std::filesystem::remove_all(d);
   std::filesystem::create_directories(d);
   return d.string();
+}
+
+std::vector<char> file_bytes(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  REQUIRE(f.good());
+  return {std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>()};
+}
+
+void put_bytes(const std::string& path, const std::vector<char>& bytes) {
+  std::ofstream f(path, std::ios::binary | std::ios::trunc);
+  f.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  REQUIRE(f.good());
+}
+
+/// The message of the exception f throws ("" if it throws none).
+template <class F>
+std::string error_of(F f) {
+  try {
+    f();
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "";
+}
+
+/// Tiny 2D parameters (250 disks) writing into a fresh folder.
+Params tiny_2d(const std::string& name) {
+  Params p;
+  apply_preset("tiny", p);
+  p.dim = 2;
+  p.n2 = 250;
+  p.out = temp_dir(name);
+  validate(p);
+  return p;
+}
+
+/// A run placed and checkpointed in out/2d (the state before the compaction).
+Run<2> checkpointed_run(const Params& p) {
+  std::filesystem::create_directories(p.out + "/2d");
+  Run<2> r(p, p.out + "/2d");
+  r.quiet = true;
+  r.setup();
+  r.save_checkpoint();
+  return r;
 }
 
 }  // namespace
@@ -149,6 +197,56 @@ TEST_CASE("bad parameters are rejected with a clear message", "[dem][params]") {
   apply_preset("quick", ok);
   ok.out = temp_dir("params_ok");
   CHECK_NOTHROW(validate(ok));
+}
+
+TEST_CASE("a damaged checkpoint is refused and left as it is", "[dem][checkpoint]") {
+  Params p = tiny_2d("damaged");
+  const Run<2> a = checkpointed_run(p);
+  const std::string path = a.checkpoint_path();
+  std::vector<char> bytes = file_bytes(path);
+  REQUIRE(bytes.size() > 10000);
+  {
+    Run<2> b(p, a.dir);
+    REQUIRE_NOTHROW(b.load_checkpoint());  // the file as written loads
+    CHECK(b.sys.x == a.sys.x);
+  }
+  for (std::size_t k = 0; k < 8; ++k) bytes[bytes.size() / 2 + k] ^= '\xff';  // flip 8 bytes
+  put_bytes(path, bytes);
+  Run<2> b(p, a.dir);
+  const std::string msg = error_of([&] { b.load_checkpoint(); });
+  CAPTURE(msg);
+  CHECK(msg.find(path) != std::string::npos);
+  CHECK(msg.find("is damaged (checksum mismatch)") != std::string::npos);
+  CHECK(file_bytes(path) == bytes);
+  // the same through --resume: refused before any work, the file still as it was
+  p.resume = true;
+  std::ostringstream tables;
+  const std::string resumed = error_of([&] { run_dimension<2>(p, a.dir, tables); });
+  CAPTURE(resumed);
+  CHECK(resumed.find("is damaged (checksum mismatch)") != std::string::npos);
+  CHECK(file_bytes(path) == bytes);
+  CHECK(tables.str().empty());
+}
+
+TEST_CASE("a truncated checkpoint, a foreign file and other parameters are refused",
+          "[dem][checkpoint]") {
+  const Params p = tiny_2d("truncated");
+  const Run<2> a = checkpointed_run(p);
+  const std::string path = a.checkpoint_path();
+  const std::vector<char> whole = file_bytes(path);
+  const std::vector<char> half(whole.begin(), whole.begin() + static_cast<long>(whole.size() / 2));
+  put_bytes(path, half);
+  Run<2> b(p, a.dir);
+  CHECK(error_of([&] { b.load_checkpoint(); }).find("is truncated") != std::string::npos);
+  CHECK(file_bytes(path) == half);
+  put_bytes(path, {'n', 'o', 't', ' ', 'o', 'n', 'e', '\n'});
+  CHECK(error_of([&] { b.load_checkpoint(); }).find("not a checkpoint") != std::string::npos);
+  put_bytes(path, whole);
+  Params other = p;
+  other.kn = 2e5;
+  Run<2> c(other, a.dir);
+  CHECK_THROWS_AS(c.load_checkpoint(), ParameterError);
+  CHECK(error_of([&] { c.load_checkpoint(); }).find("parameters differ") != std::string::npos);
 }
 
 TEST_CASE("size distribution has mean 1 inside the paper's range", "[dem][sizes]") {
