@@ -59,7 +59,7 @@ struct Params {
   int history_points = 2000;   ///< rows of history.csv over the loading
   std::int64_t checkpoint_every = 100000;  ///< steps
   double status_every = 5;     ///< seconds between status lines
-  int threads = 0;             ///< 0 = auto (idle cores)
+  int threads = 0;             ///< 0 = auto (idle cores), else the number of threads
   bool resume = false;
   bool no_analysis = false;    ///< skip the analysis calls (benchmarks)
   std::int64_t max_loading_steps = -1;  ///< stop the loading early (benchmarks), -1 = off
@@ -189,6 +189,31 @@ inline double contact_time(const Params& p, int d) {
   return std::sqrt(particle_mass(d, 1.0, p.density) / p.kn);
 }
 
+/// Rejects a run in dimension d whose cell must end thinner than the neighbour cutoff (the
+/// largest diameter + skin), which the neighbour list cannot handle. The cell starts as the
+/// placement square/cube of the run's own (seeded) particles at phi0, the compaction only
+/// shrinks it, and the loading shrinks the height by (1 + final_strain): so the height at the
+/// end is at most placement side x (1 + final_strain). A run is rejected only if even that is
+/// below the cutoff, so no run that could finish is refused (others are still stopped by the
+/// neighbour list's own check, when the compaction has made the cell too thin).
+inline void check_final_height(const Params& p, int d) {
+  std::mt19937_64 g(placement_seed(p.seed, d));
+  const int n = d == 2 ? p.n2 : p.n3;
+  const std::vector<double> diam =
+      draw_diameters(g, n, d == 2 ? p.d2_min : p.d3_min, d == 2 ? p.d2_max : p.d3_max);
+  const double side = placement_side(diam, d == 2 ? p.phi0_2 : p.phi0_3, d);
+  const double height = side * (1 + p.final_strain);
+  const double cut = diam.front() + p.skin;  // the list's cutoff, 2 max(R) + skin
+  if (height >= cut) return;
+  std::ostringstream s;
+  s << d << "D: " << n << (d == 2 ? " disks" : " spheres") << " are too few for final_strain "
+    << p.final_strain << ": the cell starts " << side << " wide (the placement at solid "
+    << "fraction " << (d == 2 ? p.phi0_2 : p.phi0_3) << ") and only shrinks, so its height "
+    << "ends at most " << height << ", below the neighbour cutoff " << cut
+    << " (largest diameter + skin); use more particles or a smaller final strain";
+  throw ParameterError(s.str());
+}
+
 /// Check everything before any work is done; throws ParameterError with a clear message.
 inline void validate(const Params& p) {
   auto need = [](bool ok, const std::string& msg) {
@@ -222,8 +247,11 @@ inline void validate(const Params& p) {
   need(p.history_points > 0, "history_points must be positive");
   need(p.checkpoint_every > 0, "checkpoint_every must be positive");
   need(p.dt >= 0 && p.dt_factor > 0, "time step must be positive");
+  need(p.threads >= 0, "threads must be >= 0 (0: the idle cores), got " +
+                           std::to_string(p.threads));
   for (int d : {2, 3}) {
     if ((d == 2 && !use2) || (d == 3 && !use3)) continue;
+    check_final_height(p, d);
     const double lim = stability_limit(p, d);
     const double dt = time_step(p, d);
     if (dt > lim) {

@@ -90,6 +90,8 @@ TEMPLATE_TEST_CASE_SIG("frictionless compaction reaches p0", "[dem][compaction]"
   const auto& s0 = r.zero.sys;
   for (int d = 0; d < Dim; ++d) CHECK(s0.stress(d, d) / p.p0 == Catch::Approx(1).epsilon(0.02));
   CHECK(r.compaction.back().force_imbalance < p.compaction_tol_imb);
+  // the compaction only shrinks the placement cell (validate's final-height bound relies on it)
+  for (int d = 0; d < Dim; ++d) CHECK(s0.H(d, d) < std::pow(r.V_place, 1.0 / Dim));
   CHECK(r.void_ratio() < (Dim == 2 ? 0.25 : 0.7));
   CHECK(2.0 * static_cast<double>(r.sys.n_contacts) / static_cast<double>(r.sys.size()) >
         (Dim == 2 ? 3.0 : 4.5));
@@ -185,6 +187,7 @@ TEST_CASE("bad parameters are rejected with a clear message", "[dem][params]") {
   expect([](Params& p) { p.dt = 1e-2; }, "stability limit");
   expect([](Params& p) { p.dt_factor = 1.5; }, "stability limit");
   expect([](Params& p) { p.out = "/proc/rollkin-not-writable"; }, "not writable");
+  expect([](Params& p) { p.threads = -3; }, "threads must be >= 0");
   Params p;
   try {
     apply_preset("seed-4d", p);
@@ -192,11 +195,46 @@ TEST_CASE("bad parameters are rejected with a clear message", "[dem][params]") {
   } catch (const ParameterError& e) {
     CHECK(std::string(e.what()).find("unknown preset") != std::string::npos);
   }
-  // the defaults are valid
-  Params ok;
-  apply_preset("quick", ok);
-  ok.out = temp_dir("params_ok");
-  CHECK_NOTHROW(validate(ok));
+  // every preset is valid
+  for (const char* name : {"quick", "tiny", "seed-2d", "seed-3d"}) {
+    Params ok;
+    apply_preset(name, ok);
+    ok.out = temp_dir("params_ok");
+    CAPTURE(name);
+    CHECK_NOTHROW(validate(ok));
+  }
+}
+
+TEST_CASE("a cell that must end thinner than the neighbour cutoff is rejected before any work",
+          "[dem][params]") {
+  Params p;
+  apply_preset("quick", p);  // final strain -0.59
+  p.dim = 2;
+  p.n2 = 3;
+  p.out = temp_dir("thin");
+  const std::string msg = error_of([&] { validate(p); });
+  CAPTURE(msg);
+  CHECK(msg.find("2D: 3 disks are too few for final_strain -0.59") != std::string::npos);
+  CHECK(msg.find("neighbour cutoff") != std::string::npos);
+  p.dim = 3;
+  p.n3 = 4;
+  CHECK(error_of([&] { validate(p); }).find("3D: 4 spheres are too few") != std::string::npos);
+  // Only runs that must fail are refused: 3 disks to a strain of -0.3 pass the check (their
+  // placement cell would be thick enough), and the neighbour list stops them during the
+  // loading (the last line of defence), once the compaction has made the cell smaller.
+  apply_preset("tiny", p);
+  p.dim = 2;
+  p.n2 = 3;
+  p.final_strain = -0.3;
+  p.out = temp_dir("thin");
+  REQUIRE_NOTHROW(validate(p));
+  Run<2> r(p, p.out);
+  r.quiet = true;
+  r.setup();
+  r.compact();
+  REQUIRE(r.phase == Run<2>::Loading);
+  CHECK(error_of([&] { r.load(); }).find("cell thinner than the neighbour cutoff") !=
+        std::string::npos);
 }
 
 TEST_CASE("a damaged checkpoint is refused and left as it is", "[dem][checkpoint]") {
