@@ -13,9 +13,9 @@
 ///   uses the same rule): n = (x_q − x_p)/|x_q − x_p| outward from p, δ = r_p + r_q − |x_q − x_p|,
 ///   x^c = x_p + (r_p − δ/2) n, mid-way in the overlap. The lever arms r^p = (r_p − δ/2) n and
 ///   r^q = −(r_q − δ/2) n then differ from the curvature radii by δ/2, so Type 2 = −Type 3 only
-///   up to O(δ/r) (spec §7); the tables report that difference.
+///   up to O(δ/r) (theory §4); the tables report that difference.
 /// - curvatures K^p = sphere_curvature(r_p, n), K^q = sphere_curvature(r_q, n) (negative
-///   semidefinite for convex bodies, spec §1).
+///   semidefinite for convex bodies, theory §1).
 /// - a contact with overlap δ < −10⁻³ (r_p + r_q) is flagged "geometry:separated" (not measured).
 /// - motion: displacements du and rotations dθ of both particles over an increment (2D: dθ a
 ///   scalar about e3); q's are those of its touching image (in a deforming periodic cell the

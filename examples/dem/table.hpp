@@ -203,10 +203,11 @@ inline std::vector<std::string> split_bar(const char* s) {
 /// Notes printed under the tables (how to read the paper's columns).
 inline constexpr const char* table_notes =
     "Notes: strains are signed (compression < 0); the paper prints its strains positive (and the\n"
-    "same 0, 0.003, 0.549 in both tables, spec §15.11). The paper gives one set of values for\n"
-    "Types 2 and 3 (equal and opposite for disks/spheres); here both are computed, their gap is\n"
-    "O(overlap) (mid-overlap contact point, spec §7). Twist and Type 1 are divided by |dε| only\n"
-    "(dimensionless; the paper's \"/D̄/dε\" for Type 1 holds in units with D̄ = 1).\n";
+    "same 0, 0.003, 0.549 in both tables, docs/theory.md §12, row 11). The paper gives one set of\n"
+    "values for Types 2 and 3 (equal and opposite for disks/spheres); here both are computed,\n"
+    "their gap is O(overlap) (mid-overlap contact point, docs/theory.md §4). Twist and Type 1 are\n"
+    "divided by |dε| only (dimensionless; the paper's \"/D̄/dε\" for Type 1 holds in units with\n"
+    "D̄ = 1).\n";
 
 /// Value of the table row `key` for one summary (throws std::out_of_range on unknown keys).
 inline double table_value(const StateSummary& s, const std::string& key) {

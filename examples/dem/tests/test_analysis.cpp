@@ -250,7 +250,7 @@ void add_contact(StateIncrement<Dim>& s, int i, int j,
   s.contacts.push_back(c);
 }
 
-/// Reference 2D formulas of spec §10 (disks, centre reference points, given contact point).
+/// Reference 2D formulas of theory §8 (disks, centre reference points, given contact point).
 struct Ref2D {
   double type3, type2, def_t;
 };
@@ -337,7 +337,7 @@ TEST_CASE("analysis 2D: a non-rigid motion is not reported as zero (the rigid te
   CHECK(sum.type3.mean_mag > 1e-2);
 }
 
-TEST_CASE("analysis 2D: meshing gears (spec §11 D1) give Type 3 = -a w and Type 2 = +a w",
+TEST_CASE("analysis 2D: meshing gears of theory 11.1 give Type 3 = -a w and Type 2 = +a w",
           "[analysis][dem]") {
   // p: disk a = 1 at (0,0) ... shifted into the cell; q: disk b = 2 three units to the right.
   auto s = empty_state<2>(20.0, "gears");
@@ -428,7 +428,7 @@ TEST_CASE("analysis 2D: overlapping gears - mid-overlap contact point, Type 2 vs
   CHECK(sum.t2t3_rel == Catch::Approx(std::abs(ref.type2 + ref.type3) / std::abs(ref.type3)));
 }
 
-TEST_CASE("analysis 3D: sphere rolling on a sphere with twist (spec §11 D2 + D6)",
+TEST_CASE("analysis 3D: sphere rolling on a sphere with twist, theory 11.2 and 11.6",
           "[analysis][dem]") {
   auto s = empty_state<3>(10.0, "roll3d");
   s.d_eps = -1e-3;
