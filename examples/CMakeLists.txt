@@ -33,7 +33,7 @@ if(ROLLKIN_BUILD_TESTS)
   rollkin_use_catch2(dem_tests)
   catch_discover_tests(dem_tests TEST_PREFIX "dem." EXTRA_ARGS --rng-seed 20261212 --warn NoTests)
   # analysis tests (measures, tables, CSV and VTK output)
-  add_executable(dem_analysis_tests dem/tests/test_analysis.cpp)
+  add_executable(dem_analysis_tests dem/tests/test_analysis.cpp dem/tests/test_analysis_output.cpp)
   target_link_libraries(dem_analysis_tests PRIVATE rollkin_dem)
   rollkin_use_catch2(dem_analysis_tests)
   catch_discover_tests(dem_analysis_tests TEST_PREFIX "dem_analysis."
