@@ -65,7 +65,7 @@ DEM_INLINE void contact_force(const Vec<Dim>& l, double r, double ri, double rj,
                               const Rot<Dim>& wi, const Rot<Dim>& wj, double meff,
                               const ContactLaw& law, double dt, History<Dim>& h,
                               ContactForce<Dim>& out) {
-  const PairGeometry<Dim> g = pair_geometry<Dim>(l, r, ri, rj);
+  const PairGeometry<Dim> g = pair_geometry<Dim>(l * (1.0 / r), r, ri, rj);
   const Vec<Dim>& n = g.n;
   const double delta = g.delta, ai = g.a_i, aj = g.a_j;
   double fn_mag;

@@ -90,7 +90,7 @@ ContactMeasures<Dim> measure_contact(const ContactInput<Dim>& in) {
     out.status = "geometry:coincident_or_bad_radius";
     return out;
   }
-  const PairGeometry<Dim> g = pair_geometry<Dim>(l, len, ri, rj);
+  const PairGeometry<Dim> g = pair_geometry<Dim>(l / len, len, ri, rj);
   out.n = g.n;
   if (out.overlap < -kSeparatedTolerance * (ri + rj)) {
     out.status = "geometry:separated";  // not touching: most likely a wrong image vector

@@ -7,6 +7,10 @@
 // point sits at mid-overlap on the branch, at the lever lengths a_i = R_i - delta/2 from i and
 // a_j = R_j - delta/2 from j: x^c = x_i + a_i n. Since a_i + a_j = r, a rigid motion of the pair
 // moves both particles' material points at x^c alike (zero sliding velocity).
+//
+// The caller normalises l: the force loop multiplies by 1/r (one division per pair), the
+// analysis divides each component by r. The two agree to the last bit or so; each keeps its own
+// so that the driver's results stay bitwise what they were.
 #include "types.hpp"
 
 namespace dem {
@@ -26,11 +30,11 @@ struct PairGeometry {
   Vec<Dim> contact_point(const Vec<Dim>& x_i) const { return x_i + a_i * n; }
 };
 
-/// Pair geometry from the branch l = x_j - x_i and its length r > 0.
+/// Pair geometry from the unit normal n = l / r (from i to j) and the centre distance r > 0.
 template <int Dim>
-DEM_INLINE PairGeometry<Dim> pair_geometry(const Vec<Dim>& l, double r, double ri, double rj) {
+DEM_INLINE PairGeometry<Dim> pair_geometry(const Vec<Dim>& n, double r, double ri, double rj) {
   PairGeometry<Dim> g;
-  g.n = l * (1.0 / r);
+  g.n = n;
   g.delta = overlap(ri, rj, r);
   g.a_i = ri - 0.5 * g.delta;
   g.a_j = rj - 0.5 * g.delta;
