@@ -1,13 +1,18 @@
 #pragma once
 // Run parameters of the DEM driver: presets, validation (before any work is done) and the
-// derived quantities (time step, stability limit).
+// derived quantities (size distribution and the run's seeded diameters, time step, stability
+// limit).
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <fstream>
 #include <filesystem>
+#include <functional>
+#include <random>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace dem {
 
@@ -54,7 +59,7 @@ struct Params {
   int history_points = 2000;   ///< rows of history.csv over the loading
   std::int64_t checkpoint_every = 100000;  ///< steps
   double status_every = 5;     ///< seconds between status lines
-  int threads = 0;             ///< 0 = auto (idle cores)
+  int threads = 0;             ///< 0 = auto (idle cores), else the number of threads
   bool resume = false;
   bool no_analysis = false;    ///< skip the analysis calls (benchmarks)
   std::int64_t max_loading_steps = -1;  ///< stop the loading early (benchmarks), -1 = off
@@ -130,6 +135,41 @@ inline double particle_mass(int d, double diameter, double rho) {
   return d == 2 ? rho * M_PI * r * r : rho * 4.0 / 3.0 * M_PI * r * r * r;
 }
 
+/// Deterministic uniform [0,1) from a 64-bit engine (independent of the standard library).
+inline double uniform01(std::mt19937_64& g) {
+  return static_cast<double>(g() >> 11) * (1.0 / 9007199254740992.0);
+}
+
+/// Seed of the random placement in dimension d (diameters first, then positions).
+inline std::uint64_t placement_seed(std::uint64_t seed, int d) {
+  return seed * std::uint64_t{1000003} + static_cast<std::uint64_t>(d);
+}
+
+/// n diameters drawn from the size distribution on [a, b] (inverse CDF of D^alpha), largest
+/// first: the first n draws of the placement's engine g.
+inline std::vector<double> draw_diameters(std::mt19937_64& g, int n, double a, double b) {
+  const double alpha = size_exponent(a, b);
+  std::vector<double> diam(static_cast<std::size_t>(n));
+  for (auto& dd : diam) {
+    const double u = uniform01(g);
+    if (std::abs(alpha + 1) < 1e-12)
+      dd = a * std::pow(b / a, u);
+    else {
+      const double k = alpha + 1;
+      dd = std::pow(std::pow(a, k) + u * (std::pow(b, k) - std::pow(a, k)), 1.0 / k);
+    }
+  }
+  std::sort(diam.begin(), diam.end(), std::greater<double>());  // big first: easier placement
+  return diam;
+}
+
+/// Side of the square (d = 2) or cube (d = 3) that holds these particles at solid fraction phi.
+inline double placement_side(const std::vector<double>& diam, double phi, int d) {
+  double vs = 0;
+  for (double dd : diam) vs += particle_mass(d, dd, 1.0);
+  return std::pow(vs / phi, 1.0 / d);
+}
+
 /// Stability limit of the explicit integration (Gershgorin bound of the stiffest mode of the
 /// smallest particle): 2 / omega_max with omega_max^2 = 2 z k_n (1 + (k_t/k_n) R^2 m / I) / m_min,
 /// z = 6 (2D) or 12 (3D) contacts, R^2 m / I = 2 (disk) or 2.5 (sphere).
@@ -138,9 +178,7 @@ inline double stability_limit(const Params& p, int d) {
   const double m = particle_mass(d, dmin, p.density);
   const double z = d == 2 ? 6 : 12;
   const double rot = d == 2 ? 2.0 : 2.5;
-  const double kmax = std::max(p.kn, p.kt);
   const double w2 = 2 * z * (p.kn + p.kt * rot) / m;
-  (void)kmax;
   return 2 / std::sqrt(w2);
 }
 inline double time_step(const Params& p, int d) {
@@ -149,6 +187,31 @@ inline double time_step(const Params& p, int d) {
 /// Characteristic contact time sqrt(m(D=1)/k_n) used to scale rates.
 inline double contact_time(const Params& p, int d) {
   return std::sqrt(particle_mass(d, 1.0, p.density) / p.kn);
+}
+
+/// Rejects a run in dimension d whose cell must end thinner than the neighbour cutoff (the
+/// largest diameter + skin), which the neighbour list cannot handle. The cell starts as the
+/// placement square/cube of the run's own (seeded) particles at phi0, the compaction only
+/// shrinks it, and the loading shrinks the height by (1 + final_strain): so the height at the
+/// end is at most placement side x (1 + final_strain). A run is rejected only if even that is
+/// below the cutoff, so no run that could finish is refused (others are still stopped by the
+/// neighbour list's own check, when the compaction has made the cell too thin).
+inline void check_final_height(const Params& p, int d) {
+  std::mt19937_64 g(placement_seed(p.seed, d));
+  const int n = d == 2 ? p.n2 : p.n3;
+  const std::vector<double> diam =
+      draw_diameters(g, n, d == 2 ? p.d2_min : p.d3_min, d == 2 ? p.d2_max : p.d3_max);
+  const double side = placement_side(diam, d == 2 ? p.phi0_2 : p.phi0_3, d);
+  const double height = side * (1 + p.final_strain);
+  const double cut = diam.front() + p.skin;  // the list's cutoff, 2 max(R) + skin
+  if (height >= cut) return;
+  std::ostringstream s;
+  s << d << "D: " << n << (d == 2 ? " disks" : " spheres") << " are too few for final_strain "
+    << p.final_strain << ": the cell starts " << side << " wide (the placement at solid "
+    << "fraction " << (d == 2 ? p.phi0_2 : p.phi0_3) << ") and only shrinks, so its height "
+    << "ends at most " << height << ", below the neighbour cutoff " << cut
+    << " (largest diameter + skin); use more particles or a smaller final strain";
+  throw ParameterError(s.str());
 }
 
 /// Check everything before any work is done; throws ParameterError with a clear message.
@@ -179,12 +242,16 @@ inline void validate(const Params& p) {
   need(p.d_eps < 0 && p.d_eps > -0.01, "d_eps must be in (-0.01, 0) (compression)");
   need(p.compaction_rate > 0 && p.compaction_drag >= 0 && p.loading_drag >= 0,
        "compaction_rate must be positive and drags >= 0");
-  need(p.servo_gain > 0 && p.servo_gain < 0.5 && p.servo_ti >= 0 && p.servo_max_rate > 0, "servo_gain must be in (0, 0.5), servo_ti and servo_max_rate >= 0 / > 0");
+  need(p.servo_gain > 0 && p.servo_gain < 0.5 && p.servo_ti >= 0 && p.servo_max_rate > 0,
+       "servo_gain must be in (0, 0.5), servo_ti and servo_max_rate >= 0 / > 0");
   need(p.history_points > 0, "history_points must be positive");
   need(p.checkpoint_every > 0, "checkpoint_every must be positive");
   need(p.dt >= 0 && p.dt_factor > 0, "time step must be positive");
+  need(p.threads >= 0, "threads must be >= 0 (0: the idle cores), got " +
+                           std::to_string(p.threads));
   for (int d : {2, 3}) {
     if ((d == 2 && !use2) || (d == 3 && !use3)) continue;
+    check_final_height(p, d);
     const double lim = stability_limit(p, d);
     const double dt = time_step(p, d);
     if (dt > lim) {
