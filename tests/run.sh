@@ -1,14 +1,15 @@
 #!/usr/bin/env bash
-# Full local/CI check: installs missing Debian packages, then runs the `ci` workflow (Release,
-# -Werror, tests + examples + packaging tests, bench built) and the `asan` workflow
-# (ASan + UBSan). Works from any directory. Exits nonzero if anything fails.
+# Full local/CI check: installs missing Debian packages, then runs the `ci` workflow (g++,
+# Release, -Werror, tests + examples + packaging tests, bench built) and the `asan` workflow
+# (clang, ASan + UBSan). Works from any directory. Exits nonzero if anything fails.
 # ROLLKIN_BUILD_SUFFIX=-x puts the build trees in build-x/<preset> instead of build/<preset>.
 set -euo pipefail
 
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
-packages=(cmake ninja-build g++ libeigen3-dev catch2 libgtest-dev libbenchmark-dev pkg-config
-          libcli11-dev python3-matplotlib)
+# g++ builds the ci preset; clang (with its sanitizer runtimes) the asan preset.
+packages=(cmake ninja-build g++ clang libclang-rt-14-dev libeigen3-dev catch2 libgtest-dev
+          libbenchmark-dev pkg-config libcli11-dev zlib1g-dev python3-matplotlib)
 missing=()
 for pkg in "${packages[@]}"; do
   status=$(dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null || true)
