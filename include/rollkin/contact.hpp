@@ -1,9 +1,10 @@
 #pragma once
 /// @file contact.hpp
-/// @brief The contact geometry of a pair (spec §1): reference points, contact point, normal,
-/// curvature tensors, and the derived lever arms and tangent-plane inverse of K^p + K^q.
+/// @brief The contact geometry of a pair (theory §1): reference points, contact point, normal,
+/// curvature tensors, the derived lever arms and tangent-plane inverse of K^p + K^q, and the
+/// tangent bases (theory §6.1).
 ///
-/// Conventions (spec §1): `n` is the unit normal **outward from p** (it points into q);
+/// Conventions (theory §1): `n` is the unit normal **outward from p** (it points into q);
 /// `r^p = x^c − x^p`, `r^q = x^c − x^q`, `l = x^q − x^p = r^p − r^q`; each curvature tensor
 /// `K = −S` is minus the shape operator of that body's surface with respect to its own outward
 /// normal (p: n, q: −n), so K is **negative semidefinite for convex bodies**: a sphere or disk
@@ -14,6 +15,7 @@
 #include <initializer_list>
 #include <utility>
 
+#include "checks.hpp"
 #include "config.hpp"
 #include "status.hpp"
 #include "types.hpp"
@@ -33,7 +35,7 @@ struct TangentBasis {
   }
 };
 
-/// @brief The robust tangent basis of spec §12 for a unit normal: 2D `t1 = perp(n) = e3 × n`;
+/// @brief The robust tangent basis of theory §6.1 for a unit normal: 2D `t1 = perp(n) = e3 × n`;
 /// 3D `t1 = unit(a − (a·n)n)` with `a` the coordinate axis of smallest |n_i|, `t2 = n × t1`.
 template <class Derived>
 ROLLKIN_INLINE TangentBasis<typename Derived::Scalar, Derived::RowsAtCompileTime> tangent_basis(
@@ -64,10 +66,12 @@ ROLLKIN_INLINE TangentBasis<typename Derived::Scalar, Derived::RowsAtCompileTime
 }
 
 /// @brief A checked tangent basis from the unit normal and a unit tangent t1 (3D: t2 = n × t1,
-/// so `t1 × t2 = n`; 2D: t1 must be ±perp(n)). Use it instead of filling `TangentBasis` by hand:
-/// `decompose`/`reconstruct` trust their basis.
-/// @return `non_finite_input`, `zero_normal`, `non_unit_normal` (n or t1), or `not_tangent`
-/// when |t1·n| > Tolerance::unit(); the fallback is `tangent_basis(e1)`-like and finite.
+/// so `t1 × t2 = n`; 2D: t1 must be ±perp(n)) (theory §6.1). Use it instead of filling
+/// `TangentBasis` by hand: `decompose`/`reconstruct` trust their basis.
+/// @return `ok`; `non_finite_input` (n or t1), `zero_normal`, `non_unit_normal` (n, then t1),
+/// `not_tangent` when |t1·n| > Tolerance::unit(), or `non_finite_result` (an overflowed basis;
+/// it cannot happen for unit inputs, but the result is checked like every other). The fallback
+/// is `tangent_basis(e1)` (t1 = e2 in 3D, perp(e1) = e2 in 2D), finite.
 template <class D1, class D2>
 Checked<TangentBasis<typename D1::Scalar, D1::RowsAtCompileTime>> make_tangent_basis(
     const Eigen::MatrixBase<D1>& n_in, const Eigen::MatrixBase<D2>& t1_in) {
@@ -76,20 +80,18 @@ Checked<TangentBasis<typename D1::Scalar, D1::RowsAtCompileTime>> make_tangent_b
   detail::check_dim<Dim>();
   EIGEN_STATIC_ASSERT_VECTOR_SPECIFIC_SIZE(D2, Dim);
   using std::abs;
-  using std::sqrt;
   const Vec<Scalar, Dim> n = n_in, t1 = t1_in;
   const TangentBasis<Scalar, Dim> fallback = tangent_basis(Vec<Scalar, Dim>(Vec<Scalar, Dim>::Unit(0)));
   if (!detail::all_finite(n) || !detail::all_finite(t1)) return {fallback, Status::non_finite_input};
   for (const Vec<Scalar, Dim>* v : {&n, &t1}) {
-    const Scalar vv = v->squaredNorm();
-    if (vv == Scalar(0)) return {fallback, Status::zero_normal};
-    if (abs(sqrt(vv) - Scalar(1)) > Scalar(Tolerance<Scalar>::unit()))
-      return {fallback, Status::non_unit_normal};
+    const Status s = detail::unit_vector_status(*v);
+    if (s != Status::ok) return {fallback, s};
   }
   if (abs(n.dot(t1)) > Scalar(Tolerance<Scalar>::unit())) return {fallback, Status::not_tangent};
   TangentBasis<Scalar, Dim> b;
   b.matrix.col(0) = t1;
   if constexpr (Dim == 3) b.matrix.col(1) = n.cross(t1);
+  if (!detail::all_finite(b.matrix)) return {fallback, Status::non_finite_result};
   return {b, Status::ok};
 }
 
@@ -97,10 +99,13 @@ Checked<TangentBasis<typename D1::Scalar, D1::RowsAtCompileTime>> make_tangent_b
 ///
 /// Class invariant (when made by `make_contact`): all members finite, `|‖n‖ − 1| ≤
 /// Tolerance::unit()`, K^p and K^q symmetric with `K n ≈ 0`, `ℓ > 0`. The inverse of
-/// `A = K^p + K^q` on the tangent plane is computed once here (spec §12): `type3_status()` is
+/// `A = K^p + K^q` on the tangent plane is computed once here (theory §9): `type3_status()` is
 /// `singular_curvature_sum` when A is singular there (flat on flat, parallel cylinders,
 /// conforming surfaces), and `curvature_sum_inverse()` is then the Moore–Penrose
 /// pseudo-inverse on the tangent plane (zero on the null direction) — the documented fallback.
+/// When finite curvatures overflow on the way to the inverse (|K| near the limits of Scalar:
+/// ‖A‖², det A or the inverse itself out of range), `type3_status()` is `non_finite_result` and
+/// `curvature_sum_inverse()` is zero: the stored inverse is finite in every case.
 template <class Scalar_, int Dim_>
 class Contact {
  public:
@@ -132,15 +137,12 @@ class Contact {
   /// @brief The status `make_contact` would report for these inputs.
   static Status validate(const VecT& x_p, const VecT& x_q, const VecT& x_c, const VecT& n,
                          const MatT& K_p, const MatT& K_q) {
-    using std::abs;
-    using std::sqrt;
     using Tol = Tolerance<Scalar>;
     if (!detail::all_finite(x_p) || !detail::all_finite(x_q) || !detail::all_finite(x_c) ||
         !detail::all_finite(n) || !detail::all_finite(K_p) || !detail::all_finite(K_q))
       return Status::non_finite_input;
-    const Scalar nn = n.squaredNorm();
-    if (nn == Scalar(0)) return Status::zero_normal;
-    if (abs(sqrt(nn) - Scalar(1)) > Scalar(Tol::unit())) return Status::non_unit_normal;
+    const Status unit = detail::unit_vector_status(n);
+    if (unit != Status::ok) return unit;
     for (const MatT* K : {&K_p, &K_q}) {
       const Scalar k = K->norm();
       if (k == Scalar(0)) continue;
@@ -157,16 +159,18 @@ class Contact {
   const VecT& x_q() const { return x_q_; }  ///< reference point of q
   const VecT& x_c() const { return x_c_; }  ///< contact point
   const VecT& n() const { return n_; }      ///< unit normal, outward from p
-  const MatT& K_p() const { return K_p_; }  ///< curvature tensor of p (spec §1 signs)
-  const MatT& K_q() const { return K_q_; }  ///< curvature tensor of q (spec §1 signs)
+  const MatT& K_p() const { return K_p_; }  ///< curvature tensor of p (theory §1 signs)
+  const MatT& K_q() const { return K_q_; }  ///< curvature tensor of q (theory §1 signs)
   VecT r_p() const { return x_c_ - x_p_; }  ///< lever arm of p, x^c − x^p
   VecT r_q() const { return x_c_ - x_q_; }  ///< lever arm of q, x^c − x^q
   VecT l() const { return x_q_ - x_p_; }    ///< branch vector x^q − x^p = r^p − r^q
   /// Tangent projector P = I − n nᵀ.
   MatT projector() const { return MatT::Identity() - n_ * n_.transpose(); }
-  /// (K^p + K^q)⁺ on the tangent plane (zero on n); pseudo-inverse if singular (spec §4, §12).
+  /// (K^p + K^q)⁺ on the tangent plane (zero on n); pseudo-inverse if singular, zero if it
+  /// overflowed (theory §3.6, §9). Always finite.
   const MatT& curvature_sum_inverse() const { return A_inv_; }
-  /// `ok`, or `singular_curvature_sum` when Type 3 rolling is undefined for this geometry.
+  /// `ok`; `singular_curvature_sum` when Type 3 rolling is undefined for this geometry; or
+  /// `non_finite_result` when finite curvatures overflowed on the way to the inverse.
   Status type3_status() const { return type3_status_; }
 
  private:
@@ -184,6 +188,7 @@ class Contact {
     const Scalar eps = Scalar(Tol::singular());
     const Scalar scale = K_p_.norm() + K_q_.norm();
     const Scalar f2 = A.squaredNorm();
+    if (!detail::is_finite(f2)) return overflowed();  // finite K, but K^p + K^q or ‖A‖² overflowed
     type3_status_ = Status::singular_curvature_sum;
     if (f2 <= (eps * scale) * (eps * scale)) {  // A ≈ 0: flat on flat, conforming
       A_inv_.setZero();
@@ -195,13 +200,21 @@ class Contact {
     } else {
       const Scalar tr = A.trace();
       const Scalar det = (tr * tr - f2) / Scalar(2);  // det of the tangent block (eigenvalue product)
+      if (!detail::is_finite(det)) return overflowed();
       if (abs(det) <= eps * f2) {
         A_inv_ = A / f2;  // rank 1 (parallel cylinders): pseudo-inverse
-        return;
+      } else {
+        A_inv_ = (tr * P - A) * (Scalar(1) / det);  // Cayley–Hamilton on the tangent plane
+        type3_status_ = Status::ok;
       }
-      A_inv_ = (tr * P - A) * (Scalar(1) / det);  // Cayley–Hamilton on the tangent plane
-      type3_status_ = Status::ok;
     }
+    if (!detail::all_finite(A_inv_)) overflowed();  // 1/‖A‖² or 1/det overflowed
+  }
+
+  /// The fallback when finite curvatures overflow on the way to (K^p + K^q)⁺: zero.
+  void overflowed() {
+    A_inv_.setZero();
+    type3_status_ = Status::non_finite_result;
   }
 
   VecT x_p_, x_q_, x_c_, n_;
@@ -212,14 +225,15 @@ class Contact {
   friend Contact<S, D> swapped(const Contact<S, D>& c);
 };
 
-/// @brief Validates and builds a contact (spec §1). Accepts any Eigen expressions or `Map`s.
+/// @brief Validates and builds a contact (theory §1). Accepts any Eigen expressions or `Map`s.
 /// @param x_p,x_q reference points of p and q
 /// @param x_c contact point
 /// @param n unit normal, outward from p
-/// @param K_p,K_q curvature tensors (negative semidefinite for convex, spec §1)
-/// @return the contact and `Status::ok`, or a placeholder and the first failed check:
-/// `non_finite_input`, `zero_normal`, `non_unit_normal`, `curvature_not_tangent`,
-/// `coincident_reference_points`.
+/// @param K_p,K_q curvature tensors (negative semidefinite for convex, theory §1)
+/// @return the contact and `Status::ok`, or the finite placeholder `Contact()` and the first
+/// failed check: `non_finite_input`, `zero_normal`, `non_unit_normal`, `curvature_not_tangent`,
+/// `coincident_reference_points`. Every member of the returned contact is finite: a curvature
+/// sum whose inverse overflows is reported by `type3_status()` (`non_finite_result`).
 template <class D1, class D2, class D3, class D4, class D5, class D6>
 Checked<Contact<typename D4::Scalar, D4::RowsAtCompileTime>> make_contact(
     const Eigen::MatrixBase<D1>& x_p, const Eigen::MatrixBase<D2>& x_q,
@@ -236,7 +250,7 @@ Checked<Contact<typename D4::Scalar, D4::RowsAtCompileTime>> make_contact(
   return {C::unchecked(xp, xq, xc, nn, Kp, Kq), Status::ok};
 }
 
-/// @brief The same contact with p and q relabelled (spec §9): x^p ↔ x^q, n → −n, K^p ↔ K^q.
+/// @brief The same contact with p and q relabelled (theory §7): x^p ↔ x^q, n → −n, K^p ↔ K^q.
 template <class S, int D>
 Contact<S, D> swapped(const Contact<S, D>& c) {
   Contact<S, D> s = c;
@@ -246,7 +260,7 @@ Contact<S, D> swapped(const Contact<S, D>& c) {
   return s;
 }
 
-/// @brief The geometric tangent basis of spec §5 used for the Type 2 vector: 3D
+/// @brief The geometric tangent basis of theory §6.1 used for the Type 2 vector (theory §3.7): 3D
 /// `t1 = unit(P l)`, `t2 = n × t1` (fallback `tangent_basis(n)` when `‖P l‖ ≤
 /// Tolerance::parallel()·ℓ`, e.g. spheres with centre reference points); 2D `t1 = perp(n)`.
 template <class S, int D>

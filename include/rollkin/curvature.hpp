@@ -1,16 +1,21 @@
 #pragma once
 /// @file curvature.hpp
-/// @brief Curvature tensors in the library's sign convention (spec §1): `K = −S`, minus the
+/// @brief Curvature tensors in the library's sign convention (theory §1): `K = −S`, minus the
 /// shape operator w.r.t. the body's own outward normal; negative semidefinite for convex
 /// bodies, `K N = 0`, symmetric. Global axes. Works for Dim = 2 (curves) and 3 (surfaces).
 ///
 /// Each body's K is computed with its own outward normal: for q that is −n. (Robotics/Montana
-/// curvature forms are positive for convex bodies: flip their sign before use, spec §1.)
+/// curvature forms are positive for convex bodies: flip their sign before use, theory §1.)
+///
+/// The checked helpers also check what they return: finite input whose result overflows
+/// (semi-axes or gradients near the limits of Scalar) gives `non_finite_result` and the same
+/// finite fallback as a bad input.
 
 #include <Eigen/Core>
 #include <cmath>
 #include <limits>
 
+#include "checks.hpp"
 #include "config.hpp"
 #include "status.hpp"
 #include "types.hpp"
@@ -22,7 +27,7 @@ template <class Scalar, int Dim>
 struct SurfacePoint {
   Vec<Scalar, Dim> point;   ///< relative to the body's centre, global axes
   Vec<Scalar, Dim> normal;  ///< outward unit normal, global axes
-  Mat<Scalar, Dim> K;       ///< curvature tensor (spec §1 sign)
+  Mat<Scalar, Dim> K;       ///< curvature tensor (theory §1 sign)
 };
 
 /// @brief Sphere or disk of radius ρ: `K = −P/ρ`, `P = I − N Nᵀ` (2D: `−(1/ρ) t tᵀ`).
@@ -55,9 +60,10 @@ Mat<Scalar, Dim> plane_curvature() {
   return Mat<Scalar, Dim>::Zero();
 }
 
-/// @brief General implicit body `F(x) ≤ 0` inside, F increasing outward (spec §1):
+/// @brief General implicit body `F(x) ≤ 0` inside, F increasing outward (theory §1):
 /// `N = ∇F/|∇F|`, `K = −P_N ∇²F P_N / |∇F|`.
-/// @return `invalid_size` for a zero gradient, `non_finite_input` for NaN/Inf (K = 0).
+/// @return `invalid_size` for a zero gradient, `non_finite_input` for NaN/Inf, or
+/// `non_finite_result` when finite input overflows (K = 0 for all three).
 template <class D1, class D2>
 Checked<Mat<typename D1::Scalar, D1::RowsAtCompileTime>> implicit_surface_curvature(
     const Eigen::MatrixBase<D1>& gradient, const Eigen::MatrixBase<D2>& hessian) {
@@ -74,7 +80,9 @@ Checked<Mat<typename D1::Scalar, D1::RowsAtCompileTime>> implicit_surface_curvat
   const Vec<S, D> N = gradient / g;
   const M P = M::Identity() - N * N.transpose();
   const M H = (hessian + hessian.transpose()) / S(2);
-  return {M(-P * H * P / g), Status::ok};
+  const M K = -P * H * P / g;
+  if (!detail::all_finite(K)) return {M::Zero(), Status::non_finite_result};
+  return {K, Status::ok};
 }
 
 namespace detail {
@@ -98,13 +106,19 @@ SurfacePoint<S, D> ellipsoid_body_point(const Vec<S, D>& A, const Mat<S, D>& R,
   const Mat<S, D> Kb = -P * Minv_diag.cwiseInverse().asDiagonal() * P / g;
   return SurfacePoint<S, D>{R * X, R * N, R * Kb * R.transpose()};
 }
+/// Every member finite.
+template <class S, int D>
+bool all_finite(const SurfacePoint<S, D>& sp) {
+  return all_finite(sp.point) && all_finite(sp.normal) && all_finite(sp.K);
+}
 }  // namespace detail
 
 /// @brief Ellipsoid (3D) or ellipse (2D) with semi-axes A along the columns of the rotation R
-/// (body → global), at the body-frame surface point X (spec §1: `K_body = −P M P/|M X|`,
+/// (body → global), at the body-frame surface point X (theory §1: `K_body = −P M P/|M X|`,
 /// `M = diag(A⁻²)`, `K = R K_body Rᵀ`).
-/// @return `invalid_size` (A_i ≤ 0), `non_finite_input`, or `point_not_on_surface` when
-/// `|Xᵀ M X − 1| > Tolerance::unit()`.
+/// @return `invalid_size` (A_i ≤ 0), `non_finite_input`, `point_not_on_surface` when
+/// `|Xᵀ M X − 1| > Tolerance::unit()`, or `non_finite_result` (finite input overflowed); the
+/// fallback is the zero point `{0, e1, 0}`.
 template <class D1, class D2, class D3>
 Checked<SurfacePoint<typename D1::Scalar, D1::RowsAtCompileTime>> ellipsoid_at_point(
     const Eigen::MatrixBase<D1>& semi_axes, const Eigen::MatrixBase<D2>& R,
@@ -122,13 +136,16 @@ Checked<SurfacePoint<typename D1::Scalar, D1::RowsAtCompileTime>> ellipsoid_at_p
   if (!detail::all_finite(X) || !detail::all_finite(Rm)) return {zero, Status::non_finite_input};
   const S level = X.cwiseQuotient(A).squaredNorm();
   if (abs(level - S(1)) > S(Tolerance<S>::unit())) return {zero, Status::point_not_on_surface};
-  return {detail::ellipsoid_body_point<S, D>(A, Rm, X), Status::ok};
+  const SP sp = detail::ellipsoid_body_point<S, D>(A, Rm, X);
+  if (!detail::all_finite(sp)) return {zero, Status::non_finite_result};
+  return {sp, Status::ok};
 }
 
 /// @brief Ellipsoid (3D) or ellipse (2D) at the surface point whose outward unit normal is
-/// `normal` (global axes): body frame `X = (A² ∘ m)/√(Σ A_i² m_i²)`, `m = Rᵀ normal` (spec §1).
+/// `normal` (global axes): body frame `X = (A² ∘ m)/√(Σ A_i² m_i²)`, `m = Rᵀ normal` (theory §1).
 /// For body q of a contact pass its own outward normal, −n.
-/// @return `invalid_size`, `non_finite_input`, `zero_normal`, `non_unit_normal`.
+/// @return `invalid_size`, `non_finite_input`, `zero_normal`, `non_unit_normal`, or
+/// `non_finite_result` (finite input overflowed); the fallback is the zero point `{0, e1, 0}`.
 template <class D1, class D2, class D3>
 Checked<SurfacePoint<typename D1::Scalar, D1::RowsAtCompileTime>> ellipsoid_at_normal(
     const Eigen::MatrixBase<D1>& semi_axes, const Eigen::MatrixBase<D2>& R,
@@ -136,7 +153,6 @@ Checked<SurfacePoint<typename D1::Scalar, D1::RowsAtCompileTime>> ellipsoid_at_n
   using S = typename D1::Scalar;
   constexpr int D = D1::RowsAtCompileTime;
   detail::check_dim<D>();
-  using std::abs;
   using std::sqrt;
   using SP = SurfacePoint<S, D>;
   const SP zero{Vec<S, D>::Zero(), Vec<S, D>::Unit(0), Mat<S, D>::Zero()};
@@ -144,18 +160,20 @@ Checked<SurfacePoint<typename D1::Scalar, D1::RowsAtCompileTime>> ellipsoid_at_n
   const Mat<S, D> Rm = R;
   const Status s = detail::check_semi_axes<S, D>(A);
   if (s != Status::ok) return {zero, s};
-  if (!detail::all_finite(nrm) || !detail::all_finite(Rm)) return {zero, Status::non_finite_input};
-  const S nn = nrm.squaredNorm();
-  if (nn == S(0)) return {zero, Status::zero_normal};
-  if (abs(sqrt(nn) - S(1)) > S(Tolerance<S>::unit())) return {zero, Status::non_unit_normal};
+  if (!detail::all_finite(Rm)) return {zero, Status::non_finite_input};
+  const Status unit = detail::unit_vector_status(nrm);
+  if (unit != Status::ok) return {zero, unit};
   const Vec<S, D> m = Rm.transpose() * nrm;
   const Vec<S, D> A2 = A.cwiseProduct(A);
   const Vec<S, D> X = A2.cwiseProduct(m) / sqrt(A2.dot(m.cwiseProduct(m)));
-  return {detail::ellipsoid_body_point<S, D>(A, Rm, X), Status::ok};
+  const SP sp = detail::ellipsoid_body_point<S, D>(A, Rm, X);
+  if (!detail::all_finite(sp)) return {zero, Status::non_finite_result};
+  return {sp, Status::ok};
 }
 
 /// @brief 2D ellipse `(a cos s, b sin s)` in its body frame, rotated by `angle` (counter-
 /// clockwise): point, outward normal and `K = −κ t tᵀ`, `κ = ab/(a² sin²s + b² cos²s)^{3/2}`.
+/// @return as `ellipsoid_at_point`.
 template <class Scalar>
 Checked<SurfacePoint<Scalar, 2>> ellipse_at_parameter(const Scalar& a, const Scalar& b,
                                                       const Scalar& angle, const Scalar& s) {

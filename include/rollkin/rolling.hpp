@@ -1,7 +1,7 @@
 #pragma once
 /// @file rolling.hpp
-/// @brief Type 1 rolling and twist (spec §3, eqs. 3–6), Type 3 rolling (eq. 11) and the travel
-/// of the contact point over each surface (spec §4).
+/// @brief Type 1 rolling and twist (eqs. 3–6, theory §3.3), Type 3 rolling (eq. 11) and the
+/// travel of the contact point over each surface (theory §3.6).
 
 #include "contact.hpp"
 #include "deformation.hpp"
@@ -43,6 +43,7 @@ Vec<S, D> twist_vector(const Contact<S, D>& c, const PairMotion<S, D>& m) {
 }
 
 namespace detail {
+/// Type 3 rolling (eq. 11) from the objective core; unchecked.
 template <class S, int D>
 ROLLKIN_INLINE Vec<S, D> type3_from_core(const Contact<S, D>& c, const ObjectiveCore<S, D>& core) {
   const Vec<S, D> wxn = rot_cross<S, D>(core.dth_rel, c.n());
@@ -53,20 +54,24 @@ ROLLKIN_INLINE Vec<S, D> type3_from_core(const Contact<S, D>& c, const Objective
 
 /// @brief Type 3 rolling (eq. 11): the mean travel of the contact point over the two surfaces,
 /// `du^roll,3 = −(K^p+K^q)⁺ [dθ^rel × n + ½(K^p − K^q) dū^def]`, a tangent vector in length
-/// units; objective, independent of the reference points, unchanged under p ↔ q (spec §4).
+/// units; objective, independent of the reference points, unchanged under p ↔ q (theory §3.6).
 ///
 /// Spheres: `R*(dθ^rel × n) + ½(ρp−ρq)/(ρp+ρq) dū^def`. Uses the curvature sign convention of
-/// spec §1 (negative for convex).
-/// @return `ok`; `non_finite_input` (value 0); or `singular_curvature_sum` (flat on flat,
+/// theory §1 (negative for convex).
+/// @return `ok`; `non_finite_input` (value 0); `singular_curvature_sum` (flat on flat,
 /// parallel cylinders, conforming surfaces) with the pseudo-inverse value as fallback — the
-/// minimum-norm solution, zero along the null direction of K^p + K^q.
+/// minimum-norm solution, zero along the null direction of K^p + K^q (theory §9); or
+/// `non_finite_result` (value 0) when finite inputs overflow, or when the contact's
+/// `type3_status()` is `non_finite_result`.
 template <class S, int D>
 Checked<Vec<S, D>> rolling_type3(const Contact<S, D>& c, const PairMotion<S, D>& m) {
   if (!m.finite()) return {Vec<S, D>::Zero(), Status::non_finite_input};
-  return {detail::type3_from_core(c, objective_core(c, m)), c.type3_status()};
+  const Vec<S, D> u = detail::type3_from_core(c, objective_core(c, m));
+  if (!detail::all_finite(u)) return {Vec<S, D>::Zero(), Status::non_finite_result};
+  return {u, c.type3_status()};
 }
 
-/// @brief Movement of the contact point relative to the material of each body (spec §4),
+/// @brief Movement of the contact point relative to the material of each body (theory §3.6),
 /// expressed in current spatial axes: `dx^c = dv^p + dr_p = dv^q + dr_q`.
 template <class Scalar, int Dim>
 struct ContactTravel {
@@ -74,18 +79,22 @@ struct ContactTravel {
   Vec<Scalar, Dim> dr_q;  ///< over q: Type 3 − ½ du^def
 };
 
-/// @brief Contact-point travel over each surface (spec §4): tangential parts
+/// @brief Contact-point travel over each surface (theory §3.6): tangential parts
 /// `δr^p_t = du^roll,3 + ½ dū^def`, `δr^q_t = du^roll,3 − ½ dū^def`; normal parts
 /// `±½ (n·du^def) n` (the contact point stays mid-way in the overlap). The status and
-/// fallback are those of `rolling_type3`.
+/// fallback are those of `rolling_type3` (both travels 0 for `non_finite_input` and
+/// `non_finite_result`).
 template <class S, int D>
 Checked<ContactTravel<S, D>> contact_travel(const Contact<S, D>& c, const PairMotion<S, D>& m) {
-  if (!m.finite())
-    return {ContactTravel<S, D>{Vec<S, D>::Zero(), Vec<S, D>::Zero()}, Status::non_finite_input};
+  const ContactTravel<S, D> zero{Vec<S, D>::Zero(), Vec<S, D>::Zero()};
+  if (!m.finite()) return {zero, Status::non_finite_input};
   const ObjectiveCore<S, D> core = objective_core(c, m);
   const Vec<S, D> u = detail::type3_from_core(c, core);
   const Vec<S, D> half = core.du_def / S(2);
-  return {ContactTravel<S, D>{u + half, u - half}, c.type3_status()};
+  const ContactTravel<S, D> travel{u + half, u - half};
+  if (!detail::all_finite(travel.dr_p) || !detail::all_finite(travel.dr_q))
+    return {zero, Status::non_finite_result};
+  return {travel, c.type3_status()};
 }
 
 ROLLKIN_END_NAMESPACE

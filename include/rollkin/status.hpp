@@ -7,6 +7,9 @@
 /// undefined for a valid geometry (Type 3 rolling with a singular curvature sum, Type 2 rolling
 /// along a direction parallel to the branch vector). All of them return `Checked<T>`: a status
 /// and a value that is always finite — the documented fallback when the status is not `ok`.
+/// Each checks what it returns, so finite inputs whose result overflows (magnitudes near the
+/// limits of the scalar type) give `non_finite_result` and a finite fallback, never a silent
+/// Inf or NaN.
 /// `Checked<T>::value()` throws `rollkin::Error` unless the status is `ok`. The unchecked fast
 /// paths (constructing `PairMotion` directly, `Contact::unchecked`) assert their
 /// preconditions in debug builds only.
