@@ -1,26 +1,28 @@
 #pragma once
 /// @file decomposition.hpp
 /// @brief The 12-mode (6 in 2D) decomposition of a pair motion and its closed-form inverse
-/// (spec §8.2, §10).
+/// (theory §6, §8).
 
 #include "contact.hpp"
 #include "deformation.hpp"
 #include "modes.hpp"
 #include "motion.hpp"
 #include "rigid.hpp"
-#include "rolling.hpp"
+#include "rolling_coordinates.hpp"
 
 ROLLKIN_BEGIN_NAMESPACE
 
-/// @brief Splits a pair motion into mode coordinates `y = T m` (spec §8.2) on a given tangent
+/// @brief Splits a pair motion into mode coordinates `y = T m` (theory §6) on a given tangent
 /// basis: deformation (n, t_i), rolling (Type 3 or Type 1) along t_i, twist (3D), and the rigid
 /// coordinates (Option C or B).
 ///
 /// A superposed rigid motion changes only the rigid coordinates, by exactly that motion
-/// (weakened objectivity, spec §2); `reconstruct` inverts it.
-/// @return `ok`; `non_finite_input` (y = 0); or, for Type 3 coordinates,
+/// (weakened objectivity, theory §5); `reconstruct` inverts it.
+/// @return `ok`; `non_finite_input` (y = 0); for Type 3 coordinates,
 /// `singular_curvature_sum` with the pseudo-inverse rolling as fallback (the map is then
-/// rank-deficient: flat–flat rank 10, parallel cylinders rank 11).
+/// rank-deficient: flat–flat rank 10, parallel cylinders rank 11); or `non_finite_result`:
+/// y = 0 when finite inputs overflow, and for Type 3 coordinates on a contact whose
+/// `type3_status()` is `non_finite_result` the zero fallback inverse (rolling coordinates 0).
 template <class S, int D>
 Checked<Modes<S, D>> decompose(const Contact<S, D>& c, const PairMotion<S, D>& m,
                                const TangentBasis<S, D>& basis,
@@ -34,37 +36,40 @@ Checked<Modes<S, D>> decompose(const Contact<S, D>& c, const PairMotion<S, D>& m
   // coordinates (their mean): compute them once.
   const Vec<S, D> dv_p = contact_velocity_p(c, m), dv_q = contact_velocity_q(c, m);
   const ObjectiveCore<S, D> core{dv_q - dv_p, m.dth_q - m.dth_p};
-  const bool type3 = options.rolling == RollingCoordinates::type3;
-  const Vec<S, D> u = type3 ? detail::type3_from_core(c, core)
-                            : Vec<S, D>(detail::rot_cross<S, D>(core.dth_rel, c.n()));
+  const detail::RollingValue<S, D> rolling = detail::visit_rolling(options.rolling, [&](auto R) {
+    return detail::RollingValue<S, D>{R.measure(c, core), R.status(c)};
+  });
   modes.y(M::i_normal) = c.n().dot(core.du_def);
   modes.y.template segment<D - 1>(M::i_tangential) = basis.matrix.transpose() * core.du_def;
-  modes.y.template segment<D - 1>(M::i_rolling) = basis.matrix.transpose() * u;
+  modes.y.template segment<D - 1>(M::i_rolling) = basis.matrix.transpose() * rolling.value;
   if constexpr (D == 3) modes.y(M::i_twist) = core.dth_rel.dot(c.n());
-  const RigidMotion<S, D> r =
-      options.rigid == RigidCoordinates::contact_mean
-          ? RigidMotion<S, D>{Vec<S, D>((dv_p + dv_q) / S(2)), Rot<S, D>((m.dth_p + m.dth_q) / S(2))}
-          : rigid_coordinates(c, m, RigidCoordinates::branch);
+  const RigidMotion<S, D> r = detail::rigid_coordinates(c, m, dv_p, dv_q, options.rigid);
   modes.y.template segment<D>(M::i_translation) = r.dw_c;
   modes.y.template segment<rot_dim(D)>(M::i_rotation) = r.dOmega;
-  return {modes, type3 ? c.type3_status() : Status::ok};
+  if (!detail::all_finite(modes.y)) {
+    modes.y.setZero();
+    return {modes, Status::non_finite_result};
+  }
+  return {modes, rolling.status};
 }
 
-/// @brief `decompose` on the robust basis `tangent_basis(c.n())` (spec §12).
+/// @brief `decompose` on the robust basis `tangent_basis(c.n())` (theory §6.1).
 template <class S, int D>
 ROLLKIN_INLINE Checked<Modes<S, D>> decompose(const Contact<S, D>& c, const PairMotion<S, D>& m,
                                               const DecompositionOptions& options = {}) {
   return decompose(c, m, tangent_basis(c.n()), options);
 }
 
-/// @brief The closed-form inverse of `decompose` (spec §8.2): the pair motion whose mode
+/// @brief The closed-form inverse of `decompose` (theory §6): the pair motion whose mode
 /// coordinates are `modes.y` on `modes.basis` with `modes.options`.
 ///
 /// Option C: `dθ^{p,q} = dΩ ∓ ½ dθ^rel`, `du^{p,q} = dw_c ∓ ½ du^def − dθ^{p,q} × r^{p,q}`, with
 /// `dθ^rel × n = −(K^p+K^q) u − ½(K^p−K^q) P du^def` (Type 3) or `= u` (Type 1). Option B adds
 /// the rigid motion that sets its rigid coordinates (any left inverse P of W works: P W = I).
-/// @return `ok`; `non_finite_input` (zero motion); or `singular_curvature_sum` (Type 3 on a
-/// singular geometry: the returned motion has the given coordinates but is not unique).
+/// @return `ok`; `non_finite_input` (zero motion); `singular_curvature_sum` (Type 3 on a
+/// singular geometry: the returned motion has the given coordinates but is not unique); or
+/// `non_finite_result`: the zero motion when finite coordinates overflow, and for Type 3 on a
+/// contact whose `type3_status()` is `non_finite_result` the motion computed as for `ok`.
 template <class S, int D>
 Checked<PairMotion<S, D>> reconstruct(const Contact<S, D>& c, const Modes<S, D>& modes) {
   using M = Modes<S, D>;
@@ -74,10 +79,11 @@ Checked<PairMotion<S, D>> reconstruct(const Contact<S, D>& c, const Modes<S, D>&
   const Vec<S, D> n = c.n();
   const Vec<S, D> d = y(M::i_normal) * n + T * y.template segment<D - 1>(M::i_tangential);
   const Vec<S, D> u = T * y.template segment<D - 1>(M::i_rolling);
-  const bool type3 = modes.options.rolling == RollingCoordinates::type3;
-  const Vec<S, D> wxn =
-      type3 ? Vec<S, D>(-(c.K_p() + c.K_q()) * u - (c.K_p() - c.K_q()) * (c.projector() * d) / S(2))
-            : u;
+  const detail::RollingValue<S, D> rolling =
+      detail::visit_rolling(modes.options.rolling, [&](auto R) {
+        return detail::RollingValue<S, D>{R.rotation_cross_n(c, u, d), R.status(c)};
+      });
+  const Vec<S, D>& wxn = rolling.value;  // dθ^rel × n
   Rot<S, D> w = detail::vec_cross<S, D>(n, wxn);  // n × (w × n) = P w
   if constexpr (D == 3) w += y(M::i_twist) * n;
   RigidMotion<S, D> r{y.template segment<D>(M::i_translation),
@@ -90,6 +96,7 @@ Checked<PairMotion<S, D>> reconstruct(const Contact<S, D>& c, const Modes<S, D>&
   m.du_p = r.dw_c - d / S(2) - detail::rot_cross<S, D>(m.dth_p, c.r_p());
   m.du_q = r.dw_c + d / S(2) - detail::rot_cross<S, D>(m.dth_q, c.r_q());
   if (option_b) {
+    if (!m.finite()) return {PairMotion<S, D>{}, Status::non_finite_result};
     const RigidMotion<S, D> have = rigid_coordinates(c, m, RigidCoordinates::branch);
     const RigidMotion<S, D> add{Vec<S, D>(y.template segment<D>(M::i_translation) - have.dw_c),
                                 Rot<S, D>(y.template segment<rot_dim(D)>(M::i_rotation) - have.dOmega)};
@@ -97,7 +104,8 @@ Checked<PairMotion<S, D>> reconstruct(const Contact<S, D>& c, const Modes<S, D>&
     m = PairMotion<S, D>{m.du_p + rigid.du_p, m.du_q + rigid.du_q, m.dth_p + rigid.dth_p,
                          m.dth_q + rigid.dth_q};
   }
-  return {m, type3 ? c.type3_status() : Status::ok};
+  if (!m.finite()) return {PairMotion<S, D>{}, Status::non_finite_result};
+  return {m, rolling.status};
 }
 
 ROLLKIN_END_NAMESPACE

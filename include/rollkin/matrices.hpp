@@ -1,15 +1,18 @@
 #pragma once
 /// @file matrices.hpp
-/// @brief The linear maps behind every measure (spec §2, §8.2), for users who assemble
+/// @brief The linear maps behind every measure (theory §2, §6), for users who assemble
 /// stiffness-type operators: B (objective core), W (rigid motions), the rigid projectors P_C and
 /// P_B, G (objective coordinates from the core) and T (all mode coordinates), and T⁻¹.
 ///
 /// Column order of every 12-column (6 in 2D) matrix: m = [du^p; du^q; dθ^p; dθ^q].
 
+#include <utility>
+
 #include "contact.hpp"
 #include "decomposition.hpp"
 #include "modes.hpp"
 #include "rigid.hpp"
+#include "rolling_coordinates.hpp"
 
 ROLLKIN_BEGIN_NAMESPACE
 
@@ -34,7 +37,7 @@ Eigen::Matrix<S, rot_dim(D), D> vec_cross_matrix(const Vec<S, D>& l) {
 }
 }  // namespace detail
 
-/// @brief B: `m ↦ (du^def, dθ^rel)` (spec §2); `rank B = 6` (3) and `ker B = range W`.
+/// @brief B: `m ↦ (du^def, dθ^rel)` (theory §2); `rank B = 6` (3) and `ker B = range W`.
 template <class S, int D>
 CoreMatrix<S, D> core_matrix(const Contact<S, D>& c) {
   constexpr int R = rot_dim(D);
@@ -48,7 +51,7 @@ CoreMatrix<S, D> core_matrix(const Contact<S, D>& c) {
   return B;
 }
 
-/// @brief W: `[dw_c; dΩ] ↦` the rigid pair motion with pole at the contact point (spec §2).
+/// @brief W: `[dw_c; dΩ] ↦` the rigid pair motion with pole at the contact point (theory §2).
 template <class S, int D>
 RigidBasisMatrix<S, D> rigid_basis_matrix(const Contact<S, D>& c) {
   constexpr int R = rot_dim(D);
@@ -63,7 +66,7 @@ RigidBasisMatrix<S, D> rigid_basis_matrix(const Contact<S, D>& c) {
 }
 
 /// @brief The rigid-coordinate projector P_C (contact mean) or P_B (branch), with `P W = I`
-/// (spec §2, §8.1).
+/// (theory §5).
 template <class S, int D>
 CoreMatrix<S, D> rigid_projector(const Contact<S, D>& c,
                                  RigidCoordinates which = RigidCoordinates::contact_mean) {
@@ -96,44 +99,56 @@ CoreMatrix<S, D> rigid_projector(const Contact<S, D>& c,
   return P;
 }
 
-/// @brief G: the objective mode coordinates `y[0:core_dim)` from `(du^def, dθ^rel)` (spec §8.2).
-/// @return status `singular_curvature_sum` for Type 3 on a singular geometry (pseudo-inverse).
+namespace detail {
+/// G (unchecked) and the status of its rolling rows.
 template <class S, int D>
-Checked<Eigen::Matrix<S, core_dim(D), core_dim(D)>> objective_coordinate_matrix(
-    const Contact<S, D>& c, const TangentBasis<S, D>& basis,
-    RollingCoordinates rolling = RollingCoordinates::type3) {
+std::pair<Eigen::Matrix<S, core_dim(D), core_dim(D)>, Status> objective_coordinate_matrix(
+    const Contact<S, D>& c, const TangentBasis<S, D>& basis, RollingCoordinates rolling) {
   constexpr int R = rot_dim(D), C = core_dim(D);
   using M = Modes<S, D>;
   Eigen::Matrix<S, C, C> G = Eigen::Matrix<S, C, C>::Zero();
   const auto& T = basis.matrix;
   G.template block<1, D>(M::i_normal, 0) = c.n().transpose();
   G.template block<D - 1, D>(M::i_tangential, 0) = T.transpose();
-  const Eigen::Matrix<S, D, R> wxn = detail::rot_cross_matrix<S, D>(c.n());  // w ↦ w × n
-  Status status = Status::ok;
-  if (rolling == RollingCoordinates::type3) {
-    const Mat<S, D>& Ai = c.curvature_sum_inverse();
-    G.template block<D - 1, D>(M::i_rolling, 0) =
-        -T.transpose() * Ai * (c.K_p() - c.K_q()) * c.projector() / S(2);
-    G.template block<D - 1, R>(M::i_rolling, D) = -T.transpose() * Ai * wxn;
-    status = c.type3_status();
-  } else {
-    G.template block<D - 1, R>(M::i_rolling, D) = T.transpose() * wxn;
-  }
+  const Status status = visit_rolling(rolling, [&](auto coordinate) {
+    const RollingRows<S, D> rows = coordinate.rows(c, T);
+    G.template block<D - 1, D>(M::i_rolling, 0) = rows.du_def;
+    G.template block<D - 1, R>(M::i_rolling, D) = rows.dth_rel;
+    return coordinate.status(c);
+  });
   if constexpr (D == 3) G.template block<1, 3>(M::i_twist, 3) = c.n().transpose();
   return {G, status};
 }
+}  // namespace detail
 
-/// @brief T: `m ↦ y` (spec §8.2), `T = [G B; P]`; `decompose(c, m).y == T m`.
+/// @brief G: the objective mode coordinates `y[0:core_dim)` from `(du^def, dθ^rel)` (theory §6).
+/// @return status `singular_curvature_sum` for Type 3 on a singular geometry (pseudo-inverse;
+/// likewise `non_finite_result` from a contact whose `type3_status()` is `non_finite_result`:
+/// rolling rows 0); `non_finite_result` (G = 0) when the finite geometry overflows.
+template <class S, int D>
+Checked<Eigen::Matrix<S, core_dim(D), core_dim(D)>> objective_coordinate_matrix(
+    const Contact<S, D>& c, const TangentBasis<S, D>& basis,
+    RollingCoordinates rolling = RollingCoordinates::type3) {
+  using GMatrix = Eigen::Matrix<S, core_dim(D), core_dim(D)>;
+  const auto [G, status] = detail::objective_coordinate_matrix(c, basis, rolling);
+  if (!detail::all_finite(G)) return {GMatrix::Zero(), Status::non_finite_result};
+  return {G, status};
+}
+
+/// @brief T: `m ↦ y` (theory §6), `T = [G B; P]`; `decompose(c, m).y == T m`.
+/// @return the status of G (`objective_coordinate_matrix`); `non_finite_result` (T = 0) when
+/// the finite geometry overflows.
 template <class S, int D>
 Checked<MotionMatrix<S, D>> decomposition_matrix(const Contact<S, D>& c,
                                                  const TangentBasis<S, D>& basis,
                                                  const DecompositionOptions& options = {}) {
   constexpr int C = core_dim(D);
-  const auto G = objective_coordinate_matrix(c, basis, options.rolling);
+  const auto [G, status] = detail::objective_coordinate_matrix(c, basis, options.rolling);
   MotionMatrix<S, D> T;
-  T.template topRows<C>() = G.value_or_fallback() * core_matrix(c);
+  T.template topRows<C>() = G * core_matrix(c);
   T.template bottomRows<C>() = rigid_projector(c, options.rigid);
-  return {T, G.status()};
+  if (!detail::all_finite(T)) return {MotionMatrix<S, D>::Zero(), Status::non_finite_result};
+  return {T, status};
 }
 
 /// @brief T on the robust basis `tangent_basis(c.n())`.
@@ -144,6 +159,7 @@ Checked<MotionMatrix<S, D>> decomposition_matrix(const Contact<S, D>& c,
 }
 
 /// @brief T⁻¹: `y ↦ m`, the matrix of `reconstruct` (columns = reconstructions of unit y).
+/// @return the status of `reconstruct`; `non_finite_result` (T⁻¹ = 0) if a column overflowed.
 template <class S, int D>
 Checked<MotionMatrix<S, D>> reconstruction_matrix(const Contact<S, D>& c,
                                                   const TangentBasis<S, D>& basis,
@@ -152,14 +168,17 @@ Checked<MotionMatrix<S, D>> reconstruction_matrix(const Contact<S, D>& c,
   Modes<S, D> modes;
   modes.basis = basis;
   modes.options = options;
-  Status status = Status::ok;
+  // every column has the status of the rolling coordinates unless it overflowed
+  const Status status = detail::visit_rolling(options.rolling, [&](auto R) { return R.status(c); });
+  bool overflow = false;
   for (int k = 0; k < motion_dim(D); ++k) {
     modes.y.setZero();
     modes.y(k) = S(1);
     const auto m = reconstruct(c, modes);
-    status = m.status();
+    overflow = overflow || m.status() != status;
     Ti.col(k) = m.value_or_fallback().vector();
   }
+  if (overflow) return {MotionMatrix<S, D>::Zero(), Status::non_finite_result};
   return {Ti, status};
 }
 

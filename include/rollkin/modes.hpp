@@ -1,7 +1,7 @@
 #pragma once
 /// @file modes.hpp
 /// @brief The mode coordinates `y` of the 12-mode (6 in 2D) decomposition and its options
-/// (spec §8.2, §10).
+/// (theory §6, §8).
 ///
 /// Layout, 3D: `y = [du^def·n, du^def·t1, du^def·t2, u·t1, u·t2, dθ^rel·n, dw_c(3), dΩ(3)]`;
 /// 2D: `y = [du^def·n, du^def·t1, u·t1, dw_c(2), dΩ]`, where u is Type 3 rolling (length
@@ -10,15 +10,10 @@
 
 #include "contact.hpp"
 #include "rigid.hpp"
+#include "rolling_coordinates.hpp"
 #include "types.hpp"
 
 ROLLKIN_BEGIN_NAMESPACE
-
-/// @brief Which rolling coordinates the decomposition uses (spec §8.2).
-enum class RollingCoordinates {
-  type3,  ///< Type 3 rolling (length units); rank-deficient when K^p + K^q is singular
-  type1,  ///< Type 1 rolling `dθ^rel × n` (rotation units); always invertible
-};
 
 /// @brief Options of `decompose` / `decomposition_matrix` (defaults: Type 3 + Option C).
 struct DecompositionOptions {

@@ -1,10 +1,10 @@
 #pragma once
 /// @file rigid.hpp
-/// @brief Rigid-body motions of a pair (spec §2, §8.1): superposing a rigid motion, building
+/// @brief Rigid-body motions of a pair (theory §2, §5): superposing a rigid motion, building
 /// one, and the two choices of six rigid coordinates (Option C, contact mean — the default;
 /// Option B, branch vector).
 ///
-/// Rigid coordinates are not objective but have the weakened objectivity of spec §2: a
+/// Rigid coordinates are not objective but have the weakened objectivity of theory §5: a
 /// superposed rigid motion changes them by exactly that motion.
 
 #include "contact.hpp"
@@ -21,7 +21,7 @@ struct RigidMotion {
   Rot<Scalar, Dim> dOmega = Rot<Scalar, Dim>::Zero();
 };
 
-/// @brief Which six (three in 2D) rigid coordinates to use (spec §8.1).
+/// @brief Which six (three in 2D) rigid coordinates to use (theory §5).
 enum class RigidCoordinates {
   /// Option C (default): `dΩ = ½(dθ^p+dθ^q)`, `dw_c = ½(dv^p+dv^q)`; independent of the
   /// reference points, symmetric in p ↔ q, closed-form inverse without divisions.
@@ -32,14 +32,18 @@ enum class RigidCoordinates {
   branch,
 };
 
-/// @brief The rigid coordinates of a motion (spec §8.1).
+namespace detail {
+/// The rigid coordinates of a motion whose contact velocities dv^p, dv^q (`contact_velocity_p/q`)
+/// are known: the one implementation behind `rigid_coordinates` and `decompose`, which computes
+/// the velocities once for both the objective core and Option C.
 template <class S, int D>
 ROLLKIN_INLINE RigidMotion<S, D> rigid_coordinates(const Contact<S, D>& c, const PairMotion<S, D>& m,
-                                    RigidCoordinates which = RigidCoordinates::contact_mean) {
+                                                   const Vec<S, D>& dv_p, const Vec<S, D>& dv_q,
+                                                   RigidCoordinates which) {
   RigidMotion<S, D> r;
   if (which == RigidCoordinates::contact_mean) {
     r.dOmega = (m.dth_p + m.dth_q) / S(2);
-    r.dw_c = (contact_velocity_p(c, m) + contact_velocity_q(c, m)) / S(2);
+    r.dw_c = (dv_p + dv_q) / S(2);
   } else {
     ROLLKIN_ASSERT(m.finite(), "rollkin: non-finite motion");
     const Vec<S, D> l = c.l();
@@ -51,8 +55,16 @@ ROLLKIN_INLINE RigidMotion<S, D> rigid_coordinates(const Contact<S, D>& c, const
   }
   return r;
 }
+}  // namespace detail
 
-/// @brief The rigid pair motion `W [dw_c; dΩ]` (spec §2): both bodies translate with dw_c at
+/// @brief The rigid coordinates of a motion (theory §5).
+template <class S, int D>
+ROLLKIN_INLINE RigidMotion<S, D> rigid_coordinates(const Contact<S, D>& c, const PairMotion<S, D>& m,
+                                    RigidCoordinates which = RigidCoordinates::contact_mean) {
+  return detail::rigid_coordinates(c, m, contact_velocity_p(c, m), contact_velocity_q(c, m), which);
+}
+
+/// @brief The rigid pair motion `W [dw_c; dΩ]` (theory §2): both bodies translate with dw_c at
 /// the contact point and rotate by dΩ about it.
 template <class S, int D>
 PairMotion<S, D> rigid_pair_motion(const Contact<S, D>& c, const RigidMotion<S, D>& r) {
@@ -60,7 +72,7 @@ PairMotion<S, D> rigid_pair_motion(const Contact<S, D>& c, const RigidMotion<S, 
                           r.dw_c - detail::rot_cross<S, D>(r.dOmega, c.r_q()), r.dOmega, r.dOmega};
 }
 
-/// @brief Superposes a rigid motion of the observer (spec §2): `du^{p,q} += dw + dΩ × x^{p,q}`,
+/// @brief Superposes a rigid motion of the observer (theory §2): `du^{p,q} += dw + dΩ × x^{p,q}`,
 /// `dθ^{p,q} += dΩ`, with `dw` the velocity of the global origin; the geometry is unchanged.
 /// Every objective measure is invariant under it.
 template <class S, int D, class D1, class D2>
