@@ -1,10 +1,11 @@
 #pragma once
 /// @file deformation.hpp
-/// @brief The objective core of a pair motion (spec §2–§3): contact deformation du^def (eq. 1),
+/// @brief The objective core of a pair motion (theory §2, §3.1, §3.2): contact deformation
+/// du^def (eq. 1),
 /// its normal/tangential split, and the relative rotation dθ^rel (eq. 2).
 ///
-/// All are objective and independent of the choice of reference points (spec §3). They change
-/// sign under p ↔ q relabelling, except the scalar `normal_deformation` (spec §9).
+/// All are objective and independent of the choice of reference points (theory §2). They change
+/// sign under p ↔ q relabelling, except the scalar `normal_deformation` (theory §7).
 /// @pre (all functions) the motion is finite (`make_motion` checks it; debug builds assert).
 
 #include "contact.hpp"
@@ -12,7 +13,7 @@
 
 ROLLKIN_BEGIN_NAMESPACE
 
-/// @brief The objective core `(du^def, dθ^rel) = B m` (spec §2): every objective linear measure
+/// @brief The objective core `(du^def, dθ^rel) = B m` (theory §2): every objective linear measure
 /// is a linear combination of these 6 (3 in 2D) numbers.
 template <class Scalar, int Dim>
 struct ObjectiveCore {
@@ -21,7 +22,7 @@ struct ObjectiveCore {
 };
 
 /// @brief Velocity (increment) of the material point of p at the contact point:
-/// `dv^p = du^p + dθ^p × r^p` (spec §1).
+/// `dv^p = du^p + dθ^p × r^p` (theory §1).
 template <class S, int D>
 ROLLKIN_INLINE Vec<S, D> contact_velocity_p(const Contact<S, D>& c, const PairMotion<S, D>& m) {
   ROLLKIN_ASSERT(m.finite(), "rollkin: non-finite motion");
@@ -29,7 +30,7 @@ ROLLKIN_INLINE Vec<S, D> contact_velocity_p(const Contact<S, D>& c, const PairMo
 }
 
 /// @brief Velocity (increment) of the material point of q at the contact point:
-/// `dv^q = du^q + dθ^q × r^q` (spec §1).
+/// `dv^q = du^q + dθ^q × r^q` (theory §1).
 template <class S, int D>
 ROLLKIN_INLINE Vec<S, D> contact_velocity_q(const Contact<S, D>& c, const PairMotion<S, D>& m) {
   ROLLKIN_ASSERT(m.finite(), "rollkin: non-finite motion");
@@ -51,19 +52,20 @@ ROLLKIN_INLINE Rot<S, D> relative_rotation(const Contact<S, D>& c, const PairMot
   return m.dth_q - m.dth_p;
 }
 
-/// @brief Both objective core quantities at once (spec §2).
+/// @brief Both objective core quantities at once (theory §2).
 template <class S, int D>
 ROLLKIN_INLINE ObjectiveCore<S, D> objective_core(const Contact<S, D>& c, const PairMotion<S, D>& m) {
   return {deformation(c, m), relative_rotation(c, m)};
 }
 
-/// @brief Normal deformation `n·du^def` (spec §3): > 0 separation, < 0 approach (overlap grows).
+/// @brief Normal deformation `n·du^def` (theory §3.1): > 0 separation, < 0 approach (overlap
+/// grows).
 template <class S, int D>
 S normal_deformation(const Contact<S, D>& c, const PairMotion<S, D>& m) {
   return c.n().dot(deformation(c, m));
 }
 
-/// @brief Tangential deformation (sliding) `dū^def = P du^def` (spec §3).
+/// @brief Tangential deformation (sliding) `dū^def = P du^def` (theory §3.1).
 template <class S, int D>
 Vec<S, D> tangential_deformation(const Contact<S, D>& c, const PairMotion<S, D>& m) {
   return c.projector() * deformation(c, m);

@@ -1,6 +1,6 @@
 #pragma once
 /// @file embedding.hpp
-/// @brief The z-embedding of a planar (2D) contact and motion into 3D (spec §10): x → (x, 0),
+/// @brief The z-embedding of a planar (2D) contact and motion into 3D (theory §8): x → (x, 0),
 /// K → K ⊕ 0, dθ → dθ e3. Every 2D measure equals the 3D one of the embedding; the embedded
 /// K^p + K^q is singular out of plane, so 3D Type 3 reports `singular_curvature_sum` and its
 /// pseudo-inverse fallback is the exact in-plane value.

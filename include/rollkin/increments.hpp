@@ -1,6 +1,6 @@
 #pragma once
 /// @file increments.hpp
-/// @brief Finite DEM increments (spec §4 "Finite increments", §12): the rotation increment
+/// @brief Finite DEM increments (theory §10): the rotation increment
 /// between two orientations by the log map. For second-order accuracy over a step, evaluate
 /// the geometry (x^c, n, K, lever arms) at mid-step and feed the motion `[Δx^p, Δx^q, Δθ^p,
 /// Δθ^q]` with `Δθ = rotation_increment(R_k, R_{k+1})` (2D: `angle_increment`).

@@ -1,6 +1,6 @@
 #pragma once
 /// @file motion.hpp
-/// @brief The incremental motion of a pair, `m = [du^p; du^q; dθ^p; dθ^q]` (spec §1).
+/// @brief The incremental motion of a pair, `m = [du^p; du^q; dθ^p; dθ^q]` (theory §1).
 ///
 /// du are the translations of the two reference points, dθ the rotation increments (in 2D a
 /// scalar about e3 held in a 1-vector). Velocities work the same as increments: every measure
@@ -80,7 +80,7 @@ Checked<PairMotion<typename D1::Scalar, 2>> make_motion(const Eigen::MatrixBase<
   return make_motion(du_p, du_q, Rot<S, 2>(S(dth_p)), Rot<S, 2>(S(dth_q)));
 }
 
-/// @brief The motion relabelled p ↔ q (spec §9): [du^q, du^p, dθ^q, dθ^p].
+/// @brief The motion relabelled p ↔ q (theory §7): [du^q, du^p, dθ^q, dθ^p].
 template <class S, int D>
 PairMotion<S, D> swapped(const PairMotion<S, D>& m) {
   return PairMotion<S, D>{m.du_q, m.du_p, m.dth_q, m.dth_p};

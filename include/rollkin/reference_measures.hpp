@@ -5,7 +5,7 @@
 /// **Objective but not the contact travel**: the Luding/LAMMPS-style rolling velocity.
 ///
 /// Use `testing.hpp`'s `objectivity_defect` to see the difference: the first two change under
-/// a superposed rigid motion exactly as documented below (spec §6).
+/// a superposed rigid motion exactly as documented below (theory §3.8).
 
 #include "contact.hpp"
 #include "deformation.hpp"
@@ -15,7 +15,7 @@ ROLLKIN_BEGIN_NAMESPACE
 
 /// @brief NOT OBJECTIVE. Tangential average of eq. (7), `du^{t-avr} = ½(dv^p + dv^q)·t`, a
 /// signed component. A superposed rigid motion (dw, dΩ) changes it by `(dw + dΩ × x^c)·t`: it
-/// is the t-component of the rigid translation at the contact, `dw_c` (spec §6, §8).
+/// is the t-component of the rigid translation at the contact, `dw_c` (theory §3.8, §5).
 /// @pre t is a unit vector.
 template <class S, int D, class Derived>
 S tangential_average(const Contact<S, D>& c, const PairMotion<S, D>& m,
@@ -25,7 +25,7 @@ S tangential_average(const Contact<S, D>& c, const PairMotion<S, D>& m,
 }
 
 /// @brief NOT OBJECTIVE. Iwashita–Oda-type rolling, the rotation-only mean contact velocity
-/// `½ P (dθ^p × r^p + dθ^q × r^q)` (spec §6; 2D disks: `½(ρp dθ^p − ρq dθ^q)` along
+/// `½ P (dθ^p × r^p + dθ^q × r^q)` (theory §3.8; 2D disks: `½(ρp dθ^p − ρq dθ^q)` along
 /// perp(n)). Under a superposed rigid rotation dΩ it changes by `½ P (dΩ × (r^p + r^q))`, i.e.
 /// `½(ρp − ρq) dΩ × n` for spheres: objective only for equal radii.
 template <class S, int D>
@@ -36,7 +36,7 @@ Vec<S, D> iwashita_oda_rolling(const Contact<S, D>& c, const PairMotion<S, D>& m
          S(2);
 }
 
-/// @brief Luding/LAMMPS-style rolling velocity `R_eff (dθ^rel × n)` (spec §4 remarks), with the
+/// @brief Luding/LAMMPS-style rolling velocity `R_eff (dθ^rel × n)` (theory §3.9), with the
 /// sign and normal conventions of this library. It depends on dθ^rel only, so it IS objective,
 /// but it is not the contact travel: for spheres it equals Type 3 minus the sliding coupling
 /// `½ (ρp − ρq)/(ρp + ρq) dū^def`, so the two agree only for equal radii or no slip.

@@ -14,9 +14,9 @@ ROLLKIN_BEGIN_NAMESPACE
 
 /// Number of rotational degrees of freedom of one body: 1 in 2D, 3 in 3D.
 constexpr int rot_dim(int dim) { return dim == 2 ? 1 : 3; }
-/// Number of motion components of a pair: 6 in 2D, 12 in 3D (spec §1, §10).
+/// Number of motion components of a pair: 6 in 2D, 12 in 3D (theory §1, §8).
 constexpr int motion_dim(int dim) { return 2 * dim + 2 * rot_dim(dim); }
-/// Number of objective components (du^def, dθ^rel): 3 in 2D, 6 in 3D (spec §2).
+/// Number of objective components (du^def, dθ^rel): 3 in 2D, 6 in 3D (theory §2).
 constexpr int core_dim(int dim) { return dim + rot_dim(dim); }
 
 template <class Scalar, int Dim>
@@ -73,7 +73,7 @@ ROLLKIN_INLINE Rot<Scalar, Dim> vec_cross(const Vec<Scalar, Dim>& a, const Vec<S
 }
 
 /// Matrix of r ↦ (w ↦ r × w) acting on rotations: [r]× in 3D, the column −perp(r) in 2D
-/// (r × w e3 = −w perp(r)). Used in W (spec §2).
+/// (r × w e3 = −w perp(r)). Used in W (theory §2).
 template <class Scalar, int Dim>
 Eigen::Matrix<Scalar, Dim, rot_dim(Dim)> cross_rot_matrix(const Vec<Scalar, Dim>& r) {
   Eigen::Matrix<Scalar, Dim, rot_dim(Dim)> M;
