@@ -60,6 +60,55 @@ ROLLKIN_INLINE Checked<Modes<S, D>> decompose(const Contact<S, D>& c, const Pair
   return decompose(c, m, tangent_basis(c.n()), options);
 }
 
+namespace detail {
+/// The motion of `reconstruct` (unchecked) with the status of its rolling coordinates, and
+/// whether it is finite (if not, `motion` is meaningless). `reconstruct` and
+/// `reconstruction_matrix` both use it.
+template <class S, int D>
+struct Reconstruction {
+  PairMotion<S, D> motion;
+  Status rolling_status;
+  bool finite;
+};
+
+/// @pre modes.y finite
+template <class S, int D>
+ROLLKIN_INLINE Reconstruction<S, D> reconstruct(const Contact<S, D>& c, const Modes<S, D>& modes) {
+  using M = Modes<S, D>;
+  const auto& y = modes.y;
+  const auto& T = modes.basis.matrix;
+  const Vec<S, D> n = c.n();
+  const Vec<S, D> d = y(M::i_normal) * n + T * y.template segment<D - 1>(M::i_tangential);
+  const Vec<S, D> u = T * y.template segment<D - 1>(M::i_rolling);
+  const RollingValue<S, D> rolling = visit_rolling(modes.options.rolling, [&](auto R) {
+    return RollingValue<S, D>{R.rotation_cross_n(c, u, d), R.status(c)};
+  });
+  const Vec<S, D>& wxn = rolling.value;  // dθ^rel × n
+  Rot<S, D> w = vec_cross<S, D>(n, wxn);  // n × (w × n) = P w
+  if constexpr (D == 3) w += y(M::i_twist) * n;
+  RigidMotion<S, D> r{y.template segment<D>(M::i_translation),
+                      y.template segment<rot_dim(D)>(M::i_rotation)};
+  const bool option_b = modes.options.rigid == RigidCoordinates::branch;
+  if (option_b) r = RigidMotion<S, D>{};  // first build with zero Option C rigid part
+  PairMotion<S, D> m;
+  m.dth_p = r.dOmega - w / S(2);
+  m.dth_q = r.dOmega + w / S(2);
+  m.du_p = r.dw_c - d / S(2) - rot_cross<S, D>(m.dth_p, c.r_p());
+  m.du_q = r.dw_c + d / S(2) - rot_cross<S, D>(m.dth_q, c.r_q());
+  if (option_b) {
+    // Option B's correction needs a finite motion (rigid_coordinates asserts it in debug builds)
+    if (!m.finite()) return {m, rolling.status, false};
+    const RigidMotion<S, D> have = rollkin::rigid_coordinates(c, m, RigidCoordinates::branch);
+    const RigidMotion<S, D> add{Vec<S, D>(y.template segment<D>(M::i_translation) - have.dw_c),
+                                Rot<S, D>(y.template segment<rot_dim(D)>(M::i_rotation) - have.dOmega)};
+    const PairMotion<S, D> rigid = rigid_pair_motion(c, add);
+    m = PairMotion<S, D>{m.du_p + rigid.du_p, m.du_q + rigid.du_q, m.dth_p + rigid.dth_p,
+                         m.dth_q + rigid.dth_q};
+  }
+  return {m, rolling.status, m.finite()};
+}
+}  // namespace detail
+
 /// @brief The closed-form inverse of `decompose` (theory §6): the pair motion whose mode
 /// coordinates are `modes.y` on `modes.basis` with `modes.options`.
 ///
@@ -72,40 +121,10 @@ ROLLKIN_INLINE Checked<Modes<S, D>> decompose(const Contact<S, D>& c, const Pair
 /// contact whose `type3_status()` is `non_finite_result` the motion computed as for `ok`.
 template <class S, int D>
 Checked<PairMotion<S, D>> reconstruct(const Contact<S, D>& c, const Modes<S, D>& modes) {
-  using M = Modes<S, D>;
   if (!detail::all_finite(modes.y)) return {PairMotion<S, D>{}, Status::non_finite_input};
-  const auto& y = modes.y;
-  const auto& T = modes.basis.matrix;
-  const Vec<S, D> n = c.n();
-  const Vec<S, D> d = y(M::i_normal) * n + T * y.template segment<D - 1>(M::i_tangential);
-  const Vec<S, D> u = T * y.template segment<D - 1>(M::i_rolling);
-  const detail::RollingValue<S, D> rolling =
-      detail::visit_rolling(modes.options.rolling, [&](auto R) {
-        return detail::RollingValue<S, D>{R.rotation_cross_n(c, u, d), R.status(c)};
-      });
-  const Vec<S, D>& wxn = rolling.value;  // dθ^rel × n
-  Rot<S, D> w = detail::vec_cross<S, D>(n, wxn);  // n × (w × n) = P w
-  if constexpr (D == 3) w += y(M::i_twist) * n;
-  RigidMotion<S, D> r{y.template segment<D>(M::i_translation),
-                      y.template segment<rot_dim(D)>(M::i_rotation)};
-  const bool option_b = modes.options.rigid == RigidCoordinates::branch;
-  if (option_b) r = RigidMotion<S, D>{};  // first build with zero Option C rigid part
-  PairMotion<S, D> m;
-  m.dth_p = r.dOmega - w / S(2);
-  m.dth_q = r.dOmega + w / S(2);
-  m.du_p = r.dw_c - d / S(2) - detail::rot_cross<S, D>(m.dth_p, c.r_p());
-  m.du_q = r.dw_c + d / S(2) - detail::rot_cross<S, D>(m.dth_q, c.r_q());
-  if (option_b) {
-    if (!m.finite()) return {PairMotion<S, D>{}, Status::non_finite_result};
-    const RigidMotion<S, D> have = rigid_coordinates(c, m, RigidCoordinates::branch);
-    const RigidMotion<S, D> add{Vec<S, D>(y.template segment<D>(M::i_translation) - have.dw_c),
-                                Rot<S, D>(y.template segment<rot_dim(D)>(M::i_rotation) - have.dOmega)};
-    const PairMotion<S, D> rigid = rigid_pair_motion(c, add);
-    m = PairMotion<S, D>{m.du_p + rigid.du_p, m.du_q + rigid.du_q, m.dth_p + rigid.dth_p,
-                         m.dth_q + rigid.dth_q};
-  }
-  if (!m.finite()) return {PairMotion<S, D>{}, Status::non_finite_result};
-  return {m, rolling.status};
+  const detail::Reconstruction<S, D> r = detail::reconstruct(c, modes);
+  if (!r.finite) return {PairMotion<S, D>{}, Status::non_finite_result};
+  return {r.motion, r.rolling_status};
 }
 
 ROLLKIN_END_NAMESPACE

@@ -168,17 +168,17 @@ Checked<MotionMatrix<S, D>> reconstruction_matrix(const Contact<S, D>& c,
   Modes<S, D> modes;
   modes.basis = basis;
   modes.options = options;
-  // every column has the status of the rolling coordinates unless it overflowed
-  const Status status = detail::visit_rolling(options.rolling, [&](auto R) { return R.status(c); });
-  bool overflow = false;
+  Status status = Status::ok;
+  bool finite = true;
   for (int k = 0; k < motion_dim(D); ++k) {
     modes.y.setZero();
     modes.y(k) = S(1);
-    const auto m = reconstruct(c, modes);
-    overflow = overflow || m.status() != status;
-    Ti.col(k) = m.value_or_fallback().vector();
+    const detail::Reconstruction<S, D> r = detail::reconstruct(c, modes);
+    status = r.rolling_status;
+    finite = finite && r.finite;
+    Ti.col(k) = r.motion.vector();
   }
-  if (overflow) return {MotionMatrix<S, D>::Zero(), Status::non_finite_result};
+  if (!finite) return {MotionMatrix<S, D>::Zero(), Status::non_finite_result};
   return {Ti, status};
 }
 

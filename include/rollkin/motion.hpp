@@ -49,10 +49,13 @@ struct PairMotion {
     m.dth_q = v.template segment<R>(2 * Dim + R);
     return m;
   }
-  /// True when no component is NaN or infinite.
-  bool finite() const {
-    return detail::all_finite(du_p) && detail::all_finite(du_q) && detail::all_finite(dth_p) &&
-           detail::all_finite(dth_q);
+  /// True when no component is NaN or infinite: x − x is 0 for finite x and NaN otherwise, so one
+  /// sum over the four parts decides, without a branch per part (the check of every checked
+  /// measure; docs/performance.md).
+  ROLLKIN_INLINE bool finite() const {
+    return (du_p - du_p).sum() + (du_q - du_q).sum() + (dth_p - dth_p).sum() +
+               (dth_q - dth_q).sum() ==
+           Scalar(0);
   }
 };
 

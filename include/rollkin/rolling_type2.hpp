@@ -16,7 +16,7 @@ ROLLKIN_BEGIN_NAMESPACE
 
 namespace detail {
 template <class S, int D>
-Checked<S> type2_from_core(const Contact<S, D>& c, const ObjectiveCore<S, D>& core,
+ROLLKIN_INLINE Checked<S> type2_from_core(const Contact<S, D>& c, const ObjectiveCore<S, D>& core,
                            const Vec<S, D>& t) {
   using std::sqrt;
   const Vec<S, D> l = c.l();
