@@ -2,7 +2,8 @@
 /// @file testing.hpp
 /// @brief The objectivity toolkit, for the test suites of DEM codes: superposed rigid motions,
 /// p ↔ q relabelling, reference-point shifts, the worst-case objectivity defect of any measure
-/// over seeded random rigid motions, and an absolute/relative tolerance helper. Framework
+/// over seeded random rigid motions, an absolute/relative tolerance helper, the seeded
+/// generator `Random` and `flatten` (any measure value as a vector of doubles). Framework
 /// neutral; thin adapters in testing/catch2.hpp and testing/gtest.hpp.
 ///
 /// A *measure* is any callable `f(const Contact<S,D>&, const PairMotion<S,D>&)` returning a
@@ -54,25 +55,6 @@ struct is_checked : std::false_type {};
 template <class T>
 struct is_checked<Checked<T>> : std::true_type {};
 
-/// Any measure value as a vector of doubles.
-template <class T>
-Eigen::VectorXd flatten(const T& x) {
-  if constexpr (is_checked<T>::value) {
-    return flatten(x.value_or_fallback());
-  } else if constexpr (is_eigen_v<T>) {
-    const auto e = x.eval();
-    Eigen::VectorXd v(e.size());
-    Eigen::Index k = 0;
-    for (Eigen::Index j = 0; j < e.cols(); ++j)
-      for (Eigen::Index i = 0; i < e.rows(); ++i) v(k++) = static_cast<double>(e(i, j));
-    return v;
-  } else {
-    Eigen::VectorXd v(1);
-    v(0) = static_cast<double>(x);
-    return v;
-  }
-}
-
 /// Max norm that propagates NaN (Eigen's plain maxCoeff() skips a NaN after the first entry).
 inline double inf_norm(const Eigen::VectorXd& v) {
   return v.size() ? v.cwiseAbs().template maxCoeff<Eigen::PropagateNaN>() : 0.0;
@@ -87,11 +69,16 @@ inline std::string to_string(const Eigen::VectorXd& v) {
   return os.str();
 }
 
-/// Portable seeded uniform numbers in [−1, 1) (splitmix64; no std distributions, whose output
-/// differs between standard libraries).
+}  // namespace detail
+
+/// @brief Seeded, portable uniform numbers in [−1, 1) (splitmix64; no std distributions, whose
+/// output differs between standard libraries): the same sequence on every platform. The
+/// toolkit's checks draw their superposed motions from it; tests may use it for their own
+/// seeded inputs (never seed from time).
 class Random {
  public:
   explicit Random(std::uint64_t seed) : state_(seed) {}
+  /// The next number, uniform in [−1, 1) (53 random bits).
   double uniform() {
     std::uint64_t z = (state_ += 0x9E3779B97F4A7C15ull);
     z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
@@ -99,6 +86,7 @@ class Random {
     z ^= z >> 31;
     return 2.0 * static_cast<double>(z >> 11) * 0x1.0p-53 - 1.0;
   }
+  /// A fixed-size Eigen vector V whose entries are successive `uniform()` numbers.
   template <class V>
   V vector() {
     V v;
@@ -109,14 +97,34 @@ class Random {
  private:
   std::uint64_t state_;
 };
-}  // namespace detail
+
+/// @brief Any measure value as a vector of doubles: a scalar (1 entry), an Eigen object or
+/// expression (its entries in column-major order), or a `Checked` of those (its
+/// `value_or_fallback()`). The form in which the toolkit compares measures.
+template <class T>
+Eigen::VectorXd flatten(const T& x) {
+  if constexpr (detail::is_checked<T>::value) {
+    return flatten(x.value_or_fallback());
+  } else if constexpr (detail::is_eigen_v<T>) {
+    const auto e = x.eval();
+    Eigen::VectorXd v(e.size());
+    Eigen::Index k = 0;
+    for (Eigen::Index j = 0; j < e.cols(); ++j)
+      for (Eigen::Index i = 0; i < e.rows(); ++i) v(k++) = static_cast<double>(e(i, j));
+    return v;
+  } else {
+    Eigen::VectorXd v(1);
+    v(0) = static_cast<double>(x);
+    return v;
+  }
+}
 
 /// @brief Compares two values (scalars or Eigen objects of equal size):
 /// `‖a − b‖∞ ≤ max(abs_tol, rel_tol · max(‖a‖∞, ‖b‖∞))` — absolute near zero, relative
 /// elsewhere.
 template <class A, class B>
 NearResult near(const A& a, const B& b, double rel_tol, double abs_tol = 0.0) {
-  const Eigen::VectorXd va = detail::flatten(a), vb = detail::flatten(b);
+  const Eigen::VectorXd va = flatten(a), vb = flatten(b);
   NearResult r;
   if (va.size() != vb.size()) {
     r.ok = false;
@@ -173,13 +181,13 @@ struct DefectReport {
   }
 };
 
-/// @brief The change of a measure under one superposed rigid motion (dw, dΩ) (spec §2):
+/// @brief The change of a measure under one superposed rigid motion (dw, dΩ) (theory §2):
 /// `f(c, superpose_rigid(c, m, dw, dΩ)) − f(c, m)`, flattened.
 template <class F, class S, int D, class D1, class D2>
 Eigen::VectorXd rigid_motion_change(F&& f, const Contact<S, D>& c, const PairMotion<S, D>& m,
                                     const Eigen::MatrixBase<D1>& dw,
                                     const Eigen::MatrixBase<D2>& dOmega) {
-  return detail::flatten(f(c, superpose_rigid(c, m, dw, dOmega))) - detail::flatten(f(c, m));
+  return flatten(f(c, superpose_rigid(c, m, dw, dOmega))) - flatten(f(c, m));
 }
 
 /// @brief Worst objectivity defect of a measure over seeded random superposed rigid motions
@@ -190,15 +198,15 @@ Eigen::VectorXd rigid_motion_change(F&& f, const Contact<S, D>& c, const PairMot
 template <class F, class S, int D>
 DefectReport<S, D> objectivity_defect(F&& f, const Contact<S, D>& c, const PairMotion<S, D>& m,
                                       const CheckOptions& options = {}) {
-  detail::Random rng(options.seed);
-  const double mscale = detail::inf_norm(detail::flatten(m.vector()));
+  Random rng(options.seed);
+  const double mscale = detail::inf_norm(flatten(m.vector()));
   const double ts = options.translation_scale > 0 ? options.translation_scale
                                                   : (mscale > 0 ? mscale : 1.0);
   const double ell = static_cast<double>(c.l().norm());
   const double rs = options.rotation_scale > 0 ? options.rotation_scale : ts / ell;
   DefectReport<S, D> rep;
   rep.tolerance = options.tolerance > 0 ? options.tolerance : default_tolerance<S>();
-  const Eigen::VectorXd f0 = detail::flatten(f(c, m));
+  const Eigen::VectorXd f0 = flatten(f(c, m));
   const double fscale = detail::inf_norm(f0);
   for (int k = 0; k < options.trials + 2; ++k) {
     // Draw the rigid motion about the contact point (dw_c, dΩ) and apply it as W [dw_c; dΩ]:
@@ -215,8 +223,8 @@ DefectReport<S, D> objectivity_defect(F&& f, const Contact<S, D>& c, const PairM
     const PairMotion<S, D> w = rigid_pair_motion(c, RigidMotion<S, D>{dw_c, dO});
     const PairMotion<S, D> mm{m.du_p + w.du_p, m.du_q + w.du_q, m.dth_p + w.dth_p,
                               m.dth_q + w.dth_q};
-    const Eigen::VectorXd f1 = detail::flatten(f(c, mm));
-    const double dm = detail::inf_norm(detail::flatten(w.vector()));
+    const Eigen::VectorXd f1 = flatten(f(c, mm));
+    const double dm = detail::inf_norm(flatten(w.vector()));
     double defect = detail::inf_norm(f1 - f0);
     if (!std::isfinite(defect)) defect = INFINITY;
     const double rel = defect / std::max({fscale, dm, 1e-300});
@@ -239,7 +247,7 @@ DefectReport<S, D> objectivity_defect(F&& f, const Contact<S, D>& c, const PairM
 
 /// @brief The contact and motion described with other reference points: χ^p moved by s_p and
 /// χ^q by s_q (material points of the same bodies): `x^p += s_p`, `du^p += dθ^p × s_p`
-/// (likewise q); contact point, normal and curvatures unchanged (spec §3).
+/// (likewise q); contact point, normal and curvatures unchanged (theory §2).
 template <class S, int D, class D1, class D2>
 std::pair<Contact<S, D>, PairMotion<S, D>> shift_reference_points(
     const Contact<S, D>& c, const PairMotion<S, D>& m, const Eigen::MatrixBase<D1>& s_p,
@@ -255,17 +263,18 @@ std::pair<Contact<S, D>, PairMotion<S, D>> shift_reference_points(
 
 /// @brief Worst change of a measure when both reference points are moved at random (by up to
 /// ℓ/2 each, seeded). Deformation, relative rotation, Types 1 and 3, twist and the Option C
-/// rigid coordinates are reference-point independent; Type 2 and Option B are not (spec §5, §8).
+/// rigid coordinates are reference-point independent; Type 2 and Option B are not (theory §3.7,
+/// §5).
 template <class F, class S, int D>
 DefectReport<S, D> reference_point_defect(F&& f, const Contact<S, D>& c, const PairMotion<S, D>& m,
                                           const CheckOptions& options = {}) {
-  detail::Random rng(options.seed);
+  Random rng(options.seed);
   const double ell = static_cast<double>(c.l().norm());
   DefectReport<S, D> rep;
   rep.kind = "reference-point independent";
   rep.tolerance = options.tolerance > 0 ? options.tolerance : default_tolerance<S>();
-  const Eigen::VectorXd f0 = detail::flatten(f(c, m));
-  const double scale = std::max({detail::inf_norm(f0), detail::inf_norm(detail::flatten(m.vector())), 1e-300});
+  const Eigen::VectorXd f0 = flatten(f(c, m));
+  const double scale = std::max({detail::inf_norm(f0), detail::inf_norm(flatten(m.vector())), 1e-300});
   int done = 0;
   for (int k = 0; k < options.trials; ++k) {
     const Vec<S, D> sp = (rng.template vector<Vec<S, D>>() * S(ell / 2)).eval();
@@ -274,7 +283,7 @@ DefectReport<S, D> reference_point_defect(F&& f, const Contact<S, D>& c, const P
                                 c.K_p(), c.K_q()) != Status::ok)
       continue;
     const auto [cc, mm] = shift_reference_points(c, m, sp, sq);
-    const Eigen::VectorXd f1 = detail::flatten(f(cc, mm));
+    const Eigen::VectorXd f1 = flatten(f(cc, mm));
     double defect = detail::inf_norm(f1 - f0);
     if (!std::isfinite(defect)) defect = INFINITY;
     ++done;
@@ -294,14 +303,14 @@ DefectReport<S, D> reference_point_defect(F&& f, const Contact<S, D>& c, const P
   return rep;
 }
 
-/// @brief Checks the p ↔ q behaviour of a measure (spec §9): `f(swapped) = sign · f`, with
+/// @brief Checks the p ↔ q behaviour of a measure (theory §7): `f(swapped) = sign · f`, with
 /// sign +1 (order-free measures) or −1 (those that change sign).
 template <class F, class S, int D>
 NearResult relabel_check(F&& f, const Contact<S, D>& c, const PairMotion<S, D>& m, double sign,
                          double rel_tol = default_tolerance<S>()) {
-  const Eigen::VectorXd f0 = detail::flatten(f(c, m));
-  const Eigen::VectorXd f1 = detail::flatten(f(swapped(c), swapped(m)));
-  const double scale = std::max(detail::inf_norm(f0), detail::inf_norm(detail::flatten(m.vector())));
+  const Eigen::VectorXd f0 = flatten(f(c, m));
+  const Eigen::VectorXd f1 = flatten(f(swapped(c), swapped(m)));
+  const double scale = std::max(detail::inf_norm(f0), detail::inf_norm(flatten(m.vector())));
   return near(f1, Eigen::VectorXd(sign * f0), rel_tol, rel_tol * scale);
 }
 

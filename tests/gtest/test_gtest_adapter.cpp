@@ -52,7 +52,7 @@ class GtestAdapter : public ::testing::Test {
     return rk::make_contact(V(xc - n), V(xc + S(2) * n), xc, n, M(-P), M(-P / S(2))).value();
   }
   static PMT motion() {
-    rt::detail::Random rng(77);
+    rt::Random rng(77);
     return PMT{rng.template vector<VT>(), rng.template vector<VT>(), rng.template vector<RT>(),
                rng.template vector<RT>()};
   }
@@ -114,7 +114,7 @@ TYPED_TEST(GtestAdapter, IsObjectiveFailsWithUsefulMessage) {
   EXPECT_TRUE(contains(msg, "before = [")) << msg;
   EXPECT_TRUE(contains(msg, "after  = [")) << msg;
   EXPECT_TRUE(contains(msg, "66 trials")) << msg;
-  // Iwashita–Oda with unequal radii and the tangential average (spec §6) fail too
+  // Iwashita–Oda with unequal radii and the tangential average (theory §3.8) fail too
   EXPECT_FALSE(rg::IsObjective([](const C& cc, const PM& mm) { return rk::iwashita_oda_rolling(cc, mm); }, c, m));
   EXPECT_FALSE(rg::IsObjective([t](const C& cc, const PM& mm) { return rk::tangential_average(cc, mm, t); }, c, m));
   // options are forwarded (a huge tolerance accepts it; the trial count is reported)

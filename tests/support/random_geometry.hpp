@@ -10,7 +10,7 @@
 
 namespace {
 namespace rk = rollkin;
-using Rng = rk::testing::detail::Random;
+using Rng = rk::testing::Random;
 
 template <class S, int D>
 using V = rk::Vec<S, D>;
@@ -111,7 +111,8 @@ rk::PairMotion<S, D> random_motion(Rng& g, double scale = 1.0) {
   return rk::PairMotion<S, D>::from_vector(v.template cast<S>());
 }
 
-// ---- independent double-precision reference formulas (written from the spec, not the library)
+// ---- independent double-precision reference formulas (written from docs/theory.md, not the
+// library)
 inline Eigen::Vector2d perp2(const Eigen::Vector2d& a) { return Eigen::Vector2d(-a(1), a(0)); }
 /// rotation × vector: 3D w × r, 2D w e3 × r.
 inline Eigen::Vector3d rxv(const Eigen::Vector3d& w, const Eigen::Vector3d& r) { return w.cross(r); }

@@ -1,10 +1,12 @@
-// Bad input and undefined measures (status.hpp policy): every Status; NaN/Inf in each input of
-// make_contact and make_motion; zero and non-unit normals; coincident reference points;
-// non-tangent curvatures; Type 2 directions parallel to the branch vector or not unit; singular
+// Property file, bad input and undefined measures (status.hpp policy): every Status; NaN/Inf in
+// each input of make_contact and make_motion; zero and non-unit normals; coincident reference
+// points; non-tangent curvatures; Type 2 directions parallel to the branch vector or not unit; singular
 // curvature sums with their pseudo-inverse fallback (value checked); curvature helpers; the
 // exception of Checked::value(); and no NaN in any value_or_fallback().
 #include <rollkin/rollkin.hpp>
 #include <rollkin/testing.hpp>
+
+#include "support/instantiations.hpp"
 
 #include <cmath>
 #include <cstring>
@@ -19,7 +21,7 @@ constexpr const auto& kAllStatuses = rk::all_statuses;  // the one list (status.
 
 template <class T>
 bool finite_value(const T& x) {
-  const Eigen::VectorXd v = rk::testing::detail::flatten(x);
+  const Eigen::VectorXd v = rk::testing::flatten(x);
   return v.allFinite();
 }
 template <class S, int D>
@@ -263,7 +265,7 @@ TEMPLATE_TEST_CASE_SIG("bad input: Type 2 directions", "[bad_input][type2]",
 // Singular curvature sums: flat–flat, parallel cylinders, a sphere in a cup of the same radius
 // (3D), flat–flat and a disk in a hole of the same radius (2D). Status singular_curvature_sum,
 // finite pseudo-inverse fallback: zero for A = 0; for parallel cylinders the rolling along the
-// curved direction is the sphere-like value of spec §4 and 0 along the axis.
+// curved direction is the sphere-like value of theory §3.6 and 0 along the axis.
 TEMPLATE_TEST_CASE_SIG("bad input: singular curvature sums", "[bad_input][type3]",
                        ((typename S, int D), S, D), (float, 2), (float, 3), (double, 2),
                        (double, 3)) {
@@ -392,7 +394,7 @@ TEMPLATE_TEST_CASE_SIG("bad input: curvature helpers", "[bad_input][curvature]",
     check_checked(rk::ellipse_at_parameter(S(0), S(1), S(0.3), S(0.7)), rk::Status::invalid_size);
     check_checked(rk::ellipse_at_parameter(S(2), S(-1), S(0.3), S(0.7)), rk::Status::invalid_size);
     check_checked(rk::ellipse_at_parameter(S(2), S(1), nan_<S>(), S(0.7)), rk::Status::non_finite_input);
-    // κ = ab/(a² sin²s + b² cos²s)^{3/2}, K = −κ t tᵀ (spec §1)
+    // κ = ab/(a² sin²s + b² cos²s)^{3/2}, K = −κ t tᵀ (theory §1)
     const double a = 2, b = 1, s = 0.7;
     const auto sp = rk::ellipse_at_parameter(S(a), S(b), S(0), S(s)).value();
     const double kappa = a * b / std::pow(a * a * std::sin(s) * std::sin(s) + b * b * std::cos(s) * std::cos(s), 1.5);

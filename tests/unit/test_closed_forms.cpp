@@ -1,8 +1,11 @@
-// Closed-form cases of spec §11 (D1–D7), the worked example of §8.2, the sphere formulas of
-// §4 and the 2D formulas of §10, against the library. Expected numbers are the spec's; the
-// random checks compare with independent reference formulas written in this file (double).
+// Property file, the worked examples: the closed-form cases of theory §11.1–§11.8, the sphere
+// formulas of theory §3.6 and the 2D formulas of theory §8, against the library. Expected
+// numbers are those of docs/theory.md; the random checks compare with independent reference
+// formulas written in this file and in support/random_geometry.hpp (double).
 #include <rollkin/rollkin.hpp>
 #include <rollkin/testing.hpp>
+
+#include "support/instantiations.hpp"
 
 #include <cmath>
 
@@ -32,8 +35,8 @@ double component(const V<S, D>& v, const V<S, D>& t) {
 }  // namespace
 
 // ------------------------------------------------------------------------------------------
-// D1 meshing gears (2D; in 3D the same planar motion of two spheres)
-TEMPLATE_TEST_CASE_SIG("closed forms: D1 meshing gears", "[closed_forms][D1]",
+// theory §11.1 meshing gears (2D; in 3D the same planar motion of two spheres)
+TEMPLATE_TEST_CASE_SIG("closed forms: 11.1 meshing gears", "[closed_forms][11.1]",
                        ((typename S, int D), S, D), (float, 2), (float, 3), (double, 2),
                        (double, 3)) {
   const double a = 1, b = 2, w = 0.01;
@@ -76,9 +79,9 @@ TEMPLATE_TEST_CASE_SIG("closed forms: D1 meshing gears", "[closed_forms][D1]",
 }
 
 // ------------------------------------------------------------------------------------------
-// D2 sphere on a fixed sphere, exactly as printed (3D, n = e3)
-TEMPLATE_TEST_CASE("closed forms: D2 sphere on a fixed sphere (spec frame, n = e3)",
-                   "[closed_forms][D2]", float, double) {
+// theory §11.2 sphere on a fixed sphere, exactly as printed (3D, n = e3)
+TEMPLATE_TEST_CASE("closed forms: 11.2 sphere on a fixed sphere, n = e3",
+                   "[closed_forms][11.2]", float, double) {
   using S = TestType;
   using V3 = V<S, 3>;
   const double a = 1, b = 0.5, dx = 1e-3;
@@ -113,13 +116,15 @@ TEMPLATE_TEST_CASE("closed forms: D2 sphere on a fixed sphere (spec frame, n = e
   const auto rb = rk::rigid_coordinates(c, m, rk::RigidCoordinates::branch);
   H4_CHECK_NEAR(rb.dw_c, (S(u) * e1).eval(), tl, ab);
   H4_CHECK_NEAR(rb.dOmega, (S(u) * e2).eval(), tl, ab);
-  // The Type 2 "normal" measure is undefined for spheres with centre reference points (§5).
+  // The Type 2 "normal" measure is undefined for spheres with centre reference points
+  // (theory §3.7).
   CHECK(rk::rolling_type2_normal(c, m).status() == rk::Status::direction_parallel_to_branch);
 }
 
-// D2 rotated so the motion is planar (n = e2, rotation about e3): the same numbers in 2D and 3D.
-TEMPLATE_TEST_CASE_SIG("closed forms: D2 sphere on a fixed sphere (in-plane, n = e2)",
-                       "[closed_forms][D2]", ((typename S, int D), S, D), (float, 2), (float, 3),
+// theory §11.2 rotated so the motion is planar (n = e2, rotation about e3): the same numbers in
+// 2D and 3D.
+TEMPLATE_TEST_CASE_SIG("closed forms: 11.2 sphere on a fixed sphere, in-plane, n = e2",
+                       "[closed_forms][11.2]", ((typename S, int D), S, D), (float, 2), (float, 3),
                        (double, 2), (double, 3)) {
   const double a = 1, b = 0.5, dx = 1e-3, u = a * dx / (a + b);
   const auto c = sphere_pair<S, D>(V<S, D>::Zero(), a, b, vxy<S, D>(0, 1));
@@ -146,8 +151,8 @@ TEMPLATE_TEST_CASE_SIG("closed forms: D2 sphere on a fixed sphere (in-plane, n =
 }
 
 // ------------------------------------------------------------------------------------------
-// D3 sphere (b = 0.5) rolling on a plane, several reference points of the plane
-TEMPLATE_TEST_CASE_SIG("closed forms: D3 sphere rolling on a plane", "[closed_forms][D3]",
+// theory §11.3 sphere (b = 0.5) rolling on a plane, several reference points of the plane
+TEMPLATE_TEST_CASE_SIG("closed forms: 11.3 sphere rolling on a plane", "[closed_forms][11.3]",
                        ((typename S, int D), S, D), (float, 2), (float, 3), (double, 2),
                        (double, 3)) {
   const double b = 0.5, dx = 1e-3;
@@ -169,8 +174,8 @@ TEMPLATE_TEST_CASE_SIG("closed forms: D3 sphere rolling on a plane", "[closed_fo
     H4_CHECK_NEAR(rk::rolling_type3(c, m).value(), vxy<S, D>(dx, 0), tl, ab);
     H4_CHECK_NEAR(rk::rolling_type1_cross_n(c, m), vxy<S, D>(dx / b, 0), tl, ab);
   }
-  // T2(e1) at plane reference depth D on the normal line: ½[−dx − dx(D−ρ)/(D+ρ)] (spec §7),
-  // printed −6.667e-4, −9.524e-4, −1.000e-3 (spec §11).
+  // T2(e1) at plane reference depth D on the normal line: ½[−dx − dx(D−ρ)/(D+ρ)] (theory §4),
+  // printed −6.667e-4, −9.524e-4, −1.000e-3 (theory §11.3).
   const double depth[] = {1, 10, 1e6};
   const double printed[] = {-6.667e-4, -9.524e-4, -1.000e-3};
   for (int k = 0; k < 3; ++k) {
@@ -180,12 +185,12 @@ TEMPLATE_TEST_CASE_SIG("closed forms: D3 sphere rolling on a plane", "[closed_fo
     const double expect = 0.5 * (-dx - dx * (Dd - b) / (Dd + b));
     const double got = static_cast<double>(rk::rolling_type2(c, m, e1).value());
     CHECK(got == Catch::Approx(expect).epsilon(tl).margin(ab));
-    CHECK(got == Catch::Approx(printed[k]).epsilon(5e-4));  // the spec's 4-digit numbers
+    CHECK(got == Catch::Approx(printed[k]).epsilon(5e-4));  // theory.md's 4-digit numbers
   }
 }
 
-// D4 sphere (b = 1) inside a spherical cup (a = 3), both reference points at the centres
-TEMPLATE_TEST_CASE_SIG("closed forms: D4 sphere rolling in a cup", "[closed_forms][D4]",
+// theory §11.4 sphere (b = 1) inside a spherical cup (a = 3), both reference points at the centres
+TEMPLATE_TEST_CASE_SIG("closed forms: 11.4 sphere rolling in a cup", "[closed_forms][11.4]",
                        ((typename S, int D), S, D), (float, 2), (float, 3), (double, 2),
                        (double, 3)) {
   const double a = 3, b = 1, dx = 1e-3;
@@ -204,8 +209,8 @@ TEMPLATE_TEST_CASE_SIG("closed forms: D4 sphere rolling in a cup", "[closed_form
         Catch::Approx(-1.5e-3).epsilon(tl).margin(ab));
 }
 
-// D5 disk sliding on a flat without rotation
-TEMPLATE_TEST_CASE_SIG("closed forms: D5 disk sliding on a flat", "[closed_forms][D5]",
+// theory §11.5 disk sliding on a flat without rotation
+TEMPLATE_TEST_CASE_SIG("closed forms: 11.5 disk sliding on a flat", "[closed_forms][11.5]",
                        ((typename S, int D), S, D), (float, 2), (float, 3), (double, 2),
                        (double, 3)) {
   const double s = 2e-3;
@@ -229,8 +234,8 @@ TEMPLATE_TEST_CASE_SIG("closed forms: D5 disk sliding on a flat", "[closed_forms
   H4_CHECK_NEAR(rk::iwashita_oda_rolling(c, m), V<S, D>::Zero().eval(), tl, ab);
 }
 
-// D6 twist
-TEMPLATE_TEST_CASE("closed forms: D6 twist", "[closed_forms][D6]", float, double) {
+// theory §11.6 twist
+TEMPLATE_TEST_CASE("closed forms: 11.6 twist", "[closed_forms][11.6]", float, double) {
   using S = TestType;
   using V3 = V<S, 3>;
   const auto c = sphere_pair<S, 3>(V3::Zero(), 1, 0.5, V3::UnitZ());
@@ -250,8 +255,8 @@ TEMPLATE_TEST_CASE("closed forms: D6 twist", "[closed_forms][D6]", float, double
   H4_CHECK_NEAR(rk::decompose(c, m).value().y, y, tl, ab);
 }
 
-// D7 normal approach
-TEMPLATE_TEST_CASE_SIG("closed forms: D7 normal approach", "[closed_forms][D7]",
+// theory §11.7 normal approach
+TEMPLATE_TEST_CASE_SIG("closed forms: 11.7 normal approach", "[closed_forms][11.7]",
                        ((typename S, int D), S, D), (float, 2), (float, 3), (double, 2),
                        (double, 3)) {
   const V<S, D> n = vxy<S, D>(0, 1);
@@ -268,8 +273,9 @@ TEMPLATE_TEST_CASE_SIG("closed forms: D7 normal approach", "[closed_forms][D7]",
 }
 
 // ------------------------------------------------------------------------------------------
-// §8.2 worked example
-TEMPLATE_TEST_CASE("closed forms: worked example of spec 8.2", "[closed_forms][decomposition]",
+// theory §11.8: two spheres, a general motion, every mode coordinate
+TEMPLATE_TEST_CASE("closed forms: 11.8 every mode coordinate of two spheres",
+                   "[closed_forms][11.8][decomposition]",
                    float, double) {
   using S = TestType;
   using V3 = V<S, 3>;
@@ -282,7 +288,7 @@ TEMPLATE_TEST_CASE("closed forms: worked example of spec 8.2", "[closed_forms][d
   rk::TangentBasis<S, 3> basis;
   basis.matrix << V3::UnitX(), V3::UnitY();
   const double tl = ctol<S>(), ab = tl * 0.08;
-  // hand check of the spec
+  // the hand check of theory §11.8
   H4_CHECK_NEAR(rk::contact_velocity_p(c, m), V3(S(0.02), S(-0.04), S(0.003)), tl, ab);
   H4_CHECK_NEAR(rk::contact_velocity_q(c, m), V3(S(-0.06), S(-0.01), S(-0.005)), tl, ab);
   H4_CHECK_NEAR(rk::relative_rotation(c, m), V3(S(-0.03), S(0.04), S(0.05)), tl, ab);
@@ -296,9 +302,9 @@ TEMPLATE_TEST_CASE("closed forms: worked example of spec 8.2", "[closed_forms][d
 }
 
 // ------------------------------------------------------------------------------------------
-// §4 sphere formulas for random motions (reference points also off-centre: Type 3 and the
+// theory §3.6 sphere formulas for random motions (reference points also off-centre: Type 3 and the
 // travel are independent of them)
-TEMPLATE_TEST_CASE_SIG("closed forms: sphere formulas of spec 4 for random motions",
+TEMPLATE_TEST_CASE_SIG("closed forms: sphere formulas of theory 3.6 for random motions",
                        "[closed_forms][type3]", ((typename S, int D), S, D), (float, 2),
                        (float, 3), (double, 2), (double, 3)) {
   Rng g(0x5eed0004u + static_cast<unsigned>(D));
@@ -328,7 +334,7 @@ TEMPLATE_TEST_CASE_SIG("closed forms: sphere formulas of spec 4 for random motio
     const auto tr = rk::contact_travel(c, m).value();
     H4_CHECK_NEAR(tr.dr_p, drp, tl, sc);
     H4_CHECK_NEAR(tr.dr_q, drq, tl, sc);
-    // Luding-style velocity = Type 3 minus the sliding coupling (spec §4 remark)
+    // Luding-style velocity = Type 3 minus the sliding coupling (theory §3.9)
     H4_CHECK_NEAR(rk::rolling_velocity_luding(c, m, S(Rs)), Vd<D>(u3 - 0.5 * (rp - rq) / (rp + rq) * dbar),
                   tl, sc);
     // sphere on a plane (K^p = 0): ρ(dθ^rel×n) + ½ dū
@@ -338,8 +344,9 @@ TEMPLATE_TEST_CASE_SIG("closed forms: sphere formulas of spec 4 for random motio
                                      rk::sphere_curvature(S(rq), V<S, D>(n.template cast<S>())))
                         .value();
     H4_CHECK_NEAR(rk::rolling_type3(cf, m).value(), Vd<D>(rq * wxn + 0.5 * dbar), tl, sc);
-    // §6: under a superposed rigid motion (dw, dΩ) t-avr changes by (dw + dΩ × x^c)·t and the
-    // Iwashita–Oda vector by ½(ρp − ρq) P(dΩ × n) (spheres with centre reference points)
+    // theory §3.8: under a superposed rigid motion (dw, dΩ) t-avr changes by (dw + dΩ × x^c)·t
+    // and the Iwashita–Oda vector by ½(ρp − ρq) P(dΩ × n) (spheres with centre reference
+    // points)
     {
       const V<S, D> dw = g.vector<Vd<D>>().template cast<S>();
       const Rt<S, D> dO = g.vector<Rd<D>>().template cast<S>();
@@ -357,7 +364,7 @@ TEMPLATE_TEST_CASE_SIG("closed forms: sphere formulas of spec 4 for random motio
         H4_CHECK_NEAR(dio, Eigen::VectorXd(0.5 * (rp - rq) * rc.P() * rxv(dOd, nn)), tl, sc);
       }
     }
-    // spheres with centre reference points: T2(t) = −t·Type 3 for any tangent t (spec §7)
+    // spheres with centre reference points: T2(t) = −t·Type 3 for any tangent t (theory §4)
     if (off == 0.0) {
       const Vd<D> t = (rc.P() * random_unit<D>(g)).normalized();
       CHECK(static_cast<double>(rk::rolling_type2(c, m, t.template cast<S>()).value()) ==
@@ -367,8 +374,8 @@ TEMPLATE_TEST_CASE_SIG("closed forms: sphere formulas of spec 4 for random motio
 }
 
 // ------------------------------------------------------------------------------------------
-// §10 2D formulas on random planar convex curves (ellipses) with off-centre reference points
-TEMPLATE_TEST_CASE("closed forms: 2D formulas of spec 10 on random ellipses",
+// theory §8 2D formulas on random planar convex curves (ellipses) with off-centre reference points
+TEMPLATE_TEST_CASE("closed forms: 2D formulas of theory 8 on random ellipses",
                    "[closed_forms][2D]", float, double) {
   using S = TestType;
   Rng g(0x20d0010u);
@@ -410,7 +417,7 @@ TEMPLATE_TEST_CASE("closed forms: 2D formulas of spec 10 on random ellipses",
     const double t2 = static_cast<double>(rk::rolling_type2(c, m, tS).value());
     CHECK(t2 == Catch::Approx(T2raw).epsilon(tl).margin(sc));
     CHECK(component(rk::iwashita_oda_rolling(c, m), tS) == Catch::Approx(io).epsilon(tl).margin(sc));
-    // rigid C and B of §10
+    // rigid C and B of theory §8 (and §5)
     const auto rC = rk::rigid_coordinates(c, m);
     H4_CHECK_NEAR(rC.dOmega(0), 0.5 * (dtp + dtq), tl, sc);
     H4_CHECK_NEAR(rC.dw_c, Vd<2>(0.5 * (rm.dup + dtp * perp2(rp) + rm.duq + dtq * perp2(rq))), tl, sc);
@@ -427,7 +434,7 @@ TEMPLATE_TEST_CASE("closed forms: 2D formulas of spec 10 on random ellipses",
 }
 
 // Disks with centre reference points: u3 = R* dθ^rel + ½(ρp−ρq)/(ρp+ρq) d_t = −T2, and
-// T2 = IO − ½(ρp−ρq)/(ρp+ρq)(du^q−du^p)·t (spec §6, §10).
+// T2 = IO − ½(ρp−ρq)/(ρp+ρq)(du^q−du^p)·t (theory §3.8, §8).
 TEMPLATE_TEST_CASE("closed forms: 2D disks, Type 2 = -Type 3 and the Iwashita-Oda relation",
                    "[closed_forms][2D]", float, double) {
   using S = TestType;

@@ -1,9 +1,11 @@
-// 2D = 3D embedding (spec §10, D8): for random planar contacts and motions (disks and ellipses,
-// off-centre reference points) every measure of the 2D library equals the 3D one of
+// embedding.hpp, 2D = 3D embedding (theory §8): for random planar contacts and motions (disks
+// and ellipses, off-centre reference points) every measure of the 2D library equals the 3D one of
 // rollkin::embed(c), embed(m); the embedded 3D Type 3 reports singular_curvature_sum (the
 // curvature sum vanishes out of plane) and its pseudo-inverse fallback equals the 2D value.
 #include <rollkin/rollkin.hpp>
 #include <rollkin/testing.hpp>
+
+#include "support/instantiations.hpp"
 
 #include <cmath>
 

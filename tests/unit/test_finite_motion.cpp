@@ -1,4 +1,5 @@
-// Finite-motion check of spec §11 (method) and §4 (contact travel, Type 3 rolling).
+// Property file, finite motions: the finite-increment method of theory §10 checked against
+// contact travel and Type 3 rolling (theory §3.6).
 //
 // Two ellipses (2D) or two ellipsoids (3D; unequal semi-axes, general orientations) are moved
 // along smooth prescribed paths τ ∈ [0, 1] while staying in contact:
@@ -28,6 +29,7 @@
 #include <vector>
 
 #include "support/catch.hpp"
+#include "support/instantiations.hpp"
 
 namespace {
 namespace finite_motion_test {
@@ -257,7 +259,7 @@ struct Errors {
   double slip = 0;          ///< Σ |dū^def − P(Δv^q − Δv^p)| (relative material displacement)
   double slip_travel = 0;   ///< Σ |dū^def − P(R_p Δξ^p − R_q Δξ^q)|
   double type3_mean = 0;    ///< Σ |du^roll,3 − ½ P(R_p Δξ^p + R_q Δξ^q)| (mean travel, eq. 11)
-  double relabelled = 0;    ///< Σ of the travel errors computed with p ↔ q relabelled (§9)
+  double relabelled = 0;    ///< Σ of the travel errors computed with p ↔ q relabelled (theory §7)
   double slip_len_true = 0, slip_len = 0;   ///< Σ |P(Δv^q − Δv^p)|, Σ |dū^def|
   double len_p_true = 0, len_q_true = 0;    ///< Σ |Δξ|: distance travelled over each surface
   double len_p = 0, len_q = 0;              ///< Σ |δr| (formula)
@@ -525,7 +527,7 @@ void check_without_slip() {
   CHECK(f.slip_len_true < 1e-3 * f.len_p_true);
   CHECK(f.slip_len < 1e-3 * f.len_p_true);
   CHECK(f.normal_def < 1e-3 * f.len_p_true);
-  // both surfaces are traversed by the same distance, = the integrated |Type 3| (spec §4)
+  // both surfaces are traversed by the same distance, = the integrated |Type 3| (theory §3.6)
   CHECK(std::abs(f.len_p_true - f.len_q_true) < 1e-3 * f.len_p_true);
   CHECK(std::abs(f.len_type3 - f.len_p_true) < 1e-3 * f.len_p_true);
   // integrated Type 3 and contact travel match the true material travel on each body, O(h^2)
@@ -550,21 +552,21 @@ void check_without_slip() {
 }  // namespace
 
 TEST_CASE("finite motion with slip, two ellipses (2D): contact travel converges as h^2",
-          "[finite-motion][spec4][spec11][2d]") {
+          "[finite-motion][theory3.6][theory10][2d]") {
   finite_motion_test::check_with_slip<2>();
 }
 
 TEST_CASE("finite motion with slip, two ellipsoids (3D): contact travel converges as h^2",
-          "[finite-motion][spec4][spec11][3d]") {
+          "[finite-motion][theory3.6][theory10][3d]") {
   finite_motion_test::check_with_slip<3>();
 }
 
 TEST_CASE("pure rolling of two ellipses (2D): integrated Type 3 = travel over each surface",
-          "[finite-motion][spec4][spec11][2d]") {
+          "[finite-motion][theory3.6][theory10][2d]") {
   finite_motion_test::check_without_slip<2>();
 }
 
 TEST_CASE("pure rolling of two ellipsoids (3D): integrated Type 3 = travel over each surface",
-          "[finite-motion][spec4][spec11][3d]") {
+          "[finite-motion][theory3.6][theory10][3d]") {
   finite_motion_test::check_without_slip<3>();
 }

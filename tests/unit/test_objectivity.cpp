@@ -1,14 +1,16 @@
-// Objectivity of every measure under superposed rigid motions (spec §2, §3, §4, §6, §8.2).
+// Property file, objectivity: every measure under superposed rigid motions (theory §2, §3, §5).
 //
 // Each objective measure is checked twice: with the toolkit (testing::objectivity_defect, which
 // uses rollkin::superpose_rigid) and with a direct loop that superposes the rigid motion with
-// this file's own code (spec §2: du^{p,q} += dw + dΩ × x^{p,q}, dθ^{p,q} += dΩ). Each check
+// this file's own code (theory §2: du^{p,q} += dw + dΩ × x^{p,q}, dθ^{p,q} += dΩ). Each check
 // also requires the measure to be non-zero at the test motion, so that it is not vacuous.
-// The non-objective measures of spec §6 must be flagged, and their change must equal the
-// change the spec predicts, computed here independently.
+// The non-objective measures of theory §3.8 must be flagged, and their change must equal the
+// change theory §3.8 predicts, computed here independently.
 
 #include <rollkin/rollkin.hpp>
 #include <rollkin/testing.hpp>
+
+#include "support/instantiations.hpp"
 
 #include <cmath>
 #include <string>
@@ -30,7 +32,7 @@ using Rv = rk::Rot<S, D>;
 
 // ---- small independent helpers (not the library's) -------------------------------------
 
-/// Own superposition of a rigid observer motion (spec §2).
+/// Own superposition of a rigid observer motion (theory §2).
 template <class S, int D>
 rk::PairMotion<S, D> superpose(const rk::Contact<S, D>& c, const rk::PairMotion<S, D>& m,
                                const V<S, D>& dw, const Rv<S, D>& dO) {
@@ -39,7 +41,7 @@ rk::PairMotion<S, D> superpose(const rk::Contact<S, D>& c, const rk::PairMotion<
                               Rv<S, D>(m.dth_p + dO), Rv<S, D>(m.dth_q + dO)};
 }
 
-/// Sphere/disk pair (spec §1): p of radius rp centred at x0, q of radius rq on the far side
+/// Sphere/disk pair (theory §1): p of radius rp centred at x0, q of radius rq on the far side
 /// of n; the reference points are the centres moved by ecc_p, ecc_q (material points).
 template <class S, int D>
 rk::Contact<S, D> sphere_pair(const V<S, D>& x0, const V<S, D>& n, S rp, S rq,
@@ -54,10 +56,10 @@ rk::Contact<S, D> sphere_pair(const V<S, D>& x0, const V<S, D>& n, S rp, S rq,
   return c.value();
 }
 
-/// Two ellipsoids (ellipses in 2D) touching at x_c with normal n (spec §1 recipe through
+/// Two ellipsoids (ellipses in 2D) touching at x_c with normal n (theory §1 recipe through
 /// rollkin::ellipsoid_at_normal); reference points at the centroids.
 template <class S, int D>
-rk::Contact<S, D> ellipsoid_pair(rt::detail::Random& rng) {
+rk::Contact<S, D> ellipsoid_pair(rt::Random& rng) {
   const V<S, D> n = random_unit<S, D>(rng);
   const V<S, D> Ap = (V<S, D>::Constant(S(1.25)) + S(0.75) * rng.template vector<V<S, D>>()).eval();
   const V<S, D> Aq = (V<S, D>::Constant(S(1.25)) + S(0.75) * rng.template vector<V<S, D>>()).eval();
@@ -84,7 +86,7 @@ template <class S, int D, class F>
 void require_objective(const std::string& name, F f, const rk::Contact<S, D>& c,
                        const rk::PairMotion<S, D>& m) {
   INFO("measure: " << name);
-  const Eigen::VectorXd f0 = rt::detail::flatten(f(c, m));
+  const Eigen::VectorXd f0 = rt::flatten(f(c, m));
   const double mscale = m.vector().cwiseAbs().maxCoeff();
   CHECK(f0.cwiseAbs().maxCoeff() > 1e-3 * mscale);  // not vacuous
 
@@ -93,7 +95,7 @@ void require_objective(const std::string& name, F f, const rk::Contact<S, D>& c,
   CHECK(rep.ok);
   CHECK(rep.trials == rt::CheckOptions{}.trials + 2);
 
-  rt::detail::Random rng(4242);
+  rt::Random rng(4242);
   const double lever = 1.0 + static_cast<double>(c.r_p().norm() + c.r_q().norm());
   for (int k = 0; k < 12; ++k) {
     V<S, D> dw = rng.template vector<V<S, D>>();
@@ -116,7 +118,7 @@ void require_objective(const std::string& name, F f, const rk::Contact<S, D>& c,
 /// Runs require_objective on every objective measure of the library at (c, m).
 template <class S, int D>
 void all_objective_measures(const rk::Contact<S, D>& c, const rk::PairMotion<S, D>& m,
-                            rt::detail::Random& rng) {
+                            rt::Random& rng) {
   using C = rk::Contact<S, D>;
   using PM = rk::PairMotion<S, D>;
   require_objective("deformation", [](const C& cc, const PM& mm) { return rk::deformation(cc, mm); }, c, m);
@@ -142,7 +144,7 @@ void all_objective_measures(const rk::Contact<S, D>& c, const rk::PairMotion<S, 
     v << t.dr_p, t.dr_q;
     return v;
   }, c, m);
-  // Type 2 along a fixed tangent and along a fixed arbitrary unit direction (spec §5).
+  // Type 2 along a fixed tangent and along a fixed arbitrary unit direction (theory §3.7).
   const V<S, D> t_tan = rk::tangent_basis(c.n()).t1();
   V<S, D> t_any = random_unit<S, D>(rng);
   {  // keep t_any well away from the branch direction (Type 2 undefined there)
@@ -175,7 +177,7 @@ void all_objective_measures(const rk::Contact<S, D>& c, const rk::PairMotion<S, 
 TEMPLATE_TEST_CASE_SIG("objectivity: every objective measure, sphere/disk pairs 1:1, 1:3, 1:10",
                        "[objectivity][spheres]", ((typename S, int D), S, D), (float, 2),
                        (float, 3), (double, 2), (double, 3)) {
-  rt::detail::Random rng(1001);
+  rt::Random rng(1001);
   for (const S ratio : {S(1), S(3), S(10)}) {
     for (int trial = 0; trial < 3; ++trial) {
       CAPTURE(ratio, trial);
@@ -191,7 +193,7 @@ TEMPLATE_TEST_CASE_SIG("objectivity: every objective measure, sphere/disk pairs 
 TEMPLATE_TEST_CASE_SIG("objectivity: every objective measure, off-centre reference points",
                        "[objectivity][reference-points]", ((typename S, int D), S, D),
                        (float, 2), (float, 3), (double, 2), (double, 3)) {
-  rt::detail::Random rng(1002);
+  rt::Random rng(1002);
   for (int trial = 0; trial < 4; ++trial) {
     CAPTURE(trial);
     const V<S, D> n = random_unit<S, D>(rng);
@@ -206,7 +208,7 @@ TEMPLATE_TEST_CASE_SIG("objectivity: every objective measure, off-centre referen
 TEMPLATE_TEST_CASE_SIG("objectivity: every objective measure, ellipsoid/ellipse curvatures",
                        "[objectivity][ellipsoids]", ((typename S, int D), S, D), (float, 2),
                        (float, 3), (double, 2), (double, 3)) {
-  rt::detail::Random rng(1003);
+  rt::Random rng(1003);
   for (int trial = 0; trial < 4; ++trial) {
     CAPTURE(trial);
     const auto c = ellipsoid_pair<S, D>(rng);
@@ -220,7 +222,7 @@ TEMPLATE_TEST_CASE_SIG("objectivity: pure spin about n leaves every objective me
                        (float, 3), (double, 2), (double, 3)) {
   // Observer spin about the contact normal through an arbitrary point: dΩ = s n (3D), the
   // in-plane rotation (2D). Compares each measure before/after with a fixed, exact motion.
-  rt::detail::Random rng(1004);
+  rt::Random rng(1004);
   const auto c = ellipsoid_pair<S, D>(rng);
   const auto m = random_motion<S, D>(rng);
   Rv<S, D> dO;
@@ -243,13 +245,13 @@ TEMPLATE_TEST_CASE_SIG("objectivity: pure spin about n leaves every objective me
   CHECK((m2.vector() - m.vector()).cwiseAbs().maxCoeff() > 0.5);
 }
 
-// ---- the non-objective measures of spec §6 ---------------------------------------------
+// ---- the non-objective measures of theory §3.8 -----------------------------------------
 
 TEMPLATE_TEST_CASE_SIG("objectivity: tangential_average (eq. 7) changes by (dw + dOmega x x^c).t",
                        "[objectivity][non-objective][tangential-average]",
                        ((typename S, int D), S, D), (float, 2), (float, 3), (double, 2),
                        (double, 3)) {
-  rt::detail::Random rng(1005);
+  rt::Random rng(1005);
   for (int trial = 0; trial < 6; ++trial) {
     CAPTURE(trial);
     const auto c = trial % 2 ? ellipsoid_pair<S, D>(rng)
@@ -264,7 +266,7 @@ TEMPLATE_TEST_CASE_SIG("objectivity: tangential_average (eq. 7) changes by (dw +
     INFO(rep.message());
     CHECK_FALSE(rep.ok);
     CHECK(rep.relative_defect > 1e-2);
-    // the exact change predicted by spec §6, at the report's worst superposed motion
+    // the exact change predicted by theory §3.8, at the report's worst superposed motion
     const double expected = static_cast<double>((rep.dw + rot_x<S, D>(rep.dOmega, c.x_c())).dot(t));
     const Eigen::VectorXd change = rt::rigid_motion_change(f, c, m, rep.dw, rep.dOmega);
     REQUIRE(change.size() == 1);
@@ -274,7 +276,7 @@ TEMPLATE_TEST_CASE_SIG("objectivity: tangential_average (eq. 7) changes by (dw +
                    tol<S>(), tol<S>() * scale)
               .ok);
     CHECK(std::abs(expected) > 1e-3);
-    // and it is the t-component of the Option C rigid translation (spec §6, §8)
+    // and it is the t-component of the Option C rigid translation (theory §3.8, §5)
     const auto rc = rk::rigid_coordinates(c, m);
     CHECK(rt::near(rk::tangential_average(c, m, t), rc.dw_c.dot(t), tol<S>(), tol<S>() * 10).ok);
   }
@@ -283,7 +285,7 @@ TEMPLATE_TEST_CASE_SIG("objectivity: tangential_average (eq. 7) changes by (dw +
 TEMPLATE_TEST_CASE_SIG("objectivity: iwashita_oda_rolling changes by 1/2 P(dOmega x (r^p + r^q))",
                        "[objectivity][non-objective][iwashita-oda]", ((typename S, int D), S, D),
                        (float, 2), (float, 3), (double, 2), (double, 3)) {
-  rt::detail::Random rng(1006);
+  rt::Random rng(1006);
   const auto f = [](const rk::Contact<S, D>& cc, const rk::PairMotion<S, D>& mm) {
     return rk::iwashita_oda_rolling(cc, mm);
   };
@@ -333,7 +335,7 @@ TEMPLATE_TEST_CASE_SIG("objectivity: iwashita_oda_rolling changes by 1/2 P(dOmeg
       const auto rep = rt::objectivity_defect(f, c, m);
       INFO(rep.message());
       CHECK(rep.ok);
-      CHECK(rt::detail::flatten(f(c, m)).norm() > 1e-3);
+      CHECK(rt::flatten(f(c, m)).norm() > 1e-3);
     }
   }
 }
@@ -342,10 +344,10 @@ TEMPLATE_TEST_CASE_SIG("objectivity: rolling_velocity_luding is objective and = 
                        "1/2 (rho_p-rho_q)/(rho_p+rho_q) sliding",
                        "[objectivity][luding]", ((typename S, int D), S, D), (float, 2),
                        (float, 3), (double, 2), (double, 3)) {
-  // The issue text calls the Luding/LAMMPS rolling velocity non-objective; spec §4 says it is
+  // The issue text calls the Luding/LAMMPS rolling velocity non-objective; theory §3.9 says it is
   // objective (it depends on dθ^rel only). Settled here: objective, and it differs from Type 3
   // exactly by the sliding coupling term.
-  rt::detail::Random rng(1007);
+  rt::Random rng(1007);
   for (const S rq : {S(1), S(3), S(10)}) {
     CAPTURE(rq);
     const S rp = S(1);
@@ -382,9 +384,9 @@ TEMPLATE_TEST_CASE_SIG("objectivity: rolling_velocity_luding is objective and = 
 TEMPLATE_TEST_CASE_SIG("objectivity: rigid coordinates have weakened objectivity (C and B)",
                        "[objectivity][rigid][weakened]", ((typename S, int D), S, D), (float, 2),
                        (float, 3), (double, 2), (double, 3)) {
-  // spec §2 fact 3 / §8.2: a superposed rigid motion (dw, dΩ) leaves y[0:core) unchanged and
+  // theory §2 and §5: a superposed rigid motion (dw, dΩ) leaves y[0:core) unchanged and
   // adds exactly (dw + dΩ × x^c, dΩ) to the rigid coordinates, for both options.
-  rt::detail::Random rng(1008);
+  rt::Random rng(1008);
   for (int trial = 0; trial < 4; ++trial) {
     const auto c = trial % 2 ? ellipsoid_pair<S, D>(rng)
                              : sphere_pair<S, D>(rng.template vector<V<S, D>>(),

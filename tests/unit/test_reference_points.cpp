@@ -1,10 +1,13 @@
-// Reference-point (in)dependence (spec §3, §4, §5, §8): moving the reference point χ^p of p by
-// s (another material point of p) changes x^p by s and du^p by dθ^p × s; the physical motion
-// is the same. Deformation, dθ^rel, Types 1 and 3, twist, contact travel and the Option C
-// rigid coordinates must not change; Type 2 and Option B must change by O(1).
+// Property file, reference points: (in)dependence of every measure (theory §2, §3.7, §5):
+// moving the reference point χ^p of p by s (another material point of p) changes x^p by s and
+// du^p by dθ^p × s; the physical motion is the same. Deformation, dθ^rel, Types 1 and 3, twist,
+// contact travel and the Option C rigid coordinates must not change; Type 2 and Option B must
+// change by O(1).
 
 #include <rollkin/rollkin.hpp>
 #include <rollkin/testing.hpp>
+
+#include "support/instantiations.hpp"
 
 #include <cmath>
 #include <string>
@@ -43,7 +46,7 @@ rk::Contact<S, D> sphere_pair(const V<S, D>& x0, const V<S, D>& n, S rp, S rq,
 }
 
 template <class S, int D>
-rk::Contact<S, D> ellipsoid_pair(rt::detail::Random& rng) {
+rk::Contact<S, D> ellipsoid_pair(rt::Random& rng) {
   const V<S, D> n = random_unit<S, D>(rng);
   const V<S, D> Ap = (V<S, D>::Constant(S(1.25)) + S(0.75) * rng.template vector<V<S, D>>()).eval();
   const V<S, D> Aq = (V<S, D>::Constant(S(1.25)) + S(0.75) * rng.template vector<V<S, D>>()).eval();
@@ -61,7 +64,7 @@ rk::Contact<S, D> ellipsoid_pair(rt::detail::Random& rng) {
 /// Three kinds of geometry: spheres/disks 1:3 with centre references, the same with off-centre
 /// references, and ellipsoids/ellipses with centroid references.
 template <class S, int D>
-rk::Contact<S, D> geometry(int kind, rt::detail::Random& rng) {
+rk::Contact<S, D> geometry(int kind, rt::Random& rng) {
   switch (kind % 3) {
     case 0:
       return sphere_pair<S, D>(rng.template vector<V<S, D>>(), random_unit<S, D>(rng), S(1), S(3));
@@ -74,7 +77,7 @@ rk::Contact<S, D> geometry(int kind, rt::detail::Random& rng) {
   }
 }
 
-/// Own reference-point shift (spec §3), independent of testing::shift_reference_points.
+/// Own reference-point shift (theory §2), independent of testing::shift_reference_points.
 template <class S, int D>
 std::pair<rk::Contact<S, D>, rk::PairMotion<S, D>> shift(const rk::Contact<S, D>& c,
                                                           const rk::PairMotion<S, D>& m,
@@ -92,14 +95,14 @@ template <class S, int D, class F>
 void require_independent(const std::string& name, F f, const rk::Contact<S, D>& c,
                          const rk::PairMotion<S, D>& m) {
   INFO("measure: " << name);
-  const Eigen::VectorXd f0 = rt::detail::flatten(f(c, m));
+  const Eigen::VectorXd f0 = rt::flatten(f(c, m));
   CHECK(f0.cwiseAbs().maxCoeff() > 1e-3);  // not vacuous (|m| = O(1))
   const auto rep = rt::reference_point_defect(f, c, m);
   INFO(rep.message());
   CHECK(rep.ok);
   CHECK(rep.trials > rt::CheckOptions{}.trials / 2);
   // direct loop with this file's own shift
-  rt::detail::Random rng(31337);
+  rt::Random rng(31337);
   const double ell = static_cast<double>(c.l().norm());
   for (int k = 0; k < 8; ++k) {
     const V<S, D> sp = (S(0.4 * ell) * rng.template vector<V<S, D>>()).eval();
@@ -125,7 +128,7 @@ void require_dependent(const std::string& name, F f, const rk::Contact<S, D>& c,
   CHECK(rep.relative_defect > 1e-2);  // O(1), not rounding
   // the report's worst shift reproduces the change, through the own shift
   const auto [cc, mm] = shift<S, D>(c, m, rep.dw, rep.shift_q);
-  const Eigen::VectorXd d = rt::detail::flatten(f(cc, mm)) - rt::detail::flatten(f(c, m));
+  const Eigen::VectorXd d = rt::flatten(f(cc, mm)) - rt::flatten(f(c, m));
   CHECK(rt::near(d, Eigen::VectorXd(rep.after - rep.before), tol<S>(), tol<S>() * 10 * (1.0 + rep.max_defect)).ok);
 }
 
@@ -137,7 +140,7 @@ TEMPLATE_TEST_CASE_SIG("refpoints: deformation, rotation, Types 1 and 3, twist, 
                        (double, 2), (double, 3)) {
   using C = rk::Contact<S, D>;
   using PM = rk::PairMotion<S, D>;
-  rt::detail::Random rng(3001);
+  rt::Random rng(3001);
   for (int kind = 0; kind < 6; ++kind) {
     CAPTURE(kind);
     const auto c = geometry<S, D>(kind, rng);
@@ -191,7 +194,7 @@ TEMPLATE_TEST_CASE_SIG("refpoints: Type 2 and Option B depend on the reference p
                        (float, 2), (float, 3), (double, 2), (double, 3)) {
   using C = rk::Contact<S, D>;
   using PM = rk::PairMotion<S, D>;
-  rt::detail::Random rng(3002);
+  rt::Random rng(3002);
   for (int kind = 0; kind < 6; ++kind) {
     CAPTURE(kind);
     const auto c = geometry<S, D>(kind, rng);
@@ -218,8 +221,8 @@ TEMPLATE_TEST_CASE_SIG("refpoints: Type 2 changes with the reference points in c
                        "[reference-points][type2][closed-form]", ((typename S, int D), S, D),
                        (float, 2), (float, 3), (double, 2), (double, 3)) {
   // Sphere/disk q (radius ρ) rolling by dx on a plane p: moving the plane's reference point
-  // along −n from depth 1 to depth D changes T2(e1) from −dx/(1+ρ) to −D dx/(D+ρ) (spec §7)
-  // while Type 3 stays dx e1 (spec §11 D3).
+  // along −n from depth 1 to depth D changes T2(e1) from −dx/(1+ρ) to −D dx/(D+ρ) (theory §4)
+  // while Type 3 stays dx e1 (theory §11.3).
   const S rho = S(0.5), dx = S(1e-3);
   const V<S, D> n = V<S, D>::Unit(D - 1), e1 = V<S, D>::Unit(0);
   rk::PairMotion<S, D> m;
@@ -243,7 +246,7 @@ TEMPLATE_TEST_CASE_SIG("refpoints: Type 2 changes with the reference points in c
 TEMPLATE_TEST_CASE_SIG("refpoints: testing::shift_reference_points agrees with the own shift",
                        "[reference-points][toolkit]", ((typename S, int D), S, D), (float, 2),
                        (float, 3), (double, 2), (double, 3)) {
-  rt::detail::Random rng(3003);
+  rt::Random rng(3003);
   const auto c = ellipsoid_pair<S, D>(rng);
   const auto m = random_motion<S, D>(rng);
   const V<S, D> sp = (S(0.3) * rng.template vector<V<S, D>>()).eval();

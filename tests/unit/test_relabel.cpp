@@ -1,9 +1,11 @@
-// Behaviour under p <-> q relabelling, every row of the table of spec §9, on random geometries
-// (unequal spheres, ellipsoids from rollkin::ellipsoid_at_normal, off-centre reference points)
-// in 2D and 3D: rollkin::testing::relabel_check plus direct comparisons against a relabelled
-// contact built by hand with make_contact (which also checks rollkin::swapped itself).
+// Property file, relabelling: behaviour under p <-> q, every row of the table of theory §7, on
+// random geometries (unequal spheres, ellipsoids from rollkin::ellipsoid_at_normal, off-centre
+// reference points) in 2D and 3D: rollkin::testing::relabel_check plus direct comparisons
+// against a relabelled contact built by hand with make_contact (which also checks rollkin::swapped itself).
 #include <rollkin/rollkin.hpp>
 #include <rollkin/testing.hpp>
+
+#include "support/instantiations.hpp"
 
 #include <cmath>
 
@@ -11,7 +13,7 @@
 
 // ---- helpers local to this file (anonymous namespace: no clash with other test files) ----
 #include "support/random_geometry.hpp"
-/// The relabelled contact built from scratch (spec §9): x^p <-> x^q, n -> −n, K^p <-> K^q.
+/// The relabelled contact built from scratch (theory §7): x^p <-> x^q, n -> −n, K^p <-> K^q.
 template <class S, int D>
 rk::Contact<S, D> relabelled_by_hand(const rk::Contact<S, D>& c) {
   return rk::make_contact(c.x_q(), c.x_p(), c.x_c(), V<S, D>(-c.n()), c.K_q(), c.K_p()).value();
@@ -53,15 +55,15 @@ void relabel(const char* what, F&& f, double sign, const rk::Contact<S, D>& c,
   const auto r = rk::testing::relabel_check(f, c, m, sign, rtol);
   INFO("relabel_check: " << r.message);
   CHECK(r.ok);
-  const Eigen::VectorXd a = rk::testing::detail::flatten(f(c, m));
-  const Eigen::VectorXd b = rk::testing::detail::flatten(f(cs, ms));
+  const Eigen::VectorXd a = rk::testing::flatten(f(c, m));
+  const Eigen::VectorXd b = rk::testing::flatten(f(cs, ms));
   H4_CHECK_NEAR(b, Eigen::VectorXd(sign * a), rtol,
                 rtol * std::max(1.0, rk::testing::detail::inf_norm(a)));
 }
 #define H4_RELABEL(...) relabel(#__VA_ARGS__, __VA_ARGS__, c, m, cs, ms, rtol)
 }  // namespace
 
-TEMPLATE_TEST_CASE_SIG("relabel: swapped() equals the relabelling of spec 9", "[relabel]",
+TEMPLATE_TEST_CASE_SIG("relabel: swapped() equals the relabelling of theory 7", "[relabel]",
                        ((typename S, int D), S, D), (float, 2), (float, 3), (double, 2),
                        (double, 3)) {
   Rng g(0x5a9u + static_cast<unsigned>(D));
@@ -85,7 +87,7 @@ TEMPLATE_TEST_CASE_SIG("relabel: swapped() equals the relabelling of spec 9", "[
   }
 }
 
-TEMPLATE_TEST_CASE_SIG("relabel: every row of the table of spec 9", "[relabel]",
+TEMPLATE_TEST_CASE_SIG("relabel: every row of the table of theory 7", "[relabel]",
                        ((typename S, int D), S, D), (float, 2), (float, 3), (double, 2),
                        (double, 3)) {
   Rng g(0x7ab1e9u + static_cast<unsigned>(D));
@@ -210,7 +212,7 @@ TEMPLATE_TEST_CASE_SIG("relabel: decomposition coordinates", "[relabel][decompos
         }
         CAPTURE(k, static_cast<int>(rolling), static_cast<int>(rigid));
         H4_CHECK_NEAR(ys, expect, rtol, rtol * std::max(1.0, rk::testing::detail::inf_norm(
-                                                                  rk::testing::detail::flatten(y))));
+                                                                  rk::testing::flatten(y))));
       }
     }
   }

@@ -1,4 +1,4 @@
-// The objectivity toolkit itself (include/rollkin/testing.hpp, testing/catch2.hpp): near(),
+// testing.hpp, testing/catch2.hpp: the objectivity toolkit itself — near(),
 // objectivity_defect, reference_point_defect, relabel_check, shift_reference_points, the
 // Catch2 matcher IsNear and the ROLLKIN_CHECK_* macros.
 
@@ -6,6 +6,8 @@
 
 #include <rollkin/rollkin.hpp>
 #include <rollkin/testing.hpp>
+
+#include "support/instantiations.hpp"
 #include <rollkin/testing/catch2.hpp>
 
 #include <cmath>
@@ -36,7 +38,7 @@ V<S, D> rot_x(const Rv<S, D>& w, const V<S, D>& x) {
 }
 
 template <class S, int D>
-rk::PairMotion<S, D> random_motion(rt::detail::Random& rng) {
+rk::PairMotion<S, D> random_motion(rt::Random& rng) {
   return rk::PairMotion<S, D>{rng.template vector<V<S, D>>(), rng.template vector<V<S, D>>(),
                               rng.template vector<Rv<S, D>>(), rng.template vector<Rv<S, D>>()};
 }
@@ -170,7 +172,7 @@ TEST_CASE("toolkit: near() treats NaN as failure at any position of a vector",
   CHECK_FALSE(rt::near(c4, c4, 1.0, 1.0).ok);
   // ... and so an objectivity check of a measure that returns NaN must not pass
   const auto c = test_contact<double, 3>();
-  rt::detail::Random rng(7);
+  rt::Random rng(7);
   const auto m = random_motion<double, 3>(rng);
   const auto rep = rt::objectivity_defect(
       [nan](const rk::Contact<double, 3>& cc, const rk::PairMotion<double, 3>& mm) {
@@ -188,7 +190,7 @@ TEMPLATE_TEST_CASE_SIG("toolkit: objectivity_defect flags du^q.t with the exact 
                        "[toolkit][objectivity]", ((typename S, int D), S, D), (float, 2),
                        (float, 3), (double, 2), (double, 3)) {
   const auto c = test_contact<S, D>();
-  rt::detail::Random rng(11);
+  rt::Random rng(11);
   const auto m = random_motion<S, D>(rng);
   const V<S, D> t = rk::tangent_basis(c.n()).t1();
   const auto bad = [t](const rk::Contact<S, D>&, const rk::PairMotion<S, D>& mm) { return mm.du_q.dot(t); };
@@ -229,7 +231,7 @@ TEMPLATE_TEST_CASE_SIG("toolkit: objectivity_defect is deterministic per seed, s
                        "[toolkit][objectivity][seed]", ((typename S, int D), S, D), (float, 2),
                        (float, 3), (double, 2), (double, 3)) {
   const auto c = test_contact<S, D>();
-  rt::detail::Random rng(12);
+  rt::Random rng(12);
   const auto m = random_motion<S, D>(rng);
   const V<S, D> t = rk::tangent_basis(c.n()).t1();
   const auto bad = [t](const rk::Contact<S, D>&, const rk::PairMotion<S, D>& mm) { return mm.du_q.dot(t); };
@@ -266,7 +268,7 @@ TEMPLATE_TEST_CASE_SIG("toolkit: objectivity_defect is deterministic per seed, s
 TEST_CASE("toolkit: objectivity_defect always tries a pure spin about n and a pure translation",
           "[toolkit][objectivity][spin]") {
   const auto c = test_contact<double, 3>();
-  rt::detail::Random rng(13);
+  rt::Random rng(13);
   const auto m = random_motion<double, 3>(rng);
   using C = rk::Contact<double, 3>;
   using PM = rk::PairMotion<double, 3>;
@@ -293,7 +295,7 @@ TEMPLATE_TEST_CASE_SIG("toolkit: reference_point_defect flags Type 2, passes Typ
                        "[toolkit][reference-points]", ((typename S, int D), S, D), (float, 2),
                        (float, 3), (double, 2), (double, 3)) {
   const auto c = test_contact<S, D>();
-  rt::detail::Random rng(14);
+  rt::Random rng(14);
   const auto m = random_motion<S, D>(rng);
   using C = rk::Contact<S, D>;
   using PM = rk::PairMotion<S, D>;
@@ -334,11 +336,11 @@ TEMPLATE_TEST_CASE_SIG("toolkit: reference_point_defect flags Type 2, passes Typ
 
 // ---- relabel_check ---------------------------------------------------------------------
 
-TEMPLATE_TEST_CASE_SIG("toolkit: relabel_check sign semantics (spec §9)", "[toolkit][relabel]",
+TEMPLATE_TEST_CASE_SIG("toolkit: relabel_check sign semantics of theory 7", "[toolkit][relabel]",
                        ((typename S, int D), S, D), (float, 2), (float, 3), (double, 2),
                        (double, 3)) {
   const auto c = test_contact<S, D>();
-  rt::detail::Random rng(15);
+  rt::Random rng(15);
   const auto m = random_motion<S, D>(rng);
   using C = rk::Contact<S, D>;
   using PM = rk::PairMotion<S, D>;
@@ -395,7 +397,7 @@ TEMPLATE_TEST_CASE_SIG("toolkit: ROLLKIN_CHECK_OBJECTIVE / ROLLKIN_CHECK_REFEREN
                        "[toolkit][catch2][macros]", ((typename S, int D), S, D), (float, 2),
                        (float, 3), (double, 2), (double, 3)) {
   const auto c = test_contact<S, D>();
-  rt::detail::Random rng(16);
+  rt::Random rng(16);
   const auto m = random_motion<S, D>(rng);
   using C = rk::Contact<S, D>;
   using PM = rk::PairMotion<S, D>;
@@ -412,7 +414,7 @@ TEMPLATE_TEST_CASE_SIG("toolkit: ROLLKIN_CHECK_OBJECTIVE / ROLLKIN_CHECK_REFEREN
 TEST_CASE("toolkit: ROLLKIN_CHECK_OBJECTIVE fails for a non-objective measure",
           "[toolkit][catch2][macros][!shouldfail]") {
   const auto c = test_contact<double, 3>();
-  rt::detail::Random rng(17);
+  rt::Random rng(17);
   const auto m = random_motion<double, 3>(rng);
   ROLLKIN_CHECK_OBJECTIVE([](const rk::Contact<double, 3>& cc, const rk::PairMotion<double, 3>& mm) {
     return rk::tangential_average(cc, mm, rk::tangent_basis(cc.n()).t1());
@@ -422,7 +424,7 @@ TEST_CASE("toolkit: ROLLKIN_CHECK_OBJECTIVE fails for a non-objective measure",
 TEST_CASE("toolkit: ROLLKIN_CHECK_REFERENCE_POINT_INDEPENDENT fails for Type 2",
           "[toolkit][catch2][macros][!shouldfail]") {
   const auto c = test_contact<double, 2>();
-  rt::detail::Random rng(18);
+  rt::Random rng(18);
   const auto m = random_motion<double, 2>(rng);
   ROLLKIN_CHECK_REFERENCE_POINT_INDEPENDENT([](const rk::Contact<double, 2>& cc, const rk::PairMotion<double, 2>& mm) {
     return rk::rolling_type2(cc, mm, rk::tangent_basis(cc.n()).t1());

@@ -1,9 +1,11 @@
-// Type 2 rolling (spec §5, §7, §10, §11): an independent implementation of the raw eq. (8),
-// the seed's typo, symmetries, the exact identity Type 2 = −Type 3 and its failures, the
-// Type 2 vector and its tangent basis, and the normal direction.
+// rolling_type2.hpp, Type 2 rolling (theory §3.7, §4, §8, §11): an independent implementation
+// of the raw eq. (8), the seed's typo, symmetries, the exact identity Type 2 = −Type 3 and its
+// failures, the Type 2 vector and its tangent basis, and the normal direction.
 
 #include <rollkin/rollkin.hpp>
 #include <rollkin/testing.hpp>
+
+#include "support/instantiations.hpp"
 
 #include <cmath>
 
@@ -31,7 +33,7 @@ double tol() {
 
 /// Random unit tangent: cos φ t1 + sin φ t2 of an own basis of the tangent plane.
 template <class S, int D>
-V<S, D> random_tangent(const V<S, D>& n, rt::detail::Random& rng) {
+V<S, D> random_tangent(const V<S, D>& n, rt::Random& rng) {
   if constexpr (D == 2) {
     return S(rng.uniform() < 0 ? -1 : 1) * V<S, D>(-n(1), n(0));
   } else {
@@ -46,7 +48,7 @@ V<S, D> random_tangent(const V<S, D>& n, rt::detail::Random& rng) {
 }
 
 template <class S, int D>
-Mt<S, D> sphere_K(S rho, const V<S, D>& n) {  // own: K = −P/ρ (spec §1; ρ < 0: a cup)
+Mt<S, D> sphere_K(S rho, const V<S, D>& n) {  // own: K = −P/ρ (theory §1; ρ < 0: a cup)
   return (-(Mt<S, D>::Identity() - n * n.transpose()) / rho).eval();
 }
 
@@ -66,7 +68,7 @@ rk::Contact<S, D> sphere_pair(const V<S, D>& x0, const V<S, D>& n, S rp, S rq,
 
 /// Two ellipsoids (ellipses) touching at x_c, centroids as reference points.
 template <class S, int D>
-rk::Contact<S, D> ellipsoid_pair(rt::detail::Random& rng, S spread = S(0.75)) {
+rk::Contact<S, D> ellipsoid_pair(rt::Random& rng, S spread = S(0.75)) {
   const V<S, D> n = random_unit<S, D>(rng);
   const V<S, D> Ap = (V<S, D>::Constant(S(0.5) + spread) + spread * rng.template vector<V<S, D>>()).eval();
   const V<S, D> Aq = (V<S, D>::Constant(S(0.5) + spread) + spread * rng.template vector<V<S, D>>()).eval();
@@ -124,7 +126,7 @@ S raw_eq8(const rk::Contact<S, D>& c, const rk::PairMotion<S, D>& m, const V<S, 
 /// Random geometry: arbitrary reference points, contact point and normal (Type 2 does not use
 /// K; K = 0 keeps make_contact happy).
 template <class S, int D>
-rk::Contact<S, D> random_geometry(rt::detail::Random& rng) {
+rk::Contact<S, D> random_geometry(rt::Random& rng) {
   for (;;) {
     const V<S, D> xp = (S(2) * rng.template vector<V<S, D>>()).eval();
     const V<S, D> xq = (S(2) * rng.template vector<V<S, D>>()).eval();
@@ -139,7 +141,7 @@ rk::Contact<S, D> random_geometry(rt::detail::Random& rng) {
 
 /// A unit t with ℓ^{⊥t} ≥ 0.2 ℓ (eq. 8 divides by ℓ^{⊥t}).
 template <class S, int D>
-V<S, D> direction_off_branch(const rk::Contact<S, D>& c, rt::detail::Random& rng) {
+V<S, D> direction_off_branch(const rk::Contact<S, D>& c, rt::Random& rng) {
   const V<S, D> e = c.l() / c.l().norm();
   V<S, D> t = random_unit<S, D>(rng);
   while ((t - t.dot(e) * e).norm() < S(0.2)) t = random_unit<S, D>(rng);
@@ -172,7 +174,7 @@ V<S, D> type2_sum(const rk::Contact<S, D>& c, const rk::PairMotion<S, D>& m,
 TEMPLATE_TEST_CASE_SIG("type2: raw eq. (8) (own code) equals rolling_type2 for any unit t",
                        "[type2][eq8]", ((typename S, int D), S, D), (float, 2), (float, 3),
                        (double, 2), (double, 3)) {
-  rt::detail::Random rng(2001);
+  rt::Random rng(2001);
   for (int trial = 0; trial < 60; ++trial) {
     CAPTURE(trial);
     const auto c = random_geometry<S, D>(rng);
@@ -192,10 +194,11 @@ TEMPLATE_TEST_CASE_SIG("type2: raw eq. (8) (own code) equals rolling_type2 for a
   }
 }
 
-TEST_CASE("type2: spec 2D formula T2 = 1/2 (dth^p r^p.n + dth^q r^q.n - (du^q-du^p).t (r^p+r^q).n/(l.n))",
+TEST_CASE("type2: raw 2D formula T2 = 1/2 (dth^p r^p.n + dth^q r^q.n - "
+          "(du^q-du^p).t (r^p+r^q).n/(l.n))",
           "[type2][eq8][2d]") {
-  // the 2D specialisation of spec §10 along t = perp(n), coded separately from raw_eq8
-  rt::detail::Random rng(2002);
+  // the 2D specialisation of eq. (8) (theory §8) along t = perp(n), coded separately from raw_eq8
+  rt::Random rng(2002);
   for (int trial = 0; trial < 30; ++trial) {
     const auto c = random_geometry<double, 2>(rng);
     if (std::abs(c.l().dot(c.n())) < 0.2 * c.l().norm()) continue;
@@ -213,8 +216,8 @@ TEMPLATE_TEST_CASE_SIG("type2: the seed's typo r^q.dlambda makes eq. (8) non-obj
                        "[type2][typo][objectivity]", ((typename S, int D), S, D), (float, 2),
                        (float, 3), (double, 2), (double, 3)) {
   // Superposing (dw, dΩ) changes the raw form by ½ (dΩ·z)(c_q − r^q·λ), where c_q is what
-  // multiplies dθ^q·z: objective iff c_q = r^q·λ (spec §5, §15 item 2).
-  rt::detail::Random rng(2003);
+  // multiplies dθ^q·z: objective iff c_q = r^q·λ (theory §3.7; theory §12, row 2).
+  rt::Random rng(2003);
   for (int trial = 0; trial < 6; ++trial) {
     CAPTURE(trial);
     const auto c = trial % 2 ? random_geometry<S, D>(rng)
@@ -253,7 +256,7 @@ TEMPLATE_TEST_CASE_SIG("type2: the seed's typo r^q.dlambda makes eq. (8) non-obj
 TEMPLATE_TEST_CASE_SIG("type2: odd in t and invariant under p <-> q", "[type2][symmetry]",
                        ((typename S, int D), S, D), (float, 2), (float, 3), (double, 2),
                        (double, 3)) {
-  rt::detail::Random rng(2004);
+  rt::Random rng(2004);
   for (int trial = 0; trial < 20; ++trial) {
     CAPTURE(trial);
     const auto c = trial % 2 ? random_geometry<S, D>(rng) : ellipsoid_pair<S, D>(rng);
@@ -264,7 +267,7 @@ TEMPLATE_TEST_CASE_SIG("type2: odd in t and invariant under p <-> q", "[type2][s
     CHECK(std::abs(v) > S(1e-5) * S(s));
     CHECK(rt::near(rk::rolling_type2(c, m, V<S, D>(-t)).value(), -v, tol<S>(), tol<S>() * s).ok);
     CHECK(rt::near(rk::rolling_type2(rk::swapped(c), rk::swapped(m), t).value(), v, tol<S>(), tol<S>() * s).ok);
-    // relabelling by hand (spec §9), not through swapped()
+    // relabelling by hand (theory §7), not through swapped()
     const auto c2 = rk::make_contact(c.x_q(), c.x_p(), c.x_c(), V<S, D>(-c.n()), c.K_q(), c.K_p());
     REQUIRE(c2.ok());
     const rk::PairMotion<S, D> m2{m.du_q, m.du_p, m.dth_q, m.dth_p};
@@ -282,7 +285,7 @@ TEMPLATE_TEST_CASE_SIG("type2: odd in t and invariant under p <-> q", "[type2][s
 TEMPLATE_TEST_CASE_SIG("type2: spheres/disks with centre references: T2(t) = -t.Type3 for any motion",
                        "[type2][type3][spheres]", ((typename S, int D), S, D), (float, 2),
                        (float, 3), (double, 2), (double, 3)) {
-  rt::detail::Random rng(2005);
+  rt::Random rng(2005);
   for (int trial = 0; trial < 30; ++trial) {
     CAPTURE(trial);
     const S rp = S(0.3) + S(rng.uniform() + 1.0), rq = S(0.3) + S(3.0 * (rng.uniform() + 1.0));
@@ -303,7 +306,8 @@ TEMPLATE_TEST_CASE_SIG("type2: spheres/disks with centre references: T2(t) = -t.
     CHECK(std::abs(want) > S(1e-4));
     // and the vector over the geometric basis is −Type 3 (basis independent)
     CHECK(rt::near(rk::rolling_type2_vector(c, m).value(), V<S, D>(-t3.value()), tol<S>(), tol<S>() * s).ok);
-    // explicit pure sliding along t (no rotation): T3 = ½(ρp−ρq)/(ρp+ρq) s t (spec §4), T2 = −t·T3
+    // explicit pure sliding along t (no rotation): T3 = ½(ρp−ρq)/(ρp+ρq) s t (theory §3.6),
+    // T2 = −t·T3
     rk::PairMotion<S, D> slide;
     slide.du_q = S(0.01) * t;
     const S coupling = S(0.5) * (rp_signed - rq) / (rp_signed + rq) * S(0.01);
@@ -317,10 +321,11 @@ TEMPLATE_TEST_CASE_SIG("type2: spheres/disks with centre references: T2(t) = -t.
   }
 }
 
-TEST_CASE("type2: closed forms D2 (sphere on sphere) and D4 (sphere in a cup)", "[type2][closed-form]") {
+TEST_CASE("type2: closed forms 11.2 sphere on sphere and 11.4 sphere in a cup",
+          "[type2][closed-form]") {
   const double dx = 1e-3;
   const Eigen::Vector3d e1 = Eigen::Vector3d::UnitX(), e2 = Eigen::Vector3d::UnitY(), e3 = Eigen::Vector3d::UnitZ();
-  {  // D2: p radius 1 at 0, q radius 0.5 at 1.5 e3, q rolls without slip
+  {  // theory §11.2: p radius 1 at 0, q radius 0.5 at 1.5 e3, q rolls without slip
     const auto c = rk::make_contact(Eigen::Vector3d::Zero(), Eigen::Vector3d(1.5 * e3), e3, e3,
                                     sphere_K<double, 3>(1.0, e3), sphere_K<double, 3>(0.5, e3)).value();
     const rk::PairMotion<double, 3> m{Eigen::Vector3d::Zero(), dx * e1, Eigen::Vector3d::Zero(), (dx / 0.5) * e2};
@@ -328,7 +333,7 @@ TEST_CASE("type2: closed forms D2 (sphere on sphere) and D4 (sphere in a cup)", 
     CHECK(rk::rolling_type2(c, m, e1).value() == Catch::Approx(-6.6666666666666667e-4).epsilon(1e-12));
     CHECK(std::abs(rk::rolling_type2(c, m, e2).value()) < 1e-18);
   }
-  {  // D4: cup radius 3 (centre 0), ball radius 1 at (0,0,-2), contact (0,0,-3), n = e3
+  {  // theory §11.4: cup radius 3 (centre 0), ball radius 1 at (0,0,-2), contact (0,0,-3), n = e3
     const Eigen::Vector3d xq(0, 0, -2), xc(0, 0, -3);
     const Eigen::Matrix3d P = Eigen::Matrix3d::Identity() - e3 * e3.transpose();
     const auto c = rk::make_contact(Eigen::Vector3d::Zero(), xq, xc, e3, Eigen::Matrix3d(P / 3.0),
@@ -343,7 +348,7 @@ TEST_CASE("type2: closed forms D2 (sphere on sphere) and D4 (sphere in a cup)", 
 TEMPLATE_TEST_CASE_SIG("type2: T2 != -T3 for off-centre reference points and for ellipsoids",
                        "[type2][type3][failure]", ((typename S, int D), S, D), (float, 2),
                        (float, 3), (double, 2), (double, 3)) {
-  rt::detail::Random rng(2006);
+  rt::Random rng(2006);
   for (int trial = 0; trial < 8; ++trial) {
     CAPTURE(trial);
     const auto c = trial % 2
@@ -363,7 +368,7 @@ TEMPLATE_TEST_CASE_SIG("type2: T2 != -T3 for off-centre reference points and for
 TEMPLATE_TEST_CASE_SIG("type2: overlapping spheres, proportional contact: T2 = -T3 + (1-alpha) R* t.(dth x n)",
                        "[type2][type3][overlap]", ((typename S, int D), S, D), (float, 2),
                        (float, 3), (double, 2), (double, 3)) {
-  rt::detail::Random rng(2007);
+  rt::Random rng(2007);
   for (int trial = 0; trial < 20; ++trial) {
     CAPTURE(trial);
     const S rp = S(0.5) + S(rng.uniform() + 1.0), rq = S(0.5) + S(2.0 * (rng.uniform() + 1.0));
@@ -385,7 +390,7 @@ TEMPLATE_TEST_CASE_SIG("type2: overlapping spheres, proportional contact: T2 = -
     INFO(r.message);
     CHECK(r.ok);
     // the discrepancy term is far above the tolerance, so the check above discriminates
-    // between "T2 = −T3" and the spec's formula (skip motions with a tiny rolling part)
+    // between "T2 = −T3" and the formula of theory §4 (skip motions with a tiny rolling part)
     const double gap = static_cast<double>(std::abs((S(1) - alpha) * Rstar * t.dot(wxn)));
     if (std::abs(t.dot(wxn)) > S(0.2)) CHECK(gap > 20 * tol<S>() * s);
   }
@@ -406,7 +411,7 @@ TEMPLATE_TEST_CASE_SIG("type2: sphere/disk on a plane, plane reference at depth 
   } else {
     m.dth_q(0) = -dx / rho;
   }
-  const double expected_spec[] = {-6.667e-4, -9.524e-4, -1.000e-3};  // spec §11 D3
+  const double printed[] = {-6.667e-4, -9.524e-4, -1.000e-3};  // theory §11.3
   int k = 0;
   for (const S depth : {S(1), S(10), S(1e6)}) {
     CAPTURE(depth);
@@ -417,7 +422,7 @@ TEMPLATE_TEST_CASE_SIG("type2: sphere/disk on a plane, plane reference at depth 
     const S formula = S(0.5) * (-dx - dx * (depth - rho) / (depth + rho));
     const S got = rk::rolling_type2(c.value(), m, e1).value();
     CHECK(rt::near(got, formula, 10 * tol<S>(), 0).ok);
-    CHECK(static_cast<double>(got) == Catch::Approx(expected_spec[k++]).epsilon(1e-3));
+    CHECK(static_cast<double>(got) == Catch::Approx(printed[k++]).epsilon(1e-3));
     // Type 3 does not depend on D: dx e1
     CHECK(rt::near(rk::rolling_type3(c.value(), m).value(), V<S, D>(dx * e1), 10 * tol<S>(), 0).ok);
   }
@@ -425,7 +430,7 @@ TEMPLATE_TEST_CASE_SIG("type2: sphere/disk on a plane, plane reference at depth 
 
 TEST_CASE("type2: 2D ellipses with references at the centres of curvature: T2 = -T3 exactly",
           "[type2][type3][2d][ellipse]") {
-  rt::detail::Random rng(2008);
+  rt::Random rng(2008);
   for (int trial = 0; trial < 25; ++trial) {
     CAPTURE(trial);
     // p: ellipse_at_parameter; q: an ellipse rotated so that its outward normal at s_q is −n
@@ -441,7 +446,7 @@ TEST_CASE("type2: 2D ellipses with references at the centres of curvature: T2 = 
     REQUIRE(Q.ok());
     REQUIRE(rt::near(Q.value().normal, Eigen::Vector2d(-n), 1e-12, 1e-12).ok);
     const Eigen::Vector2d t(-n(1), n(0));
-    // own curvature from the closed form κ = ab/(a² sin²s + b² cos²s)^{3/2} (spec §1)
+    // own curvature from the closed form κ = ab/(a² sin²s + b² cos²s)^{3/2} (theory §1)
     const double kp = -t.dot(P.value().K * t), kq = -t.dot(Q.value().K * t);
     REQUIRE(kp > 0);
     REQUIRE(kq > 0);
@@ -458,7 +463,7 @@ TEST_CASE("type2: 2D ellipses with references at the centres of curvature: T2 = 
     // (b) the usual centroids: fails
     const Eigen::Vector2d gp = xc - P.value().point, gq = xc - Q.value().point;
     const auto cg = rk::make_contact(gp, gq, xc, n, P.value().K, Q.value().K).value();
-    // the same physical motion described with the centroids as reference points (spec §3)
+    // the same physical motion described with the centroids as reference points (theory §2)
     rk::PairMotion<double, 2> mg = m;
     mg.du_p += m.dth_p(0) * Eigen::Vector2d(-(gp - cc.x_p())(1), (gp - cc.x_p())(0));
     mg.du_q += m.dth_q(0) * Eigen::Vector2d(-(gq - cc.x_q())(1), (gq - cc.x_q())(0));
@@ -474,14 +479,14 @@ TEST_CASE("type2: vector for ellipsoids depends on the tangent basis, geometric 
           "frame-indifferent, global-axes basis is not",
           "[type2][vector][basis][3d]") {
   using S = double;
-  rt::detail::Random rng(2009);
+  rt::Random rng(2009);
   double max_basis_effect = 0;
   for (int trial = 0; trial < 10; ++trial) {
     CAPTURE(trial);
     const auto c = ellipsoid_pair<S, 3>(rng, S(1));  // semi-axes in [0.5, 2.5]
     const auto m = random_motion<S, 3>(rng);
     const V<S, 3> n = c.n();
-    // own geometric basis: t1 = unit(P l), t2 = n × t1 (spec §5)
+    // own geometric basis: t1 = unit(P l), t2 = n × t1 (theory §6.1)
     const V<S, 3> pl = c.l() - c.l().dot(n) * n;
     REQUIRE(pl.norm() > 1e-3 * c.l().norm());
     Eigen::Matrix<S, 3, 2> G;
@@ -525,7 +530,7 @@ TEST_CASE("type2: vector for ellipsoids depends on the tangent basis, geometric 
 TEMPLATE_TEST_CASE_SIG("type2: vector is frame-indifferent, and basis independent for spheres",
                        "[type2][vector][frame]", ((typename S, int D), S, D), (float, 2),
                        (float, 3), (double, 2), (double, 3)) {
-  rt::detail::Random rng(2010);
+  rt::Random rng(2010);
   for (int trial = 0; trial < 8; ++trial) {
     CAPTURE(trial);
     const auto c = trial % 2 ? ellipsoid_pair<S, D>(rng)
@@ -558,7 +563,7 @@ TEMPLATE_TEST_CASE_SIG("type2: vector is frame-indifferent, and basis independen
 
 TEMPLATE_TEST_CASE_SIG("type2: rolling_type2_normal", "[type2][normal]", ((typename S, int D), S, D),
                        (float, 2), (float, 3), (double, 2), (double, 3)) {
-  rt::detail::Random rng(2011);
+  rt::Random rng(2011);
   const auto m = random_motion<S, D>(rng);
   SECTION("spheres with centre references: l parallel to n, undefined") {
     const auto c = sphere_pair<S, D>(rng.template vector<V<S, D>>(), random_unit<S, D>(rng), S(1), S(3));

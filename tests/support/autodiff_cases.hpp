@@ -1,18 +1,13 @@
-// Automatic differentiation: rollkin instantiated with Eigen::AutoDiffScalar (derivatives with
-// respect to the 12 (3D) or 6 (2D) motion components). The derivative of the mode coordinates
-// equals the decomposition matrix T computed in plain floating point, and the derivatives of
-// Type 2, twist, n·du^def, Type 1 and Type 3 equal the row forms of spec §3–§5 written out here.
-#include <rollkin/rollkin.hpp>
-#include <rollkin/testing.hpp>
-
+#pragma once
+// The autodiff property tests (theory §3, §6): rollkin instantiated with Eigen::AutoDiffScalar
+// whose derivatives are taken with respect to the 12 (3D) or 6 (2D) motion components, the
+// helpers and the two test bodies, run by unit/test_autodiff_{modes,rows}_{float,double}.cpp
+// (one TU per scalar type: the autodiff instantiations are the heaviest of the suite).
+// Includes random_geometry.hpp and, like it, leaves its anonymous namespace open.
 #include <unsupported/Eigen/AutoDiff>
 
-#include <cmath>
-
-#include "support/catch.hpp"
-
-// ---- helpers local to this file (anonymous namespace: no clash with other test files) ----
 #include "support/random_geometry.hpp"
+
 template <class S, int D>
 using AD = Eigen::AutoDiffScalar<Eigen::Matrix<S, rk::motion_dim(D), 1>>;
 
@@ -61,7 +56,7 @@ inline Eigen::Matrix3d skew(const Eigen::Vector3d& a) {
   M << 0, -a(2), a(1), a(2), 0, -a(0), -a(1), a(0), 0;
   return M;
 }
-/// B of spec §2 written out (3D: [−I I [r^p]× −[r^q]×; 0 0 −I I]; 2D with w × r = w perp(r)).
+/// B of theory §2 written out (3D: [−I I [r^p]× −[r^q]×; 0 0 −I I]; 2D with w × r = w perp(r)).
 template <int D>
 Eigen::Matrix<double, rk::core_dim(D), rk::motion_dim(D)> ref_B(const RefContact<D>& c) {
   constexpr int C = rk::core_dim(D), N = rk::motion_dim(D), R = rk::rot_dim(D);
@@ -69,7 +64,7 @@ Eigen::Matrix<double, rk::core_dim(D), rk::motion_dim(D)> ref_B(const RefContact
   B.template block<D, D>(0, 0) = -Md<D>::Identity();
   B.template block<D, D>(0, D) = Md<D>::Identity();
   if constexpr (D == 3) {
-    B.template block<3, 3>(0, 6) = skew(c.rp());   // −dθ^p × r^p = r^p × dθ^p
+    B.template block<3, 3>(0, 6) = skew(c.rp());  // −dθ^p × r^p = r^p × dθ^p
     B.template block<3, 3>(0, 9) = -skew(c.rq());
   } else {
     B.template block<2, 1>(0, 4) = -perp2(c.rp());
@@ -79,23 +74,26 @@ Eigen::Matrix<double, rk::core_dim(D), rk::motion_dim(D)> ref_B(const RefContact
   B.template block<R, R>(D, 2 * D + R) = Eigen::Matrix<double, R, R>::Identity();
   return B;
 }
-}  // namespace
 
-TEMPLATE_TEST_CASE_SIG("autodiff: d(modes)/dm equals the decomposition matrix T", "[autodiff]",
-                       ((typename S, int D), S, D), (float, 2), (float, 3), (double, 2),
-                       (double, 3)) {
+/// d(modes)/dm equals the decomposition matrix T computed in plain floating point (theory §6),
+/// the values are those of the plain decomposition, and the autodiff reconstruction inverts it.
+template <class S, int D>
+void check_autodiff_modes() {
   Rng g(0xad01u + static_cast<unsigned>(D));
   const double rtol = 100 * tol<S>();
   for (int k = 0; k < 12; ++k) {
     CAPTURE(k);
-    const auto c = random_contact<S, D>(g, k % 2 ? Shape::ellipsoids : Shape::spheres, k % 3 ? 0.4 : 0.0);
+    const auto c =
+        random_contact<S, D>(g, k % 2 ? Shape::ellipsoids : Shape::spheres, k % 3 ? 0.4 : 0.0);
     const auto m = random_motion<S, D>(g);
     const auto ca = to_ad(c);
     const auto ma = to_ad(m);
-    const rk::TangentBasis<S, D> bases[] = {rk::tangent_basis(c.n()), rk::geometric_tangent_basis(c)};
+    const rk::TangentBasis<S, D> bases[] = {rk::tangent_basis(c.n()),
+                                            rk::geometric_tangent_basis(c)};
     for (const auto& b : bases) {
       for (const auto rolling : {rk::RollingCoordinates::type3, rk::RollingCoordinates::type1}) {
-        for (const auto rigid : {rk::RigidCoordinates::contact_mean, rk::RigidCoordinates::branch}) {
+        for (const auto rigid :
+             {rk::RigidCoordinates::contact_mean, rk::RigidCoordinates::branch}) {
           CAPTURE(static_cast<int>(rolling), static_cast<int>(rigid));
           const rk::DecompositionOptions opt{rolling, rigid};
           const auto ya = rk::decompose(ca, ma, to_ad(b), opt);
@@ -105,22 +103,25 @@ TEMPLATE_TEST_CASE_SIG("autodiff: d(modes)/dm equals the decomposition matrix T"
           H4_CHECK_NEAR(J, Eigen::MatrixXd(T.template cast<double>()), rtol, rtol);
           // values are those of the plain-scalar decomposition
           Eigen::VectorXd yv(ya.value().y.size());
-          for (Eigen::Index i = 0; i < yv.size(); ++i) yv(i) = static_cast<double>(ya.value().y(i).value());
+          for (Eigen::Index i = 0; i < yv.size(); ++i)
+            yv(i) = static_cast<double>(ya.value().y(i).value());
           H4_CHECK_NEAR(yv, rk::decompose(c, m, b, opt).value().y, rtol, rtol);
           // and the AD reconstruction inverts it: d(reconstruct)/dy · T = I  via the chain rule
           const auto back = rk::reconstruct(ca, ya.value()).value();
-          H4_CHECK_NEAR(jacobian(back.vector()),
-                        Eigen::MatrixXd(Eigen::MatrixXd::Identity(rk::motion_dim(D), rk::motion_dim(D))),
-                        rtol, rtol);
+          H4_CHECK_NEAR(
+              jacobian(back.vector()),
+              Eigen::MatrixXd(Eigen::MatrixXd::Identity(rk::motion_dim(D), rk::motion_dim(D))),
+              rtol, rtol);
         }
       }
     }
   }
 }
 
-TEMPLATE_TEST_CASE_SIG("autodiff: row forms of spec 3-5 (Type 2, twist, n.du^def, Types 1 and 3)",
-                       "[autodiff]", ((typename S, int D), S, D), (float, 2), (float, 3),
-                       (double, 2), (double, 3)) {
+/// The derivatives of n·du^def, twist, Type 1, Type 3 and Type 2 equal their row forms
+/// (theory §3.1–§3.7) written out here, and the raw and reduced Type 2 rows agree.
+template <class S, int D>
+void check_autodiff_rows() {
   constexpr int N = rk::motion_dim(D);
   Rng g(0xad02u + static_cast<unsigned>(D));
   const double rtol = 100 * tol<S>();
@@ -145,7 +146,8 @@ TEMPLATE_TEST_CASE_SIG("autodiff: row forms of spec 3-5 (Type 2, twist, n.du^def
       row_n(5) = n.dot(perp2(rq));
     }
     H4_CHECK_NEAR(gradient(rk::normal_deformation(ca, ma)), row_n, rtol, rtol);
-    H4_CHECK_NEAR(row_n, Eigen::Matrix<double, 1, N>(n.transpose() * B.template topRows<D>()), 1e-12, 1e-12);
+    H4_CHECK_NEAR(row_n, Eigen::Matrix<double, 1, N>(n.transpose() * B.template topRows<D>()),
+                  1e-12, 1e-12);
     if constexpr (D == 3) {
       // twist = [0, 0, −nᵀ, nᵀ] m
       Eigen::Matrix<double, 1, 12> row_tw = Eigen::Matrix<double, 1, 12>::Zero();
@@ -192,7 +194,8 @@ TEMPLATE_TEST_CASE_SIG("autodiff: row forms of spec 3-5 (Type 2, twist, n.du^def
         CHECK(h == Catch::Approx(rq.dot(z)).margin(1e-6));
         raw.template segment<3>(6) = 0.5 * a * z.transpose();
         raw.template segment<3>(9) = 0.5 * b * z.transpose();
-        red.template tail<3>() = (a * b / ell) * z.transpose() - (a + b) * h / (2 * ell) * lam.transpose();
+        red.template tail<3>() =
+            (a * b / ell) * z.transpose() - (a + b) * h / (2 * ell) * lam.transpose();
       } else {
         const double z = lam(0) * t(1) - lam(1) * t(0);  // (λ × t)·e3
         raw(4) = 0.5 * a * z;
