@@ -9,7 +9,7 @@
 int main() {
   int failures = 0;
 
-  // ---- float, Dim = 2: meshing gears (docs/theory.md, case D1), Type 3 = -a*omega = -0.01.
+  // ---- float, Dim = 2: meshing gears (docs/theory.md §11.1), Type 3 = -a*omega = -0.01.
   {
     using V = Eigen::Vector2f;
     const V n(1, 0);
@@ -23,7 +23,7 @@ int main() {
     failures += std::abs(along_t + 0.01f) > 1e-6f;
   }
 
-  // ---- long double, Dim = 3: sphere rolling on a fixed sphere (case D2).
+  // ---- long double, Dim = 3: sphere rolling on a fixed sphere (docs/theory.md §11.2).
   {
     using V = Eigen::Matrix<long double, 3, 1>;
     const V n(0, 0, 1);
