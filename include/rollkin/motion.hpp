@@ -1,6 +1,6 @@
 #pragma once
 /// @file motion.hpp
-/// @brief The incremental motion of a pair, `m = [du^p; du^q; dθ^p; dθ^q]` (spec §1).
+/// @brief The incremental motion of a pair, `m = [du^p; du^q; dθ^p; dθ^q]` (theory §1).
 ///
 /// du are the translations of the two reference points, dθ the rotation increments (in 2D a
 /// scalar about e3 held in a 1-vector). Velocities work the same as increments: every measure
@@ -49,10 +49,13 @@ struct PairMotion {
     m.dth_q = v.template segment<R>(2 * Dim + R);
     return m;
   }
-  /// True when no component is NaN or infinite.
-  bool finite() const {
-    return detail::all_finite(du_p) && detail::all_finite(du_q) && detail::all_finite(dth_p) &&
-           detail::all_finite(dth_q);
+  /// True when no component is NaN or infinite: x − x is 0 for finite x and NaN otherwise, so one
+  /// sum over the four parts decides, without a branch per part (the check of every checked
+  /// measure; docs/performance.md).
+  ROLLKIN_INLINE bool finite() const {
+    return (du_p - du_p).sum() + (du_q - du_q).sum() + (dth_p - dth_p).sum() +
+               (dth_q - dth_q).sum() ==
+           Scalar(0);
   }
 };
 
@@ -80,7 +83,7 @@ Checked<PairMotion<typename D1::Scalar, 2>> make_motion(const Eigen::MatrixBase<
   return make_motion(du_p, du_q, Rot<S, 2>(S(dth_p)), Rot<S, 2>(S(dth_q)));
 }
 
-/// @brief The motion relabelled p ↔ q (spec §9): [du^q, du^p, dθ^q, dθ^p].
+/// @brief The motion relabelled p ↔ q (theory §7): [du^q, du^p, dθ^q, dθ^p].
 template <class S, int D>
 PairMotion<S, D> swapped(const PairMotion<S, D>& m) {
   return PairMotion<S, D>{m.du_q, m.du_p, m.dth_q, m.dth_p};
