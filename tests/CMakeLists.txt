@@ -7,37 +7,38 @@ set(ROLLKIN_TEST_OPTIMIZATION "-O1" CACHE STRING "Optimisation flag of the unit-
 
 include("${PROJECT_SOURCE_DIR}/cmake/rollkinCatch2.cmake")
 
+# The typed tests run on float and double; OFF keeps double only (support/configs.hpp): the
+# asan preset's choice, since float and double run the same template code.
+option(ROLLKIN_TEST_FLOAT "Typed unit tests also instantiated for float" ON)
+
 file(GLOB _rollkin_unit_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp")
-if(_rollkin_unit_sources)
-  add_executable(rollkin_unit_tests ${_rollkin_unit_sources})
-  target_link_libraries(rollkin_unit_tests PRIVATE rollkin::rollkin)
-  rollkin_use_catch2(rollkin_unit_tests)
-  # The typed tests instantiate every kernel for float/double x 2D/3D: at -O3 a single TU takes
-  # minutes and GiBs to compile. -O1 (last -O wins) keeps CI within budget; the tests run in
-  # about a second either way. Optimised builds of the kernels are covered by bench/ and examples/.
-  target_compile_options(rollkin_unit_tests PRIVATE ${ROLLKIN_TEST_OPTIMIZATION})
-  target_compile_definitions(rollkin_unit_tests PRIVATE ROLLKIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  # --warn NoTests: a registered test that matches no test case fails instead of passing. This
-  # catches Catch2 v2's discovery merging many tests into one bogus name (a test name with an
-  # unbalanced '[' or ']' breaks CatchAddTests.cmake's list handling), which would otherwise
-  # silently run nothing.
-  catch_discover_tests(rollkin_unit_tests EXTRA_ARGS --rng-seed 20261212 --warn NoTests)
+if(NOT ROLLKIN_TEST_FLOAT)
+  list(FILTER _rollkin_unit_sources EXCLUDE REGEX "_float\\.cpp$")
 endif()
+add_executable(rollkin_unit_tests ${_rollkin_unit_sources})
+target_link_libraries(rollkin_unit_tests PRIVATE rollkin::rollkin)
+rollkin_use_catch2(rollkin_unit_tests)
+# The typed tests instantiate every kernel for float/double x 2D/3D: at -O3 a single TU takes
+# minutes and GiBs to compile. -O1 (last -O wins) keeps CI within budget; the tests run in
+# about a second either way. Optimised builds of the kernels are covered by bench/ and examples/.
+target_compile_options(rollkin_unit_tests PRIVATE ${ROLLKIN_TEST_OPTIMIZATION})
+target_compile_definitions(rollkin_unit_tests PRIVATE ROLLKIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           ROLLKIN_TEST_FLOAT=$<BOOL:${ROLLKIN_TEST_FLOAT}>)
+# --warn NoTests: a registered test that matches no test case fails instead of passing. This
+# catches Catch2 v2's discovery merging many tests into one bogus name (a test name with an
+# unbalanced '[' or ']' breaks CatchAddTests.cmake's list handling), which would otherwise
+# silently run nothing.
+catch_discover_tests(rollkin_unit_tests EXTRA_ARGS --rng-seed 20261212 --warn NoTests)
 
 # ---- GoogleTest (for the gtest adapter of rollkin/testing.hpp)
-find_package(GTest QUIET)
+find_package(GTest REQUIRED)
+include(GoogleTest)
 file(GLOB _rollkin_gtest_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/gtest/*.cpp")
-if(_rollkin_gtest_sources)
-  if(NOT GTest_FOUND)
-    find_package(GTest REQUIRED) # report the failure
-  endif()
-  include(GoogleTest)
-  add_executable(rollkin_gtest_tests ${_rollkin_gtest_sources})
-  target_include_directories(rollkin_gtest_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
-  target_link_libraries(rollkin_gtest_tests PRIVATE rollkin::rollkin GTest::gtest_main)
-  target_compile_options(rollkin_gtest_tests PRIVATE ${ROLLKIN_TEST_OPTIMIZATION})
-  gtest_discover_tests(rollkin_gtest_tests DISCOVERY_TIMEOUT 60)
-endif()
+add_executable(rollkin_gtest_tests ${_rollkin_gtest_sources})
+target_include_directories(rollkin_gtest_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(rollkin_gtest_tests PRIVATE rollkin::rollkin GTest::gtest_main)
+target_compile_options(rollkin_gtest_tests PRIVATE ${ROLLKIN_TEST_OPTIMIZATION})
+gtest_discover_tests(rollkin_gtest_tests DISCOVERY_TIMEOUT 60)
 
 # ---- ODR: two TUs include the umbrella header and are linked into one executable.
 add_executable(rollkin_odr_test odr/odr_a.cpp odr/odr_b.cpp odr/odr_main.cpp)

@@ -3,10 +3,11 @@
 // whose derivatives are taken with respect to the 12 (3D) or 6 (2D) motion components, the
 // helpers and the two test bodies, run by unit/test_autodiff_{modes,rows}_{float,double}.cpp
 // (one TU per scalar type: the autodiff instantiations are the heaviest of the suite).
-// Includes random_geometry.hpp and, like it, leaves its anonymous namespace open.
 #include <unsupported/Eigen/AutoDiff>
 
 #include "support/random_geometry.hpp"
+
+namespace {
 
 template <class S, int D>
 using AD = Eigen::AutoDiffScalar<Eigen::Matrix<S, rk::motion_dim(D), 1>>;
@@ -209,3 +210,5 @@ void check_autodiff_rows() {
     }
   }
 }
+
+}  // namespace

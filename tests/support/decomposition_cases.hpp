@@ -1,11 +1,12 @@
 #pragma once
 // The option and basis cases shared by the decomposition and matrix tests (test_decomposition,
-// test_matrices): every rolling x rigid coordinate choice and three tangent bases. Includes
-// random_geometry.hpp and, like it, leaves its anonymous namespace open for the TU's helpers.
+// test_matrices): every rolling x rigid coordinate choice and three tangent bases.
 #include <cmath>
 #include <vector>
 
 #include "support/random_geometry.hpp"
+
+namespace {
 
 constexpr rk::RollingCoordinates kRolling[] = {rk::RollingCoordinates::type3,
                                                rk::RollingCoordinates::type1};
@@ -30,3 +31,5 @@ std::vector<rk::TangentBasis<S, D>> bases(Rng& g, const rk::Contact<S, D>& c) {
   out.push_back(b);
   return out;
 }
+
+}  // namespace

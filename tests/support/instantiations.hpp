@@ -13,6 +13,8 @@
 #include <rollkin/rollkin.hpp>
 #include <rollkin/testing.hpp>
 
+#include "support/configs.hpp"
+
 // X is `extern` (declaration) or empty (definition); S the scalar, D the dimension.
 #define ROLLKIN_TEST_INSTANTIATE_COMMON(X, S, D)                                                 \
   X template rollkin::Checked<rollkin::Contact<S, D>>                                            \
@@ -115,6 +117,8 @@
   ROLLKIN_TEST_INSTANTIATE_3D(X, S)
 
 #ifndef ROLLKIN_TEST_INSTANTIATE_DEFINITIONS
+#if ROLLKIN_TEST_FLOAT
 ROLLKIN_TEST_INSTANTIATE(extern, float)
+#endif
 ROLLKIN_TEST_INSTANTIATE(extern, double)
 #endif

@@ -3,12 +3,13 @@
 // test_matrix_identities_{float,double}.cpp: numerical rank by SVD, and the identities
 // B m = (du^def, dθ^rel), B W = 0, rank B, ker B = range W, W a = rigid_pair_motion, P W = I,
 // P_C written out, T m = decompose, T T⁻¹ = T⁻¹ T = I, rank T and T = [G B; P], as one test body
-// (one TU per scalar type: these 12×12 identities are costly to compile). Includes
-// decomposition_cases.hpp and, like it, leaves its anonymous namespace open.
+// (one TU per scalar type: these 12×12 identities are costly to compile).
 #include <Eigen/LU>
 #include <Eigen/SVD>
 
 #include "support/decomposition_cases.hpp"
+
+namespace {
 
 /// Numerical rank by SVD: singular values above `rel`·σ_max.
 template <class Mat>
@@ -106,3 +107,5 @@ void check_matrix_identities() {
     }
   }
 }
+
+}  // namespace

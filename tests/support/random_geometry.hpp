@@ -184,5 +184,3 @@ Vd<D> ref_type3(const RefContact<D>& c, const RefMotion<D>& m) {
   } while (0)
 
 }  // namespace
-
-namespace {

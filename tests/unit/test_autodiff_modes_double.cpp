@@ -8,7 +8,6 @@
 
 // ---- helpers local to this file (anonymous namespace: no clash with other test files) ----
 #include "support/autodiff_cases.hpp"
-}  // namespace
 
 TEMPLATE_TEST_CASE_SIG("autodiff: d(modes)/dm equals the decomposition matrix T", "[autodiff]",
                        ((typename S, int D), S, D), (double, 2), (double, 3)) {

@@ -9,7 +9,6 @@
 
 // ---- helpers local to this file (anonymous namespace: no clash with other test files) ----
 #include "support/autodiff_cases.hpp"
-}  // namespace
 
 TEMPLATE_TEST_CASE_SIG("autodiff: row forms of theory 3 (Type 2, twist, n.du^def, Types 1 and 3)",
                        "[autodiff]", ((typename S, int D), S, D), (double, 2), (double, 3)) {

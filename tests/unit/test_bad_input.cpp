@@ -17,6 +17,8 @@
 
 // ---- helpers local to this file (anonymous namespace: no clash with other test files) ----
 #include "support/random_geometry.hpp"
+
+namespace {
 constexpr const auto& kAllStatuses = rk::all_statuses;  // the one list (status.hpp)
 
 template <class T>
@@ -117,7 +119,7 @@ TEST_CASE("bad input: every Status has a distinct description and Error carries 
 }
 
 TEMPLATE_TEST_CASE_SIG("bad input: make_contact", "[bad_input][contact]", ((typename S, int D), S, D),
-                       (float, 2), (float, 3), (double, 2), (double, 3)) {
+                       ROLLKIN_TEST_CONFIGS) {
   const Good<S, D> good;
   check_checked(good.make(), rk::Status::ok);
   const S bad_values[] = {nan_<S>(), inf_<S>(), -inf_<S>()};
@@ -178,8 +180,7 @@ TEMPLATE_TEST_CASE_SIG("bad input: make_contact", "[bad_input][contact]", ((type
 }
 
 TEMPLATE_TEST_CASE_SIG("bad input: make_motion and non-finite motions", "[bad_input][motion]",
-                       ((typename S, int D), S, D), (float, 2), (float, 3), (double, 2),
-                       (double, 3)) {
+                       ((typename S, int D), S, D), ROLLKIN_TEST_CONFIGS) {
   const auto c = Good<S, D>().make().value();
   const V<S, D> u1 = V<S, D>::Constant(S(0.1)), u2 = V<S, D>::Constant(S(-0.2));
   const Rt<S, D> w1 = Rt<S, D>::Constant(S(0.3)), w2 = Rt<S, D>::Constant(S(0.4));
@@ -223,8 +224,7 @@ TEMPLATE_TEST_CASE_SIG("bad input: make_motion and non-finite motions", "[bad_in
 }
 
 TEMPLATE_TEST_CASE_SIG("bad input: Type 2 directions", "[bad_input][type2]",
-                       ((typename S, int D), S, D), (float, 2), (float, 3), (double, 2),
-                       (double, 3)) {
+                       ((typename S, int D), S, D), ROLLKIN_TEST_CONFIGS) {
   const Good<S, D> good;
   const auto c = good.make().value();  // spheres, centre reference points: l ∥ n
   Rng g(0xbad2u);
@@ -267,8 +267,7 @@ TEMPLATE_TEST_CASE_SIG("bad input: Type 2 directions", "[bad_input][type2]",
 // finite pseudo-inverse fallback: zero for A = 0; for parallel cylinders the rolling along the
 // curved direction is the sphere-like value of theory §3.6 and 0 along the axis.
 TEMPLATE_TEST_CASE_SIG("bad input: singular curvature sums", "[bad_input][type3]",
-                       ((typename S, int D), S, D), (float, 2), (float, 3), (double, 2),
-                       (double, 3)) {
+                       ((typename S, int D), S, D), ROLLKIN_TEST_CONFIGS) {
   const V<S, D> n = Good<S, D>::random_unit_fixed();
   const V<S, D> xc = V<S, D>::Constant(S(-0.3));
   const double rp = 1.3, rq = 0.8;
@@ -324,8 +323,7 @@ TEMPLATE_TEST_CASE_SIG("bad input: singular curvature sums", "[bad_input][type3]
 }
 
 TEMPLATE_TEST_CASE_SIG("bad input: curvature helpers", "[bad_input][curvature]",
-                       ((typename S, int D), S, D), (float, 2), (float, 3), (double, 2),
-                       (double, 3)) {
+                       ((typename S, int D), S, D), ROLLKIN_TEST_CONFIGS) {
   const V<S, D> n = Good<S, D>::random_unit_fixed();
   const V<S, D> xc = V<S, D>::Zero(), xp = xc - n, xq = xc + n;
   const Mt<S, D> Kgood = rk::sphere_curvature(S(1), n);
@@ -405,7 +403,7 @@ TEMPLATE_TEST_CASE_SIG("bad input: curvature helpers", "[bad_input][curvature]",
 
 // No NaN ever escapes through value_or_fallback(): random mixes of bad and good input.
 TEMPLATE_TEST_CASE_SIG("bad input: no NaN in any fallback", "[bad_input]", ((typename S, int D), S, D),
-                       (float, 2), (float, 3), (double, 2), (double, 3)) {
+                       ROLLKIN_TEST_CONFIGS) {
   Rng g(0xfa11u + static_cast<unsigned>(D));
   const S specials[] = {nan_<S>(), inf_<S>(), -inf_<S>(), S(0), S(1e30), S(-1e-30)};
   for (int k = 0; k < 200; ++k) {

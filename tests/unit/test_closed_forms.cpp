@@ -13,6 +13,8 @@
 
 // ---- helpers local to this file (anonymous namespace: no clash with other test files) ----
 #include "support/random_geometry.hpp"
+
+namespace {
 /// Relative tolerance for the closed forms and the absolute one (× the scale of the case).
 template <class S>
 double ctol() {
@@ -37,8 +39,7 @@ double component(const V<S, D>& v, const V<S, D>& t) {
 // ------------------------------------------------------------------------------------------
 // theory §11.1 meshing gears (2D; in 3D the same planar motion of two spheres)
 TEMPLATE_TEST_CASE_SIG("closed forms: 11.1 meshing gears", "[closed_forms][11.1]",
-                       ((typename S, int D), S, D), (float, 2), (float, 3), (double, 2),
-                       (double, 3)) {
+                       ((typename S, int D), S, D), ROLLKIN_TEST_CONFIGS) {
   const double a = 1, b = 2, w = 0.01;
   const V<S, D> n = vxy<S, D>(1, 0), t = vxy<S, D>(0, 1);
   const auto c = sphere_pair<S, D>(V<S, D>::Zero(), a, b, n);
@@ -81,7 +82,7 @@ TEMPLATE_TEST_CASE_SIG("closed forms: 11.1 meshing gears", "[closed_forms][11.1]
 // ------------------------------------------------------------------------------------------
 // theory §11.2 sphere on a fixed sphere, exactly as printed (3D, n = e3)
 TEMPLATE_TEST_CASE("closed forms: 11.2 sphere on a fixed sphere, n = e3",
-                   "[closed_forms][11.2]", float, double) {
+                   "[closed_forms][11.2]", ROLLKIN_TEST_SCALARS) {
   using S = TestType;
   using V3 = V<S, 3>;
   const double a = 1, b = 0.5, dx = 1e-3;
@@ -124,8 +125,7 @@ TEMPLATE_TEST_CASE("closed forms: 11.2 sphere on a fixed sphere, n = e3",
 // theory §11.2 rotated so the motion is planar (n = e2, rotation about e3): the same numbers in
 // 2D and 3D.
 TEMPLATE_TEST_CASE_SIG("closed forms: 11.2 sphere on a fixed sphere, in-plane, n = e2",
-                       "[closed_forms][11.2]", ((typename S, int D), S, D), (float, 2), (float, 3),
-                       (double, 2), (double, 3)) {
+                       "[closed_forms][11.2]", ((typename S, int D), S, D), ROLLKIN_TEST_CONFIGS) {
   const double a = 1, b = 0.5, dx = 1e-3, u = a * dx / (a + b);
   const auto c = sphere_pair<S, D>(V<S, D>::Zero(), a, b, vxy<S, D>(0, 1));
   rk::PairMotion<S, D> m;
@@ -153,8 +153,7 @@ TEMPLATE_TEST_CASE_SIG("closed forms: 11.2 sphere on a fixed sphere, in-plane, n
 // ------------------------------------------------------------------------------------------
 // theory §11.3 sphere (b = 0.5) rolling on a plane, several reference points of the plane
 TEMPLATE_TEST_CASE_SIG("closed forms: 11.3 sphere rolling on a plane", "[closed_forms][11.3]",
-                       ((typename S, int D), S, D), (float, 2), (float, 3), (double, 2),
-                       (double, 3)) {
+                       ((typename S, int D), S, D), ROLLKIN_TEST_CONFIGS) {
   const double b = 0.5, dx = 1e-3;
   const V<S, D> n = vxy<S, D>(0, 1), xc = V<S, D>::Zero(), xq = vxy<S, D>(0, b);
   const Mt<S, D> Kp = rk::plane_curvature<S, D>(), Kq = rk::sphere_curvature(S(b), n);
@@ -191,8 +190,7 @@ TEMPLATE_TEST_CASE_SIG("closed forms: 11.3 sphere rolling on a plane", "[closed_
 
 // theory §11.4 sphere (b = 1) inside a spherical cup (a = 3), both reference points at the centres
 TEMPLATE_TEST_CASE_SIG("closed forms: 11.4 sphere rolling in a cup", "[closed_forms][11.4]",
-                       ((typename S, int D), S, D), (float, 2), (float, 3), (double, 2),
-                       (double, 3)) {
+                       ((typename S, int D), S, D), ROLLKIN_TEST_CONFIGS) {
   const double a = 3, b = 1, dx = 1e-3;
   const V<S, D> n = vxy<S, D>(0, 1);  // outward from the cup p: into the cavity, towards q
   const auto c = rk::make_contact(V<S, D>::Zero(), vxy<S, D>(0, -2), vxy<S, D>(0, -3), n,
@@ -211,8 +209,7 @@ TEMPLATE_TEST_CASE_SIG("closed forms: 11.4 sphere rolling in a cup", "[closed_fo
 
 // theory §11.5 disk sliding on a flat without rotation
 TEMPLATE_TEST_CASE_SIG("closed forms: 11.5 disk sliding on a flat", "[closed_forms][11.5]",
-                       ((typename S, int D), S, D), (float, 2), (float, 3), (double, 2),
-                       (double, 3)) {
+                       ((typename S, int D), S, D), ROLLKIN_TEST_CONFIGS) {
   const double s = 2e-3;
   const V<S, D> n = vxy<S, D>(0, 1), t = vxy<S, D>(-1, 0);
   // flat p with its reference point at depth 1; disk q of radius 1
@@ -235,7 +232,7 @@ TEMPLATE_TEST_CASE_SIG("closed forms: 11.5 disk sliding on a flat", "[closed_for
 }
 
 // theory §11.6 twist
-TEMPLATE_TEST_CASE("closed forms: 11.6 twist", "[closed_forms][11.6]", float, double) {
+TEMPLATE_TEST_CASE("closed forms: 11.6 twist", "[closed_forms][11.6]", ROLLKIN_TEST_SCALARS) {
   using S = TestType;
   using V3 = V<S, 3>;
   const auto c = sphere_pair<S, 3>(V3::Zero(), 1, 0.5, V3::UnitZ());
@@ -257,8 +254,7 @@ TEMPLATE_TEST_CASE("closed forms: 11.6 twist", "[closed_forms][11.6]", float, do
 
 // theory §11.7 normal approach
 TEMPLATE_TEST_CASE_SIG("closed forms: 11.7 normal approach", "[closed_forms][11.7]",
-                       ((typename S, int D), S, D), (float, 2), (float, 3), (double, 2),
-                       (double, 3)) {
+                       ((typename S, int D), S, D), ROLLKIN_TEST_CONFIGS) {
   const V<S, D> n = vxy<S, D>(0, 1);
   const auto c = sphere_pair<S, D>(V<S, D>::Zero(), 1, 0.5, n);
   rk::PairMotion<S, D> m;
@@ -276,7 +272,7 @@ TEMPLATE_TEST_CASE_SIG("closed forms: 11.7 normal approach", "[closed_forms][11.
 // theory §11.8: two spheres, a general motion, every mode coordinate
 TEMPLATE_TEST_CASE("closed forms: 11.8 every mode coordinate of two spheres",
                    "[closed_forms][11.8][decomposition]",
-                   float, double) {
+                   ROLLKIN_TEST_SCALARS) {
   using S = TestType;
   using V3 = V<S, 3>;
   const auto c = sphere_pair<S, 3>(V3::Zero(), 1, 2, V3::UnitZ());
@@ -305,8 +301,7 @@ TEMPLATE_TEST_CASE("closed forms: 11.8 every mode coordinate of two spheres",
 // theory §3.6 sphere formulas for random motions (reference points also off-centre: Type 3 and the
 // travel are independent of them)
 TEMPLATE_TEST_CASE_SIG("closed forms: sphere formulas of theory 3.6 for random motions",
-                       "[closed_forms][type3]", ((typename S, int D), S, D), (float, 2),
-                       (float, 3), (double, 2), (double, 3)) {
+                       "[closed_forms][type3]", ((typename S, int D), S, D), ROLLKIN_TEST_CONFIGS) {
   Rng g(0x5eed0004u + static_cast<unsigned>(D));
   for (int trial = 0; trial < 50; ++trial) {
     CAPTURE(trial);
@@ -376,7 +371,7 @@ TEMPLATE_TEST_CASE_SIG("closed forms: sphere formulas of theory 3.6 for random m
 // ------------------------------------------------------------------------------------------
 // theory §8 2D formulas on random planar convex curves (ellipses) with off-centre reference points
 TEMPLATE_TEST_CASE("closed forms: 2D formulas of theory 8 on random ellipses",
-                   "[closed_forms][2D]", float, double) {
+                   "[closed_forms][2D]", ROLLKIN_TEST_SCALARS) {
   using S = TestType;
   Rng g(0x20d0010u);
   for (int trial = 0; trial < 100; ++trial) {
@@ -436,7 +431,7 @@ TEMPLATE_TEST_CASE("closed forms: 2D formulas of theory 8 on random ellipses",
 // Disks with centre reference points: u3 = R* dθ^rel + ½(ρp−ρq)/(ρp+ρq) d_t = −T2, and
 // T2 = IO − ½(ρp−ρq)/(ρp+ρq)(du^q−du^p)·t (theory §3.8, §8).
 TEMPLATE_TEST_CASE("closed forms: 2D disks, Type 2 = -Type 3 and the Iwashita-Oda relation",
-                   "[closed_forms][2D]", float, double) {
+                   "[closed_forms][2D]", ROLLKIN_TEST_SCALARS) {
   using S = TestType;
   Rng g(0xd15c5u);
   for (int trial = 0; trial < 50; ++trial) {

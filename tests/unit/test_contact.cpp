@@ -15,6 +15,8 @@
 // ---- helpers local to this file (anonymous namespace: no clash with other test files) ----
 #include "support/random_geometry.hpp"
 
+namespace {
+
 /// ‖t1 × t2 − n‖ (3D), and for 2D the distance of t1 from ±perp(n).
 template <class S, int D>
 double basis_defect(const rk::TangentBasis<S, D>& b, const V<S, D>& n) {
@@ -41,8 +43,7 @@ rk::Checked<rk::Contact<S, D>> equal_spheres(S rho, const V<S, D>& n) {
 }  // namespace
 
 TEMPLATE_TEST_CASE_SIG("contact: accessors, lever arms, branch vector and projector", "[contact]",
-                       ((typename S, int D), S, D), (float, 2), (float, 3), (double, 2),
-                       (double, 3)) {
+                       ((typename S, int D), S, D), ROLLKIN_TEST_CONFIGS) {
   Rng g(0xc0a1u + static_cast<unsigned>(D));
   for (int k = 0; k < 8; ++k) {
     CAPTURE(k);
@@ -77,8 +78,7 @@ TEMPLATE_TEST_CASE_SIG("contact: accessors, lever arms, branch vector and projec
 }
 
 TEMPLATE_TEST_CASE_SIG("contact: curvature_sum_inverse is the tangent-plane inverse of K^p + K^q",
-                       "[contact][type3]", ((typename S, int D), S, D), (float, 2), (float, 3),
-                       (double, 2), (double, 3)) {
+                       "[contact][type3]", ((typename S, int D), S, D), ROLLKIN_TEST_CONFIGS) {
   Rng g(0xc0a2u + static_cast<unsigned>(D));
   for (int k = 0; k < 8; ++k) {
     CAPTURE(k);
@@ -112,8 +112,7 @@ TEMPLATE_TEST_CASE_SIG("contact: curvature_sum_inverse is the tangent-plane inve
 // the type): the contact is valid, but its Type 3 status must not be ok, and the stored
 // inverse stays finite (zero). Regression test for a silent Inf in curvature_sum_inverse().
 TEMPLATE_TEST_CASE_SIG("contact: type3_status is non_finite_result when the inverse overflows",
-                       "[contact][type3][overflow]", ((typename S, int D), S, D), (float, 2),
-                       (float, 3), (double, 2), (double, 3)) {
+                       "[contact][type3][overflow]", ((typename S, int D), S, D), ROLLKIN_TEST_CONFIGS) {
   const int e = std::numeric_limits<S>::max_exponent10;  // 38 / 308
   const V<S, D> n = V<S, D>::Unit(D - 1);
   // K ~ 10^(−e/2): ‖A‖² ~ 10^−e is still representable (subnormal), 1/‖A‖² is not
@@ -138,8 +137,7 @@ TEMPLATE_TEST_CASE_SIG("contact: type3_status is non_finite_result when the inve
 TEMPLATE_TEST_CASE_SIG(
     "contact: tangent_basis and geometric_tangent_basis are orthonormal with "
     "t1 x t2 = n",
-    "[contact][basis]", ((typename S, int D), S, D), (float, 2), (float, 3), (double, 2),
-    (double, 3)) {
+    "[contact][basis]", ((typename S, int D), S, D), ROLLKIN_TEST_CONFIGS) {
   Rng g(0xc0a3u + static_cast<unsigned>(D));
   for (int k = 0; k < 32; ++k) {
     CAPTURE(k);
@@ -176,8 +174,7 @@ TEMPLATE_TEST_CASE_SIG(
 }
 
 TEMPLATE_TEST_CASE_SIG("contact: make_tangent_basis, every status and the fallback",
-                       "[contact][basis][bad_input]", ((typename S, int D), S, D), (float, 2),
-                       (float, 3), (double, 2), (double, 3)) {
+                       "[contact][basis][bad_input]", ((typename S, int D), S, D), ROLLKIN_TEST_CONFIGS) {
   Rng g(0xc0a4u + static_cast<unsigned>(D));
   const S nan = std::numeric_limits<S>::quiet_NaN(), inf = std::numeric_limits<S>::infinity();
   const auto fallback = rk::tangent_basis(V<S, D>(V<S, D>::Unit(0))).matrix;

@@ -24,8 +24,7 @@ using namespace curvature_test;
 
 // ---------------------------------------------------------------------------------------------
 TEMPLATE_TEST_CASE_SIG("sphere, cup and plane curvature follow the sign convention of theory 1",
-                       "[curvature][theory1]", ((typename S, int D), S, D), (float, 2), (float, 3),
-                       (double, 2), (double, 3)) {
+                       "[curvature][theory1]", ((typename S, int D), S, D), ROLLKIN_TEST_CONFIGS) {
   using V = Vec<S, D>;
   using M = Mat<S, D>;
   const double t = tol<S>();
@@ -96,7 +95,7 @@ TEMPLATE_TEST_CASE_SIG("sphere, cup and plane curvature follow the sign conventi
 
 // ---------------------------------------------------------------------------------------------
 TEMPLATE_TEST_CASE("ellipse_at_parameter: kappa = ab/(a^2 sin^2 s + b^2 cos^2 s)^(3/2), K = -kappa t t^T",
-                   "[curvature][theory1][2d]", float, double) {
+                   "[curvature][theory1][2d]", ROLLKIN_TEST_SCALARS) {
   using S = TestType;
   using V = Vec<S, 2>;
   using M = Mat<S, 2>;

@@ -21,8 +21,7 @@ using namespace curvature_test;
 // ---------------------------------------------------------------------------------------------
 TEMPLATE_TEST_CASE_SIG(
     "ellipsoid_at_normal and ellipsoid_at_point agree (normal -> point -> normal)",
-    "[curvature][theory1][ellipsoid]", ((typename S, int D), S, D), (float, 2), (float, 3),
-    (double, 2), (double, 3)) {
+    "[curvature][theory1][ellipsoid]", ((typename S, int D), S, D), ROLLKIN_TEST_CONFIGS) {
   using V = Vec<S, D>;
   using M = Mat<S, D>;
   const double t = tol<S>();
@@ -82,8 +81,7 @@ TEMPLATE_TEST_CASE_SIG(
 // ---------------------------------------------------------------------------------------------
 TEMPLATE_TEST_CASE_SIG(
     "ellipsoid curvature = implicit recipe of F = x^T R M R^T x - 1 and closed forms",
-    "[curvature][theory1][ellipsoid]", ((typename S, int D), S, D), (float, 2), (float, 3),
-    (double, 2), (double, 3)) {
+    "[curvature][theory1][ellipsoid]", ((typename S, int D), S, D), ROLLKIN_TEST_CONFIGS) {
   using V = Vec<S, D>;
   using M = Mat<S, D>;
   const double t = tol<S>();
@@ -197,7 +195,7 @@ TEMPLATE_TEST_CASE_SIG(
 // ---------------------------------------------------------------------------------------------
 TEMPLATE_TEST_CASE_SIG("finite differences over an ellipsoid: delta N = -K delta of theory 1",
                        "[curvature][theory1][finite-difference]", ((typename S, int D), S, D),
-                       (float, 2), (float, 3), (double, 2), (double, 3)) {
+                       ROLLKIN_TEST_CONFIGS) {
   // Neighbouring surface points x(h) = proj(X + h T) and their outward normals are computed
   // here, in double, from the implicit function only; the library's K (in S) must predict the
   // normal change: N(x(h)) − N(x(0)) = −K (x(h) − x(0)) + O(h²) (one-sided, error/|Δx| = O(h))

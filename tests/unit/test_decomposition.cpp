@@ -20,6 +20,8 @@
 
 // ---- helpers local to this file (anonymous namespace: no clash with other test files) ----
 #include "support/decomposition_cases.hpp"
+
+namespace {
 /// dΩ × x computed here (3D cross, 2D dΩ perp(x)).
 template <class S, int D>
 V<S, D> omega_cross(const Rt<S, D>& w, const V<S, D>& x) {
@@ -32,8 +34,7 @@ V<S, D> omega_cross(const Rt<S, D>& w, const V<S, D>& x) {
 }  // namespace
 
 TEMPLATE_TEST_CASE_SIG("decomposition: reconstruct(decompose(m)) == m", "[decomposition]",
-                       ((typename S, int D), S, D), (float, 2), (float, 3), (double, 2),
-                       (double, 3)) {
+                       ((typename S, int D), S, D), ROLLKIN_TEST_CONFIGS) {
   Rng g(0xdec1u + static_cast<unsigned>(D));
   const double rtol = 100 * tol<S>();
   for (int k = 0; k < 24; ++k) {
@@ -68,8 +69,7 @@ TEMPLATE_TEST_CASE_SIG("decomposition: reconstruct(decompose(m)) == m", "[decomp
 // x + r = x^c) and, by the same amount, for Option B (dΩ_B gains l × (dΩ × l)/ℓ² + (dΩ·e)e = dΩ;
 // dw_B gains dw + dΩ × x^m + dΩ × (x^c − x^m)).
 TEMPLATE_TEST_CASE_SIG("decomposition: superposed rigid motion changes only rigid coordinates",
-                       "[decomposition][objectivity]", ((typename S, int D), S, D), (float, 2),
-                       (float, 3), (double, 2), (double, 3)) {
+                       "[decomposition][objectivity]", ((typename S, int D), S, D), ROLLKIN_TEST_CONFIGS) {
   constexpr int C = rk::core_dim(D);
   Rng g(0xdec3u + static_cast<unsigned>(D));
   const double rtol = 100 * tol<S>();
@@ -111,7 +111,7 @@ TEMPLATE_TEST_CASE_SIG("decomposition: superposed rigid motion changes only rigi
 // objective coordinates are independent for Types 1 and 3 (theory §2, §3.6).
 TEMPLATE_TEST_CASE_SIG("decomposition: reference-point (in)dependence of the coordinates",
                        "[decomposition][reference_points]", ((typename S, int D), S, D),
-                       (float, 2), (float, 3), (double, 2), (double, 3)) {
+                       ROLLKIN_TEST_CONFIGS) {
   Rng g(0xdec5u + static_cast<unsigned>(D));
   rk::testing::CheckOptions o;
   o.tolerance = 100 * tol<S>();
@@ -147,8 +147,7 @@ TEMPLATE_TEST_CASE_SIG("decomposition: reference-point (in)dependence of the coo
 
 // Both rigid-coordinate options are invariant under p <-> q relabelling (theory §5, §7).
 TEMPLATE_TEST_CASE_SIG("decomposition: rigid coordinates invariant under relabelling",
-                       "[decomposition][relabel]", ((typename S, int D), S, D), (float, 2),
-                       (float, 3), (double, 2), (double, 3)) {
+                       "[decomposition][relabel]", ((typename S, int D), S, D), ROLLKIN_TEST_CONFIGS) {
   Rng g(0xdec6u + static_cast<unsigned>(D));
   for (int k = 0; k < 12; ++k) {
     const auto c = random_contact<S, D>(g, k % 2 ? Shape::ellipsoids : Shape::spheres, 0.4);

@@ -13,6 +13,8 @@
 
 // ---- helpers local to this file (anonymous namespace: no clash with other test files) ----
 #include "support/random_geometry.hpp"
+
+namespace {
 template <class S>
 V<S, 3> e3v(const V<S, 2>& a) {
   return V<S, 3>(a(0), a(1), S(0));
@@ -29,7 +31,7 @@ Mt<S, 3> e3m(const Mt<S, 2>& K) {
 }
 }  // namespace
 
-TEMPLATE_TEST_CASE("embedding: embed() is the z-embedding", "[embedding]", float, double) {
+TEMPLATE_TEST_CASE("embedding: embed() is the z-embedding", "[embedding]", ROLLKIN_TEST_SCALARS) {
   using S = TestType;
   Rng g(0xe3b0u);
   for (int k = 0; k < 20; ++k) {
@@ -56,7 +58,7 @@ TEMPLATE_TEST_CASE("embedding: embed() is the z-embedding", "[embedding]", float
 }
 
 TEMPLATE_TEST_CASE("embedding: every 2D measure equals the 3D one of the embedding",
-                   "[embedding]", float, double) {
+                   "[embedding]", ROLLKIN_TEST_SCALARS) {
   using S = TestType;
   using V2 = V<S, 2>;
   using V3 = V<S, 3>;
@@ -155,7 +157,7 @@ TEMPLATE_TEST_CASE("embedding: every 2D measure equals the 3D one of the embeddi
 // The matrices: the 2D T equals the 3D T of the embedding restricted to the in-plane rows and
 // columns (Type 1, where the 3D map is invertible; and Type 3 with its pseudo-inverse rows).
 TEMPLATE_TEST_CASE("embedding: 2D decomposition matrix is the restriction of the 3D one",
-                   "[embedding][matrices]", float, double) {
+                   "[embedding][matrices]", ROLLKIN_TEST_SCALARS) {
   using S = TestType;
   Rng g(0xe3b2u);
   const double rtol = 10 * tol<S>();

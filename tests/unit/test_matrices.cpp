@@ -18,12 +18,11 @@
 
 // ---- helpers local to this file (anonymous namespace: no clash with other test files) ----
 #include "support/matrices_cases.hpp"
-}  // namespace
 
 // Ranks of T (theory §9): Type 3 on flat–flat 10, parallel cylinders 11; Type 1 always 12; and
 // 2D flat–flat Type 3: 5, Type 1: 6.
 TEMPLATE_TEST_CASE("decomposition: rank of T in singular geometries (3D)", "[decomposition][rank]",
-                   float, double) {
+                   ROLLKIN_TEST_SCALARS) {
   using S = TestType;
   using V3 = V<S, 3>;
   using M3 = Mt<S, 3>;
@@ -67,7 +66,7 @@ TEMPLATE_TEST_CASE("decomposition: rank of T in singular geometries (3D)", "[dec
 }
 
 TEMPLATE_TEST_CASE("decomposition: rank of T in singular geometries (2D)", "[decomposition][rank]",
-                   float, double) {
+                   ROLLKIN_TEST_SCALARS) {
   using S = TestType;
   using V2 = V<S, 2>;
   const V2 n = V2(S(0.6), S(0.8));
@@ -96,8 +95,7 @@ TEMPLATE_TEST_CASE("decomposition: rank of T in singular geometries (2D)", "[dec
 // non_finite_result and a zero matrix, and a contact whose (K^p+K^q)⁺ overflowed passes its
 // status on to the Type 3 rows, like a singular sum (rows 0).
 TEMPLATE_TEST_CASE_SIG("matrices: non_finite_result and a zero matrix when the geometry overflows",
-                       "[matrices][overflow]", ((typename S, int D), S, D), (float, 2), (float, 3),
-                       (double, 2), (double, 3)) {
+                       "[matrices][overflow]", ((typename S, int D), S, D), ROLLKIN_TEST_CONFIGS) {
   using MM = rk::MotionMatrix<S, D>;
   const int e = std::numeric_limits<S>::max_exponent10;  // 38 / 308
   const V<S, D> n = V<S, D>::Unit(D - 1), e0 = V<S, D>::Unit(0);

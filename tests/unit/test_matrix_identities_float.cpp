@@ -16,7 +16,6 @@
 
 // ---- helpers local to this file (anonymous namespace: no clash with other test files) ----
 #include "support/matrices_cases.hpp"
-}  // namespace
 
 TEMPLATE_TEST_CASE_SIG("decomposition: matrices T, T^-1, B, W, P", "[decomposition][matrices]",
                        ((typename S, int D), S, D), (float, 2), (float, 3)) {

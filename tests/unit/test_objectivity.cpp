@@ -175,8 +175,7 @@ void all_objective_measures(const rk::Contact<S, D>& c, const rk::PairMotion<S, 
 }  // namespace
 
 TEMPLATE_TEST_CASE_SIG("objectivity: every objective measure, sphere/disk pairs 1:1, 1:3, 1:10",
-                       "[objectivity][spheres]", ((typename S, int D), S, D), (float, 2),
-                       (float, 3), (double, 2), (double, 3)) {
+                       "[objectivity][spheres]", ((typename S, int D), S, D), ROLLKIN_TEST_CONFIGS) {
   rt::Random rng(1001);
   for (const S ratio : {S(1), S(3), S(10)}) {
     for (int trial = 0; trial < 3; ++trial) {
@@ -192,7 +191,7 @@ TEMPLATE_TEST_CASE_SIG("objectivity: every objective measure, sphere/disk pairs 
 
 TEMPLATE_TEST_CASE_SIG("objectivity: every objective measure, off-centre reference points",
                        "[objectivity][reference-points]", ((typename S, int D), S, D),
-                       (float, 2), (float, 3), (double, 2), (double, 3)) {
+                       ROLLKIN_TEST_CONFIGS) {
   rt::Random rng(1002);
   for (int trial = 0; trial < 4; ++trial) {
     CAPTURE(trial);
@@ -206,8 +205,7 @@ TEMPLATE_TEST_CASE_SIG("objectivity: every objective measure, off-centre referen
 }
 
 TEMPLATE_TEST_CASE_SIG("objectivity: every objective measure, ellipsoid/ellipse curvatures",
-                       "[objectivity][ellipsoids]", ((typename S, int D), S, D), (float, 2),
-                       (float, 3), (double, 2), (double, 3)) {
+                       "[objectivity][ellipsoids]", ((typename S, int D), S, D), ROLLKIN_TEST_CONFIGS) {
   rt::Random rng(1003);
   for (int trial = 0; trial < 4; ++trial) {
     CAPTURE(trial);
@@ -218,8 +216,7 @@ TEMPLATE_TEST_CASE_SIG("objectivity: every objective measure, ellipsoid/ellipse 
 }
 
 TEMPLATE_TEST_CASE_SIG("objectivity: pure spin about n leaves every objective measure unchanged",
-                       "[objectivity][spin]", ((typename S, int D), S, D), (float, 2),
-                       (float, 3), (double, 2), (double, 3)) {
+                       "[objectivity][spin]", ((typename S, int D), S, D), ROLLKIN_TEST_CONFIGS) {
   // Observer spin about the contact normal through an arbitrary point: dΩ = s n (3D), the
   // in-plane rotation (2D). Compares each measure before/after with a fixed, exact motion.
   rt::Random rng(1004);
@@ -249,8 +246,7 @@ TEMPLATE_TEST_CASE_SIG("objectivity: pure spin about n leaves every objective me
 
 TEMPLATE_TEST_CASE_SIG("objectivity: tangential_average (eq. 7) changes by (dw + dOmega x x^c).t",
                        "[objectivity][non-objective][tangential-average]",
-                       ((typename S, int D), S, D), (float, 2), (float, 3), (double, 2),
-                       (double, 3)) {
+                       ((typename S, int D), S, D), ROLLKIN_TEST_CONFIGS) {
   rt::Random rng(1005);
   for (int trial = 0; trial < 6; ++trial) {
     CAPTURE(trial);
@@ -284,7 +280,7 @@ TEMPLATE_TEST_CASE_SIG("objectivity: tangential_average (eq. 7) changes by (dw +
 
 TEMPLATE_TEST_CASE_SIG("objectivity: iwashita_oda_rolling changes by 1/2 P(dOmega x (r^p + r^q))",
                        "[objectivity][non-objective][iwashita-oda]", ((typename S, int D), S, D),
-                       (float, 2), (float, 3), (double, 2), (double, 3)) {
+                       ROLLKIN_TEST_CONFIGS) {
   rt::Random rng(1006);
   const auto f = [](const rk::Contact<S, D>& cc, const rk::PairMotion<S, D>& mm) {
     return rk::iwashita_oda_rolling(cc, mm);
@@ -342,8 +338,7 @@ TEMPLATE_TEST_CASE_SIG("objectivity: iwashita_oda_rolling changes by 1/2 P(dOmeg
 
 TEMPLATE_TEST_CASE_SIG("objectivity: rolling_velocity_luding is objective and = Type 3 - "
                        "1/2 (rho_p-rho_q)/(rho_p+rho_q) sliding",
-                       "[objectivity][luding]", ((typename S, int D), S, D), (float, 2),
-                       (float, 3), (double, 2), (double, 3)) {
+                       "[objectivity][luding]", ((typename S, int D), S, D), ROLLKIN_TEST_CONFIGS) {
   // The issue text calls the Luding/LAMMPS rolling velocity non-objective; theory §3.9 says it is
   // objective (it depends on dθ^rel only). Settled here: objective, and it differs from Type 3
   // exactly by the sliding coupling term.
@@ -382,8 +377,7 @@ TEMPLATE_TEST_CASE_SIG("objectivity: rolling_velocity_luding is objective and = 
 }
 
 TEMPLATE_TEST_CASE_SIG("objectivity: rigid coordinates have weakened objectivity (C and B)",
-                       "[objectivity][rigid][weakened]", ((typename S, int D), S, D), (float, 2),
-                       (float, 3), (double, 2), (double, 3)) {
+                       "[objectivity][rigid][weakened]", ((typename S, int D), S, D), ROLLKIN_TEST_CONFIGS) {
   // theory §2 and §5: a superposed rigid motion (dw, dΩ) leaves y[0:core) unchanged and
   // adds exactly (dw + dΩ × x^c, dΩ) to the rigid coordinates, for both options.
   rt::Random rng(1008);

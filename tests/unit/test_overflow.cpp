@@ -222,8 +222,7 @@ struct Sweep {
 }  // namespace
 
 TEMPLATE_TEST_CASE_SIG("overflow: finite inputs of any magnitude never give a silent Inf or NaN",
-                       "[overflow][status]", ((typename S, int D), S, D), (float, 2), (float, 3),
-                       (double, 2), (double, 3)) {
+                       "[overflow][status]", ((typename S, int D), S, D), ROLLKIN_TEST_CONFIGS) {
   Sweep<S, D> sweep(0x0f10u + 16u * static_cast<unsigned>(D) + sizeof(S));
   for (int k = 0; k < 16000; ++k) sweep.trial(k % 8);
   INFO(sweep.summary());

@@ -136,8 +136,7 @@ void require_dependent(const std::string& name, F f, const rk::Contact<S, D>& c,
 
 TEMPLATE_TEST_CASE_SIG("refpoints: deformation, rotation, Types 1 and 3, twist, travel and "
                        "Option C are reference-point independent",
-                       "[reference-points]", ((typename S, int D), S, D), (float, 2), (float, 3),
-                       (double, 2), (double, 3)) {
+                       "[reference-points]", ((typename S, int D), S, D), ROLLKIN_TEST_CONFIGS) {
   using C = rk::Contact<S, D>;
   using PM = rk::PairMotion<S, D>;
   rt::Random rng(3001);
@@ -191,7 +190,7 @@ TEMPLATE_TEST_CASE_SIG("refpoints: deformation, rotation, Types 1 and 3, twist, 
 
 TEMPLATE_TEST_CASE_SIG("refpoints: Type 2 and Option B depend on the reference points",
                        "[reference-points][type2][rigid]", ((typename S, int D), S, D),
-                       (float, 2), (float, 3), (double, 2), (double, 3)) {
+                       ROLLKIN_TEST_CONFIGS) {
   using C = rk::Contact<S, D>;
   using PM = rk::PairMotion<S, D>;
   rt::Random rng(3002);
@@ -219,7 +218,7 @@ TEMPLATE_TEST_CASE_SIG("refpoints: Type 2 and Option B depend on the reference p
 
 TEMPLATE_TEST_CASE_SIG("refpoints: Type 2 changes with the reference points in closed form",
                        "[reference-points][type2][closed-form]", ((typename S, int D), S, D),
-                       (float, 2), (float, 3), (double, 2), (double, 3)) {
+                       ROLLKIN_TEST_CONFIGS) {
   // Sphere/disk q (radius ρ) rolling by dx on a plane p: moving the plane's reference point
   // along −n from depth 1 to depth D changes T2(e1) from −dx/(1+ρ) to −D dx/(D+ρ) (theory §4)
   // while Type 3 stays dx e1 (theory §11.3).
@@ -244,8 +243,7 @@ TEMPLATE_TEST_CASE_SIG("refpoints: Type 2 changes with the reference points in c
 }
 
 TEMPLATE_TEST_CASE_SIG("refpoints: testing::shift_reference_points agrees with the own shift",
-                       "[reference-points][toolkit]", ((typename S, int D), S, D), (float, 2),
-                       (float, 3), (double, 2), (double, 3)) {
+                       "[reference-points][toolkit]", ((typename S, int D), S, D), ROLLKIN_TEST_CONFIGS) {
   rt::Random rng(3003);
   const auto c = ellipsoid_pair<S, D>(rng);
   const auto m = random_motion<S, D>(rng);

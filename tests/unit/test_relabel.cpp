@@ -13,6 +13,8 @@
 
 // ---- helpers local to this file (anonymous namespace: no clash with other test files) ----
 #include "support/random_geometry.hpp"
+
+namespace {
 /// The relabelled contact built from scratch (theory §7): x^p <-> x^q, n -> −n, K^p <-> K^q.
 template <class S, int D>
 rk::Contact<S, D> relabelled_by_hand(const rk::Contact<S, D>& c) {
@@ -64,8 +66,7 @@ void relabel(const char* what, F&& f, double sign, const rk::Contact<S, D>& c,
 }  // namespace
 
 TEMPLATE_TEST_CASE_SIG("relabel: swapped() equals the relabelling of theory 7", "[relabel]",
-                       ((typename S, int D), S, D), (float, 2), (float, 3), (double, 2),
-                       (double, 3)) {
+                       ((typename S, int D), S, D), ROLLKIN_TEST_CONFIGS) {
   Rng g(0x5a9u + static_cast<unsigned>(D));
   for (int k = 0; k < 10; ++k) {
     const auto c = random_contact<S, D>(g, Shape::ellipsoids, 0.3);
@@ -88,8 +89,7 @@ TEMPLATE_TEST_CASE_SIG("relabel: swapped() equals the relabelling of theory 7", 
 }
 
 TEMPLATE_TEST_CASE_SIG("relabel: every row of the table of theory 7", "[relabel]",
-                       ((typename S, int D), S, D), (float, 2), (float, 3), (double, 2),
-                       (double, 3)) {
+                       ((typename S, int D), S, D), ROLLKIN_TEST_CONFIGS) {
   Rng g(0x7ab1e9u + static_cast<unsigned>(D));
   const double rtol = 10 * tol<S>();
   const Shape shapes[] = {Shape::spheres, Shape::ellipsoids};
@@ -185,8 +185,7 @@ TEMPLATE_TEST_CASE_SIG("relabel: every row of the table of theory 7", "[relabel]
 // d_n and the twist are unchanged, du^def·t_i flips with −du^def, Type 3 components follow
 // the basis; the rigid part is unchanged (Options C and B, Types 1 and 3).
 TEMPLATE_TEST_CASE_SIG("relabel: decomposition coordinates", "[relabel][decomposition]",
-                       ((typename S, int D), S, D), (float, 2), (float, 3), (double, 2),
-                       (double, 3)) {
+                       ((typename S, int D), S, D), ROLLKIN_TEST_CONFIGS) {
   Rng g(0xdec0u + static_cast<unsigned>(D));
   const double rtol = 10 * tol<S>();
   for (int k = 0; k < 12; ++k) {

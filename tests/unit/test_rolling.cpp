@@ -14,11 +14,9 @@
 
 // ---- helpers local to this file (anonymous namespace: no clash with other test files) ----
 #include "support/random_geometry.hpp"
-}  // namespace
 
 TEMPLATE_TEST_CASE_SIG("rolling: Type 1, its order-free form and twist are eqs. 3 to 6",
-                       "[rolling][type1]", ((typename S, int D), S, D), (float, 2), (float, 3),
-                       (double, 2), (double, 3)) {
+                       "[rolling][type1]", ((typename S, int D), S, D), ROLLKIN_TEST_CONFIGS) {
   Rng g(0x0011u + static_cast<unsigned>(D));
   for (int k = 0; k < 8; ++k) {
     CAPTURE(k);
@@ -44,8 +42,7 @@ TEMPLATE_TEST_CASE_SIG("rolling: Type 1, its order-free form and twist are eqs. 
 }
 
 TEMPLATE_TEST_CASE_SIG("rolling: Type 3 is eq. 11 and solves the contact conditions of theory 3.6",
-                       "[rolling][type3]", ((typename S, int D), S, D), (float, 2), (float, 3),
-                       (double, 2), (double, 3)) {
+                       "[rolling][type3]", ((typename S, int D), S, D), ROLLKIN_TEST_CONFIGS) {
   Rng g(0x0013u + static_cast<unsigned>(D));
   const double t = 100 * tol<S>();
   for (int k = 0; k < 8; ++k) {
@@ -75,8 +72,7 @@ TEMPLATE_TEST_CASE_SIG("rolling: Type 3 is eq. 11 and solves the contact conditi
 }
 
 TEMPLATE_TEST_CASE_SIG("rolling: statuses and fallbacks of rolling_type3 and contact_travel",
-                       "[rolling][type3][bad_input]", ((typename S, int D), S, D), (float, 2),
-                       (float, 3), (double, 2), (double, 3)) {
+                       "[rolling][type3][bad_input]", ((typename S, int D), S, D), ROLLKIN_TEST_CONFIGS) {
   const S big = std::numeric_limits<S>::max() / S(1.5);  // 2 big overflows
   const V<S, D> n = V<S, D>::Unit(D - 1);
   const auto spheres =

@@ -187,8 +187,7 @@ TEST_CASE("toolkit: near() treats NaN as failure at any position of a vector",
 
 TEMPLATE_TEST_CASE_SIG("toolkit: objectivity_defect flags du^q.t with the exact change and "
                        "passes du^def.t",
-                       "[toolkit][objectivity]", ((typename S, int D), S, D), (float, 2),
-                       (float, 3), (double, 2), (double, 3)) {
+                       "[toolkit][objectivity]", ((typename S, int D), S, D), ROLLKIN_TEST_CONFIGS) {
   const auto c = test_contact<S, D>();
   rt::Random rng(11);
   const auto m = random_motion<S, D>(rng);
@@ -228,8 +227,7 @@ TEMPLATE_TEST_CASE_SIG("toolkit: objectivity_defect flags du^q.t with the exact 
 }
 
 TEMPLATE_TEST_CASE_SIG("toolkit: objectivity_defect is deterministic per seed, seeds differ",
-                       "[toolkit][objectivity][seed]", ((typename S, int D), S, D), (float, 2),
-                       (float, 3), (double, 2), (double, 3)) {
+                       "[toolkit][objectivity][seed]", ((typename S, int D), S, D), ROLLKIN_TEST_CONFIGS) {
   const auto c = test_contact<S, D>();
   rt::Random rng(12);
   const auto m = random_motion<S, D>(rng);
@@ -292,8 +290,7 @@ TEST_CASE("toolkit: objectivity_defect always tries a pure spin about n and a pu
 
 TEMPLATE_TEST_CASE_SIG("toolkit: reference_point_defect flags Type 2, passes Type 3, "
                        "shift_reference_points keeps the physical motion",
-                       "[toolkit][reference-points]", ((typename S, int D), S, D), (float, 2),
-                       (float, 3), (double, 2), (double, 3)) {
+                       "[toolkit][reference-points]", ((typename S, int D), S, D), ROLLKIN_TEST_CONFIGS) {
   const auto c = test_contact<S, D>();
   rt::Random rng(14);
   const auto m = random_motion<S, D>(rng);
@@ -337,8 +334,7 @@ TEMPLATE_TEST_CASE_SIG("toolkit: reference_point_defect flags Type 2, passes Typ
 // ---- relabel_check ---------------------------------------------------------------------
 
 TEMPLATE_TEST_CASE_SIG("toolkit: relabel_check sign semantics of theory 7", "[toolkit][relabel]",
-                       ((typename S, int D), S, D), (float, 2), (float, 3), (double, 2),
-                       (double, 3)) {
+                       ((typename S, int D), S, D), ROLLKIN_TEST_CONFIGS) {
   const auto c = test_contact<S, D>();
   rt::Random rng(15);
   const auto m = random_motion<S, D>(rng);
@@ -394,8 +390,7 @@ TEST_CASE("toolkit: Catch2 matcher IsNear", "[toolkit][catch2][matcher]") {
 }
 
 TEMPLATE_TEST_CASE_SIG("toolkit: ROLLKIN_CHECK_OBJECTIVE / ROLLKIN_CHECK_REFERENCE_POINT_INDEPENDENT pass",
-                       "[toolkit][catch2][macros]", ((typename S, int D), S, D), (float, 2),
-                       (float, 3), (double, 2), (double, 3)) {
+                       "[toolkit][catch2][macros]", ((typename S, int D), S, D), ROLLKIN_TEST_CONFIGS) {
   const auto c = test_contact<S, D>();
   rt::Random rng(16);
   const auto m = random_motion<S, D>(rng);

@@ -172,8 +172,7 @@ V<S, D> type2_sum(const rk::Contact<S, D>& c, const rk::PairMotion<S, D>& m,
 }  // namespace
 
 TEMPLATE_TEST_CASE_SIG("type2: raw eq. (8) (own code) equals rolling_type2 for any unit t",
-                       "[type2][eq8]", ((typename S, int D), S, D), (float, 2), (float, 3),
-                       (double, 2), (double, 3)) {
+                       "[type2][eq8]", ((typename S, int D), S, D), ROLLKIN_TEST_CONFIGS) {
   rt::Random rng(2001);
   for (int trial = 0; trial < 60; ++trial) {
     CAPTURE(trial);
@@ -213,8 +212,7 @@ TEST_CASE("type2: raw 2D formula T2 = 1/2 (dth^p r^p.n + dth^q r^q.n - "
 }
 
 TEMPLATE_TEST_CASE_SIG("type2: the seed's typo r^q.dlambda makes eq. (8) non-objective",
-                       "[type2][typo][objectivity]", ((typename S, int D), S, D), (float, 2),
-                       (float, 3), (double, 2), (double, 3)) {
+                       "[type2][typo][objectivity]", ((typename S, int D), S, D), ROLLKIN_TEST_CONFIGS) {
   // Superposing (dw, dΩ) changes the raw form by ½ (dΩ·z)(c_q − r^q·λ), where c_q is what
   // multiplies dθ^q·z: objective iff c_q = r^q·λ (theory §3.7; theory §12, row 2).
   rt::Random rng(2003);
@@ -254,8 +252,7 @@ TEMPLATE_TEST_CASE_SIG("type2: the seed's typo r^q.dlambda makes eq. (8) non-obj
 }
 
 TEMPLATE_TEST_CASE_SIG("type2: odd in t and invariant under p <-> q", "[type2][symmetry]",
-                       ((typename S, int D), S, D), (float, 2), (float, 3), (double, 2),
-                       (double, 3)) {
+                       ((typename S, int D), S, D), ROLLKIN_TEST_CONFIGS) {
   rt::Random rng(2004);
   for (int trial = 0; trial < 20; ++trial) {
     CAPTURE(trial);
@@ -283,8 +280,7 @@ TEMPLATE_TEST_CASE_SIG("type2: odd in t and invariant under p <-> q", "[type2][s
 }
 
 TEMPLATE_TEST_CASE_SIG("type2: spheres/disks with centre references: T2(t) = -t.Type3 for any motion",
-                       "[type2][type3][spheres]", ((typename S, int D), S, D), (float, 2),
-                       (float, 3), (double, 2), (double, 3)) {
+                       "[type2][type3][spheres]", ((typename S, int D), S, D), ROLLKIN_TEST_CONFIGS) {
   rt::Random rng(2005);
   for (int trial = 0; trial < 30; ++trial) {
     CAPTURE(trial);
@@ -346,8 +342,7 @@ TEST_CASE("type2: closed forms 11.2 sphere on sphere and 11.4 sphere in a cup",
 }
 
 TEMPLATE_TEST_CASE_SIG("type2: T2 != -T3 for off-centre reference points and for ellipsoids",
-                       "[type2][type3][failure]", ((typename S, int D), S, D), (float, 2),
-                       (float, 3), (double, 2), (double, 3)) {
+                       "[type2][type3][failure]", ((typename S, int D), S, D), ROLLKIN_TEST_CONFIGS) {
   rt::Random rng(2006);
   for (int trial = 0; trial < 8; ++trial) {
     CAPTURE(trial);
@@ -366,8 +361,7 @@ TEMPLATE_TEST_CASE_SIG("type2: T2 != -T3 for off-centre reference points and for
 }
 
 TEMPLATE_TEST_CASE_SIG("type2: overlapping spheres, proportional contact: T2 = -T3 + (1-alpha) R* t.(dth x n)",
-                       "[type2][type3][overlap]", ((typename S, int D), S, D), (float, 2),
-                       (float, 3), (double, 2), (double, 3)) {
+                       "[type2][type3][overlap]", ((typename S, int D), S, D), ROLLKIN_TEST_CONFIGS) {
   rt::Random rng(2007);
   for (int trial = 0; trial < 20; ++trial) {
     CAPTURE(trial);
@@ -398,8 +392,7 @@ TEMPLATE_TEST_CASE_SIG("type2: overlapping spheres, proportional contact: T2 = -
 
 TEMPLATE_TEST_CASE_SIG("type2: sphere/disk on a plane, plane reference at depth D: "
                        "T2 = 1/2 (-dx - dx(D-rho)/(D+rho)), Type 3 = dx",
-                       "[type2][plane][closed-form]", ((typename S, int D), S, D), (float, 2),
-                       (float, 3), (double, 2), (double, 3)) {
+                       "[type2][plane][closed-form]", ((typename S, int D), S, D), ROLLKIN_TEST_CONFIGS) {
   const S rho = S(0.5), dx = S(1e-3);
   const V<S, D> n = V<S, D>::Unit(D - 1), e1 = V<S, D>::Unit(0);
   const V<S, D> xc = V<S, D>::Zero();
@@ -528,8 +521,7 @@ TEST_CASE("type2: vector for ellipsoids depends on the tangent basis, geometric 
 }
 
 TEMPLATE_TEST_CASE_SIG("type2: vector is frame-indifferent, and basis independent for spheres",
-                       "[type2][vector][frame]", ((typename S, int D), S, D), (float, 2),
-                       (float, 3), (double, 2), (double, 3)) {
+                       "[type2][vector][frame]", ((typename S, int D), S, D), ROLLKIN_TEST_CONFIGS) {
   rt::Random rng(2010);
   for (int trial = 0; trial < 8; ++trial) {
     CAPTURE(trial);
@@ -562,7 +554,7 @@ TEMPLATE_TEST_CASE_SIG("type2: vector is frame-indifferent, and basis independen
 }
 
 TEMPLATE_TEST_CASE_SIG("type2: rolling_type2_normal", "[type2][normal]", ((typename S, int D), S, D),
-                       (float, 2), (float, 3), (double, 2), (double, 3)) {
+                       ROLLKIN_TEST_CONFIGS) {
   rt::Random rng(2011);
   const auto m = random_motion<S, D>(rng);
   SECTION("spheres with centre references: l parallel to n, undefined") {
