@@ -46,8 +46,5 @@ endif()
 configure_file("${CMAKE_CURRENT_LIST_DIR}/rollkin.pc.in" "${PROJECT_BINARY_DIR}/rollkin.pc" @ONLY)
 install(FILES "${PROJECT_BINARY_DIR}/rollkin.pc" DESTINATION "${ROLLKIN_INSTALL_PKGCONFIGDIR}")
 
-foreach(_doc LICENSE README.md README)
-  if(EXISTS "${PROJECT_SOURCE_DIR}/${_doc}")
-    install(FILES "${PROJECT_SOURCE_DIR}/${_doc}" DESTINATION "${CMAKE_INSTALL_DOCDIR}")
-  endif()
-endforeach()
+install(FILES "${PROJECT_SOURCE_DIR}/LICENSE" "${PROJECT_SOURCE_DIR}/README.md"
+        DESTINATION "${CMAKE_INSTALL_DOCDIR}")

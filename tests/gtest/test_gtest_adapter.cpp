@@ -57,7 +57,7 @@ class GtestAdapter : public ::testing::Test {
                rng.template vector<RT>()};
   }
 };
-TYPED_TEST_SUITE(GtestAdapter, Configs);
+TYPED_TEST_SUITE(GtestAdapter, Configs, );
 
 bool contains(const std::string& s, const std::string& what) { return s.find(what) != std::string::npos; }
 
