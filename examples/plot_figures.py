@@ -2,6 +2,7 @@
 """Figures 3-5 of the seed paper (Kuhn & Bagi, particle rolling) from a DEM output folder.
 
 Usage:  /usr/bin/python3 examples/plot_figures.py OUT_DIR
+        /usr/bin/python3 examples/plot_figures.py --fig3 PNG RUN_DIR [RUN_DIR ...]
 
 OUT_DIR is either one run folder (with history.csv, state_<label>.json, contacts_<label>.csv,
 particles_<label>.csv, as written by the DEM driver and examples/dem/analysis.hpp), or a folder
@@ -13,14 +14,22 @@ with such run folders in 2d/ and/or 3d/ (the driver's --out). Each run folder ge
   fig5_rolling_arrows_peak.png    (2D only) Type 3 rolling vectors in a sub-region of ~400 disks
   fig5_stats.txt                  (2D only) the paper's Fig. 5 claim in numbers: is rolling
                                   concentrated around a few particles, with one sense around each?
+  orientation_bins.csv            the numbers behind Fig. 4b: per state, the mean rate in each of
+                                  18 orientation bins and its ratio to the state's overall mean
+  history_summary.csv             the numbers drawn from history.csv: force imbalance over the
+                                  loading (median, first and last tenth), final volume change,
+                                  peak q/p0
 
 and a parent folder with 2d/ and 3d/ also gets a combined fig3_stress_volume.png (as the paper).
+With --fig3, only the combined Fig. 3 of the given run folders is written, to PNG (the 2D and
+3D runs of the seed study live in separate output folders).
 
 Conventions: strain is negative in compression, plotted as -strain; vol_strain = V/V0 - 1
 (dilation > 0). The orientation angle beta of a contact normal n is measured from the
 horizontal axis e1 (the seed prints beta = arccos(n.e2), which is measured from the vertical,
-spec 15 item 10): in 2D beta = atan2(n2, n1) folded into [0, 180) deg (n and -n describe the same
-contact); in 3D beta is the elevation of n above the horizontal plane, arcsin(|n3|), 0-90 deg.
+docs/theory.md section 12, item 10): in 2D beta = atan2(n2, n1) folded into [0, 180) deg (n and
+-n describe the same contact); in 3D beta is the elevation of n above the horizontal plane,
+arcsin(|n3|), 0-90 deg.
 Needs Debian's python3-matplotlib (the pyenv python3 on PATH has no matplotlib).
 """
 import csv
@@ -214,11 +223,26 @@ def fig4a(run, path):
     plt.close(fig)
 
 
+def orientation_edges(dim, nbins=18):
+    """Bin edges of Fig. 4b: 0-180 deg in 2D, 0-90 deg in 3D (see orientation_deg)."""
+    return np.linspace(0.0, 90.0 if dim == 3 else 180.0, nbins + 1)
+
+
+def orientation_bin_means(beta, rate, edges):
+    """Mean rate and contact count in each orientation bin (beta in the last bin's upper edge
+    joins the last bin). Empty bins give nan."""
+    nb = len(edges) - 1
+    idx = np.clip(np.digitize(beta, edges) - 1, 0, nb - 1)
+    mean = np.array([rate[idx == k].mean() if np.any(idx == k) else np.nan for k in range(nb)])
+    count = np.array([int(np.sum(idx == k)) for k in range(nb)])
+    return mean, count
+
+
 def fig4b(run, path):
     dim = run["dim"]
     fig, ax = plt.subplots(figsize=(6.4, 4.4))
-    top = 90.0 if dim == 3 else 180.0
-    edges = np.linspace(0.0, top, 19)
+    edges = orientation_edges(dim)
+    top = float(edges[-1])
     centres = 0.5 * (edges[1:] + edges[:-1])
     floor = 1e-3
     for s in run["states"]:
@@ -232,9 +256,7 @@ def fig4b(run, path):
         if s["label"] == "peak":
             ax.scatter(beta, np.maximum(r, floor), s=5, color=col, alpha=0.35, lw=0,
                        label="peak, each contact")
-        idx = np.clip(np.digitize(beta, edges) - 1, 0, len(centres) - 1)
-        mean = np.array([r[idx == k].mean() if np.any(idx == k) else np.nan
-                         for k in range(len(centres))])
+        mean = orientation_bin_means(beta, r, edges)[0]
         ax.plot(centres, mean, "-o", ms=3, color=col, lw=1.5, label="%s, mean per bin" % s["label"])
     ax.set_yscale("log")
     ax.set_xlim(0, top)
@@ -370,6 +392,86 @@ def rolling_around_particles(run, shuffles=20, seed=20261212):
     return path
 
 
+def fmt(v):
+    """A number for the summary files: 10 significant digits (as the driver's CSVs)."""
+    if isinstance(v, (int, np.integer)):
+        return str(int(v))
+    return "%.10g" % v
+
+
+def write_key_values(path, rows, header=("key", "value", "meaning")):
+    with open(path, "w", newline="") as f:
+        w = csv.writer(f, lineterminator="\n")
+        w.writerow(header)
+        for row in rows:
+            w.writerow(row)
+
+
+def orientation_table(run):
+    """Rows (state, bin_lo, bin_hi, contacts, mean_rate, ratio_to_state_mean) of Fig. 4b."""
+    edges = orientation_edges(run["dim"])
+    rows = []
+    for s in run["states"]:
+        c = s["contacts"]
+        ok = np.isfinite(c["type3_rate"])
+        beta = orientation_deg(c, run["dim"])[ok]
+        r = c["type3_rate"][ok]
+        if r.size == 0:
+            continue
+        mean, count = orientation_bin_means(beta, r, edges)
+        overall = r.mean()
+        for k in range(len(mean)):
+            rows.append((s["label"], edges[k], edges[k + 1], count[k], mean[k], mean[k] / overall))
+    return rows
+
+
+def write_orientation_bins(run):
+    path = os.path.join(run["dir"], "orientation_bins.csv")
+    rows = [(st, fmt(lo), fmt(hi), fmt(n), fmt(m), fmt(q)) for st, lo, hi, n, m, q in orientation_table(run)]
+    write_key_values(path, rows, ("state", "beta_lo_deg", "beta_hi_deg", "contacts",
+                                  "mean_type3_rate", "ratio_to_state_mean"))
+    return path
+
+
+def imbalance_summary(strain, imbalance):
+    """Force imbalance over the loading rows of history.csv (in order of strain): the median
+    over all rows and over the first and last tenth of them."""
+    order = np.argsort(-np.asarray(strain), kind="stable")  # strain falls from 0
+    imb = np.asarray(imbalance)[order]
+    tenth = max(1, imb.size // 10)
+    return {"median": float(np.median(imb)), "first_tenth": float(np.median(imb[:tenth])),
+            "last_tenth": float(np.median(imb[-tenth:]))}
+
+
+def write_history_summary(run):
+    h = run["history"]
+    need = ("force_imbalance", "step")
+    missing = [k for k in need if k not in h]
+    if missing:
+        die("%s/history.csv lacks column(s) %s" % (run["dir"], ", ".join(missing)))
+    imb = imbalance_summary(h["strain"], h["force_imbalance"])
+    last = int(np.argmin(h["strain"]))
+    top = int(np.nanargmax(h["q_over_p0"]))
+    rows = [
+        ("history_rows", fmt(h["_n"]), "rows of history.csv (loading)"),
+        ("first_step", fmt(int(h["step"].min())), "step of the first row (start of loading)"),
+        ("last_step", fmt(int(h["step"].max())), "step of the last row (end of loading)"),
+        ("imbalance_median", fmt(imb["median"]), "median force imbalance over the loading"),
+        ("imbalance_first_tenth", fmt(imb["first_tenth"]),
+         "median over the first tenth of the rows (by strain)"),
+        ("imbalance_last_tenth", fmt(imb["last_tenth"]),
+         "median over the last tenth of the rows (by strain)"),
+        ("final_strain", fmt(h["strain"][last]), "vertical strain of the last row"),
+        ("final_vol_strain", fmt(h["vol_strain"][last]), "V/V0 - 1 at the last row"),
+        ("final_q_over_p0", fmt(h["q_over_p0"][last]), "q/p0 at the last row"),
+        ("max_q_over_p0", fmt(h["q_over_p0"][top]), "largest q/p0 of the rows"),
+        ("strain_at_max_q", fmt(h["strain"][top]), "vertical strain of that row"),
+    ]
+    path = os.path.join(run["dir"], "history_summary.csv")
+    write_key_values(path, rows)
+    return path
+
+
 def plot_run(run):
     d = run["dir"]
     out = []
@@ -386,11 +488,31 @@ def plot_run(run):
         out.append("fig5_rolling_arrows_peak.png")
         rolling_around_particles(run)
         out.append("fig5_stats.txt")
+    write_orientation_bins(run)
+    out.append("orientation_bins.csv")
+    write_history_summary(run)
+    out.append("history_summary.csv")
     for name in out:
         print(os.path.join(d, name))
 
 
+COMBINED_FIG3_TITLE = "Loading of 2D and 3D assemblies (cf. seed Fig. 3)"
+
+
 def main(argv):
+    if len(argv) >= 2 and argv[1] == "--fig3":
+        if len(argv) < 4:
+            die("usage: plot_figures.py --fig3 PNG RUN_DIR [RUN_DIR ...]")
+        dirs = []
+        for d in argv[3:]:  # a run folder, or a driver --out folder with 2d/ and/or 3d/
+            subs = [os.path.join(d, s) for s in ("2d", "3d") if os.path.isdir(os.path.join(d, s))]
+            dirs += [d] if os.path.isfile(os.path.join(d, "history.csv")) else subs
+        if not dirs:
+            die("no run folders in " + " ".join(argv[3:]))
+        runs = sorted((load_run(d) for d in dirs), key=lambda r: r["dim"])
+        fig3(runs, argv[2], COMBINED_FIG3_TITLE)
+        print(argv[2])
+        return 0
     if len(argv) != 2 or argv[1] in ("-h", "--help"):
         print(__doc__)
         return 0 if len(argv) == 2 else 2
@@ -408,7 +530,7 @@ def main(argv):
         plot_run(run)
     if len(runs) > 1:
         path = os.path.join(top, "fig3_stress_volume.png")
-        fig3(runs, path, "Loading of 2D and 3D assemblies (cf. seed Fig. 3)")
+        fig3(runs, path, COMBINED_FIG3_TITLE)
         print(path)
     return 0
 

@@ -1,5 +1,6 @@
 #!/usr/bin/python3
-"""Checks of the Fig. 5 statistics of plot_figures.py on hand-made contacts with known answers."""
+"""Checks of plot_figures.py on hand-made data with known answers: the Fig. 5 statistics, the
+Fig. 4b orientation bins and the force-imbalance summary."""
 import os
 import sys
 
@@ -37,7 +38,29 @@ sw = pf.rolling_coherence(j, i, -g)
 for key in st:
     check("relabelled " + key, sw[key], st[key])
 
+# Fig. 4b bins: 18 bins of 10 deg on 0-180 (2D); a contact at 180 deg joins the last bin.
+edges = pf.orientation_edges(2)
+check("2D bins", len(edges) - 1, 18)
+check("3D top edge", pf.orientation_edges(3)[-1], 90.0)
+beta = np.array([0.0, 5.0, 9.999, 10.0, 175.0, 180.0])
+rate = np.array([1.0, 3.0, 2.0, 7.0, 4.0, 6.0])
+mean, count = pf.orientation_bin_means(beta, rate, edges)
+check("bin 0 mean", mean[0], 2.0)
+check("bin 0 count", count[0], 3)
+check("bin 1 mean", mean[1], 7.0)
+check("last bin mean", mean[17], 5.0)
+check("last bin count", count[17], 2)
+check("empty bins", int(np.sum(np.isnan(mean))), 15)
+
+# Force imbalance summary: rows in any order, ordered by strain (0, -1, -2, ...).
+strain = -np.arange(20.0)[::-1]
+imb = np.arange(20.0)[::-1]  # imbalance 0 at strain 0, 19 at strain -19
+sm = pf.imbalance_summary(strain, imb)
+check("imbalance median", sm["median"], 9.5)
+check("imbalance first tenth", sm["first_tenth"], 0.5)  # rows at strain 0 and -1
+check("imbalance last tenth", sm["last_tenth"], 18.5)
+
 if fails:
     print("\n".join(fails))
     sys.exit(1)
-print("plot_figures Fig. 5 statistics: ok")
+print("plot_figures Fig. 5 statistics, orientation bins, imbalance summary: ok")
