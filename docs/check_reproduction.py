@@ -23,11 +23,11 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 
 # The seed paper's values used by our text (Tables 1 and 2 of Kuhn & Bagi): zero, peak, steady.
 PAPER = {
-    "2d": {"contacts": (20640, 17460, 15960), "effective_particles": (10120, 9860, 9720),
+    "2d": {"strain": (0, 0.003, 0.549), "contacts": (20640, 17460, 15960), "effective_particles": (10120, 9860, 9720),
            "coordination": (3.82, 3.23, 2.95), "effective_coordination": (4.08, 3.54, 3.29),
            "void_ratio": (0.1727, 0.1727, 0.2362), "type3_abs_mean": (0.0013, 0.014, 0.059),
            "type3_mean_mag": (0.26, 2.74, 14.8), "type3_std_mag": (0.23, 4.08, 31.2)},
-    "3d": {"contacts": (11410, 8330, 8210), "effective_particles": (3700, 3550, 3660),
+    "3d": {"strain": (0, 0.003, 0.549), "contacts": (11410, 8330, 8210), "effective_particles": (3700, 3550, 3660),
            "coordination": (5.57, 4.06, 4.01), "effective_coordination": (6.17, 4.69, 4.49),
            "void_ratio": (0.509, 0.515, 0.693), "type3_abs_mean": (0.0009, 0.066, 0.051),
            "type3_mean_mag": (0.24, 5.05, 11.2), "type3_std_mag": (0.15, 7.08, 10.1),
@@ -279,10 +279,11 @@ def check_seed_table(ck, header, rows, dim, name):
                 continue
             if col == "ratio":
                 def ratio(where=where, vals=vals, key=key):
-                    ours = ck.res.table("seed-3d", key)
-                    ref = PAPER[dim][key]
-                    idx = [k for k in range(3)][-len(vals):] if len(vals) < 3 else range(3)
-                    for v, k in zip(vals, idx):
+                    if len(vals) != 3 or key not in PAPER[dim]:
+                        ck.failures.append("%s: expected 3 ratios of a row in PAPER, found %s" % (where, vals))
+                        return
+                    ours, ref = ck.res.table("seed-3d", key), PAPER[dim][key]
+                    for k, v in enumerate(vals):
                         ck.eq("%s, %s" % (where, STATES[k]), v, ours[k] / ref[k])
                 ck.guard(where, ratio)
                 continue
@@ -378,24 +379,20 @@ def rel(a, b):
     return 100.0 * (a / b - 1.0)
 
 
-def pooled_exponent(res):
-    """Exponent k of imbalance ∝ rate^k, least squares through both rate pairs (log-log)."""
-    pairs = [(math.log(4.0), math.log(res.history("seed-2d", "imbalance_median") /
-                                      res.history("seed-2d_rate5e-4", "imbalance_median"))),
-             (math.log(2.0), math.log(res.history("seed-3d", "imbalance_median") /
-                                      res.history("seed-3d_rate1e-3", "imbalance_median")))]
-    return sum(x * y for x, y in pairs) / sum(x * x for x, _ in pairs)
-
-
 def slower_needed(res):
-    """How much slower than the 2D rate check the loading must be to reach the paper's imbalance."""
-    k = pooled_exponent(res)
-    return (res.history("seed-2d_rate5e-4", "imbalance_median") / PAPER_IMBALANCE) ** (1.0 / k)
+    """How much slower than the 2D benchmark run the loading must be to reach the paper's
+    imbalance, if the imbalance falls in proportion to the rate."""
+    return res.history("seed-2d", "imbalance_median") / PAPER_IMBALANCE
 
 
 def steps_needed(res):
-    st = res.states("seed-2d_rate5e-4", "step")
+    st = res.states("seed-2d", "step")
     return (st[2] - st[0]) * slower_needed(res)
+
+
+def not_committed(res, studies, suffix):
+    """The files of `studies` ending in `suffix` that are in docs/results after all."""
+    return [s + suffix for s in studies if os.path.isfile(res.path(s + suffix))]
 
 
 def vol_end(res, study):
@@ -403,11 +400,26 @@ def vol_end(res, study):
     return 100.0 * ((1 + e[2]) / (1 + e[0]) - 1)
 
 
-def all_bins(res):
+def random_level(res, study, state):
+    """Expected length of the mean of M randomly directed plane vectors with the measured
+    magnitudes: m_rms·√(π/2)/√(2M), m_rms² = mean² + std² (rows b and c)."""
+    m, sd = T(res, study, "type3_mean_mag", state), T(res, study, "type3_std_mag", state)
+    return math.sqrt(m * m + sd * sd) * math.sqrt(math.pi / 2) / math.sqrt(2 * T(res, study, "contacts", state))
+
+
+SEED_RUNS = ("seed-2d", "seed-3d")
+RATE_RUNS = ("seed-2d_rate5e-4", "seed-3d_rate1e-3")
+
+
+def all_bins(res, studies):
     out = []
-    for s in STUDIES:
+    for s in studies:
         out += res.bins(s)
     return out
+
+
+FABRIC = ("contacts", "effective_particles", "coordination", "effective_coordination")
+ROLLING_3D = ("type3_mean_mag", "twist_mean_mag", "type1_mean_mag")
 
 
 def rate_change(res, keys, state, a, b):
@@ -418,7 +430,7 @@ def rate_change(res, keys, state, a, b):
 # 'eq': equal at the printed precision; 'le': the printed number is an upper bound;
 # 'range': two printed numbers, the min and the max of the values.
 TEXT = [
-    ("Table 1 intro: loading steps at 2e-3 (×10⁶)", r"ours at the benchmark rate ε̇ = 2×10⁻³ \((\d\.\d)×10⁶ loading steps\)",
+    ("Table 1 intro: loading steps at 2e-3 (×10⁶)", r"Ours at the benchmark rate ε̇ = 2×10⁻³ \((\d\.\d)×10⁶ loading steps\)",
      lambda r: [(r.states("seed-2d", "step")[2] - r.states("seed-2d", "step")[0]) / 1e6], "eq"),
     ("Table 1 intro: loading steps at 5e-4 (×10⁶)", r"ours 4× slower\s+\((\d\.\d)×10⁶ steps\)",
      lambda r: [(r.states("seed-2d_rate5e-4", "step")[2] - r.states("seed-2d_rate5e-4", "step")[0]) / 1e6], "eq"),
@@ -446,8 +458,11 @@ TEXT = [
      lambda r: [100 * T(r, "seed-2d", "fast_fraction", "peak"), 100 * T(r, "seed-2d", "slow_fraction", "peak")], "eq"),
     ("Fig. 4: 2D peak fractions at 5e-4", r"\*\*(\d+\.\d) % and (\d+\.\d) %\*\* at the 4× slower rate",
      lambda r: [100 * T(r, "seed-2d_rate5e-4", "fast_fraction", "peak"), 100 * T(r, "seed-2d_rate5e-4", "slow_fraction", "peak")], "eq"),
-    ("Fig. 4b: orientation-bin means / overall mean, all states of all runs", r"stays within (\d\.\d\d)–(\d\.\d\d) × the overall mean",
-     lambda r: all_bins(r), "range"),
+    ("Fig. 4b: orientation-bin means / overall mean, all states of both seed runs",
+     r"stays within (\d\.\d\d)–(\d\.\d\d) × the overall mean, at every state of the seed-2d and seed-3d runs",
+     lambda r: all_bins(r, SEED_RUNS), "range"),
+    ("Fig. 4b: the rate checks' bins are not committed", r"the rate checks' bins are not committed",
+     lambda r: not_committed(r, RATE_RUNS, "_orientation_bins.csv"), "none"),
     ("differences: 2D M and N̄ at zero strain (%)", r"2D: M within (\d\.\d) %, N̄ (\d\.\d) %",
      lambda r: [abs(rel(T(r, "seed-2d", "contacts", "zero"), PAPER["2d"]["contacts"][0])),
                 abs(rel(T(r, "seed-2d", "effective_particles", "zero"), PAPER["2d"]["effective_particles"][0]))], "le"),
@@ -513,41 +528,41 @@ TEXT = [
      lambda r: [T(r, "seed-3d", "coordination", "steady"), PAPER["3d"]["coordination"][2]], "eq"),
     ("steady state: 2D void ratio rose", r"for the disks it rose from (\d\.\d+) to (\d\.\d+)",
      lambda r: [T(r, "seed-2d", "void_ratio", "steady"), T(r, "seed-2d_rate5e-4", "void_ratio", "steady")], "eq"),
+    ("steady state: 3D void ratio at 2x slower", r"at 2× slower, (\d\.\d+) to (\d\.\d+)\)",
+     lambda r: [T(r, "seed-3d", "void_ratio", "steady"), T(r, "seed-3d_rate1e-3", "void_ratio", "steady")], "eq"),
     ("steady state: late slopes", r"d\(q/p0\)/dε = (−?\d\.\d+) and\s+d\(vol\)/dε = (−?\d\.\d+) \(2D, 2×10⁻³\), (−?\d\.\d+) and (−?\d\.\d+) \(2D, 5×10⁻⁴\), (−?\d\.\d+) and (−?\d\.\d+) \(3D\), (−?\d\.\d+) and (−?\d\.\d+) \(3D, 1×10⁻³\)",
      lambda r: [v for s in STUDIES for v in (r.states(s, "q_slope_late")[0], r.states(s, "vol_slope_late")[0])], "eq"),
     ("steady state: 1/(1 + ε)", r"1/\(1 \+ ε\) ≈ (\d\.\d)", lambda r: [1 / (1 + T(r, "seed-2d", "strain", "steady"))], "eq"),
-    ("row a: random-direction level at the 2D peak", r"would give \(≈ (\d\.\d+) for our 2D peak",
-     lambda r: [T(r, "seed-2d", "type3_std_mag", "peak") / math.sqrt(2 * T(r, "seed-2d", "contacts", "peak")) * math.sqrt(math.pi / 2)], "eq"),
+    ("row a: random-direction level at the 2D peak, and row a there", r"≈ (\d\.\d+) for our 2D peak, against (\d\.\d+) measured",
+     lambda r: [random_level(r, "seed-2d", "peak"), T(r, "seed-2d", "type3_abs_mean", "peak")], "eq"),
+    ("row a: below the random-direction level in every 2D state", r"Row a \(\|mean rolling vector\|\)\*\* is small in every run, as in the paper, and below",
+     lambda r: ["%s %s" % (s, st) for s in ("seed-2d", "seed-2d_rate5e-4") for st in STATES
+                if T(r, s, "type3_abs_mean", st) >= random_level(r, s, st)], "none"),
     ("Types 2 and 3: relative disagreement range (%)", r"Σ\|T2\+T3\|/Σ\|T3\| is (\d\.\d\d)–(\d\.\d\d) % in every state",
      lambda r: [100 * v for s in STUDIES for v in r.table(s, "t2t3_rel")], "range"),
     ("Types 2 and 3: contacts per state", r"\((\d[\d,]*)–(\d[\d,]*) per state\)",
      lambda r: [v for s in STUDIES for v in r.table(s, "contacts")], "range"),
     ("Types 2 and 3: every status ok", r"had a valid result \(status ok\)",
-     lambda r: [v for s in STUDIES for v in r.table(s, "not_ok") if v != 0], "none"),
-    ("force imbalance: medians", r"2D (\d\.\d+) at ε̇ = 2×10⁻³ and (\d\.\d+)\s+at 5×10⁻⁴",
-     lambda r: [r.history("seed-2d", "imbalance_median"), r.history("seed-2d_rate5e-4", "imbalance_median")], "eq"),
-    ("force imbalance: start and end", r"\((\d\.\d+) → (\d\.\d+) and (\d\.\d+) → (\d\.\d+) from start to end\)",
-     lambda r: [r.history("seed-2d", "imbalance_first_tenth"), r.history("seed-2d", "imbalance_last_tenth"),
-                r.history("seed-2d_rate5e-4", "imbalance_first_tenth"), r.history("seed-2d_rate5e-4", "imbalance_last_tenth")], "eq"),
-    ("force imbalance: 3D medians", r"3D (\d\.\d+) at 2×10⁻³ and\s+(\d\.\d+) at 1×10⁻³",
-     lambda r: [r.history("seed-3d", "imbalance_median"), r.history("seed-3d_rate1e-3", "imbalance_median")], "eq"),
-    ("force imbalance: ratios", r"\(×(\d\.\d) for ×4, ×(\d\.\d) for ×2",
-     lambda r: [r.history("seed-2d", "imbalance_median") / r.history("seed-2d_rate5e-4", "imbalance_median"),
-                r.history("seed-3d", "imbalance_median") / r.history("seed-3d_rate1e-3", "imbalance_median")], "eq"),
-    ("force imbalance: fitted exponent", r"exponent (\d\.\d\d)", lambda r: [pooled_exponent(r)], "eq"),
-    ("force imbalance: slower loading needed", r"another ~(\d+)× slower loading", lambda r: [slower_needed(r)], "eq"),
-    ("force imbalance: steps needed (×10⁷)", r"≈ (\d+(?:\.\d)?)×10⁷ steps for the disks", lambda r: [steps_needed(r) / 1e7], "eq"),
-    ("rate effect, disks", r"moved by ≤ (\d\.\d) %, the\s+steady-state void ratio by (\d+) %, the peak rolling by (\d+) % and the steady-state rolling by (\d+) %",
-     lambda r: [max(max(rate_change(r, ("contacts", "coordination", "effective_coordination"), st,
-                                    "seed-2d", "seed-2d_rate5e-4")) for st in STATES),
+     lambda r: ["%s: %d not ok" % (s, v) for s in STUDIES for v in r.table(s, "not_ok") if v != 0], "none"),
+    ("force imbalance: 2D median, start and end", r"2D (\d\.\d+) at ε̇ = 2×10⁻³ \((\d\.\d+) → (\d\.\d+) from start to end\)",
+     lambda r: [r.history("seed-2d", k) for k in ("imbalance_median", "imbalance_first_tenth", "imbalance_last_tenth")], "eq"),
+    ("force imbalance: 3D median, start and end", r"3D (\d\.\d+) at 2×10⁻³ \((\d\.\d+) → (\d\.\d+)\)",
+     lambda r: [r.history("seed-3d", k) for k in ("imbalance_median", "imbalance_first_tenth", "imbalance_last_tenth")], "eq"),
+    ("force imbalance: the rate checks' summaries are not committed", r"The history summaries of the rate checks are not committed",
+     lambda r: not_committed(r, RATE_RUNS, "_history_summary.csv"), "none"),
+    ("force imbalance: slower loading needed", r"take a ~(\d+)× slower loading than the 2D benchmark run",
+     lambda r: [slower_needed(r)], "eq"),
+    ("force imbalance: steps needed (×10⁷)", r"≈ (\d+\.\d)×10⁷ steps for the disks", lambda r: [steps_needed(r) / 1e7], "eq"),
+    ("force imbalance: hours needed at the 2D benchmark run's speed", r"about (\d+) h at that run's speed", None, "hours"),
+    ("rate effect, disks", r"between 2×10⁻³ and 5×10⁻⁴ the contact counts, effective particles and coordination numbers moved by ≤ (\d\.\d) %, the steady-state void ratio by (\d+) %, the peak rolling by (\d+) % and the steady-state rolling by (\d+) %",
+     lambda r: [max(max(rate_change(r, FABRIC, st, "seed-2d", "seed-2d_rate5e-4")) for st in STATES),
                 abs(rel(T(r, "seed-2d_rate5e-4", "void_ratio", "steady"), T(r, "seed-2d", "void_ratio", "steady"))),
                 abs(rel(T(r, "seed-2d_rate5e-4", "type3_mean_mag", "peak"), T(r, "seed-2d", "type3_mean_mag", "peak"))),
                 abs(rel(T(r, "seed-2d_rate5e-4", "type3_mean_mag", "steady"), T(r, "seed-2d", "type3_mean_mag", "steady")))], "le_first"),
-    ("rate effect, spheres", r"for the spheres \(2×\) the contact counts and coordination numbers by ≤ (\d\.\d) %, the peak rates by (\d+) % and the steady-state rates by\s+(\d+)–(\d+) %",
-     lambda r: [max(max(rate_change(r, ("contacts", "coordination", "effective_coordination"), st, "seed-3d", "seed-3d_rate1e-3")) for st in STATES)]
-     + [v for v in rate_change(r, ("type3_mean_mag", "twist_mean_mag", "type1_mean_mag"), "peak", "seed-3d", "seed-3d_rate1e-3")]
-     + [v for v in rate_change(r, ("type3_mean_mag", "twist_mean_mag", "type1_mean_mag"), "steady", "seed-3d", "seed-3d_rate1e-3")],
-     "spheres"),
+    ("rate effect, spheres", r"for the spheres \(2×\), the contact counts, effective particles and coordination numbers by ≤ (\d\.\d) %, the peak rates by (\d+) % and the steady-state rates by (\d+)–(\d+) %",
+     lambda r: [max(max(rate_change(r, FABRIC, st, "seed-3d", "seed-3d_rate1e-3")) for st in STATES)]
+     + rate_change(r, ROLLING_3D, "peak", "seed-3d", "seed-3d_rate1e-3")
+     + rate_change(r, ROLLING_3D, "steady", "seed-3d", "seed-3d_rate1e-3"), "spheres"),
     ("timing: contacts during the 3D loading", r"contact count falls \((\d[\d,]*) → (\d[\d,]*)\)",
      lambda r: [T(r, "seed-3d", "contacts", "zero"), T(r, "seed-3d", "contacts", "steady")], "eq"),
     ("Speed: driver vs LAMMPS in 2D (% faster)", r"the driver is (\d+) % faster than LAMMPS in 2D", None, "speed2d"),
@@ -570,14 +585,21 @@ def check_text(ck):
                 tab = re.search(r"\| ratio driver / LAMMPS \| \*\*([\d.]+)\*\* \| \*\*([\d.]+)\*\* \|", doc)
                 ck.eq("text, " + what, printed[0], 100 * (1 - float(tab.group(2))))
                 return
+            if kind == "hours":  # steps x particles x the 2D run's ns/particle-step (run table)
+                row = re.search(r"\| seed-2d \(ε̇ = 2×10⁻³\) \| [\d,]+ \| [\d,]+ \| [\d,]+ s \| ([\d.]+) \|", doc)
+                if not row:
+                    raise Failure("run table row of seed-2d not found")
+                n = ck.res.table("seed-2d", "particles")[0]
+                ck.eq("text, " + what, printed[0], steps_needed(ck.res) * n * float(row.group(1)) * 1e-9 / 3600)
+                return
             if kind == "ab":
                 ck.eq("text, " + what, printed[0], float(printed[1]) / float(printed[2]))
                 return
             vals = fn(ck.res)
-            if kind == "none":
+            if kind == "none":  # vals lists the exceptions to the sentence
                 ck.checked += 1
                 if vals:
-                    ck.fail("text, " + what, "all ok", "%d contacts not ok" % sum(vals))
+                    ck.fail("text, " + what, "no exception", "exceptions: %s" % vals)
             elif kind == "eq":
                 for k, (p, v) in enumerate(zip(printed, vals)):
                     ck.eq("text, %s [%d]" % (what, k + 1), p, v)
@@ -633,6 +655,8 @@ def main(argv):
             check_fig5_table(ck, header, rows)
         elif heading.startswith("Speed"):
             check_speed_table(ck, header, rows)
+        elif heading.startswith("Regenerating"):
+            continue  # which study writes which files: no numbers
         else:
             ck.failures.append("table at line %d (under %r) is not known to the check" % (line, heading))
             continue
