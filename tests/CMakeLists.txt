@@ -106,6 +106,14 @@ add_test(NAME docs.citations
   COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/docs/check_citations.py"
           "${PROJECT_SOURCE_DIR}")
 
+# ---- Every number quoted in docs/reproduction.md matches the committed docs/results (stdlib
+# only, well under a second), and that check fails on a changed number or an unexpected file.
+add_test(NAME docs.reproduction
+  COMMAND Python3::Interpreter "${PROJECT_SOURCE_DIR}/docs/check_reproduction.py")
+add_test(NAME docs.reproduction_check_detects_slips
+  COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/docs/test_check_reproduction.py"
+          "${PROJECT_SOURCE_DIR}")
+
 # ---- Packaging: install, find_package, add_subdirectory and pkg-config consumers.
 if(ROLLKIN_BUILD_PACKAGE_TESTS)
   add_subdirectory(package)
