@@ -21,7 +21,7 @@
 #
 # Environment: ROLLKIN_RUNS (default: out/ in the repository, which git ignores), ROLLKIN_DEM
 # (the driver binary; default build/ci/examples/dem, built if missing). Needs cmake, ninja,
-# g++, Eigen, CLI11 and Debian's /usr/bin/python3 with python3-matplotlib (see README). The
+# g++, Eigen, CLI11 and Debian's /usr/bin/python3 with python3-matplotlib and python3-numpy. The
 # speed comparison with LAMMPS in reproduction.md is separate:
 # `bash bench/lammps_baseline.sh DEM RUNS/seed-3d/3d` (and RUNS/seed-2d/2d), which needs
 # Debian's `lammps` package.
