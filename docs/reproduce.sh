@@ -10,7 +10,7 @@
 #   fig3           only the combined 2D + 3D Fig. 3, from existing seed-2d and seed-3d runs
 #   tiny           a self-check of this script in seconds (writes nothing under docs/)
 #
-# Each study: builds the example DEM driver if it is missing (CMake preset `ci`, Release), runs
+# Each study: builds the example DEM driver (CMake preset `ci`, Release; incremental), runs
 # it with one thread into RUNS/STUDY (`--threads 1`; the results do not depend on the thread
 # count), runs examples/plot_figures.py on the run, copies the tables, summaries and figures to
 # the paths reproduction.md reads (docs/results/, docs/figures/seed/), saying for each file
@@ -20,9 +20,9 @@
 # `fig3`. --no-run reuses a finished run in RUNS/STUDY instead of running the driver.
 #
 # Environment: ROLLKIN_RUNS (default: out/ in the repository, which git ignores), ROLLKIN_DEM
-# (the driver binary; default build/ci/examples/dem, built if missing). Needs cmake, ninja,
-# g++, Eigen, CLI11 and Debian's /usr/bin/python3 with python3-matplotlib and python3-numpy. The
-# speed comparison with LAMMPS in reproduction.md is separate:
+# (a driver binary, used as it is; default build/ci/examples/dem, brought up to date). Needs
+# cmake, ninja, g++, Eigen, CLI11 and Debian's /usr/bin/python3 with python3-matplotlib and
+# python3-numpy. The speed comparison with LAMMPS in reproduction.md is separate:
 # `bash bench/lammps_baseline.sh DEM RUNS/seed-3d/3d` (and RUNS/seed-2d/2d), which needs
 # Debian's `lammps` package.
 set -euo pipefail
@@ -101,11 +101,12 @@ fi
 out="$runs/$study"
 
 if ((run)); then
-  if [[ ! -x $dem ]]; then
-    if [[ -n ${ROLLKIN_DEM:-} ]]; then echo "reproduce.sh: ROLLKIN_DEM=$dem is not an executable" >&2; exit 2; fi
-    say "building the driver: cmake --preset ci && cmake --build build/ci --target rollkin_dem_driver"
-    cmake --preset ci >/dev/null
-    cmake --build build/ci --target rollkin_dem_driver -j "${JOBS:-2}"
+  if [[ -n ${ROLLKIN_DEM:-} ]]; then
+    [[ -x $dem ]] || { echo "reproduce.sh: ROLLKIN_DEM=$dem is not an executable" >&2; exit 2; }
+  else  # configure once, then an incremental build (nothing to do if the driver is up to date)
+    [[ -f build/ci/CMakeCache.txt ]] || { say "configuring: cmake --preset ci"; cmake --preset ci >/dev/null; }
+    say "building the driver: cmake --build build/ci --target rollkin_dem_driver"
+    cmake --build build/ci --target rollkin_dem_driver -j "${JOBS:-2}" >/dev/null
   fi
   if [[ -e $out ]]; then
     echo "reproduce.sh: $out exists; remove it, or pass --no-run to reuse that run" >&2
