@@ -16,14 +16,19 @@ def rel(a, b):
     return 100.0 * (a / b - 1.0)
 
 
+def exponent_2d(res):
+    """Exponent k of imbalance ∝ rate^k from the 2D pair (rates 2e-3 and 5e-4, ×4)."""
+    return math.log(res.history("seed-2d", "imbalance_median") /
+                    res.history("seed-2d_rate5e-4", "imbalance_median")) / math.log(4.0)
+
+
 def slower_needed(res):
-    """How much slower than the 2D benchmark run the loading must be to reach the paper's
-    imbalance, if the imbalance falls in proportion to the rate."""
-    return res.history("seed-2d", "imbalance_median") / PAPER_IMBALANCE
+    """How much slower than the 2D rate check the loading must be to reach the paper's imbalance."""
+    return (res.history("seed-2d_rate5e-4", "imbalance_median") / PAPER_IMBALANCE) ** (1.0 / exponent_2d(res))
 
 
 def steps_needed(res):
-    st = res.states("seed-2d", "step")
+    st = res.states("seed-2d_rate5e-4", "step")
     return (st[2] - st[0]) * slower_needed(res)
 
 
@@ -44,8 +49,7 @@ def random_level(res, study, state):
     return math.sqrt(m * m + sd * sd) * math.sqrt(math.pi / 2) / math.sqrt(2 * T(res, study, "contacts", state))
 
 
-SEED_RUNS = ("seed-2d", "seed-3d")
-RATE_RUNS = ("seed-2d_rate5e-4", "seed-3d_rate1e-3")
+BINS_RUNS = ("seed-2d", "seed-3d", "seed-2d_rate5e-4")  # those with committed orientation bins
 
 
 def all_bins(res, studies):
@@ -95,11 +99,11 @@ TEXT = [
      lambda r: [100 * T(r, "seed-2d", "fast_fraction", "peak"), 100 * T(r, "seed-2d", "slow_fraction", "peak")], "eq"),
     ("Fig. 4: 2D peak fractions at 5e-4", r"\*\*(\d+\.\d) % and (\d+\.\d) %\*\* at the 4× slower rate",
      lambda r: [100 * T(r, "seed-2d_rate5e-4", "fast_fraction", "peak"), 100 * T(r, "seed-2d_rate5e-4", "slow_fraction", "peak")], "eq"),
-    ("Fig. 4b: orientation-bin means / overall mean, all states of both seed runs",
-     r"stays within (\d\.\d\d)–(\d\.\d\d) × the overall mean, at every state of the seed-2d and seed-3d runs",
-     lambda r: all_bins(r, SEED_RUNS), "range"),
-    ("Fig. 4b: the rate checks' bins are not committed", r"the rate checks' bins are not committed",
-     lambda r: not_committed(r, RATE_RUNS, "_orientation_bins.csv"), "none"),
+    ("Fig. 4b: orientation-bin means / overall mean, all states of three runs",
+     r"stays within (\d\.\d\d)–(\d\.\d\d) × the overall mean, at every state of the seed-2d, seed-3d and 2D rate-check runs",
+     lambda r: all_bins(r, BINS_RUNS), "range"),
+    ("Fig. 4b: the 3D rate check's bins are not committed", r"the 3D rate check's bins are not committed",
+     lambda r: not_committed(r, ["seed-3d_rate1e-3"], "_orientation_bins.csv"), "none"),
     ("differences: 2D M and N̄ at zero strain (%)", r"2D: M within (\d\.\d) %, N̄ (\d\.\d) %",
      lambda r: [abs(rel(T(r, "seed-2d", "contacts", "zero"), PAPER["2d"]["contacts"][0])),
                 abs(rel(T(r, "seed-2d", "effective_particles", "zero"), PAPER["2d"]["effective_particles"][0]))], "le"),
@@ -181,16 +185,22 @@ TEXT = [
      lambda r: [v for s in STUDIES for v in r.table(s, "contacts")], "range"),
     ("Types 2 and 3: every status ok", r"had a valid result \(status ok\)",
      lambda r: ["%s: %d not ok" % (s, v) for s in STUDIES for v in r.table(s, "not_ok") if v != 0], "none"),
-    ("force imbalance: 2D median, start and end", r"2D (\d\.\d+) at ε̇ = 2×10⁻³ \((\d\.\d+) → (\d\.\d+) from start to end\)",
-     lambda r: [r.history("seed-2d", k) for k in ("imbalance_median", "imbalance_first_tenth", "imbalance_last_tenth")], "eq"),
+    ("force imbalance: 2D medians", r"2D (\d\.\d+) at ε̇ = 2×10⁻³ and (\d\.\d+) at 5×10⁻⁴",
+     lambda r: [r.history("seed-2d", "imbalance_median"), r.history("seed-2d_rate5e-4", "imbalance_median")], "eq"),
+    ("force imbalance: 2D start and end", r"\((\d\.\d+) → (\d\.\d+) and (\d\.\d+) → (\d\.\d+) from start to end\)",
+     lambda r: [r.history(s, k) for s in ("seed-2d", "seed-2d_rate5e-4")
+                for k in ("imbalance_first_tenth", "imbalance_last_tenth")], "eq"),
     ("force imbalance: 3D median, start and end", r"3D (\d\.\d+) at 2×10⁻³ \((\d\.\d+) → (\d\.\d+)\)",
      lambda r: [r.history("seed-3d", k) for k in ("imbalance_median", "imbalance_first_tenth", "imbalance_last_tenth")], "eq"),
-    ("force imbalance: the rate checks' summaries are not committed", r"The history summaries of the rate checks are not committed",
-     lambda r: not_committed(r, RATE_RUNS, "_history_summary.csv"), "none"),
-    ("force imbalance: slower loading needed", r"take a ~(\d+)× slower loading than the 2D benchmark run",
-     lambda r: [slower_needed(r)], "eq"),
+    ("force imbalance: ratio of the 2D medians", r"Slowing the 2D loading ×4 lowered the median ×(\d\.\d)",
+     lambda r: [r.history("seed-2d", "imbalance_median") / r.history("seed-2d_rate5e-4", "imbalance_median")], "eq"),
+    ("force imbalance: exponent", r"as rate\^k with k = (\d\.\d\d)", lambda r: [exponent_2d(r)], "eq"),
+    ("force imbalance: the 3D rate check's summary is not committed",
+     r"The 3D rate check's history summary is not committed",
+     lambda r: not_committed(r, ["seed-3d_rate1e-3"], "_history_summary.csv"), "none"),
+    ("force imbalance: slower loading needed", r"another ~(\d+)× slower loading", lambda r: [slower_needed(r)], "eq"),
     ("force imbalance: steps needed (×10⁷)", r"≈ (\d+\.\d)×10⁷ steps for the disks", lambda r: [steps_needed(r) / 1e7], "eq"),
-    ("force imbalance: hours needed at the 2D benchmark run's speed", r"about (\d+) h at that run's speed", None, "hours"),
+    ("force imbalance: hours needed at the 2D rate check's speed", r"about (\d+) h at the 2D rate check's speed", None, "hours"),
     ("rate effect, disks", r"between 2×10⁻³ and 5×10⁻⁴ the contact counts, effective particles and coordination numbers moved by ≤ (\d\.\d) %, the steady-state void ratio by (\d+) %, the peak rolling by (\d+) % and the steady-state rolling by (\d+) %",
      lambda r: [max(max(rate_change(r, FABRIC, st, "seed-2d", "seed-2d_rate5e-4")) for st in STATES),
                 abs(rel(T(r, "seed-2d_rate5e-4", "void_ratio", "steady"), T(r, "seed-2d", "void_ratio", "steady"))),
@@ -222,11 +232,11 @@ def check_text(ck):
                 tab = re.search(r"\| ratio driver / LAMMPS \| \*\*([\d.]+)\*\* \| \*\*([\d.]+)\*\* \|", doc)
                 ck.eq("text, " + what, printed[0], 100 * (1 - float(tab.group(2))))
                 return
-            if kind == "hours":  # steps x particles x the 2D run's ns/particle-step (run table)
-                row = re.search(r"\| seed-2d \(ε̇ = 2×10⁻³\) \| [\d,]+ \| [\d,]+ \| [\d,]+ s \| ([\d.]+) \|", doc)
+            if kind == "hours":  # steps x particles x the 2D rate check's ns/particle-step (run table)
+                row = re.search(r"\| seed-2d, ε̇ = 5×10⁻⁴ \| [\d,]+ \| [\d,]+ \| [\d,]+ s \| ([\d.]+) \|", doc)
                 if not row:
-                    raise Failure("run table row of seed-2d not found")
-                n = ck.res.table("seed-2d", "particles")[0]
+                    raise Failure("run table row of the 2D rate check not found")
+                n = ck.res.table("seed-2d_rate5e-4", "particles")[0]
                 ck.eq("text, " + what, printed[0], steps_needed(ck.res) * n * float(row.group(1)) * 1e-9 / 3600)
                 return
             if kind == "ab":

@@ -51,7 +51,7 @@ def main():
             wrong = old.replace("1.42", "1.43").replace("0.0050", "0.0051")
             expect(label, doc.replace(old, wrong, 1), named)
         expect("a file the text says is not committed", doc,
-               "summaries are not committed", extra_file="seed-2d_rate5e-4_history_summary.csv")
+               "summary is not committed", extra_file="seed-3d_rate1e-3_history_summary.csv")
     for e in errors:
         print("test_check_reproduction: " + e)
     print("test_check_reproduction: %d problem(s)" % len(errors))
