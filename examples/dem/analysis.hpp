@@ -12,6 +12,10 @@
 /// `contacts_<label>.csv`, `particles_<label>.csv`, `particles_<label>.vtp`,
 /// `contacts_<label>.vtp`, `state_<label>.json`, and `states.pvd` (updated: one time step per
 /// state, time = −strain; part 0 = particles, part 1 = contacts).
+///
+/// The same code writes the dump analyser's files (examples/analyze), which fills a
+/// StateIncrement from a dump and passes AnalysisOptions: particle ids instead of indices
+/// (columns id_p, id_q), the mode coordinates, Type 2 off, and its conventions in the JSON.
 
 #include <Eigen/Core>
 #include <cctype>
@@ -21,6 +25,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "atomic_file.hpp"
@@ -30,6 +35,14 @@
 #include "vtk.hpp"
 
 namespace dem {
+
+/// What analyse_state computes and writes beyond the driver's defaults.
+struct AnalysisOptions {
+  MeasureOptions measure;            ///< per-contact options (modes, Type 2)
+  std::vector<std::int64_t> ids;     ///< particle ids written instead of the indices (if given)
+  /// Extra members of state_<label>.json: key and the member's JSON text (already encoded).
+  std::vector<std::pair<std::string, std::string>> json;
+};
 
 namespace detail {
 
@@ -64,7 +77,7 @@ inline void push3(std::vector<double>& v, const Eigen::Vector3d& a) {
 }
 
 template <int Dim>
-void check_state(const StateIncrement<Dim>& s) {
+void check_state(const StateIncrement<Dim>& s, const AnalysisOptions& opt) {
   const std::size_t n = s.x.size();
   auto need = [&](std::size_t got, const char* what, bool optional) {
     if (got != n && !(optional && got == 0))
@@ -77,6 +90,7 @@ void check_state(const StateIncrement<Dim>& s) {
   need(s.dtheta.size(), "dtheta", false);
   need(s.velocity.size(), "velocity", true);
   need(s.spin.size(), "spin", true);
+  need(opt.ids.size(), "ids", true);
   if (!(s.mean_diameter > 0) || !std::isfinite(s.mean_diameter))
     throw std::invalid_argument("analyse_state: mean_diameter must be > 0");
   if (!(std::abs(s.d_eps) > 0) || !std::isfinite(s.d_eps))
@@ -133,15 +147,19 @@ void append_vec(std::ostringstream& os, const Vec<Dim>& v) {
   for (int k = 0; k < Dim; ++k) os << "," << csv_value(v(k));
 }
 inline const char* axis(int k) { return k == 0 ? "x" : k == 1 ? "y" : "z"; }
+/// The id written for particle k: its id if ids are given, else its index.
+inline std::int64_t particle_id(const AnalysisOptions& opt, std::int64_t k) {
+  return opt.ids.empty() ? k : opt.ids[static_cast<std::size_t>(k)];
+}
 inline void append_header(std::ostringstream& os, const char* name, int dim) {
   for (int k = 0; k < dim; ++k) os << "," << name << "_" << axis(k);
 }
 
 template <int Dim>
-std::string contacts_csv(const StateIncrement<Dim>& s,
-                         const std::vector<ContactMeasures<Dim>>& ms) {
+std::string contacts_csv(const StateIncrement<Dim>& s, const std::vector<ContactMeasures<Dim>>& ms,
+                         const AnalysisOptions& opt) {
   std::ostringstream os;
-  os << "i,j";
+  os << (opt.ids.empty() ? "i,j" : "id_p,id_q");
   append_header(os, "image", Dim);
   append_header(os, "n", Dim);
   append_header(os, "xc", Dim);
@@ -151,12 +169,17 @@ std::string contacts_csv(const StateIncrement<Dim>& s,
   if (Dim == 3) os << ",twist";
   append_header(os, "type2", Dim);
   append_header(os, "type3", Dim);
-  os << ",type2_rate,type3_rate,status\n";
+  os << ",type2_rate,type3_rate";
+  if (opt.measure.modes) {
+    append_header(os, "t1", Dim);
+    for (const std::string& name : mode_names<Dim>()) os << ",mode_" << name;
+  }
+  os << ",status\n";
   const double len_scale = s.mean_diameter * std::abs(s.d_eps);
   for (std::size_t k = 0; k < ms.size(); ++k) {
     const ContactRecord<Dim>& c = s.contacts[k];
     const ContactMeasures<Dim>& m = ms[k];
-    os << c.i << "," << c.j;
+    os << particle_id(opt, c.i) << "," << particle_id(opt, c.j);
     for (int a = 0; a < Dim; ++a) os << "," << c.image(a);
     append_vec<Dim>(os, m.n);
     append_vec<Dim>(os, m.x_c);
@@ -168,13 +191,18 @@ std::string contacts_csv(const StateIncrement<Dim>& s,
     append_vec<Dim>(os, m.type2);
     append_vec<Dim>(os, m.type3);
     os << "," << csv_value(m.type2_ok ? m.type2.norm() / len_scale : NAN) << ","
-       << csv_value(m.type3_ok ? m.type3.norm() / len_scale : NAN) << "," << m.status << "\n";
+       << csv_value(m.type3_ok ? m.type3.norm() / len_scale : NAN);
+    if (opt.measure.modes) {
+      append_vec<Dim>(os, m.t1);
+      for (int y = 0; y < mode_count<Dim>; ++y) os << "," << csv_value(m.modes(y));
+    }
+    os << "," << m.status << "\n";
   }
   return os.str();
 }
 
 template <int Dim>
-std::string particles_csv(const StateIncrement<Dim>& s) {
+std::string particles_csv(const StateIncrement<Dim>& s, const AnalysisOptions& opt) {
   std::ostringstream os;
   const int nr = Dim == 2 ? 1 : 3;
   os << "id";
@@ -193,7 +221,7 @@ std::string particles_csv(const StateIncrement<Dim>& s) {
   os << ",contacts\n";
   const std::vector<int> count = contact_counts(s.x.size(), s.contacts);
   for (std::size_t p = 0; p < s.x.size(); ++p) {
-    os << p;
+    os << particle_id(opt, static_cast<std::int64_t>(p));
     append_vec<Dim>(os, s.x[p]);
     os << "," << csv_value(s.radius[p]);
     append_vec<Dim>(os, s.velocity.empty() ? Vec<Dim>::Zero().eval() : s.velocity[p]);
@@ -206,7 +234,7 @@ std::string particles_csv(const StateIncrement<Dim>& s) {
 }
 
 template <int Dim>
-vtk::PolyData particles_vtp(const StateIncrement<Dim>& s) {
+vtk::PolyData particles_vtp(const StateIncrement<Dim>& s, const AnalysisOptions& opt) {
   vtk::PolyData pd;
   pd.vertices = true;
   vtk::DataArray id{"id", 1, true, {}}, rad{"radius", 1, false, {}}, vel{"velocity", 3, false, {}},
@@ -215,7 +243,7 @@ vtk::PolyData particles_vtp(const StateIncrement<Dim>& s) {
   const std::vector<int> count = contact_counts(s.x.size(), s.contacts);
   for (std::size_t p = 0; p < s.x.size(); ++p) {
     push3(pd.points, to3<Dim>(s.x[p]));
-    id.values.push_back(double(p));
+    id.values.push_back(double(particle_id(opt, static_cast<std::int64_t>(p))));
     rad.values.push_back(s.radius[p]);
     push3(vel.values,
           s.velocity.empty() ? Eigen::Vector3d::Zero().eval() : to3<Dim>(s.velocity[p]));
@@ -229,8 +257,8 @@ vtk::PolyData particles_vtp(const StateIncrement<Dim>& s) {
 }
 
 template <int Dim>
-vtk::PolyData contacts_vtp(const StateIncrement<Dim>& s,
-                           const std::vector<ContactMeasures<Dim>>& ms) {
+vtk::PolyData contacts_vtp(const StateIncrement<Dim>& s, const std::vector<ContactMeasures<Dim>>& ms,
+                           const AnalysisOptions& opt) {
   vtk::PolyData pd;
   pd.vertices = false;
   using A = vtk::DataArray;
@@ -249,8 +277,8 @@ vtk::PolyData contacts_vtp(const StateIncrement<Dim>& s,
     push3(pd.points, to3<Dim>(m.x_q));  // the image position for a contact across the boundary
     pd.lines.push_back(static_cast<std::int64_t>(2 * k));
     pd.lines.push_back(static_cast<std::int64_t>(2 * k + 1));
-    ai.values.push_back(c.i);
-    aj.values.push_back(c.j);
+    ai.values.push_back(double(particle_id(opt, c.i)));
+    aj.values.push_back(double(particle_id(opt, c.j)));
     push3(fnv.values, to3<Dim>(c.force_n));
     push3(ftv.values, to3<Dim>(c.force_t));
     fn.values.push_back(c.force_n.norm());
@@ -286,7 +314,7 @@ inline std::string json_string(const std::string& s) {
 
 template <int Dim>
 std::string state_json(const StateIncrement<Dim>& s, const StateSummary& r,
-                       const std::string& label) {
+                       const std::string& label, const AnalysisOptions& opt) {
   std::ostringstream os;
   os << "{\n  \"label\": " << json_string(label) << ",\n  \"dim\": " << Dim
      << ",\n  \"vertical_axis\": " << Dim - 1 << ",\n  \"strain\": " << json_number(s.strain)
@@ -303,7 +331,9 @@ std::string state_json(const StateIncrement<Dim>& s, const StateSummary& r,
   }
   os << "],\n  \"files\": {\"contacts_csv\": \"contacts_" << label << ".csv\", \"particles_csv\": "
      << "\"particles_" << label << ".csv\", \"particles_vtp\": \"particles_" << label
-     << ".vtp\", \"contacts_vtp\": \"contacts_" << label << ".vtp\"}\n}\n";
+     << ".vtp\", \"contacts_vtp\": \"contacts_" << label << ".vtp\"}";
+  for (const auto& kv : opt.json) os << ",\n  " << json_string(kv.first) << ": " << kv.second;
+  os << "\n}\n";
   return os.str();
 }
 
@@ -312,24 +342,32 @@ std::string state_json(const StateIncrement<Dim>& s, const StateSummary& r,
 /// Analyses one measured state: computes rollkin's measures at every contact, writes the
 /// per-state files into `out_dir` (created if needed; see the file comment) and returns the
 /// table row. Throws std::invalid_argument for inconsistent input (array sizes, indices,
-/// d_eps = 0, D̄ <= 0) and std::runtime_error if a file cannot be written.
+/// d_eps = 0, D̄ <= 0) and std::runtime_error if a file cannot be written. Every file is
+/// computed before the first is written, and each is written atomically.
 template <int Dim>
-StateSummary analyse_state(const StateIncrement<Dim>& s, const std::string& out_dir) {
-  detail::check_state(s);
+StateSummary analyse_state(const StateIncrement<Dim>& s, const std::string& out_dir,
+                           const AnalysisOptions& opt = {}) {
+  detail::check_state(s, opt);
   std::vector<ContactMeasures<Dim>> ms;
   ms.reserve(s.contacts.size());
-  for (const ContactRecord<Dim>& c : s.contacts) ms.push_back(measure_contact(contact_input(s, c)));
+  for (const ContactRecord<Dim>& c : s.contacts)
+    ms.push_back(measure_contact(contact_input(s, c), opt.measure));
   StateSummary r = summarise(s, ms);
 
   std::filesystem::create_directories(out_dir);
   const std::filesystem::path dir(out_dir);
   const std::string label = detail::sanitize_label(r.label);
   auto file = [&](const std::string& name) { return (dir / name).string(); };
-  write_file_atomic(file("contacts_" + label + ".csv"), detail::contacts_csv(s, ms));
-  write_file_atomic(file("particles_" + label + ".csv"), detail::particles_csv(s));
-  vtk::write_vtp(file("particles_" + label + ".vtp"), detail::particles_vtp(s));
-  vtk::write_vtp(file("contacts_" + label + ".vtp"), detail::contacts_vtp(s, ms));
-  write_file_atomic(file("state_" + label + ".json"), detail::state_json(s, r, label));
+  const std::string contacts_csv = detail::contacts_csv(s, ms, opt);
+  const std::string particles_csv = detail::particles_csv(s, opt);
+  const std::string particles_vtp = vtk::to_vtp(detail::particles_vtp(s, opt));
+  const std::string contacts_vtp = vtk::to_vtp(detail::contacts_vtp(s, ms, opt));
+  const std::string json = detail::state_json(s, r, label, opt);
+  write_file_atomic(file("contacts_" + label + ".csv"), contacts_csv);
+  write_file_atomic(file("particles_" + label + ".csv"), particles_csv);
+  write_file_atomic(file("particles_" + label + ".vtp"), particles_vtp);
+  write_file_atomic(file("contacts_" + label + ".vtp"), contacts_vtp);
+  write_file_atomic(file("state_" + label + ".json"), json);
   const double time = 0.0 - s.strain;  // compressive strain; 0.0 - 0.0 is +0, not -0
   vtk::update_pvd(file("states.pvd"), {{time, 0, "particles_" + label + ".vtp"},
                                        {time, 1, "contacts_" + label + ".vtp"}});

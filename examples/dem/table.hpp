@@ -216,11 +216,21 @@ inline double table_value(const StateSummary& s, const std::string& key) {
   throw std::out_of_range("no table row '" + key + "'");
 }
 
+/// How write_tables labels its tables. The defaults are the driver's: the paper's table name,
+/// its values beside ours and table_notes.
+struct TableOptions {
+  std::string title;                ///< heading (empty: "Table 1 (...)" or "Table 2 (...)")
+  std::string subtitle = ", reproduced with rollkin (rates normalised by |dε|; see table.hpp)";
+  bool paper = true;                ///< print the paper's values beside ours
+  std::string notes = table_notes;  ///< printed under the tables
+};
+
 /// Prints the paper-style table (rows = quantities, columns = states, then the paper's values
 /// for zero | peak | steady) to `os`, and writes `out_dir/table.csv` (key, quantity, one column
 /// per state; full precision) and `out_dir/table.md` (Markdown, with the paper's values).
+/// Both files are formatted before either is written.
 inline void write_tables(const std::vector<StateSummary>& rows, int dim, const std::string& out_dir,
-                         std::ostream& os) {
+                         std::ostream& os, const TableOptions& opt = {}) {
   if (dim != 2 && dim != 3) throw std::invalid_argument("write_tables: dim must be 2 or 3");
   for (const StateSummary& s : rows)
     if (s.dim != 0 && s.dim != dim)
@@ -231,14 +241,15 @@ inline void write_tables(const std::vector<StateSummary>& rows, int dim, const s
   std::vector<const detail::TableRow*> sel;
   for (const detail::TableRow& r : detail::table_rows())
     if (r.dims == 0 || r.dims == dim) sel.push_back(&r);
-  const std::string title = dim == 2 ? "Table 1 (2D biaxial compression, disks)"
-                                     : "Table 2 (3D triaxial compression, spheres)";
+  const std::string title = !opt.title.empty() ? opt.title
+                            : dim == 2        ? "Table 1 (2D biaxial compression, disks)"
+                                              : "Table 2 (3D triaxial compression, spheres)";
 
   // Aligned text table.
   std::vector<std::vector<std::string>> cells;
   std::vector<std::string> head{"State"};
   for (const StateSummary& s : rows) head.push_back(s.label);
-  head.push_back("paper: zero | peak | steady");
+  if (opt.paper) head.push_back("paper: zero | peak | steady");
   cells.push_back(head);
   for (const detail::TableRow* r : sel) {
     std::vector<std::string> line{r->label};
@@ -250,7 +261,7 @@ inline void write_tables(const std::vector<StateSummary>& rows, int dim, const s
       p = (v[0].empty() ? "–" : v[0]) + " | " + (v[1].empty() ? "–" : v[1]) + " | " +
           (v[2].empty() ? "–" : v[2]);
     }
-    line.push_back(p);
+    if (opt.paper) line.push_back(p);
     cells.push_back(line);
   }
   std::vector<std::size_t> width(head.size(), 0);
@@ -259,14 +270,14 @@ inline void write_tables(const std::vector<StateSummary>& rows, int dim, const s
       width[c] = std::max(width[c], detail::display_width(line[c]));
   std::size_t total = 0;
   for (std::size_t w : width) total += w + 2;
-  os << title << ", reproduced with rollkin (rates normalised by |dε|; see table.hpp)\n";
+  os << title << opt.subtitle << "\n";
   os << std::string(total, '-') << "\n";
   for (std::size_t l = 0; l < cells.size(); ++l) {
     const auto& line = cells[l];
     for (std::size_t c = 0; c < line.size(); ++c) {
       if (c == 0)
         os << detail::pad_right(line[c], width[c]);
-      else if (c + 1 == line.size())
+      else if (c + 1 == line.size() && opt.paper)
         os << "  " << line[c];
       else
         os << "  " << detail::pad_left(line[c], width[c]);
@@ -275,7 +286,7 @@ inline void write_tables(const std::vector<StateSummary>& rows, int dim, const s
     if (l == 0) os << std::string(total, '-') << "\n";
   }
   os << std::string(total, '-') << "\n";
-  os << table_notes;
+  os << opt.notes;
 
   // Machine-readable CSV: one row per quantity, one column per state.
   std::ostringstream csv;
@@ -287,23 +298,26 @@ inline void write_tables(const std::vector<StateSummary>& rows, int dim, const s
     for (const StateSummary& s : rows) csv << "," << detail::csv_value(r->get(s));
     csv << "\n";
   }
-  write_file_atomic((std::filesystem::path(out_dir) / "table.csv").string(), csv.str());
 
   // Markdown, the paper's values beside ours.
   std::ostringstream md;
   md << "| " << title << " |";
   for (const StateSummary& s : rows) md << " " << detail::md_cell(s.label) << " |";
-  md << " paper zero | paper peak | paper steady |\n|---|";
+  if (opt.paper) md << " paper zero | paper peak | paper steady |";
+  md << "\n|---|";
   for (std::size_t k = 0; k < rows.size(); ++k) md << "---|";
-  md << "---|---|---|\n";
+  md << (opt.paper ? "---|---|---|\n" : "\n");
   for (const detail::TableRow* r : sel) {
     md << "| " << detail::md_cell(r->label) << " |";
     for (const StateSummary& s : rows) md << " " << detail::format_value(r->get(s), r->fmt) << " |";
-    const std::vector<std::string> v = detail::split_bar(dim == 2 ? r->paper2d : r->paper3d);
-    for (const std::string& p : v) md << " " << detail::md_cell(p) << " |";
+    if (opt.paper) {
+      const std::vector<std::string> v = detail::split_bar(dim == 2 ? r->paper2d : r->paper3d);
+      for (const std::string& p : v) md << " " << detail::md_cell(p) << " |";
+    }
     md << "\n";
   }
-  md << "\n" << table_notes;
+  md << "\n" << opt.notes;
+  write_file_atomic((std::filesystem::path(out_dir) / "table.csv").string(), csv.str());
   write_file_atomic((std::filesystem::path(out_dir) / "table.md").string(), md.str());
 }
 
