@@ -57,3 +57,5 @@ if(ROLLKIN_BUILD_TESTS)
     message(STATUS "rollkin: /usr/bin/python3 with matplotlib not found; end-to-end figure test skipped")
   endif()
 endif()
+# In-situ LAMMPS coupling (compute rollkin/contacts) and the dump analyser rollkin-analyze.
+add_subdirectory(lammps)

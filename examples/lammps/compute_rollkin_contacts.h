@@ -1,0 +1,71 @@
+// compute ID group rollkin/contacts [keyword value ...]: rollkin's measures at every contact of
+// a granular pair style, as a LAMMPS compute (see docs/lammps.md for the commands and columns).
+//
+// Per contact (local array, for dump local): the ids of the pair (p first), the branch vector,
+// the overlap, the deformation rates (normal, sliding), Type 1 rolling x n, twist, Type 3
+// rolling and optionally the mode coordinates. Global vector (thermo, fix ave/time): contact
+// count, coordination numbers, means and standard deviations of |Type 3|, |Type 1 x n| and
+// |twist|, reduced over the ranks. The per-contact work is examples/dem/measure.hpp's
+// measure_contact and the statistics are its rolling_stats and fabric_from_counts, the code
+// the driver and rollkin-analyze use.
+//
+// p and q: LAMMPS's normal (x_i - x_j)/r points from j to i; rollkin's points out of p into q.
+// So p = j and q = i of the pair style's neighbour list.
+#pragma once
+
+#include "compute.h"
+
+#include <memory>
+#include <vector>
+
+namespace rollkin_lammps {
+
+/// The compute style "rollkin/contacts".
+class ComputeRollkinContacts : public LAMMPS_NS::Compute {
+ public:
+  ComputeRollkinContacts(LAMMPS_NS::LAMMPS *lmp, int narg, char **arg);
+  ~ComputeRollkinContacts() override;
+  void init() override;
+  void compute_vector() override;
+  void compute_local() override;
+  int pack_forward_comm(int n, int *list, double *buf, int pbc_flag, int *pbc) override;
+  void unpack_forward_comm(int n, int first, double *buf) override;
+  int pack_reverse_comm(int n, int first, double *buf) override;
+  void unpack_reverse_comm(int n, int *list, double *buf) override;
+  double memory_usage() override;
+
+  /// Global vector entries (1-based in LAMMPS, c_ID[k]).
+  static constexpr int kVectorSize = 13;
+
+ private:
+  template <int Dim>
+  void evaluate();  // walks the contacts, fills the rows and the vector
+  void ensure_current();
+  void fill_vector_timing();
+
+  double diameter_ = 0;  // D-bar for the normalisation; <= 0: the group's mean diameter
+  double rate_ = 1;      // strain rate for the normalisation
+  bool modes_ = false;   // mode coordinates in the local array
+  bool affine_ = false;  // add the affine velocity L x (for fix deform remap x)
+  bool timing_ = false;  // last vector entry: seconds spent in this compute (max over ranks)
+
+  LAMMPS_NS::bigint evaluated_step_ = -1;  // step of the last evaluation (-1: none since init)
+  double seconds_ = 0;                     // time spent evaluating, this rank
+
+  std::vector<double> vel_, spin_;  // v and omega of owned and ghost atoms (own forward comm)
+  std::vector<double> count_;       // contacts per owned and ghost atom (reverse comm)
+  std::vector<double> rows_;        // local array storage, ncols per contact
+  std::vector<double *> row_ptr_;
+  std::vector<double> vec_;
+  struct Workspace;  // the per-contact measures (compute_rollkin_contacts.cpp)
+  std::unique_ptr<Workspace> work_;
+};
+
+/// Adds "rollkin/contacts" to this LAMMPS instance's compute styles.
+void register_styles(LAMMPS_NS::LAMMPS *lmp);
+
+}  // namespace rollkin_lammps
+
+/// For ctypes (the stock lmp's python command): registers the styles in the LAMMPS instance
+/// `lmp` (a LAMMPS_NS::LAMMPS*). Returns 0 on success.
+extern "C" int rollkin_lammps_register(void *lmp);
