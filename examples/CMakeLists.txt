@@ -59,3 +59,4 @@ if(ROLLKIN_BUILD_TESTS)
 endif()
 # In-situ LAMMPS coupling (compute rollkin/contacts) and the dump analyser rollkin-analyze.
 add_subdirectory(lammps)
+add_subdirectory(analyze)

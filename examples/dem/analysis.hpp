@@ -22,6 +22,7 @@
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -42,6 +43,8 @@ struct AnalysisOptions {
   std::vector<std::int64_t> ids;     ///< particle ids written instead of the indices (if given)
   /// Extra members of state_<label>.json: key and the member's JSON text (already encoded).
   std::vector<std::pair<std::string, std::string>> json;
+  /// Time of the state in states.pvd (NaN: −strain, the driver's choice).
+  double pvd_time = std::numeric_limits<double>::quiet_NaN();
 };
 
 namespace detail {
@@ -368,7 +371,8 @@ StateSummary analyse_state(const StateIncrement<Dim>& s, const std::string& out_
   write_file_atomic(file("particles_" + label + ".vtp"), particles_vtp);
   write_file_atomic(file("contacts_" + label + ".vtp"), contacts_vtp);
   write_file_atomic(file("state_" + label + ".json"), json);
-  const double time = 0.0 - s.strain;  // compressive strain; 0.0 - 0.0 is +0, not -0
+  const double time = std::isfinite(opt.pvd_time) ? opt.pvd_time
+                                                   : 0.0 - s.strain;  // 0.0 - 0.0 is +0, not -0
   vtk::update_pvd(file("states.pvd"), {{time, 0, "particles_" + label + ".vtp"},
                                        {time, 1, "contacts_" + label + ".vtp"}});
   return r;

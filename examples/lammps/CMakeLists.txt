@@ -35,3 +35,49 @@ set_target_properties(rollkin_lmp PROPERTIES OUTPUT_NAME rollkin-lmp)
 
 add_library(rollkin_lammps MODULE)
 target_link_libraries(rollkin_lammps PRIVATE rollkin_lammps_style)
+
+# ---- Tests (ctest lammps.*): examples/lammps/tests/lammps_tests.py, one case per test; the
+# fixture runs setup3d and setup2d write the dumps and data the other cases read.
+if(ROLLKIN_BUILD_TESTS)
+  add_test(NAME lammps.no_fmt_symbols
+           COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM}
+                   "-DFILES=$<TARGET_FILE:rollkin_lmp>;$<TARGET_FILE:rollkin_lammps>"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/check_no_fmt.cmake)
+  find_package(Python3 COMPONENTS Interpreter)
+  find_program(ROLLKIN_MPIRUN NAMES mpirun mpiexec)
+  find_program(ROLLKIN_STOCK_LMP NAMES lmp)
+  if(NOT Python3_FOUND OR NOT ROLLKIN_MPIRUN)
+    message(STATUS "rollkin: python3 or mpirun missing; the lammps.* tests are skipped")
+  else()
+    set(_lmp_tests "${CMAKE_CURRENT_SOURCE_DIR}/tests/lammps_tests.py")
+    set(_lmp_work "${CMAKE_CURRENT_BINARY_DIR}/lammps_tests")
+    set(ROLLKIN_LAMMPS_TEST_WORK "${_lmp_work}" CACHE INTERNAL "work folder of the lammps tests")
+    function(rollkin_lammps_test name)
+      cmake_parse_arguments(T "" "" "SETUP;REQUIRES" ${ARGN})
+      add_test(NAME lammps.${name}
+               COMMAND Python3::Interpreter ${_lmp_tests} ${name} --work ${_lmp_work}
+                       --lmp $<TARGET_FILE:rollkin_lmp> --analyze $<TARGET_FILE:rollkin_analyze>
+                       --mpirun ${ROLLKIN_MPIRUN} --lib $<TARGET_FILE:rollkin_lammps>
+                       --stock-lmp ${ROLLKIN_STOCK_LMP})
+      set_tests_properties(lammps.${name} PROPERTIES TIMEOUT 120 PROCESSORS 2
+                           FIXTURES_SETUP "${T_SETUP}" FIXTURES_REQUIRED "${T_REQUIRES}")
+    endfunction()
+    rollkin_lammps_test(setup3d SETUP lammps3d)
+    rollkin_lammps_test(setup2d SETUP lammps2d)
+    rollkin_lammps_test(mpi3d REQUIRES lammps3d)
+    rollkin_lammps_test(mpi2d REQUIRES lammps2d)
+    rollkin_lammps_test(analyze3d REQUIRES lammps3d)
+    rollkin_lammps_test(analyze2d REQUIRES lammps2d)
+    rollkin_lammps_test(pair_local3d REQUIRES lammps3d)
+    rollkin_lammps_test(pair_local2d REQUIRES lammps2d)
+    rollkin_lammps_test(pair_styles REQUIRES lammps3d)
+    rollkin_lammps_test(trajectory REQUIRES lammps3d)
+    rollkin_lammps_test(periodic_pair)
+    rollkin_lammps_test(broken_cli REQUIRES lammps3d)
+    if(ROLLKIN_STOCK_LMP)
+      rollkin_lammps_test(route_a REQUIRES lammps3d)
+    else()
+      message(STATUS "rollkin: Debian's lmp not found; lammps.route_a skipped")
+    endif()
+  endif()
+endif()

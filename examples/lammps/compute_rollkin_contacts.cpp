@@ -166,7 +166,7 @@ ComputeRollkinContacts::ComputeRollkinContacts(LAMMPS *instance, int narg, char 
   size_local_cols = kBaseColumns + (modes_ ? nmodes : 0);
   size_local_rows = 0;
 
-  comm_forward = 6;  // v and omega of the ghosts
+  comm_forward = 9;  // x, v and omega of the ghosts
   comm_reverse = 1;  // contacts of the ghosts
 }
 
@@ -219,28 +219,33 @@ void ComputeRollkinContacts::evaluate() {
   const int nlocal = atom->nlocal;
   const int nall = nlocal + atom->nghost;
   const auto nall3 = 3 * static_cast<std::size_t>(nall);
-  double **x = atom->x;
   double **v = atom->v;
   double **omega = atom->omega;
   const double *radius = atom->radius;
   const int *mask = atom->mask;
   const tagint *tag = atom->tag;
 
-  // Velocities and spins of the ghosts, current at this point of the step: at the end of a
-  // step the ghosts still hold the half-step values of the force computation, so the compute
-  // communicates its own copy (with the image velocity under fix deform remap v, as LAMMPS's
-  // ghost communication does). atom->v and omega are not touched.
+  // Positions, velocities and spins of the ghosts, current at this point of the step. At the
+  // end of a step the ghosts still hold what the force computation used: half-step velocities,
+  // and positions from before fix deform's remap of the box. So the compute communicates its
+  // own copy, with the image shift and, under fix deform remap v, the image velocity, as
+  // LAMMPS's ghost communication does. atom->x, v and omega are not touched.
   if (vel_.size() < nall3) {
+    pos_.resize(nall3);
     vel_.resize(nall3);
     spin_.resize(nall3);
     count_.resize(static_cast<std::size_t>(nall));
   }
   for (int i = 0; i < nlocal; ++i)
     for (int a = 0; a < 3; ++a) {
-      vel_[3 * static_cast<std::size_t>(i) + static_cast<std::size_t>(a)] = v[i][a];
-      spin_[3 * static_cast<std::size_t>(i) + static_cast<std::size_t>(a)] = omega[i][a];
+      const std::size_t s = 3 * static_cast<std::size_t>(i) + static_cast<std::size_t>(a);
+      pos_[s] = atom->x[i][a];
+      vel_[s] = v[i][a];
+      spin_[s] = omega[i][a];
     }
   comm->forward_comm_compute(this);
+  const double *x0 = pos_.data();
+  auto xat = [x0](int k) { return x0 + 3 * static_cast<std::size_t>(k); };
 
   // Affine velocity gradient L = dH/dt H^-1 (affine yes: every centre moves at v + L x).
   Eigen::Matrix<double, Dim, Dim> L = Eigen::Matrix<double, Dim, Dim>::Zero();
@@ -266,15 +271,16 @@ void ComputeRollkinContacts::evaluate() {
     for (int jj = 0; jj < list->numneigh[i]; ++jj) {
       const int j = jlist[jj] & NEIGHMASK;
       if (!(mask[j] & groupbit)) continue;
-      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
+      const double *xi = xat(i), *xj = xat(j);
+      const double dx = xi[0] - xj[0], dy = xi[1] - xj[1], dz = xi[2] - xj[2];
       const double radsum = radius[i] + radius[j];
       if (dx * dx + dy * dy + dz * dz >= radsum * radsum) continue;  // not touching (as LAMMPS)
-      if (!newton_pair && j >= nlocal && !counted_here(tag[i], tag[j], x[i], x[j])) continue;
+      if (!newton_pair && j >= nlocal && !counted_here(tag[i], tag[j], xi, xj)) continue;
       // p = j, q = i (LAMMPS's normal points from j to i).
       const auto si = 3 * static_cast<std::size_t>(i), sj = 3 * static_cast<std::size_t>(j);
       dem::ContactInput<Dim> in;
-      in.x_p = head<Dim>(x[j]);
-      in.x_q = head<Dim>(x[i]);
+      in.x_p = head<Dim>(xj);
+      in.x_q = head<Dim>(xi);
       in.r_p = radius[j];
       in.r_q = radius[i];
       in.du_p = head<Dim>(&vel_[sj]) + L * in.x_p;
@@ -352,8 +358,15 @@ void ComputeRollkinContacts::evaluate() {
 
 int ComputeRollkinContacts::pack_forward_comm(int n, int *list, double *buf, int pbc_flag,
                                               int *pbc) {
-  // The image velocity under fix deform remap v: as LAMMPS's own ghost communication.
-  double dv[3] = {0, 0, 0};
+  // The image shift of the position (current box) and, under fix deform remap v, of the
+  // velocity: as LAMMPS's own ghost communication (pbc = image flags x, y, z, yz, xz, xy).
+  double dx[3] = {0, 0, 0}, dv[3] = {0, 0, 0};
+  if (pbc_flag) {
+    const double *h = domain->h;
+    dx[0] = pbc[0] * h[0] + pbc[5] * h[5] + pbc[4] * h[4];
+    dx[1] = pbc[1] * h[1] + pbc[3] * h[3];
+    dx[2] = pbc[2] * h[2];
+  }
   const bool shift = pbc_flag && domain->deform_vremap;
   if (shift) {
     const double *r = domain->h_rate;
@@ -367,6 +380,7 @@ int ComputeRollkinContacts::pack_forward_comm(int n, int *list, double *buf, int
     const int j = list[k];
     const auto s = 3 * static_cast<std::size_t>(j);
     const bool moved = shift && (mask[j] & domain->deform_groupbit);
+    for (int a = 0; a < 3; ++a) buf[m++] = pos_[s + static_cast<std::size_t>(a)] + dx[a];
     for (int a = 0; a < 3; ++a)
       buf[m++] = vel_[s + static_cast<std::size_t>(a)] + (moved ? dv[a] : 0.0);
     for (int a = 0; a < 3; ++a) buf[m++] = spin_[s + static_cast<std::size_t>(a)];
@@ -378,6 +392,7 @@ void ComputeRollkinContacts::unpack_forward_comm(int n, int first, double *buf) 
   int m = 0;
   for (int i = first; i < first + n; ++i) {
     const auto s = 3 * static_cast<std::size_t>(i);
+    for (int a = 0; a < 3; ++a) pos_[s + static_cast<std::size_t>(a)] = buf[m++];
     for (int a = 0; a < 3; ++a) vel_[s + static_cast<std::size_t>(a)] = buf[m++];
     for (int a = 0; a < 3; ++a) spin_[s + static_cast<std::size_t>(a)] = buf[m++];
   }
@@ -394,7 +409,7 @@ void ComputeRollkinContacts::unpack_reverse_comm(int n, int *list, double *buf) 
 }
 
 double ComputeRollkinContacts::memory_usage() {
-  return static_cast<double>((vel_.capacity() + spin_.capacity() + count_.capacity() +
+  return static_cast<double>((pos_.capacity() + vel_.capacity() + spin_.capacity() + count_.capacity() +
                               rows_.capacity()) *
                                  sizeof(double) +
                              row_ptr_.capacity() * sizeof(double *));

@@ -52,7 +52,7 @@ class ComputeRollkinContacts : public LAMMPS_NS::Compute {
   LAMMPS_NS::bigint evaluated_step_ = -1;  // step of the last evaluation (-1: none since init)
   double seconds_ = 0;                     // time spent evaluating, this rank
 
-  std::vector<double> vel_, spin_;  // v and omega of owned and ghost atoms (own forward comm)
+  std::vector<double> pos_, vel_, spin_;  // x, v, omega of owned and ghost atoms (own comm)
   std::vector<double> count_;       // contacts per owned and ghost atom (reverse comm)
   std::vector<double> rows_;        // local array storage, ncols per contact
   std::vector<double *> row_ptr_;
