@@ -7,3 +7,24 @@ target_include_directories(rollkin_analyze PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
 target_link_libraries(rollkin_analyze PRIVATE rollkin::rollkin CLI11::CLI11)
 target_compile_features(rollkin_analyze PRIVATE cxx_std_17)
 set_target_properties(rollkin_analyze PROPERTIES OUTPUT_NAME rollkin-analyze)
+
+if(ROLLKIN_BUILD_TESTS)
+  include("${PROJECT_SOURCE_DIR}/cmake/rollkinCatch2.cmake")
+  # The readers (each broken input and its message), images and conventions; with the LAMMPS
+  # fixtures ([lammps]) the in-situ statistics against direct rollkin calls.
+  add_executable(analyze_tests tests/test_analyze.cpp)
+  target_include_directories(analyze_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+                                                   ${CMAKE_CURRENT_SOURCE_DIR}/../dem)
+  target_link_libraries(analyze_tests PRIVATE rollkin::rollkin)
+  target_compile_features(analyze_tests PRIVATE cxx_std_17)
+  rollkin_use_catch2(analyze_tests)
+  catch_discover_tests(analyze_tests TEST_PREFIX "analyze." TEST_SPEC "~[lammps]"
+                       EXTRA_ARGS --rng-seed 20261212 --warn NoTests)
+  if(TARGET rollkin_lmp AND ROLLKIN_LAMMPS_TEST_WORK)
+    foreach(_d 3 2)
+      add_test(NAME lammps.direct${_d}d COMMAND analyze_tests "[direct${_d}d]")
+      set_tests_properties(lammps.direct${_d}d PROPERTIES FIXTURES_REQUIRED lammps${_d}d
+                           ENVIRONMENT "ROLLKIN_LAMMPS_TEST_WORK=${ROLLKIN_LAMMPS_TEST_WORK}")
+    endforeach()
+  endif()
+endif()
