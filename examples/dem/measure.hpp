@@ -278,6 +278,10 @@ RollingStats rolling_stats(const std::vector<ContactMeasures<Dim>>& measures,
   const double rot_scale = std::abs(d_eps);                  // |dε|
   std::vector<Vec<Dim>> t3, t2, t1;
   std::vector<double> tw;
+  t3.reserve(measures.size());
+  t2.reserve(measures.size());
+  t1.reserve(measures.size());
+  if constexpr (Dim == 3) tw.reserve(measures.size());
   double sum_diff = 0, sum_t3 = 0;
   long both = 0, fast = 0, slow = 0;
   for (const ContactMeasures<Dim>& m : measures) {

@@ -179,6 +179,7 @@ void ComputeRollkinContacts::init() {
                                   "x; with remap v the velocities already include the "
                                   "streaming (use affine no)"));
   evaluated_step_ = -1;
+  rows_step_ = -1;
 }
 
 void ComputeRollkinContacts::ensure_current() {
@@ -201,6 +202,44 @@ void ComputeRollkinContacts::compute_vector() {
 void ComputeRollkinContacts::compute_local() {
   invoked_local = update->ntimestep;
   ensure_current();
+  if (rows_step_ == evaluated_step_) return;
+  const double t0 = MPI_Wtime();
+  if (domain->dimension == 2)
+    fill_rows<2>();
+  else
+    fill_rows<3>();
+  rows_step_ = evaluated_step_;
+  seconds_ += MPI_Wtime() - t0;
+}
+
+template <int Dim>
+void ComputeRollkinContacts::fill_rows() {
+  const std::vector<dem::ContactMeasures<Dim>> &measures = work_->measures<Dim>();
+  const std::size_t m = measures.size(), ncols = static_cast<std::size_t>(size_local_cols);
+  rows_.resize(m * ncols);
+  row_ptr_.resize(m);
+  for (std::size_t k = 0; k < m; ++k) {
+    double *row = &rows_[k * ncols];
+    row_ptr_[k] = row;
+    const dem::ContactMeasures<Dim> &c = measures[k];
+    row[0] = static_cast<double>(work_->id_p[k]);
+    row[1] = static_cast<double>(work_->id_q[k]);
+    const Eigen::Vector3d l = to3<Dim>(c.x_q - c.x_p), dt = to3<Dim>(c.def_t),
+                          t1 = to3<Dim>(c.type1_x_n), t3 = to3<Dim>(c.type3);
+    for (int a = 0; a < 3; ++a) {
+      row[2 + a] = l(a);
+      row[7 + a] = dt(a);
+      row[10 + a] = t1(a);
+      row[14 + a] = t3(a);
+    }
+    row[5] = c.overlap;
+    row[6] = c.def_n;
+    row[13] = Dim == 3 ? c.twist : 0.0;
+    if (modes_)
+      for (int y = 0; y < dem::mode_count<Dim>; ++y) row[kBaseColumns + y] = c.modes(y);
+  }
+  size_local_rows = static_cast<int>(m);
+  array_local = m ? row_ptr_.data() : nullptr;
 }
 
 void ComputeRollkinContacts::fill_vector_timing() {
@@ -295,34 +334,9 @@ void ComputeRollkinContacts::evaluate() {
     }
   }
 
-  // Local array.
-  const std::size_t m = measures.size(), ncols = static_cast<std::size_t>(size_local_cols);
-  rows_.assign(m * ncols, 0.0);
-  row_ptr_.resize(m);
-  for (std::size_t k = 0; k < m; ++k) {
-    double *row = &rows_[k * ncols];
-    row_ptr_[k] = row;
-    const dem::ContactMeasures<Dim> &c = measures[k];
-    row[0] = static_cast<double>(id_p[k]);
-    row[1] = static_cast<double>(id_q[k]);
-    const Eigen::Vector3d l = to3<Dim>(c.x_q - c.x_p), dt = to3<Dim>(c.def_t),
-                          t1 = to3<Dim>(c.type1_x_n), t3 = to3<Dim>(c.type3);
-    for (int a = 0; a < 3; ++a) {
-      row[2 + a] = l(a);
-      row[7 + a] = dt(a);
-      row[10 + a] = t1(a);
-      row[14 + a] = t3(a);
-    }
-    row[5] = c.overlap;
-    row[6] = c.def_n;
-    row[13] = Dim == 3 ? c.twist : 0.0;
-    if (modes_)
-      for (int y = 0; y < dem::mode_count<Dim>; ++y) row[kBaseColumns + y] = c.modes(y);
-  }
-  size_local_rows = static_cast<int>(m);
-  array_local = m ? row_ptr_.data() : nullptr;
-
+  // (The local array is filled from `measures` when it is asked for: fill_rows.)
   // Contacts per atom: the ghosts' counts go to their owners.
+  const std::size_t m = measures.size();
   comm->reverse_comm_compute(this);
   std::vector<int> &owned = work_->owned;
   owned.clear();

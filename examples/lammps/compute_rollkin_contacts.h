@@ -39,7 +39,9 @@ class ComputeRollkinContacts : public LAMMPS_NS::Compute {
 
  private:
   template <int Dim>
-  void evaluate();  // walks the contacts, fills the rows and the vector
+  void evaluate();  // walks the contacts: the measures and the vector
+  template <int Dim>
+  void fill_rows();  // the local array from the measures
   void ensure_current();
   void fill_vector_timing();
 
@@ -50,6 +52,7 @@ class ComputeRollkinContacts : public LAMMPS_NS::Compute {
   bool timing_ = false;  // last vector entry: seconds spent in this compute (max over ranks)
 
   LAMMPS_NS::bigint evaluated_step_ = -1;  // step of the last evaluation (-1: none since init)
+  LAMMPS_NS::bigint rows_step_ = -1;       // step of the local array
   double seconds_ = 0;                     // time spent evaluating, this rank
 
   std::vector<double> pos_, vel_, spin_;  // x, v, omega of owned and ghost atoms (own comm)
