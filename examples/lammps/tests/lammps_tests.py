@@ -266,14 +266,28 @@ def setup(dim):
     check(v[0] > 300, "the fixture run has only %d contacts" % v[0])
     print("setup%dd: %d contacts among %d particles, 2M/N = %.4f, mean |T3|/(D e) = %.5g" %
           (dim, v[0], v[1], v[3], v[5]))
+    # The final state again, serially, with LAMMPS's compute pair/local beside ours: the
+    # reference of mpi*, pair_local* and route_a. At the end of a step LAMMPS's ghosts hold
+    # half-step velocities (pair/local would use them); at step 0 of a run they are current.
+    extra = ("compute pl all pair/local %s cutoff radius\n" % c["pair_local"] +
+             "dump p all local 1 rerun_pl.dump c_pa[1] c_pa[2] c_pl[*]\n"
+             "dump_modify p format float %.17g\n"
+             "dump r all local 1 rerun_insitu.dump c_r[*]\ndump_modify r format float %.17g\n"
+             "dump a all custom 1 rerun_atoms.dump id radius x y z vx vy vz omegax omegay omegaz\n"
+             "dump_modify a format float %.17g\n")
+    with open(os.path.join(d, "in.rerun"), "w") as f:
+        f.write(rerun_input(dim, extra=extra))
+    lammps("in.rerun", d, extra=["-var", "tag", "np1_on"])
 
 
 def rerun_input(dim, newton="on", extra="", vector_files=True):
     """The fixture's final state again, evaluated at step 0 of a 1-step run (run 0 would leave
     fix deform's box rate h_rate at 0: it divides by the run's length)."""
     c = CASES[dim]
-    s = (header(dim, newton) + "read_data ../setup%dd/final.data\n" % dim + c["pair"] +
-         "neighbor 0.2 bin\ntimestep 0.001\n" + c["fixes"] + computes(dim) + extra + thermo())
+    data = os.path.join(ARGS.work, "setup%dd" % dim, "final.data")
+    s = (header(dim, newton) + "read_data %s\n" % data + c["pair"] +
+         "neighbor 0.2 bin\ntimestep 0.001\n" + c["fixes"] + computes(dim) +
+         "compute pa all property/local patom1 patom2 cutoff radius\n" + extra + thermo())
     if vector_files:
         s += vector_fix("r", "vec_r_${tag}.txt") + vector_fix("ra", "vec_ra_${tag}.txt")
     return s + "run 1\n"
@@ -287,14 +301,17 @@ def case_mpi(dim):
     for newton in ("on", "off"):
         with open(os.path.join(d, "in.%s" % newton), "w") as f:
             f.write(rerun_input(dim, newton))
-    runs = [("np1_on", 1, "on"), ("np2_on", 2, "on"), ("np2_off", 2, "off")]
-    if dim == 2:
-        runs = [("np1_on", 1, "on"), ("np2_off", 2, "off")]
+    # np1_on is the fixture's rerun; serial newton off is in pair_styles
+    runs = [("np2_on", 2, "on"), ("np2_off", 2, "off")] if dim == 3 else [("np2_off", 2, "off")]
     vec = {}
     for tag, np, newton in runs:
         lammps("in.%s" % newton, d, np=np, extra=["-var", "tag", tag])
         for cid in ("r", "ra"):
             vec[(cid, tag)] = read_vector(os.path.join(d, "vec_%s_%s.txt" % (cid, tag)), 0)
+    setup_dir = os.path.join(ARGS.work, "setup%dd" % dim)
+    runs.append(("np1_on", 1, "on"))
+    for cid in ("r", "ra"):
+        vec[(cid, "np1_on")] = read_vector(os.path.join(setup_dir, "vec_%s_np1_on.txt" % cid), 0)
     for cid in ("r", "ra"):
         ref = read_vector(os.path.join(ARGS.work, "setup%dd" % dim, "vec_%s.txt" % cid))
         for tag, np, newton in runs:
@@ -405,21 +422,11 @@ def case_analyze(dim):
 
 
 def case_pair_local(dim):
-    d = workdir("pair_local%dd" % dim)
-    c = CASES[dim]
-    extra = ("compute pa all property/local patom1 patom2 cutoff radius\n"
-             "compute pl all pair/local %s cutoff radius\n" % c["pair_local"] +
-             "dump p all local 1 pl.dump c_pa[1] c_pa[2] c_pl[*]\ndump_modify p format float %.17g\n"
-             "dump r all local 1 insitu.dump c_r[*]\ndump_modify r format float %.17g\n"
-             "dump a all custom 1 atoms.dump id radius x y z vx vy vz omegax omegay omegaz\n"
-             "dump_modify a format float %.17g\n")
-    with open(os.path.join(d, "in.pl"), "w") as f:
-        f.write(rerun_input(dim, extra=extra, vector_files=False))
-    lammps("in.pl", d)
-    _, atoms = read_dump(os.path.join(d, "atoms.dump"), 0)
+    d = os.path.join(ARGS.work, "setup%dd" % dim)  # the fixture's rerun at step 0
+    _, atoms = read_dump(os.path.join(d, "rerun_atoms.dump"), 0)
     omega = {int(a[0]): a[8:11] for a in atoms}
-    _, pl = read_dump(os.path.join(d, "pl.dump"), 0)
-    mine = insitu_rows(os.path.join(d, "insitu.dump"), 0)
+    _, pl = read_dump(os.path.join(d, "rerun_pl.dump"), 0)
+    mine = insitu_rows(os.path.join(d, "rerun_insitu.dump"), 0)
     check(len(pl) == len(mine), "pair/local has %d contacts, rollkin/contacts %d" % (len(pl), len(mine)))
     worst = 0.0
     for row in pl:
@@ -628,19 +635,16 @@ def case_route_a():
               '    if ctypes.CDLL(path).rollkin_lammps_register(lammps(ptr=lmpptr).lmp) != 0:\n'
               '        raise RuntimeError("rollkin: registration failed")\n'
               '"""\npython rollkin_load invoke\n')
-    with open(os.path.join(d, "in.b"), "w") as f:
-        f.write(rerun_input(3))
     with open(os.path.join(d, "in.a"), "w") as f:
         f.write(loader + rerun_input(3))
     # lmp's embedded Python finds its library through the first python3 on PATH: Debian's must
     # come first (a pyenv or conda python3 there hides python3-lammps)
     env = dict(os.environ, PATH="/usr/bin:" + os.environ.get("PATH", ""))
-    lammps("in.b", d, np=1, extra=["-var", "tag", "b1"])
     for np in (1, 2):
         lammps("in.a", d, np=np, exe=ARGS.stock_lmp, extra=["-var", "tag", "a%d" % np], env=env)
     for cid in ("r", "ra"):
         a1 = read_vector(os.path.join(d, "vec_%s_a1.txt" % cid), 0)
-        b1 = read_vector(os.path.join(d, "vec_%s_b1.txt" % cid), 0)
+        b1 = read_vector(os.path.join(ARGS.work, "setup3d", "vec_%s_np1_on.txt" % cid), 0)
         check(a1 == b1, "stock lmp (Route A) %r, rollkin-lmp %r" % (a1, b1))
         a2 = read_vector(os.path.join(d, "vec_%s_a2.txt" % cid), 0)
         for k in range(13):
@@ -713,6 +717,9 @@ def main():
     if ARGS.case not in cases:
         fail("unknown case " + ARGS.case)
     os.makedirs(ARGS.work, exist_ok=True)
+    # Open MPI polls while it waits; on a machine whose cores are busy with other jobs two
+    # polling ranks crawl (10x). Yielding costs little here (a few hundred atoms).
+    os.environ.setdefault("OMPI_MCA_mpi_yield_when_idle", "1")
     cases[ARGS.case]()
     print("ok")
 
