@@ -46,7 +46,15 @@ if(ROLLKIN_BUILD_TESTS)
   find_package(Python3 COMPONENTS Interpreter)
   find_program(ROLLKIN_MPIRUN NAMES mpirun mpiexec)
   find_program(ROLLKIN_STOCK_LMP NAMES lmp)
-  if(NOT Python3_FOUND OR NOT ROLLKIN_MPIRUN)
+  unset(ROLLKIN_LAMMPS_TEST_WORK CACHE)  # set below when the LAMMPS runs are registered
+  string(FIND "${CMAKE_CXX_FLAGS}" "-fsanitize" _sanitized)
+  if(NOT _sanitized EQUAL -1)
+    # Checked by hand (ASAN_OPTIONS=detect_leaks=0): they pass, but LeakSanitizer reports Open
+    # MPI's and LAMMPS's own allocations at exit, the stock lmp cannot load an instrumented
+    # library (the ASan runtime must come first), and at -O0 the runs take minutes.
+    message(STATUS "rollkin: sanitizer build; the lammps.* tests that run LAMMPS are skipped "
+                   "(uninstrumented liblammps and Open MPI)")
+  elseif(NOT Python3_FOUND OR NOT ROLLKIN_MPIRUN)
     message(STATUS "rollkin: python3 or mpirun missing; the lammps.* tests are skipped")
   else()
     set(_lmp_tests "${CMAKE_CURRENT_SOURCE_DIR}/tests/lammps_tests.py")

@@ -301,7 +301,7 @@ def case_mpi(dim):
     for newton in ("on", "off"):
         with open(os.path.join(d, "in.%s" % newton), "w") as f:
             f.write(rerun_input(dim, newton))
-    # np1_on is the fixture's rerun; serial newton off is in pair_styles
+    # np1_on is the fixture's rerun; serial newton off is in pair_styles (every style)
     runs = [("np2_on", 2, "on"), ("np2_off", 2, "off")] if dim == 3 else [("np2_off", 2, "off")]
     vec = {}
     for tag, np, newton in runs:
@@ -478,18 +478,19 @@ def case_pair_styles():
             s += pair + "run 0\nprint \"%s $(c_r[1]) $(c_cs)\" append counts_${tag}.txt screen no\n" % name
         with open(os.path.join(d, "in.%s" % newton), "w") as f:
             f.write(s)
-    # serial newton off and 2 ranks newton on are in mpi3d; here the other two combinations
-    for np, newton in ((1, "on"), (2, "off")):
-        if True:
-            tag = "np%d_%s" % (np, newton)
-            lammps("in.%s" % newton, d, np=np, extra=["-var", "tag", tag])
-            with open(os.path.join(d, "counts_%s.txt" % tag)) as f:
-                lines = [line.split() for line in f if line.strip()]
-            check(len(lines) == 4, "%s: %d styles ran" % (tag, len(lines)))
-            for name, m, two_m in lines:
-                check(float(m) * 2 == float(two_m),
-                      "%s %s: %s contacts, compute contact/atom counts %s/2" % (tag, name, m, two_m))
-            print("pair_styles %s: %s" % (tag, ", ".join("%s %s" % (a, b) for a, b, _ in lines)))
+    # mpi3d has gran/hooke/history on 1 rank newton on and 2 ranks newton on and off; here every
+    # style on 1 rank newton off (a pair with a periodic image is then listed twice) and 2 ranks
+    # newton on
+    for np, newton in ((1, "off"), (2, "on")):
+        tag = "np%d_%s" % (np, newton)
+        lammps("in.%s" % newton, d, np=np, extra=["-var", "tag", tag])
+        with open(os.path.join(d, "counts_%s.txt" % tag)) as f:
+            lines = [line.split() for line in f if line.strip()]
+        check(len(lines) == 4, "%s: %d styles ran" % (tag, len(lines)))
+        for name, m, two_m in lines:
+            check(float(m) * 2 == float(two_m),
+                  "%s %s: %s contacts, compute contact/atom counts %s/2" % (tag, name, m, two_m))
+        print("pair_styles %s: %s" % (tag, ", ".join("%s %s" % (a, b) for a, b, _ in lines)))
 
 
 def case_trajectory():
