@@ -6,10 +6,14 @@ compression with fix deform), then times runs of N steps on it, serially and wit
   none     the compute is defined but never invoked (the plain LAMMPS step)
   every 1  its global vector is evaluated every step (fix ave/time 1 1 1), timing yes
   every 100 the same every 100 steps
-For each run: LAMMPS's loop time, the compute's own time (its last vector entry with
-`timing yes`, the maximum over the ranks), the time per particle-step and the compute's share.
+Each run is repeated (--repeat, default 3) and the fastest repetition is kept: the machine may
+be shared. For each run: LAMMPS's loop time, the compute's own time (its last vector entry with
+`timing yes`, the maximum over the ranks), the time per particle-step, the compute's share of
+the rest of the step (compute / (loop - compute), same run) and the loop time over the
+same-rank-count "none" loop time (same invocation of this script).
 
-  python3 overhead.py --lmp build/ci/examples/lammps/rollkin-lmp [--steps 1000] [--work DIR]
+  python3 overhead.py --lmp build/ci/examples/lammps/rollkin-lmp [--steps 1000] [--repeat 3]
+                      [--work DIR]
 """
 import argparse
 import os
@@ -29,7 +33,10 @@ def lammps(args, inp, work, np):
            "-screen", "none"]
     if np > 1:
         cmd = [args.mpirun, "--allow-run-as-root", "--oversubscribe", "-np", str(np)] + cmd
-    subprocess.run(cmd, cwd=work, check=True)
+    # Open MPI's ranks poll while they wait; on shared cores yielding keeps them from starving
+    env = dict(os.environ)
+    env.setdefault("OMPI_MCA_mpi_yield_when_idle", "1")
+    subprocess.run(cmd, cwd=work, check=True, env=env)
     with open(os.path.join(work, "log.%s.np%d" % (inp, np))) as f:
         return f.read()
 
@@ -39,6 +46,7 @@ def main():
     ap.add_argument("--lmp", required=True)
     ap.add_argument("--mpirun", default="mpirun")
     ap.add_argument("--steps", type=int, default=1000)
+    ap.add_argument("--repeat", type=int, default=3)
     ap.add_argument("--work", default="overhead_work")
     args = ap.parse_args()
     os.makedirs(args.work, exist_ok=True)
@@ -65,22 +73,29 @@ def main():
             s += "run %d\n" % args.steps
             with open(os.path.join(args.work, inp), "w") as f:
                 f.write(s)
-            log = lammps(args, inp, args.work, np)
-            loop = float(re.search(r"Loop time of ([0-9.eE+-]+) on", log).group(1))
-            comp, contacts = 0.0, 0
-            if every:
-                last = [l.split() for l in log.splitlines() if re.match(r"^\s+%d\s" % args.steps, l)]
-                contacts, comp = int(float(last[-1][1])), float(last[-1][2])
-            rows.append((np, label, loop, comp, contacts))
+            best = None
+            for _ in range(max(1, args.repeat)):
+                log = lammps(args, inp, args.work, np)
+                loop = float(re.search(r"Loop time of ([0-9.eE+-]+) on", log).group(1))
+                comp, contacts = 0.0, 0
+                if every:
+                    last = [l.split() for l in log.splitlines()
+                            if re.match(r"^\s+%d\s" % args.steps, l)]
+                    contacts, comp = int(float(last[-1][1])), float(last[-1][2])
+                if best is None or loop < best[2]:
+                    best = (np, label, loop, comp, contacts)
+            rows.append(best)
     natoms = n ** 3
-    print("spheres %d, %d steps per run" % (natoms, args.steps))
-    print("%5s %-10s %9s %9s %10s %10s %9s" % ("ranks", "compute", "loop s", "compute s",
-                                               "ns/(p*step)", "contacts", "share"))
+    print("spheres %d, %d steps per run, fastest of %d" % (natoms, args.steps, args.repeat))
+    print("%5s %-10s %9s %9s %11s %9s %8s %9s" % ("ranks", "compute", "loop s", "compute s",
+                                                 "ns/(p*step)", "contacts", "share",
+                                                 "loop/none"))
+    base = {np: loop for np, label, loop, _, _ in rows if label == "none"}
     for np, label, loop, comp, contacts in rows:
         share = comp / (loop - comp) if loop > comp else float("nan")
-        print("%5d %-10s %9.3f %9.3f %10.1f %10s %8.1f%%" %
+        print("%5d %-10s %9.3f %9.3f %11.1f %9s %7.1f%% %9.2f" %
               (np, label, loop, comp, loop / (natoms * args.steps) * 1e9,
-               contacts if contacts else "-", 100 * share))
+               contacts if contacts else "-", 100 * share, loop / base[np]))
 
 
 if __name__ == "__main__":
