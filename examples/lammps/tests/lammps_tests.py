@@ -19,7 +19,7 @@ compare the numbers. Standard library only.
                         LAMMPS's compute pair/local (velocities of gran/hooke/history; branch
                         vector of pair granular) against the compute's per-contact output
   pair_styles           the contact count equals compute contact/atom's for the four granular
-                        pair styles, newton on and off, 1 and 2 ranks
+                        pair styles, 1 rank newton off and 2 ranks newton on
   trajectory            the trajectory is bitwise the same with and without the compute
                         (evaluated every step, dump local every step), 1 and 2 ranks
   periodic_pair         two spheres touching across the periodic boundary of a deforming box:
