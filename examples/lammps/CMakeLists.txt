@@ -36,8 +36,9 @@ set_target_properties(rollkin_lmp PROPERTIES OUTPUT_NAME rollkin-lmp)
 add_library(rollkin_lammps MODULE)
 target_link_libraries(rollkin_lammps PRIVATE rollkin_lammps_style)
 
-# ---- Tests (ctest lammps.*): examples/lammps/tests/lammps_tests.py, one case per test; the
-# fixture runs setup3d and setup2d write the dumps and data the other cases read.
+# ---- Tests (ctest lammps.*): examples/lammps/tests/lammps_tests.py (helpers and fixture runs in
+# lammps_fixture.py), one case per test; the fixture runs setup3d and setup2d write the dumps
+# and data the other cases read.
 if(ROLLKIN_BUILD_TESTS)
   add_test(NAME lammps.no_fmt_symbols
            COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM}

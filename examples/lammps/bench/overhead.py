@@ -7,8 +7,9 @@ compression with fix deform), then times runs of N steps on it, serially and wit
   every 1  its global vector is evaluated every step (fix ave/time 1 1 1), timing yes
   every 100 the same every 100 steps
 Each run is repeated (--repeat, default 3) and the fastest repetition is kept: the machine may
-be shared. For each run: LAMMPS's loop time, the compute's own time (its last vector entry with
-`timing yes`, the maximum over the ranks), the time per particle-step, the compute's share of
+be shared. For each run: LAMMPS's loop time, the compute's own time inside the loop (its last
+vector entry with `timing yes`, the maximum over the ranks, at the last step minus at step 0,
+whose evaluation is in the setup), the time per particle-step, the compute's share of
 the rest of the step (compute / (loop - compute), same run) and the loop time over the
 same-rank-count "none" loop time (same invocation of this script).
 
@@ -22,7 +23,7 @@ import subprocess
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tests"))
-import lammps_tests  # noqa: E402  (write_data: the seeded packing)
+import lammps_fixture  # noqa: E402  (write_data: the seeded packing)
 
 HEADER = "units lj\natom_style sphere\nboundary p p p\ncomm_modify vel yes\n"
 PAIR = "pair_style gran/hooke/history 2000 NULL 50 NULL 0.5 0\npair_coeff * *\n"
@@ -49,9 +50,12 @@ def main():
     ap.add_argument("--repeat", type=int, default=3)
     ap.add_argument("--work", default="overhead_work")
     args = ap.parse_args()
+    args.lmp = os.path.abspath(args.lmp)  # the runs start in --work
+    if args.steps <= 0 or args.steps % 100:
+        ap.error("--steps must be a positive multiple of 100 (thermo and fix ave/time 100)")
     os.makedirs(args.work, exist_ok=True)
     n = 16
-    lammps_tests.write_data(os.path.join(args.work, "start.data"), 3, n, n, n, seed=4096)
+    lammps_fixture.write_data(os.path.join(args.work, "start.data"), 3, n, n, n, seed=4096)
     with open(os.path.join(args.work, "in.pack"), "w") as f:
         f.write(HEADER + "read_data start.data\n" + PAIR + "neighbor 0.2 bin\n"
                 "timestep 0.001\nfix nve all nve/sphere\n"
@@ -79,9 +83,13 @@ def main():
                 loop = float(re.search(r"Loop time of ([0-9.eE+-]+) on", log).group(1))
                 comp, contacts = 0.0, 0
                 if every:
-                    last = [l.split() for l in log.splitlines()
-                            if re.match(r"^\s+%d\s" % args.steps, l)]
-                    contacts, comp = int(float(last[-1][1])), float(last[-1][2])
+                    def at(step):
+                        return [l.split() for l in log.splitlines()
+                                if re.match(r"^\s+%d\s" % step, l)][-1]
+                    # the compute's seconds at the last step minus those at step 0: the first
+                    # evaluation (allocating the buffers) is in LAMMPS's setup, outside the loop
+                    last, first = at(args.steps), at(0)
+                    contacts, comp = int(float(last[1])), float(last[2]) - float(first[2])
                 if best is None or loop < best[2]:
                     best = (np, label, loop, comp, contacts)
             rows.append(best)
