@@ -7,9 +7,12 @@ set -euo pipefail
 
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
-# g++ builds the ci preset; clang (with its sanitizer runtimes) the asan preset.
+# g++ builds the ci preset; clang (with its sanitizer runtimes) the asan preset. LAMMPS, fmt and
+# Open MPI for the in-situ compute and its tests (examples/lammps); matplotlib and numpy for
+# the driver's figures.
 packages=(cmake ninja-build g++ clang libclang-rt-14-dev libeigen3-dev catch2 libgtest-dev
-          libbenchmark-dev pkg-config libcli11-dev zlib1g-dev python3-matplotlib)
+          libbenchmark-dev pkg-config libcli11-dev zlib1g-dev python3-matplotlib python3-numpy
+          lammps liblammps-dev libfmt-dev openmpi-bin libopenmpi-dev python3-lammps)
 missing=()
 for pkg in "${packages[@]}"; do
   status=$(dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null || true)

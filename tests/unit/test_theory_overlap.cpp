@@ -5,7 +5,10 @@
 // Checked against the library for the two placements in use, the proportional point
 // r^p = ρp l/(ρp + ρq) and the mid-overlap point r^p = (ρp − δ/2) n of the example driver,
 // and for the example quoted in theory.md (ρp = 1, ρq = 2, δ = 0.01).
-#include "support/random_geometry.hpp"  // opens an anonymous namespace, closed below
+#include "support/instantiations.hpp"
+#include "support/random_geometry.hpp"
+
+namespace {
 
 enum class Placement { proportional, mid_overlap, touching };
 
@@ -108,8 +111,7 @@ void check_placement(Placement where, double rp, double rq, double delta, Rng& g
 
 TEMPLATE_TEST_CASE_SIG("theory 4: overlapping spheres, Type 2 and Type 3 coefficients for the "
                        "proportional and the mid-overlap contact point",
-                       "[theory][type2][type3][overlap]", ((typename S, int D), S, D), (float, 2),
-                       (float, 3), (double, 2), (double, 3)) {
+                       "[theory][type2][type3][overlap]", ((typename S, int D), S, D), ROLLKIN_TEST_CONFIGS) {
   Rng g(20261216);
   SECTION("the example of theory.md: rho_p = 1, rho_q = 2, delta = 0.01") {
     for (Placement where : {Placement::proportional, Placement::mid_overlap}) {
