@@ -6,7 +6,7 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
 
-pkgs=(cmake ninja-build g++ libeigen3-dev libcli11-dev python3-matplotlib)
+pkgs=(cmake ninja-build g++ libeigen3-dev libcli11-dev zlib1g-dev python3-matplotlib python3-numpy)
 missing=()
 for p in "${pkgs[@]}"; do
   if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
@@ -31,7 +31,5 @@ exe="$bdir/examples/dem"
 
 "$exe" --preset quick --out "$out" "$@"
 
-if [[ -f examples/plot_figures.py ]]; then
-  /usr/bin/python3 examples/plot_figures.py "$out"
-fi
+/usr/bin/python3 examples/plot_figures.py "$out"
 echo "done: results in $out (relative to $root)"
