@@ -26,3 +26,5 @@
 #include "matrices.hpp"
 #include "embedding.hpp"
 #include "increments.hpp"
+#include "spheres.hpp"
+#include "batch.hpp"
