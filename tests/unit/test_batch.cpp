@@ -1,0 +1,321 @@
+// Unit file of batch.hpp: every batched kernel gives, for every contact, bitwise the value and
+// the status of the per-contact checked path of spheres.hpp (make_sphere_contact, then the
+// measure), whatever the layout of the particle arrays (AoS, SoA, strided inside a particle
+// struct), of the contact list and of the output (AoS, SoA), with and without image shifts, and
+// whatever the thread count (also built with OpenMP as rollkin_batch_openmp_tests). Bad lanes
+// (zero radius, coincident centres, NaN, overflow) get the per-contact status and the value 0.
+#include <rollkin/rollkin.hpp>
+#include <rollkin/testing.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <iterator>
+#include <limits>
+#include <type_traits>
+#include <vector>
+
+#include "support/catch.hpp"
+#include "support/random_geometry.hpp"  // opens the anonymous namespace of the helpers below
+
+
+/// A seeded particle system in AoS arrays and a contact list with bad lanes mixed in.
+template <class S, int D>
+struct System {
+  static constexpr int R = rk::rot_dim(D);
+  int np = 0, nc = 0;
+  std::vector<S> x, v, w, radius;  // D, D, R, 1 per particle
+  std::vector<int> p, q;
+  std::vector<S> shift_x, shift_v;  // D per contact
+
+  explicit System(std::uint64_t seed, int n_particles = 120, int n_contacts = 64 * 4 + 23)
+      : np(n_particles), nc(n_contacts) {
+    Rng g(seed);
+    for (int i = 0; i < np; ++i) {
+      for (int c = 0; c < D; ++c) x.push_back(S(3.0 * g.uniform()));
+      for (int c = 0; c < D; ++c) v.push_back(S(g.uniform()));
+      for (int c = 0; c < R; ++c) w.push_back(S(g.uniform()));
+      radius.push_back(S(1.25 + 0.75 * g.uniform()));
+    }
+    const S nan = std::numeric_limits<S>::quiet_NaN(), mx = std::numeric_limits<S>::max();
+    radius[3] = S(0);                   // invalid_size
+    x[std::size_t(D * 5 + D - 1)] = nan;  // non_finite_input (contact)
+    w[std::size_t(R * 7)] = nan;          // non_finite_input (motion)
+    v[std::size_t(D * 9)] = mx;           // 9 and 10: du^q − du^p overflows
+    v[std::size_t(D * 10)] = -mx;
+    for (int k = 0; k < nc; ++k) {
+      const int a = static_cast<int>((g.uniform() + 1.0) * 0.5 * np) % np;
+      const int b = (a + 1 + static_cast<int>((g.uniform() + 1.0) * 0.5 * (np - 1)) % (np - 1)) % np;
+      p.push_back(a);
+      q.push_back(b);
+      for (int c = 0; c < D; ++c) shift_x.push_back(S(g.uniform() > 0.5 ? 6 : 0));
+      for (int c = 0; c < D; ++c) shift_v.push_back(S(0.1 * g.uniform()));
+    }
+    const int bad[][2] = {{3, 4}, {5, 6}, {7, 8}, {9, 10}, {11, 11}, {12, 3}, {6, 5}};
+    for (std::size_t i = 0; i < std::size(bad) && 13 * i + 1 < std::size_t(nc); ++i) {
+      const std::size_t k = 13 * i + 1;
+      p[k] = bad[i][0];
+      q[k] = bad[i][1];
+      for (int c = 0; c < D; ++c) shift_x[D * k + std::size_t(c)] = S(0);
+    }
+  }
+
+  template <int N>
+  static Eigen::Map<const rk::Vec<S, N>> at(const std::vector<S>& a, int i) {
+    return Eigen::Map<const rk::Vec<S, N>>(a.data() + N * i);
+  }
+};
+
+template <class S, int W>
+struct Result {
+  std::vector<S> y;  // AoS, W per contact
+  std::vector<rk::Status> status;
+};
+
+/// The per-contact checked path for contact k: make_sphere_contact, then `measure`.
+template <int W, class S, int D, class Measure>
+Result<S, W> per_contact(const System<S, D>& s, bool shifts, Measure&& measure) {
+  constexpr int R = rk::rot_dim(D);
+  Result<S, W> r{std::vector<S>(std::size_t(W * s.nc), S(0)), std::vector<rk::Status>(std::size_t(s.nc))};
+  for (int k = 0; k < s.nc; ++k) {
+    const int a = s.p[std::size_t(k)], b = s.q[std::size_t(k)];
+    rk::Vec<S, D> xq = System<S, D>::template at<D>(s.x, b), vq = System<S, D>::template at<D>(s.v, b);
+    if (shifts) {
+      xq += System<S, D>::template at<D>(s.shift_x, k);
+      vq += System<S, D>::template at<D>(s.shift_v, k);
+    }
+    const auto c = rk::make_sphere_contact(System<S, D>::template at<D>(s.x, a), xq, s.radius[std::size_t(a)],
+                                           s.radius[std::size_t(b)]);
+    S* y = r.y.data() + W * k;
+    if (!c.ok()) {
+      r.status[std::size_t(k)] = c.status();
+      continue;
+    }
+    const rk::PairMotion<S, D> m{System<S, D>::template at<D>(s.v, a), vq, System<S, D>::template at<R>(s.w, a),
+                                 System<S, D>::template at<R>(s.w, b)};
+    r.status[std::size_t(k)] = measure(c.value(), m, y);
+  }
+  return r;
+}
+
+/// A measure without a status of its own: non_finite_input for a non-finite motion, then
+/// non_finite_result if the value overflowed (value 0 on both), as batch.hpp documents.
+template <class V, class S>
+rk::Status plain(const V& value, bool motion_finite, S* y) {
+  if (!motion_finite) return rk::Status::non_finite_input;
+  const Eigen::VectorXd f = rk::testing::flatten(value);
+  if (!f.allFinite()) return rk::Status::non_finite_result;
+  for (Eigen::Index i = 0; i < f.size(); ++i) y[i] = S(f(i));
+  return rk::Status::ok;
+}
+template <class S, int D>
+rk::Status checked(const rk::Checked<rk::Modes<S, D>>& modes, S* y) {
+  for (int i = 0; i < rk::motion_dim(D); ++i) y[i] = modes.value_or_fallback().y(i);
+  return modes.status();
+}
+template <class V, class S>
+rk::Status checked(const V& value, S* y) {
+  const Eigen::VectorXd f = rk::testing::flatten(value.value_or_fallback());
+  for (Eigen::Index i = 0; i < f.size(); ++i) y[i] = S(f(i));
+  return value.status();
+}
+
+/// Counts of bitwise differences between a batch result (in a W × nc output of any layout) and
+/// the per-contact result.
+template <int W, class S, class Out>
+int differences(const Result<S, W>& ref, const Out& out, const std::vector<rk::Status>& status) {
+  int bad = 0;
+  for (Eigen::Index k = 0; k < out.cols(); ++k) {
+    if (status[std::size_t(k)] != ref.status[std::size_t(k)]) ++bad;
+    for (int c = 0; c < W; ++c) {
+      const S a = out(c, k), b = ref.y[std::size_t(W * k + c)];
+      if (std::memcmp(&a, &b, sizeof(S)) != 0) {
+        if (bad < 3) UNSCOPED_INFO("contact " << k << " value " << c << ": " << a << " vs " << b);
+        ++bad;
+      }
+    }
+  }
+  return bad;
+}
+
+/// Runs `run(batch, out, status, execution)` on every input layout × output layout × thread
+/// count and compares with the per-contact path `measure`.
+template <int W, class S, int D, class Run, class Measure>
+void check_kernel(const System<S, D>& s, Run&& run, Measure&& measure, bool shifts = false) {
+  constexpr int R = rk::rot_dim(D);
+  const Result<S, W> ref = per_contact<W>(s, shifts, measure);
+  const Eigen::Index np = s.np, nc = s.nc;
+  // AoS: D × np column-major maps of the vectors.
+  using MX = Eigen::Map<const Eigen::Matrix<S, D, Eigen::Dynamic>>;
+  using MW = Eigen::Map<const Eigen::Matrix<S, R, Eigen::Dynamic>>;
+  using MS = Eigen::Map<const Eigen::Matrix<S, Eigen::Dynamic, 1>>;
+  using MI = Eigen::Map<const Eigen::VectorXi>;
+  const auto aos = rk::sphere_batch(MX(s.x.data(), D, np), MX(s.v.data(), D, np), MW(s.w.data(), R, np),
+                                    MS(s.radius.data(), np), MI(s.p.data(), nc), MI(s.q.data(), nc));
+  // SoA: row-major copies (one array per component).
+  const Eigen::Matrix<S, D, Eigen::Dynamic, Eigen::RowMajor> xs = MX(s.x.data(), D, np), vs = MX(s.v.data(), D, np);
+  const Eigen::Matrix<S, R, Eigen::Dynamic, Eigen::RowMajor> ws = MW(s.w.data(), R, np);
+  const auto soa = rk::sphere_batch(xs, vs, ws, MS(s.radius.data(), np), MI(s.p.data(), nc), MI(s.q.data(), nc));
+  // Strided: one struct per particle {x, v, w, radius, pad}, and the contact list as pairs.
+  constexpr int st = 2 * D + R + 2;
+  std::vector<S> parts(std::size_t(st * np));
+  for (Eigen::Index i = 0; i < np; ++i) {
+    S* o = parts.data() + st * i;
+    for (int c = 0; c < D; ++c) o[c] = s.x[std::size_t(D * i + c)], o[D + c] = s.v[std::size_t(D * i + c)];
+    for (int c = 0; c < R; ++c) o[2 * D + c] = s.w[std::size_t(R * i + c)];
+    o[2 * D + R] = s.radius[std::size_t(i)];
+  }
+  std::vector<int> pairs;
+  for (Eigen::Index k = 0; k < nc; ++k) pairs.push_back(s.p[std::size_t(k)]), pairs.push_back(s.q[std::size_t(k)]);
+  using Outer = Eigen::OuterStride<>;
+  using Inner = Eigen::InnerStride<>;
+  // ω: R × np with outer stride st; for R = 1 (2D) a row vector, whose stride is the inner one.
+  using WStride = std::conditional_t<R == 1, Inner, Outer>;
+  const auto strided = rk::sphere_batch(
+      Eigen::Map<const Eigen::Matrix<S, D, Eigen::Dynamic>, 0, Outer>(parts.data(), D, np, Outer(st)),
+      Eigen::Map<const Eigen::Matrix<S, D, Eigen::Dynamic>, 0, Outer>(parts.data() + D, D, np, Outer(st)),
+      Eigen::Map<const Eigen::Matrix<S, R, Eigen::Dynamic>, 0, WStride>(parts.data() + 2 * D, R, np, WStride(st)),
+      Eigen::Map<const Eigen::Matrix<S, Eigen::Dynamic, 1>, 0, Inner>(parts.data() + 2 * D + R, np, Inner(st)),
+      Eigen::Map<const Eigen::VectorXi, 0, Eigen::InnerStride<2>>(pairs.data(), nc),
+      Eigen::Map<const Eigen::VectorXi, 0, Eigen::InnerStride<2>>(pairs.data() + 1, nc));
+  using MD = Eigen::Map<const Eigen::Matrix<S, D, Eigen::Dynamic>>;
+  const MD dx(s.shift_x.data(), D, nc), dv(s.shift_v.data(), D, nc);
+  const rk::SphereBatch<S, D, int> inputs[] = {aos, soa, strided};
+  const char* names[] = {"AoS", "SoA", "strided"};
+  for (int l = 0; l < 3; ++l) {
+    const auto in = shifts ? inputs[l].with_shifts(dx, dv) : inputs[l];
+    for (const int threads : {1, 2, 3, 0}) {
+      CAPTURE(names[l], threads);
+      std::vector<rk::Status> status(std::size_t(nc), rk::Status::not_tangent);
+      Eigen::Matrix<S, W, Eigen::Dynamic> y_aos = Eigen::Matrix<S, W, Eigen::Dynamic>::Constant(W, nc, S(-7));
+      run(in, Eigen::Map<Eigen::Matrix<S, W, Eigen::Dynamic>>(y_aos.data(), W, nc), status.data(),
+          rk::Execution{threads});
+      CHECK(differences<W>(ref, y_aos, status) == 0);
+      Eigen::Matrix<S, W, Eigen::Dynamic, Eigen::RowMajor> y_soa(W, nc);
+      y_soa.setConstant(S(-7));
+      std::vector<rk::Status> status2(std::size_t(nc), rk::Status::not_tangent);
+      run(in, Eigen::Map<Eigen::Matrix<S, W, Eigen::Dynamic, Eigen::RowMajor>>(y_soa.data(), W, nc),
+          status2.data(), rk::Execution{threads});
+      CHECK(differences<W>(ref, y_soa, status2) == 0);
+    }
+  }
+  // No status array: the values alone.
+  Eigen::Matrix<S, W, Eigen::Dynamic> y(W, nc);
+  run(shifts ? aos.with_shifts(dx, dv) : aos, Eigen::Map<Eigen::Matrix<S, W, Eigen::Dynamic>>(y.data(), W, nc),
+      nullptr, rk::Execution{1});
+  CHECK(differences<W>(ref, y, ref.status) == 0);
+}
+
+}  // namespace
+
+TEMPLATE_TEST_CASE_SIG("batch: decompose is bitwise the per-contact decompose", "[batch]",
+                       ((typename S, int D), S, D), (float, 2), (float, 3), (double, 2), (double, 3)) {
+  using RC = rk::RollingCoordinates;
+  using GC = rk::RigidCoordinates;
+  constexpr int W = rk::motion_dim(D);
+  const System<S, D> s(0xBA7C);
+  for (const RC ro : {RC::type3, RC::type1}) {
+    for (const GC ri : {GC::contact_mean, GC::branch}) {
+      const rk::DecompositionOptions o{ro, ri};
+      const auto run = [&](const auto& in, auto&& out, rk::Status* st, const rk::Execution& ex) {
+        rk::batch::decompose(in, out, st, o, ex);
+      };
+      const auto measure = [&](const rk::SphereContact<S, D>& c, const rk::PairMotion<S, D>& m, S* y) {
+        return checked(rk::decompose(c, m, o), y);
+      };
+      for (const bool shifts : {false, true}) {
+        CAPTURE(shifts);
+        check_kernel<W>(s, run, measure, shifts);
+      }
+    }
+  }
+  // Every status of the documented bad lanes occurs (so the comparison covered them).
+  const Result<S, W> ref = per_contact<W>(
+      s, false, [](const auto& c, const auto& m, S* y) { return checked(rk::decompose(c, m), y); });
+  for (const rk::Status st : {rk::Status::ok, rk::Status::invalid_size, rk::Status::coincident_reference_points,
+                              rk::Status::non_finite_input, rk::Status::non_finite_result}) {
+    CAPTURE(rk::describe(st));
+    CHECK(std::count(ref.status.begin(), ref.status.end(), st) > 0);
+  }
+}
+
+TEMPLATE_TEST_CASE_SIG("batch: the single measures are bitwise the per-contact measures", "[batch]",
+                       ((typename S, int D), S, D), (float, 2), (float, 3), (double, 2), (double, 3)) {
+  constexpr int R = rk::rot_dim(D);
+  using C = rk::SphereContact<S, D>;
+  using M = rk::PairMotion<S, D>;
+  const System<S, D> s(0xBA7D);
+  SECTION("deformation") {
+    check_kernel<D>(s, [](const auto& in, auto&& out, rk::Status* st, const rk::Execution& ex) {
+      rk::batch::deformation(in, out, st, ex);
+    }, [](const C& c, const M& m, S* y) { return plain(rk::deformation(c, m), m.finite(), y); });
+  }
+  SECTION("normal_deformation") {
+    check_kernel<1>(s, [](const auto& in, auto&& out, rk::Status* st, const rk::Execution& ex) {
+      rk::batch::normal_deformation(in, out, st, ex);
+    }, [](const C& c, const M& m, S* y) { return plain(rk::normal_deformation(c, m), m.finite(), y); });
+  }
+  SECTION("tangential_deformation") {
+    check_kernel<D>(s, [](const auto& in, auto&& out, rk::Status* st, const rk::Execution& ex) {
+      rk::batch::tangential_deformation(in, out, st, ex);
+    }, [](const C& c, const M& m, S* y) { return plain(rk::tangential_deformation(c, m), m.finite(), y); });
+  }
+  SECTION("relative_rotation") {
+    check_kernel<R>(s, [](const auto& in, auto&& out, rk::Status* st, const rk::Execution& ex) {
+      rk::batch::relative_rotation(in, out, st, ex);
+    }, [](const C& c, const M& m, S* y) { return plain(rk::relative_rotation(c, m), m.finite(), y); });
+  }
+  SECTION("rolling_type1_cross_n") {
+    check_kernel<D>(s, [](const auto& in, auto&& out, rk::Status* st, const rk::Execution& ex) {
+      rk::batch::rolling_type1_cross_n(in, out, st, ex);
+    }, [](const C& c, const M& m, S* y) { return plain(rk::rolling_type1_cross_n(c, m), m.finite(), y); });
+  }
+  if constexpr (D == 3) {
+    SECTION("twist") {
+      check_kernel<1>(s, [](const auto& in, auto&& out, rk::Status* st, const rk::Execution& ex) {
+        rk::batch::twist(in, out, st, ex);
+      }, [](const C& c, const M& m, S* y) { return plain(rk::twist(c, m), m.finite(), y); });
+    }
+  }
+  SECTION("rigid_coordinates") {
+    check_kernel<D + R>(s, [](const auto& in, auto&& out, rk::Status* st, const rk::Execution& ex) {
+      rk::batch::rigid_coordinates(in, out, st, ex);
+    }, [](const C& c, const M& m, S* y) {
+      const auto r = rk::rigid_coordinates(c, m);
+      Eigen::Matrix<S, D + R, 1> v;
+      v << r.dw_c, r.dOmega;
+      return plain(v, m.finite(), y);
+    });
+  }
+  SECTION("rolling_type3") {
+    check_kernel<D>(s, [](const auto& in, auto&& out, rk::Status* st, const rk::Execution& ex) {
+      rk::batch::rolling_type3(in, out, st, ex);
+    }, [](const C& c, const M& m, S* y) { return checked(rk::rolling_type3(c, m), y); });
+  }
+  SECTION("rolling_type2_vector") {
+    check_kernel<D>(s, [](const auto& in, auto&& out, rk::Status* st, const rk::Execution& ex) {
+      rk::batch::rolling_type2_vector(in, out, st, ex);
+    }, [](const C& c, const M& m, S* y) { return checked(rk::rolling_type2_vector(c, m), y); });
+  }
+  SECTION("contact_travel") {
+    check_kernel<2 * D>(s, [](const auto& in, auto&& out, rk::Status* st, const rk::Execution& ex) {
+      rk::batch::contact_travel(in, out, st, ex);
+    }, [](const C& c, const M& m, S* y) {
+      const auto t = rk::contact_travel(c, m);
+      Eigen::Matrix<S, 2 * D, 1> v;
+      v << t.value_or_fallback().dr_p, t.value_or_fallback().dr_q;
+      return checked(rk::Checked<Eigen::Matrix<S, 2 * D, 1>>{v, t.status()}, y);
+    });
+  }
+}
+
+TEST_CASE("batch: empty batch and a batch smaller than a block", "[batch]") {
+  const System<double, 3> s(0xBA7E, 20, 5);
+  check_kernel<12>(s, [](const auto& in, auto&& out, rk::Status* st, const rk::Execution& ex) {
+    rk::batch::decompose(in, out, st, {}, ex);
+  }, [](const auto& c, const auto& m, double* y) { return checked(rk::decompose(c, m), y); });
+  const System<double, 3> e(0xBA7F, 20, 0);
+  check_kernel<12>(e, [](const auto& in, auto&& out, rk::Status* st, const rk::Execution& ex) {
+    rk::batch::decompose(in, out, st, {}, ex);
+  }, [](const auto&, const auto&, double*) { return rk::Status::ok; });
+}
