@@ -3,6 +3,7 @@
 #include "kernel_table.hpp"
 
 #include "kernels.hpp"
+#include "sphere_kernels.hpp"
 
 namespace rkb {
 namespace {
@@ -35,6 +36,7 @@ const std::vector<KernelEntry>& kernel_table() {
   add<K, double, 2>(t, #K, "double");       \
   add<K, float, 2>(t, #K, "float");
     RKB_FOR_EACH_KERNEL(RKB_ADD)
+    RKB_FOR_EACH_SPHERE_KERNEL(RKB_ADD)
 #undef RKB_ADD
     return t;
   }();

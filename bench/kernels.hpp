@@ -149,6 +149,17 @@ struct Workload {
     return PairMotion<S, D>{CVec(v.data() + d * p), CVec(v.data() + d * q),
                             CRot(omega.data() + r * p), CRot(omega.data() + r * q)};
   }
+  /// The first `count` contacts as a batch of the batched kernels (Maps of the arrays).
+  rollkin::SphereBatch<S, D, std::size_t> batch(std::size_t count) const {
+    using MX = Eigen::Map<const Eigen::Matrix<S, D, Eigen::Dynamic>>;
+    using MW = Eigen::Map<const Eigen::Matrix<S, rollkin::rot_dim(D), Eigen::Dynamic>>;
+    using MI = Eigen::Map<const Eigen::Matrix<std::size_t, Eigen::Dynamic, 1>>;
+    const auto n_p = static_cast<Eigen::Index>(np), n_c = static_cast<Eigen::Index>(count);
+    return rollkin::sphere_batch(MX(x.data(), D, n_p), MX(v.data(), D, n_p),
+                                 MW(omega.data(), rollkin::rot_dim(D), n_p),
+                                 Eigen::Map<const Eigen::Matrix<S, Eigen::Dynamic, 1>>(radius.data(), n_p),
+                                 MI(ip.data(), n_c), MI(iq.data(), n_c));
+  }
   /// The checked path: make_contact on the mapped arrays (K from the radii).
   rollkin::Checked<Contact<S, D>> make_contact_at(std::size_t k) const {
     const std::size_t p = ip[k], q = iq[k];
