@@ -28,14 +28,18 @@ endif()
 # unit-test executable has no OpenMP, so there Execution::threads runs serially), so that the
 # bitwise comparison with the per-contact path also covers the parallel runs. Skipped when the
 # compiler has no OpenMP (clang without libomp-dev).
-find_package(OpenMP QUIET COMPONENTS CXX)
-if(OpenMP_CXX_FOUND AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/unit/test_batch.cpp")
+# ROLLKIN_TEST_OPENMP=OFF (the asan preset) skips it.
+option(ROLLKIN_TEST_OPENMP "Also build unit/test_batch.cpp with OpenMP (ctest batch_openmp)" ON)
+if(ROLLKIN_TEST_OPENMP)
+  find_package(OpenMP QUIET COMPONENTS CXX)
+endif()
+if(ROLLKIN_TEST_OPENMP AND OpenMP_CXX_FOUND AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/unit/test_batch.cpp")
   add_executable(rollkin_batch_openmp_tests unit/test_batch.cpp)
   target_link_libraries(rollkin_batch_openmp_tests PRIVATE rollkin::rollkin OpenMP::OpenMP_CXX)
   rollkin_use_catch2(rollkin_batch_openmp_tests)
   target_compile_options(rollkin_batch_openmp_tests PRIVATE ${ROLLKIN_TEST_OPTIMIZATION})
   add_test(NAME batch_openmp COMMAND rollkin_batch_openmp_tests --rng-seed 20261212 --warn NoTests)
-  set_tests_properties(batch_openmp PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2")
+  set_tests_properties(batch_openmp PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2;OMP_WAIT_POLICY=passive")
 endif()
 
 # ---- GoogleTest (for the gtest adapter of rollkin/testing.hpp)

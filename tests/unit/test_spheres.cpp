@@ -165,7 +165,7 @@ TEMPLATE_TEST_CASE_SIG("spheres: decompose equals the general decompose to round
   }
 }
 
-TEMPLATE_TEST_CASE_SIG("spheres: a contact point of the caller's (make_sphere_contact_at)", "[spheres]",
+TEMPLATE_TEST_CASE_SIG("spheres: a contact point of the caller, make_sphere_contact_at", "[spheres]",
                        ((typename S, int D), S, D), (float, 2), (float, 3), (double, 2), (double, 3)) {
   Rng g(0x5A14);
   for (int k = 0; k < 50; ++k) {
@@ -191,7 +191,7 @@ TEMPLATE_TEST_CASE_SIG("spheres: a contact point of the caller's (make_sphere_co
   }
 }
 
-TEMPLATE_TEST_CASE_SIG("spheres: from Eigen::Map of raw arrays, unchecked == checked", "[spheres]",
+TEMPLATE_TEST_CASE_SIG("spheres: from Eigen::Map of raw arrays, unchecked equals checked", "[spheres]",
                        ((typename S, int D), S, D), (float, 2), (float, 3), (double, 2), (double, 3)) {
   Rng g(0x5A15);
   const RandomSpheres<D> s = random_spheres<D>(g);
