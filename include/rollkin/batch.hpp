@@ -16,6 +16,10 @@
 /// as the per-contact functions; it assumes the same floating-point contraction in both (the
 /// default for x86-64 without -march, where there is no FMA; with -ffp-contract=fast and an FMA
 /// target the compiler may contract the two differently).
+///
+/// OpenMP: the kernels' definitions differ with and without -fopenmp, so compile every TU of one
+/// program that instantiates a batched kernel with the same setting. On a machine shared with
+/// other work, OMP_WAIT_POLICY=passive keeps idle threads from spinning.
 
 
 #include <utility>
