@@ -73,7 +73,7 @@ class SphereContact {
     const auto xp = detail::to_arr<Scalar, Dim>(x_p), xq = detail::to_arr<Scalar, Dim>(x_q);
     ROLLKIN_ASSERT((detail::sphere_input_status<Scalar, Dim>(xp, xq, rho_p, rho_q, nullptr) == Status::ok),
                    "rollkin::SphereContact::unchecked: invalid sphere contact");
-    return SphereContact(detail::sphere_geometry<Scalar, Dim>(xp, xq, rho_p, rho_q));
+    return SphereContact(InPlace{}, [&] { return detail::sphere_geometry<Scalar, Dim>(xp, xq, rho_p, rho_q); });
   }
   /// @brief As `unchecked`, with the contact point x_c of your choice (lever arms x_c − x_p,
   /// x_c − x_q; n is still the unit centre line).
@@ -86,7 +86,7 @@ class SphereContact {
                xc = detail::to_arr<Scalar, Dim>(x_c);
     ROLLKIN_ASSERT((detail::sphere_input_status<Scalar, Dim>(xp, xq, rho_p, rho_q, &xc) == Status::ok),
                    "rollkin::SphereContact::unchecked_at: invalid sphere contact");
-    return SphereContact(detail::sphere_geometry_at<Scalar, Dim>(xp, xq, rho_p, rho_q, xc));
+    return SphereContact(InPlace{}, [&] { return detail::sphere_geometry_at<Scalar, Dim>(xp, xq, rho_p, rho_q, xc); });
   }
   /// @brief Wraps precomputed geometry (the batched kernels); no check.
   static ROLLKIN_INLINE SphereContact from_geometry(const Geometry& g) { return SphereContact(g); }
@@ -117,6 +117,10 @@ class SphereContact {
 
  private:
   explicit SphereContact(const Geometry& g) : g_(g) {}
+  /// Builds g_ from make()'s prvalue without a copy (guaranteed elision).
+  struct InPlace {};
+  template <class F>
+  ROLLKIN_INLINE SphereContact(InPlace, F&& make) : g_(make()) {}
   Geometry g_;
 };
 
