@@ -30,6 +30,24 @@ target_compile_definitions(rollkin_unit_tests PRIVATE ROLLKIN_SOURCE_DIR="${PROJ
 # silently run nothing.
 catch_discover_tests(rollkin_unit_tests EXTRA_ARGS --rng-seed 20261212 --warn NoTests)
 
+# ---- The batched kernels with OpenMP: unit/test_batch.cpp again, compiled with -fopenmp (the
+# unit-test executable has no OpenMP, so there Execution::threads runs serially), so that the
+# bitwise comparison with the per-contact path also covers the parallel runs. Skipped when the
+# compiler has no OpenMP (clang without libomp-dev).
+# ROLLKIN_TEST_OPENMP=OFF (the asan preset) skips it.
+option(ROLLKIN_TEST_OPENMP "Also build unit/test_batch.cpp with OpenMP (ctest batch_openmp)" ON)
+if(ROLLKIN_TEST_OPENMP)
+  find_package(OpenMP QUIET COMPONENTS CXX)
+endif()
+if(ROLLKIN_TEST_OPENMP AND OpenMP_CXX_FOUND)
+  add_executable(rollkin_batch_openmp_tests unit/test_batch.cpp)
+  target_link_libraries(rollkin_batch_openmp_tests PRIVATE rollkin::rollkin OpenMP::OpenMP_CXX)
+  rollkin_use_catch2(rollkin_batch_openmp_tests)
+  target_compile_options(rollkin_batch_openmp_tests PRIVATE ${ROLLKIN_TEST_OPTIMIZATION})
+  add_test(NAME batch_openmp COMMAND rollkin_batch_openmp_tests --rng-seed 20261212 --warn NoTests)
+  set_tests_properties(batch_openmp PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2;OMP_WAIT_POLICY=passive")
+endif()
+
 # ---- GoogleTest (for the gtest adapter of rollkin/testing.hpp)
 find_package(GTest REQUIRED)
 include(GoogleTest)

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "support/catch.hpp"
+#include "support/configs.hpp"
 
 namespace {
 namespace rk = rollkin;
