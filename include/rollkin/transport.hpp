@@ -1,0 +1,351 @@
+#pragma once
+/// @file transport.hpp
+/// @brief Objective transport of contact histories over a finite DEM step (theory §2, §10).
+///
+/// An incremental contact law stores a history: a tangential spring (a vector in the tangent
+/// plane), a rolling spring (a tangent vector: a rolling displacement, or a Type 1 bending
+/// rotation, eqs. (3), (5), (11)) or a twisting spring (a scalar along n, eq. (6)). When the
+/// contact frame turns during a step, the stored vector must be carried into the new frame by a
+/// rotation that turns with the pair; otherwise the law produces forces from a change of
+/// observer (docs/objectivity-audit.md). This header provides:
+///
+/// - `frame_rotation(n_old, n_new)`: the rotation of least angle taking n_old to n_new (exactly
+///   orthogonal, no projection needed); in 2D the only rotation of the frame.
+/// - `frame_rotation(n_old, n_new, spin)` (3D): the same followed by a spin about n_new — pass
+///   the pair's mean spin increment `½(dθ^p + dθ^q)·n` (`frame_spin`) — objective to first order
+///   in the step (the classical scheme; docs/objectivity-audit.md measures its order).
+/// - `frame_rotation(n_old, n_new, dθ^p, dθ^q)`: the frame carried by the geodesic mean of the
+///   two bodies' finite rotation increments and then turned onto n_new: **exactly objective**
+///   for any step, when the increments are the log maps of the orientations (theory §10).
+/// - `transport_tangential`, `transport_rolling`, `transport_twist`, `transport`: apply it.
+/// - `relative_rotation_increment(dθ^p, dθ^q)` and `finite_deformation(c_old, m)`: the finite-step
+///   forms of eqs. (2) and (1) that are exactly objective (a superposed rigid motion Q(t) changes
+///   them into Q(t_{k+1}) times themselves), for laws that want objectivity at every dt.
+///
+/// 2D: a tangent-plane vector is a scalar along t = perp(n), which turns with n by itself, so a
+/// scalar history needs no transport at all; the functions still accept 2-vectors (the rotation
+/// is then the one taking n_old to n_new) and there is no twist.
+
+#include <Eigen/Core>
+#include <cmath>
+
+#include "config.hpp"
+#include "contact.hpp"
+#include "motion.hpp"
+#include "status.hpp"
+#include "types.hpp"
+
+ROLLKIN_BEGIN_NAMESPACE
+
+/// @brief The rotation that carries a contact's frame over one step: `R n_old = n_new` (to
+/// rounding); `R` is exactly orthogonal up to rounding. Apply it with `transport*`.
+template <class Scalar, int Dim>
+struct FrameRotation {
+  Mat<Scalar, Dim> R = Mat<Scalar, Dim>::Identity();  ///< old frame → new frame
+  Vec<Scalar, Dim> n_old = Vec<Scalar, Dim>::Unit(0);  ///< normal at the start of the step
+  Vec<Scalar, Dim> n_new = Vec<Scalar, Dim>::Unit(0);  ///< normal at the end of the step
+};
+
+/// The status the transport functions report when n_new = −n_old (to Tolerance::unit()): the
+/// least rotation is then not unique (1/(1 + n_old·n_new) overflows). A dedicated status has been
+/// requested; this constant is the one place to change.
+inline constexpr Status opposite_normals_status = Status::non_finite_result;
+
+namespace detail {
+
+/// Validates a unit vector as `make_contact` does (non-finite, zero, non-unit).
+template <class S, int D>
+Status check_unit(const Vec<S, D>& n) {
+  using std::abs;
+  using std::sqrt;
+  if (!all_finite(n)) return Status::non_finite_input;
+  const S nn = n.squaredNorm();
+  if (nn == S(0)) return Status::zero_normal;
+  if (abs(sqrt(nn) - S(1)) > S(Tolerance<S>::unit())) return Status::non_unit_normal;
+  return Status::ok;
+}
+
+/// Quaternion (w, x, y, z) of the rotation vector φ (angle |φ| about φ/|φ|); series near 0.
+template <class S>
+Eigen::Matrix<S, 4, 1> quat_of(const Vec<S, 3>& phi) {
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
+  const S a2 = phi.squaredNorm();
+  S w, k;  // q = (cos(a/2), sin(a/2)/a φ)
+  if (a2 < S(1e-8)) {
+    w = S(1) - a2 / S(8) + a2 * a2 / S(384);
+    k = S(0.5) - a2 / S(48) + a2 * a2 / S(3840);
+  } else {
+    const S a = sqrt(a2);
+    w = cos(a / S(2));
+    k = sin(a / S(2)) / a;
+  }
+  Eigen::Matrix<S, 4, 1> q;
+  q << w, k * phi(0), k * phi(1), k * phi(2);
+  return q;
+}
+/// Rotation vector of a unit quaternion, angle in [0, π] (q and −q give the same).
+template <class S>
+Vec<S, 3> rotvec_of(Eigen::Matrix<S, 4, 1> q) {
+  using std::atan2;
+  using std::sqrt;
+  if (q(0) < S(0)) q = -q;
+  const Vec<S, 3> v = q.template tail<3>();
+  const S s2 = v.squaredNorm();
+  if (s2 < S(1e-8)) {  // angle/sin(angle/2) ≈ 2/w (1 + s²/(3w²)…): 2 v/w with a correction
+    const S w = q(0);
+    return (S(2) / w) * (S(1) - s2 / (S(3) * w * w)) * v;
+  }
+  const S s = sqrt(s2);
+  return (S(2) * atan2(s, q(0)) / s) * v;
+}
+/// Hamilton product a ⊗ b.
+template <class S>
+Eigen::Matrix<S, 4, 1> quat_mul(const Eigen::Matrix<S, 4, 1>& a, const Eigen::Matrix<S, 4, 1>& b) {
+  const Vec<S, 3> u = a.template tail<3>(), v = b.template tail<3>();
+  Eigen::Matrix<S, 4, 1> r;
+  r(0) = a(0) * b(0) - u.dot(v);
+  r.template tail<3>() = a(0) * v + b(0) * u + u.cross(v);
+  return r;
+}
+template <class S>
+Eigen::Matrix<S, 4, 1> quat_conj(Eigen::Matrix<S, 4, 1> q) {
+  q.template tail<3>() = -q.template tail<3>();
+  return q;
+}
+/// Rotation matrix of a unit quaternion.
+template <class S>
+Mat<S, 3> quat_matrix(const Eigen::Matrix<S, 4, 1>& q) {
+  const S w = q(0), x = q(1), y = q(2), z = q(3);
+  Mat<S, 3> R;
+  R << S(1) - S(2) * (y * y + z * z), S(2) * (x * y - w * z), S(2) * (x * z + w * y),
+      S(2) * (x * y + w * z), S(1) - S(2) * (x * x + z * z), S(2) * (y * z - w * x),
+      S(2) * (x * z - w * y), S(2) * (y * z + w * x), S(1) - S(2) * (x * x + y * y);
+  return R;
+}
+/// The least rotation taking unit a to unit b: `I + [v]× + [v]×²/(1 + c)`, v = a × b, c = a·b
+/// (rational: no square root or angle; exact for autodiff scalars too). @pre 1 + c > 0.
+template <class S>
+Mat<S, 3> least_rotation(const Vec<S, 3>& a, const Vec<S, 3>& b) {
+  const Vec<S, 3> v = a.cross(b);
+  const S c = a.dot(b);
+  Mat<S, 3> V;
+  V << S(0), -v(2), v(1), v(2), S(0), -v(0), -v(1), v(0), S(0);
+  return Mat<S, 3>::Identity() + V + (V * V) * (S(1) / (S(1) + c));
+}
+template <class S>
+Mat<S, 2> least_rotation(const Vec<S, 2>& a, const Vec<S, 2>& b) {
+  const S c = a.dot(b), s = a(0) * b(1) - a(1) * b(0);
+  Mat<S, 2> R;
+  R << c, -s, s, c;  // exact for unit a, b
+  return R;
+}
+/// Rotation by `angle` about the unit axis e (Rodrigues).
+template <class S>
+Mat<S, 3> axis_rotation(const Vec<S, 3>& e, const S& angle) {
+  using std::cos;
+  using std::sin;
+  Mat<S, 3> E;
+  E << S(0), -e(2), e(1), e(2), S(0), -e(0), -e(1), e(0), S(0);
+  return Mat<S, 3>::Identity() + sin(angle) * E + (S(1) - cos(angle)) * (E * E);
+}
+
+template <class S, int D>
+Checked<FrameRotation<S, D>> checked_frame(const Vec<S, D>& n_old, const Vec<S, D>& n_new) {
+  FrameRotation<S, D> f;
+  for (const Vec<S, D>* n : {&n_old, &n_new}) {
+    const Status s = check_unit<S, D>(*n);
+    if (s != Status::ok) return {f, s};
+  }
+  f.n_old = n_old;
+  f.n_new = n_new;
+  if (S(1) + n_old.dot(n_new) <= S(Tolerance<S>::unit())) return {f, opposite_normals_status};
+  f.R = least_rotation<S>(n_old, n_new);
+  return {f, Status::ok};
+}
+
+}  // namespace detail
+
+/// @brief The rotation of least angle taking the unit normal n_old to n_new (theory §10): the
+/// frame turns with the normal and does not spin about it. In 2D this is *the* rotation of the
+/// frame (a tangent scalar along perp(n) needs no transport). Exactly orthogonal (rational form
+/// `I + [v]× + [v]×²/(1 + n_old·n_new)`, v = n_old × n_new), so a transported vector keeps its
+/// length and lands in the new tangent plane without a projection.
+/// @return `non_finite_input`, `zero_normal`, `non_unit_normal` (as `make_contact`), or
+/// `opposite_normals_status` when n_new ≈ −n_old; the fallback is the identity.
+template <class D1, class D2>
+Checked<FrameRotation<typename D1::Scalar, D1::RowsAtCompileTime>> frame_rotation(
+    const Eigen::MatrixBase<D1>& n_old, const Eigen::MatrixBase<D2>& n_new) {
+  using S = typename D1::Scalar;
+  constexpr int D = D1::RowsAtCompileTime;
+  detail::check_dim<D>();
+  return detail::checked_frame<S, D>(Vec<S, D>(n_old), Vec<S, D>(n_new));
+}
+
+/// @brief 3D: the least rotation n_old → n_new followed by a rotation by `spin` (radians) about
+/// n_new. With `spin = frame_spin(c, m)` = `½(dθ^p + dθ^q)·n`, the frame follows the pair's
+/// normal and its mean spin: a superposed rigid rotation dΩ turns both the normal and the mean
+/// spin by dΩ, so the transport is objective to first order in the step — the scheme of the
+/// example driver's contact law and of YADE's `ScGeom::rotate` (made exactly orthogonal here).
+/// Its error under a superposed rotation is measured in docs/objectivity-audit.md.
+/// @return the statuses of `frame_rotation(n_old, n_new)`, or `non_finite_input` for a
+/// non-finite spin.
+template <class D1, class D2>
+Checked<FrameRotation<typename D1::Scalar, 3>> frame_rotation(
+    const Eigen::MatrixBase<D1>& n_old, const Eigen::MatrixBase<D2>& n_new,
+    const typename D1::Scalar& spin) {
+  using S = typename D1::Scalar;
+  static_assert(D1::RowsAtCompileTime == 3,
+                "rollkin::frame_rotation: a spin about n exists only in 3D (in 2D use "
+                "frame_rotation(n_old, n_new))");
+  auto f = detail::checked_frame<S, 3>(Vec<S, 3>(n_old), Vec<S, 3>(n_new));
+  if (!f.ok()) return f;
+  if (!detail::is_finite(spin)) return {f.value_or_fallback(), Status::non_finite_input};
+  FrameRotation<S, 3> r = f.value_or_fallback();
+  r.R = detail::axis_rotation<S>(r.n_new, spin) * r.R;
+  return {r, Status::ok};
+}
+
+/// @brief The spin increment of the contact frame about n: `½(dθ^p + dθ^q)·n`, the normal part of
+/// the Option C rigid rotation (theory §5). Pass it to `frame_rotation(n_old, n_new, spin)`.
+template <class S>
+S frame_spin(const Contact<S, 3>& c, const PairMotion<S, 3>& m) {
+  return (m.dth_p + m.dth_q).dot(c.n()) / S(2);
+}
+
+/// @brief The rotation matrix `exp([φ]×)` of a rotation vector φ (3D; 2D: the rotation by the
+/// angle φ(0)). The inverse of `rotation_increment` (increments.hpp).
+template <class S, int D>
+Mat<S, D> rotation_matrix(const Rot<S, D>& phi) {
+  if constexpr (D == 2) {
+    using std::cos;
+    using std::sin;
+    Mat<S, 2> R;
+    R << cos(phi(0)), -sin(phi(0)), sin(phi(0)), cos(phi(0));
+    return R;
+  } else {
+    return detail::quat_matrix<S>(detail::quat_of<S>(phi));
+  }
+}
+
+/// @brief The frame carried by the two bodies' finite rotation increments (theory §10): first by
+/// their geodesic mean `M = ΔR^p (ΔR^pᵀ ΔR^q)^½` (ΔR = exp(dθ), dθ the log-map increments of
+/// `rotation_increment`), then by the least rotation from `M n_old` onto `n_new`. For any step
+/// size a superposed rigid motion with rotations Q_k, Q_{k+1} changes M into Q_{k+1} M Q_kᵀ and
+/// the least rotation into its conjugate by Q_{k+1}, so a history carried this way is **exactly
+/// objective** (to rounding). To first order it is the same as `frame_rotation(n_old, n_new,
+/// ½(dθ^p + dθ^q)·n)`; M is symmetric in p ↔ q. 2D: all rotations taking n_old to n_new
+/// coincide, so this equals `frame_rotation(n_old, n_new)`.
+/// @return the statuses of `frame_rotation(n_old, n_new)` (`opposite_normals_status` when M n_old
+/// ≈ −n_new), or `non_finite_input` for a non-finite rotation increment.
+template <class D1, class D2, class D3, class D4>
+Checked<FrameRotation<typename D1::Scalar, D1::RowsAtCompileTime>> frame_rotation(
+    const Eigen::MatrixBase<D1>& n_old, const Eigen::MatrixBase<D2>& n_new,
+    const Eigen::MatrixBase<D3>& dth_p, const Eigen::MatrixBase<D4>& dth_q) {
+  using S = typename D1::Scalar;
+  constexpr int D = D1::RowsAtCompileTime;
+  detail::check_dim<D>();
+  auto f = detail::checked_frame<S, D>(Vec<S, D>(n_old), Vec<S, D>(n_new));
+  if constexpr (D == 2) {
+    (void)dth_p;
+    (void)dth_q;
+    return f;
+  } else {
+    if (!f.ok()) return f;
+    const Vec<S, 3> ap = dth_p, aq = dth_q;
+    if (!detail::all_finite(ap) || !detail::all_finite(aq))
+      return {f.value_or_fallback(), Status::non_finite_input};
+    const auto qp = detail::quat_of<S>(ap), qq = detail::quat_of<S>(aq);
+    const Vec<S, 3> half = detail::rotvec_of<S>(detail::quat_mul<S>(detail::quat_conj<S>(qp), qq)) / S(2);
+    const Mat<S, 3> M = detail::quat_matrix<S>(detail::quat_mul<S>(qp, detail::quat_of<S>(half)));
+    FrameRotation<S, 3> r = f.value_or_fallback();
+    const Vec<S, 3> m_old = M * r.n_old;
+    if (S(1) + m_old.dot(r.n_new) <= S(Tolerance<S>::unit())) return {r, opposite_normals_status};
+    r.R = detail::least_rotation<S>(m_old, r.n_new) * M;
+    return {r, Status::ok};
+  }
+}
+
+/// @brief Carries any vector with the frame: `R v` (a history with tangential and normal parts,
+/// or an accumulated rotation vector). Unchecked.
+template <class S, int D, class Derived>
+Vec<S, D> transport(const FrameRotation<S, D>& f, const Eigen::MatrixBase<Derived>& v) {
+  return f.R * Vec<S, D>(v);
+}
+
+/// @brief Carries a tangent-plane history (a tangential spring ξ ⟂ n_old) into the new tangent
+/// plane: `R ξ`, which is ⟂ n_new and has the length of ξ (to rounding); no projection, no
+/// rescaling. 2D: `R ξ` too (a scalar history along perp(n) needs no call).
+/// @return `non_finite_input`, or `not_tangent` when `|ξ·n_old| > Tolerance::unit()·‖ξ‖` (the
+/// value is then `R` applied to ξ's tangential part).
+template <class S, int D, class Derived>
+Checked<Vec<S, D>> transport_tangential(const FrameRotation<S, D>& f,
+                                        const Eigen::MatrixBase<Derived>& xi) {
+  using std::abs;
+  using std::sqrt;
+  const Vec<S, D> x = xi;
+  if (!detail::all_finite(x)) return {Vec<S, D>::Zero(), Status::non_finite_input};
+  const S xn = x.dot(f.n_old);
+  if (abs(xn) > S(Tolerance<S>::unit()) * sqrt(x.squaredNorm()))
+    return {f.R * (x - xn * f.n_old), Status::not_tangent};
+  return {f.R * x, Status::ok};
+}
+
+/// @brief Carries a rolling history — a tangent vector: a rolling displacement (Type 3 or the
+/// LAMMPS/Luding rolling velocity integrated), or a Type 1 bending rotation — exactly as
+/// `transport_tangential` does (the same statuses).
+template <class S, int D, class Derived>
+Checked<Vec<S, D>> transport_rolling(const FrameRotation<S, D>& f,
+                                     const Eigen::MatrixBase<Derived>& h) {
+  return transport_tangential(f, h);
+}
+
+/// @brief Carries a twisting history stored as a vector along the normal, `h = θ n_old`, to
+/// `θ n_new` (3D only). A scalar twist history (LAMMPS `twisting marshall`, eq. (6)) is
+/// objective as it stands and needs no transport.
+/// @return `non_finite_input`, or `not_tangent` when h has a tangential part larger than
+/// `Tolerance::unit()·‖h‖` (the value is then `(h·n_old) n_new`).
+template <class S, class Derived>
+Checked<Vec<S, 3>> transport_twist(const FrameRotation<S, 3>& f, const Eigen::MatrixBase<Derived>& h) {
+  using std::sqrt;
+  const Vec<S, 3> x = h;
+  if (!detail::all_finite(x)) return {Vec<S, 3>::Zero(), Status::non_finite_input};
+  const S t = x.dot(f.n_old);
+  const Vec<S, 3> v = t * f.n_new;
+  if ((x - t * f.n_old).squaredNorm() > S(Tolerance<S>::unit() * Tolerance<S>::unit()) * x.squaredNorm())
+    return {v, Status::not_tangent};
+  return {v, Status::ok};
+}
+
+/// @brief The finite relative rotation of a step, in the axes of the end of the step:
+/// `ΔR^p log(ΔR^pᵀ ΔR^q)` (= `ΔR^q log(ΔR^pᵀ ΔR^q)`), ΔR = exp(dθ) from the log-map increments
+/// (theory §10). To first order it is eq. (2), `dθ^q − dθ^p`; unlike that difference it is
+/// exactly objective for a finite step (a superposed rigid rotation changes it into Q_{k+1}
+/// times itself), because `ΔR^pᵀ ΔR^q` only changes by a conjugation with Q_k. 2D: dθ^q − dθ^p.
+template <class S, int D>
+Rot<S, D> relative_rotation_increment(const Rot<S, D>& dth_p, const Rot<S, D>& dth_q) {
+  if constexpr (D == 2) {
+    return dth_q - dth_p;
+  } else {
+    const auto qp = detail::quat_of<S>(dth_p), qq = detail::quat_of<S>(dth_q);
+    const Vec<S, 3> phi = detail::rotvec_of<S>(detail::quat_mul<S>(detail::quat_conj<S>(qp), qq));
+    return detail::quat_matrix<S>(qp) * phi;
+  }
+}
+
+/// @brief Eq. (1) for a finite step: how far q's material point that was at the contact at the
+/// start of the step has moved relative to p's, `du^q − du^p + (ΔR^q − I) r^q − (ΔR^p − I) r^p`,
+/// with the lever arms of the **start-of-step** contact `c_old` and ΔR = exp(dθ) of the step's
+/// motion m (translations x_{k+1} − x_k, log-map rotations). Exactly objective for any step (a
+/// superposed rigid motion changes it into Q_{k+1} times itself); to first order it is
+/// `deformation(c, m)`. Its part tangent to the new normal is the increment of a tangential
+/// spring.
+template <class S, int D>
+Vec<S, D> finite_deformation(const Contact<S, D>& c_old, const PairMotion<S, D>& m) {
+  const Mat<S, D> I = Mat<S, D>::Identity();
+  return m.du_q - m.du_p + (rotation_matrix<S, D>(m.dth_q) - I) * c_old.r_q() -
+         (rotation_matrix<S, D>(m.dth_p) - I) * c_old.r_p();
+}
+
+ROLLKIN_END_NAMESPACE
