@@ -12,8 +12,8 @@
 /// - `frame_rotation(n_old, n_new)`: the rotation of least angle taking n_old to n_new (exactly
 ///   orthogonal, no projection needed); in 2D the only rotation of the frame.
 /// - `frame_rotation(n_old, n_new, spin)` (3D): the same followed by a spin about n_new — pass
-///   the pair's mean spin increment `½(dθ^p + dθ^q)·n` (`frame_spin`) — objective to first order
-///   in the step (the classical scheme; docs/objectivity-audit.md measures its order).
+///   the pair's mean spin increment about the mid-step normal (`frame_spin`) — objective to
+///   second order in the step (the classical scheme; docs/objectivity-audit.md measures it).
 /// - `frame_rotation(n_old, n_new, dθ^p, dθ^q)`: the frame carried by the geodesic mean of the
 ///   two bodies' finite rotation increments and then turned onto n_new: **exactly objective**
 ///   for any step, when the increments are the log maps of the orientations (theory §10).
@@ -184,11 +184,11 @@ Checked<FrameRotation<typename D1::Scalar, D1::RowsAtCompileTime>> frame_rotatio
 }
 
 /// @brief 3D: the least rotation n_old → n_new followed by a rotation by `spin` (radians) about
-/// n_new. With `spin = frame_spin(c, m)` = `½(dθ^p + dθ^q)·n`, the frame follows the pair's
-/// normal and its mean spin: a superposed rigid rotation dΩ turns both the normal and the mean
-/// spin by dΩ, so the transport is objective to first order in the step — the scheme of the
-/// example driver's contact law and of YADE's `ScGeom::rotate` (made exactly orthogonal here).
-/// Its error under a superposed rotation is measured in docs/objectivity-audit.md.
+/// n_new. With `spin = frame_spin(n_old, n_new, m)` = `½(dθ^p + dθ^q)·n_mid`, the frame follows
+/// the pair's normal and its mean spin: a superposed rigid rotation dΩ turns both the normal and
+/// the mean spin by dΩ, so the transport is objective in the limit — to second order with the
+/// mid-step normal, to first order with the end-of-step one (the example driver's contact law,
+/// YADE's `ScGeom::rotate`). The errors are measured in docs/objectivity-audit.md.
 /// @return the statuses of `frame_rotation(n_old, n_new)`, or `non_finite_input` for a
 /// non-finite spin.
 template <class D1, class D2>
@@ -207,11 +207,16 @@ Checked<FrameRotation<typename D1::Scalar, 3>> frame_rotation(
   return {r, Status::ok};
 }
 
-/// @brief The spin increment of the contact frame about n: `½(dθ^p + dθ^q)·n`, the normal part of
-/// the Option C rigid rotation (theory §5). Pass it to `frame_rotation(n_old, n_new, spin)`.
+/// @brief The spin increment of the contact frame about the mid-step normal:
+/// `½(dθ^p + dθ^q)·n_mid`, `n_mid = unit(n_old + n_new)` — the normal part of the Option C rigid
+/// rotation (theory §5) — to pass to `frame_rotation(n_old, n_new, spin)`. With the mid-step
+/// normal the frame is objective to second order in the step (global error O(dt²)); with the
+/// end-of-step normal only to first order (docs/objectivity-audit.md). @pre n_old·n_new > −1.
 template <class S>
-S frame_spin(const Contact<S, 3>& c, const PairMotion<S, 3>& m) {
-  return (m.dth_p + m.dth_q).dot(c.n()) / S(2);
+S frame_spin(const Vec<S, 3>& n_old, const Vec<S, 3>& n_new, const PairMotion<S, 3>& m) {
+  using std::sqrt;
+  const Vec<S, 3> mid = n_old + n_new;
+  return (m.dth_p + m.dth_q).dot(mid) / (S(2) * sqrt(mid.squaredNorm()));
 }
 
 /// @brief The rotation matrix `exp([φ]×)` of a rotation vector φ (3D; 2D: the rotation by the
@@ -235,7 +240,7 @@ Mat<S, D> rotation_matrix(const Rot<S, D>& phi) {
 /// size a superposed rigid motion with rotations Q_k, Q_{k+1} changes M into Q_{k+1} M Q_kᵀ and
 /// the least rotation into its conjugate by Q_{k+1}, so a history carried this way is **exactly
 /// objective** (to rounding). To first order it is the same as `frame_rotation(n_old, n_new,
-/// ½(dθ^p + dθ^q)·n)`; M is symmetric in p ↔ q. 2D: all rotations taking n_old to n_new
+/// frame_spin(n_old, n_new, m))`; M is symmetric in p ↔ q. 2D: all rotations taking n_old to n_new
 /// coincide, so this equals `frame_rotation(n_old, n_new)`.
 /// @return the statuses of `frame_rotation(n_old, n_new)` (`opposite_normals_status` when M n_old
 /// ≈ −n_new), or `non_finite_input` for a non-finite rotation increment.

@@ -75,3 +75,17 @@ ROLLKIN_END_NAMESPACE
     INFO(rollkin_report_.message());                                                             \
     CHECK(rollkin_report_.ok);                                                                   \
   } while (false)
+
+// ---- Objectivity over time (testing/trajectory.hpp): incremental contact laws.
+#include "trajectory.hpp"
+
+/// `ROLLKIN_CHECK_OBJECTIVE_OVER_TIME(model [, options])`: fails the current Catch2 test case
+/// unless the incremental contact law `model` is objective over time on the trajectory
+/// checker's seeded trajectories (`trajectory_check`; at least in the limit dt → 0, or exactly
+/// with `options.require_exact`); prints the defect, order and worst step of every trajectory.
+#define ROLLKIN_CHECK_OBJECTIVE_OVER_TIME(...)                                         \
+  do {                                                                                 \
+    const auto rollkin_traj_report_ = ::rollkin::testing::trajectory_check(__VA_ARGS__); \
+    INFO(rollkin_traj_report_.message());                                              \
+    CHECK(rollkin_traj_report_.ok);                                                    \
+  } while (false)

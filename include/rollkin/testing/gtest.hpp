@@ -48,3 +48,24 @@ template <class F, class S, int D>
 }  // namespace gtest
 }  // namespace testing
 ROLLKIN_END_NAMESPACE
+
+// ---- Objectivity over time (testing/trajectory.hpp): incremental contact laws.
+#include "trajectory.hpp"
+
+ROLLKIN_BEGIN_NAMESPACE
+namespace testing {
+namespace gtest {
+
+/// @brief Success iff the incremental contact law `model` is objective over time on the
+/// trajectory checker's trajectories (`trajectory_check`), with the report as its message.
+template <class Model>
+::testing::AssertionResult IsObjectiveOverTime(const Model& model,
+                                               const TrajectoryOptions& options = {}) {
+  const auto r = trajectory_check(model, options);
+  return r.ok ? ::testing::AssertionSuccess() << r.message()
+              : ::testing::AssertionFailure() << r.message();
+}
+
+}  // namespace gtest
+}  // namespace testing
+ROLLKIN_END_NAMESPACE
