@@ -215,5 +215,5 @@ TEST_CASE("a transported spring keeps its length over many steps, a projected on
 TEST_CASE("frame_spin is the normal part of the mean rotation about the mid-step normal", "[transport]") {
   const V3 n0(0, 0, 1), n1 = V3(0, 0.6, 0.8);
   const rk::PairMotion<double, 3> m{V3::Zero(), V3::Zero(), V3(0.1, 0, 0.2), V3(0, 0.3, 0.4)};
-  CHECK(rk::frame_spin(n0, n1, m) == Catch::Approx(0.5 * (0.3 * 0.3 + 0.6 * 0.9) / std::sqrt(0.36 + 3.24)).epsilon(1e-15));
+  CHECK(rk::frame_spin(n0, n1, m) == Catch::Approx(0.5 * (0.3 * 0.6 + 0.6 * 1.8) / std::sqrt(0.36 + 3.24)).epsilon(1e-15));
 }
