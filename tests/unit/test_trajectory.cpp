@@ -175,7 +175,11 @@ TEST_CASE("known bad in the limit: projection (gran/hooke/history) loses cos(Ome
   for (std::size_t i = 0; i < r.dt.size(); ++i) {
     const int N = static_cast<int>(std::lround(1.0 / r.dt[i]));
     const double c = std::cos(Omega * r.dt[i]);
-    const double pred = 1 - (1 - std::pow(c, N)) / (N * (1 - c));
+    // (the checker measures every time step against the coarsest one's force N0 sin(dt0),
+    // the spring's final length a_p N sin(w dt), w = 1)
+    const int N0 = o.steps;
+    const double ratio = N * std::sin(1.0 / N) / (N0 * std::sin(1.0 / N0));
+    const double pred = ratio * (1 - (1 - std::pow(c, N)) / (N * (1 - c)));
     CAPTURE(N, pred);
     CHECK(r.defect[i] == Catch::Approx(pred).epsilon(1e-8));
     CHECK(r.defect[i] == Catch::Approx(Omega * Omega * r.dt[i] / 4).epsilon(0.08));

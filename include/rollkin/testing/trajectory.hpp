@@ -506,8 +506,8 @@ inline void rescale(TrajectoryResult& res, double scale) {
 /// `t ↦ Placement<Dim>`), for `steps`, 2 `steps`, … 2^halvings `steps` steps, and compares the
 /// forces and torques. The relative defect of a step is the largest of `‖Q_kᵀ f'_k − f_k‖∞ / F`,
 /// `‖Q_kᵀ τ^p'_k − τ^p_k‖∞ / (ℓ₀ F)` and the same for τ^q, with one scale for the run,
-/// `F = max_j max(‖f_j‖∞, ‖τ^p_j‖∞/ℓ₀, ‖τ^q_j‖∞/ℓ₀)` (first observer, ℓ₀ the initial branch
-/// length), so that an output that vanishes in exact arithmetic is not measured against its own
+/// `F = max_j max(‖f_j‖∞, ‖τ^p_j‖∞/ℓ₀, ‖τ^q_j‖∞/ℓ₀)` (first observer at the coarsest time
+/// step, used for every time step; ℓ₀ the initial branch length), so that an output that vanishes in exact arithmetic is not measured against its own
 /// rounding.
 template <class Model, class Trajectory, class Observer>
 TrajectoryResult trajectory_defect(const Model& model, const Trajectory& trajectory,
@@ -551,7 +551,10 @@ TrajectoryResult trajectory_defect(const Model& model, const Trajectory& traject
                          testing::detail::inf_norm(testing::detail::flatten(r.torque_p)) / ell0,
                          testing::detail::inf_norm(testing::detail::flatten(r.torque_q)) / ell0});
     if (!(fscale > 0)) fscale = 1.0;
+    // the same scale at every time step (the coarsest one's), so that the defects of the
+    // halved steps are comparable
     if (level == 0) res.scale = fscale;
+    fscale = res.scale;
     const double tpscale = ell0 * fscale, tqscale = ell0 * fscale;
     double worst = 0, running = 0;
     if (level == 0) {
@@ -607,11 +610,11 @@ TrajectoryResult trajectory_defect(const Model& model, const Trajectory& traject
 }
 
 /// @brief The trajectory check of a contact model over the built-in trajectories (every shape
-/// × motion of `options`; 3D twisting only) with seeded observers (see the file comment). Each
-/// trajectory is measured against its own force scale F, but not less than 1e-3 of the largest
-/// F over the trajectories (so that a response that vanishes in exact arithmetic, such as a
-/// tangential spring on a pure twist, is not compared with its own rounding). The
-/// report's `ok` is true when every trajectory is `exact` (`require_exact`) or at least
+/// × motion of `options`; 3D twisting only) with seeded observers (see the file comment). The
+/// defects of every trajectory are measured against one scale, the largest force scale F of
+/// `trajectory_defect` over all the trajectories (so that a response that vanishes in exact
+/// arithmetic, such as a tangential spring on a pure twist, is not compared with its own
+/// rounding). The report's `ok` is true when every trajectory is `exact` (`require_exact`) or at least
 /// `in_the_limit`.
 template <class Model>
 TrajectoryReport trajectory_check(const Model& model, const TrajectoryOptions& options = {}) {
@@ -644,16 +647,16 @@ TrajectoryReport trajectory_check(const Model& model, const TrajectoryOptions& o
       rep.results.push_back(trajectory_defect(model, traj, obs, traj.duration(), options, traj.name()));
     }
   if (rep.results.empty()) throw std::invalid_argument("rollkin::testing::trajectory_check: no trajectory");
-  // A trajectory on which the model hardly responds (a tangential spring while the bodies only
-  // twist, a rolling spring while they only slide) is measured against 1e-3 of the model's
-  // largest response on the others, not against its own rounding.
+  // One scale for the whole check: every trajectory's defect is measured against the model's
+  // largest response F over all of them (the trajectories share duration and rates), so that a
+  // response that vanishes in exact arithmetic on one trajectory (a tangential spring while the
+  // bodies roll without slip or only twist) is not compared with its own rounding.
   double big = 0;
   for (const auto& r : rep.results) big = std::max(big, r.scale);
-  for (auto& r : rep.results)
-    if (r.scale < 1e-3 * big) {
-      detail::rescale(r, 1e-3 * big);
-      detail::classify(r, rep.tolerance, options.min_order);
-    }
+  for (auto& r : rep.results) {
+    detail::rescale(r, big);
+    detail::classify(r, rep.tolerance, options.min_order);
+  }
   for (const auto& r : rep.results) {
     rep.worst_defect = std::max(rep.worst_defect, r.defect.front());
     if (r.verdict != ObjectivityVerdict::exact) rep.order = std::min(rep.order, r.order);
