@@ -43,11 +43,11 @@ void row(const Row& r, const Coded& coded, const Alone& alone) {
               rt::name(a.verdict), g3(b.worst().defect.front()).c_str(), rt::name(b.verdict));
   if (csv) {
     for (std::size_t i = 0; i < w.dt.size(); ++i)
-      csv << "dt," << r.model << ',' << w.dt[i] << ',' << w.defect[i] << '\n';
+      csv << "dt,\"" << r.model << "\"," << w.dt[i] << ',' << w.defect[i] << '\n';
     for (const auto& res : a.results)
       if (res.trajectory == "spheres, mixed")
         for (std::size_t k = 0; k < res.per_step.size(); ++k)
-          csv << "step," << r.model << ',' << k + 1 << ',' << res.per_step[k] << '\n';
+          csv << "step,\"" << r.model << "\"," << k + 1 << ',' << res.per_step[k] << '\n';
   }
 }
 }  // namespace
