@@ -37,10 +37,19 @@ void row(const Row& r, const Coded& coded, const Alone& alone) {
   const auto a = rt::trajectory_check(coded, o);
   const auto b = rt::trajectory_check(alone, o);
   const auto& w = a.worst();
-  std::printf("| %s | %s | %s | %s | %s | %.2f | %s | %s | %s |\n", r.model, r.update,
+  // the fitted order: the lowest over the trajectories that are not exact (for a non-objective
+  // model, that of its worst trajectory)
+  const auto order = [](const rt::TrajectoryReport& x) {
+    if (x.verdict == rt::ObjectivityVerdict::exact) return std::string("–");
+    char o[32];
+    std::snprintf(o, sizeof o, "%.2f",
+                  x.verdict == rt::ObjectivityVerdict::not_objective ? x.worst().order : x.order);
+    return std::string(o);
+  };
+  std::printf("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n", r.model, r.update,
               g3(w.defect.front()).c_str(), g3(w.defect.back()).c_str(), w.trajectory.c_str(),
-              a.verdict == rt::ObjectivityVerdict::not_objective ? w.order : a.order,
-              rt::name(a.verdict), g3(b.worst().defect.front()).c_str(), rt::name(b.verdict));
+              order(a).c_str(), rt::name(a.verdict), g3(b.worst().defect.front()).c_str(),
+              order(b).c_str(), rt::name(b.verdict));
   if (csv) {
     for (std::size_t i = 0; i < w.dt.size(); ++i)
       csv << "dt,\"" << r.model << "\"," << w.dt[i] << ',' << w.defect[i] << '\n';
@@ -58,8 +67,8 @@ int main(int argc, char** argv) {
     csv << "kind,model,x,defect\n";
   }
   std::printf("| model | what its update does | defect, dt = T/100 | defect, dt = T/800 | worst trajectory | "
-              "order | verdict (as coded) | update alone: defect, dt = T/100 | update alone: verdict |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|\n");
+              "order | verdict | update alone: defect, dt = T/100 | update alone: order | update alone: verdict |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
   row({"control: never rotated", "adds objective increments to a vector that is never turned"},
       audit::NeverRotated<Inc::rate>{}, audit::NeverRotated<Inc::exact>{});
   row({"LAMMPS `gran/hooke/history`", "shear += vtr dt, then projected onto the new tangent plane"},
