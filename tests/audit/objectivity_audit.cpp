@@ -41,10 +41,10 @@ void row(const Row& r, const Coded& coded, const Alone& alone) {
   // model, that of its worst trajectory)
   const auto order = [](const rt::TrajectoryReport& x) {
     if (x.verdict == rt::ObjectivityVerdict::exact) return std::string("–");
-    char o[32];
-    std::snprintf(o, sizeof o, "%.2f",
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.2f",
                   x.verdict == rt::ObjectivityVerdict::not_objective ? x.worst().order : x.order);
-    return std::string(o);
+    return std::string(buf);
   };
   std::printf("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n", r.model, r.update,
               g3(w.defect.front()).c_str(), g3(w.defect.back()).c_str(), w.trajectory.c_str(),
