@@ -3,6 +3,7 @@
 # (docs/objectivity-audit.md, "Affine remapping: remap x against remap v").
 #
 #   bash bench/remap_comparison.sh DEM_BINARY RUN_DIR [--steps N] [--mu0] [--keep DIR]
+#   bash bench/remap_comparison.sh --report DIR     (the tables again, from a --keep DIR)
 #
 # RUN_DIR is the 3d/ folder of a full `dem --preset seed-3d` run: its state_zero.json and
 # particles_zero.csv give LAMMPS the packing at the start of loading (bench/lammps/
@@ -14,23 +15,61 @@
 # Prints q/p0 of the three runs at matched strains (-1.7e-3, -3.4e-3 and the end of the runs),
 # interpolated linearly in each run's own record (every 100 steps). --mu0 repeats all three with
 # mu = 0 (a second driver compaction: mu is part of the driver's checkpoint signature).
-# Needs Debian's LAMMPS (`apt-get install lammps`). Takes about 5 minutes (10 with --mu0) on
-# one core.
+# Needs Debian's LAMMPS (`apt-get install lammps`). Takes about 13 minutes (29 with --mu0) on a
+# loaded two-core machine, most of it the driver's compaction.
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 steps=20000
 mu0=0
 keep=""
+report=""
 args=()
 while (($#)); do
   case "$1" in
     --steps) steps="$2"; shift 2 ;;
     --mu0) mu0=1; shift ;;
     --keep) keep="$2"; shift 2 ;;
-    -h|--help) sed -n '2,19p' "$0"; exit 0 ;;
+    --report) report="$2"; shift 2 ;;
+    -h|--help) sed -n '2,20p' "$0"; exit 0 ;;
     *) args+=("$1"); shift ;;
   esac
 done
+print_tables() {  # work mu0
+  /usr/bin/python3 - "$1" "$2" <<'EOF'
+import csv, os, sys
+work, mu0 = sys.argv[1], sys.argv[2] == "1"
+
+def interp(rows, s):
+    """q/p0 at strain s (rows: (strain, q) in order of decreasing strain)."""
+    for (s0, q0), (s1, q1) in zip(rows, rows[1:]):
+        if (s0 - s) * (s1 - s) <= 0 and s0 != s1:
+            return q0 + (q1 - q0) * (s - s0) / (s1 - s0)
+    return float("nan")
+
+def load(label):
+    d = [(float(r["strain"]), float(r["q_over_p0"]))
+         for r in csv.DictReader(open(os.path.join(work, "dem_%s.csv" % label)))]
+    x = [tuple(map(float, l.split()[1:3])) for l in open(os.path.join(work, "lmp_x_%s.txt" % label))]
+    v = [tuple(map(float, l.split()[1:3])) for l in open(os.path.join(work, "lmp_v_%s.txt" % label))]
+    return x, v, d
+
+for label, mu in [("mu", "0.5")] + ([("mu0", "0")] if mu0 else []):
+    x, v, d = load(label)
+    end = max(x[-1][0], v[-1][0], d[-1][0])  # the least compressed end of the three
+    print("\nq/p0 at matched strain, mu = %s (LAMMPS gran/hooke/history, fix deform erate -2e-3)" % mu)
+    print("| strain | LAMMPS `remap x` | LAMMPS `remap v` | our driver | remap x / driver | remap v / driver "
+          "| remap x - driver | remap v - driver |")
+    print("|---|---|---|---|---|---|---|---|")
+    for s in (-1.7e-3, -3.4e-3, end):
+        qx, qv, qd = interp(x, s), interp(v, s), interp(d, s)
+        print("| %.4g | %.3f | %.3f | %.3f | %.3f | %.3f | %+.3f | %+.3f |"
+              % (s, qx, qv, qd, qx / qd, qv / qd, qx - qd, qv - qd))
+EOF
+}
+if [[ -n "$report" ]]; then
+  print_tables "$report" "$([[ -f "$report/dem_mu0.csv" ]] && echo 1 || echo 0)"
+  exit 0
+fi
 if ((${#args[@]} != 2)); then
   echo "usage: bash bench/remap_comparison.sh DEM_BINARY RUN_DIR [--steps N] [--mu0] [--keep DIR]" >&2
   exit 2
@@ -89,32 +128,5 @@ for c in "${cases[@]}"; do
   echo "mu = $mu: driver and LAMMPS (remap x, remap v) done, dt $dt, $steps loading steps ($((SECONDS - start)) s so far)" >&2
 done
 
-/usr/bin/python3 - "$work" "$mu0" <<'EOF'
-import csv, os, sys
-work, mu0 = sys.argv[1], sys.argv[2] == "1"
-
-def interp(rows, s):
-    """q/p0 at strain s (rows: (strain, q) in order of decreasing strain)."""
-    for (s0, q0), (s1, q1) in zip(rows, rows[1:]):
-        if (s0 - s) * (s1 - s) <= 0 and s0 != s1:
-            return q0 + (q1 - q0) * (s - s0) / (s1 - s0)
-    return float("nan")
-
-def load(label):
-    d = [(float(r["strain"]), float(r["q_over_p0"]))
-         for r in csv.DictReader(open(os.path.join(work, "dem_%s.csv" % label)))]
-    x = [tuple(map(float, l.split()[1:3])) for l in open(os.path.join(work, "lmp_x_%s.txt" % label))]
-    v = [tuple(map(float, l.split()[1:3])) for l in open(os.path.join(work, "lmp_v_%s.txt" % label))]
-    return x, v, d
-
-for label, mu in [("mu", "0.5")] + ([("mu0", "0")] if mu0 else []):
-    x, v, d = load(label)
-    end = max(x[-1][0], v[-1][0], d[-1][0])  # the least compressed end of the three
-    print("\nq/p0 at matched strain, mu = %s (LAMMPS gran/hooke/history, fix deform erate -2e-3)" % mu)
-    print("| strain | LAMMPS `remap x` | LAMMPS `remap v` | our driver | remap x / driver | remap v / driver |")
-    print("|---|---|---|---|---|---|")
-    for s in (-1.7e-3, -3.4e-3, end):
-        qx, qv, qd = interp(x, s), interp(v, s), interp(d, s)
-        print("| %.4g | %.3f | %.3f | %.3f | %.3f | %.3f |" % (s, qx, qv, qd, qx / qd, qv / qd))
-EOF
+print_tables "$work" "$mu0"
 echo "wall time: $((SECONDS - start)) s" >&2
