@@ -24,3 +24,4 @@
 #include "matrices.hpp"
 #include "embedding.hpp"
 #include "increments.hpp"
+#include "transport.hpp"
