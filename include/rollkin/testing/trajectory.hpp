@@ -167,7 +167,7 @@ class ContactTrajectory {
       : shape_(shape), motion_(motion) {
     if (Dim == 2 && motion == TrajectoryMotion::twisting)
       throw std::invalid_argument("rollkin::testing::ContactTrajectory: no twisting in 2D");
-    detail::Random g(seed);
+    testing::Random g(seed);
     using V = Vec<double, Dim>;
     x0_ = g.vector<V>();
     n0_ = detail::random_unit_vector<Dim>(g);
@@ -306,7 +306,7 @@ class ObserverMotion {
  public:
   ObserverMotion(double rate, const Vec<double, Dim>& n0, double length, std::uint64_t seed)
       : rate_(rate), length_(length) {
-    detail::Random g(seed ^ 0x5DEECE66Dull);
+    testing::Random g(seed ^ 0x5DEECE66Dull);
     b1_ = detail::as3<Dim>(n0);
     b2_ = detail::random_axis(g);
     c1_ = g.vector<Vec<double, Dim>>();
@@ -547,9 +547,9 @@ TrajectoryResult trajectory_defect(const Model& model, const Trajectory& traject
     // one scale, in force units, for the three outputs: max_j max(‖f_j‖, ‖τ^p_j‖/ℓ₀, ‖τ^q_j‖/ℓ₀)
     double fscale = 0;
     for (const auto& r : r1)
-      fscale = std::max({fscale, testing::detail::inf_norm(testing::detail::flatten(r.force)),
-                         testing::detail::inf_norm(testing::detail::flatten(r.torque_p)) / ell0,
-                         testing::detail::inf_norm(testing::detail::flatten(r.torque_q)) / ell0});
+      fscale = std::max({fscale, testing::detail::inf_norm(testing::flatten(r.force)),
+                         testing::detail::inf_norm(testing::flatten(r.torque_p)) / ell0,
+                         testing::detail::inf_norm(testing::flatten(r.torque_q)) / ell0});
     if (!(fscale > 0)) fscale = 1.0;
     // the same scale at every time step (the coarsest one's), so that the defects of the
     // halved steps are comparable
@@ -565,11 +565,11 @@ TrajectoryResult trajectory_defect(const Model& model, const Trajectory& traject
     for (int k = 1; k <= n; ++k) {
       const auto i = static_cast<std::size_t>(k - 1);
       const Vec<S, D> fb = (Q[i].transpose().template cast<S>() * r2[i].force).eval();
-      const double ef = testing::detail::inf_norm(testing::detail::flatten(Vec<S, D>(fb - r1[i].force))) / fscale;
-      const double ep = testing::detail::inf_norm(testing::detail::flatten(
+      const double ef = testing::detail::inf_norm(testing::flatten(Vec<S, D>(fb - r1[i].force))) / fscale;
+      const double ep = testing::detail::inf_norm(testing::flatten(
                             Rot<S, D>(detail::rotate_back<S, D>(Q[i], r2[i].torque_p) - r1[i].torque_p))) /
                         tpscale;
-      const double eq = testing::detail::inf_norm(testing::detail::flatten(
+      const double eq = testing::detail::inf_norm(testing::flatten(
                             Rot<S, D>(detail::rotate_back<S, D>(Q[i], r2[i].torque_q) - r1[i].torque_q))) /
                         tqscale;
       double e = std::max({ef, ep, eq});
@@ -637,8 +637,8 @@ TrajectoryReport trajectory_check(const Model& model, const TrajectoryOptions& o
         const double h = traj.duration() / probes;
         const ContactSample<D> a = traj(j * h), b = traj((j + 1) * h);
         const double nturn = std::acos(std::clamp(a.n.dot(b.n), -1.0, 1.0));
-        const double rp = testing::detail::inf_norm(testing::detail::flatten(detail::rotation_step<D>(a.p.R, b.p.R)));
-        const double rq = testing::detail::inf_norm(testing::detail::flatten(detail::rotation_step<D>(a.q.R, b.q.R)));
+        const double rp = testing::detail::inf_norm(testing::flatten(detail::rotation_step<D>(a.p.R, b.p.R)));
+        const double rq = testing::detail::inf_norm(testing::flatten(detail::rotation_step<D>(a.q.R, b.q.R)));
         own = std::max({own, nturn / h, rp / h, rq / h});
       }
       own = std::max(own, 1.0 / traj.duration());  // sliding on a resting plane turns nothing
