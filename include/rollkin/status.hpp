@@ -45,7 +45,10 @@ ROLLKIN_BEGIN_NAMESPACE
   X(not_tangent, "the tangent vector given for the basis is not orthogonal to the normal")        \
   X(non_finite_result,                                                                            \
     "the inputs are finite but a result overflowed to Inf or NaN (magnitudes too large for the "  \
-    "scalar type; value: finite fallback)")
+    "scalar type; value: finite fallback)")                                                      \
+  X(opposite_normals,                                                                             \
+    "the new normal is opposite to the old one: the rotation carrying the contact frame is not "  \
+    "unique (value: identity fallback)")
 
 /// @brief What went wrong with an input, or why a measure is undefined (descriptions: the list
 /// `ROLLKIN_STATUS_LIST` above; docs/api.md, "Every status and when it arises").

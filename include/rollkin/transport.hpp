@@ -1,6 +1,6 @@
 #pragma once
 /// @file transport.hpp
-/// @brief Objective transport of contact histories over a finite DEM step (theory §2, §10).
+/// @brief Objective transport of contact histories over a finite DEM step (theory §2, §10.1).
 ///
 /// An incremental contact law stores a history: a tangential spring (a vector in the tangent
 /// plane), a rolling spring (a tangent vector: a rolling displacement, or a Type 1 bending
@@ -45,11 +45,6 @@ struct FrameRotation {
   Vec<Scalar, Dim> n_old = Vec<Scalar, Dim>::Unit(0);  ///< normal at the start of the step
   Vec<Scalar, Dim> n_new = Vec<Scalar, Dim>::Unit(0);  ///< normal at the end of the step
 };
-
-/// The status the transport functions report when n_new = −n_old (to Tolerance::unit()): the
-/// least rotation is then not unique (1/(1 + n_old·n_new) overflows). A dedicated status has been
-/// requested; this constant is the one place to change.
-inline constexpr Status opposite_normals_status = Status::non_finite_result;
 
 namespace detail {
 
@@ -160,7 +155,7 @@ Checked<FrameRotation<S, D>> checked_frame(const Vec<S, D>& n_old, const Vec<S, 
   }
   f.n_old = n_old;
   f.n_new = n_new;
-  if (S(1) + n_old.dot(n_new) <= S(Tolerance<S>::unit())) return {f, opposite_normals_status};
+  if (S(1) + n_old.dot(n_new) <= S(Tolerance<S>::unit())) return {f, Status::opposite_normals};
   f.R = least_rotation<S>(n_old, n_new);
   return {f, Status::ok};
 }
@@ -173,7 +168,7 @@ Checked<FrameRotation<S, D>> checked_frame(const Vec<S, D>& n_old, const Vec<S, 
 /// `I + [v]× + [v]×²/(1 + n_old·n_new)`, v = n_old × n_new), so a transported vector keeps its
 /// length and lands in the new tangent plane without a projection.
 /// @return `non_finite_input`, `zero_normal`, `non_unit_normal` (as `make_contact`), or
-/// `opposite_normals_status` when n_new ≈ −n_old; the fallback is the identity.
+/// `Status::opposite_normals` when n_new ≈ −n_old; the fallback is the identity.
 template <class D1, class D2>
 Checked<FrameRotation<typename D1::Scalar, D1::RowsAtCompileTime>> frame_rotation(
     const Eigen::MatrixBase<D1>& n_old, const Eigen::MatrixBase<D2>& n_new) {
@@ -242,8 +237,9 @@ Mat<S, D> rotation_matrix(const Rot<S, D>& phi) {
 /// objective** (to rounding). To first order it is the same as `frame_rotation(n_old, n_new,
 /// frame_spin(n_old, n_new, m))`; M is symmetric in p ↔ q. 2D: all rotations taking n_old to n_new
 /// coincide, so this equals `frame_rotation(n_old, n_new)`.
-/// @return the statuses of `frame_rotation(n_old, n_new)` (`opposite_normals_status` when M n_old
-/// ≈ −n_new), or `non_finite_input` for a non-finite rotation increment.
+/// @return the statuses of `frame_rotation(n_old, n_new)` (`Status::opposite_normals` when M n_old
+/// ≈ −n_new; the fallback is then the least rotation n_old → n_new), or `non_finite_input` for a
+/// non-finite rotation increment.
 template <class D1, class D2, class D3, class D4>
 Checked<FrameRotation<typename D1::Scalar, D1::RowsAtCompileTime>> frame_rotation(
     const Eigen::MatrixBase<D1>& n_old, const Eigen::MatrixBase<D2>& n_new,
@@ -266,7 +262,7 @@ Checked<FrameRotation<typename D1::Scalar, D1::RowsAtCompileTime>> frame_rotatio
     const Mat<S, 3> M = detail::quat_matrix<S>(detail::quat_mul<S>(qp, detail::quat_of<S>(half)));
     FrameRotation<S, 3> r = f.value_or_fallback();
     const Vec<S, 3> m_old = M * r.n_old;
-    if (S(1) + m_old.dot(r.n_new) <= S(Tolerance<S>::unit())) return {r, opposite_normals_status};
+    if (S(1) + m_old.dot(r.n_new) <= S(Tolerance<S>::unit())) return {r, Status::opposite_normals};
     r.R = detail::least_rotation<S>(m_old, r.n_new) * M;
     return {r, Status::ok};
   }

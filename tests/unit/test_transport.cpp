@@ -1,15 +1,16 @@
-// Transport of contact histories (include/rollkin/transport.hpp; theory §2, §10).
+// Transport of contact histories (include/rollkin/transport.hpp; theory §2, §10.1).
 #include <rollkin/rollkin.hpp>
 #include <rollkin/testing.hpp>
 #include <rollkin/transport.hpp>
 
 #include <cmath>
+#include <unsupported/Eigen/AutoDiff>
 
 #include "support/catch.hpp"
 
 namespace {
 namespace rk = rollkin;
-using Rng = rk::testing::detail::Random;
+using Rng = rk::testing::Random;
 using V3 = Eigen::Vector3d;
 using M3 = Eigen::Matrix3d;
 
@@ -177,12 +178,12 @@ TEST_CASE("transport statuses for bad input", "[transport]") {
   CHECK(rk::frame_rotation(n, V3::Zero().eval()).status() == rk::Status::zero_normal);
   CHECK(rk::frame_rotation(n, V3(NAN, 0, 1)).status() == rk::Status::non_finite_input);
   const auto opp = rk::frame_rotation(n, V3(0, 0, -1));
-  CHECK(opp.status() == rk::opposite_normals_status);
+  CHECK(opp.status() == rk::Status::opposite_normals);
   CHECK(opp.value_or_fallback().R == M3::Identity());
   CHECK(rk::frame_rotation(n, m, NAN).status() == rk::Status::non_finite_input);
   CHECK(rk::frame_rotation(n, m, V3(NAN, 0, 0), V3::Zero().eval()).status() == rk::Status::non_finite_input);
   // a half turn of the mean body rotation onto the opposite normal
-  CHECK(rk::frame_rotation(n, n, V3(M_PI, 0, 0), V3(M_PI, 0, 0)).status() == rk::opposite_normals_status);
+  CHECK(rk::frame_rotation(n, n, V3(M_PI, 0, 0), V3(M_PI, 0, 0)).status() == rk::Status::opposite_normals);
   const auto f = rk::frame_rotation(n, m).value();
   const auto bad = rk::transport_tangential(f, V3(1, 0, 0.1));
   CHECK(bad.status() == rk::Status::not_tangent);
@@ -216,4 +217,21 @@ TEST_CASE("frame_spin is the normal part of the mean rotation about the mid-step
   const V3 n0(0, 0, 1), n1 = V3(0, 0.6, 0.8);
   const rk::PairMotion<double, 3> m{V3::Zero(), V3::Zero(), V3(0.1, 0, 0.2), V3(0, 0.3, 0.4)};
   CHECK(rk::frame_spin(n0, n1, m) == Catch::Approx(0.5 * (0.3 * 0.6 + 0.6 * 1.8) / std::sqrt(0.36 + 3.24)).epsilon(1e-15));
+}
+
+TEST_CASE("transport works with autodiff scalars: d(R xi)/d(spin) = n x R xi", "[transport][autodiff]") {
+  using AD = Eigen::AutoDiffScalar<Eigen::Matrix<double, 1, 1>>;
+  using VA = Eigen::Matrix<AD, 3, 1>;
+  const VA n0(AD(0), AD(0), AD(1)), n1(AD(0), AD(0.6), AD(0.8));
+  const AD spin(0.3, 1, 0);
+  const auto f = rk::frame_rotation(n0, n1, spin);
+  REQUIRE(f.ok());
+  const VA t = rk::transport_tangential(f.value(), VA(AD(1), AD(0), AD(0))).value();
+  V3 val, der;
+  for (int i = 0; i < 3; ++i) {
+    val(i) = t(i).value();
+    der(i) = t(i).derivatives()(0);
+  }
+  CHECK((der - V3(0, 0.6, 0.8).cross(val)).norm() <= 1e-15);
+  CHECK(rk::frame_rotation(n0, n1, VA(AD(0.1), AD(0.2), AD(0)), VA(AD(0), AD(0.3), AD(0.1))).ok());
 }
