@@ -24,6 +24,16 @@ if(_rollkin_unit_sources)
   catch_discover_tests(rollkin_unit_tests EXTRA_ARGS --rng-seed 20261212 --warn NoTests)
 endif()
 
+# ---- The program that prints docs/objectivity-audit.md's table and writes its figure's CSV
+# (tests/audit/objectivity_audit.cpp). Built with the compile checks so that it cannot rot; not
+# a ctest (its verdicts and orders are unit tests, "audit: ..." in unit/test_trajectory_peers.cpp).
+if(ROLLKIN_COMPILE_CHECKS)
+  add_executable(rollkin_objectivity_audit audit/objectivity_audit.cpp)
+  target_include_directories(rollkin_objectivity_audit PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+  target_link_libraries(rollkin_objectivity_audit PRIVATE rollkin::rollkin)
+  target_compile_options(rollkin_objectivity_audit PRIVATE ${ROLLKIN_TEST_OPTIMIZATION})
+endif()
+
 # ---- GoogleTest (for the gtest adapter of rollkin/testing.hpp)
 find_package(GTest QUIET)
 file(GLOB _rollkin_gtest_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/gtest/*.cpp")
