@@ -6,6 +6,7 @@
 //   g++ -std=c++17 -O2 -I include -I tests -isystem /usr/include/eigen3
 //       tests/audit/objectivity_audit.cpp -o /tmp/objectivity_audit    (one line)
 //   /tmp/objectivity_audit --csv docs/figures/objectivity_audit.csv
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -42,8 +43,9 @@ void row(const Row& r, const Coded& coded, const Alone& alone) {
   const auto order = [](const rt::TrajectoryReport& x) {
     if (x.verdict == rt::ObjectivityVerdict::exact) return std::string("–");
     char buf[32];
-    std::snprintf(buf, sizeof buf, "%.2f",
-                  x.verdict == rt::ObjectivityVerdict::not_objective ? x.worst().order : x.order);
+    double v = x.verdict == rt::ObjectivityVerdict::not_objective ? x.worst().order : x.order;
+    if (std::fabs(v) < 0.005) v = 0.0;  // no "-0.00"
+    std::snprintf(buf, sizeof buf, "%.2f", v);
     return std::string(buf);
   };
   std::printf("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n", r.model, r.update,
