@@ -26,5 +26,6 @@
 #include "matrices.hpp"
 #include "embedding.hpp"
 #include "increments.hpp"
+#include "transport.hpp"
 #include "spheres.hpp"
 #include "batch.hpp"
