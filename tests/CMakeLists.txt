@@ -22,6 +22,30 @@ rollkin_use_catch2(rollkin_unit_tests)
 # minutes and GiBs to compile. -O1 (last -O wins) keeps CI within budget; the tests run in
 # about a second either way. Optimised builds of the kernels are covered by bench/ and examples/.
 target_compile_options(rollkin_unit_tests PRIVATE ${ROLLKIN_TEST_OPTIMIZATION})
+# Compile cost: test files that share their support headers (and so most of what they
+# instantiate: the seeded geometries, the toolkit, Eigen's fixed-size products) are compiled
+# together, one unity TU per group below; the others are compiled alone. The library's kernels
+# are instantiated once, apart (support/instantiations.hpp). ROLLKIN_TEST_UNITY=OFF compiles
+# every file alone.
+option(ROLLKIN_TEST_UNITY "Compile the unit-test files in the unity groups below" ON)
+if(ROLLKIN_TEST_UNITY)
+  set_target_properties(rollkin_unit_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
+  set(_rollkin_unity_groups
+    "autodiff_bad_input:test_autodiff_modes_double test_autodiff_modes_float test_autodiff_rows_double test_autodiff_rows_float test_bad_input test_batch"
+    "geometry:test_relabel test_contact test_rolling test_closed_forms test_embedding test_spheres test_theory_overlap"
+    "decomposition:test_decomposition test_matrices test_matrix_identities_double test_matrix_identities_float"
+    "curvature:test_curvature test_curvature_ellipsoid"
+    "trajectory:test_trajectory test_trajectory_remap test_trajectory_example test_trajectory_peers test_transport test_rolling_definitions")
+  foreach(_group IN LISTS _rollkin_unity_groups)
+    string(REPLACE ":" ";" _parts "${_group}")
+    list(GET _parts 0 _name)
+    list(GET _parts 1 _files)
+    string(REPLACE " " ";" _files "${_files}")
+    list(TRANSFORM _files PREPEND "unit/")
+    list(TRANSFORM _files APPEND ".cpp")
+    set_source_files_properties(${_files} PROPERTIES UNITY_GROUP ${_name})
+  endforeach()
+endif()
 target_compile_definitions(rollkin_unit_tests PRIVATE ROLLKIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            ROLLKIN_TEST_FLOAT=$<BOOL:${ROLLKIN_TEST_FLOAT}>)
 # --warn NoTests: a registered test that matches no test case fails instead of passing. This
