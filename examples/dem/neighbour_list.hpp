@@ -19,7 +19,7 @@ namespace dem {
 /// small (the force loop streams through all entries every step); the force on j and the
 /// torque on j live in NeighbourList::jside at position `slot` (the incidence order of j).
 template <int Dim>
-struct Entry {
+struct Entry {  // every field is listed in save_system (protocol.hpp)
   std::int32_t j = 0;
   std::int32_t slot = 0;  ///< index of this pair's j side in NeighbourList::jside
   double meff = 0;        ///< m_i m_j / (m_i + m_j)
@@ -137,18 +137,26 @@ struct NeighbourList {
     ++builds;
   }
 
+  /// True if the list was built for n particles.
+  bool built_for(std::size_t n) const { return row.size() == n + 1; }
   /// True if some pair may have come closer than its list distance since the last build:
   /// 2 max|x_i - F x_i,build| + |F - I| cut >= skin with F = H H_build^-1.
   bool stale(const M& H, const std::vector<V>& x, double cut, double skin) const {
-    if (row.size() != x.size() + 1) return true;
-    const M F = H * H_build.inverse();
-    const double eps = (F - M::Identity()).norm();
     const std::size_t n = x.size();
+    if (!built_for(n)) return true;
+    const M F = H * H_build.inverse();  // as in System::first_half()
     double dmax2 = 0;
     for (std::size_t i = 0; i < n; ++i) {
       const V d = x[i] - F * x_build[i];
       dmax2 = std::max(dmax2, d.squaredNorm());
     }
+    return stale_from(H, dmax2, n, cut, skin);
+  }
+  /// stale() given dmax2 = max|x_i - F x_i,build|^2 over the n particles.
+  bool stale_from(const M& H, double dmax2, std::size_t n, double cut, double skin) const {
+    if (!built_for(n)) return true;
+    const M F = H * H_build.inverse();
+    const double eps = (F - M::Identity()).norm();
     return 2 * std::sqrt(dmax2) + eps * cut >= skin;
   }
 

@@ -15,8 +15,12 @@
 
 namespace dem {
 
-/// Overlap of two spheres of radii ri, rj whose centres are r apart (> 0: they overlap).
-DEM_INLINE double overlap(double ri, double rj, double r) { return ri + rj - r; }
+/// Overlap of two spheres of radii ri, rj whose centres are r apart (> 0: they overlap); T is a
+/// double or a pack of lanes (lanes.hpp).
+template <class T>
+DEM_INLINE T overlap(T ri, T rj, T r) {
+  return ri + rj - r;
+}
 
 /// Normal, overlap and lever lengths of a touching pair (see the file comment).
 template <int Dim>

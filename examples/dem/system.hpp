@@ -7,9 +7,10 @@
 // - Particle j's image touching i sits at x[j] + H * image (periodic_cell.hpp).
 // - Velocities v are *fluctuations* about the affine field L x with L = dH/dt H^-1; the total
 //   velocity of a particle (or of an image) is v + L x.
-// - Contacts: contact_law.hpp; the force on j and torque on j are gathered from the list's
-//   j sides (neighbour_list.hpp).
+// - Contacts: contact_law.hpp; pass 1 of the force loop: force_pass.hpp; the force on j and
+//   torque on j are gathered from the list's j sides (neighbour_list.hpp).
 #include "contact_law.hpp"
+#include "force_pass.hpp"
 #include "neighbour_list.hpp"
 #include "periodic_cell.hpp"
 #include "types.hpp"
@@ -114,63 +115,21 @@ class System {
   void compute_forces() {
     const std::size_t n = size();
     const M L = Hdot * H.inverse();
-    const ContactLaw lw = law;
-    const double step = dt;
     const bool want_diag = diag;
     V shift[kImages<Dim>];  // H * image for every image code
     for (int c = 0; c < kImages<Dim>; ++c) shift[c] = H * image_of_code<Dim>(c);
-    std::vector<M> blk_stress(kBlocks, M::Zero());
-    std::vector<double> blk_fc(kBlocks, 0.0), blk_fi(kBlocks, 0.0);
-    std::vector<std::size_t> blk_nc(kBlocks, 0);
+    std::vector<typename RowsPass<Dim>::BlockSums> blk(kBlocks);
+    RowsPass<Dim> pass{x, v, w, rad, f, t, list, law, dt};
+    std::vector<double> blk_fi(kBlocks, 0.0);
     // pass 1: rows (entries owned by i), accumulating i's side directly
 #pragma omp parallel for schedule(static) if (parallel())
     for (std::int64_t bb = 0; bb < static_cast<std::int64_t>(kBlocks); ++bb) {
       const auto b = static_cast<std::size_t>(bb);
       const std::size_t i0 = n * b / kBlocks, i1 = n * (b + 1) / kBlocks;
-      M sig = M::Zero();
-      double fc = 0;
-      std::size_t nc = 0;
-      for (std::size_t i = i0; i < i1; ++i) {
-        V fi = V::Zero();
-        R ti = R::Zero();
-        const V xi = x[i];
-        const V vi = v[i];
-        const R wi = w[i];
-        const double ri = rad[i];
-        const auto kend = static_cast<std::size_t>(list.row[i + 1]);
-        for (auto k = static_cast<std::size_t>(list.row[i]); k < kend; ++k) {
-          Entry<Dim>& e = list.entries[k];
-          const auto j = static_cast<std::size_t>(e.j);
-          const V l = x[j] + shift[e.code] - xi;
-          const double rs = ri + rad[j];
-          const double r2 = l.squaredNorm();
-          JSide<Dim>& js = list.jside[static_cast<std::size_t>(e.slot)];
-          if (r2 >= rs * rs) {
-            if (e.h.touching) {  // write only on change (keeps far pairs' cache lines clean)
-              e.h.touching = 0;
-              e.h.sliding = 0;
-              js = JSide<Dim>{};
-            }
-            continue;
-          }
-          const double r = std::sqrt(r2);
-          const V dv = v[j] - vi + L * l;
-          ContactForce<Dim> c;
-          contact_force<Dim>(l, r, ri, rad[j], dv, wi, w[j], e.meff, lw, step, e.h, c);
-          js.f = c.f;
-          js.t = c.tj;
-          fi -= c.f;
-          ti += c.ti;
-          sig.noalias() += c.f * l.transpose();
-          if (want_diag) fc += c.f.norm();
-          ++nc;
-        }
-        f[i] = fi;
-        t[i] = ti;
-      }
-      blk_stress[b] = sig;
-      blk_fc[b] = fc;
-      blk_nc[b] = nc;
+      if (want_diag)
+        pass.template run<true>(i0, i1, L, shift, blk[b]);
+      else
+        pass.template run<false>(i0, i1, L, shift, blk[b]);
     }
     // pass 2: j sides, gathered in a fixed order
 #pragma omp parallel for schedule(static) if (parallel())
@@ -185,12 +144,12 @@ class System {
     }
     n_contacts = 0;
     for (std::size_t b = 0; b < kBlocks; ++b) {
-      sig += blk_stress[b];
+      sig += blk[b].sig;
       if (want_diag) {
-        sum_fc += blk_fc[b];
+        sum_fc += blk[b].fc;
         sum_fi += blk_fi[b];
       }
-      n_contacts += blk_nc[b];
+      n_contacts += blk[b].nc;
     }
     stress = 0.5 * (sig + sig.transpose()) / volume();
   }
@@ -202,23 +161,39 @@ class System {
   }
 
   /// First half of a velocity-Verlet step plus the drift and the cell update (with Hdot).
-  void first_half() {
+  /// Returns the list check's max |x_i - F x_i,build|^2 at the new positions (F = H H_build^-1
+  /// at the new H, NeighbourList::stale_from), taken in the same pass (0 without a list).
+  double first_half() {
     const std::size_t n = size();
     const double h = 0.5 * dt;
     const double damp = 1.0 - h * drag;
     const M Hn = H + dt * Hdot;
     const M A = Hn * H.inverse();
+    const bool check = list.built_for(n);
+    const M F = check ? M(Hn * list.H_build.inverse()) : M::Identity();
+    double blk_d2[kBlocks] = {};
 #pragma omp parallel for schedule(static) if (parallel())
-    for (std::int64_t ii = 0; ii < static_cast<std::int64_t>(n); ++ii) {
-      const auto i = static_cast<std::size_t>(ii);
-      v[i] = damp * v[i] + (h * inv_m[i]) * f[i];
-      w[i] = damp * w[i] + (h * inv_I[i]) * t[i];
-      const V xn = A * (x[i] + dt * v[i]);
-      if (acc_du) (*acc_du)[i] += xn - x[i];
-      if (acc_rot) (*acc_rot)[i] += dt * w[i];
-      x[i] = xn;
+    for (std::int64_t bb = 0; bb < static_cast<std::int64_t>(kBlocks); ++bb) {
+      const auto b = static_cast<std::size_t>(bb);
+      double d2 = 0;
+      for (std::size_t i = n * b / kBlocks; i < n * (b + 1) / kBlocks; ++i) {
+        v[i] = damp * v[i] + (h * inv_m[i]) * f[i];
+        w[i] = damp * w[i] + (h * inv_I[i]) * t[i];
+        const V xn = A * (x[i] + dt * v[i]);
+        if (acc_du) (*acc_du)[i] += xn - x[i];
+        if (acc_rot) (*acc_rot)[i] += dt * w[i];
+        x[i] = xn;
+        if (check) {
+          const V d = xn - F * list.x_build[i];  // as in NeighbourList::stale()
+          d2 = std::max(d2, d.squaredNorm());
+        }
+      }
+      blk_d2[b] = d2;
     }
     H = Hn;
+    double dmax2 = 0;  // a max: the same for any blocking (as the one-pass max in stale())
+    for (double d2 : blk_d2) dmax2 = std::max(dmax2, d2);
+    return dmax2;
   }
   /// Second half-kick.
   void second_half() {
@@ -235,8 +210,8 @@ class System {
 
   /// One time step: kick, drift + cell deformation (Hdot), list check, forces, kick.
   void step() {
-    first_half();
-    if (list_stale()) build_list();
+    const double dmax2 = first_half();
+    if (list.stale_from(H, dmax2, size(), list_cutoff(), skin)) build_list();
     compute_forces();
     second_half();
   }
