@@ -55,6 +55,23 @@ class Writer {
     const auto* p = reinterpret_cast<const char*>(v.data());
     buf_.insert(buf_.end(), p, p + sizeof(T) * v.size());
   }
+  /// Like vec, for records with padding: each element is written as sizeof(T) bytes, zero but
+  /// for the fields that fields(put, element) passes to put(field), each at its place, so that
+  /// the same state always gives the same bytes (padding would carry whatever memory held).
+  template <class T, class F>
+  void vec_fields(const std::vector<T>& v, F fields) {
+    pod(static_cast<std::uint64_t>(v.size()));
+    for (const T& e : v) {
+      const std::size_t at = buf_.size();
+      buf_.resize(at + sizeof(T), '\0');
+      const auto* base = reinterpret_cast<const char*>(&e);
+      auto put = [&](const auto& field) {
+        const auto* p = reinterpret_cast<const char*>(&field);
+        std::memcpy(buf_.data() + at + static_cast<std::size_t>(p - base), p, sizeof field);
+      };
+      fields(put, e);
+    }
+  }
   void str(const std::string& s) {
     pod(static_cast<std::uint64_t>(s.size()));
     buf_.insert(buf_.end(), s.begin(), s.end());

@@ -27,8 +27,13 @@ void save_system(Writer& w, const System<Dim>& s) {
   w.pod(s.H); w.pod(s.Hdot);
   w.vec(s.x); w.vec(s.v); w.vec(s.f); w.vec(s.w); w.vec(s.t);
   w.vec(s.rad); w.vec(s.mass); w.vec(s.inv_m); w.vec(s.inv_I);
-  w.vec(s.list.entries); w.vec(s.list.row); w.vec(s.list.jside); w.vec(s.list.inc_row);
-  w.vec(s.list.x_build); w.pod(s.list.H_build); w.pod(s.list.builds);
+  w.vec_fields(s.list.entries, [](auto& put, const Entry<Dim>& e) {
+    put(e.j); put(e.slot); put(e.meff); put(e.code);
+    put(e.h.xi); put(e.h.n_old); put(e.h.touching); put(e.h.sliding);
+  });
+  w.vec(s.list.row);
+  w.vec_fields(s.list.jside, [](auto& put, const JSide<Dim>& e) { put(e.f); put(e.t); });
+  w.vec(s.list.inc_row); w.vec(s.list.x_build); w.pod(s.list.H_build); w.pod(s.list.builds);
   w.pod(s.law); w.pod(s.dt); w.pod(s.skin); w.pod(s.drag);
   w.pod(s.stress); w.pod(s.n_contacts); w.pod(s.sum_fc); w.pod(s.sum_fi);
 }
