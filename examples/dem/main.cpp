@@ -86,6 +86,8 @@ int main(int argc, char** argv) {
   ov.add(app, "--max-loading-steps", &P::max_loading_steps, "stop the loading after N steps (benchmark)");
   ov.flag(app, "--resume", &P::resume, "continue from the last checkpoint in the output folder");
   ov.flag(app, "--no-analysis", &P::no_analysis, "skip the measured states");
+  ov.flag(app, "--measure-every-step", &P::measure_every_step,
+          "decompose every contact after every loading step (in-situ cost; outputs unchanged)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -63,6 +63,7 @@ struct Params {
   bool resume = false;
   bool no_analysis = false;    ///< skip the analysis calls (benchmarks)
   std::int64_t max_loading_steps = -1;  ///< stop the loading early (benchmarks), -1 = off
+  bool measure_every_step = false;  ///< in-situ probe: every mode at every contact (insitu.hpp)
 
   /// Parameters that change the physics (compared on --resume).
   std::string physics_signature(int d) const {

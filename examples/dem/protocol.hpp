@@ -5,6 +5,7 @@
 // goes (the steady state is its end); each measured state is re-run over a small strain
 // increment to get du and dtheta. All of the progress is checkpointed.
 #include "checkpoint.hpp"
+#include "insitu.hpp"
 #include "params.hpp"
 #include "placement.hpp"
 #include "report.hpp"
@@ -103,6 +104,7 @@ class Run {
   bool peak_frozen = false;
   std::vector<HistoryRow> history, compaction;
   bool quiet = false;
+  InSituSums insitu;  ///< the --measure-every-step probe's sums (not checkpointed)
   StatusLine status_line;
 
   Run(const Params& p, std::string out_dir) : P(p), dir(std::move(out_dir)) {
@@ -314,6 +316,7 @@ class Run {
       set_rates();
       sys.diag = (step + 1 - load_step0) % sample_every == 0 || step + 1 == end;
       sys.step();
+      if (P.measure_every_step) probe_every_contact(sys, insitu);
       ++step;
       if ((step - load_step0) % sample_every == 0 || step == end) {
         const HistoryRow r = row_now(V0);

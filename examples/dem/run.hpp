@@ -80,6 +80,13 @@ void timed_loading(Run<Dim>& run, RunResult& res) {
               << " CPU, all threads), " << run.sys.n_contacts
               << " contacts, " << run.sys.list.entries.size() << " list entries, "
               << run.sys.list.builds << " list builds so far\n";
+    const InSituSums& m = run.insitu;
+    if (m.steps > 0)
+      std::cerr << "[" << Dim << "D] in-situ: " << m.measured << " decompositions ("
+                << m.failed << " not ok, checksum " << m.sum_abs << ") in " << m.seconds
+                << " s of the " << el << " s = " << 100 * m.seconds / el
+                << " % of the loading; the steps alone: " << 100 * m.seconds / (el - m.seconds)
+                << " % added\n";
   }
   run.save_checkpoint();
 }
