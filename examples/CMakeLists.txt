@@ -28,7 +28,8 @@ set_target_properties(rollkin_dem_driver PROPERTIES OUTPUT_NAME dem)
 if(ROLLKIN_BUILD_TESTS)
   include("${PROJECT_SOURCE_DIR}/cmake/rollkinCatch2.cmake")
   # engine and protocol tests
-  add_executable(dem_tests dem/tests/test_engine.cpp dem/tests/test_protocol.cpp)
+  add_executable(dem_tests dem/tests/test_engine.cpp dem/tests/test_protocol.cpp
+                         dem/tests/test_step_paths.cpp)
   target_link_libraries(dem_tests PRIVATE rollkin_dem)
   rollkin_use_catch2(dem_tests)
   catch_discover_tests(dem_tests TEST_PREFIX "dem." EXTRA_ARGS --rng-seed 20261212 --warn NoTests)

@@ -1,0 +1,223 @@
+// Tests of the driver's fast paths and probes: the 3D contact law side by side in lanes
+// (lanes.hpp, contact_law.hpp's contact_lanes) against the same law one pair at a time, the
+// thread-count independence of the 3D step (where the lanes are used), the --measure-every-step
+// probe (insitu.hpp), and checkpoints that are the same bytes for the same run.
+#include "insitu.hpp"
+#include "params.hpp"
+#include "protocol.hpp"
+#include "support/catch.hpp"
+#include "system.hpp"
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+using namespace dem;
+
+namespace {
+
+double uniform(std::mt19937_64& g, double a, double b) {
+  return a + (b - a) * std::uniform_real_distribution<double>(0.0, 1.0)(g);
+}
+
+/// A random touching pair with its history; the stored spring spans four decades, so that
+/// some pairs slide, some are capped by the dashpot and some stick.
+PairIn<double> random_pair(std::mt19937_64& g) {
+  PairIn<double> in;
+  in.ri = uniform(g, 0.3, 0.7);
+  in.rj = uniform(g, 0.3, 0.7);
+  double l2 = 0;
+  for (int d = 0; d < 3; ++d) {
+    in.l[d] = uniform(g, -1, 1);
+    l2 += in.l[d] * in.l[d];
+  }
+  const double r = (in.ri + in.rj) * uniform(g, 0.95, 0.999);
+  for (int d = 0; d < 3; ++d) in.l[d] *= r / std::sqrt(l2);
+  in.r = r;
+  const double spring = std::pow(10.0, uniform(g, -5, -1));
+  for (int d = 0; d < 3; ++d) {
+    in.dv[d] = uniform(g, -1, 1);
+    in.wi[d] = uniform(g, -2, 2);
+    in.wj[d] = uniform(g, -2, 2);
+    in.xi[d] = spring * uniform(g, -1, 1);
+    in.n_old[d] = in.l[d] / r + 1e-3 * uniform(g, -1, 1);
+  }
+  in.meff = uniform(g, 0.05, 0.5);
+  in.touching = uniform(g, 0, 1) < 0.8 ? 1.0 : 0.0;
+  return in;
+}
+
+template <class T>
+bool same_bytes(const T& a, const T& b) {
+  return std::memcmp(&a, &b, sizeof(T)) == 0;
+}
+
+/// A cloud of n spheres in a cube of side `side` with friction and damping, compressed along z.
+System<3> loaded_cloud(int n, double side, std::uint64_t seed) {
+  System<3> s;
+  s.H = Mat<3>::Identity() * side;
+  std::mt19937_64 g(seed);
+  for (int k = 0; k < n; ++k) {
+    const Vec<3> x(uniform(g, 0, side), uniform(g, 0, side), uniform(g, 0, side));
+    s.add(x, uniform(g, 0.3, 0.7), 1.0);
+  }
+  s.law = {1e5, 1e5, 0.5, 200, 100};
+  s.dt = 1e-5;
+  s.Hdot(2, 2) = -0.05 * side;
+  return s;
+}
+
+std::vector<char> file_bytes(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  REQUIRE(f.good());
+  return {std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>()};
+}
+
+}  // namespace
+
+#if DEM_HAVE_PACK
+TEST_CASE("the 3D law in two lanes equals the law one pair at a time (bitwise)", "[dem][lanes]") {
+  std::mt19937_64 g(20261216);
+  const ContactLaw law{1e5, 1e5, 0.5, 200, 100};
+  const double dt = 1e-4;
+  int slid = 0, stuck = 0;
+  for (int k = 0; k < 2000; ++k) {
+    const PairIn<double> a = random_pair(g), b = random_pair(g);
+    PairOut<double> oa, ob;
+    contact_lanes<double>(a, law, dt, oa);
+    contact_lanes<double>(b, law, dt, ob);
+    (oa.sliding != 0 ? slid : stuck) += 1;
+    // lane 0 = a, lane 1 = b: every field of PairIn<Pack> is the pair of the doubles'
+    constexpr std::size_t nin = sizeof(PairIn<double>) / sizeof(double);
+    constexpr std::size_t nout = sizeof(PairOut<double>) / sizeof(double);
+    static_assert(sizeof(PairIn<lanes::Pack>) == 2 * sizeof(PairIn<double>), "lane layout");
+    static_assert(sizeof(PairOut<lanes::Pack>) == 2 * sizeof(PairOut<double>), "lane layout");
+    double da[nin], db[nin], dab[2 * nin];
+    std::memcpy(da, &a, sizeof da);
+    std::memcpy(db, &b, sizeof db);
+    for (std::size_t m = 0; m < nin; ++m) {
+      dab[2 * m] = da[m];
+      dab[2 * m + 1] = db[m];
+    }
+    PairIn<lanes::Pack> ab;
+    std::memcpy(&ab, dab, sizeof ab);
+    PairOut<lanes::Pack> oab;
+    contact_lanes<lanes::Pack>(ab, law, dt, oab);
+    double dout[2 * nout], dua[nout], dub[nout];
+    std::memcpy(dout, &oab, sizeof dout);
+    for (std::size_t m = 0; m < nout; ++m) {
+      dua[m] = dout[2 * m];
+      dub[m] = dout[2 * m + 1];
+    }
+    PairOut<double> ua, ub;
+    std::memcpy(&ua, dua, sizeof ua);
+    std::memcpy(&ub, dub, sizeof ub);
+    REQUIRE(same_bytes(ua, oa));
+    REQUIRE(same_bytes(ub, ob));
+  }
+  CHECK(slid > 100);  // both sides of the Coulomb test were exercised
+  CHECK(stuck > 100);
+}
+#endif
+
+#ifdef _OPENMP
+TEST_CASE("3D results do not depend on the number of threads (bitwise)", "[dem][threads]") {
+  auto run = [](int threads) {
+    omp_set_num_threads(threads);
+    System<3> s = loaded_cloud(1200, 10.0, 5);
+    s.prepare();
+    REQUIRE(s.parallel());
+    InSituSums probe;
+    for (int k = 0; k < 60; ++k) {
+      s.step();
+      probe_every_contact(s, probe);
+    }
+    REQUIRE(s.n_contacts > 1000);
+    return std::make_pair(s, probe);
+  };
+  const auto [a, pa] = run(1);
+  const auto [b, pb] = run(2);
+  omp_set_num_threads(1);
+  CHECK(a.x == b.x);
+  CHECK(a.v == b.v);
+  CHECK(a.w == b.w);
+  CHECK(a.stress == b.stress);
+  CHECK(pa.measured == pb.measured);
+  CHECK(pa.sum_abs == pb.sum_abs);
+}
+#endif
+
+TEMPLATE_TEST_CASE_SIG("the in-situ probe decomposes every touching pair and changes nothing",
+                       "[dem][insitu]", ((int Dim), Dim), 2, 3) {
+  auto compacted = [](const std::string& name) {
+    Params p;
+    apply_preset("tiny", p);
+    p.dim = Dim;
+    p.out = (std::filesystem::temp_directory_path() / ("rollkin_dem_test_" + name)).string();
+    std::filesystem::remove_all(p.out);
+    std::filesystem::create_directories(p.out);
+    validate(p);
+    auto r = std::make_unique<Run<Dim>>(p, p.out);
+    r->quiet = true;
+    r->setup();
+    r->compact();
+    return r;
+  };
+  const auto pa = compacted("insitu_off"), pb = compacted("insitu_on");
+  Run<Dim>& a = *pa;
+  Run<Dim>& b = *pb;
+  a.P.max_loading_steps = b.P.max_loading_steps = 300;
+  b.P.measure_every_step = true;
+  a.load();
+  b.load();
+  CHECK(a.sys.x == b.sys.x);
+  CHECK(a.sys.v == b.sys.v);
+  CHECK(a.sys.w == b.sys.w);
+  CHECK(a.sys.stress == b.sys.stress);
+  CHECK(a.insitu.steps == 0);
+  REQUIRE(b.insitu.steps == 300);
+  CHECK(b.insitu.failed == 0);
+  CHECK(b.insitu.measured > 300 * static_cast<std::int64_t>(b.sys.n_contacts) / 2);
+  CHECK(std::isfinite(b.insitu.sum_abs));
+  CHECK(b.insitu.sum_abs > 0);
+  // the last step's count is exactly the touching pairs
+  InSituSums last;
+  probe_every_contact(b.sys, last);
+  CHECK(last.measured == static_cast<std::int64_t>(b.sys.n_contacts));
+}
+
+TEST_CASE("the same run writes the same checkpoint bytes", "[dem][checkpoint]") {
+  auto checkpoint = [](const std::string& name) {
+    Params p;
+    apply_preset("tiny", p);
+    p.dim = 3;
+    p.out = (std::filesystem::temp_directory_path() / ("rollkin_dem_test_" + name)).string();
+    std::filesystem::remove_all(p.out);
+    std::filesystem::create_directories(p.out);
+    validate(p);
+    Run<3> r(p, p.out);
+    r.quiet = true;
+    r.setup();
+    r.compact();
+    r.P.max_loading_steps = 100;
+    r.load();
+    r.save_checkpoint();
+    return file_bytes(r.checkpoint_path());
+  };
+  const std::vector<char> a = checkpoint("bytes_a");
+  // dirty the heap and the stack between the two runs, so implicit padding would differ
+  std::vector<char> junk(1 << 22, '\x5a');
+  CHECK(junk.back() == '\x5a');
+  const std::vector<char> b = checkpoint("bytes_b");
+  CHECK(a == b);
+}
