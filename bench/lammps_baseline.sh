@@ -3,7 +3,7 @@
 # packing, contact law and loading (docs/reproduction.md, "Speed"): ns per particle-step,
 # one thread / one process, interleaved repetitions, medians and their ratio.
 #
-#   bash bench/lammps_baseline.sh DEM_BINARY RUN_DIR [--steps N] [--reps R]
+#   bash bench/lammps_baseline.sh DEM_BINARY RUN_DIR [--steps N] [--reps R] [--checkpoint CK]
 #
 # RUN_DIR is the 3d/ (or 2d/) folder of a full `dem --preset seed-3d` (seed-2d) run: its
 # state_zero.json and particles_zero.csv give LAMMPS the packing at the start of loading. The
@@ -12,18 +12,23 @@
 # count against state_zero.json) and then times N loading steps from it (--resume), while LAMMPS
 # (gran/hooke/history 1e5 1e5 200 NULL 0.5 1, nve/sphere, deform of the vertical axis at erate
 # -2e-3, press/berendsen on the lateral axes, the driver's time step; in.triaxial / in.biaxial)
-# times N steps from the same positions (its "Loop time").
+# times N steps from the same positions (its "Loop time", wall-clock). The driver's wall time is
+# compared with it (its CPU time is printed too; on a loaded machine the two differ).
+# --checkpoint CK reuses the output folder of an earlier `--max-loading-steps 0` run of the same
+# build (CK/ck.log its log) instead of compacting again (about 10 min for seed-3d).
 # Needs `apt-get install lammps` (installed if missing, as root).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 steps=4000
 reps=3
+ckdir=""
 args=()
 while (($#)); do
   case "$1" in
     --steps) steps="$2"; shift 2 ;;
     --reps) reps="$2"; shift 2 ;;
-    -h|--help) sed -n '2,17p' "$0"; exit 0 ;;
+    --checkpoint) ckdir="$2"; shift 2 ;;
+    -h|--help) sed -n '2,21p' "$0"; exit 0 ;;
     *) args+=("$1"); shift ;;
   esac
 done
@@ -48,8 +53,15 @@ work="$(mktemp -d /tmp/lammps_baseline.XXXXXX)"
 trap 'rm -rf "$work"' EXIT
 
 /usr/bin/python3 "$here/lammps/packing_to_lammps.py" "$run" zero "$work/packing.data"
-dt=$(sed -n 's/.*dt \([0-9.e+-]*\) (stability.*/\1/p' < <("$dem" --preset "$preset" --threads 1 \
-  --no-analysis -o "$work/ck" --max-loading-steps 0 --status-every 1000 2>&1 | tee "$work/ck.log"))
+if [[ -n "$ckdir" ]]; then
+  cp -r "$ckdir" "$work/ck"
+  cp "$ckdir/ck.log" "$work/ck.log"
+else
+  "$dem" --preset "$preset" --threads 1 --no-analysis -o "$work/ck" --max-loading-steps 0 \
+    --status-every 1000 > "$work/ck.log" 2>&1
+  cp "$work/ck.log" "$work/ck/ck.log"
+fi
+dt=$(sed -n 's/.*dt \([0-9.e+-]*\) (stability.*/\1/p' "$work/ck.log")
 want=$(/usr/bin/python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['contacts'])" \
   "$run/state_zero.json")
 got=$(sed -n 's/.*compacted at step [0-9]*:.* contacts \([0-9]*\),.*/\1/p' "$work/ck.log")
@@ -58,26 +70,33 @@ if [[ "$got" != "$want" ]]; then
   exit 1
 fi
 echo "packing: $natoms particles (${dim}D), $want contacts at the start of loading; dt $dt; $steps steps"
-declare -a ours theirs
+declare -a ours cpus theirs tcpus
 for ((r = 1; r <= reps; ++r)); do
   rm -rf "$work/run"
   cp -r "$work/ck" "$work/run"
   line=$("$dem" --preset "$preset" --threads 1 --no-analysis -o "$work/run" --resume \
     --max-loading-steps "$steps" --status-every 1000 2>&1 | grep "loading:")
-  a=$(sed -n 's/.*(\([0-9.]*\) CPU.*/\1/p' <<<"$line")
-  loop=$(cd "$work" && lmp -in "$here/lammps/$input" -var data "$work/packing.data" \
-    -var dt "$dt" -var steps "$steps" -log none -echo none 2>&1 | sed -n 's/^Loop time of \([0-9.e+-]*\) .*/\1/p')
+  a=$(sed -n 's/.* = \([0-9.]*\) ns\/particle-step wall.*/\1/p' <<<"$line")
+  c=$(sed -n 's/.*(\([0-9.]*\) CPU.*/\1/p' <<<"$line")
+  lout=$(cd "$work" && lmp -in "$here/lammps/$input" -var data "$work/packing.data" \
+    -var dt "$dt" -var steps "$steps" -log none -echo none 2>&1)
+  loop=$(sed -n 's/^Loop time of \([0-9.e+-]*\) .*/\1/p' <<<"$lout")
   [[ -n "$loop" ]] || { echo "LAMMPS printed no loop time" >&2; exit 1; }
+  pct=$(sed -n 's/^\([0-9.]*\)% CPU use.*/\1/p' <<<"$lout")  # LAMMPS's CPU time / its loop time
+  [[ -n "$pct" ]] || pct=100
   b=$(/usr/bin/python3 -c "import sys; print('%.2f' % (float(sys.argv[1]) * 1e9 / int(sys.argv[2]) / int(sys.argv[3])))" "$loop" "$steps" "$natoms")
-  echo "rep $r: rollkin dem $a ns/particle-step (CPU), LAMMPS $b ns/particle-step (loop time)"
+  d=$(/usr/bin/python3 -c "import sys; print('%.2f' % (float(sys.argv[1]) * float(sys.argv[2]) / 100))" "$b" "$pct")
+  echo "rep $r: rollkin dem $a ns/particle-step wall ($c CPU), LAMMPS $b ns/particle-step (loop time, wall; $d CPU)"
   ours+=("$a")
+  cpus+=("$c")
   theirs+=("$b")
+  tcpus+=("$d")
 done
-/usr/bin/python3 - "${ours[*]}" "${theirs[*]}" <<'EOF'
+/usr/bin/python3 - "${ours[*]}" "${theirs[*]}" "${cpus[*]}" "${tcpus[*]}" <<'EOF'
 import statistics, sys
-a = [float(v) for v in sys.argv[1].split()]
-b = [float(v) for v in sys.argv[2].split()]
-ma, mb = statistics.median(a), statistics.median(b)
-print("median: rollkin dem %.1f ns, LAMMPS %.1f ns per particle-step; ratio dem/LAMMPS = %.3f"
-      % (ma, mb, ma / mb))
+a, b, c, d = ([float(v) for v in arg.split()] for arg in sys.argv[1:5])
+ma, mb, mc, md = (statistics.median(v) for v in (a, b, c, d))
+print("median: rollkin dem %.1f ns wall (%.1f CPU), LAMMPS %.1f ns wall (%.1f CPU) per "
+      "particle-step; ratio dem/LAMMPS wall/wall = %.3f, CPU/CPU = %.3f"
+      % (ma, mc, mb, md, ma / mb, mc / md))
 EOF
