@@ -198,19 +198,21 @@ TEMPLATE_TEST_CASE_SIG("the in-situ probe decomposes every touching pair and cha
 
 TEST_CASE("the same run writes the same checkpoint bytes", "[dem][checkpoint]") {
   auto checkpoint = [](const std::string& name) {
-    Params p;
+    Params p;  // 2D: History<2>, JSide<2> and the entries all have padding
     apply_preset("tiny", p);
-    p.dim = 3;
+    p.dim = 2;
+    p.n2 = 250;
     p.out = (std::filesystem::temp_directory_path() / ("rollkin_dem_test_" + name)).string();
     std::filesystem::remove_all(p.out);
     std::filesystem::create_directories(p.out);
     validate(p);
-    Run<3> r(p, p.out);
+    Run<2> r(p, p.out);
     r.quiet = true;
     r.setup();
     r.compact();
-    r.P.max_loading_steps = 100;
+    r.P.max_loading_steps = 100;  // friction on: tangential histories filled
     r.load();
+    REQUIRE(r.sys.n_contacts > 0);
     r.save_checkpoint();
     return file_bytes(r.checkpoint_path());
   };
