@@ -29,7 +29,7 @@ struct RowsPass {
   std::vector<V>& f;
   std::vector<R>& t;
   NeighbourList<Dim>& list;
-  const ContactLaw& law;
+  ContactLaw law;  ///< copied: the loops read locals (a reference could alias the stores)
   double dt;
 
   /// Sums of one block of rows.
@@ -66,6 +66,8 @@ struct RowsPass {
     Queue qu;
     std::size_t nq = 0;
     Sums<Diag> sums;
+    [[maybe_unused]] const ContactLaw lw = law;  // the one-pair path's (2D)
+    [[maybe_unused]] const double step = dt;
     const V* xs = x.data();
     const V* vs = v.data();
     const R* ws = w.data();
@@ -105,7 +107,7 @@ struct RowsPass {
           }
           const V dv = vs[j] - vs[i] + L * l;
           ContactForce<Dim> c;
-          contact_force<Dim>(l, std::sqrt(r2), ri, rad_[j], dv, ws[i], ws[j], e.meff, law, dt,
+          contact_force<Dim>(l, std::sqrt(r2), ri, rad_[j], dv, ws[i], ws[j], e.meff, lw, step,
                              e.h, c);
           JSide<Dim>& js = list.jside[static_cast<std::size_t>(e.slot)];
           js.f = c.f;
@@ -197,7 +199,8 @@ struct RowsPass {
     in.meff = gather([&](std::size_t u) { return ee[u]->meff; });
     in.touching = gather([&](std::size_t u) { return ee[u]->h.touching ? 1.0 : 0.0; });
     PairOut<T> o;
-    contact_lanes<T>(in, law, dt, o);
+    const ContactLaw lw = law;
+    contact_lanes<T>(in, lw, dt, o);
     JSide<Dim>* js_ = list.jside.data();
     for (std::size_t u = 0; u < W; ++u) {  // apply, in entry order
       Entry<Dim>& e = *ee[u];
