@@ -5,6 +5,7 @@
 // goes (the steady state is its end); each measured state is re-run over a small strain
 // increment to get du and dtheta. All of the progress is checkpointed.
 #include "checkpoint.hpp"
+#include "insitu.hpp"
 #include "params.hpp"
 #include "placement.hpp"
 #include "report.hpp"
@@ -27,8 +28,13 @@ void save_system(Writer& w, const System<Dim>& s) {
   w.pod(s.H); w.pod(s.Hdot);
   w.vec(s.x); w.vec(s.v); w.vec(s.f); w.vec(s.w); w.vec(s.t);
   w.vec(s.rad); w.vec(s.mass); w.vec(s.inv_m); w.vec(s.inv_I);
-  w.vec(s.list.entries); w.vec(s.list.row); w.vec(s.list.jside); w.vec(s.list.inc_row);
-  w.vec(s.list.x_build); w.pod(s.list.H_build); w.pod(s.list.builds);
+  w.vec_fields(s.list.entries, [](auto& put, const Entry<Dim>& e) {
+    put(e.j); put(e.slot); put(e.meff); put(e.code);
+    put(e.h.xi); put(e.h.n_old); put(e.h.touching); put(e.h.sliding);
+  });
+  w.vec(s.list.row);
+  w.vec_fields(s.list.jside, [](auto& put, const JSide<Dim>& e) { put(e.f); put(e.t); });
+  w.vec(s.list.inc_row); w.vec(s.list.x_build); w.pod(s.list.H_build); w.pod(s.list.builds);
   w.pod(s.law); w.pod(s.dt); w.pod(s.skin); w.pod(s.drag);
   w.pod(s.stress); w.pod(s.n_contacts); w.pod(s.sum_fc); w.pod(s.sum_fi);
 }
@@ -98,6 +104,7 @@ class Run {
   bool peak_frozen = false;
   std::vector<HistoryRow> history, compaction;
   bool quiet = false;
+  InSituSums insitu;  ///< the --measure-every-step probe's sums (not checkpointed)
   StatusLine status_line;
 
   Run(const Params& p, std::string out_dir) : P(p), dir(std::move(out_dir)) {
@@ -309,6 +316,7 @@ class Run {
       set_rates();
       sys.diag = (step + 1 - load_step0) % sample_every == 0 || step + 1 == end;
       sys.step();
+      if (P.measure_every_step) probe_every_contact(sys, insitu);
       ++step;
       if ((step - load_step0) % sample_every == 0 || step == end) {
         const HistoryRow r = row_now(V0);
