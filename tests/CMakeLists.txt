@@ -11,9 +11,19 @@ include("${PROJECT_SOURCE_DIR}/cmake/rollkinCatch2.cmake")
 # asan preset's choice, since float and double run the same template code.
 option(ROLLKIN_TEST_FLOAT "Typed unit tests also instantiated for float" ON)
 
+# The sanitized build (asan preset) runs the library's tests, not the long test-side
+# simulations: ON leaves out the trajectory audit (test_trajectory*.cpp, its GoogleTest
+# adapter) and the GoogleTest adapter's typed suite, and runs the seeded overflow sweep on an
+# eighth of its inputs (ROLLKIN_TEST_SANITIZED in support/configs.hpp). The ci preset runs them
+# all; under ASan at -O0 they took 550 s of CPU.
+option(ROLLKIN_TEST_SANITIZED "Lighter test set for the sanitizer build" OFF)
+
 file(GLOB _rollkin_unit_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp")
 if(NOT ROLLKIN_TEST_FLOAT)
   list(FILTER _rollkin_unit_sources EXCLUDE REGEX "_float\\.cpp$")
+endif()
+if(ROLLKIN_TEST_SANITIZED)
+  list(FILTER _rollkin_unit_sources EXCLUDE REGEX "/test_trajectory[a-z_]*\\.cpp$")
 endif()
 add_executable(rollkin_unit_tests ${_rollkin_unit_sources})
 target_link_libraries(rollkin_unit_tests PRIVATE rollkin::rollkin)
@@ -47,7 +57,8 @@ if(ROLLKIN_TEST_UNITY)
   endforeach()
 endif()
 target_compile_definitions(rollkin_unit_tests PRIVATE ROLLKIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                           ROLLKIN_TEST_FLOAT=$<BOOL:${ROLLKIN_TEST_FLOAT}>)
+                           ROLLKIN_TEST_FLOAT=$<BOOL:${ROLLKIN_TEST_FLOAT}>
+                           ROLLKIN_TEST_SANITIZED=$<BOOL:${ROLLKIN_TEST_SANITIZED}>)
 # --warn NoTests: a registered test that matches no test case fails instead of passing. This
 # catches Catch2 v2's discovery merging many tests into one bogus name (a test name with an
 # unbalanced '[' or ']' breaks CatchAddTests.cmake's list handling), which would otherwise
@@ -86,6 +97,9 @@ endif()
 find_package(GTest REQUIRED)
 include(GoogleTest)
 file(GLOB _rollkin_gtest_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/gtest/*.cpp")
+if(ROLLKIN_TEST_SANITIZED)
+  list(FILTER _rollkin_gtest_sources EXCLUDE REGEX "/test_(gtest|trajectory)_adapter\\.cpp$")
+endif()
 add_executable(rollkin_gtest_tests ${_rollkin_gtest_sources})
 target_include_directories(rollkin_gtest_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(rollkin_gtest_tests PRIVATE rollkin::rollkin GTest::gtest_main)

@@ -102,10 +102,12 @@ Result<S, W> per_contact(const System<S, D>& s, bool shifts, Measure&& measure) 
 
 /// A measure without a status of its own: non_finite_input for a non-finite motion, then
 /// non_finite_result if the value overflowed (value 0 on both), as batch.hpp documents.
-template <class V, class S>
-rk::Status plain(const V& value, bool motion_finite, S* y) {
+/// `value()` is evaluated for a finite motion only: the unchecked per-contact functions assert
+/// one in debug builds.
+template <class F, class S>
+rk::Status plain(F&& value, bool motion_finite, S* y) {
   if (!motion_finite) return rk::Status::non_finite_input;
-  const Eigen::VectorXd f = rk::testing::flatten(value);
+  const Eigen::VectorXd f = rk::testing::flatten(value());
   if (!f.allFinite()) return rk::Status::non_finite_result;
   for (Eigen::Index i = 0; i < f.size(); ++i) y[i] = S(f(i));
   return rk::Status::ok;
@@ -160,15 +162,20 @@ void check_kernel(const System<S, D>& s, Run&& run, Measure&& measure, bool shif
   const auto soa = rk::sphere_batch(xs, vs, ws, MS(s.radius.data(), np), MI(s.p.data(), nc), MI(s.q.data(), nc));
   // Strided: one struct per particle {x, v, w, radius, pad}, and the contact list as pairs.
   constexpr int st = 2 * D + R + 2;
-  std::vector<S> parts(std::size_t(st * np));
+  // At least one record and one pair, so that the maps' offsets never apply to a null pointer
+  // (an empty batch maps zero columns of them).
+  std::vector<S> parts(std::size_t(st * std::max<Eigen::Index>(np, 1)));
   for (Eigen::Index i = 0; i < np; ++i) {
     S* o = parts.data() + st * i;
     for (int c = 0; c < D; ++c) o[c] = s.x[std::size_t(D * i + c)], o[D + c] = s.v[std::size_t(D * i + c)];
     for (int c = 0; c < R; ++c) o[2 * D + c] = s.w[std::size_t(R * i + c)];
     o[2 * D + R] = s.radius[std::size_t(i)];
   }
-  std::vector<int> pairs;
-  for (Eigen::Index k = 0; k < nc; ++k) pairs.push_back(s.p[std::size_t(k)]), pairs.push_back(s.q[std::size_t(k)]);
+  std::vector<int> pairs(std::size_t(2 * std::max<Eigen::Index>(nc, 1)));
+  for (Eigen::Index k = 0; k < nc; ++k) {
+    pairs[std::size_t(2 * k)] = s.p[std::size_t(k)];
+    pairs[std::size_t(2 * k + 1)] = s.q[std::size_t(k)];
+  }
   using Outer = Eigen::OuterStride<>;
   using Inner = Eigen::InnerStride<>;
   // ω: R × np with outer stride st; for R = 1 (2D) a row vector, whose stride is the inner one.
@@ -250,43 +257,45 @@ TEMPLATE_TEST_CASE_SIG("batch: the single measures are bitwise the per-contact m
   SECTION("deformation") {
     check_kernel<D>(s, [](const auto& in, auto&& out, rk::Status* st, const rk::Execution& ex) {
       rk::batch::deformation(in, out, st, ex);
-    }, [](const C& c, const M& m, S* y) { return plain(rk::deformation(c, m), m.finite(), y); });
+    }, [](const C& c, const M& m, S* y) { return plain([&] { return rk::deformation(c, m); }, m.finite(), y); });
   }
   SECTION("normal_deformation") {
     check_kernel<1>(s, [](const auto& in, auto&& out, rk::Status* st, const rk::Execution& ex) {
       rk::batch::normal_deformation(in, out, st, ex);
-    }, [](const C& c, const M& m, S* y) { return plain(rk::normal_deformation(c, m), m.finite(), y); });
+    }, [](const C& c, const M& m, S* y) { return plain([&] { return rk::normal_deformation(c, m); }, m.finite(), y); });
   }
   SECTION("tangential_deformation") {
     check_kernel<D>(s, [](const auto& in, auto&& out, rk::Status* st, const rk::Execution& ex) {
       rk::batch::tangential_deformation(in, out, st, ex);
-    }, [](const C& c, const M& m, S* y) { return plain(rk::tangential_deformation(c, m), m.finite(), y); });
+    }, [](const C& c, const M& m, S* y) { return plain([&] { return rk::tangential_deformation(c, m); }, m.finite(), y); });
   }
   SECTION("relative_rotation") {
     check_kernel<R>(s, [](const auto& in, auto&& out, rk::Status* st, const rk::Execution& ex) {
       rk::batch::relative_rotation(in, out, st, ex);
-    }, [](const C& c, const M& m, S* y) { return plain(rk::relative_rotation(c, m), m.finite(), y); });
+    }, [](const C& c, const M& m, S* y) { return plain([&] { return rk::relative_rotation(c, m); }, m.finite(), y); });
   }
   SECTION("rolling_type1_cross_n") {
     check_kernel<D>(s, [](const auto& in, auto&& out, rk::Status* st, const rk::Execution& ex) {
       rk::batch::rolling_type1_cross_n(in, out, st, ex);
-    }, [](const C& c, const M& m, S* y) { return plain(rk::rolling_type1_cross_n(c, m), m.finite(), y); });
+    }, [](const C& c, const M& m, S* y) { return plain([&] { return rk::rolling_type1_cross_n(c, m); }, m.finite(), y); });
   }
   if constexpr (D == 3) {
     SECTION("twist") {
       check_kernel<1>(s, [](const auto& in, auto&& out, rk::Status* st, const rk::Execution& ex) {
         rk::batch::twist(in, out, st, ex);
-      }, [](const C& c, const M& m, S* y) { return plain(rk::twist(c, m), m.finite(), y); });
+      }, [](const C& c, const M& m, S* y) { return plain([&] { return rk::twist(c, m); }, m.finite(), y); });
     }
   }
   SECTION("rigid_coordinates") {
     check_kernel<D + R>(s, [](const auto& in, auto&& out, rk::Status* st, const rk::Execution& ex) {
       rk::batch::rigid_coordinates(in, out, st, ex);
     }, [](const C& c, const M& m, S* y) {
-      const auto r = rk::rigid_coordinates(c, m);
-      Eigen::Matrix<S, D + R, 1> v;
-      v << r.dw_c, r.dOmega;
-      return plain(v, m.finite(), y);
+      return plain([&] {
+        const auto r = rk::rigid_coordinates(c, m);
+        Eigen::Matrix<S, D + R, 1> v;
+        v << r.dw_c, r.dOmega;
+        return v;
+      }, m.finite(), y);
     });
   }
   SECTION("rolling_type3") {

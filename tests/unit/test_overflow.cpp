@@ -224,8 +224,8 @@ struct Sweep {
 TEMPLATE_TEST_CASE_SIG("overflow: finite inputs of any magnitude never give a silent Inf or NaN",
                        "[overflow][status]", ((typename S, int D), S, D), ROLLKIN_TEST_CONFIGS) {
   Sweep<S, D> sweep(0x0f10u + 16u * static_cast<unsigned>(D) + sizeof(S));
-  for (int k = 0; k < 16000; ++k) sweep.trial(k % 8);
+  for (int k = 0; k < 16000 / rollkin_test_sweep_divisor; ++k) sweep.trial(k % 8);
   INFO(sweep.summary());
-  CHECK(sweep.results > 400000);
+  CHECK(sweep.results > 400000 / rollkin_test_sweep_divisor);
   CHECK(sweep.broken() == 0);
 }
