@@ -13,7 +13,8 @@ option(ROLLKIN_TEST_FLOAT "Typed unit tests also instantiated for float" ON)
 
 # The sanitized build (asan preset) runs the library's tests, not the long test-side
 # simulations: ON leaves out the trajectory audit (test_trajectory*.cpp, its GoogleTest
-# adapter) and the GoogleTest adapter's typed suite, and runs the seeded overflow sweep on an
+# adapter), the autodiff derivatives (test_autodiff_*.cpp: the heaviest TUs, the same kernels
+# with another scalar type) and the GoogleTest adapter's typed suite, and runs the seeded overflow sweep on an
 # eighth of its inputs (ROLLKIN_TEST_SANITIZED in support/configs.hpp). The ci preset runs them
 # all; under ASan at -O0 they took 550 s of CPU.
 option(ROLLKIN_TEST_SANITIZED "Lighter test set for the sanitizer build" OFF)
@@ -23,7 +24,7 @@ if(NOT ROLLKIN_TEST_FLOAT)
   list(FILTER _rollkin_unit_sources EXCLUDE REGEX "_float\\.cpp$")
 endif()
 if(ROLLKIN_TEST_SANITIZED)
-  list(FILTER _rollkin_unit_sources EXCLUDE REGEX "/test_trajectory[a-z_]*\\.cpp$")
+  list(FILTER _rollkin_unit_sources EXCLUDE REGEX "/test_(trajectory|autodiff)[a-z_]*\\.cpp$")
 endif()
 add_executable(rollkin_unit_tests ${_rollkin_unit_sources})
 target_link_libraries(rollkin_unit_tests PRIVATE rollkin::rollkin)

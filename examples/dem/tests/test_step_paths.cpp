@@ -77,7 +77,7 @@ System<3> loaded_cloud(int n, double side, std::uint64_t seed) {
   return s;
 }
 
-std::vector<char> file_bytes(const std::string& path) {
+std::vector<char> checkpoint_bytes(const std::string& path) {
   std::ifstream f(path, std::ios::binary);
   REQUIRE(f.good());
   return {std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>()};
@@ -214,7 +214,7 @@ TEST_CASE("the same run writes the same checkpoint bytes", "[dem][checkpoint]") 
     r.load();
     REQUIRE(r.sys.n_contacts > 0);
     r.save_checkpoint();
-    return file_bytes(r.checkpoint_path());
+    return checkpoint_bytes(r.checkpoint_path());
   };
   const std::vector<char> a = checkpoint("bytes_a");
   // dirty the heap and the stack between the two runs, so implicit padding would differ
