@@ -1,5 +1,7 @@
-# Benchmarks (ROLLKIN_BUILD_BENCH). Never registered with ctest: run them by hand, e.g.
-# `build/ci/bench/rollkin_bench --benchmark_repetitions=5 --benchmark_format=json
+# Benchmarks (ROLLKIN_BUILD_BENCH; the dev preset builds them, CI does not). Never registered
+# with ctest: configure a Release tree (`cmake -S . -B build/bench -G Ninja
+# -DCMAKE_BUILD_TYPE=Release -DROLLKIN_BUILD_BENCH=ON`) and run them by hand, e.g.
+# `build/bench/bench/rollkin_bench --benchmark_repetitions=5 --benchmark_format=json
 # --benchmark_out=bench.json`, or bench/run_callgrind.sh for instruction counts.
 # The kernels are compiled once (kernel_table.cpp) and shared by both executables;
 # rollkin_bench_batch (bench_batch.cpp) is separate: the batched kernels over 2^20 contacts.
