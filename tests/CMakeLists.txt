@@ -2,7 +2,7 @@
 # header self-containment and packaging tests. Added only when ROLLKIN_BUILD_TESTS is ON.
 
 # Optimisation of the typed test executables (appended, so it wins over the build type's -O):
-# -O1 by default; the asan preset uses -O0, which halves the sanitizer build time.
+# -O1 by default; the asan preset uses -O0.
 set(ROLLKIN_TEST_OPTIMIZATION "-O1" CACHE STRING "Optimisation flag of the unit-test executables")
 
 include("${PROJECT_SOURCE_DIR}/cmake/rollkinCatch2.cmake")
@@ -14,8 +14,8 @@ option(ROLLKIN_TEST_FLOAT "Typed unit tests also instantiated for float" ON)
 # The sanitized build (asan preset) runs the library's tests, not the long test-side
 # simulations: ON leaves out the trajectory audit (test_trajectory*.cpp, its GoogleTest
 # adapter), the autodiff derivatives (test_autodiff_*.cpp: the heaviest TUs, the same kernels
-# with another scalar type) and the GoogleTest adapter's typed suite, and runs the seeded overflow sweep on an
-# eighth of its inputs (ROLLKIN_TEST_SANITIZED in support/configs.hpp). The ci preset runs them
+# with another scalar type) and the GoogleTest adapter's typed suite, and runs the seeded
+# overflow sweep on an eighth of its inputs (ROLLKIN_TEST_SANITIZED in support/configs.hpp). The ci preset runs them
 # all; under ASan at -O0 they took 550 s of CPU.
 option(ROLLKIN_TEST_SANITIZED "Lighter test set for the sanitizer build" OFF)
 
@@ -41,21 +41,20 @@ target_compile_options(rollkin_unit_tests PRIVATE ${ROLLKIN_TEST_OPTIMIZATION})
 option(ROLLKIN_TEST_UNITY "Compile the unit-test files in the unity groups below" ON)
 if(ROLLKIN_TEST_UNITY)
   set_target_properties(rollkin_unit_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
-  set(_rollkin_unity_groups
-    "autodiff_bad_input:test_autodiff_modes_double test_autodiff_modes_float test_autodiff_rows_double test_autodiff_rows_float test_bad_input test_batch"
-    "geometry:test_relabel test_contact test_rolling test_closed_forms test_embedding test_spheres test_theory_overlap"
-    "decomposition:test_decomposition test_matrices test_matrix_identities_double test_matrix_identities_float"
-    "curvature:test_curvature test_curvature_ellipsoid"
-    "trajectory:test_trajectory test_trajectory_remap test_trajectory_example test_trajectory_peers test_transport test_rolling_definitions")
-  foreach(_group IN LISTS _rollkin_unity_groups)
-    string(REPLACE ":" ";" _parts "${_group}")
-    list(GET _parts 0 _name)
-    list(GET _parts 1 _files)
-    string(REPLACE " " ";" _files "${_files}")
-    list(TRANSFORM _files PREPEND "unit/")
-    list(TRANSFORM _files APPEND ".cpp")
-    set_source_files_properties(${_files} PROPERTIES UNITY_GROUP ${_name})
-  endforeach()
+  set_source_files_properties(unit/test_autodiff_modes_double.cpp unit/test_autodiff_modes_float.cpp
+    unit/test_autodiff_rows_double.cpp unit/test_autodiff_rows_float.cpp unit/test_bad_input.cpp
+    unit/test_batch.cpp PROPERTIES UNITY_GROUP autodiff_bad_input)
+  set_source_files_properties(unit/test_relabel.cpp unit/test_contact.cpp unit/test_rolling.cpp
+    unit/test_closed_forms.cpp unit/test_embedding.cpp unit/test_spheres.cpp
+    unit/test_theory_overlap.cpp PROPERTIES UNITY_GROUP geometry)
+  set_source_files_properties(unit/test_decomposition.cpp unit/test_matrices.cpp
+    unit/test_matrix_identities_double.cpp unit/test_matrix_identities_float.cpp
+    PROPERTIES UNITY_GROUP decomposition)
+  set_source_files_properties(unit/test_curvature.cpp unit/test_curvature_ellipsoid.cpp
+    PROPERTIES UNITY_GROUP curvature)
+  set_source_files_properties(unit/test_trajectory.cpp unit/test_trajectory_remap.cpp
+    unit/test_trajectory_example.cpp unit/test_trajectory_peers.cpp unit/test_transport.cpp
+    unit/test_rolling_definitions.cpp PROPERTIES UNITY_GROUP trajectory)
 endif()
 target_compile_definitions(rollkin_unit_tests PRIVATE ROLLKIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            ROLLKIN_TEST_FLOAT=$<BOOL:${ROLLKIN_TEST_FLOAT}>
