@@ -4,6 +4,7 @@
 // directly, j's side written to its slot. In 3D the touching pairs are queued and evaluated two
 // side by side (lanes.hpp, contact_law.hpp's contact_lanes), which gives bitwise the results of
 // one pair at a time; in 2D each pair is evaluated when found.
+#include "candidates.hpp"
 #include "contact_law.hpp"
 #include "lanes.hpp"
 #include "neighbour_list.hpp"
@@ -29,6 +30,7 @@ struct RowsPass {
   std::vector<V>& f;
   std::vector<R>& t;
   NeighbourList<Dim>& list;
+  Candidates<Dim>& cand;
   ContactLaw law;  ///< copied: the loops read locals (a reference could alias the stores)
   double dt;
 
@@ -61,7 +63,9 @@ struct RowsPass {
   /// order, so every sum is in the order of the entries. With packs (3D), every entry is
   /// written to the queue's next place, which only a touching pair advances (no branch on it),
   /// and a full queue is evaluated side by side; otherwise each pair is evaluated when found.
-  template <bool Diag>
+  /// Walk: only the candidates of each row (Candidates::usable), or every entry, recording the
+  /// candidates (candidates.hpp), both in entry order.
+  template <bool Diag, bool OnlyCandidates>
   void run(std::size_t i0, std::size_t i1, const M& L, const V* shift, BlockSums& out) {
     Queue qu;
     std::size_t nq = 0;
@@ -74,6 +78,9 @@ struct RowsPass {
     const double* rad_ = rad.data();
     Entry<Dim>* ent = list.entries.data();
     const std::int32_t* row = list.row.data();
+    std::int32_t* ck = cand.k.data();
+    std::int32_t* cend = cand.end.data();
+    [[maybe_unused]] const double cs = cand.skin;
     for (std::size_t i = i0; i < i1; ++i) {
       V fi = V::Zero();
       R ti = R::Zero();
@@ -81,8 +88,8 @@ struct RowsPass {
       t[i] = ti;
       const V xi = xs[i];
       const double ri = rad_[i];
-      const auto kend = static_cast<std::size_t>(row[i + 1]);
-      for (auto k = static_cast<std::size_t>(row[i]); k < kend; ++k) {
+      // one entry: the touching test, then the law (now or queued); true if a candidate
+      auto entry = [&](std::size_t k) DEM_LAMBDA_INLINE {
         Entry<Dim>& e = ent[k];
         const auto j = static_cast<std::size_t>(e.j);
         const V l = xs[j] + shift[e.code] - xi;
@@ -103,19 +110,33 @@ struct RowsPass {
         } else {
           if (!touch) {
             if (e.h.touching) release(e);
-            continue;
+          } else {
+            const V dv = vs[j] - vs[i] + L * l;
+            ContactForce<Dim> c;
+            contact_force<Dim>(l, std::sqrt(r2), ri, rad_[j], dv, ws[i], ws[j], e.meff, lw, step,
+                               e.h, c);
+            JSide<Dim>& js = list.jside[static_cast<std::size_t>(e.slot)];
+            js.f = c.f;
+            js.t = c.tj;
+            fi -= c.f;
+            ti += c.ti;
+            add_pair_sums(sums, c.f.data(), l.data(), 1);
           }
-          const V dv = vs[j] - vs[i] + L * l;
-          ContactForce<Dim> c;
-          contact_force<Dim>(l, std::sqrt(r2), ri, rad_[j], dv, ws[i], ws[j], e.meff, lw, step,
-                             e.h, c);
-          JSide<Dim>& js = list.jside[static_cast<std::size_t>(e.slot)];
-          js.f = c.f;
-          js.t = c.tj;
-          fi -= c.f;
-          ti += c.ti;
-          add_pair_sums(sums, c.f.data(), l.data(), 1);
         }
+        return r2 < (rs + cs) * (rs + cs);
+      };
+      const auto k0 = static_cast<std::size_t>(row[i]);
+      if constexpr (OnlyCandidates) {
+        const auto send = static_cast<std::size_t>(cend[i]);
+        for (std::size_t s = k0; s < send; ++s) entry(static_cast<std::size_t>(ck[s]));
+      } else {
+        const auto kend = static_cast<std::size_t>(row[i + 1]);
+        std::size_t m = k0;
+        for (std::size_t k = k0; k < kend; ++k) {
+          ck[m] = static_cast<std::int32_t>(k);  // kept only if a candidate
+          m += entry(k) ? 1 : 0;
+        }
+        cend[i] = static_cast<std::int32_t>(m);
       }
       if constexpr (!kPack) {
         f[i] = fi;

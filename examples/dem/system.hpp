@@ -9,6 +9,7 @@
 //   velocity of a particle (or of an image) is v + L x.
 // - Contacts: contact_law.hpp; pass 1 of the force loop: force_pass.hpp; the force on j and
 //   torque on j are gathered from the list's j sides (neighbour_list.hpp).
+#include "candidates.hpp"
 #include "contact_law.hpp"
 #include "force_pass.hpp"
 #include "neighbour_list.hpp"
@@ -44,12 +45,18 @@ class System {
   std::vector<R> w, t;         ///< angular velocities, torques
   std::vector<double> rad, mass, inv_m, inv_I;
   NeighbourList<Dim> list;     ///< pairs with their contact history
+  Candidates<Dim> cand;        ///< entries that may touch (derived from the state, not saved)
 
   // ---- parameters ----
   ContactLaw law;
   double dt = 1e-4;
   double skin = 0.2;
   double drag = 0;  ///< global viscous damping rate on fluctuating velocity and spin (1/time)
+  /// The candidates' skin over the list's (candidates.hpp; not saved: it changes no result,
+  /// 0 walks every entry at every step). Smaller walks fewer far entries per step, larger
+  /// records them less often: at 0.02, the seed packings' 4,000 loading steps record them 6
+  /// (3D) and 26 (2D) times.
+  double candidate_fraction = 0.02;
 
   // ---- per-step diagnostics ----
   M stress = M::Zero();  ///< Cauchy stress (compression positive)
@@ -73,6 +80,8 @@ class System {
   }
   double max_radius() const { return *std::max_element(rad.begin(), rad.end()); }
   double min_mass() const { return *std::min_element(mass.begin(), mass.end()); }
+  /// The candidates' skin (candidates.hpp), a fraction of the list's.
+  double candidate_skin() const { return candidate_fraction * skin; }
   /// Distance below which the list keeps a pair: largest diameter + skin.
   double list_cutoff() const { return 2 * max_radius() + skin; }
 
@@ -119,18 +128,36 @@ class System {
     V shift[kImages<Dim>];  // H * image for every image code
     for (int c = 0; c < kImages<Dim>; ++c) shift[c] = H * image_of_code<Dim>(c);
     std::vector<typename RowsPass<Dim>::BlockSums> blk(kBlocks);
-    RowsPass<Dim> pass{x, v, w, rad, f, t, list, law, dt};
+    const std::size_t ne = list.entries.size();
+    const bool only_cand = cand.usable(H, list.builds, n, ne);
+    if (!only_cand) {
+      cand.skin = candidate_skin();
+      cand.prepare_full(n, ne);
+    }
+    RowsPass<Dim> pass{x, v, w, rad, f, t, list, cand, law, dt};
     std::vector<double> blk_fi(kBlocks, 0.0);
     // pass 1: rows (entries owned by i), accumulating i's side directly
 #pragma omp parallel for schedule(static) if (parallel())
     for (std::int64_t bb = 0; bb < static_cast<std::int64_t>(kBlocks); ++bb) {
       const auto b = static_cast<std::size_t>(bb);
       const std::size_t i0 = n * b / kBlocks, i1 = n * (b + 1) / kBlocks;
-      if (want_diag)
-        pass.template run<true>(i0, i1, L, shift, blk[b]);
-      else
-        pass.template run<false>(i0, i1, L, shift, blk[b]);
+      if (only_cand) {
+        if (want_diag)
+          pass.template run<true, true>(i0, i1, L, shift, blk[b]);
+        else
+          pass.template run<false, true>(i0, i1, L, shift, blk[b]);
+      } else {
+        if (want_diag)
+          pass.template run<true, false>(i0, i1, L, shift, blk[b]);
+        else
+          pass.template run<false, false>(i0, i1, L, shift, blk[b]);
+      }
     }
+    if (only_cand)
+      ++cand.walks;
+    else
+      cand.recorded_at(H, max_radius(), list.builds, ne);
+    cand.evaluated_at(H);
     // pass 2: j sides, gathered in a fixed order
 #pragma omp parallel for schedule(static) if (parallel())
     for (std::int64_t bb = 0; bb < static_cast<std::int64_t>(kBlocks); ++bb) {
@@ -162,7 +189,8 @@ class System {
 
   /// First half of a velocity-Verlet step plus the drift and the cell update (with Hdot).
   /// Returns the list check's max |x_i - F x_i,build|^2 at the new positions (F = H H_build^-1
-  /// at the new H, NeighbourList::stale_from), taken in the same pass (0 without a list).
+  /// at the new H, NeighbourList::stale_from), taken in the same pass (0 without a list), and
+  /// advances the candidates' movement bound with max |v_i| (Candidates::drifted).
   double first_half() {
     const std::size_t n = size();
     const double h = 0.5 * dt;
@@ -171,13 +199,14 @@ class System {
     const M A = Hn * H.inverse();
     const bool check = list.built_for(n);
     const M F = check ? M(Hn * list.H_build.inverse()) : M::Identity();
-    double blk_d2[kBlocks] = {};
+    double blk_d2[kBlocks] = {}, blk_v2[kBlocks] = {};
 #pragma omp parallel for schedule(static) if (parallel())
     for (std::int64_t bb = 0; bb < static_cast<std::int64_t>(kBlocks); ++bb) {
       const auto b = static_cast<std::size_t>(bb);
-      double d2 = 0;
+      double d2 = 0, v2 = 0;
       for (std::size_t i = n * b / kBlocks; i < n * (b + 1) / kBlocks; ++i) {
         v[i] = damp * v[i] + (h * inv_m[i]) * f[i];
+        v2 = std::max(v2, v[i].squaredNorm());
         w[i] = damp * w[i] + (h * inv_I[i]) * t[i];
         const V xn = A * (x[i] + dt * v[i]);
         if (acc_du) (*acc_du)[i] += xn - x[i];
@@ -189,10 +218,15 @@ class System {
         }
       }
       blk_d2[b] = d2;
+      blk_v2[b] = v2;
     }
+    double dmax2 = 0, vmax2 = 0;  // maxima: the same for any blocking (as in stale())
+    for (std::size_t b = 0; b < kBlocks; ++b) {
+      dmax2 = std::max(dmax2, blk_d2[b]);
+      vmax2 = std::max(vmax2, blk_v2[b]);
+    }
+    cand.drifted(H, Hn, vmax2, dt);
     H = Hn;
-    double dmax2 = 0;  // a max: the same for any blocking (as the one-pass max in stale())
-    for (double d2 : blk_d2) dmax2 = std::max(dmax2, d2);
     return dmax2;
   }
   /// Second half-kick.

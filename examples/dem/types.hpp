@@ -1,5 +1,5 @@
 #pragma once
-// The driver's Eigen types in Dim = 2 or 3 dimensions, and the inlining hint of its hot loop.
+// The driver's Eigen types in Dim = 2 or 3 dimensions, and the inlining hints of its hot loop.
 #include <Eigen/Core>
 
 namespace dem {
@@ -19,6 +19,8 @@ using Rot = Eigen::Matrix<double, Dim == 2 ? 1 : 3, 1>;
 /// Forces inlining of the small functions called from the force loop.
 #if defined(__GNUC__)
 #define DEM_INLINE inline __attribute__((always_inline))
+#define DEM_LAMBDA_INLINE __attribute__((always_inline))  ///< after a lambda's parameters
 #else
 #define DEM_INLINE inline
+#define DEM_LAMBDA_INLINE
 #endif

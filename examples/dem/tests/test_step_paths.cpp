@@ -1,6 +1,7 @@
 // Tests of the driver's fast paths and probes: the 3D contact law side by side in lanes
 // (lanes.hpp, contact_law.hpp's contact_lanes) against the same law one pair at a time, the
-// thread-count independence of the 3D step (where the lanes are used), the --measure-every-step
+// thread-count independence of the 3D step (where the lanes are used), the walk over the
+// touching candidates only (candidates.hpp) against every entry, the --measure-every-step
 // probe (insitu.hpp), and checkpoints that are the same bytes for the same run.
 #include "insitu.hpp"
 #include "params.hpp"
@@ -62,19 +63,41 @@ bool same_bytes(const T& a, const T& b) {
   return std::memcmp(&a, &b, sizeof(T)) == 0;
 }
 
-/// A cloud of n spheres in a cube of side `side` with friction and damping, compressed along z.
-System<3> loaded_cloud(int n, double side, std::uint64_t seed) {
-  System<3> s;
-  s.H = Mat<3>::Identity() * side;
+/// A cloud of n disks or spheres in a square or cube of side `side` with friction and damping,
+/// compressed along the last axis.
+template <int Dim>
+System<Dim> loaded_cloud(int n, double side, std::uint64_t seed) {
+  System<Dim> s;
+  s.H = Mat<Dim>::Identity() * side;
   std::mt19937_64 g(seed);
   for (int k = 0; k < n; ++k) {
-    const Vec<3> x(uniform(g, 0, side), uniform(g, 0, side), uniform(g, 0, side));
+    Vec<Dim> x;
+    for (int d = 0; d < Dim; ++d) x(d) = uniform(g, 0, side);
     s.add(x, uniform(g, 0.3, 0.7), 1.0);
   }
   s.law = {1e5, 1e5, 0.5, 200, 100};
   s.dt = 1e-5;
-  s.Hdot(2, 2) = -0.05 * side;
+  s.Hdot(Dim - 1, Dim - 1) = -0.05 * side;
   return s;
+}
+
+/// True if a and b have bitwise the same state, forces and contact histories.
+template <int Dim>
+bool same_state(const System<Dim>& a, const System<Dim>& b) {
+  if (!(a.x == b.x && a.v == b.v && a.w == b.w && a.f == b.f && a.t == b.t && a.H == b.H &&
+        a.stress == b.stress && a.n_contacts == b.n_contacts &&
+        a.list.entries.size() == b.list.entries.size() && a.list.row == b.list.row))
+    return false;
+  for (std::size_t k = 0; k < a.list.entries.size(); ++k) {
+    const History<Dim>& ha = a.list.entries[k].h;
+    const History<Dim>& hb = b.list.entries[k].h;
+    const JSide<Dim>& ja = a.list.jside[k];
+    const JSide<Dim>& jb = b.list.jside[k];
+    if (!(ha.xi == hb.xi && ha.n_old == hb.n_old && ha.touching == hb.touching &&
+          ha.sliding == hb.sliding && ja.f == jb.f && ja.t == jb.t))
+      return false;
+  }
+  return true;
 }
 
 std::vector<char> checkpoint_bytes(const std::string& path) {
@@ -134,7 +157,7 @@ TEST_CASE("the 3D law in two lanes equals the law one pair at a time (bitwise)",
 TEST_CASE("3D results do not depend on the number of threads (bitwise)", "[dem][threads]") {
   auto run = [](int threads) {
     omp_set_num_threads(threads);
-    System<3> s = loaded_cloud(1200, 10.0, 5);
+    System<3> s = loaded_cloud<3>(1200, 10.0, 5);
     s.prepare();
     REQUIRE(s.parallel());
     InSituSums probe;
@@ -156,6 +179,26 @@ TEST_CASE("3D results do not depend on the number of threads (bitwise)", "[dem][
   CHECK(pa.sum_abs == pb.sum_abs);
 }
 #endif
+
+TEMPLATE_TEST_CASE_SIG("walking only the touching candidates changes nothing (bitwise)",
+                       "[dem][candidates]", ((int Dim), Dim), 2, 3) {
+  // a random cloud: fast at first (the candidates are re-recorded often), slower later
+  auto run = [](double fraction) {
+    System<Dim> s = loaded_cloud<Dim>(500, Dim == 3 ? 7.5 : 24.0, 11);
+    s.candidate_fraction = fraction;
+    s.prepare();
+    for (int k = 0; k < 200; ++k) s.step();
+    REQUIRE(s.n_contacts > 200);
+    return s;
+  };
+  const System<Dim> all = run(0), some = run(0.02), more = run(0.5);
+  CHECK(all.cand.walks == 0);
+  CHECK(some.cand.walks > 20);  // both paths and the re-recording exercised
+  CHECK(some.cand.records > 5);
+  CHECK(more.cand.walks > some.cand.walks);
+  CHECK(same_state(all, some));
+  CHECK(same_state(all, more));
+}
 
 TEMPLATE_TEST_CASE_SIG("the in-situ probe decomposes every touching pair and changes nothing",
                        "[dem][insitu]", ((int Dim), Dim), 2, 3) {
