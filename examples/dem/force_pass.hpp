@@ -80,12 +80,15 @@ struct RowsPass {
     const std::int32_t* row = list.row.data();
     std::int32_t* ck = cand.k.data();
     std::int32_t* cend = cand.end.data();
+    V* const fs = f.data();  // locals: the packet stores may alias anything behind `this`
+    R* const ts = t.data();
+    JSide<Dim>* const jsides = list.jside.data();
     [[maybe_unused]] const double cs = cand.skin;
     for (std::size_t i = i0; i < i1; ++i) {
       V fi = V::Zero();
       R ti = R::Zero();
-      f[i] = fi;
-      t[i] = ti;
+      fs[i] = fi;
+      ts[i] = ti;
       const V xi = xs[i];
       const double ri = rad_[i];
       // one entry: the touching test, then the law (now or queued); true if a candidate
@@ -115,7 +118,7 @@ struct RowsPass {
             ContactForce<Dim> c;
             contact_force<Dim>(l, std::sqrt(r2), ri, rad_[j], dv, ws[i], ws[j], e.meff, lw, step,
                                e.h, c);
-            JSide<Dim>& js = list.jside[static_cast<std::size_t>(e.slot)];
+            JSide<Dim>& js = jsides[static_cast<std::size_t>(e.slot)];
             js.f = c.f;
             js.t = c.tj;
             fi -= c.f;
@@ -134,13 +137,13 @@ struct RowsPass {
         std::size_t m = k0;
         for (std::size_t k = k0; k < kend; ++k) {
           ck[m] = static_cast<std::int32_t>(k);  // kept only if a candidate
-          m += entry(k) ? 1 : 0;
+          m += entry(k) ? std::size_t{1} : std::size_t{0};
         }
         cend[i] = static_cast<std::int32_t>(m);
       }
       if constexpr (!kPack) {
-        f[i] = fi;
-        t[i] = ti;
+        fs[i] = fi;
+        ts[i] = ti;
       }
     }
     if constexpr (kPack) apply_queue(qu, nq, L, sums);
@@ -222,12 +225,14 @@ struct RowsPass {
     PairOut<T> o;
     const ContactLaw lw = law;
     contact_lanes<T>(in, lw, dt, o);
-    JSide<Dim>* js_ = list.jside.data();
+    JSide<Dim>* const js_ = list.jside.data();
+    V* const fs = f.data();
+    R* const ts = t.data();
     for (std::size_t u = 0; u < W; ++u) {  // apply, in entry order
       Entry<Dim>& e = *ee[u];
       JSide<Dim>& js = js_[static_cast<std::size_t>(e.slot)];
-      V& fi = f[ii[u]];
-      R& ti = t[ii[u]];
+      V& fi = fs[ii[u]];
+      R& ti = ts[ii[u]];
       double fq[3];
       for (int d = 0; d < 3; ++d) {
         fq[d] = lanes::lane(o.f[d], u);

@@ -203,17 +203,34 @@ class System {
 #pragma omp parallel for schedule(static) if (parallel())
     for (std::int64_t bb = 0; bb < static_cast<std::int64_t>(kBlocks); ++bb) {
       const auto b = static_cast<std::size_t>(bb);
+      // locals: the packet stores below may alias anything reached through `this`
+      V* const xs = x.data();
+      V* const vs = v.data();
+      R* const ws = w.data();
+      const V* const fs = f.data();
+      const R* const ts = t.data();
+      const double* const im = inv_m.data();
+      const double* const iI = inv_I.data();
+      const V* const xb = check ? list.x_build.data() : nullptr;
+      V* const du = acc_du ? acc_du->data() : nullptr;
+      R* const rot = acc_rot ? acc_rot->data() : nullptr;
+      const double step = dt;
+      const M A_ = A, F_ = F;
       double d2 = 0, v2 = 0;
-      for (std::size_t i = n * b / kBlocks; i < n * (b + 1) / kBlocks; ++i) {
-        v[i] = damp * v[i] + (h * inv_m[i]) * f[i];
-        v2 = std::max(v2, v[i].squaredNorm());
-        w[i] = damp * w[i] + (h * inv_I[i]) * t[i];
-        const V xn = A * (x[i] + dt * v[i]);
-        if (acc_du) (*acc_du)[i] += xn - x[i];
-        if (acc_rot) (*acc_rot)[i] += dt * w[i];
-        x[i] = xn;
-        if (check) {
-          const V d = xn - F * list.x_build[i];  // as in NeighbourList::stale()
+      const std::size_t i1 = n * (b + 1) / kBlocks;
+      for (std::size_t i = n * b / kBlocks; i < i1; ++i) {
+        const V vi = damp * vs[i] + (h * im[i]) * fs[i];
+        vs[i] = vi;
+        v2 = std::max(v2, vi.squaredNorm());
+        const R wi = damp * ws[i] + (h * iI[i]) * ts[i];
+        ws[i] = wi;
+        const V xi = xs[i];
+        const V xn = A_ * (xi + step * vi);
+        if (du) du[i] += xn - xi;
+        if (rot) rot[i] += step * wi;
+        xs[i] = xn;
+        if (xb) {
+          const V d = xn - F_ * xb[i];  // as in NeighbourList::stale()
           d2 = std::max(d2, d.squaredNorm());
         }
       }
@@ -235,10 +252,19 @@ class System {
     const double h = 0.5 * dt;
     const double damp = 1.0 / (1.0 + h * drag);
 #pragma omp parallel for schedule(static) if (parallel())
-    for (std::int64_t ii = 0; ii < static_cast<std::int64_t>(n); ++ii) {
-      const auto i = static_cast<std::size_t>(ii);
-      v[i] = damp * (v[i] + (h * inv_m[i]) * f[i]);
-      w[i] = damp * (w[i] + (h * inv_I[i]) * t[i]);
+    for (std::int64_t bb = 0; bb < static_cast<std::int64_t>(kBlocks); ++bb) {
+      const auto b = static_cast<std::size_t>(bb);
+      V* const vs = v.data();  // locals, as in first_half()
+      R* const ws = w.data();
+      const V* const fs = f.data();
+      const R* const ts = t.data();
+      const double* const im = inv_m.data();
+      const double* const iI = inv_I.data();
+      const std::size_t i1 = n * (b + 1) / kBlocks;
+      for (std::size_t i = n * b / kBlocks; i < i1; ++i) {
+        vs[i] = damp * (vs[i] + (h * im[i]) * fs[i]);
+        ws[i] = damp * (ws[i] + (h * iI[i]) * ts[i]);
+      }
     }
   }
 
@@ -262,16 +288,20 @@ class System {
   /// their |net force| if `want_diag` (else 0).
   DEM_INLINE double gather_j_sides(std::size_t p0, std::size_t p1, bool want_diag) {
     double fi_sum = 0;
+    V* const fs = f.data();  // locals, as in first_half()
+    R* const ts = t.data();
+    const std::int32_t* const inc = list.inc_row.data();
+    const JSide<Dim>* const js = list.jside.data();
     for (std::size_t p = p0; p < p1; ++p) {
-      V fp = f[p];
-      R tp = t[p];
-      const auto kend = static_cast<std::size_t>(list.inc_row[p + 1]);
-      for (auto k = static_cast<std::size_t>(list.inc_row[p]); k < kend; ++k) {
-        fp += list.jside[k].f;  // zero for pairs not in contact
-        tp += list.jside[k].t;
+      V fp = fs[p];
+      R tp = ts[p];
+      const auto kend = static_cast<std::size_t>(inc[p + 1]);
+      for (auto k = static_cast<std::size_t>(inc[p]); k < kend; ++k) {
+        fp += js[k].f;  // zero for pairs not in contact
+        tp += js[k].t;
       }
-      f[p] = fp;
-      t[p] = tp;
+      fs[p] = fp;
+      ts[p] = tp;
       if (want_diag) fi_sum += fp.norm();
     }
     return fi_sum;
