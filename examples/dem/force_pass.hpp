@@ -177,22 +177,60 @@ struct RowsPass {
     list.jside[static_cast<std::size_t>(e.slot)] = JSide<Dim>{};
   }
 
+  /// Adds the touching pairs of the lanes of T to the sums: forces fq on j, branches l. Each
+  /// sum takes the lanes in order, as add_pair_sums one pair after the other.
+  template <bool Diag, class T>
+  DEM_INLINE static void add_lane_sums(Sums<Diag>& sums, const T* fq, const T* l) {
+    constexpr std::size_t W = lanes::kLanes<T>;
+    for (int a = 0; a < Dim; ++a)
+      for (int c = 0; c < Dim; ++c) {
+        const T p = fq[a] * l[c];
+        double s = sums.sig[a][c];
+        for (std::size_t u = 0; u < W; ++u) s += lanes::lane(p, u);
+        sums.sig[a][c] = s;
+      }
+    if constexpr (Diag) {
+      T f2 = fq[0] * fq[0];
+      for (int d = 1; d < Dim; ++d) f2 += fq[d] * fq[d];
+      const T fm = lanes::sqrt(f2);
+      for (std::size_t u = 0; u < W; ++u) sums.fc += lanes::lane(fm, u);
+    }
+    sums.nc += W;
+  }
+
+  /// The cell's velocity gradient L, each coefficient in all lanes of a T.
+  template <class T>
+  struct Gradient {
+    T c[3][3];
+    explicit Gradient(const M& L) {
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) c[a][b] = lanes::splat(L(a, b), T{});
+    }
+  };
+
   /// Evaluates and applies the queued pairs [0, count), several side by side (lanes.hpp).
   template <bool Diag>
   void apply_queue(const Queue& qu, std::size_t count, const M& L, Sums<Diag>& sums) {
     std::size_t q = 0;
 #if DEM_HAVE_PACK
     constexpr std::size_t W = lanes::kLanes<lanes::Pack>;
-    for (; q + W <= count; q += W) apply_lanes<Diag, lanes::Pack>(qu, q, L, sums);
+    if (q + W <= count) {
+      const Gradient<lanes::Pack> Lp(L);
+      for (; q + W <= count; q += W) apply_lanes<Diag, lanes::Pack>(qu, q, Lp, sums);
+    }
 #endif
-    for (; q < count; ++q) apply_lanes<Diag, double>(qu, q, L, sums);
+    if (q < count) {
+      const Gradient<double> Ld(L);
+      for (; q < count; ++q) apply_lanes<Diag, double>(qu, q, Ld, sums);
+    }
   }
 
   /// The queued pairs q, q + 1, ... (3D, one per lane of T): gathers their state, evaluates
   /// the law and applies the results lane by lane, in order: history, j side, i's force and
   /// torque, stress and counts.
   template <bool Diag, class T>
-  DEM_INLINE void apply_lanes(const Queue& qu, std::size_t q, const M& L, Sums<Diag>& sums) {
+  DEM_INLINE void apply_lanes(const Queue& qu, std::size_t q, const Gradient<T>& L,
+                              Sums<Diag>& sums) {
     static_assert(Dim == 3, "pairs side by side in 3D only");
     constexpr std::size_t W = lanes::kLanes<T>;
     Entry<Dim>* ent = list.entries.data();
@@ -211,7 +249,7 @@ struct RowsPass {
     for (int d = 0; d < 3; ++d) in.l[d] = lanes::load<T>(qu.l[d] + q);
     in.r = lanes::sqrt(lanes::load<T>(qu.r2 + q));
     for (int d = 0; d < 3; ++d) {
-      const T Ll = (L(d, 0) * in.l[0] + L(d, 1) * in.l[1]) + L(d, 2) * in.l[2];
+      const T Ll = (L.c[d][0] * in.l[0] + L.c[d][1] * in.l[1]) + L.c[d][2] * in.l[2];
       in.dv[d] = gather([&](std::size_t u) { return vs[jj[u]](d) - vs[ii[u]](d); }) + Ll;
       in.n_old[d] = gather([&](std::size_t u) { return ee[u]->h.n_old(d); });
       in.wi[d] = gather([&](std::size_t u) { return ws[ii[u]](d); });
@@ -221,13 +259,15 @@ struct RowsPass {
     in.ri = gather([&](std::size_t u) { return rad_[ii[u]]; });
     in.rj = gather([&](std::size_t u) { return rad_[jj[u]]; });
     in.meff = gather([&](std::size_t u) { return ee[u]->meff; });
-    in.touching = gather([&](std::size_t u) { return ee[u]->h.touching ? 1.0 : 0.0; });
+    // the law reads touching != 0 only: the int converted is the same test
+    in.touching = gather([&](std::size_t u) { return static_cast<double>(ee[u]->h.touching); });
     PairOut<T> o;
     const ContactLaw lw = law;
     contact_lanes<T>(in, lw, dt, o);
     JSide<Dim>* const js_ = list.jside.data();
     V* const fs = f.data();
     R* const ts = t.data();
+    const unsigned sliding = lanes::nonzero_bits(o.sliding);
     for (std::size_t u = 0; u < W; ++u) {  // apply, in entry order
       Entry<Dim>& e = *ee[u];
       JSide<Dim>& js = js_[static_cast<std::size_t>(e.slot)];
@@ -244,9 +284,9 @@ struct RowsPass {
         e.h.xi(d) = lanes::lane(o.xi[d], u);
       }
       e.h.touching = 1;
-      e.h.sliding = lanes::lane(o.sliding, u) != 0.0;
-      add_pair_sums(sums, fq, &qu.l[0][q + u], kQueue);
+      e.h.sliding = static_cast<std::int32_t>((sliding >> u) & 1u);
     }
+    add_lane_sums(sums, o.f, in.l);
   }
 };
 

@@ -49,6 +49,8 @@ inline double abs(double x) { return std::abs(x); }
 inline double copysign(double mag, double sgn) { return std::copysign(mag, sgn); }
 /// std::max(0.0, x), that is (0 < x) ? x : 0.
 inline double max0(double x) { return std::max(0.0, x); }
+/// Bit u set if lane u of v is not zero.
+inline unsigned nonzero_bits(double v) { return v != 0.0 ? 1u : 0u; }
 
 #if DEM_HAVE_PACK
 // ---- two lanes ----
@@ -88,6 +90,15 @@ inline Pack copysign(Pack mag, Pack sgn) {
 inline Pack max0(Pack x) {
   const Pack zero = {0.0, 0.0};
   return zero < x ? x : zero;
+}
+inline unsigned nonzero_bits(Pack v) {
+  const Pack zero = {0.0, 0.0};
+  const Mask m = v != zero;
+#if defined(__SSE2__)
+  return static_cast<unsigned>(__builtin_ia32_movmskpd(reinterpret_cast<Pack>(m)));
+#else
+  return (m[0] != 0 ? 1u : 0u) | (m[1] != 0 ? 2u : 0u);
+#endif
 }
 #endif
 
