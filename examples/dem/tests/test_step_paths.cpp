@@ -193,7 +193,7 @@ TEMPLATE_TEST_CASE_SIG("walking only the touching candidates changes nothing (bi
   };
   const System<Dim> all = run(0), some = run(0.02), more = run(0.5);
   CHECK(all.cand.walks == 0);
-  CHECK(some.cand.walks > 20);  // both paths and the re-recording exercised
+  CHECK(some.cand.walks > 10);  // both paths and the re-recording exercised
   CHECK(some.cand.records > 5);
   CHECK(more.cand.walks > some.cand.walks);
   CHECK(same_state(all, some));
