@@ -273,16 +273,12 @@ struct RowsPass {
       JSide<Dim>& js = js_[static_cast<std::size_t>(e.slot)];
       V& fi = fs[ii[u]];
       R& ti = ts[ii[u]];
-      double fq[3];
-      for (int d = 0; d < 3; ++d) {
-        fq[d] = lanes::lane(o.f[d], u);
-        js.f(d) = fq[d];
-        fi(d) -= fq[d];
-        js.t(d) = lanes::lane(o.tj[d], u);
-        ti(d) += lanes::lane(o.ti[d], u);
-        e.h.n_old(d) = lanes::lane(o.n[d], u);
-        e.h.xi(d) = lanes::lane(o.xi[d], u);
-      }
+      lanes::put3(js.f.data(), o.f, u);
+      lanes::sub3(fi.data(), o.f, u);
+      lanes::put3(js.t.data(), o.tj, u);
+      lanes::add3(ti.data(), o.ti, u);
+      lanes::put3(e.h.n_old.data(), o.n, u);
+      lanes::put3(e.h.xi.data(), o.xi, u);
       e.h.touching = 1;
       e.h.sliding = static_cast<std::int32_t>((sliding >> u) & 1u);
     }

@@ -102,4 +102,39 @@ inline unsigned nonzero_bits(Pack v) {
 }
 #endif
 
+// ---- lane u of three T's to and from a 3-vector in memory (the first two as one pack) ----
+/// p[d] = lane u of v[d], d < 3.
+template <class T>
+DEM_LANE_INLINE void put3(double* p, const T* v, std::size_t u) {
+#if DEM_HAVE_PACK
+  store(p, Pack{lane(v[0], u), lane(v[1], u)});
+#else
+  p[0] = lane(v[0], u);
+  p[1] = lane(v[1], u);
+#endif
+  p[2] = lane(v[2], u);
+}
+/// p[d] -= lane u of v[d], d < 3.
+template <class T>
+DEM_LANE_INLINE void sub3(double* p, const T* v, std::size_t u) {
+#if DEM_HAVE_PACK
+  store(p, load<Pack>(p) - Pack{lane(v[0], u), lane(v[1], u)});
+#else
+  p[0] -= lane(v[0], u);
+  p[1] -= lane(v[1], u);
+#endif
+  p[2] -= lane(v[2], u);
+}
+/// p[d] += lane u of v[d], d < 3.
+template <class T>
+DEM_LANE_INLINE void add3(double* p, const T* v, std::size_t u) {
+#if DEM_HAVE_PACK
+  store(p, load<Pack>(p) + Pack{lane(v[0], u), lane(v[1], u)});
+#else
+  p[0] += lane(v[0], u);
+  p[1] += lane(v[1], u);
+#endif
+  p[2] += lane(v[2], u);
+}
+
 }  // namespace dem::lanes
