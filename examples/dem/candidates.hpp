@@ -23,7 +23,8 @@
 
 namespace dem {
 
-/// Candidate entries per row and the movement bound since they were recorded.
+/// Candidate entries per row, their j sides per particle, and the movement bound since they
+/// were recorded.
 template <int Dim>
 struct Candidates {
   using M = Mat<Dim>;
@@ -31,6 +32,14 @@ struct Candidates {
   /// Candidates of row i: entries k[row[i] .. end[i]) (k is indexed like the entries).
   std::vector<std::int32_t> k;
   std::vector<std::int32_t> end;
+  /// The j sides of the candidates, for pass 2: particle p gathers NeighbourList::jside at
+  /// jk[inc_row[p] .. jend[p]) (jk is indexed like the j sides), in slot order. Every other
+  /// j side is zero (+0: its pair does not touch), and a sum that starts at +0 is unchanged by
+  /// adding +0 (round to nearest gives -0 only for -0 + -0 and -0 - +0, so it never holds
+  /// -0), hence skipping them gives bitwise the same sums.
+  std::vector<std::int32_t> jk;
+  std::vector<std::int32_t> jend;
+  std::vector<std::uint8_t> slot_mark;  ///< 1 if the j side at this slot is a candidate's
   double skin = 0;       ///< s: a pair is a candidate if closer than R_i + R_j + s
   double cut = 0;        ///< 2 max(R) + s at the full pass
   M H_ref = M::Zero();   ///< cell at the full pass
@@ -47,6 +56,22 @@ struct Candidates {
   void prepare_full(std::size_t n, std::size_t n_entries) {
     k.resize(n_entries);
     end.resize(n);
+    jk.resize(n_entries);
+    jend.resize(n);
+    slot_mark.resize(n_entries);
+  }
+  /// After a full pass marked the slots: the candidates' j sides of particles [p0, p1), from
+  /// the incidence rows inc (NeighbourList::inc_row).
+  void collect_j_sides(const std::int32_t* inc, std::size_t p0, std::size_t p1) {
+    for (std::size_t p = p0; p < p1; ++p) {
+      auto m = static_cast<std::size_t>(inc[p]);
+      const auto send = static_cast<std::size_t>(inc[p + 1]);
+      for (auto sl = static_cast<std::size_t>(inc[p]); sl < send; ++sl) {
+        jk[m] = static_cast<std::int32_t>(sl);  // kept only if marked
+        m += slot_mark[sl];
+      }
+      jend[p] = static_cast<std::int32_t>(m);
+    }
   }
   /// A full pass at cell H recorded the candidates of the list's `n_entries` entries.
   void recorded_at(const M& H, double max_radius, std::int64_t list_builds,

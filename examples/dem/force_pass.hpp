@@ -126,7 +126,7 @@ struct RowsPass {
             add_pair_sums(sums, c.f.data(), l.data(), 1);
           }
         }
-        return r2 < (rs + cs) * (rs + cs);
+        return !(r2 >= (rs + cs) * (rs + cs));  // as the touching test (a NaN is kept)
       };
       const auto k0 = static_cast<std::size_t>(row[i]);
       if constexpr (OnlyCandidates) {
@@ -135,9 +135,12 @@ struct RowsPass {
       } else {
         const auto kend = static_cast<std::size_t>(row[i + 1]);
         std::size_t m = k0;
+        std::uint8_t* mark = cand.slot_mark.data();
         for (std::size_t k = k0; k < kend; ++k) {
           ck[m] = static_cast<std::int32_t>(k);  // kept only if a candidate
-          m += entry(k) ? std::size_t{1} : std::size_t{0};
+          const bool c = entry(k);
+          m += c ? std::size_t{1} : std::size_t{0};
+          mark[static_cast<std::size_t>(ent[k].slot)] = c ? 1 : 0;
         }
         cend[i] = static_cast<std::int32_t>(m);
       }

@@ -153,10 +153,16 @@ class System {
           pass.template run<false, false>(i0, i1, L, shift, blk[b]);
       }
     }
-    if (only_cand)
+    if (only_cand) {
       ++cand.walks;
-    else
+    } else {
       cand.recorded_at(H, max_radius(), list.builds, ne);
+#pragma omp parallel for schedule(static) if (parallel())
+      for (std::int64_t bb = 0; bb < static_cast<std::int64_t>(kBlocks); ++bb) {
+        const auto b = static_cast<std::size_t>(bb);
+        cand.collect_j_sides(list.inc_row.data(), n * b / kBlocks, n * (b + 1) / kBlocks);
+      }
+    }
     cand.evaluated_at(H);
     // pass 2: j sides, gathered in a fixed order
 #pragma omp parallel for schedule(static) if (parallel())
@@ -284,21 +290,25 @@ class System {
   }
 
  private:
-  /// Adds the j sides of particles [p0, p1) to their force and torque; returns the sum of
-  /// their |net force| if `want_diag` (else 0).
+  /// Adds the j sides of particles [p0, p1) to their force and torque (those of the
+  /// candidates: the others are zero, Candidates::jk); returns the sum of their |net force| if
+  /// `want_diag` (else 0).
   DEM_INLINE double gather_j_sides(std::size_t p0, std::size_t p1, bool want_diag) {
     double fi_sum = 0;
     V* const fs = f.data();  // locals, as in first_half()
     R* const ts = t.data();
     const std::int32_t* const inc = list.inc_row.data();
+    const std::int32_t* const jend = cand.jend.data();
+    const std::int32_t* const jk = cand.jk.data();
     const JSide<Dim>* const js = list.jside.data();
     for (std::size_t p = p0; p < p1; ++p) {
       V fp = fs[p];
       R tp = ts[p];
-      const auto kend = static_cast<std::size_t>(inc[p + 1]);
-      for (auto k = static_cast<std::size_t>(inc[p]); k < kend; ++k) {
-        fp += js[k].f;  // zero for pairs not in contact
-        tp += js[k].t;
+      const auto send = static_cast<std::size_t>(jend[p]);
+      for (auto s = static_cast<std::size_t>(inc[p]); s < send; ++s) {  // the candidates'
+        const JSide<Dim>& q = js[static_cast<std::size_t>(jk[s])];
+        fp += q.f;  // zero for pairs not in contact
+        tp += q.t;
       }
       fs[p] = fp;
       ts[p] = tp;

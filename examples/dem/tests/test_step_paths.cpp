@@ -177,6 +177,9 @@ TEST_CASE("3D results do not depend on the number of threads (bitwise)", "[dem][
   CHECK(a.stress == b.stress);
   CHECK(pa.measured == pb.measured);
   CHECK(pa.sum_abs == pb.sum_abs);
+  CHECK(a.cand.walks > 0);  // the candidates' walk (candidates.hpp) was threaded too
+  CHECK(a.cand.walks == b.cand.walks);
+  CHECK(a.cand.records == b.cand.records);
 }
 #endif
 
