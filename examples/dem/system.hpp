@@ -57,6 +57,10 @@ class System {
   /// records them less often: at 0.02, the seed packings' 4,000 loading steps record them 6
   /// (3D) and 26 (2D) times.
   double candidate_fraction = 0.02;
+  /// The drift skips the list check's exact max while a movement bound shows the list far
+  /// from stale (ListDrift; not saved: it changes no result, false takes it at every step).
+  bool bound_list_check = true;
+  std::int64_t bounded_list_checks = 0;  ///< drifts that skipped the exact max (not saved)
 
   // ---- per-step diagnostics ----
   M stress = M::Zero();  ///< Cauchy stress (compression positive)
@@ -113,7 +117,10 @@ class System {
   }
 
   /// Build the neighbour list at the current positions (wrapping them into the cell).
-  void build_list() { list.build(H, x, rad, mass, skin, list_cutoff(), parallel()); }
+  void build_list() {
+    list.build(H, x, rad, mass, skin, list_cutoff(), parallel());
+    ld_ = ListDrift{};  // x_build = x: the exact max is 0, taken at the next drift
+  }
   /// True if the list must be rebuilt before the next force evaluation.
   bool list_stale() const { return list.stale(H, x, list_cutoff(), skin); }
 
@@ -194,17 +201,22 @@ class System {
   }
 
   /// First half of a velocity-Verlet step plus the drift and the cell update (with Hdot).
-  /// Returns the list check's max |x_i - F x_i,build|^2 at the new positions (F = H H_build^-1
-  /// at the new H, NeighbourList::stale_from), taken in the same pass (0 without a list), and
-  /// advances the candidates' movement bound with max |v_i| (Candidates::drifted).
+  /// Returns, for the list check (NeighbourList::stale_from at the new H), max |x_i -
+  /// F x_i,build|^2 at the new positions (F = H H_build^-1 at the new H; 0 without a list), or
+  /// a bound on it that the check finds well below the skin, so that the check decides as with
+  /// the exact value (ListDrift). Advances the candidates' movement bound with max |v_i|
+  /// (Candidates::drifted).
   double first_half() {
     const std::size_t n = size();
     const double h = 0.5 * dt;
     const double damp = 1.0 - h * drag;
     const M Hn = H + dt * Hdot;
     const M A = Hn * H.inverse();
-    const bool check = list.built_for(n);
-    const M F = check ? M(Hn * list.H_build.inverse()) : M::Identity();
+    const bool built = list.built_for(n);
+    const M F = built ? M(Hn * list.H_build.inverse()) : M::Identity();
+    const bool known = built && bound_list_check && ld_.valid && ld_.builds == list.builds && ld_.cell == H;
+    // the exact max in this pass unless the bound sufficed at the last step with room left
+    const bool check = built && !(known && ld_.ratio < 0.8);
     double blk_d2[kBlocks] = {}, blk_v2[kBlocks] = {};
 #pragma omp parallel for schedule(static) if (parallel())
     for (std::int64_t bb = 0; bb < static_cast<std::int64_t>(kBlocks); ++bb) {
@@ -249,6 +261,31 @@ class System {
       vmax2 = std::max(vmax2, blk_v2[b]);
     }
     cand.drifted(H, Hn, vmax2, dt);
+    if (built) {  // ListDrift: bound, or the exact max (in the pass above or in one more)
+      const double eps = (F - M::Identity()).norm();  // as in NeighbourList::stale_from
+      const double cut = ld_.diameter + skin;
+      bool bounded = false;
+      if (!check) {
+        const double d = (1 + (A - M::Identity()).norm()) * (ld_.d + dt * std::sqrt(vmax2));
+        ld_.ratio = (2 * d + eps * cut) / skin;
+        if (ld_.ratio < 0.9) {
+          dmax2 = d * d;
+          ld_.d = d;
+          bounded = true;
+          ++bounded_list_checks;
+        } else {
+          dmax2 = list_check_max(F);
+        }
+      }
+      if (!bounded) {
+        ld_.d = std::sqrt(dmax2);
+        ld_.diameter = 2 * max_radius();
+        ld_.ratio = (2 * ld_.d + eps * (ld_.diameter + skin)) / skin;
+      }
+      ld_.valid = true;
+      ld_.builds = list.builds;
+      ld_.cell = Hn;
+    }
     H = Hn;
     return dmax2;
   }
@@ -290,6 +327,44 @@ class System {
   }
 
  private:
+  /// The list check's movement bound (not saved): as the candidates' (candidates.hpp),
+  /// D <- (1 + |A - I|) (D + dt max|v_i|) bounds max|x_i - F x_i,build| from one drift to the
+  /// next. While 2 D + |F - I| cut < 0.9 skin the list check is false with the exact max as
+  /// with D (the margin covers the round-off), so the drift skips the exact max; from 0.8
+  /// skin on, or without a bound (after a load or a state set by hand), it takes it again.
+  struct ListDrift {
+    double d = 0;         ///< D, or the exact max of the last step that took it
+    double ratio = 1;     ///< (2 D + |F - I| cut) / skin at the last step
+    double diameter = 0;  ///< 2 max(R) at the last exact max
+    std::int64_t builds = -1;  ///< NeighbourList::builds of the list D is for
+    M cell = M::Zero();        ///< cell after the drift that set D
+    bool valid = false;
+  };
+  ListDrift ld_;
+
+  /// The exact max |x_i - F x_i,build|^2 (NeighbourList::stale's), in one more pass.
+  double list_check_max(const M& F) const {
+    const std::size_t n = size();
+    double blk[kBlocks] = {};
+#pragma omp parallel for schedule(static) if (parallel())
+    for (std::int64_t bb = 0; bb < static_cast<std::int64_t>(kBlocks); ++bb) {
+      const auto b = static_cast<std::size_t>(bb);
+      const V* const xs = x.data();
+      const V* const xb = list.x_build.data();
+      const M F_ = F;
+      double d2 = 0;
+      const std::size_t i1 = n * (b + 1) / kBlocks;
+      for (std::size_t i = n * b / kBlocks; i < i1; ++i) {
+        const V d = xs[i] - F_ * xb[i];  // as in NeighbourList::stale()
+        d2 = std::max(d2, d.squaredNorm());
+      }
+      blk[b] = d2;
+    }
+    double dmax2 = 0;
+    for (double d2 : blk) dmax2 = std::max(dmax2, d2);
+    return dmax2;
+  }
+
   /// Adds the j sides of particles [p0, p1) to their force and torque (those of the
   /// candidates: the others are zero, Candidates::jk); returns the sum of their |net force| if
   /// `want_diag` (else 0).

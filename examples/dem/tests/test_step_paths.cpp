@@ -85,6 +85,7 @@ System<Dim> loaded_cloud(int n, double side, std::uint64_t seed) {
 template <int Dim>
 bool same_state(const System<Dim>& a, const System<Dim>& b) {
   if (!(a.x == b.x && a.v == b.v && a.w == b.w && a.f == b.f && a.t == b.t && a.H == b.H &&
+        a.list.builds == b.list.builds &&
         a.stress == b.stress && a.n_contacts == b.n_contacts &&
         a.list.entries.size() == b.list.entries.size() && a.list.row == b.list.row))
     return false;
@@ -183,19 +184,24 @@ TEST_CASE("3D results do not depend on the number of threads (bitwise)", "[dem][
 }
 #endif
 
-TEMPLATE_TEST_CASE_SIG("walking only the touching candidates changes nothing (bitwise)",
+TEMPLATE_TEST_CASE_SIG("the candidates' walk and the list check's bound change nothing (bitwise)",
                        "[dem][candidates]", ((int Dim), Dim), 2, 3) {
   // a random cloud: fast at first (the candidates are re-recorded often), slower later
+  // ... and the list check's bound (System::bound_list_check) against its exact max
   auto run = [](double fraction) {
     System<Dim> s = loaded_cloud<Dim>(500, Dim == 3 ? 7.5 : 24.0, 11);
     s.candidate_fraction = fraction;
+    s.bound_list_check = fraction > 0;
     s.prepare();
     for (int k = 0; k < 200; ++k) s.step();
     REQUIRE(s.n_contacts > 200);
     return s;
   };
   const System<Dim> all = run(0), some = run(0.02), more = run(0.5);
+  CHECK(all.list.builds > 3);  // the list was rebuilt at the same steps
   CHECK(all.cand.walks == 0);
+  CHECK(all.bounded_list_checks == 0);
+  CHECK(some.bounded_list_checks > 20);
   CHECK(some.cand.walks > 10);  // both paths and the re-recording exercised
   CHECK(some.cand.records > 5);
   CHECK(more.cand.walks > some.cand.walks);
