@@ -306,18 +306,28 @@ ROLLKIN_INLINE void sphere_decompose(const SphereGeometry<S, D>& g, const Motion
   constexpr std::size_t d = static_cast<std::size_t>(D), r = static_cast<std::size_t>(rot_dim(D));
   const SphereCore<S, D> c = sphere_core(g, m);
   const S dn = dot<S, D>(g.n, c.d);
-  Arr<S, D> u;
-  if constexpr (Rolling == RollingCoordinates::type3) {
-    u = sphere_type3(g, c, dn);
-  } else {
-    u = cross_rv<S, D>(c.w, g.n);
-  }
   y[M::i_normal] = dn;
   y[M::i_tangential] = dot<S, D>(b.t1, c.d);
-  y[M::i_rolling] = dot<S, D>(b.t1, u);
-  if constexpr (D == 3) {
+  if constexpr (D == 2) {
+    Arr<S, D> u;
+    if constexpr (Rolling == RollingCoordinates::type3) {
+      u = sphere_type3(g, c, dn);
+    } else {
+      u = cross_rv<S, D>(c.w, g.n);
+    }
+    y[M::i_rolling] = dot<S, D>(b.t1, u);
+  } else {
+    // The rolling coordinates without forming u (theory §6): t_i·P du^def = t_i·du^def, and with
+    // t2 = n × t1, t1·(dθ^rel × n) = dθ^rel·t2 and t2·(dθ^rel × n) = −dθ^rel·t1.
     y[M::i_tangential + 1] = dot<S, D>(b.t2, c.d);
-    y[M::i_rolling + 1] = dot<S, D>(b.t2, u);
+    const S wt1 = dot<S, 3>(c.w, b.t1), wt2 = dot<S, 3>(c.w, b.t2);
+    if constexpr (Rolling == RollingCoordinates::type3) {
+      y[M::i_rolling] = g.reff * wt2 + g.coupling * y[M::i_tangential];
+      y[M::i_rolling + 1] = g.coupling * y[M::i_tangential + 1] - g.reff * wt1;
+    } else {
+      y[M::i_rolling] = wt2;
+      y[M::i_rolling + 1] = -wt1;
+    }
     y[M::i_twist] = dot<S, 3>(c.w, g.n);
   }
   if constexpr (Rigid == RigidCoordinates::contact_mean) {
@@ -343,6 +353,25 @@ ROLLKIN_INLINE void sphere_decompose(const SphereGeometry<S, D>& g, const Motion
     const Arr<S, D> ox = cross_rv<S, D>(om, xm);
     for (std::size_t i = 0; i < d; ++i) y[M::i_translation + i] = S(0.5) * (m.du_p[i] + m.du_q[i]) + ox[i];
     for (std::size_t i = 0; i < r; ++i) y[M::i_rotation + i] = om[i];
+  }
+}
+
+/// `sphere_decompose` for run-time options: each of the four choices inlined (a call site with
+/// constant options keeps only its own; no lambda, which GCC would not inline).
+template <class S, int D>
+ROLLKIN_INLINE void sphere_decompose(const DecompositionOptions& o, const SphereGeometry<S, D>& g,
+                                     const MotionArrays<S, D>& m, const SphereBasis<S, D>& b, S* y) {
+  using RC = RollingCoordinates;
+  using GC = RigidCoordinates;
+  if (o.rolling == RC::type1) {
+    if (o.rigid == GC::branch)
+      sphere_decompose<RC::type1, GC::branch>(g, m, b, y);
+    else
+      sphere_decompose<RC::type1, GC::contact_mean>(g, m, b, y);
+  } else if (o.rigid == GC::branch) {
+    sphere_decompose<RC::type3, GC::branch>(g, m, b, y);
+  } else {
+    sphere_decompose<RC::type3, GC::contact_mean>(g, m, b, y);
   }
 }
 

@@ -345,17 +345,14 @@ ROLLKIN_INLINE Checked<Modes<S, D>> sphere_decompose_checked(const SphereContact
                                                              const SphereBasis<S, D>& b,
                                                              const DecompositionOptions& options) {
   using M = Modes<S, D>;
-  M modes;
+  Checked<M> out = CheckedAccess::make<M>();  // filled in place: no copy of the 12 + basis values
+  M& modes = CheckedAccess::value(out);
   modes.basis = tangent_basis_of(b);
   modes.options = options;
-  const MotionArrays<S, D> mo = motion_arrays(m);
-  S y[static_cast<std::size_t>(M::size)];
-  visit_options(options, [&](auto roll, auto rigid) {
-    sphere_decompose<decltype(roll)::value, decltype(rigid)::value>(c.geometry(), mo, b, y);
-  });
-  const Status s = finish_checked(m, y, M::size, Status::ok);
-  for (int i = 0; i < M::size; ++i) modes.y(i) = y[i];
-  return {modes, s};
+  S* y = modes.y.data();
+  sphere_decompose(options, c.geometry(), motion_arrays(m), b, y);
+  CheckedAccess::set_status(out, finish_checked(m, y, M::size, Status::ok));
+  return out;
 }
 }  // namespace detail
 

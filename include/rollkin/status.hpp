@@ -108,6 +108,22 @@ class Error : public std::invalid_argument {
 /// Class invariant: the stored value is finite, also when `!ok()` (it is then the documented
 /// fallback of the function that returned it).
 template <class T>
+class Checked;
+
+namespace detail {
+/// Builds a `Checked` in place (the hot kernels write their value straight into it, with no copy
+/// of T): `Checked<T> c = CheckedAccess::make<T>(); fill(value(c)); set_status(c, s); return c;`.
+struct CheckedAccess {
+  template <class T>
+  static Checked<T> make() { return Checked<T>(); }
+  template <class T>
+  static T& value(Checked<T>& c) noexcept { return c.value_; }
+  template <class T>
+  static void set_status(Checked<T>& c, Status s) noexcept { c.status_ = s; }
+};
+}  // namespace detail
+
+template <class T>
 class Checked {
  public:
   Checked(T value, Status status) : value_(std::move(value)), status_(status) {}
@@ -134,8 +150,10 @@ class Checked {
   T value_or_fallback() && noexcept { return std::move(value_); }
 
  private:
+  friend struct detail::CheckedAccess;
+  Checked() = default;
   T value_;
-  Status status_;
+  Status status_ = Status::ok;
 };
 
 ROLLKIN_END_NAMESPACE
