@@ -6,20 +6,24 @@
 // computes (so that nothing is optimised away) and says how long it took, so that its cost can
 // be read against the step in the same run.
 //
-// Per pair (the contact rule of pair_geometry.hpp, as the force loop and measure.hpp use it):
-// branch l = x_j(image) - x_i, n = l / |l|, x^c at mid-overlap; K = sphere_curvature(R, n);
-// motion = the total velocities (fluctuation + affine field L x) and spins, so the modes are
+// Per pair: rollkin's batched spheres/disks path (`batch::decompose` over the block's touching
+// pairs, gathered from the particle arrays; bitwise `make_sphere_contact` + `decompose` per pair),
+// whose contact rule is the one of pair_geometry.hpp: branch
+// l = x_j(image) - x_i, n = l / |l|, x^c at mid-overlap (K = −P/R in closed form); motion = the total velocities (fluctuation + affine field L x) and spins, so the modes are
 // rates (every mode is linear in the motion).
-#include "pair_geometry.hpp"
 #include "system.hpp"
 #include "types.hpp"
 
+#include <rollkin/batch.hpp>
 #include <rollkin/rollkin.hpp>
+
+#include <Eigen/Core>
 
 #include <chrono>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <type_traits>
 #include <vector>
 
 namespace dem {
@@ -41,41 +45,71 @@ struct InSituSums {
   }
 };
 
-/// Decomposes the relative motion of every touching pair of s (see the file comment); blocks of
-/// rows summed in a fixed order, so the sums do not depend on the thread count.
+/// Decomposes the relative motion of every touching pair of s (see the file comment) with
+/// `rollkin::batch::decompose`, one batch per block of rows; blocks summed in a fixed order, so the
+/// sums do not depend on the thread count.
 template <int Dim>
 InSituSums measure_every_contact(const System<Dim>& s) {
   using V = Vec<Dim>;
   using M = Mat<Dim>;
+  using Y = Eigen::Matrix<double, rollkin::Modes<double, Dim>::size, Eigen::Dynamic>;
   const std::size_t n = s.size();
   const M L = s.Hdot * s.H.inverse();
-  V shift[kImages<Dim>];
-  for (int c = 0; c < kImages<Dim>; ++c) shift[c] = s.H * image_of_code<Dim>(c);
+  V shift[kImages<Dim>], shift_v[kImages<Dim>];
+  for (int c = 0; c < kImages<Dim>; ++c) {
+    shift[c] = s.H * image_of_code<Dim>(c);
+    shift_v[c] = L * shift[c];  // the image's streaming velocity
+  }
+  std::vector<V> u(n);  // total velocities v + L x (their rates out: the modes are rates)
   std::vector<InSituSums> blk(kBlocks);
 #pragma omp parallel for schedule(static) if (s.parallel())
   for (std::int64_t bb = 0; bb < static_cast<std::int64_t>(kBlocks); ++bb) {
     const auto b = static_cast<std::size_t>(bb);
-    InSituSums sums;
+    for (std::size_t i = n * b / kBlocks; i < n * (b + 1) / kBlocks; ++i) u[i] = s.v[i] + L * s.x[i];
+  }
+  const auto cols = [](const auto& vec) {  // a vector of fixed-size Eigen vectors as one matrix
+    using T = typename std::decay_t<decltype(vec)>::value_type;
+    return Eigen::Map<const Eigen::Matrix<double, T::RowsAtCompileTime, Eigen::Dynamic>>(
+        vec.data()->data(), T::RowsAtCompileTime, static_cast<Eigen::Index>(vec.size()));
+  };
+#pragma omp parallel for schedule(static) if (s.parallel())
+  for (std::int64_t bb = 0; bb < static_cast<std::int64_t>(kBlocks); ++bb) {
+    const auto b = static_cast<std::size_t>(bb);
+    // this block's touching pairs: p = i, q = j's image (per-thread buffers, reused every step)
+    thread_local std::vector<std::int32_t> p, q;
+    thread_local std::vector<V> dx, dv;
+    thread_local Y y;
+    thread_local std::vector<rollkin::Status> status;
+    p.clear();
+    q.clear();
+    dx.clear();
+    dv.clear();
     for (std::size_t i = n * b / kBlocks; i < n * (b + 1) / kBlocks; ++i) {
-      const V xi = s.x[i];
-      const V ui = s.v[i] + L * xi;
       const auto kend = static_cast<std::size_t>(s.list.row[i + 1]);
       for (auto k = static_cast<std::size_t>(s.list.row[i]); k < kend; ++k) {
         const Entry<Dim>& e = s.list.entries[k];
         if (!e.h.touching) continue;
-        const auto j = static_cast<std::size_t>(e.j);
-        const V xj = s.x[j] + shift[e.code];
-        const V l = xj - xi;
-        const double r = l.norm();
-        const PairGeometry<Dim> g = pair_geometry<Dim>(l * (1.0 / r), r, s.rad[i], s.rad[j]);
-        const auto c = rollkin::Contact<double, Dim>::unchecked(
-            xi, xj, g.contact_point(xi), g.n, rollkin::sphere_curvature(s.rad[i], g.n),
-            rollkin::sphere_curvature(s.rad[j], g.n));
-        const rollkin::PairMotion<double, Dim> m{ui, V(s.v[j] + L * xj), s.w[i], s.w[j]};
-        const auto modes = rollkin::decompose(c, m);
-        if (modes.ok()) {
+        p.push_back(static_cast<std::int32_t>(i));
+        q.push_back(e.j);
+        dx.push_back(shift[e.code]);
+        dv.push_back(shift_v[e.code]);
+      }
+    }
+    InSituSums sums;
+    if (!p.empty()) {
+      const auto m = static_cast<Eigen::Index>(p.size());
+      const auto in = rollkin::sphere_batch(cols(s.x), cols(u), cols(s.w),
+                                            Eigen::Map<const Eigen::VectorXd>(s.rad.data(), static_cast<Eigen::Index>(n)),
+                                            Eigen::Map<const Eigen::VectorXi>(p.data(), m),
+                                            Eigen::Map<const Eigen::VectorXi>(q.data(), m))
+                          .with_shifts(cols(dx), cols(dv));
+      y.resize(Y::RowsAtCompileTime, m);
+      status.resize(p.size());
+      rollkin::batch::decompose(in, y, status.data());
+      for (Eigen::Index c = 0; c < m; ++c) {
+        if (status[static_cast<std::size_t>(c)] == rollkin::Status::ok) {
           ++sums.measured;
-          sums.sum_abs += modes.value().y.cwiseAbs().sum();
+          sums.sum_abs += y.col(c).cwiseAbs().sum();
         } else {
           ++sums.failed;
         }

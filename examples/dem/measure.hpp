@@ -14,8 +14,9 @@
 ///   x^c = x_p + (r_p − δ/2) n, mid-way in the overlap. The lever arms r^p = (r_p − δ/2) n and
 ///   r^q = −(r_q − δ/2) n then differ from the curvature radii by δ/2, so Type 2 = −Type 3 only
 ///   up to O(δ/r) (theory §4); the tables report that difference.
-/// - curvatures K^p = sphere_curvature(r_p, n), K^q = sphere_curvature(r_q, n) (negative
-///   semidefinite for convex bodies, theory §1).
+/// - curvatures K = −P/r of spheres (theory §1, §3.6): the measures are rollkin's closed forms for
+///   spheres and disks (`make_sphere_contact_at` on this contact point, spheres.hpp), equal to the
+///   general path's with K^p = sphere_curvature(r_p, n), K^q = sphere_curvature(r_q, n) to rounding.
 /// - a contact with overlap δ < −10⁻³ (r_p + r_q) is flagged "geometry:separated" (not measured).
 /// - motion: displacements du and rotations dθ of both particles over an increment (2D: dθ a
 ///   scalar about e3); q's are those of its touching image (in a deforming periodic cell the
@@ -100,7 +101,7 @@ struct ContactMeasures {
   Eigen::Matrix<double, mode_count<Dim>, 1> modes =
       Eigen::Matrix<double, mode_count<Dim>, 1>::Constant(NAN);
   Vec<Dim> t1 = Vec<Dim>::Constant(NAN);         ///< first tangent of the modes' basis
-  bool geometry_ok = false;                      ///< contact built (n defined, make_contact ok)
+  bool geometry_ok = false;                      ///< contact built (n defined, make_sphere_contact_at ok)
   bool type2_ok = false;                         ///< Type 2 computed, status ok
   bool type3_ok = false;
   bool modes_ok = false;                         ///< modes computed, status ok
@@ -139,11 +140,10 @@ ContactMeasures<Dim> measure_contact(const ContactInput<Dim>& in, const MeasureO
     return out;
   }
   out.x_c = g.contact_point(out.x_p);
-  const Mat<Dim> K_p = rollkin::sphere_curvature(ri, out.n);
-  const Mat<Dim> K_q = rollkin::sphere_curvature(rj, out.n);
-  const auto contact = rollkin::make_contact(out.x_p, out.x_q, out.x_c, out.n, K_p, K_q);
+  // Spheres/disks: rollkin's closed forms (spheres.hpp, theory §3.6), on this contact point.
+  const auto contact = rollkin::make_sphere_contact_at(out.x_p, out.x_q, ri, rj, out.x_c);
   if (!contact.ok()) {
-    out.status = std::string("make_contact:") + rollkin::status_name(contact.status());
+    out.status = std::string("sphere_contact:") + rollkin::status_name(contact.status());
     return out;
   }
   out.geometry_ok = true;

@@ -194,6 +194,29 @@ TEMPLATE_TEST_CASE_SIG("the in-situ probe decomposes every touching pair and cha
   InSituSums last;
   probe_every_contact(b.sys, last);
   CHECK(last.measured == static_cast<std::int64_t>(b.sys.n_contacts));
+  // and its checksum is that of the per-pair spheres path on the same pairs, with the image's
+  // total velocity formed as v_j + L (x_j + shift) (the probe: (v_j + L x_j) + L shift)
+  const System<Dim>& s = b.sys;
+  const Mat<Dim> L = s.Hdot * s.H.inverse();
+  double ref = 0;
+  std::int64_t pairs = 0;
+  for (std::size_t i = 0; i < s.size(); ++i)
+    for (auto k = static_cast<std::size_t>(s.list.row[i]); k < static_cast<std::size_t>(s.list.row[i + 1]); ++k) {
+      const Entry<Dim>& e = s.list.entries[k];
+      if (!e.h.touching) continue;
+      const auto j = static_cast<std::size_t>(e.j);
+      const Vec<Dim> xj = s.x[j] + s.H * e.image();
+      const auto c = rollkin::make_sphere_contact(s.x[i], xj, s.rad[i], s.rad[j]);
+      REQUIRE(c.ok());
+      const rollkin::PairMotion<double, Dim> m{Vec<Dim>(s.v[i] + L * s.x[i]), Vec<Dim>(s.v[j] + L * xj),
+                                               s.w[i], s.w[j]};
+      const auto y = rollkin::decompose(c.value(), m);
+      REQUIRE(y.ok());
+      ref += y.value().y.cwiseAbs().sum();
+      ++pairs;
+    }
+  CHECK(pairs == last.measured);
+  CHECK(last.sum_abs == Catch::Approx(ref).epsilon(1e-12));
 }
 
 TEST_CASE("the same run writes the same checkpoint bytes", "[dem][checkpoint]") {
