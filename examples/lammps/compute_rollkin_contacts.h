@@ -6,7 +6,8 @@
 // rolling and optionally the mode coordinates. Global vector (thermo, fix ave/time): contact
 // count, coordination numbers, means and standard deviations of |Type 3|, |Type 1 x n| and
 // |twist|, reduced over the ranks. The per-contact work is examples/dem/measure.hpp's
-// measure_contact and the statistics are its rolling_stats and fabric_from_counts, the code
+// measure_contact (rollkin's spheres path) and the statistics are its rolling_stats and
+// fabric_from_counts, the code
 // the driver and rollkin-analyze use.
 //
 // p and q: LAMMPS's normal (x_i - x_j)/r points from j to i; rollkin's points out of p into q.
