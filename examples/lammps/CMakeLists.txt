@@ -1,5 +1,6 @@
 # In-situ coupling to Debian's LAMMPS: the compute style rollkin/contacts
-# (compute_rollkin_contacts.cpp, one translation unit with every rollkin instantiation), in
+# (compute_rollkin_contacts.cpp, the one translation unit with every rollkin instantiation, and
+# compute_rollkin_contacts_comm.cpp, its ghost communication), in
 #   rollkin-lmp          an lmp that registers the style (links LAMMPS::lammps, Route B)
 #   rollkin_lammps (.so) for the stock lmp: its input loads it with the python command (Route A)
 # Skipped, with a message, when LAMMPS (liblammps-dev), MPI or fmt (libfmt-dev) is missing.

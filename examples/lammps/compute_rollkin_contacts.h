@@ -7,8 +7,7 @@
 // count, coordination numbers, means and standard deviations of |Type 3|, |Type 1 x n| and
 // |twist|, reduced over the ranks. The per-contact work is examples/dem/measure.hpp's
 // measure_contact (rollkin's spheres path) and the statistics are its rolling_stats and
-// fabric_from_counts, the code
-// the driver and rollkin-analyze use.
+// fabric_from_counts, the code the driver and rollkin-analyze use.
 //
 // p and q: LAMMPS's normal (x_i - x_j)/r points from j to i; rollkin's points out of p into q.
 // So p = j and q = i of the pair style's neighbour list.
