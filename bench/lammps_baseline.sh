@@ -4,6 +4,7 @@
 # one thread / one process, interleaved repetitions, medians and their ratio.
 #
 #   bash bench/lammps_baseline.sh DEM_BINARY RUN_DIR [--steps N] [--reps R] [--checkpoint CK]
+#       [--kernels BENCH_BINARY]
 #
 # RUN_DIR is the 3d/ (or 2d/) folder of a full `dem --preset seed-3d` (seed-2d) run: its
 # state_zero.json and particles_zero.csv give LAMMPS the packing at the start of loading. The
@@ -16,19 +17,25 @@
 # compared with it (its CPU time is printed too; on a loaded machine the two differ).
 # --checkpoint CK reuses the output folder of an earlier `--max-loading-steps 0` run of the same
 # build (CK/ck.log its log) instead of compacting again (about 10 min for seed-3d).
+# --kernels BENCH_BINARY (bench/rollkin_bench, the Google Benchmark executable of the per-contact
+# kernels) also times, after each repetition, rollkin's full decomposition per contact (spheres
+# path and batched, double, this dimension; CPU time) and prints it against LAMMPS's whole step
+# per contact (its CPU time per particle-step x particles / contacts at the start of loading).
 # Needs `apt-get install lammps` (installed if missing, as root).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 steps=4000
 reps=3
 ckdir=""
+kernels=""
 args=()
 while (($#)); do
   case "$1" in
     --steps) steps="$2"; shift 2 ;;
     --reps) reps="$2"; shift 2 ;;
     --checkpoint) ckdir="$2"; shift 2 ;;
-    -h|--help) sed -n '2,21p' "$0"; exit 0 ;;
+    --kernels) kernels="$2"; shift 2 ;;
+    -h|--help) sed -n '2,26p' "$0"; exit 0 ;;
     *) args+=("$1"); shift ;;
   esac
 done
@@ -70,7 +77,7 @@ if [[ "$got" != "$want" ]]; then
   exit 1
 fi
 echo "packing: $natoms particles (${dim}D), $want contacts at the start of loading; dt $dt; $steps steps"
-declare -a ours cpus theirs tcpus
+declare -a ours cpus theirs tcpus kjson
 for ((r = 1; r <= reps; ++r)); do
   rm -rf "$work/run"
   cp -r "$work/ck" "$work/run"
@@ -87,6 +94,12 @@ for ((r = 1; r <= reps; ++r)); do
   b=$(/usr/bin/python3 -c "import sys; print('%.2f' % (float(sys.argv[1]) * 1e9 / int(sys.argv[2]) / int(sys.argv[3])))" "$loop" "$steps" "$natoms")
   d=$(/usr/bin/python3 -c "import sys; print('%.2f' % (float(sys.argv[1]) * float(sys.argv[2]) / 100))" "$b" "$pct")
   echo "rep $r: rollkin dem $a ns/particle-step wall ($c CPU), LAMMPS $b ns/particle-step (loop time, wall; $d CPU)"
+  if [[ -n "$kernels" ]]; then
+    "$kernels" --benchmark_filter="BM_kernel<(spheres_step_decompose|batch_decompose), double, $dim>" \
+      --benchmark_min_time=0.3 --benchmark_format=json --benchmark_out="$work/k$r.json" \
+      --benchmark_out_format=json > /dev/null 2>&1
+    kjson+=("$work/k$r.json")
+  fi
   ours+=("$a")
   cpus+=("$c")
   theirs+=("$b")
@@ -100,3 +113,21 @@ print("median: rollkin dem %.1f ns wall (%.1f CPU), LAMMPS %.1f ns wall (%.1f CP
       "particle-step; ratio dem/LAMMPS wall/wall = %.3f, CPU/CPU = %.3f"
       % (ma, mc, mb, md, ma / mb, mc / md))
 EOF
+if [[ -n "$kernels" ]]; then
+  /usr/bin/python3 - "${tcpus[*]}" "$natoms" "$want" "${kjson[@]}" <<'EOF'
+import json, statistics, sys
+lmp = statistics.median(float(v) for v in sys.argv[1].split())
+natoms, contacts = int(sys.argv[2]), int(sys.argv[3])
+per_contact = lmp * natoms / contacts
+runs = {}
+for f in sys.argv[4:]:
+    for b in json.load(open(f))["benchmarks"]:
+        runs.setdefault(b["name"].split(",")[0].split("<")[1], []).append(b["time_per_contact"] * 1e9)
+print("LAMMPS's whole step: %.1f ns CPU per contact (%.1f ns per particle-step x %d / %d contacts)"
+      % (per_contact, lmp, natoms, contacts))
+for k, v in runs.items():
+    m = statistics.median(v)
+    print("rollkin %-24s %.1f ns CPU per contact (median of %d) = %.2f x LAMMPS's step per contact"
+          % (k, m, len(v), m / per_contact))
+EOF
+fi
