@@ -1,5 +1,6 @@
 # In-situ coupling to Debian's LAMMPS: the compute style rollkin/contacts
-# (compute_rollkin_contacts.cpp, one translation unit with every rollkin instantiation), in
+# (compute_rollkin_contacts.cpp, the one translation unit with every rollkin instantiation, and
+# compute_rollkin_contacts_comm.cpp, its ghost communication), in
 #   rollkin-lmp          an lmp that registers the style (links LAMMPS::lammps, Route B)
 #   rollkin_lammps (.so) for the stock lmp: its input loads it with the python command (Route A)
 # Skipped, with a message, when LAMMPS (liblammps-dev), MPI or fmt (libfmt-dev) is missing.
@@ -17,7 +18,7 @@ endif()
 message(STATUS "rollkin: LAMMPS ${LAMMPS_VERSION} found; building rollkin-lmp and rollkin_lammps")
 
 # The measuring half of the driver's analysis (examples/dem/measure.hpp), no engine, no OpenMP.
-add_library(rollkin_lammps_style OBJECT compute_rollkin_contacts.cpp)
+add_library(rollkin_lammps_style OBJECT compute_rollkin_contacts.cpp compute_rollkin_contacts_comm.cpp)
 target_include_directories(rollkin_lammps_style PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # compat/fmt first, as a system directory: Debian's LAMMPS headers then find it (and its
 # warnings, like theirs, do not fail -Werror builds).
