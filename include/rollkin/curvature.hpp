@@ -42,7 +42,8 @@ Mat<typename Derived::Scalar, Derived::RowsAtCompileTime> sphere_curvature(
   using M = Mat<S, D>;
   if (!(radius > S(0)) || !detail::is_finite(radius))
     return M::Constant(S(std::numeric_limits<double>::quiet_NaN()));
-  return (N * N.transpose() - M::Identity()) * (S(1) / radius);
+  const Vec<S, D> n = N;  // a local copy: N may be a Map, which the result could alias
+  return (n * n.transpose() - M::Identity()) * (S(1) / radius);
 }
 
 /// @brief Concave spherical cup (or circular hole) of radius ρ: `K = +P/ρ`. @pre as

@@ -12,6 +12,54 @@
 
 ROLLKIN_BEGIN_NAMESPACE
 
+namespace detail {
+/// `decompose` on the given basis, or (Own) on the contact's own basis tangent_basis(n), whose
+/// Type 3 rolling the contact holds in tangent form (`Contact`).
+template <bool Own, class S, int D>
+ROLLKIN_INLINE Checked<Modes<S, D>> decompose(const Contact<S, D>& c, const PairMotion<S, D>& m,
+                                              const TangentBasis<S, D>* basis,
+                                              const DecompositionOptions& options) {
+  using M = Modes<S, D>;
+  using Tangential = Eigen::Matrix<S, D - 1, 1>;
+  M modes;
+  modes.options = options;
+  if constexpr (Own) {
+    (void)basis;
+    modes.basis.matrix = ContactAccess::basis_transpose(c).transpose();
+  } else {
+    modes.basis = *basis;
+  }
+  // The contact-point velocities serve both the core (their difference) and the Option C rigid
+  // coordinates (their mean): computed once. A non-finite motion gives a non-finite y
+  // (`non_finite_status`), so it is checked only then.
+  const CoreAndVelocities<S, D> cv = core_and_velocities(c, m);
+  const ObjectiveCore<S, D>& core = cv.core;
+  Tangential y_t;
+  if constexpr (Own)
+    y_t = ContactAccess::basis_transpose(c) * core.du_def;
+  else
+    y_t = basis->matrix.transpose() * core.du_def;
+  modes.y(M::i_normal) = c.n().dot(core.du_def);
+  modes.y.template segment<D - 1>(M::i_tangential) = y_t;
+  const Status rolling_status = visit_rolling(options.rolling, [&](auto R) {
+    if constexpr (Own)
+      modes.y.template segment<D - 1>(M::i_rolling) = R.own_components(c, core, y_t);
+    else
+      modes.y.template segment<D - 1>(M::i_rolling) = basis->matrix.transpose() * R.measure(c, core);
+    return R.status(c);
+  });
+  if constexpr (D == 3) modes.y(M::i_twist) = core.dth_rel.dot(c.n());
+  const RigidMotion<S, D> r = rigid_coordinates(c, m, cv.dv_p, cv.dv_q, options.rigid);
+  modes.y.template segment<D>(M::i_translation) = r.dw_c;
+  modes.y.template segment<rot_dim(D)>(M::i_rotation) = r.dOmega;
+  if (!all_finite(modes.y)) {
+    modes.y.setZero();
+    return {modes, non_finite_status(m)};
+  }
+  return {modes, rolling_status};
+}
+}  // namespace detail
+
 /// @brief Splits a pair motion into mode coordinates `y = T m` (theory §6) on a given tangent
 /// basis: deformation (n, t_i), rolling (Type 3 or Type 1) along t_i, twist (3D), and the rigid
 /// coordinates (Option C or B).
@@ -27,37 +75,15 @@ template <class S, int D>
 Checked<Modes<S, D>> decompose(const Contact<S, D>& c, const PairMotion<S, D>& m,
                                const TangentBasis<S, D>& basis,
                                const DecompositionOptions& options = {}) {
-  using M = Modes<S, D>;
-  M modes;
-  modes.basis = basis;
-  modes.options = options;
-  if (!m.finite()) return {modes, Status::non_finite_input};
-  // The contact-point velocities serve both the core (their difference) and the Option C rigid
-  // coordinates (their mean): compute them once.
-  const Vec<S, D> dv_p = contact_velocity_p(c, m), dv_q = contact_velocity_q(c, m);
-  const ObjectiveCore<S, D> core{dv_q - dv_p, m.dth_q - m.dth_p};
-  const detail::RollingValue<S, D> rolling = detail::visit_rolling(options.rolling, [&](auto R) {
-    return detail::RollingValue<S, D>{R.measure(c, core), R.status(c)};
-  });
-  modes.y(M::i_normal) = c.n().dot(core.du_def);
-  modes.y.template segment<D - 1>(M::i_tangential) = basis.matrix.transpose() * core.du_def;
-  modes.y.template segment<D - 1>(M::i_rolling) = basis.matrix.transpose() * rolling.value;
-  if constexpr (D == 3) modes.y(M::i_twist) = core.dth_rel.dot(c.n());
-  const RigidMotion<S, D> r = detail::rigid_coordinates(c, m, dv_p, dv_q, options.rigid);
-  modes.y.template segment<D>(M::i_translation) = r.dw_c;
-  modes.y.template segment<rot_dim(D)>(M::i_rotation) = r.dOmega;
-  if (!detail::all_finite(modes.y)) {
-    modes.y.setZero();
-    return {modes, Status::non_finite_result};
-  }
-  return {modes, rolling.status};
+  return detail::decompose<false>(c, m, &basis, options);
 }
 
-/// @brief `decompose` on the robust basis `tangent_basis(c.n())` (theory §6.1).
+/// @brief `decompose` on the robust basis `tangent_basis(c.n())` (theory §6.1), which the
+/// contact holds (the same coordinates as passing that basis, to rounding; faster).
 template <class S, int D>
-ROLLKIN_INLINE Checked<Modes<S, D>> decompose(const Contact<S, D>& c, const PairMotion<S, D>& m,
-                                              const DecompositionOptions& options = {}) {
-  return decompose(c, m, tangent_basis(c.n()), options);
+Checked<Modes<S, D>> decompose(const Contact<S, D>& c, const PairMotion<S, D>& m,
+                               const DecompositionOptions& options = {}) {
+  return detail::decompose<true>(c, m, static_cast<const TangentBasis<S, D>*>(nullptr), options);
 }
 
 namespace detail {

@@ -58,6 +58,37 @@ ROLLKIN_INLINE ObjectiveCore<S, D> objective_core(const Contact<S, D>& c, const 
   return {deformation(c, m), relative_rotation(c, m)};
 }
 
+namespace detail {
+/// `objective_core` without the debug-build assertion of a finite motion: for the checked
+/// measures, which detect a non-finite motion from their non-finite result
+/// (`non_finite_status`). Also returns the contact-point velocities dv^p, dv^q.
+template <class S, int D>
+struct CoreAndVelocities {
+  ObjectiveCore<S, D> core;
+  Vec<S, D> dv_p, dv_q;
+};
+template <class S, int D>
+ROLLKIN_INLINE CoreAndVelocities<S, D> core_and_velocities(const Contact<S, D>& c,
+                                                          const PairMotion<S, D>& m) {
+  const Vec<S, D> dv_p = m.du_p + rot_cross<S, D>(m.dth_p, c.r_p());
+  const Vec<S, D> dv_q = m.du_q + rot_cross<S, D>(m.dth_q, c.r_q());
+  return {{dv_q - dv_p, m.dth_q - m.dth_p}, dv_p, dv_q};
+}
+template <class S, int D>
+ROLLKIN_INLINE ObjectiveCore<S, D> objective_core_of(const Contact<S, D>& c, const PairMotion<S, D>& m) {
+  return core_and_velocities(c, m).core;
+}
+/// The status of a checked measure whose value v came out non-finite: `non_finite_input` if the
+/// motion is not finite, else `non_finite_result`. NaN and Inf propagate through +, − and ×,
+/// and every measure here combines all motion components that way, so a non-finite motion
+/// always gives a non-finite value: the motion is checked only then (saving the check on the
+/// hot path), with the same statuses as checking it first.
+template <class S, int D>
+ROLLKIN_INLINE Status non_finite_status(const PairMotion<S, D>& m) {
+  return m.finite() ? Status::non_finite_result : Status::non_finite_input;
+}
+}  // namespace detail
+
 /// @brief Normal deformation `n·du^def` (theory §3.1): > 0 separation, < 0 approach (overlap
 /// grows).
 template <class S, int D>

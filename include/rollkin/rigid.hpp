@@ -45,7 +45,6 @@ ROLLKIN_INLINE RigidMotion<S, D> rigid_coordinates(const Contact<S, D>& c, const
     r.dOmega = (m.dth_p + m.dth_q) / S(2);
     r.dw_c = (dv_p + dv_q) / S(2);
   } else {
-    ROLLKIN_ASSERT(m.finite(), "rollkin: non-finite motion");
     const Vec<S, D> l = c.l();
     const S ell2 = l.squaredNorm();
     r.dOmega = detail::vec_cross<S, D>(l, Vec<S, D>(m.du_q - m.du_p)) / ell2;

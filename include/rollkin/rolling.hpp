@@ -43,13 +43,55 @@ Vec<S, D> twist_vector(const Contact<S, D>& c, const PairMotion<S, D>& m) {
 }
 
 namespace detail {
+/// Type 3 rolling (eq. 11) from the objective core with the 3×3 (2×2) formulas: the contacts
+/// whose normal is unit only to Tolerance::unit() (see `Contact`); unchecked.
+template <class S, int D>
+Vec<S, D> type3_general(const Contact<S, D>& c, const ObjectiveCore<S, D>& core) {
+  const Mat<S, D> Ai = detail::curvature_sum_inverse(c.n(), c.K_p(), c.K_q()).first;
+  const Vec<S, D> wxn = rot_cross<S, D>(core.dth_rel, c.n());
+  const Vec<S, D> slide = c.projector() * core.du_def;
+  return -Ai * (wxn + (c.K_p() - c.K_q()) * slide / S(2));
+}
+
+/// The rotation part of Type 3 on the contact's basis T for a unit n: Tᵀ(dθ × n) = J Tᵀdθ in
+/// 3D, J(a, b) = (b, −a) (t_i·(dθ × n) = dθ·(n × t_i), n × t1 = t2, n × t2 = −t1), with J held
+/// in `Contact`'s R_w, so this returns Tᵀdθ; 2D: Tᵀ(dθ × n) = dθ (t1 = perp(n)).
+template <class S, int D>
+ROLLKIN_INLINE Eigen::Matrix<S, D - 1, 1> tangent_rotation(const Contact<S, D>& c,
+                                                           const Rot<S, D>& dth) {
+  if constexpr (D == 2) {
+    (void)c;
+    return dth;
+  } else {
+    return ContactAccess::basis_transpose(c) * dth;
+  }
+}
+
+/// Type 3 rolling on the contact's own basis T = tangent_basis(n), `Tᵀ du^roll,3`, given
+/// `y_t = Tᵀ du^def` (theory §3.6; `Contact`'s tangent blocks); unchecked.
+template <class S, int D>
+ROLLKIN_INLINE Eigen::Matrix<S, D - 1, 1> type3_tangent(const Contact<S, D>& c,
+                                                        const ObjectiveCore<S, D>& core,
+                                                        const Eigen::Matrix<S, D - 1, 1>& y_t) {
+  using A = ContactAccess;
+  if (A::tangent_form(c))
+    return A::R_w(c) * tangent_rotation(c, core.dth_rel) + A::R_u(c) * y_t;
+  return A::basis_transpose(c) * type3_general(c, core);
+}
+
 /// Type 3 rolling (eq. 11) from the objective core; unchecked.
 template <class S, int D>
 ROLLKIN_INLINE Vec<S, D> type3_from_core(const Contact<S, D>& c, const ObjectiveCore<S, D>& core) {
-  const Vec<S, D> wxn = rot_cross<S, D>(core.dth_rel, c.n());
-  const Vec<S, D> slide = c.projector() * core.du_def;
-  return -c.curvature_sum_inverse() * (wxn + (c.K_p() - c.K_q()) * slide / S(2));
+  using A = ContactAccess;
+  if (A::tangent_form(c)) {
+    const auto& Tt = A::basis_transpose(c);
+    const Eigen::Matrix<S, D - 1, 1> y_t = Tt * core.du_def;
+    return Tt.transpose() *
+           Eigen::Matrix<S, D - 1, 1>(A::R_w(c) * tangent_rotation(c, core.dth_rel) + A::R_u(c) * y_t);
+  }
+  return type3_general(c, core);
 }
+
 }  // namespace detail
 
 /// @brief Type 3 rolling (eq. 11): the mean travel of the contact point over the two surfaces,
@@ -65,9 +107,8 @@ ROLLKIN_INLINE Vec<S, D> type3_from_core(const Contact<S, D>& c, const Objective
 /// `type3_status()` is `non_finite_result`.
 template <class S, int D>
 Checked<Vec<S, D>> rolling_type3(const Contact<S, D>& c, const PairMotion<S, D>& m) {
-  if (!m.finite()) return {Vec<S, D>::Zero(), Status::non_finite_input};
-  const Vec<S, D> u = detail::type3_from_core(c, objective_core(c, m));
-  if (!detail::all_finite(u)) return {Vec<S, D>::Zero(), Status::non_finite_result};
+  const Vec<S, D> u = detail::type3_from_core(c, detail::objective_core_of(c, m));
+  if (!detail::all_finite(u)) return {Vec<S, D>::Zero(), detail::non_finite_status(m)};
   return {u, c.type3_status()};
 }
 
@@ -87,13 +128,12 @@ struct ContactTravel {
 template <class S, int D>
 Checked<ContactTravel<S, D>> contact_travel(const Contact<S, D>& c, const PairMotion<S, D>& m) {
   const ContactTravel<S, D> zero{Vec<S, D>::Zero(), Vec<S, D>::Zero()};
-  if (!m.finite()) return {zero, Status::non_finite_input};
-  const ObjectiveCore<S, D> core = objective_core(c, m);
+  const ObjectiveCore<S, D> core = detail::objective_core_of(c, m);
   const Vec<S, D> u = detail::type3_from_core(c, core);
   const Vec<S, D> half = core.du_def / S(2);
   const ContactTravel<S, D> travel{u + half, u - half};
   if (!detail::all_finite(travel.dr_p) || !detail::all_finite(travel.dr_q))
-    return {zero, Status::non_finite_result};
+    return {zero, detail::non_finite_status(m)};
   return {travel, c.type3_status()};
 }
 

@@ -2,9 +2,9 @@
 /// @file rolling_coordinates.hpp
 /// @brief The rolling coordinates of the 12-mode decomposition (theory §6): the choice
 /// `RollingCoordinates`, and for each choice one traits struct `detail::Rolling<choice>` with
-/// everything the decomposition needs of it — (a) its measure u from the objective core,
-/// (b) its inverse, dθ^rel × n from u and du^def, (c) its rows of the matrix G and (d) its
-/// status. `decompose`, `reconstruct` and `objective_coordinate_matrix` use only these, through
+/// everything the decomposition needs of it — (a) its measure u from the objective core and
+/// (a') its components on the contact's own tangent basis, (b) its inverse, dθ^rel × n from u
+/// and du^def, (c) its rows of the matrix G and (d) its status. `decompose`, `reconstruct` and `objective_coordinate_matrix` use only these, through
 /// the one switch `detail::visit_rolling`, so a new coordinate is added here and nowhere else.
 
 #include "contact.hpp"
@@ -48,6 +48,12 @@ struct Rolling<RollingCoordinates::type3> {
   static ROLLKIN_INLINE Vec<S, D> measure(const Contact<S, D>& c, const ObjectiveCore<S, D>& core) {
     return type3_from_core(c, core);
   }
+  /// (a') Tᵀu on the contact's own basis T = tangent_basis(n), given y_t = Tᵀ du^def.
+  template <class S, int D>
+  static ROLLKIN_INLINE Eigen::Matrix<S, D - 1, 1> own_components(
+      const Contact<S, D>& c, const ObjectiveCore<S, D>& core, const Eigen::Matrix<S, D - 1, 1>& y_t) {
+    return type3_tangent(c, core, y_t);
+  }
   /// (b) dθ^rel × n = −(K^p+K^q) u − ½(K^p−K^q) P du^def: condition 2 of theory §3.6 read
   /// forwards (no inverse needed).
   template <class S, int D>
@@ -77,6 +83,13 @@ struct Rolling<RollingCoordinates::type1> {
   template <class S, int D>
   static ROLLKIN_INLINE Vec<S, D> measure(const Contact<S, D>& c, const ObjectiveCore<S, D>& core) {
     return rot_cross<S, D>(core.dth_rel, c.n());
+  }
+  /// (a') Tᵀu on the contact's own basis T = tangent_basis(n).
+  template <class S, int D>
+  static ROLLKIN_INLINE Eigen::Matrix<S, D - 1, 1> own_components(
+      const Contact<S, D>& c, const ObjectiveCore<S, D>& core, const Eigen::Matrix<S, D - 1, 1>& y_t) {
+    (void)y_t;
+    return ContactAccess::basis_transpose(c) * measure(c, core);
   }
   /// (b) dθ^rel × n = u.
   template <class S, int D>

@@ -71,6 +71,63 @@ TEMPLATE_TEST_CASE_SIG("rolling: Type 3 is eq. 11 and solves the contact conditi
   }
 }
 
+// Contact holds Type 3 on its own basis T = tangent_basis(n) (tangent blocks of K) when n is a
+// unit vector to rounding, and uses the 3×3 formulas otherwise (a normal unit only to
+// Tolerance::unit()). Both must give eq. (11) for every contact make_contact accepts: K tangent
+// and symmetric only to √ε (the blocks must project K, not assume K n = 0), and n unit only to
+// √ε; and decompose on the contact's own basis must equal decompose on tangent_basis(n).
+TEMPLATE_TEST_CASE_SIG("rolling: Type 3 for curvatures and normals accepted only to the tolerance",
+                       "[rolling][type3][contact]", ((typename S, int D), S, D), ROLLKIN_TEST_CONFIGS) {
+  Rng g(0x0017u + static_cast<unsigned>(D));
+  const double t = 100 * tol<S>();
+  const double root = std::sqrt(static_cast<double>(std::numeric_limits<S>::epsilon()));
+  using Access = rk::detail::ContactAccess;
+  for (int k = 0; k < 8; ++k) {
+    CAPTURE(k);
+    const auto c = random_contact<S, D>(g, k % 2 ? Shape::ellipsoids : Shape::spheres, 0.4);
+    const auto m = random_motion<S, D>(g);
+    const auto rm = ref(m);
+    const auto rc = ref(c);
+    CHECK(Access::tangent_form(c));
+    // K^p, K^q off the tangent plane and asymmetric by 0.3 √ε ‖K‖ (a nᵀ, a random unit vector)
+    const Vd<D> a = random_unit<D>(g), b = random_unit<D>(g);
+    const Md<D> Kp = rc.Kp + 0.3 * root * rc.Kp.norm() * a * rc.n.transpose();
+    const Md<D> Kq = rc.Kq + 0.3 * root * rc.Kq.norm() * b * rc.n.transpose();
+    const auto ck = rk::make_contact(c.x_p(), c.x_q(), c.x_c(), c.n(), Kp.template cast<S>(),
+                                     Kq.template cast<S>());
+    REQUIRE(ck.ok());
+    CHECK(Access::tangent_form(ck.value()));
+    const auto uk = rk::rolling_type3(ck.value(), m);
+    REQUIRE(uk.ok());
+    H4_CHECK_NEAR(uk.value(), ref_type3(ref(ck.value()), rm), t, t);  // projects K exactly
+    H4_CHECK_NEAR(uk.value(), rk::detail::type3_general(ck.value(), rk::objective_core(ck.value(), m)),
+                  t, t);
+    H4_CHECK_NEAR(ck.value().curvature_sum_inverse(), ref_Ainv(ref(ck.value())), t, t);
+    // n unit only to 0.3 √ε: the 3×3 formulas, within that of the unit-normal contact
+    const V<S, D> nn = (c.n().template cast<double>() * (1 + 0.3 * root)).template cast<S>();
+    const auto cn = rk::make_contact(c.x_p(), c.x_q(), c.x_c(), nn, c.K_p(), c.K_q());
+    REQUIRE(cn.ok());
+    CHECK(!Access::tangent_form(cn.value()));
+    const auto un = rk::rolling_type3(cn.value(), m);
+    REQUIRE(un.ok());
+    H4_CHECK_NEAR(un.value(), rk::rolling_type3(c, m).value(), 10 * root, 10 * root);
+    H4_CHECK_NEAR(cn.value().curvature_sum_inverse(), c.curvature_sum_inverse(), 10 * root,
+                  10 * root);
+    // decompose on the contact's own basis = on tangent_basis(n), for all three contacts
+    for (const rk::Contact<S, D>* cc : {&c, &ck.value(), &cn.value()}) {
+      for (const auto rolling : {rk::RollingCoordinates::type3, rk::RollingCoordinates::type1}) {
+        const rk::DecompositionOptions o{rolling, rk::RigidCoordinates::contact_mean};
+        const auto own = rk::decompose(*cc, m, o);
+        const auto given = rk::decompose(*cc, m, rk::tangent_basis(cc->n()), o);
+        REQUIRE(own.ok());
+        REQUIRE(given.ok());
+        CHECK(own.value().basis.matrix == given.value().basis.matrix);
+        H4_CHECK_NEAR(own.value().y, given.value().y, t, t);
+      }
+    }
+  }
+}
+
 TEMPLATE_TEST_CASE_SIG("rolling: statuses and fallbacks of rolling_type3 and contact_travel",
                        "[rolling][type3][bad_input]", ((typename S, int D), S, D), ROLLKIN_TEST_CONFIGS) {
   const S big = std::numeric_limits<S>::max() / S(1.5);  // 2 big overflows
