@@ -406,10 +406,11 @@ TangentBasis<S, D> geometric_tangent_basis(const Contact<S, D>& c) {
   } else {
     using std::sqrt;
     const Vec<S, 3> l = c.l();
-    const Vec<S, 3> pl = c.projector() * l;
+    const Vec<S, 3> pl = l - c.n() * c.n().dot(l);  // P l
     const S pl2 = pl.squaredNorm();
     const S tol = S(Tolerance<S>::parallel());
-    if (pl2 <= tol * tol * l.squaredNorm()) return tangent_basis(c.n());
+    if (pl2 <= tol * tol * l.squaredNorm())  // tangent_basis(n), which the contact holds
+      return TangentBasis<S, 3>{detail::ContactAccess::basis_transpose(c).transpose()};
     TangentBasis<S, 3> b;
     b.matrix.col(0) = pl / sqrt(pl2);
     b.matrix.col(1) = c.n().cross(Vec<S, 3>(b.matrix.col(0)));

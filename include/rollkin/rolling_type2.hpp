@@ -68,8 +68,9 @@ Checked<S> rolling_type2(const Contact<S, D>& c, const PairMotion<S, D>& m,
 /// sum itself overflows the value is 0.
 template <class S, int D>
 Checked<Vec<S, D>> rolling_type2_vector(const Contact<S, D>& c, const PairMotion<S, D>& m) {
-  if (!m.finite()) return {Vec<S, D>::Zero(), Status::non_finite_input};
-  const ObjectiveCore<S, D> core = objective_core(c, m);
+  // The motion is checked only when a direction failed or the sum is not finite: a non-finite
+  // motion makes every direction that uses it non-finite (detail::non_finite_status)
+  const ObjectiveCore<S, D> core = detail::objective_core_of(c, m);
   const TangentBasis<S, D> basis = geometric_tangent_basis(c);
   Vec<S, D> v = Vec<S, D>::Zero();
   Status status = Status::ok;
@@ -80,7 +81,10 @@ Checked<Vec<S, D>> rolling_type2_vector(const Contact<S, D>& c, const PairMotion
       status = ti.status();
     v += ti.value_or_fallback() * t;  // a failed direction's term is 0
   }
-  if (!detail::all_finite(v)) return {Vec<S, D>::Zero(), Status::non_finite_result};
+  if (status != Status::ok || !detail::all_finite(v)) {
+    if (!m.finite()) return {Vec<S, D>::Zero(), Status::non_finite_input};
+    if (!detail::all_finite(v)) return {Vec<S, D>::Zero(), Status::non_finite_result};
+  }
   return {v, status};
 }
 

@@ -253,6 +253,10 @@ TEMPLATE_TEST_CASE_SIG("bad input: Type 2 directions", "[bad_input][type2]",
   const auto cl = rk::make_contact(xp, xq, c.x_c(), c.n(), c.K_p(), c.K_q()).value();
   const auto v = rk::rolling_type2_vector(cl, m);
   check_checked(v, rk::Status::direction_parallel_to_branch);
+  // a failed direction does not hide a non-finite motion (checked only when a term failed)
+  rk::PairMotion<S, D> mn = m;
+  mn.du_p(0) = nan_<S>();
+  check_checked(rk::rolling_type2_vector(cl, mn), rk::Status::non_finite_input);
   const auto gb = rk::geometric_tangent_basis(cl);
   if constexpr (D == 3) {
     const S t2 = rk::rolling_type2(cl, m, gb.t2()).value();
