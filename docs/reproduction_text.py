@@ -212,8 +212,8 @@ TEXT = [
      + rate_change(r, ROLLING_3D, "steady", "seed-3d", "seed-3d_rate1e-3"), "spheres"),
     ("timing: contacts during the 3D loading", r"contact count falls \((\d[\d,]*) → (\d[\d,]*)\)",
      lambda r: [T(r, "seed-3d", "contacts", "zero"), T(r, "seed-3d", "contacts", "steady")], "eq"),
-    ("Speed: driver vs LAMMPS in 2D (% faster)", r"the driver is (\d+) % faster than LAMMPS in 2D", None, "speed2d"),
-    ("Speed: engine A/B", r"takes (\d\.\d\d)× the time of the previous one \((\d+\.\d) vs\s+(\d+\.\d) ns\)", None, "ab"),
+    ("Speed: driver / LAMMPS in the text", r"the driver takes (\d\.\d\d) × LAMMPS's time in 3D and (\d\.\d\d) × in 2D",
+     None, "speed"),
 ]
 
 
@@ -228,9 +228,12 @@ def check_text(ck):
         printed = list(m.groups())
 
         def run(what=what, printed=printed, fn=fn, kind=kind):
-            if kind == "speed2d":
+            if kind == "speed":  # the sentence rounds the Speed table's ratios
                 tab = re.search(r"\| ratio driver / LAMMPS \| \*\*([\d.]+)\*\* \| \*\*([\d.]+)\*\* \|", doc)
-                ck.eq("text, " + what, printed[0], 100 * (1 - float(tab.group(2))))
+                if not tab:
+                    raise Failure("Speed table's ratio row not found")
+                ck.eq("text, %s, 3D" % what, printed[0], float(tab.group(1)))
+                ck.eq("text, %s, 2D" % what, printed[1], float(tab.group(2)))
                 return
             if kind == "hours":  # steps x particles x the 2D rate check's ns/particle-step (run table)
                 row = re.search(r"\| seed-2d, ε̇ = 5×10⁻⁴ \| [\d,]+ \| [\d,]+ \| [\d,]+ s \| ([\d.]+) \|", doc)
@@ -238,9 +241,6 @@ def check_text(ck):
                     raise Failure("run table row of the 2D rate check not found")
                 n = ck.res.table("seed-2d_rate5e-4", "particles")[0]
                 ck.eq("text, " + what, printed[0], steps_needed(ck.res) * n * float(row.group(1)) * 1e-9 / 3600)
-                return
-            if kind == "ab":
-                ck.eq("text, " + what, printed[0], float(printed[1]) / float(printed[2]))
                 return
             vals = fn(ck.res)
             if kind == "none":  # vals lists the exceptions to the sentence
