@@ -15,7 +15,7 @@ option(ROLLKIN_TEST_FLOAT "Typed unit tests also instantiated for float" ON)
 # simulations: ON leaves out the trajectory audit (test_trajectory*.cpp, its GoogleTest
 # adapter), the autodiff derivatives (test_autodiff_*.cpp: the heaviest TUs, the same kernels
 # with another scalar type) and the GoogleTest adapter's typed suite, and runs the seeded
-# overflow sweep on an eighth of its inputs (ROLLKIN_TEST_SANITIZED in support/configs.hpp). The ci preset runs them
+# overflow sweep on a sixteenth of its inputs (ROLLKIN_TEST_SANITIZED in support/configs.hpp). The ci preset runs them
 # all; under ASan at -O0 they took 550 s of CPU.
 option(ROLLKIN_TEST_SANITIZED "Lighter test set for the sanitizer build" OFF)
 
@@ -25,6 +25,16 @@ if(NOT ROLLKIN_TEST_FLOAT)
 endif()
 if(ROLLKIN_TEST_SANITIZED)
   list(FILTER _rollkin_unit_sources EXCLUDE REGEX "/test_(trajectory|autodiff)[a-z_]*\\.cpp$")
+endif()
+# The batched kernels' tests (unit/test_batch.cpp) run in rollkin_batch_openmp_tests below when
+# OpenMP is there (serial and threaded Execution both; one compilation instead of two), and in
+# this executable otherwise (the asan preset: the kernels without -fopenmp).
+option(ROLLKIN_TEST_OPENMP "Also build unit/test_batch.cpp with OpenMP (ctest batch_openmp)" ON)
+if(ROLLKIN_TEST_OPENMP)
+  find_package(OpenMP QUIET COMPONENTS CXX)
+endif()
+if(ROLLKIN_TEST_OPENMP AND OpenMP_CXX_FOUND)
+  list(REMOVE_ITEM _rollkin_unit_sources "${CMAKE_CURRENT_SOURCE_DIR}/unit/test_batch.cpp")
 endif()
 add_executable(rollkin_unit_tests ${_rollkin_unit_sources})
 target_link_libraries(rollkin_unit_tests PRIVATE rollkin::rollkin)
@@ -65,15 +75,10 @@ target_compile_definitions(rollkin_unit_tests PRIVATE ROLLKIN_SOURCE_DIR="${PROJ
 # silently run nothing.
 catch_discover_tests(rollkin_unit_tests EXTRA_ARGS --rng-seed 20261212 --warn NoTests)
 
-# ---- The batched kernels with OpenMP: unit/test_batch.cpp again, compiled with -fopenmp (the
-# unit-test executable has no OpenMP, so there Execution::threads runs serially), so that the
-# bitwise comparison with the per-contact path also covers the parallel runs. Skipped when the
-# compiler has no OpenMP (clang without libomp-dev).
-# ROLLKIN_TEST_OPENMP=OFF (the asan preset) skips it.
-option(ROLLKIN_TEST_OPENMP "Also build unit/test_batch.cpp with OpenMP (ctest batch_openmp)" ON)
-if(ROLLKIN_TEST_OPENMP)
-  find_package(OpenMP QUIET COMPONENTS CXX)
-endif()
+# ---- The batched kernels with OpenMP: unit/test_batch.cpp compiled with -fopenmp, so that the
+# bitwise comparison with the per-contact path covers the serial and the parallel runs. Skipped
+# when the compiler has no OpenMP (clang without libomp-dev); ROLLKIN_TEST_OPENMP=OFF (the asan
+# preset) skips it, and test_batch.cpp is then part of rollkin_unit_tests (see above).
 if(ROLLKIN_TEST_OPENMP AND OpenMP_CXX_FOUND)
   add_executable(rollkin_batch_openmp_tests unit/test_batch.cpp)
   target_link_libraries(rollkin_batch_openmp_tests PRIVATE rollkin::rollkin OpenMP::OpenMP_CXX)

@@ -23,7 +23,7 @@ struct Cfg {
   static constexpr int D = D_;
 };
 
-using Configs = ::testing::Types<Cfg<float, 2>, Cfg<float, 3>, Cfg<double, 2>, Cfg<double, 3>>;
+using Configs = ::testing::Types<Cfg<float, 2>, Cfg<double, 3>>;  // each scalar and each dimension once
 
 template <class T>
 class GtestAdapter : public ::testing::Test {

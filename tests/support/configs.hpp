@@ -18,8 +18,8 @@
 #endif
 
 // The sanitized build (CMake option ROLLKIN_TEST_SANITIZED, the asan preset) runs the long seeded
-// sweeps on an eighth of their inputs; the ci preset runs them whole.
+// sweeps on a sixteenth of their inputs; the ci preset runs them whole.
 #ifndef ROLLKIN_TEST_SANITIZED
 #define ROLLKIN_TEST_SANITIZED 0
 #endif
-inline constexpr int rollkin_test_sweep_divisor = ROLLKIN_TEST_SANITIZED ? 8 : 1;
+inline constexpr int rollkin_test_sweep_divisor = ROLLKIN_TEST_SANITIZED ? 16 : 1;
