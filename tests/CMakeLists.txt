@@ -13,7 +13,8 @@ option(ROLLKIN_TEST_FLOAT "Typed unit tests also instantiated for float" ON)
 
 # The sanitized build (asan preset) runs the library's tests, not the long test-side
 # simulations: ON leaves out the trajectory audit (test_trajectory*.cpp, its GoogleTest
-# adapter), the autodiff derivatives (test_autodiff_*.cpp: the heaviest TUs, the same kernels
+# adapter), the finite-motion tracking over curved surfaces (test_finite_motion.cpp, long
+# integrations of the same kernels), the autodiff derivatives (test_autodiff_*.cpp: the heaviest TUs, the same kernels
 # with another scalar type) and the GoogleTest adapter's typed suite, and runs the seeded
 # overflow sweep on a sixteenth of its inputs (ROLLKIN_TEST_SANITIZED in support/configs.hpp). The ci preset runs them
 # all; under ASan at -O0 they took 550 s of CPU.
@@ -24,7 +25,7 @@ if(NOT ROLLKIN_TEST_FLOAT)
   list(FILTER _rollkin_unit_sources EXCLUDE REGEX "_float\\.cpp$")
 endif()
 if(ROLLKIN_TEST_SANITIZED)
-  list(FILTER _rollkin_unit_sources EXCLUDE REGEX "/test_(trajectory|autodiff)[a-z_]*\\.cpp$")
+  list(FILTER _rollkin_unit_sources EXCLUDE REGEX "/test_(trajectory|autodiff|finite_motion)[a-z_]*\\.cpp$")
 endif()
 # The batched kernels' tests (unit/test_batch.cpp) run in rollkin_batch_openmp_tests below when
 # OpenMP is there (serial and threaded Execution both; one compilation instead of two), and in
