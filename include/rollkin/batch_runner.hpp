@@ -15,6 +15,7 @@
 #include "config.hpp"
 #include "modes.hpp"
 #include "motion.hpp"
+#include "sphere_checks.hpp"
 #include "sphere_kernels.hpp"
 #include "spheres.hpp"
 #include "status.hpp"

@@ -35,6 +35,7 @@
 #include "motion.hpp"
 #include "rigid.hpp"
 #include "rolling.hpp"
+#include "sphere_checks.hpp"
 #include "sphere_kernels.hpp"
 #include "status.hpp"
 #include "types.hpp"
