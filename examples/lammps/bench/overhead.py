@@ -13,7 +13,7 @@ whose evaluation is in the setup), the time per particle-step, the compute's sha
 the rest of the step (compute / (loop - compute), same run) and the loop time over the
 same-rank-count "none" loop time (same invocation of this script).
 
-  python3 overhead.py --lmp build/ci/examples/lammps/rollkin-lmp [--steps 1000] [--repeat 3]
+  python3 overhead.py --lmp build/release/examples/lammps/rollkin-lmp [--steps 1000] [--repeat 3]
                       [--work DIR]
 """
 import argparse
