@@ -48,7 +48,11 @@ ROLLKIN_BEGIN_NAMESPACE
     "scalar type; value: finite fallback)")                                                      \
   X(opposite_normals,                                                                             \
     "the new normal is opposite to the old one: the rotation carrying the contact frame is not "  \
-    "unique (value: identity fallback)")
+    "unique (value: identity fallback)")                                                          \
+  X(invalid_law_parameter,                                                                        \
+    "a contact-law coefficient (stiffness, damping, friction) is negative or not finite")        \
+  X(invalid_time_step, "the time step is zero, negative or not finite")                           \
+  X(invalid_mass, "the effective mass is zero, negative or not finite")
 
 /// @brief What went wrong with an input, or why a measure is undefined (descriptions: the list
 /// `ROLLKIN_STATUS_LIST` above; docs/api.md, "Every status and when it arises").

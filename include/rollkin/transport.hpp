@@ -20,7 +20,9 @@
 /// - `transport_tangential`, `transport_rolling`, `transport_twist`, `transport`: apply it.
 /// - `relative_rotation_increment(dθ^p, dθ^q)` and `finite_deformation(c_old, m)`: the finite-step
 ///   forms of eqs. (2) and (1) that are exactly objective (a superposed rigid motion Q(t) changes
-///   them into Q(t_{k+1}) times themselves), for laws that want objectivity at every dt.
+///   them into Q(t_{k+1}) times themselves), for laws that want objectivity at every dt;
+///   `finite_deformation_at_end(c, m)`, the same from the end-of-step contact (start-of-step
+///   axes), for laws that keep only the current contact (springs.hpp).
 ///
 /// 2D: a tangent-plane vector is a scalar along t = perp(n), which turns with n by itself, so a
 /// scalar history needs no transport at all; the functions still accept 2-vectors (the rotation
@@ -146,6 +148,32 @@ Mat<S, 3> axis_rotation(const Vec<S, 3>& e, const S& angle) {
   return Mat<S, 3>::Identity() + sin(angle) * E + (S(1) - cos(angle)) * (E * E);
 }
 
+/// `q v q*`: v rotated by the unit quaternion q (w, u): `v + 2w (u × v) + 2 u × (u × v)`.
+template <class S>
+ROLLKIN_INLINE Vec<S, 3> quat_rotate(const Eigen::Matrix<S, 4, 1>& q, const Vec<S, 3>& v) {
+  const Vec<S, 3> u = q.template tail<3>();
+  const Vec<S, 3> uv = u.cross(v);
+  return v + S(2) * (q(0) * uv + u.cross(uv));
+}
+
+/// The two bodies' step rotations as quaternions (from the log-map increments dθ^p, dθ^q) and
+/// their relative rotation `φ = log(ΔR^pᵀ ΔR^q)`, in the axes of the start of the step (a
+/// superposed rigid motion changes φ into Q_k φ; theory §10). Computed once and shared by the
+/// step-rotation frame, `relative_rotation_increment` and the finite increments of springs.hpp.
+template <class S>
+struct StepRotations {
+  Eigen::Matrix<S, 4, 1> qp, qq;  ///< ΔR^p, ΔR^q
+  Vec<S, 3> phi;                  ///< log(ΔR^pᵀ ΔR^q), start-of-step axes
+};
+template <class S>
+ROLLKIN_INLINE StepRotations<S> step_rotations(const Vec<S, 3>& dth_p, const Vec<S, 3>& dth_q) {
+  StepRotations<S> r;
+  r.qp = quat_of<S>(dth_p);
+  r.qq = quat_of<S>(dth_q);
+  r.phi = rotvec_of<S>(quat_mul<S>(quat_conj<S>(r.qp), r.qq));
+  return r;
+}
+
 template <class S, int D>
 Checked<FrameRotation<S, D>> checked_frame(const Vec<S, D>& n_old, const Vec<S, D>& n_new) {
   FrameRotation<S, D> f;
@@ -157,6 +185,17 @@ Checked<FrameRotation<S, D>> checked_frame(const Vec<S, D>& n_old, const Vec<S, 
   f.n_new = n_new;
   if (S(1) + n_old.dot(n_new) <= S(Tolerance<S>::unit())) return {f, Status::opposite_normals};
   f.R = least_rotation<S>(n_old, n_new);
+  return {f, Status::ok};
+}
+
+/// The step-rotation frame (theory §10): the geodesic mean `M = ΔR^p exp(φ/2)` of the two step
+/// rotations, then the least rotation from `M n_old` onto `n_new`; `f` holds the checked normals.
+template <class S>
+ROLLKIN_INLINE Checked<FrameRotation<S, 3>> step_frame(FrameRotation<S, 3> f, const StepRotations<S>& s) {
+  const Mat<S, 3> M = quat_matrix<S>(quat_mul<S>(s.qp, quat_of<S>(Vec<S, 3>(s.phi / S(2)))));
+  const Vec<S, 3> m_old = M * f.n_old;
+  if (S(1) + m_old.dot(f.n_new) <= S(Tolerance<S>::unit())) return {f, Status::opposite_normals};
+  f.R = least_rotation<S>(m_old, f.n_new) * M;
   return {f, Status::ok};
 }
 
@@ -257,14 +296,7 @@ Checked<FrameRotation<typename D1::Scalar, D1::RowsAtCompileTime>> frame_rotatio
     const Vec<S, 3> ap = dth_p, aq = dth_q;
     if (!detail::all_finite(ap) || !detail::all_finite(aq))
       return {f.value_or_fallback(), Status::non_finite_input};
-    const auto qp = detail::quat_of<S>(ap), qq = detail::quat_of<S>(aq);
-    const Vec<S, 3> half = detail::rotvec_of<S>(detail::quat_mul<S>(detail::quat_conj<S>(qp), qq)) / S(2);
-    const Mat<S, 3> M = detail::quat_matrix<S>(detail::quat_mul<S>(qp, detail::quat_of<S>(half)));
-    FrameRotation<S, 3> r = f.value_or_fallback();
-    const Vec<S, 3> m_old = M * r.n_old;
-    if (S(1) + m_old.dot(r.n_new) <= S(Tolerance<S>::unit())) return {r, Status::opposite_normals};
-    r.R = detail::least_rotation<S>(m_old, r.n_new) * M;
-    return {r, Status::ok};
+    return detail::step_frame<S>(f.value_or_fallback(), detail::step_rotations<S>(ap, aq));
   }
 }
 
@@ -329,9 +361,8 @@ Rot<S, D> relative_rotation_increment(const Rot<S, D>& dth_p, const Rot<S, D>& d
   if constexpr (D == 2) {
     return dth_q - dth_p;
   } else {
-    const auto qp = detail::quat_of<S>(dth_p), qq = detail::quat_of<S>(dth_q);
-    const Vec<S, 3> phi = detail::rotvec_of<S>(detail::quat_mul<S>(detail::quat_conj<S>(qp), qq));
-    return detail::quat_matrix<S>(qp) * phi;
+    const detail::StepRotations<S> s = detail::step_rotations<S>(dth_p, dth_q);
+    return detail::quat_rotate<S>(s.qp, s.phi);
   }
 }
 
@@ -347,6 +378,41 @@ Vec<S, D> finite_deformation(const Contact<S, D>& c_old, const PairMotion<S, D>&
   const Mat<S, D> I = Mat<S, D>::Identity();
   return m.du_q - m.du_p + (rotation_matrix<S, D>(m.dth_q) - I) * c_old.r_q() -
          (rotation_matrix<S, D>(m.dth_p) - I) * c_old.r_p();
+}
+
+namespace detail {
+/// `finite_deformation_at_end` from the lever arms and the step rotations' quaternions (3D):
+/// `ΔRᵀ r` is r turned by the conjugate quaternion.
+template <class S>
+ROLLKIN_INLINE Vec<S, 3> end_deformation(const PairMotion<S, 3>& m, const Vec<S, 3>& r_p, const Vec<S, 3>& r_q,
+                                         const Eigen::Matrix<S, 4, 1>& qp, const Eigen::Matrix<S, 4, 1>& qq) {
+  return m.du_q - m.du_p + (r_q - quat_rotate<S>(quat_conj<S>(qq), r_q)) -
+         (r_p - quat_rotate<S>(quat_conj<S>(qp), r_p));
+}
+/// The same in 2D (ΔRᵀ: the rotation by −dθ).
+template <class S>
+ROLLKIN_INLINE Vec<S, 2> end_deformation(const PairMotion<S, 2>& m, const Vec<S, 2>& r_p, const Vec<S, 2>& r_q) {
+  return m.du_q - m.du_p + (r_q - rotation_matrix<S, 2>(Rot<S, 2>(-m.dth_q)) * r_q) -
+         (r_p - rotation_matrix<S, 2>(Rot<S, 2>(-m.dth_p)) * r_p);
+}
+}  // namespace detail
+
+/// @brief Eq. (1) for a finite step from the **end-of-step** contact `c`: how far q's material
+/// point that is at the contact at the end of the step has moved relative to p's,
+/// `du^q − du^p + (I − ΔR^qᵀ) r^q − (I − ΔR^pᵀ) r^p`, in the axes of the **start** of the step
+/// (ΔR = exp(dθ) of the step's motion m). Exactly objective for any step (a superposed rigid
+/// motion changes it into Q_k times itself), so a frame rotation that is objective exactly
+/// (`frame_rotation(n_old, n_new, dθ^p, dθ^q)`) carries it into the end-of-step axes exactly
+/// (springs.hpp does so); to first order it is `deformation(c, m)`. For laws that keep only the
+/// current contact (no start-of-step lever arms, which `finite_deformation` needs).
+template <class S, int D>
+Vec<S, D> finite_deformation_at_end(const Contact<S, D>& c, const PairMotion<S, D>& m) {
+  if constexpr (D == 2) {
+    return detail::end_deformation<S>(m, c.r_p(), c.r_q());
+  } else {
+    return detail::end_deformation<S>(m, c.r_p(), c.r_q(), detail::quat_of<S>(m.dth_p),
+                                      detail::quat_of<S>(m.dth_q));
+  }
 }
 
 ROLLKIN_END_NAMESPACE

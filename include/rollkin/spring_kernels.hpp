@@ -1,0 +1,168 @@
+#pragma once
+/// @file spring_kernels.hpp
+/// @brief The arithmetic of springs.hpp's contact law (namespace `detail`): carrying the stored
+/// springs and the step's increments into the end-of-step frame (theory §13), the Coulomb-type
+/// caps, and the rolling measure of each path. Include springs.hpp, not this header.
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+#include <type_traits>
+
+#include "config.hpp"
+#include "contact.hpp"
+#include "deformation.hpp"
+#include "motion.hpp"
+#include "rolling.hpp"
+#include "status.hpp"
+#include "transport.hpp"
+#include "types.hpp"
+
+ROLLKIN_BEGIN_NAMESPACE
+
+/// @brief How springs.hpp carries the stored springs from the old contact frame to the new one.
+enum class HistoryTransport {
+  exact,      ///< `frame_rotation(n_old, n_new, dθ^p, dθ^q)`: exactly objective at any dt (theory §10)
+  classical,  ///< `frame_rotation(n_old, n_new, frame_spin(...))`: objective to second order in dt
+  project,    ///< LAMMPS `pair granular`: project onto the new tangent plane, rescale to the old length (not objective)
+};
+/// @brief The rolling displacement the rolling spring integrates.
+enum class RollingSpringMeasure {
+  type3,  ///< eq. (11): the mean travel of the contact point over the two surfaces (default)
+  type1,  ///< `R_eff (dθ^rel × n)` (eqs. (2), (5)): LAMMPS `rolling sds`, Luding
+};
+/// @brief The arm a of the twisting limit `μ_t F_n a`.
+enum class TwistArm {
+  contact_radius,    ///< a = √(R_eff δ), the Hertzian contact radius (LAMMPS `twisting marshall`)
+  effective_radius,  ///< a = R_eff
+};
+
+/// @brief One contact's stored state (springs.hpp). Zero-initialised = a new contact.
+template <class Scalar, int Dim>
+struct SpringHistory {
+  Vec<Scalar, Dim> tangential = Vec<Scalar, Dim>::Zero();  ///< tangential spring, ⟂ n (length)
+  Vec<Scalar, Dim> rolling = Vec<Scalar, Dim>::Zero();     ///< rolling spring, ⟂ n (length)
+  Scalar twist = Scalar(0);                                ///< twisting spring (radians; 0 in 2D)
+  Vec<Scalar, Dim> n = Vec<Scalar, Dim>::Zero();           ///< normal at the last update (0: new contact)
+};
+
+namespace detail {
+
+/// The stored springs carried into the end-of-step frame and the step's increments of eq. (1)
+/// and eq. (2), in end-of-step axes.
+template <class S, int D>
+struct SpringFrame {
+  Vec<S, D> d;    ///< deformation increment (eq. (1))
+  Rot<S, D> w;    ///< relative rotation increment (eq. (2))
+  Vec<S, D> xi;   ///< stored tangential spring, carried
+  Vec<S, D> rho;  ///< stored rolling spring, carried
+};
+
+/// Project onto the plane ⟂ n and rescale to the old length (LAMMPS `pair granular`).
+template <class S, int D>
+ROLLKIN_INLINE Vec<S, D> project_rescale(const Vec<S, D>& h, const Vec<S, D>& n) {
+  using std::sqrt;
+  const S mag2 = h.squaredNorm();
+  const Vec<S, D> p = h - h.dot(n) * n;
+  const S p2 = p.squaredNorm();
+  return p2 > S(0) ? Vec<S, D>(p * sqrt(mag2 / p2)) : Vec<S, D>::Zero();
+}
+
+/// Carries the stored springs of h from h.n (n itself for a new contact) to n and computes the
+/// step's increments in the end-of-step axes (theory §13):
+/// - exact / classical: the finite forms `finite_deformation_at_end` and `φ = log(ΔR^pᵀ ΔR^q)`
+///   (start-of-step axes, exactly objective) turned by the same frame rotation F as the springs;
+/// - project: the rates at the end-of-step contact, `du^q + dθ^q × r^q − du^p − dθ^p × r^p` and
+///   `dθ^q − dθ^p` (LAMMPS's `vtr dt`, `relrot dt`, with the lever arms to the contact point).
+/// @return the statuses of `frame_rotation` (h.n not unit, opposite normals), else ok.
+template <class S, int D>
+ROLLKIN_INLINE Status spring_carry(HistoryTransport transport, const Vec<S, D>& n, const Vec<S, D>& r_p,
+                                   const Vec<S, D>& r_q, const PairMotion<S, D>& m,
+                                   const SpringHistory<S, D>& h, bool rolling, SpringFrame<S, D>& out) {
+  if (transport == HistoryTransport::project) {
+    out.d = (m.du_q + rot_cross<S, D>(m.dth_q, r_q)) - (m.du_p + rot_cross<S, D>(m.dth_p, r_p));
+    out.w = m.dth_q - m.dth_p;
+    out.xi = project_rescale<S, D>(h.tangential, n);
+    out.rho = rolling ? project_rescale<S, D>(h.rolling, n) : Vec<S, D>::Zero();
+    return Status::ok;
+  }
+  const Vec<S, D> n_old = h.n.squaredNorm() == S(0) ? n : h.n;
+  if constexpr (D == 2) {
+    const auto f = checked_frame<S, 2>(n_old, n);  // every rotation n_old -> n is this one in 2D
+    if (!f.ok()) return f.status();
+    const Mat<S, 2>& R = f.value_or_fallback().R;
+    out.d = R * end_deformation<S>(m, r_p, r_q);
+    out.w = m.dth_q - m.dth_p;
+    out.xi = R * h.tangential;
+    out.rho = R * h.rolling;
+  } else {
+    const StepRotations<S> sr = step_rotations<S>(m.dth_p, m.dth_q);
+    auto f = transport == HistoryTransport::exact
+                 ? checked_frame<S, 3>(n_old, n)
+                 : frame_rotation(n_old, n, frame_spin<S>(n_old, n, m));
+    if (f.ok() && transport == HistoryTransport::exact) f = step_frame<S>(f.value_or_fallback(), sr);
+    if (!f.ok()) return f.status();
+    const Mat<S, 3>& R = f.value_or_fallback().R;
+    out.d = R * end_deformation<S>(m, r_p, r_q, sr.qp, sr.qq);
+    out.w = R * sr.phi;
+    out.xi = R * h.tangential;
+    out.rho = rolling ? Vec<S, 3>(R * h.rolling) : Vec<S, 3>::Zero();
+  }
+  return Status::ok;
+}
+
+/// The Coulomb-type cap with LAMMPS's rescale of the stored spring: if the spring-dashpot force
+/// `f = −k s − damp` exceeds `fmax`, f is scaled to fmax and the spring set so that
+/// `−k s − damp = f` (`pair granular`'s `history = −(Fcrit f/|f| + damp)/k`; s = 0 when k = 0).
+/// Vectors and scalars alike. @return true when capped.
+template <class T, class S>
+ROLLKIN_INLINE bool coulomb_cap(T& f, T& spring, S k, const T& damp, S fmax) {
+  using std::sqrt;
+  S f2;
+  if constexpr (std::is_same_v<T, S>) f2 = f * f;
+  else f2 = f.squaredNorm();
+  if (!(f2 > fmax * fmax)) return false;
+  f = f * (fmax / sqrt(f2));
+  if (k > S(0)) spring = (f + damp) * (S(-1) / k);
+  else spring = f * S(0);
+  return true;
+}
+
+/// The rolling measure and its moment arm on a sphere/disk contact: Type 3 =
+/// `R*(dθ^rel × n) + ½(ρp−ρq)/(ρp+ρq) P du^def` (theory §3.6), Type 1 = `R_eff (dθ^rel × n)`;
+/// the rolling force f_r acts as the couple `n × (R_eff f_r)` on q (the rotation part of either).
+template <class S, int D>
+struct SphereRolling {
+  S reff, coupling;
+  RollingSpringMeasure measure;
+  ROLLKIN_INLINE Vec<S, D> increment(const Vec<S, D>& n, const Vec<S, D>& d, S dn, const Rot<S, D>& w) const {
+    const Vec<S, D> wxn = reff * rot_cross<S, D>(w, n);
+    if (measure == RollingSpringMeasure::type1) return wxn;
+    return wxn + coupling * (d - dn * n);
+  }
+  ROLLKIN_INLINE Vec<S, D> arm(const Vec<S, D>& f) const { return reff * f; }
+};
+
+/// The same on a general contact: Type 3 from the curvatures (eq. (11)), whose rotation part
+/// `A (dθ^rel × n)`, `A = −(K^p + K^q)⁺` (symmetric), gives the couple `n × (A f_r)` on q (work
+/// conjugate to the rolling displacement); Type 1 `R_eff (dθ^rel × n)` with the given R_eff.
+template <class S, int D>
+struct ContactRolling {
+  const Contact<S, D>& c;
+  S reff;
+  RollingSpringMeasure measure;
+  ROLLKIN_INLINE Vec<S, D> increment(const Vec<S, D>& n, const Vec<S, D>& d, S dn, const Rot<S, D>& w) const {
+    (void)dn;
+    if (measure == RollingSpringMeasure::type1) return reff * rot_cross<S, D>(w, n);
+    return type3_from_core(c, ObjectiveCore<S, D>{d, w});
+  }
+  ROLLKIN_INLINE Vec<S, D> arm(const Vec<S, D>& f) const {
+    if (measure == RollingSpringMeasure::type1) return reff * f;
+    // dθ = n × f gives dθ × n = f for a tangent f, so A f = Type 3 of the core {0, n × f}
+    return type3_from_core(c, ObjectiveCore<S, D>{Vec<S, D>::Zero(), vec_cross<S, D>(c.n(), f)});
+  }
+};
+
+}  // namespace detail
+
+ROLLKIN_END_NAMESPACE

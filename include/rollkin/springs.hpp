@@ -1,0 +1,218 @@
+#pragma once
+/// @file springs.hpp
+/// @brief An objective contact law on rollkin's measures (theory §13): normal Hooke
+/// spring-dashpot, and tangential, rolling and twisting spring-dashpots with Coulomb-type
+/// limits, whose stored springs are carried from step to step by transport.hpp and incremented
+/// by the objective increments of the step: sliding (eq. (1)), rolling (Type 3, eq. (11), or
+/// `R_eff (dθ^rel × n)`, eqs. (2), (5)) and twist (eq. (6)).
+///
+/// With `HistoryTransport::exact` (the default) the law is exactly objective at any time step:
+/// a superposed rigid motion of the pair, spin about n included, leaves its forces and torques
+/// unchanged up to the rotation (tests/unit/test_springs.cpp checks it with the trajectory
+/// checker). `classical` is objective to second order in dt, `project` is LAMMPS `pair
+/// granular`'s update (not objective under a spin about n; docs/objectivity-audit.md).
+///
+/// ```cpp
+/// rollkin::SpringLaw<double> law{1e5, 200, 1e5, 100, 0.5};  // kn, γn, kt, γt, μ
+/// law.kr = 2e4; law.mu_r = 0.1;                             // rolling resistance on
+/// rollkin::SpringHistory<double, 3> h;                      // per contact; zero = new contact
+/// const auto c = rollkin::SphereContact<double, 3>::unchecked(x_p, x_q, rho_p, rho_q);
+/// const rollkin::PairMotion<double, 3> step{v_p * dt, v_q * dt, w_p * dt, w_q * dt};
+/// const auto r = rollkin::spring_update(law, c, step, dt, m_eff, h);  // updates h
+/// // r.value_or_fallback().force on q (−force on p), .torque_p, .torque_q
+/// ```
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+
+#include "config.hpp"
+#include "contact.hpp"
+#include "motion.hpp"
+#include "spheres.hpp"
+#include "spring_kernels.hpp"
+#include "status.hpp"
+#include "types.hpp"
+
+ROLLKIN_BEGIN_NAMESPACE
+
+/// @brief The law's parameters. Forces are `F = k x + γ m_eff v` per mode (damping as LAMMPS:
+/// γ in 1/time); the twisting spring and dashpot give moments (ktw per radian; γ_tw m_eff θ̇ a
+/// moment, so γ_tw in length²/time). A mode is off when its stiffness is 0 (rolling: kr,
+/// twisting: ktw; twisting exists in 3D only). Every coefficient must be finite and ≥ 0
+/// (`check`).
+template <class Scalar>
+struct SpringLaw {
+  Scalar kn = 0, gamma_n = 0;              ///< normal spring and dashpot (no cohesion: F_n ≥ 0)
+  Scalar kt = 0, gamma_t = 0, mu = 0;      ///< tangential spring, dashpot, Coulomb limit μ F_n
+  Scalar kr = 0, gamma_r = 0, mu_r = 0;    ///< rolling spring, dashpot, limit μ_r F_n R_eff
+  Scalar ktw = 0, gamma_tw = 0, mu_tw = 0; ///< twisting spring, dashpot, limit μ_tw F_n a
+  HistoryTransport transport = HistoryTransport::exact;
+  RollingSpringMeasure rolling = RollingSpringMeasure::type3;
+  TwistArm twist_arm = TwistArm::contact_radius;
+};
+
+namespace detail {
+/// Every coefficient ≥ 0 and finite.
+template <class S>
+ROLLKIN_INLINE bool law_ok(const SpringLaw<S>& l) {
+  const bool nonneg = l.kn >= S(0) && l.gamma_n >= S(0) && l.kt >= S(0) && l.gamma_t >= S(0) &&
+                      l.mu >= S(0) && l.kr >= S(0) && l.gamma_r >= S(0) && l.mu_r >= S(0) &&
+                      l.ktw >= S(0) && l.gamma_tw >= S(0) && l.mu_tw >= S(0);
+  const S sum = l.kn + l.gamma_n + l.kt + l.gamma_t + l.mu + l.kr + l.gamma_r + l.mu_r + l.ktw +
+                l.gamma_tw + l.mu_tw;
+  return nonneg && is_finite(sum);
+}
+}  // namespace detail
+
+/// @brief `invalid_law_parameter` when a coefficient is negative or not finite, else `ok`.
+template <class Scalar>
+Status check(const SpringLaw<Scalar>& law) {
+  return detail::law_ok(law) ? Status::ok : Status::invalid_law_parameter;
+}
+
+/// @brief What `spring_update` returns for one contact and step.
+template <class Scalar, int Dim>
+struct SpringResponse {
+  Vec<Scalar, Dim> force = Vec<Scalar, Dim>::Zero();     ///< on q from p (p gets −force)
+  Rot<Scalar, Dim> torque_p = Rot<Scalar, Dim>::Zero();  ///< on p, about its reference point
+  Rot<Scalar, Dim> torque_q = Rot<Scalar, Dim>::Zero();  ///< on q, about its reference point
+  Scalar fn = Scalar(0);                                 ///< normal force magnitude
+  bool sliding = false;            ///< the tangential force is at μ F_n
+  bool rolling_limited = false;    ///< the rolling force is at μ_r F_n
+  bool twisting_limited = false;   ///< the twisting moment is at μ_tw F_n a
+};
+
+namespace detail {
+
+/// The input check of `spring_update`: one quick test, the specific status only when it fails.
+template <class S, int D>
+ROLLKIN_INLINE Status spring_input_status(const SpringLaw<S>& law, const PairMotion<S, D>& m, S dt, S m_eff,
+                                          const SpringHistory<S, D>& h) {
+  const bool hist_finite = (h.tangential - h.tangential).sum() + (h.rolling - h.rolling).sum() +
+                               (h.twist - h.twist) + (h.n - h.n).sum() ==
+                           S(0);
+  if (m.finite() && hist_finite && dt > S(0) && m_eff > S(0) && is_finite(dt + m_eff) && law_ok(law))
+    return Status::ok;
+  if (!m.finite() || !hist_finite) return Status::non_finite_input;
+  if (!(dt > S(0)) || !is_finite(dt)) return Status::invalid_time_step;
+  if (!(m_eff > S(0)) || !is_finite(m_eff)) return Status::invalid_mass;
+  return Status::invalid_law_parameter;
+}
+
+/// The law (theory §13) on the end-of-step geometry: normal n, lever arms r_p, r_q, overlap δ,
+/// R_eff, and the rolling measure `roll` of the path.
+template <class S, int D, class Rolling>
+ROLLKIN_INLINE Checked<SpringResponse<S, D>> spring_law(const SpringLaw<S>& law, const Vec<S, D>& n,
+                                                        const Vec<S, D>& r_p, const Vec<S, D>& r_q, S delta,
+                                                        S r_eff, const Rolling& roll,
+                                                        const PairMotion<S, D>& m, S dt, S m_eff,
+                                                        SpringHistory<S, D>& h) {
+  using R = SpringResponse<S, D>;
+  using V = Vec<S, D>;
+  using std::max;
+  using std::sqrt;
+  Status s = spring_input_status(law, m, dt, m_eff, h);
+  if (s != Status::ok) return {R{}, s};
+  const bool rolling_on = law.kr > S(0);
+  SpringFrame<S, D> fr;
+  s = spring_carry<S, D>(law.transport, n, r_p, r_q, m, h, rolling_on, fr);
+  if (s != Status::ok) return {R{}, s};
+
+  R out;
+  SpringHistory<S, D> nh;
+  nh.n = n;
+  const S rate = m_eff / dt;  // γ m_eff v = γ (m_eff / dt) × increment
+  // normal: Hooke spring and dashpot on the normal increment, no cohesion
+  const S dn = n.dot(fr.d);
+  const S fn = max(S(0), law.kn * delta - law.gamma_n * rate * dn);
+  out.fn = fn;
+  // sliding: the tangential part of eq. (1), added to the carried spring
+  const V slide = fr.d - dn * n;
+  V xi = fr.xi + slide;
+  xi -= xi.dot(n) * n;
+  const V damp_t = (law.gamma_t * rate) * slide;
+  V ft = -law.kt * xi - damp_t;
+  out.sliding = coulomb_cap(ft, xi, law.kt, damp_t, law.mu * fn);
+  nh.tangential = xi;
+  Rot<S, D> couple = Rot<S, D>::Zero();  // on q (−couple on p)
+  if (rolling_on) {
+    const V drho = roll.increment(n, fr.d, dn, fr.w);
+    V rho = fr.rho + drho;
+    rho -= rho.dot(n) * n;
+    const V damp_r = (law.gamma_r * rate) * drho;
+    V f_r = -law.kr * rho - damp_r;
+    out.rolling_limited = coulomb_cap(f_r, rho, law.kr, damp_r, law.mu_r * fn);
+    nh.rolling = rho;
+    couple += vec_cross<S, D>(n, roll.arm(f_r));
+  }
+  if constexpr (D == 3) {
+    if (law.ktw > S(0)) {
+      const S dtw = fr.w.dot(n);  // eq. (6)
+      S tw = h.twist + dtw;
+      const S damp_w = law.gamma_tw * rate * dtw;
+      S mt = -law.ktw * tw - damp_w;
+      const S a = law.twist_arm == TwistArm::effective_radius ? r_eff : sqrt(max(S(0), r_eff * delta));
+      out.twisting_limited = coulomb_cap(mt, tw, law.ktw, damp_w, law.mu_tw * fn * a);
+      nh.twist = tw;
+      couple += mt * n;
+    }
+  }
+  const V f = fn * n + ft;
+  out.force = f;
+  out.torque_q = vec_cross<S, D>(r_q, f) + couple;
+  out.torque_p = vec_cross<S, D>(f, r_p) - couple;  // r_p × (−f)
+  const bool finite = (out.force - out.force).sum() + (out.torque_p - out.torque_p).sum() +
+                          (out.torque_q - out.torque_q).sum() + (nh.tangential - nh.tangential).sum() +
+                          (nh.rolling - nh.rolling).sum() + (nh.twist - nh.twist) ==
+                      S(0);
+  if (!finite) return {R{}, Status::non_finite_result};
+  h = nh;
+  return {out, Status::ok};
+}
+
+}  // namespace detail
+
+/// @brief One step of the law for two spheres (3D) or disks (2D) (theory §13).
+///
+/// `c` is the contact at the **end** of the step; `step` the step's motion: translations
+/// `x_{k+1} − x_k` of the centres (including any cell or image velocity) and rotation increments
+/// (ω dt, or the log maps of the orientation increments); `dt > 0`; `m_eff = m_p m_q/(m_p + m_q)`.
+/// The stored springs of `h` are carried from `h.n` to `c.n()` by `law.transport`, incremented by
+/// the step's sliding, rolling and twist, capped (μ F_n, μ_r F_n, μ_tw F_n a, with LAMMPS's
+/// rescale of the spring), and `h` is updated in place. The forces act at the contact point:
+/// the torques use the lever arms x^c − x (not the radii) and add the rolling couple
+/// `R* n × f_r` and the twisting couple `M_tw n` on q (their negatives on p).
+/// @return the response and `ok`; or a zero response with `h` unchanged and
+/// `non_finite_input` (motion or history), `invalid_time_step`, `invalid_mass`,
+/// `invalid_law_parameter`, `non_unit_normal` / `zero_normal` (a stored `h.n` that is not unit
+/// and not zero), `opposite_normals` (h.n ≈ −c.n()), or `non_finite_result` (overflow).
+template <class S, int D>
+ROLLKIN_INLINE Checked<SpringResponse<S, D>> spring_update(const SpringLaw<S>& law, const SphereContact<S, D>& c,
+                                                           const PairMotion<S, D>& step, S dt, S m_eff,
+                                                           SpringHistory<S, D>& h) {
+  const detail::SphereRolling<S, D> roll{c.effective_radius(), c.sliding_coupling(), law.rolling};
+  return detail::spring_law<S, D>(law, c.n(), c.r_p(), c.r_q(), c.overlap(), c.effective_radius(), roll, step,
+                                  dt, m_eff, h);
+}
+
+/// @brief One step of the law for any curved bodies (theory §13): as the spheres overload, with
+/// the overlap δ and the effective radius R_eff given (the spheres' R* = ρpρq/(ρp+ρq); a sphere
+/// on a plane: ρ). Type 3 rolling uses the curvatures of `c` (eq. (11)) and its couple is
+/// `n × (A f_r)`, `A = −(K^p + K^q)⁺`; Type 1 uses R_eff.
+/// @return as the spheres overload, and `invalid_size` for R_eff ≤ 0 or a non-finite overlap,
+/// `singular_curvature_sum` / `non_finite_result` when rolling is on with Type 3 and
+/// `c.type3_status()` is not ok (use Type 1 there); `h` is then unchanged.
+template <class S, int D>
+ROLLKIN_INLINE Checked<SpringResponse<S, D>> spring_update(const SpringLaw<S>& law, const Contact<S, D>& c,
+                                                           S overlap, S r_eff, const PairMotion<S, D>& step,
+                                                           S dt, S m_eff, SpringHistory<S, D>& h) {
+  using R = SpringResponse<S, D>;
+  if (!(r_eff > S(0)) || !detail::is_finite(r_eff + overlap)) return {R{}, Status::invalid_size};
+  if (law.kr > S(0) && law.rolling == RollingSpringMeasure::type3 && c.type3_status() != Status::ok)
+    return {R{}, c.type3_status()};
+  const detail::ContactRolling<S, D> roll{c, r_eff, law.rolling};
+  return detail::spring_law<S, D>(law, c.n(), c.r_p(), c.r_q(), overlap, r_eff, roll, step, dt, m_eff, h);
+}
+
+ROLLKIN_END_NAMESPACE
