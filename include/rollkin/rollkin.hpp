@@ -29,3 +29,4 @@
 #include "transport.hpp"
 #include "spheres.hpp"
 #include "batch.hpp"
+#include "springs.hpp"

@@ -71,14 +71,16 @@ ROLLKIN_INLINE Vec<S, D> project_rescale(const Vec<S, D>& h, const Vec<S, D>& n)
 /// Carries the stored springs of h from h.n (n itself for a new contact) to n and computes the
 /// step's increments in the end-of-step axes (theory §13):
 /// - exact / classical: the finite forms `finite_deformation_at_end` and `φ = log(ΔR^pᵀ ΔR^q)`
-///   (start-of-step axes, exactly objective) turned by the same frame rotation F as the springs;
+///   (start-of-step axes, exactly objective) turned by the same frame rotation F as the springs
+///   (φ only when `rotation` is needed: rolling or twisting on);
 /// - project: the rates at the end-of-step contact, `du^q + dθ^q × r^q − du^p − dθ^p × r^p` and
 ///   `dθ^q − dθ^p` (LAMMPS's `vtr dt`, `relrot dt`, with the lever arms to the contact point).
-/// @return the statuses of `frame_rotation` (h.n not unit, opposite normals), else ok.
+/// @pre h.n is zero or unit (checked by the caller). @return ok, or `opposite_normals`.
 template <class S, int D>
 ROLLKIN_INLINE Status spring_carry(HistoryTransport transport, const Vec<S, D>& n, const Vec<S, D>& r_p,
                                    const Vec<S, D>& r_q, const PairMotion<S, D>& m,
-                                   const SpringHistory<S, D>& h, bool rolling, SpringFrame<S, D>& out) {
+                                   const SpringHistory<S, D>& h, bool rolling, bool rotation,
+                                   SpringFrame<S, D>& out) {
   if (transport == HistoryTransport::project) {
     out.d = (m.du_q + rot_cross<S, D>(m.dth_q, r_q)) - (m.du_p + rot_cross<S, D>(m.dth_p, r_p));
     out.w = m.dth_q - m.dth_p;
@@ -87,24 +89,29 @@ ROLLKIN_INLINE Status spring_carry(HistoryTransport transport, const Vec<S, D>& 
     return Status::ok;
   }
   const Vec<S, D> n_old = h.n.squaredNorm() == S(0) ? n : h.n;
+  if (opposite<S, D>(n_old, n)) return Status::opposite_normals;
   if constexpr (D == 2) {
-    const auto f = checked_frame<S, 2>(n_old, n);  // every rotation n_old -> n is this one in 2D
-    if (!f.ok()) return f.status();
-    const Mat<S, 2>& R = f.value_or_fallback().R;
+    (void)rotation;
+    const Mat<S, 2> R = least_rotation<S>(n_old, n);  // every rotation n_old -> n is this one in 2D
     out.d = R * end_deformation<S>(m, r_p, r_q);
     out.w = m.dth_q - m.dth_p;
     out.xi = R * h.tangential;
     out.rho = R * h.rolling;
   } else {
     const StepRotations<S> sr = step_rotations<S>(m.dth_p, m.dth_q);
-    auto f = transport == HistoryTransport::exact
-                 ? checked_frame<S, 3>(n_old, n)
-                 : frame_rotation(n_old, n, frame_spin<S>(n_old, n, m));
-    if (f.ok() && transport == HistoryTransport::exact) f = step_frame<S>(f.value_or_fallback(), sr);
-    if (!f.ok()) return f.status();
-    const Mat<S, 3>& R = f.value_or_fallback().R;
+    Mat<S, 3> R;
+    if (transport == HistoryTransport::exact) {
+      Eigen::Matrix<S, 4, 1> q;
+      const Status st = step_frame_quat<S>(n_old, n, sr, q);
+      if (st != Status::ok) return st;
+      R = quat_matrix<S>(q);
+    } else {
+      const auto f = frame_rotation(n_old, n, frame_spin<S>(n_old, n, m));
+      if (!f.ok()) return f.status();
+      R = f.value_or_fallback().R;
+    }
     out.d = R * end_deformation<S>(m, r_p, r_q, sr.qp, sr.qq);
-    out.w = R * sr.phi;
+    out.w = rotation ? Vec<S, 3>(R * rotvec_of<S>(sr.qr)) : Vec<S, 3>::Zero();
     out.xi = R * h.tangential;
     out.rho = rolling ? Vec<S, 3>(R * h.rolling) : Vec<S, 3>::Zero();
   }

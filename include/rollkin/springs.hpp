@@ -30,6 +30,7 @@
 #include "contact.hpp"
 #include "motion.hpp"
 #include "spheres.hpp"
+#include "checks.hpp"
 #include "spring_kernels.hpp"
 #include "status.hpp"
 #include "types.hpp"
@@ -53,15 +54,14 @@ struct SpringLaw {
 };
 
 namespace detail {
-/// Every coefficient ≥ 0 and finite.
+/// Every coefficient ≥ 0 and finite: the smallest is ≥ 0 and the sum is finite (one test each).
 template <class S>
 ROLLKIN_INLINE bool law_ok(const SpringLaw<S>& l) {
-  const bool nonneg = l.kn >= S(0) && l.gamma_n >= S(0) && l.kt >= S(0) && l.gamma_t >= S(0) &&
-                      l.mu >= S(0) && l.kr >= S(0) && l.gamma_r >= S(0) && l.mu_r >= S(0) &&
-                      l.ktw >= S(0) && l.gamma_tw >= S(0) && l.mu_tw >= S(0);
-  const S sum = l.kn + l.gamma_n + l.kt + l.gamma_t + l.mu + l.kr + l.gamma_r + l.mu_r + l.ktw +
-                l.gamma_tw + l.mu_tw;
-  return nonneg && is_finite(sum);
+  using std::min;
+  const S lo = min(min(min(min(l.kn, l.gamma_n), min(l.kt, l.gamma_t)), min(min(l.mu, l.kr), min(l.gamma_r, l.mu_r))),
+                   min(min(l.ktw, l.gamma_tw), l.mu_tw));
+  const S sum = l.kn + l.gamma_n + l.kt + l.gamma_t + l.mu + l.kr + l.gamma_r + l.mu_r + l.ktw + l.gamma_tw + l.mu_tw;
+  return lo >= S(0) && (sum - sum) == S(0);
 }
 }  // namespace detail
 
@@ -86,18 +86,24 @@ struct SpringResponse {
 namespace detail {
 
 /// The input check of `spring_update`: one quick test, the specific status only when it fails.
+/// A stored normal must be zero (a new contact) or unit as `make_contact` wants it,
+/// |‖n‖ − 1| ≤ Tolerance::unit(), here tested on ‖n‖² without the root.
 template <class S, int D>
 ROLLKIN_INLINE Status spring_input_status(const SpringLaw<S>& law, const PairMotion<S, D>& m, S dt, S m_eff,
                                           const SpringHistory<S, D>& h) {
-  const bool hist_finite = (h.tangential - h.tangential).sum() + (h.rolling - h.rolling).sum() +
-                               (h.twist - h.twist) + (h.n - h.n).sum() ==
-                           S(0);
-  if (m.finite() && hist_finite && dt > S(0) && m_eff > S(0) && is_finite(dt + m_eff) && law_ok(law))
-    return Status::ok;
+  const S nn = h.n.squaredNorm();
+  const S sum = (m.du_p - m.du_p).sum() + (m.du_q - m.du_q).sum() + (m.dth_p - m.dth_p).sum() +
+                (m.dth_q - m.dth_q).sum() + (h.tangential - h.tangential).sum() + (h.rolling - h.rolling).sum() +
+                (h.twist - h.twist) + (nn - nn) + (dt - dt) + (m_eff - m_eff);
+  const S lo = S(1) - S(Tolerance<S>::unit()), hi = S(1) + S(Tolerance<S>::unit());
+  const bool n_ok = nn == S(0) || (nn >= lo * lo && nn <= hi * hi);
+  if (sum == S(0) && dt > S(0) && m_eff > S(0) && n_ok && law_ok(law)) return Status::ok;
+  const bool hist_finite = all_finite(h.tangential) && all_finite(h.rolling) && is_finite(h.twist) && all_finite(h.n);
   if (!m.finite() || !hist_finite) return Status::non_finite_input;
   if (!(dt > S(0)) || !is_finite(dt)) return Status::invalid_time_step;
   if (!(m_eff > S(0)) || !is_finite(m_eff)) return Status::invalid_mass;
-  return Status::invalid_law_parameter;
+  if (!law_ok(law)) return Status::invalid_law_parameter;
+  return unit_vector_status(h.n);  // zero_normal cannot occur (zero is a new contact)
 }
 
 /// The law (theory §13) on the end-of-step geometry: normal n, lever arms r_p, r_q, overlap δ,
@@ -114,9 +120,9 @@ ROLLKIN_INLINE Checked<SpringResponse<S, D>> spring_law(const SpringLaw<S>& law,
   using std::sqrt;
   Status s = spring_input_status(law, m, dt, m_eff, h);
   if (s != Status::ok) return {R{}, s};
-  const bool rolling_on = law.kr > S(0);
+  const bool rolling_on = law.kr > S(0), twisting_on = D == 3 && law.ktw > S(0);
   SpringFrame<S, D> fr;
-  s = spring_carry<S, D>(law.transport, n, r_p, r_q, m, h, rolling_on, fr);
+  s = spring_carry<S, D>(law.transport, n, r_p, r_q, m, h, rolling_on, rolling_on || twisting_on, fr);
   if (s != Status::ok) return {R{}, s};
 
   R out;
@@ -147,7 +153,7 @@ ROLLKIN_INLINE Checked<SpringResponse<S, D>> spring_law(const SpringLaw<S>& law,
     couple += vec_cross<S, D>(n, roll.arm(f_r));
   }
   if constexpr (D == 3) {
-    if (law.ktw > S(0)) {
+    if (twisting_on) {
       const S dtw = fr.w.dot(n);  // eq. (6)
       S tw = h.twist + dtw;
       const S damp_w = law.gamma_tw * rate * dtw;
@@ -185,8 +191,8 @@ ROLLKIN_INLINE Checked<SpringResponse<S, D>> spring_law(const SpringLaw<S>& law,
 /// `R* n × f_r` and the twisting couple `M_tw n` on q (their negatives on p).
 /// @return the response and `ok`; or a zero response with `h` unchanged and
 /// `non_finite_input` (motion or history), `invalid_time_step`, `invalid_mass`,
-/// `invalid_law_parameter`, `non_unit_normal` / `zero_normal` (a stored `h.n` that is not unit
-/// and not zero), `opposite_normals` (h.n ≈ −c.n()), or `non_finite_result` (overflow).
+/// `invalid_law_parameter`, `non_unit_normal` (a stored `h.n` that is neither unit nor zero),
+/// `opposite_normals` (h.n ≈ −c.n()), or `non_finite_result` (overflow).
 template <class S, int D>
 ROLLKIN_INLINE Checked<SpringResponse<S, D>> spring_update(const SpringLaw<S>& law, const SphereContact<S, D>& c,
                                                            const PairMotion<S, D>& step, S dt, S m_eff,
