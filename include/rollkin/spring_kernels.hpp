@@ -106,9 +106,7 @@ ROLLKIN_INLINE Status spring_carry(HistoryTransport transport, const Vec<S, D>& 
       if (st != Status::ok) return st;
       R = quat_matrix<S>(q);
     } else {
-      const auto f = frame_rotation(n_old, n, frame_spin<S>(n_old, n, m));
-      if (!f.ok()) return f.status();
-      R = f.value_or_fallback().R;
+      R = quat_matrix<S>(spin_frame_quat<S>(n_old, n, frame_spin<S>(n_old, n, m)));
     }
     out.d = R * end_deformation<S>(m, r_p, r_q, sr.qp, sr.qq);
     out.w = rotation ? Vec<S, 3>(R * rotvec_of<S>(sr.qr)) : Vec<S, 3>::Zero();

@@ -140,16 +140,6 @@ ROLLKIN_INLINE Mat<S, 2> least_rotation(const Vec<S, 2>& a, const Vec<S, 2>& b) 
   R << c, -s, s, c;  // exact for unit a, b
   return R;
 }
-/// Rotation by `angle` about the unit axis e (Rodrigues).
-template <class S>
-Mat<S, 3> axis_rotation(const Vec<S, 3>& e, const S& angle) {
-  using std::cos;
-  using std::sin;
-  Mat<S, 3> E;
-  E << S(0), -e(2), e(1), e(2), S(0), -e(0), -e(1), e(0), S(0);
-  return Mat<S, 3>::Identity() + sin(angle) * E + (S(1) - cos(angle)) * (E * E);
-}
-
 /// `q v q*`: v rotated by the unit quaternion q (w, u): `v + 2w (u × v) + 2 u × (u × v)`.
 template <class S>
 ROLLKIN_INLINE Vec<S, 3> quat_rotate(const Eigen::Matrix<S, 4, 1>& q, const Vec<S, 3>& v) {
@@ -227,6 +217,13 @@ Checked<FrameRotation<S, D>> checked_frame(const Vec<S, D>& n_old, const Vec<S, 
   return {f, Status::ok};
 }
 
+/// The classical frame as a quaternion: the least rotation n_old → n_new, then `spin` about
+/// n_new. @pre 1 + n_old·n_new > 0.
+template <class S>
+ROLLKIN_INLINE Eigen::Matrix<S, 4, 1> spin_frame_quat(const Vec<S, 3>& n_old, const Vec<S, 3>& n_new, const S& spin) {
+  return quat_mul<S>(quat_of<S>(Vec<S, 3>(spin * n_new)), least_quat<S>(n_old, n_new));
+}
+
 /// `step_frame_quat` on the checked normals of f, as a matrix.
 template <class S>
 ROLLKIN_INLINE Checked<FrameRotation<S, 3>> step_frame(FrameRotation<S, 3> f, const StepRotations<S>& s) {
@@ -275,7 +272,7 @@ Checked<FrameRotation<typename D1::Scalar, 3>> frame_rotation(
   if (!f.ok()) return f;
   if (!detail::is_finite(spin)) return {f.value_or_fallback(), Status::non_finite_input};
   FrameRotation<S, 3> r = f.value_or_fallback();
-  r.R = detail::axis_rotation<S>(r.n_new, spin) * r.R;
+  r.R = detail::quat_matrix<S>(detail::spin_frame_quat<S>(r.n_old, r.n_new, spin));
   return {r, Status::ok};
 }
 
