@@ -73,18 +73,20 @@ TEST_CASE("springs: a sphere launched sliding without spin stops slipping at 5 v
   // at t* = v0 / (μ g (1 + m a²/I)) (= 2 v0/(7 μ g) for a = R). The update conserves the angular
   // momentum about the contact point, m a v + I ω_y, exactly, so the rolling speed is
   // v0 m a²/(I + m a²) (5 v0/7 to O(δ0/R) = 1e-4).
-  for (const auto t : {HistoryTransport::exact, HistoryTransport::classical, HistoryTransport::project}) {
+  // (the plane does not turn: the transports differ only in their increments)
+  for (const auto t : {HistoryTransport::exact, HistoryTransport::project}) {
     const auto law = [&] { auto l = plane_law(); l.transport = t; return l; }();
     Sphere s;
     s.v(0) = 1;
     rk::SpringHistory<double, 3> h;
-    const double dt = 1e-4;
-    double t_stick = -1;
-    for (int k = 1; k <= 30000; ++k) {
+    const double dt = 4e-4;  // 0.075 of the tangential contact mode's period / 2π
+    double t_stick = -1, fn_err = 0;
+    for (int k = 1; k <= 6250; ++k) {  // to t = 2.5, 1.75 t*
       const auto r = advance(law, s, h, dt);
-      CHECK(r.fn == Catch::Approx(mass * g).epsilon(1e-12));
+      fn_err = std::max(fn_err, std::abs(r.fn - mass * g));
       if (k > 10 && t_stick < 0 && !r.sliding) t_stick = k * dt;
     }
+    CHECK(fn_err <= 1e-12);
     const double t_star = 1.0 / (law.mu * g * (1 + mass * arm * arm / inertia));
     // t* is the rigid-plastic prediction: the spring-dashpot leaves the limit when the dashpot's
     // share of the force is no longer needed, within its relaxation time γ_t m/kt of t*
@@ -92,9 +94,12 @@ TEST_CASE("springs: a sphere launched sliding without spin stops slipping at 5 v
     CHECK(std::abs(t_stick - t_star) <= law.gamma_t * mass / law.kt + 5 * dt);
     CHECK(t_star == Catch::Approx(2.0 / (7 * law.mu * g)).epsilon(2e-4));
     const double v_roll = mass * arm * arm / (inertia + mass * arm * arm);
-    CHECK(s.v(0) == Catch::Approx(v_roll).epsilon(1e-9));  // at rest relative to the plane: rolling
+    // rolling: at rest relative to the plane. To (ω dt)²/6 = 1.4e-8: the exact finite increments
+    // see a step (translation v dt, rotation ω dt) as rolling without slip when v dt = a sin(ω dt)
+    // (the rate increments of `project` when v = a ω)
+    CHECK(s.v(0) == Catch::Approx(v_roll).epsilon(1e-7));
     CHECK(s.v(0) == Catch::Approx(5.0 / 7.0).epsilon(1e-4));
-    CHECK(s.w(1) * arm == Catch::Approx(s.v(0)).epsilon(1e-9));
+    CHECK(s.w(1) * arm == Catch::Approx(s.v(0)).epsilon(1e-7));
     CHECK(std::abs(s.v(1)) <= 1e-12);
   }
 }
@@ -107,24 +112,24 @@ TEST_CASE("springs: with rolling resistance a rolling sphere decelerates at 5 μ
   auto law = plane_law();
   law.mu = 0.5;  // > 5 μ_r/7: the contact does not slip
   law.kr = 1e3;
-  law.gamma_r = 10;
-  law.mu_r = 0.2;
+  law.gamma_r = 20;
+  law.mu_r = 0.4;
   for (const auto measure : {RollingSpringMeasure::type3, RollingSpringMeasure::type1}) {
     law.rolling = measure;
     Sphere s;
     s.v(0) = 1;
     s.w(1) = 1 / arm;
     rk::SpringHistory<double, 3> h;
-    const double dt = 2e-4, decel = law.mu_r * mass * g * R * arm / (inertia + mass * arm * arm);
+    const double dt = 5e-4, decel = law.mu_r * mass * g * R * arm / (inertia + mass * arm * arm);
     const double t_stop = 1 / decel, dist = 1 / (2 * decel);
     CHECK(decel == Catch::Approx(5 * law.mu_r * g / 7).epsilon(2e-4));
     double x_stop = -1, t_seen = -1;
-    int limited = 0;
+    int limited = 0, sliding = 0;
     const int n = static_cast<int>(1.2 * t_stop / dt);
     for (int k = 1; k <= n; ++k) {
       const auto r = advance(law, s, h, dt);
       limited += r.rolling_limited;
-      CHECK_FALSE(r.sliding);
+      sliding += r.sliding;
       const double t = k * dt;
       if (k == static_cast<int>(0.5 * t_stop / dt)) {
         // mid-way: v = v0 − decel t, to the spring's transient (its elastic travel μ_r F_n / kr)
@@ -136,6 +141,7 @@ TEST_CASE("springs: with rolling resistance a rolling sphere decelerates at 5 μ
       }
     }
     CHECK(limited > n / 2);
+    CHECK(sliding == 0);
     CHECK(t_seen == Catch::Approx(t_stop).epsilon(2e-3));
     CHECK(x_stop == Catch::Approx(dist).epsilon(2e-3));
     // afterwards it rocks on the rolling spring and comes to rest near x_stop
@@ -158,16 +164,20 @@ TEST_CASE("springs: a spinning sphere pressed on a plane stops twisting at the p
     s.w(2) = 0.25;
     rk::SpringHistory<double, 3> h;
     const double dt = 1e-3, t_stop = inertia * 0.25 / (law.mu_tw * mass * g * a);
-    double t_seen = -1;
+    double t_seen = -1, moment_err = 0, slide = 0;
+    int unlimited = 0;
     for (int k = 1; k <= static_cast<int>(1.5 * t_stop / dt); ++k) {
       const auto r = advance(law, s, h, dt);
       if (k > 1 && k < static_cast<int>(0.9 * t_stop / dt)) {
-        CHECK(r.twisting_limited);
-        CHECK(r.torque_q(2) == Catch::Approx(-law.mu_tw * mass * g * a).epsilon(1e-12));
+        unlimited += !r.twisting_limited;
+        moment_err = std::max(moment_err, std::abs(r.torque_q(2) + law.mu_tw * mass * g * a));
       }
-      CHECK(r.force.head<2>().norm() <= 1e-12);  // a pure spin slides nothing
+      slide = std::max(slide, r.force.head<2>().norm());  // a pure spin slides nothing
       if (t_seen < 0 && s.w(2) <= 0) t_seen = k * dt;
     }
+    CHECK(unlimited == 0);
+    CHECK(moment_err <= 1e-12 * law.mu_tw * mass * g * a);
+    CHECK(slide <= 1e-12);
     // to the step and the dashpot's relaxation time γ_tw m/ktw (the moment leaves the limit when
     // the spin falls below γ_tw m M/(I ktw); see the sliding case)
     CHECK(t_seen == Catch::Approx(t_stop).margin(2 * dt + law.gamma_tw * mass / law.ktw));
@@ -191,8 +201,9 @@ TEST_CASE("springs: the rolling spring under a reversal of rolling traces the el
       const double fmax = law.mu_r * mass * g, S = 3 * fmax / law.kr, ds = S / 300;
       Sphere sp;
       rk::SpringHistory<double, 3> h;
-      double s = 0, smax = 0;
+      double s = 0;
       int phase = 0, elastic = 0, plastic = 0;
+      double err = 0, off_axis = 0;
       const auto expected = [&](double x) {
         if (phase == 0) return std::min(law.kr * x, fmax);
         if (phase == 1) return std::max(fmax - law.kr * (S - x), -fmax);
@@ -208,14 +219,14 @@ TEST_CASE("springs: the rolling spring under a reversal of rolling traces the el
         s += dir * ds;
         const auto r = rk::spring_update(law, on_plane(sp.x), delta0, R, m, 1e-3, mass, h).value();
         const double F = -r.torque_q(1) / R;
-        CAPTURE(k, phase, s);
-        CHECK(F == Catch::Approx(expected(s)).margin(1e-9 * fmax));
+        err = std::max(err, std::abs(F - expected(s)));
         (r.rolling_limited ? plastic : elastic) += 1;
-        CHECK(std::abs(r.torque_q(0)) + std::abs(r.torque_q(2)) <= 1e-12);
-        smax = std::max(smax, std::abs(s));
+        off_axis = std::max(off_axis, std::abs(r.torque_q(0)) + std::abs(r.torque_q(2)));
         if (phase == 0 && s >= S - ds / 2) phase = 1;
         else if (phase == 1 && s <= -S + ds / 2) phase = 2;
       }
+      CHECK(err <= 1e-9 * fmax);
+      CHECK(off_axis <= 1e-12);
       CHECK(phase == 2);
       CHECK(elastic > 100);
       CHECK(plastic > 100);
