@@ -8,7 +8,7 @@
 ///
 /// With `HistoryTransport::exact` (the default) the law is exactly objective at any time step:
 /// a superposed rigid motion of the pair, spin about n included, leaves its forces and torques
-/// unchanged up to the rotation (tests/unit/test_springs.cpp checks it with the trajectory
+/// unchanged up to the rotation (tests/unit/test_trajectory_springs.cpp checks it with the trajectory
 /// checker). `classical` is objective to second order in dt, `project` is LAMMPS `pair
 /// granular`'s update (not objective under a spin about n; docs/objectivity-audit.md).
 ///

@@ -1,0 +1,143 @@
+#pragma once
+/// @file rotations.hpp
+/// @brief The rotation arithmetic of a DEM step (namespace `detail`): quaternions of rotation
+/// vectors and back (with series for DEM-size steps), products, the least rotation taking one
+/// unit vector to another, and the two bodies' step rotations (theory §10). Used by
+/// transport.hpp and springs.hpp; include those.
+
+#include <Eigen/Core>
+#include <cmath>
+
+#include "config.hpp"
+#include "types.hpp"
+
+ROLLKIN_BEGIN_NAMESPACE
+
+namespace detail {
+
+/// Quaternion (w, x, y, z) of the rotation vector φ (angle |φ| about φ/|φ|); series near 0.
+template <class S>
+ROLLKIN_INLINE Eigen::Matrix<S, 4, 1> quat_of(const Vec<S, 3>& phi) {
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
+  const S a2 = phi.squaredNorm();
+  S w, k;  // q = (cos(a/2), sin(a/2)/a φ)
+  if (a2 < S(1e-4)) {  // DEM steps (a = |ω| dt < 0.01): series to a⁶, error below a⁸/10⁷
+    w = S(1) - a2 / S(8) * (S(1) - a2 / S(48) * (S(1) - a2 / S(120)));
+    k = S(0.5) - a2 / S(48) * (S(1) - a2 / S(80) * (S(1) - a2 / S(168)));
+  } else {
+    const S a = sqrt(a2);
+    w = cos(a / S(2));
+    k = sin(a / S(2)) / a;
+  }
+  Eigen::Matrix<S, 4, 1> q;
+  q << w, k * phi(0), k * phi(1), k * phi(2);
+  return q;
+}
+/// Rotation vector of a unit quaternion, angle in [0, π] (q and −q give the same).
+template <class S>
+ROLLKIN_INLINE Vec<S, 3> rotvec_of(Eigen::Matrix<S, 4, 1> q) {
+  using std::atan2;
+  using std::sqrt;
+  if (q(0) < S(0)) q = -q;
+  const Vec<S, 3> v = q.template tail<3>();
+  const S s2 = v.squaredNorm();
+  if (s2 < S(1e-4)) {  // 2 atan(x)/x v/w, x = s/w: the series to x⁸ (error below x¹⁰/11)
+    const S w = q(0), x2 = s2 / (w * w);
+    return (S(2) / w) * (S(1) - x2 * (S(1) / S(3) - x2 * (S(1) / S(5) - x2 * (S(1) / S(7) - x2 / S(9))))) * v;
+  }
+  const S s = sqrt(s2);
+  return (S(2) * atan2(s, q(0)) / s) * v;
+}
+/// Hamilton product a ⊗ b.
+template <class S>
+ROLLKIN_INLINE Eigen::Matrix<S, 4, 1> quat_mul(const Eigen::Matrix<S, 4, 1>& a, const Eigen::Matrix<S, 4, 1>& b) {
+  // per component (Eigen's 3-vector packets cost shuffles here; docs/performance.md)
+  Eigen::Matrix<S, 4, 1> r;
+  r(0) = a(0) * b(0) - (a(1) * b(1) + a(2) * b(2) + a(3) * b(3));
+  r(1) = a(0) * b(1) + b(0) * a(1) + (a(2) * b(3) - a(3) * b(2));
+  r(2) = a(0) * b(2) + b(0) * a(2) + (a(3) * b(1) - a(1) * b(3));
+  r(3) = a(0) * b(3) + b(0) * a(3) + (a(1) * b(2) - a(2) * b(1));
+  return r;
+}
+template <class S>
+ROLLKIN_INLINE Eigen::Matrix<S, 4, 1> quat_conj(Eigen::Matrix<S, 4, 1> q) {
+  q.template tail<3>() = -q.template tail<3>();
+  return q;
+}
+/// Rotation matrix of a unit quaternion.
+template <class S>
+ROLLKIN_INLINE Mat<S, 3> quat_matrix(const Eigen::Matrix<S, 4, 1>& q) {
+  const S w = q(0), x = q(1), y = q(2), z = q(3);
+  Mat<S, 3> R;
+  R << S(1) - S(2) * (y * y + z * z), S(2) * (x * y - w * z), S(2) * (x * z + w * y),
+      S(2) * (x * y + w * z), S(1) - S(2) * (x * x + z * z), S(2) * (y * z - w * x),
+      S(2) * (x * z - w * y), S(2) * (y * z + w * x), S(1) - S(2) * (x * x + y * y);
+  return R;
+}
+/// The least rotation taking unit a to unit b: `I + [v]× + [v]×²/(1 + c)`, v = a × b, c = a·b
+/// (rational: no square root or angle; exact for autodiff scalars too). @pre 1 + c > 0.
+template <class S>
+ROLLKIN_INLINE Mat<S, 3> least_rotation(const Vec<S, 3>& a, const Vec<S, 3>& b) {
+  const Vec<S, 3> v = a.cross(b);
+  const S c = a.dot(b);
+  Mat<S, 3> V;
+  V << S(0), -v(2), v(1), v(2), S(0), -v(0), -v(1), v(0), S(0);
+  return Mat<S, 3>::Identity() + V + (V * V) * (S(1) / (S(1) + c));
+}
+template <class S>
+ROLLKIN_INLINE Mat<S, 2> least_rotation(const Vec<S, 2>& a, const Vec<S, 2>& b) {
+  const S c = a.dot(b), s = a(0) * b(1) - a(1) * b(0);
+  Mat<S, 2> R;
+  R << c, -s, s, c;  // exact for unit a, b
+  return R;
+}
+/// `q v q*`: v rotated by the unit quaternion q (w, u): `v + 2w (u × v) + 2 u × (u × v)`.
+template <class S>
+ROLLKIN_INLINE Vec<S, 3> quat_rotate(const Eigen::Matrix<S, 4, 1>& q, const Vec<S, 3>& v) {
+  const S w = q(0), x = q(1), y = q(2), z = q(3);
+  const S a = y * v(2) - z * v(1), b = z * v(0) - x * v(2), c = x * v(1) - y * v(0);  // u × v
+  return Vec<S, 3>(v(0) + S(2) * (w * a + (y * c - z * b)), v(1) + S(2) * (w * b + (z * a - x * c)),
+                   v(2) + S(2) * (w * c + (x * b - y * a)));
+}
+
+/// The two bodies' step rotations as quaternions (from the log-map increments dθ^p, dθ^q) and
+/// their relative rotation `ΔR^pᵀ ΔR^q` (w ≥ 0), whose rotation vector `φ = log(ΔR^pᵀ ΔR^q)`
+/// (`rotvec_of(qr)`) is in the axes of the start of the step (a superposed rigid motion changes
+/// φ into Q_k φ; theory §10). Computed once and shared by the step-rotation frame,
+/// `relative_rotation_increment` and the finite increments of springs.hpp.
+template <class S>
+struct StepRotations {
+  Eigen::Matrix<S, 4, 1> qp, qq;  ///< ΔR^p, ΔR^q
+  Eigen::Matrix<S, 4, 1> qr;      ///< ΔR^pᵀ ΔR^q, w ≥ 0
+};
+template <class S>
+ROLLKIN_INLINE StepRotations<S> step_rotations(const Vec<S, 3>& dth_p, const Vec<S, 3>& dth_q) {
+  StepRotations<S> r;
+  r.qp = quat_of<S>(dth_p);
+  r.qq = quat_of<S>(dth_q);
+  r.qr = quat_mul<S>(quat_conj<S>(r.qp), r.qq);
+  if (r.qr(0) < S(0)) r.qr = -r.qr;
+  return r;
+}
+/// The half rotation of a unit quaternion with w ≥ 0, `exp(log(q)/2)` = `(1 + q)/‖1 + q‖`.
+template <class S>
+ROLLKIN_INLINE Eigen::Matrix<S, 4, 1> quat_sqrt(Eigen::Matrix<S, 4, 1> q) {
+  using std::sqrt;
+  q(0) += S(1);
+  return q / sqrt(q.squaredNorm());
+}
+/// The quaternion of the least rotation taking unit a to unit b, `(1 + a·b, a × b)` normalised.
+/// @pre 1 + a·b > 0.
+template <class S>
+ROLLKIN_INLINE Eigen::Matrix<S, 4, 1> least_quat(const Vec<S, 3>& a, const Vec<S, 3>& b) {
+  using std::sqrt;
+  Eigen::Matrix<S, 4, 1> q;
+  q(0) = S(1) + a.dot(b);
+  q.template tail<3>() = a.cross(b);
+  return q / sqrt(q.squaredNorm());
+}
+}  // namespace detail
+
+ROLLKIN_END_NAMESPACE
