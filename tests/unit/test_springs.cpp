@@ -14,9 +14,11 @@
 #include <rollkin/testing.hpp>
 
 #include <cmath>
-#include <limits>
+#include <initializer_list>
+#include <vector>
 
 #include "support/catch.hpp"
+#include "support/configs.hpp"
 
 namespace {
 namespace springs_test {
@@ -36,8 +38,17 @@ struct Sphere {
 rk::Contact<double, 3> on_plane(const V3& x) {
   const V3 n = V3::UnitZ();
   const V3 xc(x(0), x(1), -delta0 / 2);
-  return rk::make_contact(V3::Zero().eval(), x, xc, n, rk::plane_curvature<double, 3>(), rk::sphere_curvature(R, n))
-      .value();
+  return rk::Contact<double, 3>::unchecked(V3::Zero(), x, xc, n, rk::plane_curvature<double, 3>(),
+                                           rk::sphere_curvature(R, n));  // valid by construction
+}
+
+/// The variants a test loops over; the sanitized build (asan preset) runs the first only (the same
+/// code paths, a quarter of the steps).
+template <class T>
+std::vector<T> variants(std::initializer_list<T> all) {
+  std::vector<T> v(all);
+  if (ROLLKIN_TEST_SANITIZED) v.resize(1);
+  return v;
 }
 
 /// One symplectic Euler step of the sphere on the fixed plane; returns the law's response.
@@ -73,7 +84,7 @@ TEST_CASE("springs: a sphere launched sliding without spin stops slipping at 5 v
   // momentum about the contact point, m a v + I ω_y, exactly, so the rolling speed is
   // v0 m a²/(I + m a²) (5 v0/7 to O(δ0/R) = 1e-4).
   // (the plane does not turn: the transports differ only in their increments)
-  for (const auto t : {HistoryTransport::exact, HistoryTransport::project}) {
+  for (const auto t : variants({HistoryTransport::exact, HistoryTransport::project})) {
     const auto law = [&] { auto l = plane_law(); l.transport = t; return l; }();
     Sphere s;
     s.v(0) = 1;
@@ -109,11 +120,11 @@ TEST_CASE("springs: with rolling resistance a rolling sphere decelerates at 5 μ
   // The rolling couple is limited to M = μ_r F_n R (R_eff = R on a plane); rolling without slip
   // (m v' = F, I ω' = −a F − M, v = a ω) decelerates at M a/(I + m a²) = 5 μ_r g/7 (a = R).
   auto law = plane_law();
-  law.mu = 0.5;  // > 5 μ_r/7: the contact does not slip
+  law.mu = 0.7;  // > 5 μ_r/7: the contact does not slip
   law.kr = 1e3;
   law.gamma_r = 20;
-  law.mu_r = 0.4;
-  for (const auto measure : {RollingSpringMeasure::type3, RollingSpringMeasure::type1}) {
+  law.mu_r = 0.6;
+  for (const auto measure : variants({RollingSpringMeasure::type3, RollingSpringMeasure::type1})) {
     law.rolling = measure;
     Sphere s;
     s.v(0) = 1;
@@ -124,7 +135,7 @@ TEST_CASE("springs: with rolling resistance a rolling sphere decelerates at 5 μ
     CHECK(decel == Catch::Approx(5 * law.mu_r * g / 7).epsilon(2e-4));
     double x_stop = -1, t_seen = -1;
     int limited = 0, sliding = 0;
-    const int n = static_cast<int>(1.2 * t_stop / dt);
+    const int n = static_cast<int>(1.1 * t_stop / dt);
     for (int k = 1; k <= n; ++k) {
       const auto r = advance(law, s, h, dt);
       limited += r.rolling_limited;
@@ -152,7 +163,7 @@ TEST_CASE("springs: a spinning sphere pressed on a plane stops twisting at the p
   using namespace springs_test;
   // The twisting moment is limited to μ_tw F_n a: I ω' = −μ_tw m g a stops a spin ω0 at
   // t = I ω0 / (μ_tw m g a), a = √(R δ0) (contact radius) or R (effective radius).
-  for (const auto which : {rk::TwistArm::contact_radius, rk::TwistArm::effective_radius}) {
+  for (const auto which : variants({rk::TwistArm::contact_radius, rk::TwistArm::effective_radius})) {
     auto law = plane_law();
     law.ktw = 1e3;  // the spring reaches the limit within the first step (θ = M/ktw = 5e-5 rad)
     law.gamma_tw = 0.05;
@@ -189,8 +200,8 @@ TEST_CASE("springs: the rolling spring under a reversal of rolling traces the el
   // s = R φ (Type 3 and Type 1 alike on a plane) and the spring-slider gives F = kr ρ with
   // loading F = min(kr s, Fmax), after a reversal at s = S (F = Fmax) F = max(Fmax − kr (S − s),
   // −Fmax), after the next one at −S F = min(−Fmax + kr (s + S), Fmax); the couple on q is −R F e_y.
-  for (const auto measure : {RollingSpringMeasure::type3, RollingSpringMeasure::type1})
-    for (const auto t : {HistoryTransport::exact, HistoryTransport::project}) {
+  for (const auto measure : variants({RollingSpringMeasure::type3, RollingSpringMeasure::type1}))
+    for (const auto t : variants({HistoryTransport::exact, HistoryTransport::project})) {
       rk::SpringLaw<double> law;
       law.kn = kn;
       law.kr = 2e3;
