@@ -278,9 +278,41 @@ TEMPLATE_TEST_CASE_SIG("springs: float follows double", "[springs]", ((int D), D
                                         m.dth_p.template cast<float>(), m.dth_q.template cast<float>()};
       const auto a = rk::spring_update(law, c, m, 0.01, 0.7, hd).value();
       const auto b = rk::spring_update(lawf, cf, mf, 0.01f, 0.7f, hf).value();
+      // float ε = 6e-8, amplified by the overlap's cancellation δ = ρp + ρq − ℓ (ℓ/δ ≈ 75) and
+      // summed by the springs over the walk: 7e-6 of the response measured, 5e-5 allowed
       const double scale = std::max(1.0, max_abs<D>(a));
-      CHECK((a.force - b.force.template cast<double>()).cwiseAbs().maxCoeff() <= 2e-3 * scale);
-      CHECK((a.torque_q - b.torque_q.template cast<double>()).cwiseAbs().maxCoeff() <= 2e-3 * scale);
+      CHECK((a.force - b.force.template cast<double>()).cwiseAbs().maxCoeff() <= 5e-5 * scale);
+      CHECK((a.torque_q - b.torque_q.template cast<double>()).cwiseAbs().maxCoeff() <= 5e-5 * scale);
+      CHECK((a.torque_p - b.torque_p.template cast<double>()).cwiseAbs().maxCoeff() <= 5e-5 * scale);
     });
+  }
+}
+
+TEST_CASE("springs: raw DEM arrays through Eigen::Map give the same update", "[springs]") {
+  using namespace springs_props;
+  using Map3 = Eigen::Map<const Eigen::Vector3d>;
+  // a LAMMPS-style layout: x[i], v[i], omega[i] rows of double[3]; p = j, q = i
+  const double x[2][3] = {{0.1, 0.2, 0.3}, {1.5, 0.25, 0.2}}, v[2][3] = {{0.1, 0.2, -0.1}, {-0.3, 0.1, 0.05}},
+               omega[2][3] = {{1.0, -2.0, 0.5}, {0.3, 0.7, -1.1}}, radius[2] = {0.6, 0.85};
+  const double dt = 1e-3, m_eff = 0.4;
+  const auto law = random_law(HistoryTransport::exact, RollingSpringMeasure::type3);
+  const int i = 0, j = 1;
+  rk::SpringHistory<double, 3> h1, h2;
+  const auto c1 = rk::SphereContact<double, 3>::unchecked(Map3(x[j]), Map3(x[i]), radius[j], radius[i]);
+  const rk::PairMotion<double, 3> m1{Map3(v[j]) * dt, Map3(v[i]) * dt, Map3(omega[j]) * dt, Map3(omega[i]) * dt};
+  const V3 xj(x[j][0], x[j][1], x[j][2]), xi(x[i][0], x[i][1], x[i][2]);
+  const auto c2 = rk::SphereContact<double, 3>::unchecked(xj, xi, radius[j], radius[i]);
+  rk::PairMotion<double, 3> m2;
+  m2.du_p = V3(v[j][0], v[j][1], v[j][2]) * dt;
+  m2.du_q = V3(v[i][0], v[i][1], v[i][2]) * dt;
+  m2.dth_p = V3(omega[j][0], omega[j][1], omega[j][2]) * dt;
+  m2.dth_q = V3(omega[i][0], omega[i][1], omega[i][2]) * dt;
+  for (int k = 0; k < 3; ++k) {
+    const auto a = rk::spring_update(law, c1, m1, dt, m_eff, h1);
+    const auto b = rk::spring_update(law, c2, m2, dt, m_eff, h2);
+    REQUIRE(a.ok());
+    CHECK(a.value().force == b.value().force);
+    CHECK(a.value().torque_q == b.value().torque_q);
+    CHECK(a.value().force.norm() > 0);
   }
 }
