@@ -37,7 +37,7 @@
 
 ROLLKIN_BEGIN_NAMESPACE
 
-/// @brief The law's parameters. Forces are `F = k x + γ m_eff v` per mode (damping as LAMMPS:
+/// @brief The law's parameters. Forces are `F = −(k x + γ m_eff v)` per mode (damping as LAMMPS:
 /// γ in 1/time); the twisting spring and dashpot give moments (ktw per radian; γ_tw m_eff θ̇ a
 /// moment, so γ_tw in length²/time). A mode is off when its stiffness is 0 (rolling: kr,
 /// twisting: ktw; twisting exists in 3D only). Every coefficient must be finite and ≥ 0
