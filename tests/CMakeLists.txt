@@ -57,8 +57,7 @@ if(ROLLKIN_TEST_UNITY)
     unit/test_batch.cpp PROPERTIES UNITY_GROUP autodiff_bad_input)
   set_source_files_properties(unit/test_relabel.cpp unit/test_contact.cpp unit/test_rolling.cpp
     unit/test_closed_forms.cpp unit/test_embedding.cpp unit/test_spheres.cpp
-    unit/test_theory_overlap.cpp unit/test_springs.cpp unit/test_springs_properties.cpp
-    PROPERTIES UNITY_GROUP geometry)
+    unit/test_theory_overlap.cpp PROPERTIES UNITY_GROUP geometry)
   set_source_files_properties(unit/test_decomposition.cpp unit/test_matrices.cpp
     unit/test_matrix_identities_double.cpp unit/test_matrix_identities_float.cpp
     PROPERTIES UNITY_GROUP decomposition)
@@ -66,7 +65,8 @@ if(ROLLKIN_TEST_UNITY)
     PROPERTIES UNITY_GROUP curvature)
   set_source_files_properties(unit/test_trajectory.cpp unit/test_trajectory_remap.cpp
     unit/test_trajectory_example.cpp unit/test_trajectory_peers.cpp unit/test_transport.cpp
-    unit/test_rolling_definitions.cpp unit/test_trajectory_springs.cpp PROPERTIES UNITY_GROUP trajectory)
+    unit/test_rolling_definitions.cpp unit/test_trajectory_springs.cpp unit/test_springs.cpp
+    unit/test_springs_properties.cpp PROPERTIES UNITY_GROUP trajectory)
 endif()
 target_compile_definitions(rollkin_unit_tests PRIVATE ROLLKIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            ROLLKIN_TEST_FLOAT=$<BOOL:${ROLLKIN_TEST_FLOAT}>
