@@ -25,6 +25,7 @@
 #include <utility>
 
 #include "batch_kernels.hpp"
+#include "batch_measures.hpp"
 #include "batch_runner.hpp"
 #include "batch_views.hpp"
 #include "config.hpp"

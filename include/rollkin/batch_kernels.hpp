@@ -230,10 +230,7 @@ struct TravelKernel {
                                      const SphereBasis<S, D>&, S* y) {
     const SphereCore<S, D> k = sphere_core(g, m);
     const Arr<S, D> u = sphere_type3(g, k, dot<S, D>(g.n, k.d));
-    for (std::size_t i = 0; i < static_cast<std::size_t>(D); ++i) {
-      y[i] = u[i] + S(0.5) * k.d[i];
-      y[D + i] = u[i] - S(0.5) * k.d[i];
-    }
+    sphere_travel(u, k, y);
   }
   template <class S, int D>
   static Status reference(const SphereContact<S, D>& c, const PairMotion<S, D>& m, S* y) {

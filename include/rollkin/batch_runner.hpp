@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <type_traits>
 #include <utility>
@@ -24,25 +25,33 @@
 #ifdef _OPENMP
 #include <omp.h>
 #endif
+#if defined(__SSE2__)
+#include <immintrin.h>
+#endif
 
 ROLLKIN_BEGIN_NAMESPACE
 
 namespace detail {
 
-/// Runs Kernel over the batch: per block, gather (scalar), compute (vectorisable, no branch),
-/// scatter; contacts whose cheap checks fail are redone by the per-contact checked path.
-template <class Kernel, class S, int D, class I>
-struct BatchRunner {
-  static constexpr int W = Kernel::template width<D>;
-  static constexpr int R = rot_dim(D);
-  static constexpr std::ptrdiff_t B = kBatchBlock;
+/// A block of up to kBatchBlock contacts gathered from the particle arrays, one array per
+/// component (so that the compute loops vectorise across contacts).
+template <class S, int D>
+struct InputBlock {
+  static constexpr std::size_t uD = D, uR = rot_dim(D), uB = kBatchBlock;
+  S xp[uD][uB], xq[uD][uB], vp[uD][uB], vq[uD][uB], wp[uR][uB], wq[uR][uB], rp[uB], rq[uB];
+  S ell[uB], norm[uB];  ///< ℓ and the basis seed's norm (`block_roots`)
+};
 
-  static constexpr std::size_t uD = D, uR = R, uW = W, uB = B;
-  struct Block {
-    S xp[uD][uB], xq[uD][uB], vp[uD][uB], vq[uD][uB], wp[uR][uB], wq[uR][uB], rp[uB], rq[uB];
-    S out[uW][uB];
-    unsigned char bad[uB];
-  };
+/// The block's gather, square roots, lane inputs and per-contact reference, shared by every
+/// batched kernel (BatchRunner) and by the multi-output pass (batch_measures.hpp).
+template <class S, int D, class I>
+struct BlockOps {
+  static constexpr int R = rot_dim(D);
+  static constexpr std::size_t uD = D, uR = R;
+  using Block = InputBlock<S, D>;
+  /// W values of each contact of a block, one array per value.
+  template <int W>
+  using Values = S[static_cast<std::size_t>(W)][static_cast<std::size_t>(kBatchBlock)];
 
   static ROLLKIN_INLINE void gather(const SphereBatch<S, D, I>& in, std::ptrdiff_t k0, std::ptrdiff_t nb, Block& bl) {
     if (in.x.component_stride == 1 && in.v.component_stride == 1 && in.omega.component_stride == 1) {
@@ -101,74 +110,86 @@ struct BatchRunner {
 
   static ROLLKIN_INLINE void lane_inputs(const Block& bl, std::ptrdiff_t b, Arr<S, D>& xp, Arr<S, D>& xq,
                                          MotionArrays<S, D>& m) {
-    for (std::size_t c = 0; c < static_cast<std::size_t>(D); ++c) {
+    for (std::size_t c = 0; c < uD; ++c) {
       xp[c] = bl.xp[c][b];
       xq[c] = bl.xq[c][b];
       m.du_p[c] = bl.vp[c][b];
       m.du_q[c] = bl.vq[c][b];
     }
-    for (std::size_t c = 0; c < static_cast<std::size_t>(R); ++c) {
+    for (std::size_t c = 0; c < uR; ++c) {
       m.dth_p[c] = bl.wp[c][b];
       m.dth_q[c] = bl.wq[c][b];
     }
   }
 
-  /// Square roots of a block at once, bitwise std::sqrt (correctly rounded). Double: Eigen's
-  /// packet sqrt (sqrtpd). Other types: std::sqrt per lane (Eigen's float packet sqrt is an
-  /// approximation under its default EIGEN_FAST_MATH, so not bitwise std::sqrt).
+  /// Square roots of a block at once, bitwise std::sqrt (IEEE 754 correctly rounded, as the
+  /// per-contact path's). Double on x86-64: the vector square-root instruction of the widest
+  /// enabled ISA (sqrtpd, vsqrtpd: correctly rounded, as std::sqrt's sqrtsd). Not Eigen's packet
+  /// sqrt: with AVX-512 and Eigen's default EIGEN_FAST_MATH it is an rsqrt14 approximation and
+  /// two Newton steps, a few ulp off. A plain loop of std::sqrt does not vectorise (errno).
+  /// Other types and targets: std::sqrt per lane.
   static ROLLKIN_INLINE void sqrt_block(S* a, std::ptrdiff_t nb) {
+    std::ptrdiff_t b = 0;
     if constexpr (std::is_same_v<S, double>) {
-      Eigen::Map<Eigen::Array<S, Eigen::Dynamic, 1>> v(a, nb);
-      v = v.sqrt();
-    } else {
-      using std::sqrt;
-      for (std::ptrdiff_t b = 0; b < nb; ++b) a[b] = sqrt(a[b]);
+#if defined(__AVX512F__)
+      for (; b + 8 <= nb; b += 8) _mm512_storeu_pd(a + b, _mm512_sqrt_pd(_mm512_loadu_pd(a + b)));
+#elif defined(__AVX__)
+      for (; b + 4 <= nb; b += 4) _mm256_storeu_pd(a + b, _mm256_sqrt_pd(_mm256_loadu_pd(a + b)));
+#elif defined(__SSE2__)
+      for (; b + 2 <= nb; b += 2) _mm_storeu_pd(a + b, _mm_sqrt_pd(_mm_loadu_pd(a + b)));
+#endif
     }
+    using std::sqrt;
+    for (; b < nb; ++b) a[b] = sqrt(a[b]);
   }
 
-  static ROLLKIN_INLINE void compute(std::ptrdiff_t nb, Block& bl) {
-    const S tol = S(Tolerance<S>::coincident());
-    S ell[uB], norm[uB];
-    // Three vectorisable passes around the two square roots of the per-contact path (ℓ and the
-    // basis norm): each pass repeats the cheap arithmetic before it rather than storing it.
+  /// ℓ of every lane and, with `basis` (3D), the norm of its basis seed: the two square roots of
+  /// the per-contact path, each for the whole block at once. Each pass repeats the cheap
+  /// arithmetic before it rather than storing it.
+  static ROLLKIN_INLINE void block_roots(std::ptrdiff_t nb, Block& bl, bool basis) {
     for (std::ptrdiff_t b = 0; b < nb; ++b) {
       Arr<S, D> xp, xq;
       MotionArrays<S, D> m;
       lane_inputs(bl, b, xp, xq, m);
-      ell[b] = centre_distance2<S, D>(xp, xq);
+      bl.ell[b] = centre_distance2<S, D>(xp, xq);
     }
-    sqrt_block(ell, nb);
-    if constexpr (Kernel::needs_basis && D == 3) {
-      for (std::ptrdiff_t b = 0; b < nb; ++b) {
-        Arr<S, D> xp, xq;
-        MotionArrays<S, D> m;
-        lane_inputs(bl, b, xp, xq, m);
-        const SphereGeometry<S, D> g = sphere_geometry<S, D>(xp, xq, bl.rp[b], bl.rq[b], ell[b]);
-        norm[b] = basis_seed<S, D>(g.n).tt;
+    sqrt_block(bl.ell, nb);
+    if constexpr (D == 3) {
+      if (basis) {
+        for (std::ptrdiff_t b = 0; b < nb; ++b) {
+          Arr<S, D> xp, xq;
+          MotionArrays<S, D> m;
+          lane_inputs(bl, b, xp, xq, m);
+          const SphereGeometry<S, D> g = sphere_geometry<S, D>(xp, xq, bl.rp[b], bl.rq[b], bl.ell[b]);
+          bl.norm[b] = basis_seed<S, D>(g.n).tt;
+        }
+        sqrt_block(bl.norm, nb);
       }
-      sqrt_block(norm, nb);
-    }
-    for (std::ptrdiff_t b = 0; b < nb; ++b) {
-      Arr<S, D> xp, xq;
-      MotionArrays<S, D> m;
-      lane_inputs(bl, b, xp, xq, m);
-      const S rp = bl.rp[b], rq = bl.rq[b];
-      const SphereGeometry<S, D> g = sphere_geometry<S, D>(xp, xq, rp, rq, ell[b]);
-      SphereBasis<S, D> basis{};
-      if constexpr (Kernel::needs_basis)
-        basis = basis_from_seed<S, D>(g.n, basis_seed<S, D>(g.n), D == 3 ? norm[b] : S(1));
-      S y[uW];
-      Kernel::compute(g, m, basis, y);
-      const S gs = g.reff + g.coupling;
-      const bool ok = (rp > S(0)) & (rq > S(0)) & (g.ell > tol * (rp + rq)) & ((gs - gs) == S(0)) &
-                      sum_finite(y, W);
-      for (int w = 0; w < W; ++w) bl.out[w][b] = y[w];
-      bl.bad[b] = static_cast<unsigned char>(!ok);
     }
   }
 
-  /// The per-contact checked path (make_sphere_contact, then the measure) for one lane.
+  /// Lane b's geometry, motion and (with `basis`) robust basis, from the block and its roots.
+  static ROLLKIN_INLINE void lane(const Block& bl, std::ptrdiff_t b, bool basis, SphereGeometry<S, D>& g,
+                                  MotionArrays<S, D>& m, SphereBasis<S, D>& t) {
+    Arr<S, D> xp, xq;
+    lane_inputs(bl, b, xp, xq, m);
+    g = sphere_geometry<S, D>(xp, xq, bl.rp[b], bl.rq[b], bl.ell[b]);
+    t = SphereBasis<S, D>{};
+    if (basis) t = basis_from_seed<S, D>(g.n, basis_seed<S, D>(g.n), D == 3 ? bl.norm[b] : S(1));
+  }
+
+  /// The cheap checks of a lane: the contact's (radii, ℓ, finite geometry) and a finite result.
+  static ROLLKIN_INLINE bool lane_ok(const SphereGeometry<S, D>& g, const S* y, int count) {
+    const S tol = S(Tolerance<S>::coincident());
+    const S gs = g.reff + g.coupling;
+    return (g.rho_p > S(0)) & (g.rho_q > S(0)) & (g.ell > tol * (g.rho_p + g.rho_q)) & ((gs - gs) == S(0)) &
+           sum_finite(y, count);
+  }
+
+  /// The per-contact checked path (make_sphere_contact, then Kernel's measure) for lane b.
+  template <class Kernel>
   static Status reference(const Block& bl, std::ptrdiff_t b, S* y) {
+    constexpr int W = Kernel::template width<D>;
     Arr<S, D> xp, xq;
     MotionArrays<S, D> ma;
     lane_inputs(bl, b, xp, xq, ma);
@@ -185,46 +206,86 @@ struct BatchRunner {
     return Kernel::reference(c.value_or_fallback(), m, y);
   }
 
-  static void block(const SphereBatch<S, D, I>& in, const ArraySpan<S, W>& out, Status* status,
-                    std::ptrdiff_t k0, std::ptrdiff_t nb) {
-    Block bl;
-    gather(in, k0, nb, bl);
-    compute(nb, bl);
-    for (std::ptrdiff_t b = 0; b < nb; ++b) {
-      Status s = Status::ok;
-      if (bl.bad[b]) {
-        S y[uW];
-        s = reference(bl, b, y);
-        for (int w = 0; w < W; ++w) bl.out[w][b] = y[w];
-      }
-      if (status) status[k0 + b] = s;
-    }
+  /// Writes a block's W × nb values (one array per value) to out at contacts k0 ...
+  template <int W>
+  static ROLLKIN_INLINE void scatter(const Values<W>& v, const ArraySpan<S, W>& out, std::ptrdiff_t k0,
+                                     std::ptrdiff_t nb) {
     if (out.component_stride == 1) {  // AoS (a contact's W values contiguous): no stride product
       for (std::ptrdiff_t b = 0; b < nb; ++b) {
         S* o = out.data + (k0 + b) * out.item_stride;
-        for (int w = 0; w < W; ++w) o[w] = bl.out[w][b];
+        for (int w = 0; w < W; ++w) o[w] = v[w][b];
       }
     } else {
       for (std::ptrdiff_t b = 0; b < nb; ++b)
-        for (int w = 0; w < W; ++w) out(w, k0 + b) = bl.out[w][b];
+        for (int w = 0; w < W; ++w) out(w, k0 + b) = v[w][b];
     }
   }
 
-  static void run(const SphereBatch<S, D, I>& in, const ArraySpan<S, W>& out, Status* status,
-                  const Execution& ex) {
-    const std::ptrdiff_t n = in.count;
+  /// Runs block(k0, nb) over the batch's blocks, on ex.threads OpenMP threads.
+  template <class F>
+  static void for_blocks(std::ptrdiff_t n, const Execution& ex, F&& block) {
+    constexpr std::ptrdiff_t B = kBatchBlock;
     const std::ptrdiff_t nblocks = (n + B - 1) / B;
 #ifdef _OPENMP
     if (ex.threads != 1 && nblocks > 1) {
       const int nt = ex.threads > 0 ? ex.threads : omp_get_max_threads();
 #pragma omp parallel for schedule(static) num_threads(nt)
-      for (std::ptrdiff_t i = 0; i < nblocks; ++i) block(in, out, status, i * B, std::min(B, n - i * B));
+      for (std::ptrdiff_t i = 0; i < nblocks; ++i) block(i * B, std::min(B, n - i * B));
       return;
     }
 #else
     (void)ex;
 #endif
-    for (std::ptrdiff_t i = 0; i < nblocks; ++i) block(in, out, status, i * B, std::min(B, n - i * B));
+    for (std::ptrdiff_t i = 0; i < nblocks; ++i) block(i * B, std::min(B, n - i * B));
+  }
+};
+
+/// Runs Kernel over the batch: per block, gather (scalar), compute (vectorisable, no branch),
+/// scatter; contacts whose cheap checks fail are redone by the per-contact checked path.
+template <class Kernel, class S, int D, class I>
+struct BatchRunner {
+  using Ops = BlockOps<S, D, I>;
+  static constexpr int W = Kernel::template width<D>;
+  static constexpr std::size_t uW = W, uB = kBatchBlock;
+
+  static ROLLKIN_INLINE void compute(std::ptrdiff_t nb, const InputBlock<S, D>& bl, typename Ops::template Values<W>& out,
+                                     unsigned char* bad) {
+    for (std::ptrdiff_t b = 0; b < nb; ++b) {
+      SphereGeometry<S, D> g;
+      MotionArrays<S, D> m;
+      SphereBasis<S, D> basis;
+      Ops::lane(bl, b, Kernel::needs_basis, g, m, basis);
+      S y[uW];
+      Kernel::compute(g, m, basis, y);
+      const bool ok = Ops::lane_ok(g, y, W);
+      for (int w = 0; w < W; ++w) out[w][b] = y[w];
+      bad[b] = static_cast<unsigned char>(!ok);
+    }
+  }
+
+  static void block(const SphereBatch<S, D, I>& in, const ArraySpan<S, W>& out, Status* status,
+                    std::ptrdiff_t k0, std::ptrdiff_t nb) {
+    InputBlock<S, D> bl;
+    typename Ops::template Values<W> v;
+    unsigned char bad[uB];
+    Ops::gather(in, k0, nb, bl);
+    Ops::block_roots(nb, bl, Kernel::needs_basis);
+    compute(nb, bl, v, bad);
+    for (std::ptrdiff_t b = 0; b < nb; ++b) {
+      Status s = Status::ok;
+      if (bad[b]) {
+        S y[uW];
+        s = Ops::template reference<Kernel>(bl, b, y);
+        for (int w = 0; w < W; ++w) v[w][b] = y[w];
+      }
+      if (status) status[k0 + b] = s;
+    }
+    Ops::template scatter<W>(v, out, k0, nb);
+  }
+
+  static void run(const SphereBatch<S, D, I>& in, const ArraySpan<S, W>& out, Status* status,
+                  const Execution& ex) {
+    Ops::for_blocks(in.count, ex, [&](std::ptrdiff_t k0, std::ptrdiff_t nb) { block(in, out, status, k0, nb); });
   }
 };
 

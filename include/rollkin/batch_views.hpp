@@ -29,15 +29,36 @@ struct ArrayView {
   explicit operator bool() const { return data != nullptr; }
 };
 
-/// @brief A writable view of N values per contact, laid out as `ArrayView`.
+namespace detail {
+template <int N, class Derived>
+ROLLKIN_INLINE void strides_of(const Eigen::DenseBase<Derived>& a, std::ptrdiff_t& item, std::ptrdiff_t& component);
+}  // namespace detail
+
+/// @brief A writable view of N values per contact, laid out as `ArrayView`; empty (data null) by
+/// default. Converts from a writable `Eigen::Map` N × count (AoS `Map<Matrix<S, N, Dynamic>>`,
+/// SoA `Map<Matrix<S, N, Dynamic, RowMajor>>`); a map with another row count does not compile.
 template <class T, int N>
 struct ArraySpan {
   T* data = nullptr;
   std::ptrdiff_t item_stride = N;
   std::ptrdiff_t component_stride = 1;
+
+  ArraySpan() = default;
+  ArraySpan(T* d, std::ptrdiff_t item, std::ptrdiff_t component)
+      : data(d), item_stride(item), component_stride(component) {}
+  template <class Derived, class = std::enable_if_t<std::is_base_of_v<Eigen::DenseBase<Derived>, Derived>>>
+  ArraySpan(Eigen::DenseBase<Derived>& a) : data(a.derived().data()) {  // NOLINT: implicit on purpose
+    detail::strides_of<N>(a, item_stride, component_stride);
+  }
+  template <class Derived, class = std::enable_if_t<std::is_base_of_v<Eigen::DenseBase<Derived>, Derived>>>
+  ArraySpan(Eigen::DenseBase<Derived>&& a) : data(a.derived().data()) {  // NOLINT: a temporary Map
+    detail::strides_of<N>(a, item_stride, component_stride);
+  }
+
   ROLLKIN_INLINE T& operator()(std::ptrdiff_t c, std::ptrdiff_t i) const {
     return data[i * item_stride + c * component_stride];
   }
+  explicit operator bool() const { return data != nullptr; }
 };
 
 /// @brief AoS view of raw memory: item i's N values at p[i*stride .. i*stride + N).
@@ -52,6 +73,18 @@ ArrayView<T, N> soa(const T* p, std::ptrdiff_t count) {
 }
 
 namespace detail {
+/// The check that a batch array has the rows its measure needs. A mismatch fails to compile with
+/// "In instantiation of 'RowsOfBatchArray<given, expected>'" and "the comparison reduces to
+/// '(given == expected)'": e.g. <3, 12> for a 3 × N output given to a 12-value measure.
+template <int Given, int Expected>
+struct RowsOfBatchArray {
+  static_assert(Given == Expected,
+                "rollkin: a batch array must have, at compile time, as many rows as values per item "
+                "(one column per particle or contact): the rows given and expected are in "
+                "RowsOfBatchArray<given, expected> and in the comparison below");
+  static constexpr bool ok = true;
+};
+
 /// Strides of an Eigen object with direct access seen as N × count (items are columns); for
 /// N = 1, any vector (row or column).
 template <int N, class Derived>
@@ -63,8 +96,7 @@ ROLLKIN_INLINE void strides_of(const Eigen::DenseBase<Derived>& a, std::ptrdiff_
     item = static_cast<std::ptrdiff_t>(a.derived().innerStride());
     component = 0;
   } else {
-    static_assert(Derived::RowsAtCompileTime == N,
-                  "rollkin: a batch array must have N rows at compile time (one column per item)");
+    static_assert(RowsOfBatchArray<Derived::RowsAtCompileTime, N>::ok);
     item = static_cast<std::ptrdiff_t>(a.derived().colStride());
     component = static_cast<std::ptrdiff_t>(a.derived().rowStride());
   }
@@ -85,14 +117,11 @@ ArrayView<typename Derived::Scalar, N> array_view(const Eigen::DenseBase<Derived
 /// `Map` is fine: the span points into your memory).
 template <int N, class Derived>
 ArraySpan<typename Derived::Scalar, N> array_span(Eigen::DenseBase<Derived>&& a) {
-  ArraySpan<typename Derived::Scalar, N> v;
-  v.data = a.derived().data();
-  detail::strides_of<N>(a, v.item_stride, v.component_stride);
-  return v;
+  return ArraySpan<typename Derived::Scalar, N>(std::move(a));
 }
 template <int N, class Derived>
 ArraySpan<typename Derived::Scalar, N> array_span(Eigen::DenseBase<Derived>& a) {
-  return array_span<N>(std::move(a));
+  return ArraySpan<typename Derived::Scalar, N>(a);
 }
 template <int N, class T>
 ArraySpan<T, N> array_span(const ArraySpan<T, N>& a) {

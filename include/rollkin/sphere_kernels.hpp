@@ -71,28 +71,71 @@ ROLLKIN_INLINE Eigen::Matrix<S, N, 1> to_vec(const Arr<S, N>& a) {
   return v;
 }
 
+/// Whether `mul_add` fuses for S: where the target has a fused multiply-add instruction, which a
+/// compiler may also contract a·b + c into (-ffp-contract=fast, GCC's default, or `on`).
+template <class S>
+inline constexpr bool kFusedMulAdd =
+#if defined(__FP_FAST_FMA) || defined(__FMA__) || defined(__AVX2__) || defined(__ARM_FEATURE_FMA) || \
+    defined(__aarch64__)
+    std::is_same_v<S, double> || std::is_same_v<S, float>;
+#else
+    false;
+#endif
+
+/// a·b + c: one fused multiply-add where the target has one (kFusedMulAdd), else a·b + c rounded
+/// twice (no FMA instruction for the compiler to contract into). Every multiply-add of the
+/// kernels goes through it, so that no product is left for the compiler to contract in one
+/// context and not in another: the per-contact functions and the vectorised batched kernels
+/// round alike whatever -march and -ffp-contract (without it, AVX2/AVX-512 builds differed by
+/// a few ulp).
+template <class S>
+ROLLKIN_INLINE S mul_add(const S& a, const S& b, const S& c) {
+  if constexpr (kFusedMulAdd<S>) {
+    return std::fma(a, b, c);
+  } else {
+    return a * b + c;
+  }
+}
+/// a·b − c·d, with `mul_add`.
+template <class S>
+ROLLKIN_INLINE S diff_of_products(const S& a, const S& b, const S& c, const S& d) {
+  return mul_add(a, b, S(-(c * d)));
+}
+
 /// w × r (3D), w perp(r) (2D), per component.
 template <class S, int D>
 ROLLKIN_INLINE Arr<S, D> cross_rv(const Arr<S, rot_dim(D)>& w, const Arr<S, D>& r) {
   if constexpr (D == 2) {
     return {-w[0] * r[1], w[0] * r[0]};
   } else {
-    return {w[1] * r[2] - w[2] * r[1], w[2] * r[0] - w[0] * r[2], w[0] * r[1] - w[1] * r[0]};
+    return {diff_of_products(w[1], r[2], w[2], r[1]), diff_of_products(w[2], r[0], w[0], r[2]),
+            diff_of_products(w[0], r[1], w[1], r[0])};
+  }
+}
+/// u + w × r (3D), u + w perp(r) (2D): in 2D each product is fused with its sum (`mul_add`).
+template <class S, int D>
+ROLLKIN_INLINE Arr<S, D> add_cross_rv(const Arr<S, D>& u, const Arr<S, rot_dim(D)>& w, const Arr<S, D>& r) {
+  if constexpr (D == 2) {
+    return {mul_add(S(-w[0]), r[1], u[0]), mul_add(w[0], r[0], u[1])};
+  } else {
+    const Arr<S, 3> x = cross_rv<S, 3>(w, r);
+    return {u[0] + x[0], u[1] + x[1], u[2] + x[2]};
   }
 }
 /// a × b as a rotation (3D), (a × b)·e3 (2D).
 template <class S, int D>
 ROLLKIN_INLINE Arr<S, rot_dim(D)> cross_vv(const Arr<S, D>& a, const Arr<S, D>& b) {
   if constexpr (D == 2) {
-    return {a[0] * b[1] - a[1] * b[0]};
+    return {diff_of_products(a[0], b[1], a[1], b[0])};
   } else {
-    return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+    return {diff_of_products(a[1], b[2], a[2], b[1]), diff_of_products(a[2], b[0], a[0], b[2]),
+            diff_of_products(a[0], b[1], a[1], b[0])};
   }
 }
 template <class S, int N>
 ROLLKIN_INLINE S dot(const Arr<S, N>& a, const Arr<S, N>& b) {
   S s = a[0] * b[0];
-  for (std::size_t i = 1; i < static_cast<std::size_t>(N); ++i) s += a[i] * b[i];
+  for (std::size_t i = 1; i < static_cast<std::size_t>(N); ++i) s = mul_add(a[i], b[i], s);
   return s;
 }
 
@@ -124,8 +167,8 @@ ROLLKIN_INLINE SphereGeometry<S, D> sphere_geometry(const Arr<S, D>& x_p, const 
   g.rho_q = rho_q;
   g.ell = ell;
   const S inv = S(1) / ell;
-  const S half_delta = S(0.5) * ((rho_p + rho_q) - ell);
-  const S a_p = rho_p - half_delta, a_q = rho_q - half_delta;
+  const S delta = (rho_p + rho_q) - ell;
+  const S a_p = mul_add(S(-0.5), delta, rho_p), a_q = mul_add(S(-0.5), delta, rho_q);  // ρ − δ/2
   for (std::size_t i = 0; i < static_cast<std::size_t>(D); ++i) {
     g.n[i] = (x_q[i] - x_p[i]) * inv;
     g.r_p[i] = a_p * g.n[i];
@@ -178,12 +221,9 @@ struct SphereCore {
 template <class S, int D>
 ROLLKIN_INLINE SphereCore<S, D> sphere_core(const SphereGeometry<S, D>& g, const MotionArrays<S, D>& m) {
   SphereCore<S, D> c;
-  const Arr<S, D> wp = cross_rv<S, D>(m.dth_p, g.r_p), wq = cross_rv<S, D>(m.dth_q, g.r_q);
-  for (std::size_t i = 0; i < static_cast<std::size_t>(D); ++i) {
-    c.dv_p[i] = m.du_p[i] + wp[i];
-    c.dv_q[i] = m.du_q[i] + wq[i];
-    c.d[i] = c.dv_q[i] - c.dv_p[i];
-  }
+  c.dv_p = add_cross_rv<S, D>(m.du_p, m.dth_p, g.r_p);
+  c.dv_q = add_cross_rv<S, D>(m.du_q, m.dth_q, g.r_q);
+  for (std::size_t i = 0; i < static_cast<std::size_t>(D); ++i) c.d[i] = c.dv_q[i] - c.dv_p[i];
   for (std::size_t i = 0; i < static_cast<std::size_t>(rot_dim(D)); ++i) c.w[i] = m.dth_q[i] - m.dth_p[i];
   return c;
 }
@@ -192,7 +232,7 @@ ROLLKIN_INLINE SphereCore<S, D> sphere_core(const SphereGeometry<S, D>& g, const
 template <class S, int D>
 ROLLKIN_INLINE Arr<S, D> tangential(const Arr<S, D>& n, const Arr<S, D>& a, S na) {
   Arr<S, D> t;
-  for (std::size_t i = 0; i < static_cast<std::size_t>(D); ++i) t[i] = a[i] - na * n[i];
+  for (std::size_t i = 0; i < static_cast<std::size_t>(D); ++i) t[i] = mul_add(S(-na), n[i], a[i]);
   return t;
 }
 
@@ -202,8 +242,17 @@ ROLLKIN_INLINE Arr<S, D> sphere_type3(const SphereGeometry<S, D>& g, const Spher
   const Arr<S, D> wxn = cross_rv<S, D>(c.w, g.n);
   const Arr<S, D> pd = tangential<S, D>(g.n, c.d, dn);
   Arr<S, D> u;
-  for (std::size_t i = 0; i < static_cast<std::size_t>(D); ++i) u[i] = g.reff * wxn[i] + g.coupling * pd[i];
+  for (std::size_t i = 0; i < static_cast<std::size_t>(D); ++i) u[i] = mul_add(g.reff, wxn[i], S(g.coupling * pd[i]));
   return u;
+}
+
+/// Contact travel [dr_p; dr_q] = Type 3 ± ½ du^def (theory §3.6), given Type 3 u.
+template <class S, int D>
+ROLLKIN_INLINE void sphere_travel(const Arr<S, D>& u, const SphereCore<S, D>& c, S* t) {
+  for (std::size_t i = 0; i < static_cast<std::size_t>(D); ++i) {
+    t[i] = mul_add(S(0.5), c.d[i], u[i]);
+    t[D + i] = mul_add(S(-0.5), c.d[i], u[i]);
+  }
 }
 
 /// Type 2 vector (theory §3.7 with λ = n, h_i t_i summed to r^p × n), given n·du^def.
@@ -215,11 +264,11 @@ ROLLKIN_INLINE Arr<S, D> sphere_type2(const SphereGeometry<S, D>& g, const Spher
   const S inv_ell = S(1) / g.ell;
   const S k_roll = a * b * inv_ell, k_slide = S(0.5) * (a + b) * inv_ell;
   Arr<S, D> v;
-  for (std::size_t i = 0; i < static_cast<std::size_t>(D); ++i) v[i] = k_roll * wxn[i] - k_slide * pd[i];
+  for (std::size_t i = 0; i < static_cast<std::size_t>(D); ++i) v[i] = diff_of_products(k_roll, wxn[i], k_slide, pd[i]);
   if constexpr (D == 3) {
     const Arr<S, 3> rxn = cross_vv<S, 3>(g.r_p, g.n);  // 0 for the mid-overlap point
     const S k_h = k_slide * dot<S, 3>(c.w, g.n);
-    for (std::size_t i = 0; i < 3; ++i) v[i] -= k_h * rxn[i];
+    for (std::size_t i = 0; i < 3; ++i) v[i] = mul_add(S(-k_h), rxn[i], v[i]);
   }
   return v;
 }
@@ -249,7 +298,7 @@ ROLLKIN_INLINE BasisSeed<S, D> basis_seed(const Arr<S, D>& n) {
     const bool k0 = (a0 <= a1) & (a0 <= a2), k1 = !k0 & (a1 <= a2), k2 = !k0 & !k1;  // no && (branches)
     const S e0 = k0 ? S(1) : S(0), e1 = k1 ? S(1) : S(0), e2 = k2 ? S(1) : S(0);
     const S nk = k0 ? n[0] : (k1 ? n[1] : n[2]);  // n·e_k
-    s.t = {e0 - nk * n[0], e1 - nk * n[1], e2 - nk * n[2]};
+    s.t = {mul_add(S(-nk), n[0], e0), mul_add(S(-nk), n[1], e1), mul_add(S(-nk), n[2], e2)};
     s.tt = dot<S, 3>(s.t, s.t);
   }
   return s;
@@ -322,8 +371,8 @@ ROLLKIN_INLINE void sphere_decompose(const SphereGeometry<S, D>& g, const Motion
     y[M::i_tangential + 1] = dot<S, D>(b.t2, c.d);
     const S wt1 = dot<S, 3>(c.w, b.t1), wt2 = dot<S, 3>(c.w, b.t2);
     if constexpr (Rolling == RollingCoordinates::type3) {
-      y[M::i_rolling] = g.reff * wt2 + g.coupling * y[M::i_tangential];
-      y[M::i_rolling + 1] = g.coupling * y[M::i_tangential + 1] - g.reff * wt1;
+      y[M::i_rolling] = mul_add(g.reff, wt2, S(g.coupling * y[M::i_tangential]));
+      y[M::i_rolling + 1] = diff_of_products(g.coupling, y[M::i_tangential + 1], g.reff, wt1);
     } else {
       y[M::i_rolling] = wt2;
       y[M::i_rolling + 1] = -wt1;
@@ -339,7 +388,7 @@ ROLLKIN_INLINE void sphere_decompose(const SphereGeometry<S, D>& g, const Motion
     for (std::size_t i = 0; i < d; ++i) {
       l[i] = g.x_q[i] - g.x_p[i];
       dq[i] = m.du_q[i] - m.du_p[i];
-      xm[i] = (g.x_p[i] + g.r_p[i]) - S(0.5) * (g.x_p[i] + g.x_q[i]);  // x^c − x^m
+      xm[i] = mul_add(S(-0.5), S(g.x_p[i] + g.x_q[i]), S(g.x_p[i] + g.r_p[i]));  // x^c − x^m
     }
     const S inv_ell2 = S(1) / dot<S, D>(l, l);
     Arr<S, rot_dim(D)> om = cross_vv<S, D>(l, dq);
@@ -348,10 +397,10 @@ ROLLKIN_INLINE void sphere_decompose(const SphereGeometry<S, D>& g, const Motion
       Arr<S, 3> sth;
       for (std::size_t i = 0; i < 3; ++i) sth[i] = m.dth_p[i] + m.dth_q[i];
       const S k = S(0.5) * dot<S, 3>(sth, l) * inv_ell2;
-      for (std::size_t i = 0; i < 3; ++i) om[i] += k * l[i];
+      for (std::size_t i = 0; i < 3; ++i) om[i] = mul_add(k, l[i], om[i]);
     }
     const Arr<S, D> ox = cross_rv<S, D>(om, xm);
-    for (std::size_t i = 0; i < d; ++i) y[M::i_translation + i] = S(0.5) * (m.du_p[i] + m.du_q[i]) + ox[i];
+    for (std::size_t i = 0; i < d; ++i) y[M::i_translation + i] = mul_add(S(0.5), S(m.du_p[i] + m.du_q[i]), ox[i]);
     for (std::size_t i = 0; i < r; ++i) y[M::i_rotation + i] = om[i];
   }
 }

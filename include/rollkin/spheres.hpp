@@ -286,10 +286,7 @@ ROLLKIN_INLINE Checked<ContactTravel<S, D>> contact_travel(const SphereContact<S
   const auto k = detail::sphere_core(g, detail::motion_arrays(m));
   const detail::Arr<S, D> u = detail::sphere_type3(g, k, detail::dot<S, D>(g.n, k.d));
   detail::Arr<S, 2 * D> t;
-  for (std::size_t i = 0; i < static_cast<std::size_t>(D); ++i) {
-    t[i] = u[i] + S(0.5) * k.d[i];
-    t[D + i] = u[i] - S(0.5) * k.d[i];
-  }
+  detail::sphere_travel(u, k, t.data());
   const Status s = detail::finish_checked(m, t.data(), 2 * D, Status::ok);
   ContactTravel<S, D> out;
   for (int i = 0; i < D; ++i) {

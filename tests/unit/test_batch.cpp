@@ -330,3 +330,190 @@ TEST_CASE("batch: empty batch and a batch smaller than a block", "[batch]") {
     rk::batch::decompose(in, out, st, {}, ex);
   }, [](const auto&, const auto&, double*) { return rk::Status::ok; });
 }
+
+namespace {
+/// The per-contact references of batch::measures' outputs, in the order of Outputs.
+template <class S, int D>
+struct MeasuresReference {
+  static constexpr int R = rk::rot_dim(D), M = rk::motion_dim(D);
+  using C = rk::SphereContact<S, D>;
+  using PM = rk::PairMotion<S, D>;
+  Result<S, D> n, deformation, tangential, type1, type3, type2;
+  Result<S, D*(D - 1)> basis;
+  Result<S, M> modes;
+  Result<S, 1> normal, twist;
+  Result<S, R> relative;
+  Result<S, 2 * D> travel;
+  Result<S, D + R> rigid;
+  explicit MeasuresReference(const System<S, D>& s, const rk::DecompositionOptions& o) {
+    n = per_contact<D>(s, true, [](const C& c, const PM&, S* y) { return plain([&] { return c.n(); }, true, y); });
+    basis = per_contact<D*(D - 1)>(s, true, [](const C& c, const PM&, S* y) {
+      const auto t = rk::tangent_basis(c);
+      Eigen::Matrix<S, D*(D - 1), 1> v;
+      for (int j = 0; j < D - 1; ++j) v.segment(D * j, D) = t.matrix.col(j);
+      return plain([&] { return v; }, true, y);
+    });
+    modes = per_contact<M>(s, true, [&](const C& c, const PM& m, S* y) { return checked(rk::decompose(c, m, o), y); });
+    deformation = per_contact<D>(s, true, [](const C& c, const PM& m, S* y) {
+      return plain([&] { return rk::deformation(c, m); }, m.finite(), y);
+    });
+    normal = per_contact<1>(s, true, [](const C& c, const PM& m, S* y) {
+      return plain([&] { return rk::normal_deformation(c, m); }, m.finite(), y);
+    });
+    tangential = per_contact<D>(s, true, [](const C& c, const PM& m, S* y) {
+      return plain([&] { return rk::tangential_deformation(c, m); }, m.finite(), y);
+    });
+    relative = per_contact<R>(s, true, [](const C& c, const PM& m, S* y) {
+      return plain([&] { return rk::relative_rotation(c, m); }, m.finite(), y);
+    });
+    rigid = per_contact<D + R>(s, true, [](const C& c, const PM& m, S* y) {
+      return plain([&] {
+        const auto r = rk::rigid_coordinates(c, m);
+        Eigen::Matrix<S, D + R, 1> v;
+        v << r.dw_c, r.dOmega;
+        return v;
+      }, m.finite(), y);
+    });
+    type1 = per_contact<D>(s, true, [](const C& c, const PM& m, S* y) {
+      return plain([&] { return rk::rolling_type1_cross_n(c, m); }, m.finite(), y);
+    });
+    if constexpr (D == 3)
+      twist = per_contact<1>(s, true, [](const C& c, const PM& m, S* y) {
+        return plain([&] { return rk::twist(c, m); }, m.finite(), y);
+      });
+    type3 = per_contact<D>(s, true, [](const C& c, const PM& m, S* y) { return checked(rk::rolling_type3(c, m), y); });
+    travel = per_contact<2 * D>(s, true, [](const C& c, const PM& m, S* y) {
+      const auto t = rk::contact_travel(c, m);
+      Eigen::Matrix<S, 2 * D, 1> v;
+      v << t.value_or_fallback().dr_p, t.value_or_fallback().dr_q;
+      return checked(rk::Checked<Eigen::Matrix<S, 2 * D, 1>>{v, t.status()}, y);
+    });
+    type2 = per_contact<D>(s, true, [](const C& c, const PM& m, S* y) { return checked(rk::rolling_type2_vector(c, m), y); });
+  }
+};
+
+/// AoS arrays for every output of batch::measures.
+template <class S, int D>
+struct AllOutputs {
+  static constexpr int R = rk::rot_dim(D), M = rk::motion_dim(D);
+  template <int W>
+  using A = Eigen::Matrix<S, W, Eigen::Dynamic>;
+  A<D> n, deformation, tangential, type1, type3, type2;
+  A<D*(D - 1)> basis;
+  A<M> modes;
+  A<1> normal, twist;
+  A<R> relative;
+  A<2 * D> travel;
+  A<D + R> rigid;
+  explicit AllOutputs(Eigen::Index nc) {
+    for (auto* a : {&n, &deformation, &tangential, &type1, &type3, &type2}) a->setConstant(D, nc, S(-7));
+    basis.setConstant(D * (D - 1), nc, S(-7));
+    modes.setConstant(M, nc, S(-7));
+    normal.setConstant(1, nc, S(-7));
+    twist.setConstant(1, nc, S(-7));
+    relative.setConstant(R, nc, S(-7));
+    travel.setConstant(2 * D, nc, S(-7));
+    rigid.setConstant(D + R, nc, S(-7));
+  }
+  rk::batch::Outputs<S, D> outputs() {
+    rk::batch::Outputs<S, D> o;
+    o.normal = rk::array_span<D>(n);
+    o.basis = rk::array_span<D*(D - 1)>(basis);
+    o.modes = rk::array_span<M>(modes);
+    o.deformation = rk::array_span<D>(deformation);
+    o.normal_deformation = rk::array_span<1>(normal);
+    o.tangential_deformation = rk::array_span<D>(tangential);
+    o.relative_rotation = rk::array_span<R>(relative);
+    o.rolling_type1_cross_n = rk::array_span<D>(type1);
+    if constexpr (D == 3) o.twist = rk::array_span<1>(twist);
+    o.rolling_type3 = rk::array_span<D>(type3);
+    o.rolling_type2_vector = rk::array_span<D>(type2);
+    o.contact_travel = rk::array_span<2 * D>(travel);
+    o.rigid_coordinates = rk::array_span<D + R>(rigid);
+    return o;
+  }
+};
+
+/// The first status other than ok among the given references, contact by contact.
+template <class... Res>
+std::vector<rk::Status> first_failure(std::size_t nc, const Res&... r) {
+  std::vector<rk::Status> st(nc, rk::Status::ok);
+  for (std::size_t k = 0; k < nc; ++k)
+    for (const rk::Status s : {r.status[k]...})
+      if (st[k] == rk::Status::ok) st[k] = s;
+  return st;
+}
+}  // namespace
+
+TEMPLATE_TEST_CASE_SIG("batch: measures gives the requested outputs in one pass, each bitwise its own kernel",
+                       "[batch]", ((typename S, int D), S, D), ROLLKIN_TEST_CONFIGS) {
+  constexpr int R = rk::rot_dim(D), M = rk::motion_dim(D);
+  const System<S, D> s(0xBA80);
+  const rk::DecompositionOptions o{rk::RollingCoordinates::type1, rk::RigidCoordinates::contact_mean};
+  const MeasuresReference<S, D> ref(s, o);
+  const Eigen::Index np = s.np, nc = s.nc;
+  using MX = Eigen::Map<const Eigen::Matrix<S, D, Eigen::Dynamic>>;
+  using MW = Eigen::Map<const Eigen::Matrix<S, R, Eigen::Dynamic>>;
+  using MI = Eigen::Map<const Eigen::VectorXi>;
+  using MD = Eigen::Map<const Eigen::Matrix<S, D, Eigen::Dynamic>>;
+  const auto in = rk::sphere_batch(MX(s.x.data(), D, np), MX(s.v.data(), D, np), MW(s.w.data(), R, np),
+                                   Eigen::Map<const Eigen::Matrix<S, Eigen::Dynamic, 1>>(s.radius.data(), np),
+                                   MI(s.p.data(), nc), MI(s.q.data(), nc))
+                      .with_shifts(MD(s.shift_x.data(), D, nc), MD(s.shift_v.data(), D, nc));
+  SECTION("every output, AoS") {
+    for (const int threads : {1, 2}) {
+      CAPTURE(threads);
+      AllOutputs<S, D> all(nc);  // -7 everywhere
+      auto out = all.outputs();
+      out.options = o;
+      std::vector<rk::Status> status(std::size_t(nc), rk::Status::not_tangent);
+      rk::batch::measures(in, out, status.data(), rk::Execution{threads});
+      CHECK(differences<D>(ref.n, all.n, ref.n.status) == 0);
+      CHECK(differences<D*(D - 1)>(ref.basis, all.basis, ref.basis.status) == 0);
+      CHECK(differences<M>(ref.modes, all.modes, ref.modes.status) == 0);
+      CHECK(differences<D>(ref.deformation, all.deformation, ref.deformation.status) == 0);
+      CHECK(differences<1>(ref.normal, all.normal, ref.normal.status) == 0);
+      CHECK(differences<D>(ref.tangential, all.tangential, ref.tangential.status) == 0);
+      CHECK(differences<R>(ref.relative, all.relative, ref.relative.status) == 0);
+      CHECK(differences<D + R>(ref.rigid, all.rigid, ref.rigid.status) == 0);
+      CHECK(differences<D>(ref.type1, all.type1, ref.type1.status) == 0);
+      CHECK(differences<D>(ref.type3, all.type3, ref.type3.status) == 0);
+      CHECK(differences<D>(ref.type2, all.type2, ref.type2.status) == 0);
+      CHECK(differences<2 * D>(ref.travel, all.travel, ref.travel.status) == 0);
+      std::vector<rk::Status> expected;
+      if constexpr (D == 3) {
+        CHECK(differences<1>(ref.twist, all.twist, ref.twist.status) == 0);
+        expected = first_failure(std::size_t(nc), ref.n, ref.basis, ref.modes, ref.deformation, ref.normal,
+                                 ref.tangential, ref.relative, ref.type1, ref.twist, ref.type3, ref.type2, ref.travel,
+                                 ref.rigid);
+      } else {
+        expected = first_failure(std::size_t(nc), ref.n, ref.basis, ref.modes, ref.deformation, ref.normal,
+                                 ref.tangential, ref.relative, ref.type1, ref.type3, ref.type2, ref.travel, ref.rigid);
+      }
+      CHECK(status == expected);
+      // The mixed statuses occurred: an invalid contact, a non-finite motion (n valid, the rest not).
+      CHECK(std::count(status.begin(), status.end(), rk::Status::invalid_size) > 0);
+      CHECK(std::count(status.begin(), status.end(), rk::Status::non_finite_input) > 0);
+      std::size_t n_ok_motion_bad = 0;
+      for (std::size_t k = 0; k < std::size_t(nc); ++k)
+        n_ok_motion_bad += ref.n.status[k] == rk::Status::ok && status[k] == rk::Status::non_finite_input;
+      CHECK(n_ok_motion_bad > 0);
+    }
+  }
+  SECTION("two outputs, SoA") {
+    for (const int threads : {1, 2}) {
+      CAPTURE(threads);
+      Eigen::Matrix<S, D, Eigen::Dynamic, Eigen::RowMajor> n(D, nc), t3(D, nc);
+      n.setConstant(S(-7));
+      t3.setConstant(S(-7));
+      rk::batch::Outputs<S, D> out;
+      out.normal = Eigen::Map<Eigen::Matrix<S, D, Eigen::Dynamic, Eigen::RowMajor>>(n.data(), D, nc);
+      out.rolling_type3 = Eigen::Map<Eigen::Matrix<S, D, Eigen::Dynamic, Eigen::RowMajor>>(t3.data(), D, nc);
+      std::vector<rk::Status> status(std::size_t(nc), rk::Status::not_tangent);
+      rk::batch::measures(in, out, status.data(), rk::Execution{threads});
+      CHECK(differences<D>(ref.n, n, ref.n.status) == 0);
+      CHECK(differences<D>(ref.type3, t3, ref.type3.status) == 0);
+      CHECK(status == first_failure(std::size_t(nc), ref.n, ref.type3));
+    }
+  }
+}

@@ -1,0 +1,171 @@
+#pragma once
+/// @file batch_measures.hpp
+/// @brief `batch::measures`: several batched measures in one pass over the contact list (one
+/// gather of the particle arrays and one pair of square roots per block of contacts), each output
+/// optional, plus n and the robust tangent basis of every contact. Each output is bitwise what
+/// its own batched kernel (batch.hpp), and so the per-contact path, gives.
+
+#include <Eigen/Core>
+#include <cstddef>
+#include <type_traits>
+
+#include "batch_kernels.hpp"
+#include "batch_runner.hpp"
+#include "batch_views.hpp"
+#include "config.hpp"
+#include "modes.hpp"
+#include "sphere_kernels.hpp"
+#include "spheres.hpp"
+#include "status.hpp"
+#include "types.hpp"
+
+ROLLKIN_BEGIN_NAMESPACE
+
+namespace detail {
+/// 2D has no twist: `Outputs<S, 2>::twist` is this empty type, so that nothing can be assigned.
+struct NoTwistIn2D {};
+
+/// n of every contact (the unit centre line, out of p): W = D.
+struct NormalKernel {
+  static constexpr bool needs_basis = false;
+  template <int D>
+  static constexpr int width = D;
+  template <class S, int D>
+  static ROLLKIN_INLINE void compute(const SphereGeometry<S, D>& g, const MotionArrays<S, D>&,
+                                     const SphereBasis<S, D>&, S* y) {
+    for (std::size_t i = 0; i < static_cast<std::size_t>(D); ++i) y[i] = g.n[i];
+  }
+  template <class S, int D>
+  static Status reference(const SphereContact<S, D>& c, const PairMotion<S, D>&, S* y) {
+    put<S, D>(y, c.n());
+    return Status::ok;
+  }
+};
+
+/// The robust basis `tangent_basis(c)` (theory §6.1): t1, then t2 in 3D: W = D(D−1).
+struct BasisKernel {
+  static constexpr bool needs_basis = true;
+  template <int D>
+  static constexpr int width = D * (D - 1);
+  template <class S, int D>
+  static ROLLKIN_INLINE void compute(const SphereGeometry<S, D>&, const MotionArrays<S, D>&,
+                                     const SphereBasis<S, D>& b, S* y) {
+    for (std::size_t i = 0; i < static_cast<std::size_t>(D); ++i) {
+      y[i] = b.t1[i];
+      if constexpr (D == 3) y[D + i] = b.t2[i];
+    }
+  }
+  template <class S, int D>
+  static Status reference(const SphereContact<S, D>& c, const PairMotion<S, D>&, S* y) {
+    const TangentBasis<S, D> t = tangent_basis(c);
+    for (int j = 0; j < D - 1; ++j) put<S, D>(y + D * j, t.matrix.col(j));
+    return Status::ok;
+  }
+};
+}  // namespace detail
+
+namespace batch {
+
+/// @brief The outputs of `batch::measures`, each an optional W × count array (W values per
+/// contact): assign a writable `Eigen::Map` (AoS `Map<Matrix<S, W, Dynamic>>` or SoA
+/// `Map<Matrix<S, W, Dynamic, RowMajor>>`) or an `ArraySpan`; the ones left empty are not computed.
+/// Each output holds exactly what the batched function of the same name writes.
+template <class S, int D>
+struct Outputs {
+  static constexpr int R = rot_dim(D);
+  ArraySpan<S, D> normal;                 ///< n, out of p (W = D)
+  ArraySpan<S, D*(D - 1)> basis;          ///< t1, then t2 (3D), of `tangent_basis(n)`: W = 6 (3D), 2 (2D)
+  ArraySpan<S, motion_dim(D)> modes;      ///< `decompose`'s y on that basis, with `options` (W = 12, 6)
+  DecompositionOptions options{};         ///< the coordinates of `modes`
+  ArraySpan<S, D> deformation;            ///< du^def (eq. 1)
+  ArraySpan<S, 1> normal_deformation;     ///< n·du^def
+  ArraySpan<S, D> tangential_deformation; ///< sliding P du^def
+  ArraySpan<S, R> relative_rotation;      ///< dθ^rel (eq. 2), W = 3 (3D), 1 (2D)
+  ArraySpan<S, D> rolling_type1_cross_n;  ///< dθ^rel × n (eq. 5)
+  std::conditional_t<D == 3, ArraySpan<S, 1>, detail::NoTwistIn2D> twist;  ///< dθ^rel·n (eq. 6), 3D only
+  ArraySpan<S, D> rolling_type3;          ///< Type 3 (eq. 11)
+  ArraySpan<S, D> rolling_type2_vector;   ///< Type 2 vector (eqs. 8–10)
+  ArraySpan<S, 2 * D> contact_travel;     ///< [dr_p; dr_q] (theory §3.6)
+  ArraySpan<S, D + R> rigid_coordinates;  ///< Option C [dw_c; dΩ] (theory §5)
+};
+
+}  // namespace batch
+
+namespace detail {
+
+/// One pass of `batch::measures`: per block, gather and square roots once, then one vectorisable
+/// loop per requested output (the same compute as its own kernel), its failed lanes redone by the
+/// per-contact path, and its scatter.
+template <class S, int D, class I>
+struct MeasuresRunner {
+  using Ops = BlockOps<S, D, I>;
+  using Out = batch::Outputs<S, D>;
+
+  template <class Kernel>
+  static void output(const InputBlock<S, D>& bl, const ArraySpan<S, Kernel::template width<D>>& out,
+                     Status* st, std::ptrdiff_t k0, std::ptrdiff_t nb) {
+    constexpr int W = Kernel::template width<D>;
+    if (!out) return;
+    typename Ops::template Values<W> v;
+    unsigned char bad[static_cast<std::size_t>(kBatchBlock)];
+    BatchRunner<Kernel, S, D, I>::compute(nb, bl, v, bad);
+    for (std::ptrdiff_t b = 0; b < nb; ++b) {
+      if (!bad[b]) continue;
+      S y[static_cast<std::size_t>(W)];
+      const Status s = Ops::template reference<Kernel>(bl, b, y);
+      for (int w = 0; w < W; ++w) v[w][b] = y[w];
+      if (st[b] == Status::ok) st[b] = s;
+    }
+    Ops::template scatter<W>(v, out, k0, nb);
+  }
+
+  static void block(const SphereBatch<S, D, I>& in, const Out& o, Status* status, std::ptrdiff_t k0,
+                    std::ptrdiff_t nb) {
+    InputBlock<S, D> bl;
+    Ops::gather(in, k0, nb, bl);
+    Ops::block_roots(nb, bl, bool(o.basis) || bool(o.modes));
+    Status st[static_cast<std::size_t>(kBatchBlock)];
+    for (std::ptrdiff_t b = 0; b < nb; ++b) st[b] = Status::ok;
+    output<NormalKernel>(bl, o.normal, st, k0, nb);
+    output<BasisKernel>(bl, o.basis, st, k0, nb);
+    if (o.modes) {
+      visit_options(o.options, [&](auto ro, auto ri) {
+        output<DecomposeKernel<decltype(ro)::value, decltype(ri)::value>>(bl, o.modes, st, k0, nb);
+      });
+    }
+    output<DeformationKernel>(bl, o.deformation, st, k0, nb);
+    output<NormalDeformationKernel>(bl, o.normal_deformation, st, k0, nb);
+    output<TangentialDeformationKernel>(bl, o.tangential_deformation, st, k0, nb);
+    output<RelativeRotationKernel>(bl, o.relative_rotation, st, k0, nb);
+    output<Type1CrossNKernel>(bl, o.rolling_type1_cross_n, st, k0, nb);
+    if constexpr (D == 3) output<TwistKernel>(bl, o.twist, st, k0, nb);
+    output<Type3Kernel>(bl, o.rolling_type3, st, k0, nb);
+    output<Type2Kernel>(bl, o.rolling_type2_vector, st, k0, nb);
+    output<TravelKernel>(bl, o.contact_travel, st, k0, nb);
+    output<RigidKernel>(bl, o.rigid_coordinates, st, k0, nb);
+    if (status)
+      for (std::ptrdiff_t b = 0; b < nb; ++b) status[k0 + b] = st[b];
+  }
+};
+
+}  // namespace detail
+
+namespace batch {
+
+/// @brief The requested outputs of every contact in one pass (see `Outputs`): each bitwise what
+/// its own batched function gives (and so the per-contact path; on a failed status its value is
+/// that function's fallback, 0), with n and the robust basis alongside. `status[k]` (if not null):
+/// the first status other than `ok` among the requested outputs, in the order of `Outputs`
+/// (the contact's own status first: an invalid contact fails every output alike).
+template <class S, int D, class I>
+void measures(const SphereBatch<S, D, I>& in, const Outputs<S, D>& out, Status* status = nullptr,
+              const Execution& ex = {}) {
+  using Run = detail::MeasuresRunner<S, D, I>;
+  detail::BlockOps<S, D, I>::for_blocks(in.count, ex, [&](std::ptrdiff_t k0, std::ptrdiff_t nb) {
+    Run::block(in, out, status, k0, nb);
+  });
+}
+
+}  // namespace batch
+
+ROLLKIN_END_NAMESPACE
