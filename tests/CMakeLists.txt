@@ -89,6 +89,50 @@ if(ROLLKIN_TEST_OPENMP AND OpenMP_CXX_FOUND)
   set_tests_properties(batch_openmp PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2;OMP_WAIT_POLICY=passive")
 endif()
 
+# ---- The batched kernels' bitwise identity with the per-contact path under the flags of an
+# optimised DEM build: unit/test_batch.cpp again, with -march=native (FMA, AVX2, AVX-512 where
+# the CPU has them) and the loop vectoriser, on one configuration per scalar type
+# (ROLLKIN_BATCH_TEST_NATIVE). Built when -march=native gives the compiler FMA (without FMA the
+# default build above already is the native one); its test reports the vector ISA it ran on.
+option(ROLLKIN_TEST_NATIVE "Also build unit/test_batch.cpp with -march=native (ctest batch_native)" ON)
+set(ROLLKIN_TEST_NATIVE_FLAGS "-O2;-march=native;-ftree-loop-vectorize;-fvect-cost-model=dynamic"
+    CACHE STRING "Flags of rollkin_batch_native_tests (a list; after the test optimisation flag)")
+if(ROLLKIN_TEST_NATIVE)
+  include(CheckCXXSourceCompiles)
+  set(CMAKE_REQUIRED_FLAGS "-march=native")
+  check_cxx_source_compiles("
+    #if !defined(__FMA__) && !defined(__ARM_FEATURE_FMA)
+    #error no FMA
+    #endif
+    int main() { return 0; }" ROLLKIN_NATIVE_HAS_FMA)
+  unset(CMAKE_REQUIRED_FLAGS)
+  if(ROLLKIN_NATIVE_HAS_FMA)
+    add_executable(rollkin_batch_native_tests unit/test_batch.cpp)
+    target_link_libraries(rollkin_batch_native_tests PRIVATE rollkin::rollkin)
+    rollkin_use_catch2(rollkin_batch_native_tests)
+    target_compile_options(rollkin_batch_native_tests PRIVATE ${ROLLKIN_TEST_OPTIMIZATION}
+                           ${ROLLKIN_TEST_NATIVE_FLAGS})
+    target_compile_definitions(rollkin_batch_native_tests PRIVATE ROLLKIN_BATCH_TEST_NATIVE=1)
+    add_test(NAME batch_native COMMAND rollkin_batch_native_tests --rng-seed 20261212 --warn NoTests)
+  else()
+    message(STATUS "rollkin: -march=native has no FMA here; the native build of test_batch.cpp is skipped")
+  endif()
+endif()
+
+# ---- Documentation snippets built and run by ctest (all of docs/snippets builds against an
+# installed rollkin: docs/snippets/CMakeLists.txt): the README's "From another DEM code" loop
+# and the batched layouts, with the ci preset's warnings. docs.readme_snippets: the README's
+# marked code blocks are those snippets' marked regions, character for character.
+foreach(_snippet dem_loop batch_layouts)
+  add_executable(rollkin_snippet_${_snippet} "${PROJECT_SOURCE_DIR}/docs/snippets/${_snippet}.cpp")
+  target_link_libraries(rollkin_snippet_${_snippet} PRIVATE rollkin::rollkin)
+  add_test(NAME snippet.${_snippet} COMMAND rollkin_snippet_${_snippet})
+endforeach()
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME docs.readme_snippets
+  COMMAND Python3::Interpreter "${PROJECT_SOURCE_DIR}/docs/snippets/check_blocks.py" "${PROJECT_SOURCE_DIR}"
+          README.md --self-test)
+
 # ---- The program that prints docs/objectivity-audit.md's table and writes its figure's CSV
 # (tests/audit/objectivity_audit.cpp). Built with the compile checks so that it cannot rot; not
 # a ctest (its verdicts and orders are unit tests, "audit: ..." in unit/test_trajectory_peers.cpp).

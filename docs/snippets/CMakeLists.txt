@@ -9,7 +9,7 @@ find_package(rollkin 0.1 CONFIG REQUIRED)   # brings Eigen3 3.4 along
 enable_testing()
 
 foreach(name quickstart lammps_arrays status scalar_types hot_loop matrices ellipsoids checked_lifetime
-             finite_steps check_own_measure)
+             finite_steps check_own_measure dem_loop batch_layouts)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE rollkin::rollkin)
   add_test(NAME ${name} COMMAND ${name})

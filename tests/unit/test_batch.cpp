@@ -18,8 +18,16 @@
 #include "support/catch.hpp"
 #include "support/random_geometry.hpp"
 
-namespace {
+// The (S, D) configurations: ROLLKIN_TEST_CONFIGS, or, in the -march=native build of this file
+// (rollkin_batch_native_tests, tests/CMakeLists.txt), one per scalar type, for compile time: 2D
+// float (its sums of products are where contraction differed) and 3D double (the DEM case).
+#if ROLLKIN_BATCH_TEST_NATIVE
+#define ROLLKIN_BATCH_TEST_CONFIGS (float, 2), (double, 3)
+#else
+#define ROLLKIN_BATCH_TEST_CONFIGS ROLLKIN_TEST_CONFIGS
+#endif
 
+namespace {
 
 /// A seeded particle system in AoS arrays and a contact list with bad lanes mixed in.
 template <class S, int D>
@@ -218,7 +226,7 @@ void check_kernel(const System<S, D>& s, Run&& run, Measure&& measure, bool shif
 }  // namespace
 
 TEMPLATE_TEST_CASE_SIG("batch: decompose is bitwise the per-contact decompose", "[batch]",
-                       ((typename S, int D), S, D), ROLLKIN_TEST_CONFIGS) {
+                       ((typename S, int D), S, D), ROLLKIN_BATCH_TEST_CONFIGS) {
   using RC = rk::RollingCoordinates;
   using GC = rk::RigidCoordinates;
   constexpr int W = rk::motion_dim(D);
@@ -249,7 +257,7 @@ TEMPLATE_TEST_CASE_SIG("batch: decompose is bitwise the per-contact decompose", 
 }
 
 TEMPLATE_TEST_CASE_SIG("batch: the single measures are bitwise the per-contact measures", "[batch]",
-                       ((typename S, int D), S, D), ROLLKIN_TEST_CONFIGS) {
+                       ((typename S, int D), S, D), ROLLKIN_BATCH_TEST_CONFIGS) {
   constexpr int R = rk::rot_dim(D);
   using C = rk::SphereContact<S, D>;
   using M = rk::PairMotion<S, D>;
@@ -350,7 +358,8 @@ struct MeasuresReference {
     basis = per_contact<D*(D - 1)>(s, true, [](const C& c, const PM&, S* y) {
       const auto t = rk::tangent_basis(c);
       Eigen::Matrix<S, D*(D - 1), 1> v;
-      for (int j = 0; j < D - 1; ++j) v.segment(D * j, D) = t.matrix.col(j);
+      for (int j = 0; j < D - 1; ++j)
+        for (int i = 0; i < D; ++i) v(D * j + i) = t.matrix(i, j);
       return plain([&] { return v; }, true, y);
     });
     modes = per_contact<M>(s, true, [&](const C& c, const PM& m, S* y) { return checked(rk::decompose(c, m, o), y); });
@@ -446,7 +455,7 @@ std::vector<rk::Status> first_failure(std::size_t nc, const Res&... r) {
 }  // namespace
 
 TEMPLATE_TEST_CASE_SIG("batch: measures gives the requested outputs in one pass, each bitwise its own kernel",
-                       "[batch]", ((typename S, int D), S, D), ROLLKIN_TEST_CONFIGS) {
+                       "[batch]", ((typename S, int D), S, D), ROLLKIN_BATCH_TEST_CONFIGS) {
   constexpr int R = rk::rot_dim(D), M = rk::motion_dim(D);
   const System<S, D> s(0xBA80);
   const rk::DecompositionOptions o{rk::RollingCoordinates::type1, rk::RigidCoordinates::contact_mean};
@@ -517,3 +526,27 @@ TEMPLATE_TEST_CASE_SIG("batch: measures gives the requested outputs in one pass,
     }
   }
 }
+
+#if ROLLKIN_BATCH_TEST_NATIVE
+#include <fstream>
+#include <string>
+// The native build is what it claims: the kernels take their fused multiply-add path, and on a
+// CPU with AVX-512 (/proc/cpuinfo's avx512f) the square roots use the AVX-512 instruction whose
+// Eigen counterpart was not correctly rounded. Without AVX-512 that part is skipped (FMA and
+// AVX2 are still covered by the bitwise tests above).
+TEST_CASE("batch: the native build runs the FMA kernels, and AVX-512 where the CPU has it", "[batch]") {
+  CHECK(rk::detail::kFusedMulAdd<double>);
+  CHECK(rk::detail::kFusedMulAdd<float>);
+  std::ifstream cpuinfo("/proc/cpuinfo");
+  const std::string text((std::istreambuf_iterator<char>(cpuinfo)), std::istreambuf_iterator<char>());
+  if (text.find(" avx512f") == std::string::npos) {
+    WARN("this CPU has no AVX-512 (or no /proc/cpuinfo): the AVX-512 square roots are not exercised");
+    return;
+  }
+#if defined(__AVX512F__)
+  SUCCEED("compiled for AVX-512");
+#else
+  FAIL("the CPU has avx512f, but -march=native did not enable __AVX512F__");
+#endif
+}
+#endif
