@@ -94,10 +94,17 @@ endif()
 # the CPU has them) and the loop vectoriser, on one configuration per scalar type
 # (ROLLKIN_BATCH_TEST_NATIVE). Built when -march=native gives the compiler FMA (without FMA the
 # default build above already is the native one); its test reports the vector ISA it ran on.
+# GCC: -O2 with -O3's loop vectoriser (a third of -O3's compile time; the previous kernels failed
+# it as they failed -O3). Not in the sanitized build (the asan preset).
 option(ROLLKIN_TEST_NATIVE "Also build unit/test_batch.cpp with -march=native (ctest batch_native)" ON)
-set(ROLLKIN_TEST_NATIVE_FLAGS "-O2;-march=native;-ftree-loop-vectorize;-fvect-cost-model=dynamic"
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set(_rollkin_native_default "-O2;-march=native;-ftree-loop-vectorize;-fvect-cost-model=dynamic")
+else()
+  set(_rollkin_native_default "-O2;-march=native")
+endif()
+set(ROLLKIN_TEST_NATIVE_FLAGS "${_rollkin_native_default}"
     CACHE STRING "Flags of rollkin_batch_native_tests (a list; after the test optimisation flag)")
-if(ROLLKIN_TEST_NATIVE)
+if(ROLLKIN_TEST_NATIVE AND NOT ROLLKIN_TEST_SANITIZED)
   include(CheckCXXSourceCompiles)
   set(CMAKE_REQUIRED_FLAGS "-march=native")
   check_cxx_source_compiles("
@@ -121,13 +128,16 @@ endif()
 
 # ---- Documentation snippets built and run by ctest (all of docs/snippets builds against an
 # installed rollkin: docs/snippets/CMakeLists.txt): the README's "From another DEM code" loop
-# and the batched layouts, with the ci preset's warnings. docs.readme_snippets: the README's
+# and the batched layouts, with the ci preset's warnings (not in the asan preset, which has no
+# compile checks). docs.readme_snippets: the README's
 # marked code blocks are those snippets' marked regions, character for character.
-foreach(_snippet dem_loop batch_layouts)
-  add_executable(rollkin_snippet_${_snippet} "${PROJECT_SOURCE_DIR}/docs/snippets/${_snippet}.cpp")
-  target_link_libraries(rollkin_snippet_${_snippet} PRIVATE rollkin::rollkin)
-  add_test(NAME snippet.${_snippet} COMMAND rollkin_snippet_${_snippet})
-endforeach()
+if(ROLLKIN_COMPILE_CHECKS)
+  foreach(_snippet dem_loop batch_layouts)
+    add_executable(rollkin_snippet_${_snippet} "${PROJECT_SOURCE_DIR}/docs/snippets/${_snippet}.cpp")
+    target_link_libraries(rollkin_snippet_${_snippet} PRIVATE rollkin::rollkin)
+    add_test(NAME snippet.${_snippet} COMMAND rollkin_snippet_${_snippet})
+  endforeach()
+endif()
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME docs.readme_snippets
   COMMAND Python3::Interpreter "${PROJECT_SOURCE_DIR}/docs/snippets/check_blocks.py" "${PROJECT_SOURCE_DIR}"

@@ -12,10 +12,21 @@
 /// (contact k's values contiguous), or SoA, `Eigen::Map<Matrix<S, W, Dynamic, RowMajor>>` (one
 /// array per value). On a failed status the values are the fallback of the per-contact path (0).
 ///
-/// Bitwise identity holds because each contact runs the same inlined per-component arithmetic
-/// as the per-contact functions; it assumes the same floating-point contraction in both (the
-/// default for x86-64 without -march, where there is no FMA; with -ffp-contract=fast and an FMA
-/// target the compiler may contract the two differently).
+/// Bitwise identity: each contact runs the same inlined per-component arithmetic as the
+/// per-contact functions (sphere_kernels.hpp), with every multiply-add written out as one
+/// `mul_add` (a fused multiply-add where the target has one: x86-64 with FMA, e.g. -march=native
+/// on Haswell or later, and AArch64; else a·b + c, which such a target cannot contract) and the
+/// square roots correctly rounded on both paths (not Eigen's AVX-512 packet sqrt). So nothing is
+/// left for the compiler to contract or approximate in one context and not the other. It holds
+/// for float and double at -O1 to -O3, with or without -march=native (SSE2, AVX2 + FMA,
+/// AVX-512), whatever -ffp-contract and EIGEN_FAST_MATH, for GCC and Clang (tests: test_batch.cpp,
+/// also built with -march=native as batch_native), when the per-contact and the batched calls
+/// are compiled with the same target flags: FMA or not is chosen at compile time, so a TU built
+/// for FMA and one built without round differently. It does not hold under -ffast-math,
+/// -fassociative-math or -Ofast (reassociation: the two then agree to rounding only).
+///
+/// Several measures of the same contacts: `batch::measures` (batch_measures.hpp) computes them in
+/// one pass, with n and the tangent basis, each output bitwise its function below.
 ///
 /// OpenMP: the kernels' definitions differ with and without -fopenmp, so compile every TU of one
 /// program that instantiates a batched kernel with the same setting. On a machine shared with
