@@ -93,22 +93,58 @@ struct Outputs {
 
 namespace detail {
 
-/// One pass of `batch::measures`: per block, gather and square roots once, then one vectorisable
-/// loop per requested output (the same compute as its own kernel), its failed lanes redone by the
-/// per-contact path, and its scatter.
+/// One pass of `batch::measures`: per block, gather, square roots, geometry and basis once (kept
+/// one array per member), then one vectorisable loop per requested output (the same compute as
+/// its own kernel), its failed lanes redone by the per-contact path, and its scatter.
 template <class S, int D, class I>
 struct MeasuresRunner {
   using Ops = BlockOps<S, D, I>;
   using Out = batch::Outputs<S, D>;
+  static constexpr std::size_t uD = D, uB = kBatchBlock;
+
+  /// The geometry and basis of a block's lanes, one array per member (`SphereGeometry`, `SphereBasis`).
+  struct GeometryBlock {
+    S x_p[uD][uB], x_q[uD][uB], n[uD][uB], r_p[uD][uB], r_q[uD][uB], t1[uD][uB], t2[uD][uB];
+    S rho_p[uB], rho_q[uB], ell[uB], reff[uB], coupling[uB];
+  };
+  static ROLLKIN_INLINE void store(GeometryBlock& gb, std::ptrdiff_t b, const SphereGeometry<S, D>& g,
+                                   const SphereBasis<S, D>& t) {
+    for (std::size_t i = 0; i < uD; ++i) {
+      gb.x_p[i][b] = g.x_p[i], gb.x_q[i][b] = g.x_q[i], gb.n[i][b] = g.n[i];
+      gb.r_p[i][b] = g.r_p[i], gb.r_q[i][b] = g.r_q[i], gb.t1[i][b] = t.t1[i], gb.t2[i][b] = t.t2[i];
+    }
+    gb.rho_p[b] = g.rho_p, gb.rho_q[b] = g.rho_q, gb.ell[b] = g.ell, gb.reff[b] = g.reff, gb.coupling[b] = g.coupling;
+  }
+  static ROLLKIN_INLINE void load(const GeometryBlock& gb, std::ptrdiff_t b, SphereGeometry<S, D>& g,
+                                  SphereBasis<S, D>& t) {
+    for (std::size_t i = 0; i < uD; ++i) {
+      g.x_p[i] = gb.x_p[i][b], g.x_q[i] = gb.x_q[i][b], g.n[i] = gb.n[i][b];
+      g.r_p[i] = gb.r_p[i][b], g.r_q[i] = gb.r_q[i][b], t.t1[i] = gb.t1[i][b], t.t2[i] = gb.t2[i][b];
+    }
+    g.rho_p = gb.rho_p[b], g.rho_q = gb.rho_q[b], g.ell = gb.ell[b], g.reff = gb.reff[b], g.coupling = gb.coupling[b];
+  }
 
   template <class Kernel>
-  static void output(const InputBlock<S, D>& bl, const ArraySpan<S, Kernel::template width<D>>& out,
-                     Status* st, std::ptrdiff_t k0, std::ptrdiff_t nb) {
+  static void output(const InputBlock<S, D>& bl, const GeometryBlock& gb,
+                     const ArraySpan<S, Kernel::template width<D>>& out, Status* st, std::ptrdiff_t k0,
+                     std::ptrdiff_t nb) {
     constexpr int W = Kernel::template width<D>;
     if (!out) return;
     typename Ops::template Values<W> v;
-    unsigned char bad[static_cast<std::size_t>(kBatchBlock)];
-    BatchRunner<Kernel, S, D, I>::compute(nb, bl, v, bad);
+    unsigned char bad[uB];
+    for (std::ptrdiff_t b = 0; b < nb; ++b) {  // BatchRunner::compute on the stored geometry
+      SphereGeometry<S, D> g;
+      SphereBasis<S, D> t;
+      MotionArrays<S, D> m;
+      Arr<S, D> xp, xq;
+      load(gb, b, g, t);
+      Ops::lane_inputs(bl, b, xp, xq, m);
+      S y[static_cast<std::size_t>(W)];
+      Kernel::compute(g, m, t, y);
+      const bool ok = Ops::lane_ok(g, y, W);
+      for (int w = 0; w < W; ++w) v[w][b] = y[w];
+      bad[b] = static_cast<unsigned char>(!ok);
+    }
     for (std::ptrdiff_t b = 0; b < nb; ++b) {
       if (!bad[b]) continue;
       S y[static_cast<std::size_t>(W)];
@@ -123,26 +159,35 @@ struct MeasuresRunner {
                     std::ptrdiff_t nb) {
     InputBlock<S, D> bl;
     Ops::gather(in, k0, nb, bl);
-    Ops::block_roots(nb, bl, bool(o.basis) || bool(o.modes));
+    const bool basis = bool(o.basis) || bool(o.modes);
+    Ops::block_roots(nb, bl, basis);
+    GeometryBlock gb;
+    for (std::ptrdiff_t b = 0; b < nb; ++b) {
+      SphereGeometry<S, D> g;
+      MotionArrays<S, D> m;
+      SphereBasis<S, D> t;
+      Ops::lane(bl, b, basis, g, m, t);
+      store(gb, b, g, t);
+    }
     Status st[static_cast<std::size_t>(kBatchBlock)];
     for (std::ptrdiff_t b = 0; b < nb; ++b) st[b] = Status::ok;
-    output<NormalKernel>(bl, o.normal, st, k0, nb);
-    output<BasisKernel>(bl, o.basis, st, k0, nb);
+    output<NormalKernel>(bl, gb, o.normal, st, k0, nb);
+    output<BasisKernel>(bl, gb, o.basis, st, k0, nb);
     if (o.modes) {
       visit_options(o.options, [&](auto ro, auto ri) {
-        output<DecomposeKernel<decltype(ro)::value, decltype(ri)::value>>(bl, o.modes, st, k0, nb);
+        output<DecomposeKernel<decltype(ro)::value, decltype(ri)::value>>(bl, gb, o.modes, st, k0, nb);
       });
     }
-    output<DeformationKernel>(bl, o.deformation, st, k0, nb);
-    output<NormalDeformationKernel>(bl, o.normal_deformation, st, k0, nb);
-    output<TangentialDeformationKernel>(bl, o.tangential_deformation, st, k0, nb);
-    output<RelativeRotationKernel>(bl, o.relative_rotation, st, k0, nb);
-    output<Type1CrossNKernel>(bl, o.rolling_type1_cross_n, st, k0, nb);
-    if constexpr (D == 3) output<TwistKernel>(bl, o.twist, st, k0, nb);
-    output<Type3Kernel>(bl, o.rolling_type3, st, k0, nb);
-    output<Type2Kernel>(bl, o.rolling_type2_vector, st, k0, nb);
-    output<TravelKernel>(bl, o.contact_travel, st, k0, nb);
-    output<RigidKernel>(bl, o.rigid_coordinates, st, k0, nb);
+    output<DeformationKernel>(bl, gb, o.deformation, st, k0, nb);
+    output<NormalDeformationKernel>(bl, gb, o.normal_deformation, st, k0, nb);
+    output<TangentialDeformationKernel>(bl, gb, o.tangential_deformation, st, k0, nb);
+    output<RelativeRotationKernel>(bl, gb, o.relative_rotation, st, k0, nb);
+    output<Type1CrossNKernel>(bl, gb, o.rolling_type1_cross_n, st, k0, nb);
+    if constexpr (D == 3) output<TwistKernel>(bl, gb, o.twist, st, k0, nb);
+    output<Type3Kernel>(bl, gb, o.rolling_type3, st, k0, nb);
+    output<Type2Kernel>(bl, gb, o.rolling_type2_vector, st, k0, nb);
+    output<TravelKernel>(bl, gb, o.contact_travel, st, k0, nb);
+    output<RigidKernel>(bl, gb, o.rigid_coordinates, st, k0, nb);
     if (status)
       for (std::ptrdiff_t b = 0; b < nb; ++b) status[k0 + b] = st[b];
   }
