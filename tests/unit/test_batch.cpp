@@ -132,6 +132,22 @@ rk::Status checked(const V& value, S* y) {
   return value.status();
 }
 
+/// [dw_c; dΩ] and [dr_p; dr_q] as one vector each (the batch's layout).
+template <class S, int D>
+Eigen::Matrix<S, D + rk::rot_dim(D), 1> rigid_vector(const rk::SphereContact<S, D>& c, const rk::PairMotion<S, D>& m) {
+  const auto r = rk::rigid_coordinates(c, m);
+  Eigen::Matrix<S, D + rk::rot_dim(D), 1> v;
+  v << r.dw_c, r.dOmega;
+  return v;
+}
+template <class S, int D>
+rk::Checked<Eigen::Matrix<S, 2 * D, 1>> travel_vector(const rk::SphereContact<S, D>& c, const rk::PairMotion<S, D>& m) {
+  const auto t = rk::contact_travel(c, m);
+  Eigen::Matrix<S, 2 * D, 1> v;
+  v << t.value_or_fallback().dr_p, t.value_or_fallback().dr_q;
+  return {v, t.status()};
+}
+
 /// Counts of bitwise differences between a batch result (in a W × nc output of any layout) and
 /// the per-contact result.
 template <int W, class S, class Out>
@@ -298,12 +314,7 @@ TEMPLATE_TEST_CASE_SIG("batch: the single measures are bitwise the per-contact m
     check_kernel<D + R>(s, [](const auto& in, auto&& out, rk::Status* st, const rk::Execution& ex) {
       rk::batch::rigid_coordinates(in, out, st, ex);
     }, [](const C& c, const M& m, S* y) {
-      return plain([&] {
-        const auto r = rk::rigid_coordinates(c, m);
-        Eigen::Matrix<S, D + R, 1> v;
-        v << r.dw_c, r.dOmega;
-        return v;
-      }, m.finite(), y);
+      return plain([&] { return rigid_vector(c, m); }, m.finite(), y);
     });
   }
   SECTION("rolling_type3") {
@@ -320,10 +331,7 @@ TEMPLATE_TEST_CASE_SIG("batch: the single measures are bitwise the per-contact m
     check_kernel<2 * D>(s, [](const auto& in, auto&& out, rk::Status* st, const rk::Execution& ex) {
       rk::batch::contact_travel(in, out, st, ex);
     }, [](const C& c, const M& m, S* y) {
-      const auto t = rk::contact_travel(c, m);
-      Eigen::Matrix<S, 2 * D, 1> v;
-      v << t.value_or_fallback().dr_p, t.value_or_fallback().dr_q;
-      return checked(rk::Checked<Eigen::Matrix<S, 2 * D, 1>>{v, t.status()}, y);
+      return checked(travel_vector(c, m), y);
     });
   }
 }
@@ -376,12 +384,7 @@ struct MeasuresReference {
       return plain([&] { return rk::relative_rotation(c, m); }, m.finite(), y);
     });
     rigid = per_contact<D + R>(s, true, [](const C& c, const PM& m, S* y) {
-      return plain([&] {
-        const auto r = rk::rigid_coordinates(c, m);
-        Eigen::Matrix<S, D + R, 1> v;
-        v << r.dw_c, r.dOmega;
-        return v;
-      }, m.finite(), y);
+      return plain([&] { return rigid_vector(c, m); }, m.finite(), y);
     });
     type1 = per_contact<D>(s, true, [](const C& c, const PM& m, S* y) {
       return plain([&] { return rk::rolling_type1_cross_n(c, m); }, m.finite(), y);
@@ -392,10 +395,7 @@ struct MeasuresReference {
       });
     type3 = per_contact<D>(s, true, [](const C& c, const PM& m, S* y) { return checked(rk::rolling_type3(c, m), y); });
     travel = per_contact<2 * D>(s, true, [](const C& c, const PM& m, S* y) {
-      const auto t = rk::contact_travel(c, m);
-      Eigen::Matrix<S, 2 * D, 1> v;
-      v << t.value_or_fallback().dr_p, t.value_or_fallback().dr_q;
-      return checked(rk::Checked<Eigen::Matrix<S, 2 * D, 1>>{v, t.status()}, y);
+      return checked(travel_vector(c, m), y);
     });
     type2 = per_contact<D>(s, true, [](const C& c, const PM& m, S* y) { return checked(rk::rolling_type2_vector(c, m), y); });
   }
