@@ -73,13 +73,13 @@ int main(int argc, char** argv) {
   std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
   row({"control: never rotated", "adds objective increments to a vector that is never turned"},
       audit::NeverRotated<Inc::rate>{}, audit::NeverRotated<Inc::exact>{});
-  row({"LAMMPS `gran/hooke/history`", "shear += vtr dt, then projected onto the new tangent plane"},
+  row({"LAMMPS `gran/hooke/history`", "shear += vtr dt (vtr with the radii, not the lever arms), then projected onto the new tangent plane"},
       audit::LammpsHookeHistory<Inc::rate>{}, audit::LammpsHookeHistory<Inc::exact>{});
   row({"LAMMPS `pair granular` (`linear_history`, `rolling sds`, `twisting marshall`)",
-       "tangential and rolling histories projected and rescaled to their old length, then += vtr dt, vrl dt; "
+       "tangential and rolling histories projected and rescaled to their old length, then += vtr dt (radii), vrl dt; "
        "twist scalar += (relrot·n) dt"},
       audit::LammpsGranular<Inc::rate>{}, audit::LammpsGranular<Inc::exact>{});
-  row({"LIGGGHTS `rolling_friction epsd2`", "torque += kr (relative spin, tangential part) dt; never rotated"},
+  row({"LIGGGHTS `rolling_friction epsd2` (`epsd`, `epsd3` alike)", "torque += kr (relative spin, tangential part) dt; never rotated"},
       audit::LiggghtsEpsd2<Inc::rate>{}, audit::LiggghtsEpsd2<Inc::exact>{});
   row({"YADE `ScGeom::rotate` (shear force; incremental bending and twist moments)",
        "x −= x × (n_old × n); x −= x × (½ dt (ω1+ω2)·n_old n_old); then incremented"},
@@ -87,8 +87,9 @@ int main(int argc, char** argv) {
   row({"YADE `ScGeom6D` bending and twist (total form)",
        "relative orientation since first contact, q1 q1₀* q2₀ q2*, split along the current n"},
       audit::YadeTotal{}, audit::YadeTotal{});
-  row({"Luding rolling velocity, unprojected spring", "spring += Reff (relrot × n) dt; never projected or turned"},
-      audit::LudingUnprojected<Inc::rate>{}, audit::LudingUnprojected<Inc::exact>{});
+  row({"Luding rolling spring (MercuryDPM `FrictionInteraction`)",
+       "spring += (2 Reff relrot × n − (spring·v_rel/d) n) dt: follows the tilt of n to first order, never the spin about n"},
+      audit::MercuryRolling<Inc::rate>{}, audit::MercuryRolling<Inc::exact>{});
   row({"example driver (`contact_law.hpp`)",
        "Cayley rotation by ½(n_old × n + ½ dt (ωi+ωj)·n n), normal part dropped, then += vt dt"},
       audit::DriverCayley<Inc::rate>{}, audit::DriverCayley<Inc::exact>{});
@@ -98,5 +99,8 @@ int main(int argc, char** argv) {
   row({"rollkin `frame_rotation(n_old, n, dθ^p, dθ^q)` + `finite_deformation`, `relative_rotation_increment`",
        "geodesic mean of the bodies' step rotations, then onto n; exact finite-step increments"},
       audit::Rollkin<Inc::exact, Frame::step>{}, audit::Rollkin<Inc::exact, Frame::step>{});
+  row({"LAMMPS's `vtr` (radii) with rollkin's exact transport (tangential spring)",
+       "rollkin's step-rotation frame, incremented by LAMMPS's vtr dt: isolates the sliding rate"},
+      audit::ExactTransportLammpsRate<true>{}, audit::Rollkin<Inc::exact, Frame::step>{});
   return 0;
 }

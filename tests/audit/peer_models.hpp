@@ -10,8 +10,10 @@
 //
 // Every model takes its rates in one of two ways (the template parameter `Inc`):
 // - Inc::rate: as the codes do, from the step's increments at the end-of-step contact:
-//   sliding `P du^def` (tangential_deformation; eq. (1) with the current lever arms; LAMMPS's
-//   `vtr dt`, YADE's `shearInc`) and relative rotation `dθ^q − dθ^p` (eq. (2); `relrot dt`);
+//   sliding `P du^def` (tangential_deformation; eq. (1) with the current lever arms; LIGGGHTS's
+//   `vtr dt` with `cri = radi − δ/2`, YADE's `shearInc`), except LAMMPS's, whose `vtr` takes the
+//   radii for lever arms (`lammps_sliding`), and relative rotation `dθ^q − dθ^p` (eq. (2);
+//   `relrot dt`);
 // - Inc::exact: with rollkin's exactly objective finite-step forms (`finite_deformation` with the
 //   start-of-step contact, `relative_rotation_increment`), so that the checker sees the update
 //   of the history alone.
@@ -52,12 +54,48 @@ Increments increments(const C3& old, const C3& c, const PM3& m) {
 inline double r_eff(const C3& c) { return -2.0 / (c.K_p() + c.K_q()).trace(); }
 
 /// The force on q applied at the contact point, with its torques; plus a couple on q (−on p).
-inline Response apply(const C3& c, const V3& f, const V3& couple_q) {
+/// `reach` moves the points of application along n by +reach on p's side and −reach on q's
+/// (LAMMPS `gran/hooke/history`'s torques `radi n × fs`: reach = δ/2, see `lammps_overlap`).
+inline Response apply(const C3& c, const V3& f, const V3& couple_q, double reach = 0) {
   Response r;
   r.force = f;
-  r.torque_q = c.r_q().cross(f) + couple_q;
-  r.torque_p = c.r_p().cross(V3(-f)) - couple_q;
+  r.torque_q = (c.r_q() - reach * c.n()).cross(f) + couple_q;
+  r.torque_p = (c.r_p() + reach * c.n()).cross(V3(-f)) - couple_q;
   return r;
+}
+
+/// The radius of a sphere from its curvature `K = −P/ρ` (0 if K is not that of a sphere: a
+/// plane, an ellipsoid).
+inline double sphere_radius(const M3& K, const V3& n) {
+  const double rho = -2.0 / K.trace();
+  if (!(rho > 0) || !std::isfinite(rho)) return 0.0;
+  const M3 P = M3::Identity() - n * n.transpose();
+  return (K + P / rho).norm() <= 1e-9 / rho ? rho : 0.0;
+}
+
+/// The overlap δ = radp + radq − ℓ of LAMMPS's spheres, from q's radius and lever arm (q is a
+/// sphere in the spheres and sphere-on-plane trajectories; the contact point is mid-overlap,
+/// |r^q| = radq − δ/2). 0 when q is not a sphere: LAMMPS's granular styles have no ellipsoids,
+/// and the LAMMPS models then fall back to the lever arms.
+inline double lammps_overlap(const C3& c) {
+  const double rq = sphere_radius(c.K_q(), c.n());
+  return rq > 0 ? 2.0 * (rq - c.r_q().norm()) : 0.0;
+}
+
+/// LAMMPS's sliding rate, `vtr = vt − (radi ωi + radj ωj) × n` times dt (pair_gran_hooke_history.cpp,
+/// pair_granular.cpp, granular_model.cpp): eq. (1) with each body's radius along n for its lever
+/// arm, i.e. the material points on the undeformed surfaces, δ/2 beyond the contact point on each
+/// side: `P du^def − (δ/2)(dθ^p + dθ^q) × n`. A superposed rotation Ω dt adds `−δ (Ω dt) × n`: not
+/// objective by O(δ) even as a rate (the lever-arm rate is objective to first order).
+inline V3 lammps_sliding(const C3& c, const PM3& m) {
+  return rk::tangential_deformation(c, m) - (0.5 * lammps_overlap(c)) * (m.dth_p + m.dth_q).cross(c.n());
+}
+/// The increments of the LAMMPS models: `lammps_sliding` as coded, rollkin's exact ones alone.
+template <Inc I>
+Increments lammps_increments(const C3& old, const C3& c, const PM3& m) {
+  Increments d = increments<I>(old, c, m);
+  if constexpr (I == Inc::rate) d.slide = lammps_sliding(c, m);
+  return d;
 }
 
 struct Base {
@@ -79,17 +117,18 @@ struct NeverRotated : Base {
 };
 
 /// LAMMPS `pair gran/hooke/history` (src/GRANULAR/pair_gran_hooke_history.cpp): the shear
-/// history is incremented by `vtr dt`, then its component along the current branch direction is
-/// removed (projection onto the new tangent plane, no rescaling); force `−kt shear`.
+/// history is incremented by `vtr dt` (`lammps_sliding`), then its component along the current
+/// branch direction is removed (projection onto the new tangent plane, no rescaling); force
+/// `−kt shear`, torques `−radi n × fs` and `−radj n × fs` (the radii, not the lever arms).
 template <Inc I>
 struct LammpsHookeHistory : Base {
   struct State { C3 old; V3 xi = V3::Zero(); };
   State start(const C3& c) const { return {c, V3::Zero()}; }
   Response step(State& s, const C3& c, const PM3& m, double) const {
-    s.xi += increments<I>(s.old, c, m).slide;
+    s.xi += lammps_increments<I>(s.old, c, m).slide;
     s.xi -= s.xi.dot(c.n()) * c.n();
     s.old = c;
-    return apply(c, -s.xi, V3::Zero());
+    return apply(c, -s.xi, V3::Zero(), 0.5 * lammps_overlap(c));
   }
 };
 
@@ -102,18 +141,20 @@ inline void project_rescale(V3& h, const V3& n) {
 }
 
 /// LAMMPS `pair granular` with `tangential linear_history`, `rolling sds`, `twisting marshall`
-/// (src/GRANULAR/pair_granular.cpp of the 2022 releases; granular_model.cpp and the
-/// gran_sub_mod_* files since 2023; doc page pair_granular): tangential and rolling histories are
-/// projected onto the current tangent plane and rescaled to keep their length, then incremented
-/// by `vtr dt` and `vrl dt`, `vrl = Reff (relrot × n)`; the twisting history is a scalar
-/// incremented by `(relrot·n) dt`. Forces: `fs = −kt h_t`, `fr = −kr h_r` with the torque
-/// `Reff n × fr` on i (q), and the twisting torque `−ktw h_tw n` on i.
+/// (src/GRANULAR/pair_granular.cpp of 2022, the file of Debian's 29 Sep 2021 Update 2 snapshot
+/// era; granular_model.cpp and the gran_sub_mod_* files since 2023; doc page pair_granular):
+/// tangential and rolling histories are projected onto the current tangent plane and rescaled to
+/// keep their length, then incremented by `vtr dt` (`lammps_sliding`) and `vrl dt`,
+/// `vrl = Reff (relrot × n)`; the twisting history is a scalar incremented by `(relrot·n) dt`.
+/// Forces: `fs = −kt h_t` (torques with the lever arms `radi − δ/2`, as the file has them),
+/// `fr = −kr h_r` with the torque `Reff n × fr` on i (q), and the twisting torque `−ktw h_tw n`
+/// on i.
 template <Inc I>
 struct LammpsGranular : Base {
   struct State { C3 old; V3 ht = V3::Zero(), hr = V3::Zero(); double htw = 0; };
   State start(const C3& c) const { return {c, V3::Zero(), V3::Zero(), 0.0}; }
   Response step(State& s, const C3& c, const PM3& m, double) const {
-    const Increments d = increments<I>(s.old, c, m);
+    const Increments d = lammps_increments<I>(s.old, c, m);
     const V3& n = c.n();
     project_rescale(s.ht, n);
     project_rescale(s.hr, n);
@@ -123,6 +164,19 @@ struct LammpsGranular : Base {
     s.old = c;
     const V3 fr = -s.hr;
     return apply(c, -s.ht, r_eff(c) * n.cross(fr) - s.htw * n);
+  }
+};
+
+/// LAMMPS `pair granular`'s twisting history on its own (`twisting marshall`): the scalar
+/// `∫ (relrot·n) dt`, torque `−ktw h_tw n` on i (q).
+template <Inc I>
+struct LammpsTwist : Base {
+  struct State { C3 old; double htw = 0; };
+  State start(const C3& c) const { return {c, 0.0}; }
+  Response step(State& s, const C3& c, const PM3& m, double) const {
+    s.htw += increments<I>(s.old, c, m).rot.dot(c.n());
+    s.old = c;
+    return apply(c, V3::Zero(), -s.htw * c.n());
   }
 };
 
@@ -188,16 +242,25 @@ struct YadeTotal : Base {
   }
 };
 
-/// Luding's objective rolling velocity `Reff (relrot × n)` (Luding, Granular Matter 10:235,
-/// 2008) integrated by a rolling spring that is never projected or rotated; torque as LAMMPS.
+/// Luding's rolling spring as MercuryDPM codes it (Kernel/Interactions/FrictionForceInteractions/
+/// FrictionInteraction.cc, `FrictionInteraction::computeFrictionForce`; Luding, Granular Matter
+/// 10:235, 2008): the spring is incremented by the objective rolling velocity
+/// `2 Reff (ω_P − ω_I) × n` (MercuryDPM's n points from I to P: p = I, q = P) and, between two
+/// particles, by `−(spring·(v_P − v_I)/d) n`, d the distance of the centres, which makes it follow
+/// the tilt of n to first order; never projected, no correction for spin about n. With a wall
+/// (here: the plane, K^p = 0) the second term is left out, as MercuryDPM's wall branch does.
+/// Torque `2 Reff n × F_roll` on P, `F_roll = −spring`.
 template <Inc I>
-struct LudingUnprojected : Base {
+struct MercuryRolling : Base {
   struct State { C3 old; V3 hr = V3::Zero(); };
   State start(const C3& c) const { return {c, V3::Zero()}; }
   Response step(State& s, const C3& c, const PM3& m, double) const {
-    s.hr += r_eff(c) * increments<I>(s.old, c, m).rot.cross(c.n());
+    const V3& n = c.n();
+    V3 inc = 2 * r_eff(c) * increments<I>(s.old, c, m).rot.cross(n);
+    if (c.K_p().norm() > 0) inc -= (s.hr.dot(m.du_q - m.du_p) / c.l().norm()) * n;
+    s.hr += inc;
     s.old = c;
-    return apply(c, V3::Zero(), r_eff(c) * c.n().cross(V3(-s.hr)));
+    return apply(c, V3::Zero(), 2 * r_eff(c) * n.cross(V3(-s.hr)));
   }
 };
 
@@ -237,6 +300,23 @@ struct Rollkin : Base {
     s.tw += d.rot.dot(c.n());
     s.old = c;
     return apply(c, -s.xi, -s.hr - s.tw * c.n());
+  }
+};
+
+/// LAMMPS's sliding rate with a perfect update: a tangential spring carried by rollkin's exactly
+/// objective step-rotation frame and incremented by `lammps_sliding` (radii, `Radii = true`) or by
+/// the lever-arm rate `P du^def` (`Radii = false`). Isolates the rate: with the radii the defect
+/// stays O(δ Ω) at every dt, with the lever arms it falls at first order.
+template <bool Radii>
+struct ExactTransportLammpsRate : Base {
+  struct State { C3 old; V3 xi = V3::Zero(); };
+  State start(const C3& c) const { return {c, V3::Zero()}; }
+  Response step(State& s, const C3& c, const PM3& m, double) const {
+    const auto f = rk::frame_rotation(s.old.n(), c.n(), m.dth_p, m.dth_q);
+    const V3 inc = Radii ? lammps_sliding(c, m) : V3(rk::tangential_deformation(c, m));
+    s.xi = rk::transport_tangential(f.value(), s.xi).value_or_fallback() + inc;
+    s.old = c;
+    return apply(c, -s.xi, V3::Zero());
   }
 };
 

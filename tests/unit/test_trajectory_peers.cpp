@@ -19,14 +19,14 @@ rt::TrajectoryReport check(const M& m) {
 }
 }  // namespace
 
-TEST_CASE("audit: the never-rotated control, LAMMPS, LIGGGHTS and Luding's unprojected spring are not objective", "[trajectory][audit]") {
+TEST_CASE("audit: the never-rotated control, LAMMPS, LIGGGHTS and MercuryDPM's rolling spring are not objective", "[trajectory][audit]") {
   // O(1) defects that do not fall with dt, as coded and with exact increments alike
   const rt::TrajectoryReport reps[] = {
       check(audit::NeverRotated<Inc::rate>{}),      check(audit::NeverRotated<Inc::exact>{}),
       check(audit::LammpsHookeHistory<Inc::rate>{}), check(audit::LammpsHookeHistory<Inc::exact>{}),
       check(audit::LammpsGranular<Inc::rate>{}),     check(audit::LammpsGranular<Inc::exact>{}),
       check(audit::LiggghtsEpsd2<Inc::rate>{}),      check(audit::LiggghtsEpsd2<Inc::exact>{}),
-      check(audit::LudingUnprojected<Inc::rate>{}),  check(audit::LudingUnprojected<Inc::exact>{})};
+      check(audit::MercuryRolling<Inc::rate>{}),  check(audit::MercuryRolling<Inc::exact>{})};
   for (const auto& r : reps) {
     INFO(r.message());
     CHECK(r.verdict == V::not_objective);
@@ -38,17 +38,22 @@ TEST_CASE("audit: the never-rotated control, LAMMPS, LIGGGHTS and Luding's unpro
 }
 
 TEST_CASE("audit: LAMMPS pair granular's twisting history alone is objective", "[trajectory][audit]") {
-  // On the pure twisting trajectories the only response is the scalar twist spring: exact with
-  // exact increments, first order with the codes' rate increments.
+  // The scalar twist spring alone, on the pure twisting trajectories: exact with exact
+  // increments, second order with the codes' rate increments (relrot·n with the end-of-step n). (The whole pair granular model is
+  // not objective there: its tangential spring, fed vtr with the radii, loads under the
+  // observer's spin.)
   rt::TrajectoryOptions o;
   o.motions = {rt::TrajectoryMotion::twisting};
-  const auto exact = rt::trajectory_check(audit::LammpsGranular<Inc::exact>{}, o);
+  const auto exact = rt::trajectory_check(audit::LammpsTwist<Inc::exact>{}, o);
   INFO(exact.message());
   CHECK(exact.verdict == V::exact);
-  const auto rate = rt::trajectory_check(audit::LammpsGranular<Inc::rate>{}, o);
+  const auto whole = rt::trajectory_check(audit::LammpsGranular<Inc::rate>{}, o);
+  INFO(whole.message());
+  CHECK(whole.verdict == V::not_objective);
+  const auto rate = rt::trajectory_check(audit::LammpsTwist<Inc::rate>{}, o);
   INFO(rate.message());
   CHECK(rate.verdict == V::in_the_limit);
-  CHECK(rate.order == Catch::Approx(1.0).margin(0.1));
+  CHECK(rate.order == Catch::Approx(2.0).margin(0.15));
 }
 
 TEST_CASE("audit: YADE's small-angle rotate and the example driver are objective in the limit, at first order", "[trajectory][audit]") {
@@ -85,4 +90,47 @@ TEST_CASE("audit: rollkin's mean-spin frame is second order alone, first order w
   INFO(coded.message());
   CHECK(coded.verdict == V::in_the_limit);
   CHECK(coded.order == Catch::Approx(1.0).margin(0.1));
+}
+
+TEST_CASE("audit: LAMMPS's sliding rate takes the radii, so a superposed spin adds -delta Omega x n", "[trajectory][audit]") {
+  // Two spheres in LAMMPS's labels: j = p (radius 1), i = q (radius 0.45), overlap 0.02, contact
+  // point at mid-overlap; n = (x_i − x_j)/r.
+  using V3 = Eigen::Vector3d;
+  const double radj = 1.0, radi = 0.45, delta = 0.02;
+  const V3 n = V3(0.3, -0.5, 0.8).normalized();
+  const V3 xj(0.2, 0.1, -0.3), xi = xj + (radi + radj - delta) * n;
+  const auto c = rollkin::make_contact(xj, xi, V3(xj + (radj - delta / 2) * n), n,
+                                       rollkin::sphere_curvature(radj, n), rollkin::sphere_curvature(radi, n))
+                     .value();
+  CHECK(audit::lammps_overlap(c) == Catch::Approx(delta).epsilon(1e-12));
+  // a rigid motion of the pair, as rates: spin Omega about the origin plus a translation
+  const V3 Om(0.7, -1.1, 0.4), v0(0.3, 0.2, -0.6);
+  audit::PM3 rigid{V3(Om.cross(xj) + v0), V3(Om.cross(xi) + v0), Om, Om};
+  CHECK(rollkin::tangential_deformation(c, rigid).norm() <= 1e-14);  // lever arms: objective rate
+  const V3 expected = -delta * Om.cross(n);
+  CHECK((audit::lammps_sliding(c, rigid) - expected).norm() <= 1e-14);
+  CHECK(expected.norm() > 0.01);
+  // and on any motion it is LAMMPS's formula, written out in LAMMPS's own terms:
+  // vtr = vt − (radi ωi + radj ωj) × n, vt the tangential part of v_i − v_j
+  const V3 vi(0.4, -0.2, 0.9), vj(-0.1, 0.5, 0.3), wi(1.3, 0.2, -0.7), wj(-0.4, 0.8, 0.6);
+  const V3 vr = vi - vj, vt = vr - vr.dot(n) * n;
+  const V3 vtr = vt - (radi * wi + radj * wj).cross(n);
+  CHECK((audit::lammps_sliding(c, audit::PM3{vj, vi, wj, wi}) - vtr).norm() <= 1e-14);
+}
+
+TEST_CASE("audit: with an exact transport, LAMMPS's radii still leave a defect that does not fall with dt", "[trajectory][audit]") {
+  // The rate alone: rollkin's step-rotation transport fed with LAMMPS's vtr stays at O(δ Ω)
+  // on a rolling pair, while the same transport fed with the lever-arm rate converges at first
+  // order (one trajectory each, to keep the cost small).
+  rt::TrajectoryOptions o;
+  o.shapes = {rt::TrajectoryShape::spheres};
+  o.motions = {rt::TrajectoryMotion::rolling};
+  const auto radii = rt::trajectory_check(audit::ExactTransportLammpsRate<true>{}, o);
+  INFO(radii.message());
+  CHECK(radii.verdict == V::not_objective);
+  CHECK(radii.worst().defect.back() >= 0.02);
+  const auto lever = rt::trajectory_check(audit::ExactTransportLammpsRate<false>{}, o);
+  INFO(lever.message());
+  CHECK(lever.verdict == V::in_the_limit);
+  CHECK(lever.order == Catch::Approx(1.0).margin(0.1));
 }
