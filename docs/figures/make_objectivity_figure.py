@@ -11,7 +11,7 @@ Run with Debian's interpreter (matplotlib lives there), from the repository root
 It writes docs/figures/objectivity_audit.png. Panels:
 (a) the worst relative defect of each model (as coded) against the time step, log-log: flat for a
     non-objective update, slope 1 or 2 for one objective in the limit, at rounding for an exact
-    one (from the CSV);
+    one (from the CSV), the peers' updates and rollkin's contact law (springs.hpp) alike;
 (b) the relative defect after each step on the "spheres, mixed" trajectory at dt = T/100: how it
     grows with the number of steps (from the CSV);
 (c) where the updates go wrong, in the tangent plane of the closed-form control of
@@ -47,7 +47,10 @@ def short(name):
     return (name.replace("`", "").replace("(linear_history, rolling sds, twisting marshall)", "")
             .replace("(shear force; incremental bending and twist moments)", "(incremental)")
             .replace(" + finite_deformation, relative_rotation_increment", " + exact increments")
-            .replace("(contact_law.hpp)", "").strip())
+            .replace("(contact_law.hpp)", "").replace("(epsd, epsd3 alike)", "")
+            .replace("HistoryTransport::", "").replace(" with rollkin's exact transport (tangential spring)",
+                                                       " + rollkin's exact transport")
+            .strip())
 
 
 def control_paths(N=100, omega=3.0):
@@ -86,10 +89,11 @@ def control_paths(N=100, omega=3.0):
 def main():
     dt, steps = load(os.path.join(HERE, "objectivity_audit.csv"))
     fig, ax = plt.subplots(1, 3, figsize=(16, 6.2))
-    styles = ["-o", "-s", "-^", "-v", "-D", "-x", "-+", "-*", "-p", "-h"]
+    styles = ["-o", "-s", "-^", "-v", "-D", "-x", "-+", "-*", "-p", "-h", "-<", "->", "-d", "-1"]
+    colours = plt.get_cmap("tab20").colors
     for i, (m, pts) in enumerate(dt.items()):
         xs, ys = zip(*pts)
-        ax[0].loglog(xs, ys, styles[i % len(styles)], label=short(m), ms=4)
+        ax[0].loglog(xs, ys, styles[i % len(styles)], label=short(m), ms=4, color=colours[i % len(colours)])
     ax[0].set_xlabel("time step dt (T = 1)")
     ax[0].set_ylabel("worst relative defect")
     ax[0].set_title("(a) defect against dt (observer 3x faster)")
@@ -97,7 +101,7 @@ def main():
     fig.legend(*ax[0].get_legend_handles_labels(), fontsize=7, loc="lower center", ncol=4)
     for i, (m, pts) in enumerate(steps.items()):
         xs, ys = zip(*pts)
-        ax[1].semilogy(xs, ys, "-", label=short(m))
+        ax[1].semilogy(xs, ys, "-", label=short(m), color=colours[list(dt).index(m) % len(colours)])
     ax[1].set_xlabel("step (spheres, mixed; dt = T/100)")
     ax[1].set_ylabel("relative defect")
     ax[1].set_title("(b) growth with the number of steps")
@@ -113,7 +117,7 @@ def main():
     ax[2].legend(fontsize=7, loc="upper right")
     ax[2].set_xlim(-0.3, 1.0)
     ax[2].grid(True, alpha=0.3)
-    fig.tight_layout(rect=(0, 0.13, 1, 1))
+    fig.tight_layout(rect=(0, 0.16, 1, 1))
     out = os.path.join(HERE, "objectivity_audit.png")
     fig.savefig(out, dpi=110)
     print(out)

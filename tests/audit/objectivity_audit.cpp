@@ -12,6 +12,7 @@
 #include <fstream>
 #include <string>
 
+#include "audit/law_models.hpp"
 #include "audit/peer_models.hpp"
 
 namespace {
@@ -102,5 +103,16 @@ int main(int argc, char** argv) {
   row({"LAMMPS's `vtr` (radii) with rollkin's exact transport (tangential spring)",
        "rollkin's step-rotation frame, incremented by LAMMPS's vtr dt: isolates the sliding rate"},
       audit::ExactTransportLammpsRate<true>{}, audit::Rollkin<Inc::exact, Frame::step>{});
+  using H = rollkin::HistoryTransport;
+  row({"rollkin law `spring_update`, `HistoryTransport::exact`",
+       "springs carried by the step-rotation frame; increments eq. (1) at the end of the step, Type 3 rolling, eq. (6) twist"},
+      audit::RollkinLaw<H::exact>{}, audit::RollkinLaw<H::exact>{});
+  row({"rollkin law `spring_update`, `HistoryTransport::classical`",
+       "least rotation n_old → n, then the mean spin (`frame_spin`); the same increments"},
+      audit::RollkinLaw<H::classical>{}, audit::RollkinLaw<H::classical>{});
+  row({"rollkin law `spring_update`, `HistoryTransport::project`, Type 1 rolling",
+       "LAMMPS `pair granular`'s project and rescale; rates with the lever arms, R_eff (dθ^rel × n) rolling"},
+      audit::RollkinLaw<H::project, rollkin::RollingSpringMeasure::type1>{},
+      audit::RollkinLaw<H::project, rollkin::RollingSpringMeasure::type1>{});
   return 0;
 }
