@@ -5,7 +5,9 @@ rigidly about e3 at the rate W (fix move rotate: velocities and spins set, no sl
 With the lever arms to the contact point vtr would be 0; LAMMPS's vtr = vt - (radi wi + radj wj)
 x n gives -delta W x n, so after N steps the tangential force is kt N delta W dt (pair granular:
 exactly, its rescale keeps the length; gran/hooke/history: a little less, its projection
-shortens it). Prints one line per case. Run with Debian's interpreter (python3-lammps):
+shortens it). The 2019 pair_granular.cpp, which projects and rescales only a history leaning
+towards +n, would leave this one unprojected: kt delta W dt sin(N W dt/2)/sin(W dt/2). Prints
+one line per case. Run with Debian's interpreter (python3-lammps):
 
     /usr/bin/python3 tests/audit/lammps_radii_check.py
 """
@@ -49,4 +51,7 @@ if __name__ == "__main__":
         for w in (1.0, -1.0, 3.0):
             fs = run(style, w)
             radii = KT * N * DELTA * abs(w) * DT
-            print(f"{style:20s} W = {w:+.0f}: |fs| = {fs:.6f}, radii predict {radii:.6f}, lever arms 0")
+            phi = abs(w) * DT
+            unprojected = KT * DELTA * phi * math.sin(N * phi / 2) / math.sin(phi / 2)
+            print(f"{style:20s} W = {w:+.0f}: |fs| = {fs:.6f}; radii predict {radii:.6f} "
+                  f"(unprojected {unprojected:.6f}), lever arms 0")
