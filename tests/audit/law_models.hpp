@@ -12,17 +12,18 @@
 
 namespace audit {
 
-template <rk::HistoryTransport T, rk::RollingSpringMeasure M = rk::RollingSpringMeasure::type3>
 struct RollkinLaw : Base {
   using History = rk::SpringHistory<double, 3>;
   struct State { History h; };
-  static rk::SpringLaw<double> law() {
+  rk::HistoryTransport transport = rk::HistoryTransport::exact;
+  rk::RollingSpringMeasure rolling = rk::RollingSpringMeasure::type3;
+  rk::SpringLaw<double> law() const {
     rk::SpringLaw<double> l;
     l.kn = 1;
     l.kt = l.kr = l.ktw = 1;
     l.mu = l.mu_r = l.mu_tw = 1e12;
-    l.transport = T;
-    l.rolling = M;
+    l.transport = transport;
+    l.rolling = rolling;
     return l;
   }
   State start(const C3& c) const {
@@ -42,5 +43,13 @@ struct RollkinLaw : Base {
     return out;
   }
 };
+
+inline RollkinLaw rollkin_law(rk::HistoryTransport t,
+                              rk::RollingSpringMeasure r = rk::RollingSpringMeasure::type3) {
+  RollkinLaw m;
+  m.transport = t;
+  m.rolling = r;
+  return m;
+}
 
 }  // namespace audit

@@ -8,7 +8,8 @@
 // the force is the force on q, torques about the reference points. LAMMPS and LIGGGHTS label
 // the pair (i, j) with a normal from j to i: p = j, q = i (docs/api.md, "Mapping to DEM codes").
 //
-// Every model takes its rates in one of two ways (the template parameter `Inc`):
+// Every model takes its rates in one of two ways (its member `inc`, set with `fed<Model>(Inc)`;
+// a run-time choice, so that each model's code is compiled once):
 // - Inc::rate: as the codes do, from the step's increments at the end-of-step contact:
 //   sliding `P du^def` (tangential_deformation; eq. (1) with the current lever arms; LIGGGHTS's
 //   `vtr dt` with `cri = radi − δ/2`, YADE's `shearInc`), except LAMMPS's, whose `vtr` takes the
@@ -39,14 +40,10 @@ struct Increments {
   V3 slide;  ///< tangential relative displacement of q's contact material w.r.t. p's
   V3 rot;    ///< relative rotation dθ^q − dθ^p (or its exact finite form)
 };
-template <Inc I>
-Increments increments(const C3& old, const C3& c, const PM3& m) {
-  if constexpr (I == Inc::rate) {
-    return {rk::tangential_deformation(c, m), rk::relative_rotation(c, m)};
-  } else {
-    return {c.projector() * rk::finite_deformation(old, m),
-            rk::relative_rotation_increment<double, 3>(m.dth_p, m.dth_q)};
-  }
+inline Increments increments(Inc inc, const C3& old, const C3& c, const PM3& m) {
+  if (inc == Inc::rate) return {rk::tangential_deformation(c, m), rk::relative_rotation(c, m)};
+  return {c.projector() * rk::finite_deformation(old, m),
+          rk::relative_rotation_increment<double, 3>(m.dth_p, m.dth_q)};
 }
 
 /// Effective rolling radius of the rolling-velocity models: 2/tr(−(K^p + K^q)): ρpρq/(ρp + ρq)
@@ -91,26 +88,32 @@ inline V3 lammps_sliding(const C3& c, const PM3& m) {
   return rk::tangential_deformation(c, m) - (0.5 * lammps_overlap(c)) * (m.dth_p + m.dth_q).cross(c.n());
 }
 /// The increments of the LAMMPS models: `lammps_sliding` as coded, rollkin's exact ones alone.
-template <Inc I>
-Increments lammps_increments(const C3& old, const C3& c, const PM3& m) {
-  Increments d = increments<I>(old, c, m);
-  if constexpr (I == Inc::rate) d.slide = lammps_sliding(c, m);
+inline Increments lammps_increments(Inc inc, const C3& old, const C3& c, const PM3& m) {
+  Increments d = increments(inc, old, c, m);
+  if (inc == Inc::rate) d.slide = lammps_sliding(c, m);
   return d;
 }
 
 struct Base {
   using Scalar = double;
   static constexpr int Dim = 3;
+  Inc inc = Inc::rate;  ///< the feed: as coded, or rollkin's exact increments (update alone)
 };
+/// A model with its feed: `fed<LammpsGranular>(Inc::exact)`.
+template <class M>
+M fed(Inc inc) {
+  M m;
+  m.inc = inc;
+  return m;
+}
 
 /// Control: a tangential spring that adds objective increments and is never rotated nor
 /// projected.
-template <Inc I>
 struct NeverRotated : Base {
   struct State { C3 old; V3 xi = V3::Zero(); };
   State start(const C3& c) const { return {c, V3::Zero()}; }
   Response step(State& s, const C3& c, const PM3& m, double) const {
-    s.xi += increments<I>(s.old, c, m).slide;
+    s.xi += increments(inc, s.old, c, m).slide;
     s.old = c;
     return apply(c, -s.xi, V3::Zero());
   }
@@ -120,12 +123,11 @@ struct NeverRotated : Base {
 /// history is incremented by `vtr dt` (`lammps_sliding`), then its component along the current
 /// branch direction is removed (projection onto the new tangent plane, no rescaling); force
 /// `−kt shear`, torques `−radi n × fs` and `−radj n × fs` (the radii, not the lever arms).
-template <Inc I>
 struct LammpsHookeHistory : Base {
   struct State { C3 old; V3 xi = V3::Zero(); };
   State start(const C3& c) const { return {c, V3::Zero()}; }
   Response step(State& s, const C3& c, const PM3& m, double) const {
-    s.xi += lammps_increments<I>(s.old, c, m).slide;
+    s.xi += lammps_increments(inc, s.old, c, m).slide;
     s.xi -= s.xi.dot(c.n()) * c.n();
     s.old = c;
     return apply(c, -s.xi, V3::Zero(), 0.5 * lammps_overlap(c));
@@ -149,12 +151,11 @@ inline void project_rescale(V3& h, const V3& n) {
 /// Forces: `fs = −kt h_t` (torques with the lever arms `radi − δ/2`, as the file has them),
 /// `fr = −kr h_r` with the torque `Reff n × fr` on i (q), and the twisting torque `−ktw h_tw n`
 /// on i.
-template <Inc I>
 struct LammpsGranular : Base {
   struct State { C3 old; V3 ht = V3::Zero(), hr = V3::Zero(); double htw = 0; };
   State start(const C3& c) const { return {c, V3::Zero(), V3::Zero(), 0.0}; }
   Response step(State& s, const C3& c, const PM3& m, double) const {
-    const Increments d = lammps_increments<I>(s.old, c, m);
+    const Increments d = lammps_increments(inc, s.old, c, m);
     const V3& n = c.n();
     project_rescale(s.ht, n);
     project_rescale(s.hr, n);
@@ -169,12 +170,11 @@ struct LammpsGranular : Base {
 
 /// LAMMPS `pair granular`'s twisting history on its own (`twisting marshall`): the scalar
 /// `∫ (relrot·n) dt`, torque `−ktw h_tw n` on i (q).
-template <Inc I>
 struct LammpsTwist : Base {
   struct State { C3 old; double htw = 0; };
   State start(const C3& c) const { return {c, 0.0}; }
   Response step(State& s, const C3& c, const PM3& m, double) const {
-    s.htw += increments<I>(s.old, c, m).rot.dot(c.n());
+    s.htw += increments(inc, s.old, c, m).rot.dot(c.n());
     s.old = c;
     return apply(c, V3::Zero(), -s.htw * c.n());
   }
@@ -183,12 +183,11 @@ struct LammpsTwist : Base {
 /// LIGGGHTS `rolling_friction epsd2` (src/rolling_model_epsd2.h; doc page gran_model): the
 /// stored rolling torque is incremented by `kr dt` times the relative spin with its normal
 /// (torsion) part removed, `kr = kt Reff²`, capped, and never rotated; torque `−M` on i (q).
-template <Inc I>
 struct LiggghtsEpsd2 : Base {
   struct State { C3 old; V3 M = V3::Zero(); };
   State start(const C3& c) const { return {c, V3::Zero()}; }
   Response step(State& s, const C3& c, const PM3& m, double) const {
-    const V3 w = increments<I>(s.old, c, m).rot;
+    const V3 w = increments(inc, s.old, c, m).rot;
     s.M += c.projector() * w;
     s.old = c;
     return apply(c, V3::Zero(), -s.M);
@@ -201,7 +200,6 @@ struct LiggghtsEpsd2 : Base {
 /// `x −= x × (½ dt (ω1 + ω2)·n_old n_old)`, and incremented: shear force by `−ks shearInc`,
 /// bending by `−kr (relative spin, tangential part) dt`, twist by `−ktw (relative spin·n) n dt`.
 /// Moments restoring on q (the sign does not affect objectivity).
-template <Inc I>
 struct YadeIncremental : Base {
   struct State { C3 old; V3 fs = V3::Zero(), mb = V3::Zero(), mt = V3::Zero(); };
   State start(const C3& c) const { return {c, V3::Zero(), V3::Zero(), V3::Zero()}; }
@@ -210,7 +208,7 @@ struct YadeIncremental : Base {
     x -= x.cross(a2);
   }
   Response step(State& s, const C3& c, const PM3& m, double) const {
-    const Increments d = increments<I>(s.old, c, m);
+    const Increments d = increments(inc, s.old, c, m);
     const V3& n0 = s.old.n();
     const V3 a1 = n0.cross(c.n());
     const V3 a2 = (0.5 * (m.dth_p + m.dth_q).dot(n0)) * n0;
@@ -250,15 +248,14 @@ struct YadeTotal : Base {
 /// the tilt of n to first order; never projected, no correction for spin about n. With a wall
 /// (here: the plane, K^p = 0) the second term is left out, as MercuryDPM's wall branch does.
 /// Torque `2 Reff n × F_roll` on P, `F_roll = −spring`.
-template <Inc I>
 struct MercuryRolling : Base {
   struct State { C3 old; V3 hr = V3::Zero(); };
   State start(const C3& c) const { return {c, V3::Zero()}; }
   Response step(State& s, const C3& c, const PM3& m, double) const {
     const V3& n = c.n();
-    V3 inc = 2 * r_eff(c) * increments<I>(s.old, c, m).rot.cross(n);
-    if (c.K_p().norm() > 0) inc -= (s.hr.dot(m.du_q - m.du_p) / c.l().norm()) * n;
-    s.hr += inc;
+    V3 d = 2 * r_eff(c) * increments(inc, s.old, c, m).rot.cross(n);
+    if (c.K_p().norm() > 0) d -= (s.hr.dot(m.du_q - m.du_p) / c.l().norm()) * n;
+    s.hr += d;
     s.old = c;
     return apply(c, V3::Zero(), 2 * r_eff(c) * n.cross(V3(-s.hr)));
   }
@@ -267,7 +264,6 @@ struct MercuryRolling : Base {
 /// The example driver's contact law (examples/dem/contact_law.hpp): the tangential spring turned
 /// by the Cayley rotation of `a = ½(n_old × n + ½ dt (ωi + ωj)·n n)`, its normal remainder
 /// dropped, then incremented.
-template <Inc I>
 struct DriverCayley : Base {
   struct State { C3 old; V3 xi = V3::Zero(); };
   State start(const C3& c) const { return {c, V3::Zero()}; }
@@ -276,7 +272,7 @@ struct DriverCayley : Base {
     const V3 a = 0.5 * (s.old.n().cross(n) + (0.5 * (m.dth_p + m.dth_q).dot(n)) * n);
     const V3 ax = a.cross(s.xi);
     const V3 x = s.xi + (2.0 / (1.0 + a.squaredNorm())) * (ax + a.cross(ax));
-    s.xi = x - x.dot(n) * n + increments<I>(s.old, c, m).slide;
+    s.xi = x - x.dot(n) * n + increments(inc, s.old, c, m).slide;
     s.old = c;
     return apply(c, -s.xi, V3::Zero());
   }
@@ -286,15 +282,15 @@ struct DriverCayley : Base {
 /// twisting springs, carried by `frame_rotation` — the step-rotation frame (exactly objective,
 /// `Frame::step`) or the least rotation plus the mean spin (`Frame::spin`).
 enum class Frame { step, spin };
-template <Inc I, Frame F>
 struct Rollkin : Base {
+  Frame frame = Frame::step;
   struct State { C3 old; V3 xi = V3::Zero(), hr = V3::Zero(); double tw = 0; };
   State start(const C3& c) const { return {c, V3::Zero(), V3::Zero(), 0.0}; }
   Response step(State& s, const C3& c, const PM3& m, double) const {
-    const auto f = F == Frame::step ? rk::frame_rotation(s.old.n(), c.n(), m.dth_p, m.dth_q)
+    const auto f = frame == Frame::step ? rk::frame_rotation(s.old.n(), c.n(), m.dth_p, m.dth_q)
                                     : rk::frame_rotation(s.old.n(), c.n(), rk::frame_spin(s.old.n(), c.n(), m));
     const rk::FrameRotation<double, 3>& fr = f.value();
-    const Increments d = increments<I>(s.old, c, m);
+    const Increments d = increments(inc, s.old, c, m);
     s.xi = rk::transport_tangential(fr, s.xi).value_or_fallback() + d.slide;
     s.hr = rk::transport_rolling(fr, s.hr).value_or_fallback() + c.projector() * d.rot;
     s.tw += d.rot.dot(c.n());
@@ -304,20 +300,31 @@ struct Rollkin : Base {
 };
 
 /// LAMMPS's sliding rate with a perfect update: a tangential spring carried by rollkin's exactly
-/// objective step-rotation frame and incremented by `lammps_sliding` (radii, `Radii = true`) or by
-/// the lever-arm rate `P du^def` (`Radii = false`). Isolates the rate: with the radii the defect
+/// objective step-rotation frame and incremented by `lammps_sliding` (`radii`) or by the
+/// lever-arm rate `P du^def`. Isolates the rate: with the radii the defect
 /// stays O(δ Ω) at every dt, with the lever arms it falls at first order.
-template <bool Radii>
 struct ExactTransportLammpsRate : Base {
+  bool radii = true;
   struct State { C3 old; V3 xi = V3::Zero(); };
   State start(const C3& c) const { return {c, V3::Zero()}; }
   Response step(State& s, const C3& c, const PM3& m, double) const {
     const auto f = rk::frame_rotation(s.old.n(), c.n(), m.dth_p, m.dth_q);
-    const V3 inc = Radii ? lammps_sliding(c, m) : V3(rk::tangential_deformation(c, m));
-    s.xi = rk::transport_tangential(f.value(), s.xi).value_or_fallback() + inc;
+    const V3 d = radii ? lammps_sliding(c, m) : V3(rk::tangential_deformation(c, m));
+    s.xi = rk::transport_tangential(f.value(), s.xi).value_or_fallback() + d;
     s.old = c;
     return apply(c, -s.xi, V3::Zero());
   }
 };
+
+inline Rollkin rollkin_transport(Inc inc, Frame frame) {
+  Rollkin m = fed<Rollkin>(inc);
+  m.frame = frame;
+  return m;
+}
+inline ExactTransportLammpsRate exact_transport_lammps_rate(bool radii) {
+  ExactTransportLammpsRate m;
+  m.radii = radii;
+  return m;
+}
 
 }  // namespace audit
