@@ -12,7 +12,7 @@
 
 namespace audit {
 
-struct RollkinLaw : Base {
+struct RollkinLawUpdate : Base {
   using History = rk::SpringHistory<double, 3>;
   struct State { History h; };
   rk::HistoryTransport transport = rk::HistoryTransport::exact;
@@ -44,12 +44,14 @@ struct RollkinLaw : Base {
   }
 };
 
-inline RollkinLaw rollkin_law(rk::HistoryTransport t,
-                              rk::RollingSpringMeasure r = rk::RollingSpringMeasure::type3) {
-  RollkinLaw m;
-  m.transport = t;
-  m.rolling = r;
-  return m;
-}
+/// The law with its transport and rolling measure as template parameters (the code is compiled
+/// once, in RollkinLawUpdate).
+template <rk::HistoryTransport T, rk::RollingSpringMeasure M = rk::RollingSpringMeasure::type3>
+struct RollkinLaw : RollkinLawUpdate {
+  RollkinLaw() {
+    transport = T;
+    rolling = M;
+  }
+};
 
 }  // namespace audit

@@ -34,11 +34,11 @@ std::string g3(double v) {
   return b;
 }
 
-template <class Coded, class Alone>
-void row(const Row& r, const Coded& coded, const Alone& alone) {
+// One function for every model (audit::erase): compiled once.
+void row(const Row& r, const audit::AnyModel& coded, const audit::AnyModel& alone) {
   const rt::TrajectoryOptions o;  // 100 steps over T = 1 at the coarsest dt, 3 halvings, observer 3x
-  const auto a = rt::trajectory_check(audit::erase(coded), o);  // one checker for every model
-  const auto b = rt::trajectory_check(audit::erase(alone), o);
+  const auto a = rt::trajectory_check(coded, o);
+  const auto b = rt::trajectory_check(alone, o);
   const auto& w = a.worst();
   // the fitted order: the lowest over the trajectories that are not exact (for a non-objective
   // model, that of its worst trajectory)
@@ -74,46 +74,46 @@ int main(int argc, char** argv) {
               "order | verdict | update alone: defect, dt = T/100 | update alone: order | update alone: verdict |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
   row({"control: never rotated", "adds objective increments to a vector that is never turned"},
-      audit::fed<audit::NeverRotated>(Inc::rate), audit::fed<audit::NeverRotated>(Inc::exact));
+      audit::erase(audit::NeverRotated<Inc::rate>{}), audit::erase(audit::NeverRotated<Inc::exact>{}));
   row({"LAMMPS `gran/hooke/history`", "shear += vtr dt (vtr with the radii, not the lever arms), then projected onto the new tangent plane"},
-      audit::fed<audit::LammpsHookeHistory>(Inc::rate), audit::fed<audit::LammpsHookeHistory>(Inc::exact));
+      audit::erase(audit::LammpsHookeHistory<Inc::rate>{}), audit::erase(audit::LammpsHookeHistory<Inc::exact>{}));
   row({"LAMMPS `pair granular` (`linear_history`, `rolling sds`, `twisting marshall`)",
        "tangential and rolling histories projected and rescaled to their old length, then += vtr dt (radii), vrl dt; "
        "twist scalar += (relrot·n) dt"},
-      audit::fed<audit::LammpsGranular>(Inc::rate), audit::fed<audit::LammpsGranular>(Inc::exact));
+      audit::erase(audit::LammpsGranular<Inc::rate>{}), audit::erase(audit::LammpsGranular<Inc::exact>{}));
   row({"LIGGGHTS `rolling_friction epsd2` (`epsd`, `epsd3` alike)", "torque += kr (relative spin, tangential part) dt; never rotated"},
-      audit::fed<audit::LiggghtsEpsd2>(Inc::rate), audit::fed<audit::LiggghtsEpsd2>(Inc::exact));
+      audit::erase(audit::LiggghtsEpsd2<Inc::rate>{}), audit::erase(audit::LiggghtsEpsd2<Inc::exact>{}));
   row({"YADE `ScGeom::rotate` (shear force; incremental bending and twist moments)",
        "x −= x × (n_old × n); x −= x × (½ dt (ω1+ω2)·n_old n_old); then incremented"},
-      audit::fed<audit::YadeIncremental>(Inc::rate), audit::fed<audit::YadeIncremental>(Inc::exact));
+      audit::erase(audit::YadeIncremental<Inc::rate>{}), audit::erase(audit::YadeIncremental<Inc::exact>{}));
   row({"YADE `ScGeom6D` bending and twist (total form)",
        "relative orientation since first contact, q1 q1₀* q2₀ q2*, split along the current n"},
-      audit::YadeTotal{}, audit::YadeTotal{});
+      audit::erase(audit::YadeTotal{}), audit::erase(audit::YadeTotal{}));
   row({"Luding rolling spring (MercuryDPM `FrictionInteraction`)",
        "spring += (2 Reff relrot × n − (spring·v_rel/d) n) dt: follows the tilt of n to first order, never the spin about n"},
-      audit::fed<audit::MercuryRolling>(Inc::rate), audit::fed<audit::MercuryRolling>(Inc::exact));
+      audit::erase(audit::MercuryRolling<Inc::rate>{}), audit::erase(audit::MercuryRolling<Inc::exact>{}));
   row({"example driver (`contact_law.hpp`)",
        "Cayley rotation by ½(n_old × n + ½ dt (ωi+ωj)·n n), normal part dropped, then += vt dt"},
-      audit::fed<audit::DriverCayley>(Inc::rate), audit::fed<audit::DriverCayley>(Inc::exact));
+      audit::erase(audit::DriverCayley<Inc::rate>{}), audit::erase(audit::DriverCayley<Inc::exact>{}));
   row({"rollkin `frame_rotation(n_old, n, frame_spin)`",
        "least rotation n_old → n, then the mean spin about the mid-step normal (all three springs)"},
-      audit::rollkin_transport(Inc::rate, Frame::spin), audit::rollkin_transport(Inc::exact, Frame::spin));
+      audit::erase(audit::Rollkin<Inc::rate, Frame::spin>{}), audit::erase(audit::Rollkin<Inc::exact, Frame::spin>{}));
   row({"rollkin `frame_rotation(n_old, n, dθ^p, dθ^q)` + `finite_deformation`, `relative_rotation_increment`",
        "geodesic mean of the bodies' step rotations, then onto n; exact finite-step increments"},
-      audit::rollkin_transport(Inc::exact, Frame::step), audit::rollkin_transport(Inc::exact, Frame::step));
+      audit::erase(audit::Rollkin<Inc::exact, Frame::step>{}), audit::erase(audit::Rollkin<Inc::exact, Frame::step>{}));
   row({"LAMMPS's `vtr` (radii) with rollkin's exact transport (tangential spring)",
        "rollkin's step-rotation frame, incremented by LAMMPS's vtr dt: isolates the sliding rate"},
-      audit::exact_transport_lammps_rate(true), audit::rollkin_transport(Inc::exact, Frame::step));
+      audit::erase(audit::ExactTransportLammpsRate<true>{}), audit::erase(audit::Rollkin<Inc::exact, Frame::step>{}));
   using H = rollkin::HistoryTransport;
   row({"rollkin law `spring_update`, `HistoryTransport::exact`",
        "springs carried by the step-rotation frame; increments eq. (1) at the end of the step, Type 3 rolling, eq. (6) twist"},
-      audit::rollkin_law(H::exact), audit::rollkin_law(H::exact));
+      audit::erase(audit::RollkinLaw<H::exact>{}), audit::erase(audit::RollkinLaw<H::exact>{}));
   row({"rollkin law `spring_update`, `HistoryTransport::classical`",
        "least rotation n_old → n, then the mean spin (`frame_spin`); the same increments"},
-      audit::rollkin_law(H::classical), audit::rollkin_law(H::classical));
+      audit::erase(audit::RollkinLaw<H::classical>{}), audit::erase(audit::RollkinLaw<H::classical>{}));
   row({"rollkin law `spring_update`, `HistoryTransport::project`, Type 1 rolling",
        "LAMMPS `pair granular`'s project and rescale; rates with the lever arms, R_eff (dθ^rel × n) rolling"},
-      audit::rollkin_law(H::project, rollkin::RollingSpringMeasure::type1),
-      audit::rollkin_law(H::project, rollkin::RollingSpringMeasure::type1));
+      audit::erase(audit::RollkinLaw<H::project, rollkin::RollingSpringMeasure::type1>{}),
+      audit::erase(audit::RollkinLaw<H::project, rollkin::RollingSpringMeasure::type1>{}));
   return 0;
 }

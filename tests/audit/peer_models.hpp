@@ -8,8 +8,8 @@
 // the force is the force on q, torques about the reference points. LAMMPS and LIGGGHTS label
 // the pair (i, j) with a normal from j to i: p = j, q = i (docs/api.md, "Mapping to DEM codes").
 //
-// Every model takes its rates in one of two ways (its member `inc`, set with `fed<Model>(Inc)`;
-// a run-time choice, so that each model's code is compiled once):
+// Every model takes its rates in one of two ways (the template parameter `Inc`, which sets the
+// run-time member `inc` of the model's code, so that the code is compiled once):
 // - Inc::rate: as the codes do, from the step's increments at the end-of-step contact:
 //   sliding `P du^def` (tangential_deformation; eq. (1) with the current lever arms; LIGGGHTS's
 //   `vtr dt` with `cri = radi − δ/2`, YADE's `shearInc`), except LAMMPS's, whose `vtr` takes the
@@ -99,17 +99,11 @@ struct Base {
   static constexpr int Dim = 3;
   Inc inc = Inc::rate;  ///< the feed: as coded, or rollkin's exact increments (update alone)
 };
-/// A model with its feed: `fed<LammpsGranular>(Inc::exact)`.
-template <class M>
-M fed(Inc inc) {
-  M m;
-  m.inc = inc;
-  return m;
-}
+
 
 /// Control: a tangential spring that adds objective increments and is never rotated nor
 /// projected.
-struct NeverRotated : Base {
+struct NeverRotatedUpdate : Base {
   struct State { C3 old; V3 xi = V3::Zero(); };
   State start(const C3& c) const { return {c, V3::Zero()}; }
   Response step(State& s, const C3& c, const PM3& m, double) const {
@@ -123,7 +117,7 @@ struct NeverRotated : Base {
 /// history is incremented by `vtr dt` (`lammps_sliding`), then its component along the current
 /// branch direction is removed (projection onto the new tangent plane, no rescaling); force
 /// `−kt shear`, torques `−radi n × fs` and `−radj n × fs` (the radii, not the lever arms).
-struct LammpsHookeHistory : Base {
+struct LammpsHookeHistoryUpdate : Base {
   struct State { C3 old; V3 xi = V3::Zero(); };
   State start(const C3& c) const { return {c, V3::Zero()}; }
   Response step(State& s, const C3& c, const PM3& m, double) const {
@@ -151,7 +145,7 @@ inline void project_rescale(V3& h, const V3& n) {
 /// Forces: `fs = −kt h_t` (torques with the lever arms `radi − δ/2`, as the file has them),
 /// `fr = −kr h_r` with the torque `Reff n × fr` on i (q), and the twisting torque `−ktw h_tw n`
 /// on i.
-struct LammpsGranular : Base {
+struct LammpsGranularUpdate : Base {
   struct State { C3 old; V3 ht = V3::Zero(), hr = V3::Zero(); double htw = 0; };
   State start(const C3& c) const { return {c, V3::Zero(), V3::Zero(), 0.0}; }
   Response step(State& s, const C3& c, const PM3& m, double) const {
@@ -170,7 +164,7 @@ struct LammpsGranular : Base {
 
 /// LAMMPS `pair granular`'s twisting history on its own (`twisting marshall`): the scalar
 /// `∫ (relrot·n) dt`, torque `−ktw h_tw n` on i (q).
-struct LammpsTwist : Base {
+struct LammpsTwistUpdate : Base {
   struct State { C3 old; double htw = 0; };
   State start(const C3& c) const { return {c, 0.0}; }
   Response step(State& s, const C3& c, const PM3& m, double) const {
@@ -183,7 +177,7 @@ struct LammpsTwist : Base {
 /// LIGGGHTS `rolling_friction epsd2` (src/rolling_model_epsd2.h; doc page gran_model): the
 /// stored rolling torque is incremented by `kr dt` times the relative spin with its normal
 /// (torsion) part removed, `kr = kt Reff²`, capped, and never rotated; torque `−M` on i (q).
-struct LiggghtsEpsd2 : Base {
+struct LiggghtsEpsd2Update : Base {
   struct State { C3 old; V3 M = V3::Zero(); };
   State start(const C3& c) const { return {c, V3::Zero()}; }
   Response step(State& s, const C3& c, const PM3& m, double) const {
@@ -200,7 +194,7 @@ struct LiggghtsEpsd2 : Base {
 /// `x −= x × (½ dt (ω1 + ω2)·n_old n_old)`, and incremented: shear force by `−ks shearInc`,
 /// bending by `−kr (relative spin, tangential part) dt`, twist by `−ktw (relative spin·n) n dt`.
 /// Moments restoring on q (the sign does not affect objectivity).
-struct YadeIncremental : Base {
+struct YadeIncrementalUpdate : Base {
   struct State { C3 old; V3 fs = V3::Zero(), mb = V3::Zero(), mt = V3::Zero(); };
   State start(const C3& c) const { return {c, V3::Zero(), V3::Zero(), V3::Zero()}; }
   static void rotate(V3& x, const V3& a1, const V3& a2) {
@@ -248,7 +242,7 @@ struct YadeTotal : Base {
 /// the tilt of n to first order; never projected, no correction for spin about n. With a wall
 /// (here: the plane, K^p = 0) the second term is left out, as MercuryDPM's wall branch does.
 /// Torque `2 Reff n × F_roll` on P, `F_roll = −spring`.
-struct MercuryRolling : Base {
+struct MercuryRollingUpdate : Base {
   struct State { C3 old; V3 hr = V3::Zero(); };
   State start(const C3& c) const { return {c, V3::Zero()}; }
   Response step(State& s, const C3& c, const PM3& m, double) const {
@@ -264,7 +258,7 @@ struct MercuryRolling : Base {
 /// The example driver's contact law (examples/dem/contact_law.hpp): the tangential spring turned
 /// by the Cayley rotation of `a = ½(n_old × n + ½ dt (ωi + ωj)·n n)`, its normal remainder
 /// dropped, then incremented.
-struct DriverCayley : Base {
+struct DriverCayleyUpdate : Base {
   struct State { C3 old; V3 xi = V3::Zero(); };
   State start(const C3& c) const { return {c, V3::Zero()}; }
   Response step(State& s, const C3& c, const PM3& m, double) const {
@@ -282,7 +276,7 @@ struct DriverCayley : Base {
 /// twisting springs, carried by `frame_rotation` — the step-rotation frame (exactly objective,
 /// `Frame::step`) or the least rotation plus the mean spin (`Frame::spin`).
 enum class Frame { step, spin };
-struct Rollkin : Base {
+struct RollkinUpdate : Base {
   Frame frame = Frame::step;
   struct State { C3 old; V3 xi = V3::Zero(), hr = V3::Zero(); double tw = 0; };
   State start(const C3& c) const { return {c, V3::Zero(), V3::Zero(), 0.0}; }
@@ -303,7 +297,7 @@ struct Rollkin : Base {
 /// objective step-rotation frame and incremented by `lammps_sliding` (`radii`) or by the
 /// lever-arm rate `P du^def`. Isolates the rate: with the radii the defect
 /// stays O(δ Ω) at every dt, with the lever arms it falls at first order.
-struct ExactTransportLammpsRate : Base {
+struct ExactTransportLammpsRateUpdate : Base {
   bool radii = true;
   struct State { C3 old; V3 xi = V3::Zero(); };
   State start(const C3& c) const { return {c, V3::Zero()}; }
@@ -316,15 +310,51 @@ struct ExactTransportLammpsRate : Base {
   }
 };
 
-inline Rollkin rollkin_transport(Inc inc, Frame frame) {
-  Rollkin m = fed<Rollkin>(inc);
-  m.frame = frame;
-  return m;
-}
-inline ExactTransportLammpsRate exact_transport_lammps_rate(bool radii) {
-  ExactTransportLammpsRate m;
-  m.radii = radii;
-  return m;
-}
+/// The models under the names the tests use, with their feed (and options) as template
+/// parameters. Each one only sets the members of its `...Update`, which holds the code: compiled
+/// once whatever the feed.
+template <Inc I>
+struct NeverRotated : NeverRotatedUpdate {
+  NeverRotated() { inc = I; }
+};
+template <Inc I>
+struct LammpsHookeHistory : LammpsHookeHistoryUpdate {
+  LammpsHookeHistory() { inc = I; }
+};
+template <Inc I>
+struct LammpsGranular : LammpsGranularUpdate {
+  LammpsGranular() { inc = I; }
+};
+template <Inc I>
+struct LammpsTwist : LammpsTwistUpdate {
+  LammpsTwist() { inc = I; }
+};
+template <Inc I>
+struct LiggghtsEpsd2 : LiggghtsEpsd2Update {
+  LiggghtsEpsd2() { inc = I; }
+};
+template <Inc I>
+struct YadeIncremental : YadeIncrementalUpdate {
+  YadeIncremental() { inc = I; }
+};
+template <Inc I>
+struct MercuryRolling : MercuryRollingUpdate {
+  MercuryRolling() { inc = I; }
+};
+template <Inc I>
+struct DriverCayley : DriverCayleyUpdate {
+  DriverCayley() { inc = I; }
+};
+template <Inc I, Frame F>
+struct Rollkin : RollkinUpdate {
+  Rollkin() {
+    inc = I;
+    frame = F;
+  }
+};
+template <bool Radii>
+struct ExactTransportLammpsRate : ExactTransportLammpsRateUpdate {
+  ExactTransportLammpsRate() { radii = Radii; }
+};
 
 }  // namespace audit

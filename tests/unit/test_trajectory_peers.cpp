@@ -25,11 +25,11 @@ rt::TrajectoryReport check(const M& m, const rt::TrajectoryOptions& o = {}) {
 TEST_CASE("audit: the never-rotated control, LAMMPS, LIGGGHTS and MercuryDPM's rolling spring are not objective", "[trajectory][audit]") {
   // O(1) defects that do not fall with dt, as coded and with exact increments alike
   const rt::TrajectoryReport reps[] = {
-      check(audit::fed<audit::NeverRotated>(Inc::rate)),      check(audit::fed<audit::NeverRotated>(Inc::exact)),
-      check(audit::fed<audit::LammpsHookeHistory>(Inc::rate)), check(audit::fed<audit::LammpsHookeHistory>(Inc::exact)),
-      check(audit::fed<audit::LammpsGranular>(Inc::rate)),     check(audit::fed<audit::LammpsGranular>(Inc::exact)),
-      check(audit::fed<audit::LiggghtsEpsd2>(Inc::rate)),      check(audit::fed<audit::LiggghtsEpsd2>(Inc::exact)),
-      check(audit::fed<audit::MercuryRolling>(Inc::rate)),  check(audit::fed<audit::MercuryRolling>(Inc::exact))};
+      check(audit::NeverRotated<Inc::rate>{}),      check(audit::NeverRotated<Inc::exact>{}),
+      check(audit::LammpsHookeHistory<Inc::rate>{}), check(audit::LammpsHookeHistory<Inc::exact>{}),
+      check(audit::LammpsGranular<Inc::rate>{}),     check(audit::LammpsGranular<Inc::exact>{}),
+      check(audit::LiggghtsEpsd2<Inc::rate>{}),      check(audit::LiggghtsEpsd2<Inc::exact>{}),
+      check(audit::MercuryRolling<Inc::rate>{}),  check(audit::MercuryRolling<Inc::exact>{})};
   for (const auto& r : reps) {
     INFO(r.message());
     CHECK(r.verdict == V::not_objective);
@@ -47,20 +47,20 @@ TEST_CASE("audit: LAMMPS pair granular's twisting history alone is objective", "
   // observer's spin.)
   rt::TrajectoryOptions o;
   o.motions = {rt::TrajectoryMotion::twisting};
-  const auto exact = check(audit::fed<audit::LammpsTwist>(Inc::exact), o);
+  const auto exact = check(audit::LammpsTwist<Inc::exact>{}, o);
   INFO(exact.message());
   CHECK(exact.verdict == V::exact);
-  const auto whole = check(audit::fed<audit::LammpsGranular>(Inc::rate), o);
+  const auto whole = check(audit::LammpsGranular<Inc::rate>{}, o);
   INFO(whole.message());
   CHECK(whole.verdict == V::not_objective);
-  const auto rate = check(audit::fed<audit::LammpsTwist>(Inc::rate), o);
+  const auto rate = check(audit::LammpsTwist<Inc::rate>{}, o);
   INFO(rate.message());
   CHECK(rate.verdict == V::in_the_limit);
   CHECK(rate.order == Catch::Approx(2.0).margin(0.15));
 }
 
 TEST_CASE("audit: YADE's small-angle rotate and the example driver are objective in the limit, at first order", "[trajectory][audit]") {
-  for (const auto& r : {check(audit::fed<audit::YadeIncremental>(Inc::rate)), check(audit::fed<audit::DriverCayley>(Inc::rate))}) {
+  for (const auto& r : {check(audit::YadeIncremental<Inc::rate>{}), check(audit::DriverCayley<Inc::rate>{})}) {
     INFO(r.message());
     CHECK(r.verdict == V::in_the_limit);
     CHECK(r.ok);
@@ -68,7 +68,7 @@ TEST_CASE("audit: YADE's small-angle rotate and the example driver are objective
   }
   // with exact increments (the update alone) still first order on the worst trajectory; the
   // driver's spin about the end-of-step normal converges slowly on the mixed trajectory
-  for (const auto& r : {check(audit::fed<audit::YadeIncremental>(Inc::exact)), check(audit::fed<audit::DriverCayley>(Inc::exact))}) {
+  for (const auto& r : {check(audit::YadeIncremental<Inc::exact>{}), check(audit::DriverCayley<Inc::exact>{})}) {
     INFO(r.message());
     CHECK(r.verdict == V::in_the_limit);
     CHECK(r.worst().order == Catch::Approx(1.0).margin(0.15));
@@ -77,7 +77,7 @@ TEST_CASE("audit: YADE's small-angle rotate and the example driver are objective
 }
 
 TEST_CASE("audit: YADE's total bending and twist and rollkin's step-rotation transport are exactly objective", "[trajectory][audit]") {
-  for (const auto& r : {check(audit::YadeTotal{}), check(audit::rollkin_transport(Inc::exact, Frame::step))}) {
+  for (const auto& r : {check(audit::YadeTotal{}), check(audit::Rollkin<Inc::exact, Frame::step>{})}) {
     INFO(r.message());
     CHECK(r.verdict == V::exact);
     CHECK(r.worst_defect <= 1e-12);
@@ -85,11 +85,11 @@ TEST_CASE("audit: YADE's total bending and twist and rollkin's step-rotation tra
 }
 
 TEST_CASE("audit: rollkin's mean-spin frame is second order alone, first order with rate increments", "[trajectory][audit]") {
-  const auto alone = check(audit::rollkin_transport(Inc::exact, Frame::spin));
+  const auto alone = check(audit::Rollkin<Inc::exact, Frame::spin>{});
   INFO(alone.message());
   CHECK(alone.verdict == V::in_the_limit);
   CHECK(alone.order == Catch::Approx(2.0).margin(0.25));
-  const auto coded = check(audit::rollkin_transport(Inc::rate, Frame::spin));
+  const auto coded = check(audit::Rollkin<Inc::rate, Frame::spin>{});
   INFO(coded.message());
   CHECK(coded.verdict == V::in_the_limit);
   CHECK(coded.order == Catch::Approx(1.0).margin(0.1));
@@ -128,11 +128,11 @@ TEST_CASE("audit: with an exact transport, LAMMPS's radii still leave a defect t
   rt::TrajectoryOptions o;
   o.shapes = {rt::TrajectoryShape::spheres};
   o.motions = {rt::TrajectoryMotion::rolling};
-  const auto radii = check(audit::exact_transport_lammps_rate(true), o);
+  const auto radii = check(audit::ExactTransportLammpsRate<true>{}, o);
   INFO(radii.message());
   CHECK(radii.verdict == V::not_objective);
   CHECK(radii.worst().defect.back() >= 0.02);
-  const auto lever = check(audit::exact_transport_lammps_rate(false), o);
+  const auto lever = check(audit::ExactTransportLammpsRate<false>{}, o);
   INFO(lever.message());
   CHECK(lever.verdict == V::in_the_limit);
   CHECK(lever.order == Catch::Approx(1.0).margin(0.1));
@@ -140,11 +140,11 @@ TEST_CASE("audit: with an exact transport, LAMMPS's radii still leave a defect t
 
 TEST_CASE("audit: rollkin's contact law is exact, second order or LAMMPS's, by its history transport", "[trajectory][audit]") {
   using H = rollkin::HistoryTransport;
-  const auto exact = check(audit::rollkin_law(H::exact));
+  const auto exact = check(audit::RollkinLaw<H::exact>{});
   INFO(exact.message());
   CHECK(exact.verdict == V::exact);
   CHECK(exact.worst_defect <= 1e-12);
-  const auto classical = check(audit::rollkin_law(H::classical));
+  const auto classical = check(audit::RollkinLaw<H::classical>{});
   INFO(classical.message());
   CHECK(classical.verdict == V::in_the_limit);
   CHECK(classical.order == Catch::Approx(2.0).margin(0.25));
@@ -153,8 +153,8 @@ TEST_CASE("audit: rollkin's contact law is exact, second order or LAMMPS's, by i
   rt::TrajectoryOptions o;
   o.shapes = {rt::TrajectoryShape::spheres};
   o.motions = {rt::TrajectoryMotion::mixed};
-  const auto project = check(audit::rollkin_law(H::project, rollkin::RollingSpringMeasure::type1), o);
-  const auto lammps = check(audit::fed<audit::LammpsGranular>(Inc::exact), o);
+  const auto project = check(audit::RollkinLaw<H::project, rollkin::RollingSpringMeasure::type1>{}, o);
+  const auto lammps = check(audit::LammpsGranular<Inc::exact>{}, o);
   INFO(project.message());
   INFO(lammps.message());
   CHECK(project.verdict == V::not_objective);
