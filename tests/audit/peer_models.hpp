@@ -8,7 +8,7 @@
 // the force is the force on q, torques about the reference points. LAMMPS and LIGGGHTS label
 // the pair (i, j) with a normal from j to i: p = j, q = i (docs/api.md, "Mapping to DEM codes").
 //
-// Every model takes its rates in one of two ways (the template parameter `Inc`, which sets the
+// Every model takes its rates in one of three ways (the template parameter `Inc`, which sets the
 // run-time member `inc` of the model's code, so that the code is compiled once):
 // - Inc::rate: as the codes do, from the step's increments at the end-of-step contact:
 //   sliding `P du^def` (tangential_deformation; eq. (1) with the current lever arms; LIGGGHTS's
@@ -17,7 +17,9 @@
 //   `relrot dt`);
 // - Inc::exact: with rollkin's exactly objective finite-step forms (`finite_deformation` with the
 //   start-of-step contact, `relative_rotation_increment`), so that the checker sees the update
-//   of the history alone.
+//   of the history alone;
+// - Inc::lever: as Inc::rate, but LAMMPS's sliding too with the lever arms (`P du^def`): the
+//   LAMMPS updates as rollkin's law feeds its `HistoryTransport::project` option.
 #include <rollkin/rollkin.hpp>
 #include <rollkin/testing/trajectory.hpp>
 #include <rollkin/transport.hpp>
@@ -33,7 +35,7 @@ using C3 = rk::Contact<double, 3>;
 using PM3 = rk::PairMotion<double, 3>;
 using Response = rk::testing::ContactResponse<double, 3>;
 
-enum class Inc { rate, exact };
+enum class Inc { rate, exact, lever };
 
 /// The two increments a history law integrates, in the axes of the end of the step.
 struct Increments {
@@ -41,7 +43,7 @@ struct Increments {
   V3 rot;    ///< relative rotation dθ^q − dθ^p (or its exact finite form)
 };
 inline Increments increments(Inc inc, const C3& old, const C3& c, const PM3& m) {
-  if (inc == Inc::rate) return {rk::tangential_deformation(c, m), rk::relative_rotation(c, m)};
+  if (inc != Inc::exact) return {rk::tangential_deformation(c, m), rk::relative_rotation(c, m)};
   return {c.projector() * rk::finite_deformation(old, m),
           rk::relative_rotation_increment<double, 3>(m.dth_p, m.dth_q)};
 }

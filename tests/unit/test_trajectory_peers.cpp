@@ -1,11 +1,11 @@
 // The verdicts of docs/objectivity-audit.md's table, as tests: every peer model's history update
 // (tests/audit/peer_models.hpp) through the trajectory checker with its default options (100
 // steps over T = 1 at the coarsest dt, three halvings, observer rotating 3x the contact's rate).
-// The table itself is printed by tests/audit/objectivity_audit.cpp.
+// The table itself is printed by tests/audit/objectivity_audit.cpp; the rows of rollkin's own
+// contact law are tested with the law (tests/unit/test_trajectory_springs.cpp).
 #include <rollkin/testing/trajectory.hpp>
 
 #include "audit/any_model.hpp"
-#include "audit/law_models.hpp"
 #include "audit/peer_models.hpp"
 #include "support/catch.hpp"
 
@@ -136,28 +136,4 @@ TEST_CASE("audit: with an exact transport, LAMMPS's radii still leave a defect t
   INFO(lever.message());
   CHECK(lever.verdict == V::in_the_limit);
   CHECK(lever.order == Catch::Approx(1.0).margin(0.1));
-}
-
-TEST_CASE("audit: rollkin's contact law is exact, second order or LAMMPS's, by its history transport", "[trajectory][audit]") {
-  using H = rollkin::HistoryTransport;
-  const auto exact = check(audit::RollkinLaw<H::exact>{});
-  INFO(exact.message());
-  CHECK(exact.verdict == V::exact);
-  CHECK(exact.worst_defect <= 1e-12);
-  const auto classical = check(audit::RollkinLaw<H::classical>{});
-  INFO(classical.message());
-  CHECK(classical.verdict == V::in_the_limit);
-  CHECK(classical.order == Catch::Approx(2.0).margin(0.25));
-  // project (with LAMMPS's Type 1 rolling) against the LAMMPS pair granular model fed the exact
-  // increments, on the audit's worst trajectory: the same defect, at every dt
-  rt::TrajectoryOptions o;
-  o.shapes = {rt::TrajectoryShape::spheres};
-  o.motions = {rt::TrajectoryMotion::mixed};
-  const auto project = check(audit::RollkinLaw<H::project, rollkin::RollingSpringMeasure::type1>{}, o);
-  const auto lammps = check(audit::LammpsGranular<Inc::exact>{}, o);
-  INFO(project.message());
-  INFO(lammps.message());
-  CHECK(project.verdict == V::not_objective);
-  for (std::size_t i = 0; i < project.worst().defect.size(); ++i)
-    CHECK(project.worst().defect[i] == Catch::Approx(lammps.worst().defect[i]).epsilon(0.03));
 }
