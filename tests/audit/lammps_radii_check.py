@@ -5,9 +5,9 @@ rigidly about e3 at the rate W (fix move rotate: velocities and spins set, no sl
 With the lever arms to the contact point vtr would be 0; LAMMPS's vtr = vt - (radi wi + radj wj)
 x n gives -delta W x n, so after N steps the tangential force is kt N delta W dt (pair granular:
 exactly, its rescale keeps the length; gran/hooke/history: a little less, its projection
-shortens it). The 2019 pair_granular.cpp, which projects and rescales only a history leaning
-towards +n, would leave this one unprojected: kt delta W dt sin(N W dt/2)/sin(W dt/2). Prints
-one line per case. Run with Debian's interpreter (python3-lammps):
+shortens it). Early versions of pair_granular.cpp, which project and rescale only a history
+leaning towards +n, would leave this one unprojected: kt delta W dt sin(N W dt/2)/sin(W dt/2).
+Prints one line per case. Run with Debian's interpreter (python3-lammps):
 
     /usr/bin/python3 tests/audit/lammps_radii_check.py
 """
