@@ -74,30 +74,30 @@ int main(int argc, char** argv) {
               "order | verdict | update alone: defect, dt = T/100 | update alone: order | update alone: verdict |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
   row({"control: never rotated", "adds objective increments to a vector that is never turned"},
-      audit::erase(audit::NeverRotated<Inc::rate>{}), audit::erase(audit::NeverRotated<Inc::exact>{}));
+      audit::erase(audit::NeverRotated<Inc::coded>{}), audit::erase(audit::NeverRotated<Inc::exact>{}));
   row({"LAMMPS `gran/hooke/history`", "shear += vtr dt (vtr with the radii, not the lever arms), then projected onto the new tangent plane"},
-      audit::erase(audit::LammpsHookeHistory<Inc::rate>{}), audit::erase(audit::LammpsHookeHistory<Inc::exact>{}));
+      audit::erase(audit::LammpsHookeHistory<Inc::coded>{}), audit::erase(audit::LammpsHookeHistory<Inc::exact>{}));
   row({"LAMMPS `pair granular` (`linear_history`, `rolling sds`, `twisting marshall`)",
        "tangential and rolling histories projected and rescaled to their old length, then += vtr dt (radii), vrl dt; "
        "twist scalar += (relrot·n) dt"},
-      audit::erase(audit::LammpsGranular<Inc::rate>{}), audit::erase(audit::LammpsGranular<Inc::exact>{}));
+      audit::erase(audit::LammpsGranular<Inc::coded>{}), audit::erase(audit::LammpsGranular<Inc::exact>{}));
   row({"LIGGGHTS `rolling_friction epsd2` (`epsd`, `epsd3` alike)", "torque += kr (relative spin, tangential part) dt; never rotated"},
-      audit::erase(audit::LiggghtsEpsd2<Inc::rate>{}), audit::erase(audit::LiggghtsEpsd2<Inc::exact>{}));
+      audit::erase(audit::LiggghtsEpsd2<Inc::coded>{}), audit::erase(audit::LiggghtsEpsd2<Inc::exact>{}));
   row({"YADE `ScGeom::rotate` (shear force; incremental bending and twist moments)",
        "x −= x × (n_old × n); x −= x × (½ dt (ω1+ω2)·n_old n_old); then incremented"},
-      audit::erase(audit::YadeIncremental<Inc::rate>{}), audit::erase(audit::YadeIncremental<Inc::exact>{}));
+      audit::erase(audit::YadeIncremental<Inc::coded>{}), audit::erase(audit::YadeIncremental<Inc::exact>{}));
   row({"YADE `ScGeom6D` bending and twist (total form)",
        "relative orientation since first contact, q1 q1₀* q2₀ q2*, split along the current n"},
       audit::erase(audit::YadeTotal{}), audit::erase(audit::YadeTotal{}));
   row({"Luding rolling spring (MercuryDPM `FrictionInteraction`)",
        "spring += (2 Reff relrot × n − (spring·v_rel/d) n) dt: follows the tilt of n to first order, never the spin about n"},
-      audit::erase(audit::MercuryRolling<Inc::rate>{}), audit::erase(audit::MercuryRolling<Inc::exact>{}));
+      audit::erase(audit::MercuryRolling<Inc::coded>{}), audit::erase(audit::MercuryRolling<Inc::exact>{}));
   row({"example driver (`contact_law.hpp`)",
        "Cayley rotation by ½(n_old × n + ½ dt (ωi+ωj)·n n), normal part dropped, then += vt dt"},
-      audit::erase(audit::DriverCayley<Inc::rate>{}), audit::erase(audit::DriverCayley<Inc::exact>{}));
+      audit::erase(audit::DriverCayley<Inc::coded>{}), audit::erase(audit::DriverCayley<Inc::exact>{}));
   row({"rollkin `frame_rotation(n_old, n, frame_spin)`",
        "least rotation n_old → n, then the mean spin about the mid-step normal (all three springs)"},
-      audit::erase(audit::Rollkin<Inc::rate, Frame::spin>{}), audit::erase(audit::Rollkin<Inc::exact, Frame::spin>{}));
+      audit::erase(audit::Rollkin<Inc::coded, Frame::spin>{}), audit::erase(audit::Rollkin<Inc::exact, Frame::spin>{}));
   row({"rollkin `frame_rotation(n_old, n, dθ^p, dθ^q)` + `finite_deformation`, `relative_rotation_increment`",
        "geodesic mean of the bodies' step rotations, then onto n; exact finite-step increments"},
       audit::erase(audit::Rollkin<Inc::exact, Frame::step>{}), audit::erase(audit::Rollkin<Inc::exact, Frame::step>{}));

@@ -10,16 +10,16 @@
 //
 // Every model takes its rates in one of three ways (the template parameter `Inc`, which sets the
 // run-time member `inc` of the model's code, so that the code is compiled once):
-// - Inc::rate: as the codes do, from the step's increments at the end-of-step contact:
-//   sliding `P du^def` (tangential_deformation; eq. (1) with the current lever arms; LIGGGHTS's
-//   `vtr dt` with `cri = radi − δ/2`, YADE's `shearInc`), except LAMMPS's, whose `vtr` takes the
-//   radii for lever arms (`lammps_sliding`), and relative rotation `dθ^q − dθ^p` (eq. (2);
-//   `relrot dt`);
+// - Inc::coded: as each code does, from the step's increments at the end-of-step contact: the
+//   relative rotation `dθ^q − dθ^p` (eq. (2); `relrot dt`) and the sliding `P du^def`
+//   (tangential_deformation; eq. (1) with the current lever arms; LIGGGHTS's `vtr dt` with
+//   `cri = radi − δ/2`, YADE's `shearInc`), except LAMMPS's, whose `vtr` takes the radii for
+//   lever arms (`lammps_sliding`). The audit's "as coded" feed;
+// - Inc::rate: the same rates with the lever arms for every code, LAMMPS's included (the LAMMPS
+//   updates as rollkin's law feeds its `HistoryTransport::project` option);
 // - Inc::exact: with rollkin's exactly objective finite-step forms (`finite_deformation` with the
 //   start-of-step contact, `relative_rotation_increment`), so that the checker sees the update
-//   of the history alone;
-// - Inc::lever: as Inc::rate, but LAMMPS's sliding too with the lever arms (`P du^def`): the
-//   LAMMPS updates as rollkin's law feeds its `HistoryTransport::project` option.
+//   of the history alone (the audit's "update alone" feed).
 #include <rollkin/rollkin.hpp>
 #include <rollkin/testing/trajectory.hpp>
 #include <rollkin/transport.hpp>
@@ -35,7 +35,7 @@ using C3 = rk::Contact<double, 3>;
 using PM3 = rk::PairMotion<double, 3>;
 using Response = rk::testing::ContactResponse<double, 3>;
 
-enum class Inc { rate, exact, lever };
+enum class Inc { coded, rate, exact };
 
 /// The two increments a history law integrates, in the axes of the end of the step.
 struct Increments {
@@ -89,17 +89,18 @@ inline double lammps_overlap(const C3& c) {
 inline V3 lammps_sliding(const C3& c, const PM3& m) {
   return rk::tangential_deformation(c, m) - (0.5 * lammps_overlap(c)) * (m.dth_p + m.dth_q).cross(c.n());
 }
-/// The increments of the LAMMPS models: `lammps_sliding` as coded, rollkin's exact ones alone.
+/// The increments of the LAMMPS models: `lammps_sliding` as coded, the lever-arm rate, or rollkin's
+/// exact ones.
 inline Increments lammps_increments(Inc inc, const C3& old, const C3& c, const PM3& m) {
   Increments d = increments(inc, old, c, m);
-  if (inc == Inc::rate) d.slide = lammps_sliding(c, m);
+  if (inc == Inc::coded) d.slide = lammps_sliding(c, m);
   return d;
 }
 
 struct Base {
   using Scalar = double;
   static constexpr int Dim = 3;
-  Inc inc = Inc::rate;  ///< the feed: as coded, or rollkin's exact increments (update alone)
+  Inc inc = Inc::coded;  ///< the feed: as coded, the lever-arm rates, or rollkin's exact increments
 };
 
 

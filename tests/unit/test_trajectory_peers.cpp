@@ -25,11 +25,11 @@ rt::TrajectoryReport check(const M& m, const rt::TrajectoryOptions& o = {}) {
 TEST_CASE("audit: the never-rotated control, LAMMPS, LIGGGHTS and MercuryDPM's rolling spring are not objective", "[trajectory][audit]") {
   // O(1) defects that do not fall with dt, as coded and with exact increments alike
   const rt::TrajectoryReport reps[] = {
-      check(audit::NeverRotated<Inc::rate>{}),      check(audit::NeverRotated<Inc::exact>{}),
-      check(audit::LammpsHookeHistory<Inc::rate>{}), check(audit::LammpsHookeHistory<Inc::exact>{}),
-      check(audit::LammpsGranular<Inc::rate>{}),     check(audit::LammpsGranular<Inc::exact>{}),
-      check(audit::LiggghtsEpsd2<Inc::rate>{}),      check(audit::LiggghtsEpsd2<Inc::exact>{}),
-      check(audit::MercuryRolling<Inc::rate>{}),  check(audit::MercuryRolling<Inc::exact>{})};
+      check(audit::NeverRotated<Inc::coded>{}),      check(audit::NeverRotated<Inc::exact>{}),
+      check(audit::LammpsHookeHistory<Inc::coded>{}), check(audit::LammpsHookeHistory<Inc::exact>{}),
+      check(audit::LammpsGranular<Inc::coded>{}),     check(audit::LammpsGranular<Inc::exact>{}),
+      check(audit::LiggghtsEpsd2<Inc::coded>{}),      check(audit::LiggghtsEpsd2<Inc::exact>{}),
+      check(audit::MercuryRolling<Inc::coded>{}),  check(audit::MercuryRolling<Inc::exact>{})};
   for (const auto& r : reps) {
     INFO(r.message());
     CHECK(r.verdict == V::not_objective);
@@ -50,17 +50,17 @@ TEST_CASE("audit: LAMMPS pair granular's twisting history alone is objective", "
   const auto exact = check(audit::LammpsTwist<Inc::exact>{}, o);
   INFO(exact.message());
   CHECK(exact.verdict == V::exact);
-  const auto whole = check(audit::LammpsGranular<Inc::rate>{}, o);
+  const auto whole = check(audit::LammpsGranular<Inc::coded>{}, o);
   INFO(whole.message());
   CHECK(whole.verdict == V::not_objective);
-  const auto rate = check(audit::LammpsTwist<Inc::rate>{}, o);
+  const auto rate = check(audit::LammpsTwist<Inc::coded>{}, o);
   INFO(rate.message());
   CHECK(rate.verdict == V::in_the_limit);
   CHECK(rate.order == Catch::Approx(2.0).margin(0.15));
 }
 
 TEST_CASE("audit: YADE's small-angle rotate and the example driver are objective in the limit, at first order", "[trajectory][audit]") {
-  for (const auto& r : {check(audit::YadeIncremental<Inc::rate>{}), check(audit::DriverCayley<Inc::rate>{})}) {
+  for (const auto& r : {check(audit::YadeIncremental<Inc::coded>{}), check(audit::DriverCayley<Inc::coded>{})}) {
     INFO(r.message());
     CHECK(r.verdict == V::in_the_limit);
     CHECK(r.ok);
@@ -89,7 +89,7 @@ TEST_CASE("audit: rollkin's mean-spin frame is second order alone, first order w
   INFO(alone.message());
   CHECK(alone.verdict == V::in_the_limit);
   CHECK(alone.order == Catch::Approx(2.0).margin(0.25));
-  const auto coded = check(audit::Rollkin<Inc::rate, Frame::spin>{});
+  const auto coded = check(audit::Rollkin<Inc::coded, Frame::spin>{});
   INFO(coded.message());
   CHECK(coded.verdict == V::in_the_limit);
   CHECK(coded.order == Catch::Approx(1.0).margin(0.1));
