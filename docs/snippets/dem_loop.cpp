@@ -32,7 +32,7 @@ int main() {
     // [readme]
     using Map3 = Eigen::Map<const Eigen::Vector3d>;
     // Spheres (disks: <double, 2>): SphereContact, from the centres and radii alone (the fast path).
-    // LAMMPS's normal points from j to i, so j is our p and i our q. unchecked: validated upstream
+    // j is our p and i our q (then LAMMPS's normal is ours). unchecked: validated upstream
     // (debug builds assert); make_sphere_contact returns a Checked<SphereContact> instead.
     const auto c = rollkin::SphereContact<double, 3>::unchecked(Map3(x[j]), Map3(x[i]), radius[j], radius[i]);
     const rollkin::PairMotion<double, 3> m{Map3(v[j]), Map3(v[i]), Map3(omega[j]), Map3(omega[i])};
