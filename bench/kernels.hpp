@@ -339,7 +339,7 @@ struct objectivity_defect {
       return rollkin::rolling_type3(c, m);
     };
     for (std::size_t k = 0; k < count; ++k) {
-      auto rep = rollkin::testing::objectivity_defect(measure, w.contacts[k], w.motion(k));
+      auto rep = rollkin::check::objectivity_defect(measure, w.contacts[k], w.motion(k));
       benchmark::DoNotOptimize(rep.relative_defect);
     }
   }

@@ -76,6 +76,15 @@ target_compile_definitions(rollkin_unit_tests PRIVATE ROLLKIN_SOURCE_DIR="${PROJ
 # silently run nothing.
 catch_discover_tests(rollkin_unit_tests EXTRA_ARGS --rng-seed 20261212 --warn NoTests)
 
+# The Catch2 adapter's failure text (testing/catch2.hpp): the hidden test case "[toolkit-failure-
+# message]" of unit/test_toolkit.cpp fails on purpose, and its output must show the user's call
+# and, as the expansion, the report with the worst superposed motion and the worst shifts.
+add_test(NAME toolkit.catch2_failure_message
+  COMMAND rollkin_unit_tests "[toolkit-failure-message]" --rng-seed 20261212)
+set_tests_properties(toolkit.catch2_failure_message PROPERTIES
+  PASS_REGULAR_EXPRESSION "FAILED:[^\n]*\n *CHECK\\( ::rollkin::check::objectivity_defect\\(my_rolling, c, m\\) \\)\nwith expansion:\n *NOT objective: relative defect [^\n]*seed 20261212\\)\n *worst superposed rigid motion: trial [0-9]+ \\([a-z ]+\\): rotation dOmega = \\[[^\n]*spin about n[^\n]*translation dw_c = .*CHECK\\( ::rollkin::check::reference_point_defect\\(\\[\\]\\(auto& cc, auto& mm\\) { return rk::rolling_type2_vector\\(cc, mm\\); }, c, m\\) \\)\nwith expansion:\n *NOT reference-point independent: [^\n]*\n *worst shift of the reference points: trial [0-9]+: s_p = \\["
+  FAIL_REGULAR_EXPRESSION "rollkin_report_")
+
 # ---- The batched kernels with OpenMP: unit/test_batch.cpp compiled with -fopenmp, so that the
 # bitwise comparison with the per-contact path covers the serial and the parallel runs. Skipped
 # when the compiler has no OpenMP (clang without libomp-dev); ROLLKIN_TEST_OPENMP=OFF (the asan
@@ -177,6 +186,17 @@ endif() # ROLLKIN_COMPILE_CHECKS
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME docs.citations
   COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/docs/check_citations.py"
+          "${PROJECT_SOURCE_DIR}")
+
+# ---- README's "Check your own contact measure" block is a region of
+# docs/snippets/check_own_measure.cpp, which is built and run here (as user code: its lambdas
+# shadow main's c and m on purpose, hence -Wno-shadow).
+add_executable(rollkin_snippet_check_own_measure "${PROJECT_SOURCE_DIR}/docs/snippets/check_own_measure.cpp")
+target_link_libraries(rollkin_snippet_check_own_measure PRIVATE rollkin::rollkin)
+target_compile_options(rollkin_snippet_check_own_measure PRIVATE ${ROLLKIN_TEST_OPTIMIZATION} -Wno-shadow)
+add_test(NAME docs.snippet_check_own_measure COMMAND rollkin_snippet_check_own_measure)
+add_test(NAME docs.readme_checker_block
+  COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/docs/check_readme_snippet.py"
           "${PROJECT_SOURCE_DIR}")
 
 # ---- Every number quoted in docs/reproduction.md matches the committed docs/results (stdlib

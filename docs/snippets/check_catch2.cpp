@@ -35,13 +35,13 @@ TEST_CASE("Type 3 rolling of spheres has the closed form", "[rolling]") {
   const Vector3d expected = 2.0 / 3.0 * rollkin::relative_rotation(c, motion).cross(c.n()) -
                             1.0 / 6.0 * rollkin::tangential_deformation(c, motion);
   REQUIRE_THAT(rollkin::rolling_type3(c, motion).value(),
-               rollkin::testing::IsNear(expected, 1e-12, 1e-18));
+               rollkin::check::IsNear(expected, 1e-12, 1e-18));
 }
 
 TEST_CASE("my_rolling is objective only for equal radii", "[rolling]") {
   ROLLKIN_CHECK_OBJECTIVE(my_rolling, two_spheres(1.0, 1.0), motion);
   // A non-objective measure: use the report directly to assert the failure.
-  const auto report = rollkin::testing::objectivity_defect(my_rolling, two_spheres(1.0, 2.0), motion);
+  const auto report = rollkin::check::objectivity_defect(my_rolling, two_spheres(1.0, 2.0), motion);
   INFO(report.message());
   CHECK_FALSE(report.ok);
 }

@@ -20,21 +20,21 @@ const M3 motion{Vector3d(1e-3, -2e-3, 5e-4), Vector3d(-5e-4, 1e-3, 2e-3),
 
 TEST(Rolling, Type3IsObjective) {
   const auto type3 = [](const C3& c, const M3& m) { return rollkin::rolling_type3(c, m); };
-  EXPECT_TRUE(rollkin::testing::gtest::IsObjective(type3, two_spheres(1.0, 2.0), motion));
-  EXPECT_TRUE(rollkin::testing::gtest::IsReferencePointIndependent(type3, two_spheres(1.0, 2.0), motion));
+  EXPECT_TRUE(rollkin::check::gtest::IsObjective(type3, two_spheres(1.0, 2.0), motion));
+  EXPECT_TRUE(rollkin::check::gtest::IsReferencePointIndependent(type3, two_spheres(1.0, 2.0), motion));
 }
 
 TEST(Rolling, TangentialAverageIsNotObjective) {
   const auto avr = [](const C3& c, const M3& m) {
     return rollkin::tangential_average(c, m, rollkin::tangent_basis(c.n()).t1());
   };
-  EXPECT_FALSE(rollkin::testing::gtest::IsObjective(avr, two_spheres(1.0, 2.0), motion));
+  EXPECT_FALSE(rollkin::check::gtest::IsObjective(avr, two_spheres(1.0, 2.0), motion));
 }
 
 TEST(Rolling, SphereClosedForm) {
   const C3 c = two_spheres(1.0, 2.0);
   const Vector3d expected = 2.0 / 3.0 * rollkin::relative_rotation(c, motion).cross(c.n()) -
                             1.0 / 6.0 * rollkin::tangential_deformation(c, motion);
-  EXPECT_TRUE(rollkin::testing::gtest::IsNear(rollkin::rolling_type3(c, motion).value(), expected,
+  EXPECT_TRUE(rollkin::check::gtest::IsNear(rollkin::rolling_type3(c, motion).value(), expected,
                                               1e-12, 1e-18));
 }

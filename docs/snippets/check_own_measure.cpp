@@ -4,7 +4,7 @@
 
 #include <cstdio>
 
-namespace rt = rollkin::testing;
+namespace rc = rollkin::check;
 using C3 = rollkin::Contact<double, 3>;
 using M3 = rollkin::PairMotion<double, 3>;
 using Eigen::Vector3d;
@@ -32,57 +32,77 @@ int main() {
   const M3 m{Vector3d(1e-3, -2e-3, 5e-4), Vector3d(-5e-4, 1e-3, 2e-3), Vector3d(2e-3, 1e-3, -1e-3),
              Vector3d(-1e-3, 3e-3, 1e-3)};
 
+  // The README's "Check your own contact measure" block (tests/docs/check_readme_snippet.py
+  // keeps the two the same; this file is built and run by CI):
+  // [readme]
+  // your measure as a callable (contact, motion) -> value: `auto&` or `const auto&`
+  const auto mine = [](auto& contact, auto& motion) { return my_rolling(contact, motion); };
+  const auto report = rollkin::check::objectivity_defect(mine, c, m);  // seeded rigid motions
+  if (!report.ok) std::printf("%s\n", report.message().c_str());  // defect, seed, worst motion
+  const auto relabelled = rollkin::check::relabel_check(mine, c, m, +1.0);  // p <-> q: +1 or -1
+
+  // a SphereContact (the hot-loop type) works too, with a measure written with its radii
+  const auto sc = rollkin::make_sphere_contact(x_p, x_q, rho_p, rho_q).value();
+  const auto luding = [](auto& s, auto& motion) {  // R* (dθ^rel × n), Luding-type rolling
+    return Vector3d(s.effective_radius() * rollkin::relative_rotation(s, motion).cross(s.n()));
+  };
+  const auto sphere_report = rollkin::check::objectivity_defect(luding, sc, m);
+  // [readme]
+  expect(!report.ok, "my_rolling is NOT objective (unequal radii)");
+  expect(relabelled.ok, "my_rolling is unchanged by p <-> q");
+  expect(sphere_report.ok, "R* (dtheta^rel x n) on a SphereContact is objective");
+  expect(rollkin::check::relabel_check(luding, sc, m, +1.0).ok, "... and unchanged by p <-> q");
+
   // Step 3: objectivity. Objective measures show a rounding-size relative defect.
   const auto type3 = [](const C3& c, const M3& m) { return rollkin::rolling_type3(c, m); };
-  const auto r3 = rt::objectivity_defect(type3, c, m);
+  const auto r3 = rc::objectivity_defect(type3, c, m);
   std::printf("Type 3: %s\n", r3.message().c_str());
   expect(r3.ok, "Type 3 rolling is objective");
 
-  const auto mine = rt::objectivity_defect(my_rolling, c, m);
-  std::printf("my_rolling: %s\n", mine.message().c_str());
-  expect(!mine.ok, "my_rolling is NOT objective (unequal radii)");
+  const auto mine_report = rc::objectivity_defect(my_rolling, c, m);
+  std::printf("my_rolling: %s\n", mine_report.message().c_str());
 
   // The eq. (7) tangential average is not objective either.
   const auto avr = [](const C3& c, const M3& m) {
     return rollkin::tangential_average(c, m, rollkin::tangent_basis(c.n()).t1());
   };
-  const auto avr_report = rt::objectivity_defect(avr, c, m);
+  const auto avr_report = rc::objectivity_defect(avr, c, m);
   std::printf("eq. (7): %s\n", avr_report.message().c_str());
   expect(!avr_report.ok, "eq. (7) tangential average is NOT objective");
 
   // With equal radii my_rolling happens to be objective: test more than one geometry!
   const C3 equal = rollkin::make_contact(x_c - n, x_c + n, x_c, n, rollkin::sphere_curvature(1.0, n),
                                          rollkin::sphere_curvature(1.0, n)).value();
-  expect(rt::objectivity_defect(my_rolling, equal, m).ok, "my_rolling IS objective for equal radii");
+  expect(rc::objectivity_defect(my_rolling, equal, m).ok, "my_rolling IS objective for equal radii");
 
   // Step 4: dependence on the reference points (Types 1 and 3 independent, Type 2 not).
-  expect(rt::reference_point_defect(type3, c, m).ok, "Type 3 is reference-point independent");
+  expect(rc::reference_point_defect(type3, c, m).ok, "Type 3 is reference-point independent");
   const auto type2 = [](const C3& c, const M3& m) { return rollkin::rolling_type2_vector(c, m); };
-  expect(rt::objectivity_defect(type2, c, m).ok, "Type 2 is objective");
-  expect(!rt::reference_point_defect(type2, c, m).ok, "Type 2 depends on the reference points");
+  expect(rc::objectivity_defect(type2, c, m).ok, "Type 2 is objective");
+  expect(!rc::reference_point_defect(type2, c, m).ok, "Type 2 depends on the reference points");
 
   // Step 5: behaviour under relabelling p <-> q (+1: order-free, -1: changes sign).
-  expect(rt::relabel_check(type3, c, m, +1.0).ok, "Type 3 is unchanged under p <-> q");
+  expect(rc::relabel_check(type3, c, m, +1.0).ok, "Type 3 is unchanged under p <-> q");
   const auto def = [](const C3& c, const M3& m) { return rollkin::deformation(c, m); };
-  expect(rt::relabel_check(def, c, m, -1.0).ok, "du^def changes sign under p <-> q");
+  expect(rc::relabel_check(def, c, m, -1.0).ok, "du^def changes sign under p <-> q");
 
   // Step 6: compare with a value computed by hand: near(actual, expected, rel, abs).
   const Vector3d slide = rollkin::tangential_deformation(c, m);
   const Vector3d by_hand = rho_p * rho_q / (rho_p + rho_q) *
                                rollkin::relative_rotation(c, m).cross(n) +
                            0.5 * (rho_p - rho_q) / (rho_p + rho_q) * slide;
-  const auto close = rt::near(rollkin::rolling_type3(c, m).value(), by_hand, 1e-12, 1e-18);
+  const auto close = rc::near(rollkin::rolling_type3(c, m).value(), by_hand, 1e-12, 1e-18);
   std::printf("%s\n", close.message.c_str());
   expect(close.ok, "Type 3 equals the sphere formula");
 
   // Options: more trials, another seed, an explicit scale and tolerance.
-  rt::CheckOptions opt;
+  rc::CheckOptions opt;
   opt.trials = 256;
   opt.seed = 42;
   opt.translation_scale = 1e-2;  // mm: size of the superposed translations
   opt.rotation_scale = 1e-2;     // rad: size of the superposed rotations
   opt.tolerance = 1e-10;
-  expect(rt::objectivity_defect(type3, c, m, opt).ok, "Type 3 objective with custom options");
+  expect(rc::objectivity_defect(type3, c, m, opt).ok, "Type 3 objective with custom options");
 
   // Beyond the toolkit: frame indifference under a finite change of observer Q. Rotate every
   // input; a vector measure must come out rotated, Q f.
@@ -91,7 +111,7 @@ int main() {
                                       Vector3d(Q * c.n()), Eigen::Matrix3d(Q * c.K_p() * Q.transpose()),
                                       Eigen::Matrix3d(Q * c.K_q() * Q.transpose())).value();
   const M3 mQ{Q * m.du_p, Q * m.du_q, Q * m.dth_p, Q * m.dth_q};
-  expect(rt::near(rollkin::rolling_type3(cQ, mQ).value(), Vector3d(Q * rollkin::rolling_type3(c, m).value()),
+  expect(rc::near(rollkin::rolling_type3(cQ, mQ).value(), Vector3d(Q * rollkin::rolling_type3(c, m).value()),
                   1e-12, 1e-18).ok,
          "Type 3 turns with the frame (frame indifference)");
   return failures;

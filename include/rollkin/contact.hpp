@@ -193,7 +193,7 @@ class Contact {
   /// @brief Builds a contact without validating it (hot loops); debug builds assert validity.
   /// Accepts any Eigen expressions or `Map`s of the right size.
   template <class D1, class D2, class D3, class D4, class D5, class D6>
-  static ROLLKIN_INLINE Contact unchecked(const Eigen::MatrixBase<D1>& x_p,
+  [[nodiscard]] static ROLLKIN_INLINE Contact unchecked(const Eigen::MatrixBase<D1>& x_p,
                                           const Eigen::MatrixBase<D2>& x_q,
                                           const Eigen::MatrixBase<D3>& x_c,
                                           const Eigen::MatrixBase<D4>& n,

@@ -68,7 +68,7 @@ class SphereContact {
   /// @brief Mid-overlap contact of the spheres centred at x_p, x_q with radii ρp, ρq, without
   /// validation (debug builds assert `validate(...) == ok`). Accepts `Eigen::Map`s.
   template <class D1, class D2>
-  static ROLLKIN_INLINE SphereContact unchecked(const Eigen::MatrixBase<D1>& x_p,
+  [[nodiscard]] static ROLLKIN_INLINE SphereContact unchecked(const Eigen::MatrixBase<D1>& x_p,
                                                 const Eigen::MatrixBase<D2>& x_q,
                                                 const Scalar& rho_p, const Scalar& rho_q) {
     const auto xp = detail::to_arr<Scalar, Dim>(x_p), xq = detail::to_arr<Scalar, Dim>(x_q);
@@ -79,7 +79,7 @@ class SphereContact {
   /// @brief As `unchecked`, with the contact point x_c of your choice (lever arms x_c − x_p,
   /// x_c − x_q; n is still the unit centre line).
   template <class D1, class D2, class D3>
-  static ROLLKIN_INLINE SphereContact unchecked_at(const Eigen::MatrixBase<D1>& x_p,
+  [[nodiscard]] static ROLLKIN_INLINE SphereContact unchecked_at(const Eigen::MatrixBase<D1>& x_p,
                                                    const Eigen::MatrixBase<D2>& x_q,
                                                    const Scalar& rho_p, const Scalar& rho_q,
                                                    const Eigen::MatrixBase<D3>& x_c) {

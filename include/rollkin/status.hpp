@@ -106,9 +106,20 @@ class Error : public std::invalid_argument {
 /// @brief A value together with the status of the computation that produced it.
 ///
 /// Class invariant: the stored value is finite, also when `!ok()` (it is then the documented
-/// fallback of the function that returned it).
+/// fallback of the function that returned it). `[[nodiscard]]`: a discarded result (of
+/// `make_contact`, `make_sphere_contact`, `make_motion`, any measure) is a compiler warning.
 template <class T>
 class Checked;
+
+/// Out of line and cold (GCC/Clang): the throw of `Checked::value()`, so that only the test of
+/// the status and a call are inlined into the hot path.
+#if defined(__GNUC__) || defined(__clang__)
+#define ROLLKIN_COLD_NOINLINE __attribute__((noinline, cold))
+#elif defined(_MSC_VER)
+#define ROLLKIN_COLD_NOINLINE __declspec(noinline)
+#else
+#define ROLLKIN_COLD_NOINLINE
+#endif
 
 namespace detail {
 /// Builds a `Checked` in place (the hot kernels write their value straight into it, with no copy
@@ -121,10 +132,13 @@ struct CheckedAccess {
   template <class T>
   static void set_status(Checked<T>& c, Status s) noexcept { c.status_ = s; }
 };
+
+/// Throws `Error(s)`: `Checked::value()`'s failure path, never inlined.
+[[noreturn]] ROLLKIN_COLD_NOINLINE inline void throw_status(Status s) { throw Error(s); }
 }  // namespace detail
 
 template <class T>
-class Checked {
+class [[nodiscard]] Checked {
  public:
   Checked(T value, Status status) : value_(std::move(value)), status_(status) {}
 
@@ -135,13 +149,13 @@ class Checked {
 
   /// @brief The value; throws `rollkin::Error` if the status is not `ok`.
   const T& value() const& {
-    if (!ok()) throw Error(status_);
+    if (!ok()) detail::throw_status(status_);
     return value_;
   }
   /// @brief The value moved out of a temporary (so `const auto& c = make_contact(...).value();`
   /// does not dangle); throws `rollkin::Error` if the status is not `ok`.
   T value() && {
-    if (!ok()) throw Error(status_);
+    if (!ok()) detail::throw_status(status_);
     return std::move(value_);
   }
   /// @brief The value if `ok()`, else the documented (finite) fallback. Never throws.

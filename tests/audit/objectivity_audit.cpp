@@ -15,7 +15,7 @@
 #include "audit/peer_models.hpp"
 
 namespace {
-namespace rt = rollkin::testing;
+namespace rt = rollkin::check;
 using audit::Frame;
 using audit::Inc;
 

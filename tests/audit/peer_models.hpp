@@ -28,7 +28,7 @@ using V3 = Eigen::Vector3d;
 using M3 = Eigen::Matrix3d;
 using C3 = rk::Contact<double, 3>;
 using PM3 = rk::PairMotion<double, 3>;
-using Response = rk::testing::ContactResponse<double, 3>;
+using Response = rk::check::ContactResponse<double, 3>;
 
 enum class Inc { rate, exact };
 

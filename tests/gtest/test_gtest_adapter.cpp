@@ -1,5 +1,5 @@
 // GoogleTest adapter of the objectivity toolkit (include/rollkin/testing/gtest.hpp):
-// rollkin::testing::gtest::IsNear / IsObjective / IsReferencePointIndependent return
+// rollkin::check::gtest::IsNear / IsObjective / IsReferencePointIndependent return
 // ::testing::AssertionResult with the toolkit's message, typed over float/double x 2D/3D.
 
 #include <gtest/gtest-spi.h>
@@ -14,8 +14,8 @@
 namespace {
 
 namespace rk = rollkin;
-namespace rt = rollkin::testing;
-namespace rg = rollkin::testing::gtest;
+namespace rt = rollkin::check;
+namespace rg = rollkin::check::gtest;
 
 template <class S_, int D_>
 struct Cfg {

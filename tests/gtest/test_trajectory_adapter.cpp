@@ -2,16 +2,16 @@
 // IsObjectiveOverTime) on a known-good and a known-bad model (tests/audit/peer_models.hpp).
 #include <gtest/gtest.h>
 
-#include <rollkin/testing/gtest.hpp>
+#include <rollkin/testing/gtest_trajectory.hpp>
 
 #include "audit/peer_models.hpp"
 
 TEST(ObjectivityOverTime, RollkinStepRotationIsExact) {
-  rollkin::testing::TrajectoryOptions o;
+  rollkin::check::TrajectoryOptions o;
   o.require_exact = true;
-  EXPECT_TRUE(rollkin::testing::gtest::IsObjectiveOverTime(audit::Rollkin<audit::Inc::exact, audit::Frame::step>{}, o));
+  EXPECT_TRUE(rollkin::check::gtest::IsObjectiveOverTime(audit::Rollkin<audit::Inc::exact, audit::Frame::step>{}, o));
 }
 
 TEST(ObjectivityOverTime, ProjectionIsNot) {
-  EXPECT_FALSE(rollkin::testing::gtest::IsObjectiveOverTime(audit::LammpsHookeHistory<audit::Inc::rate>{}));
+  EXPECT_FALSE(rollkin::check::gtest::IsObjectiveOverTime(audit::LammpsHookeHistory<audit::Inc::rate>{}));
 }

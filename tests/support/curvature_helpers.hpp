@@ -12,13 +12,13 @@ namespace curvature_test {
 
 using rollkin::Mat;
 using rollkin::Vec;
-using Rng = rollkin::testing::Random;
+using Rng = rollkin::check::Random;
 
 constexpr double kPi = 3.14159265358979323846;
 
 template <class S>
 double tol() {
-  return rollkin::testing::default_tolerance<S>();
+  return rollkin::check::default_tolerance<S>();
 }
 
 /// Seeded random rotation (2D: angle in [−π, π); 3D: normalised random quaternion).

@@ -21,7 +21,7 @@ rollkin::Vec<S, D> rot_x(const rollkin::Rot<S, D>& w, const rollkin::Vec<S, D>& 
 
 /// Seeded random unit vector (rejecting near-zero draws).
 template <class S, int D>
-rollkin::Vec<S, D> random_unit(rollkin::testing::Random& rng) {
+rollkin::Vec<S, D> random_unit(rollkin::check::Random& rng) {
   using V = rollkin::Vec<S, D>;
   V v = rng.template vector<V>();
   while (v.squaredNorm() < S(0.04)) v = rng.template vector<V>();
@@ -30,7 +30,7 @@ rollkin::Vec<S, D> random_unit(rollkin::testing::Random& rng) {
 
 /// Seeded random rotation matrix (2D: angle in [0, 3); 3D: normalised random quaternion).
 template <class S, int D>
-rollkin::Mat<S, D> random_rotation(rollkin::testing::Random& rng) {
+rollkin::Mat<S, D> random_rotation(rollkin::check::Random& rng) {
   if constexpr (D == 2) {
     const S a = S(3.0 * rng.uniform());
     rollkin::Mat<S, D> R;
@@ -46,7 +46,7 @@ rollkin::Mat<S, D> random_rotation(rollkin::testing::Random& rng) {
 
 /// Seeded random pair motion (all twelve components).
 template <class S, int D>
-rollkin::PairMotion<S, D> random_motion(rollkin::testing::Random& rng) {
+rollkin::PairMotion<S, D> random_motion(rollkin::check::Random& rng) {
   using V = rollkin::Vec<S, D>;
   using R = rollkin::Rot<S, D>;
   return rollkin::PairMotion<S, D>{rng.template vector<V>(), rng.template vector<V>(),

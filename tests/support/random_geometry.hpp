@@ -11,7 +11,7 @@
 
 namespace {
 namespace rk = rollkin;
-using Rng = rk::testing::Random;
+using Rng = rk::check::Random;
 
 template <class S, int D>
 using V = rk::Vec<S, D>;
@@ -29,7 +29,7 @@ using Rd = Eigen::Matrix<double, rk::rot_dim(D), 1>;
 /// Relative tolerance of identities for O(1) inputs: 1000 ε of S (rollkin's default).
 template <class S>
 double tol() {
-  return rk::testing::default_tolerance<S>();
+  return rk::check::default_tolerance<S>();
 }
 
 /// In-plane vector (x, y) (z = 0 in 3D).
@@ -176,10 +176,10 @@ Vd<D> ref_type3(const RefContact<D>& c, const RefMotion<D>& m) {
 }
 
 /// CHECK that two values are near: H4_CHECK_NEAR(a, b, rel, abs) with relative tolerance rel
-/// and absolute tolerance abs (rollkin::testing::near; variadic because of template commas).
+/// and absolute tolerance abs (rollkin::check::near; variadic because of template commas).
 #define H4_CHECK_NEAR(...)                                          \
   do {                                                              \
-    const auto h4_near_ = rollkin::testing::near(__VA_ARGS__);      \
+    const auto h4_near_ = rollkin::check::near(__VA_ARGS__);      \
     INFO(h4_near_.message);                                         \
     CHECK(h4_near_.ok);                                             \
   } while (0)

@@ -23,7 +23,7 @@ constexpr const auto& kAllStatuses = rk::all_statuses;  // the one list (status.
 
 template <class T>
 bool finite_value(const T& x) {
-  const Eigen::VectorXd v = rk::testing::flatten(x);
+  const Eigen::VectorXd v = rk::check::flatten(x);
   return v.allFinite();
 }
 template <class S, int D>

@@ -107,7 +107,7 @@ Result<S, W> per_contact(const System<S, D>& s, bool shifts, Measure&& measure) 
 template <class F, class S>
 rk::Status plain(F&& value, bool motion_finite, S* y) {
   if (!motion_finite) return rk::Status::non_finite_input;
-  const Eigen::VectorXd f = rk::testing::flatten(value());
+  const Eigen::VectorXd f = rk::check::flatten(value());
   if (!f.allFinite()) return rk::Status::non_finite_result;
   for (Eigen::Index i = 0; i < f.size(); ++i) y[i] = S(f(i));
   return rk::Status::ok;
@@ -119,7 +119,7 @@ rk::Status checked(const rk::Checked<rk::Modes<S, D>>& modes, S* y) {
 }
 template <class V, class S>
 rk::Status checked(const V& value, S* y) {
-  const Eigen::VectorXd f = rk::testing::flatten(value.value_or_fallback());
+  const Eigen::VectorXd f = rk::check::flatten(value.value_or_fallback());
   for (Eigen::Index i = 0; i < f.size(); ++i) y[i] = S(f(i));
   return value.status();
 }

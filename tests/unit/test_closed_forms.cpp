@@ -346,7 +346,7 @@ TEMPLATE_TEST_CASE_SIG("closed forms: sphere formulas of theory 3.6 for random m
       const V<S, D> dw = g.vector<Vd<D>>().template cast<S>();
       const Rt<S, D> dO = g.vector<Rd<D>>().template cast<S>();
       const V<S, D> tt = (rc.P() * random_unit<D>(g)).normalized().template cast<S>();
-      const Eigen::VectorXd davr = rk::testing::rigid_motion_change(
+      const Eigen::VectorXd davr = rk::check::rigid_motion_change(
           [&tt](const auto& cc, const auto& mm) { return rk::tangential_average(cc, mm, tt); }, c, m, dw, dO);
       const Vd<D> dwd = dw.template cast<double>();
       const Rd<D> dOd = dO.template cast<double>();
@@ -354,7 +354,7 @@ TEMPLATE_TEST_CASE_SIG("closed forms: sphere formulas of theory 3.6 for random m
                            .epsilon(tl)
                            .margin(sc));
       if (off == 0.0) {
-        const Eigen::VectorXd dio = rk::testing::rigid_motion_change(
+        const Eigen::VectorXd dio = rk::check::rigid_motion_change(
             [](const auto& cc, const auto& mm) { return rk::iwashita_oda_rolling(cc, mm); }, c, m, dw, dO);
         H4_CHECK_NEAR(dio, Eigen::VectorXd(0.5 * (rp - rq) * rc.P() * rxv(dOd, nn)), tl, sc);
       }

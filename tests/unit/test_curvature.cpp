@@ -53,15 +53,15 @@ TEMPLATE_TEST_CASE_SIG("sphere, cup and plane curvature follow the sign conventi
       const M Kneg = rollkin::sphere_curvature(S(rho), V(-N));
       const M C = rollkin::cup_curvature(S(rho), N);
       CAPTURE(trial, rho);
-      CHECK(rollkin::testing::near(K, K.transpose(), t, t / rho).ok);
-      CHECK(rollkin::testing::near(V(K * N), V::Zero(), t, t / rho).ok);
-      CHECK(rollkin::testing::near(K, Kneg, t, t / rho).ok);
-      CHECK(rollkin::testing::near(C, M(-K), t, t / rho).ok);
+      CHECK(rollkin::check::near(K, K.transpose(), t, t / rho).ok);
+      CHECK(rollkin::check::near(V(K * N), V::Zero(), t, t / rho).ok);
+      CHECK(rollkin::check::near(K, Kneg, t, t / rho).ok);
+      CHECK(rollkin::check::near(C, M(-K), t, t / rho).ok);
       const auto T = rollkin::tangent_basis(N).matrix;
       for (int k = 0; k < D - 1; ++k) {
         const V tk = T.col(k);
-        CHECK(rollkin::testing::near(V(K * tk), V(-tk / S(rho)), t, t / rho).ok);
-        CHECK(rollkin::testing::near(V(C * tk), V(tk / S(rho)), t, t / rho).ok);
+        CHECK(rollkin::check::near(V(K * tk), V(-tk / S(rho)), t, t / rho).ok);
+        CHECK(rollkin::check::near(V(C * tk), V(tk / S(rho)), t, t / rho).ok);
       }
     }
   }
@@ -77,7 +77,7 @@ TEMPLATE_TEST_CASE_SIG("sphere, cup and plane curvature follow the sign conventi
       const auto K = rollkin::implicit_surface_curvature(grad, hess);
       REQUIRE(K.ok());
       const V N = grad.normalized();  // the body's outward normal points towards the centre
-      CHECK(rollkin::testing::near(K.value(), rollkin::cup_curvature(S(rho), N), t, t).ok);
+      CHECK(rollkin::check::near(K.value(), rollkin::cup_curvature(S(rho), N), t, t).ok);
     }
   }
 
@@ -105,27 +105,27 @@ TEMPLATE_TEST_CASE("ellipse_at_parameter: kappa = ab/(a^2 sin^2 s + b^2 cos^2 s)
     // s = 0: point (2, 0), normal e1, kappa = a/b^2 = 2; s = pi/2: point (0, 1), kappa = b/a^2.
     const auto v0 = rollkin::ellipse_at_parameter(S(2), S(1), S(0), S(0));
     REQUIRE(v0.ok());
-    CHECK(rollkin::testing::near(v0.value().point, V(S(2), S(0)), t, t).ok);
-    CHECK(rollkin::testing::near(v0.value().normal, V(S(1), S(0)), t, t).ok);
+    CHECK(rollkin::check::near(v0.value().point, V(S(2), S(0)), t, t).ok);
+    CHECK(rollkin::check::near(v0.value().normal, V(S(1), S(0)), t, t).ok);
     M K0;
     K0 << S(0), S(0), S(0), S(-2);
-    CHECK(rollkin::testing::near(v0.value().K, K0, t, t).ok);
+    CHECK(rollkin::check::near(v0.value().K, K0, t, t).ok);
 
     const auto v1 = rollkin::ellipse_at_parameter(S(2), S(1), S(0), S(kPi / 2));
     REQUIRE(v1.ok());
-    CHECK(rollkin::testing::near(v1.value().point, V(S(0), S(1)), t, t).ok);
+    CHECK(rollkin::check::near(v1.value().point, V(S(0), S(1)), t, t).ok);
     M K1;
     K1 << S(-0.25), S(0), S(0), S(0);
-    CHECK(rollkin::testing::near(v1.value().K, K1, t, t).ok);
+    CHECK(rollkin::check::near(v1.value().K, K1, t, t).ok);
 
     // rotated by 90 degrees: the vertex (2, 0) moves to (0, 2), tangent along -e1
     const auto v2 = rollkin::ellipse_at_parameter(S(2), S(1), S(kPi / 2), S(0));
     REQUIRE(v2.ok());
-    CHECK(rollkin::testing::near(v2.value().point, V(S(0), S(2)), t, t).ok);
-    CHECK(rollkin::testing::near(v2.value().normal, V(S(0), S(1)), t, t).ok);
+    CHECK(rollkin::check::near(v2.value().point, V(S(0), S(2)), t, t).ok);
+    CHECK(rollkin::check::near(v2.value().normal, V(S(0), S(1)), t, t).ok);
     M K2;
     K2 << S(-2), S(0), S(0), S(0);
-    CHECK(rollkin::testing::near(v2.value().K, K2, t, t).ok);
+    CHECK(rollkin::check::near(v2.value().K, K2, t, t).ok);
   }
 
   SECTION("random ellipses, angles and parameters") {
@@ -146,9 +146,9 @@ TEMPLATE_TEST_CASE("ellipse_at_parameter: kappa = ab/(a^2 sin^2 s + b^2 cos^2 s)
       const Vec<double, 2> tt(-N(1), N(0));
       const Mat<double, 2> K = -kappa * tt * tt.transpose();
       const double scale = std::max(1.0, kappa);
-      CHECK(rollkin::testing::near(sp.value().point, x, 4 * t, 4 * t).ok);
-      CHECK(rollkin::testing::near(sp.value().normal, N, 4 * t, 4 * t).ok);
-      CHECK(rollkin::testing::near(to_double<S, 2>(sp.value().K), K, 8 * t, 8 * t * scale).ok);
+      CHECK(rollkin::check::near(sp.value().point, x, 4 * t, 4 * t).ok);
+      CHECK(rollkin::check::near(sp.value().normal, N, 4 * t, 4 * t).ok);
+      CHECK(rollkin::check::near(to_double<S, 2>(sp.value().K), K, 8 * t, 8 * t * scale).ok);
       // the curvature of the planar curve is the nonzero eigenvalue, with the minus sign
       CHECK(static_cast<double>(sp.value().K.trace()) == Catch::Approx(-kappa).epsilon(8 * t));
     }

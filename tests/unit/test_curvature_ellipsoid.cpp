@@ -40,27 +40,27 @@ TEMPLATE_TEST_CASE_SIG(
     const V Xb = R.transpose() * sn.value().point;
     // the point is on the surface and its gradient is parallel to the requested normal
     CHECK(std::abs(Xb.template cast<double>().cwiseQuotient(Ad).squaredNorm() - 1.0) < 10 * t);
-    CHECK(rollkin::testing::near(Rd * body_normal<D>(Ad, Xb.template cast<double>()), Nd, 10 * t,
+    CHECK(rollkin::check::near(Rd * body_normal<D>(Ad, Xb.template cast<double>()), Nd, 10 * t,
                                  10 * t)
               .ok);
-    CHECK(rollkin::testing::near(sn.value().normal, Nd, 10 * t, 10 * t).ok);
+    CHECK(rollkin::check::near(sn.value().normal, Nd, 10 * t, 10 * t).ok);
     const auto sp = rollkin::ellipsoid_at_point(A, R, Xb);
     REQUIRE(sp.ok());
-    CHECK(rollkin::testing::near(sp.value().point, sn.value().point, 10 * t, 10 * t).ok);
-    CHECK(rollkin::testing::near(sp.value().normal, sn.value().normal, 10 * t, 10 * t).ok);
-    CHECK(rollkin::testing::near(sp.value().K, sn.value().K, 100 * t, 100 * t).ok);
+    CHECK(rollkin::check::near(sp.value().point, sn.value().point, 10 * t, 10 * t).ok);
+    CHECK(rollkin::check::near(sp.value().normal, sn.value().normal, 10 * t, 10 * t).ok);
+    CHECK(rollkin::check::near(sp.value().K, sn.value().K, 100 * t, 100 * t).ok);
 
     // point -> normal -> point
     const Vec<double, D> X2 = random_body_surface_point<D>(Ad, rng);
     const auto sp2 = rollkin::ellipsoid_at_point(A, R, X2.template cast<S>());
     REQUIRE(sp2.ok());
-    CHECK(rollkin::testing::near(sp2.value().point, Rd * X2, 10 * t, 10 * t).ok);
+    CHECK(rollkin::check::near(sp2.value().point, Rd * X2, 10 * t, 10 * t).ok);
     CHECK(
-        rollkin::testing::near(sp2.value().normal, Rd * body_normal<D>(Ad, X2), 10 * t, 10 * t).ok);
+        rollkin::check::near(sp2.value().normal, Rd * body_normal<D>(Ad, X2), 10 * t, 10 * t).ok);
     const auto sn2 = rollkin::ellipsoid_at_normal(A, R, sp2.value().normal);
     REQUIRE(sn2.ok());
-    CHECK(rollkin::testing::near(sn2.value().point, Rd * X2, 100 * t, 100 * t).ok);
-    CHECK(rollkin::testing::near(sn2.value().K, sp2.value().K, 1000 * t, 1000 * t).ok);
+    CHECK(rollkin::check::near(sn2.value().point, Rd * X2, 100 * t, 100 * t).ok);
+    CHECK(rollkin::check::near(sn2.value().K, sp2.value().K, 1000 * t, 1000 * t).ok);
   }
 
   SECTION("statuses") {
@@ -105,14 +105,14 @@ TEMPLATE_TEST_CASE_SIG(
     else
       k1 << 0, -2, -8;
     const Mat<double, D> K1 = Rd * k1.asDiagonal() * Rd.transpose();
-    CHECK(rollkin::testing::near(to_double<S, D>(s1.value().K), K1, 10 * t, 10 * t * 8).ok);
-    CHECK(rollkin::testing::near(s1.value().normal, Rd.col(0), t, t).ok);
+    CHECK(rollkin::check::near(to_double<S, D>(s1.value().K), K1, 10 * t, 10 * t * 8).ok);
+    CHECK(rollkin::check::near(s1.value().normal, Rd.col(0), t, t).ok);
     if constexpr (D == 3) {
       const auto s2 = rollkin::ellipsoid_at_point(A.template cast<S>(), Rd.template cast<S>(),
                                                   V(S(0.5) * V::Unit(2)));
       REQUIRE(s2.ok());
       const Mat<double, 3> K2 = Rd * Vec<double, 3>(-0.125, -0.5, 0).asDiagonal() * Rd.transpose();
-      CHECK(rollkin::testing::near(to_double<S, D>(s2.value().K), K2, 10 * t, 10 * t).ok);
+      CHECK(rollkin::check::near(to_double<S, D>(s2.value().K), K2, 10 * t, 10 * t).ok);
     }
   }
 
@@ -124,8 +124,8 @@ TEMPLATE_TEST_CASE_SIG(
     const auto sp = rollkin::ellipsoid_at_normal(V::Constant(S(rho)), Rd.template cast<S>(),
                                                  N.template cast<S>());
     REQUIRE(sp.ok());
-    CHECK(rollkin::testing::near(sp.value().point, rho * N, 10 * t, 10 * t).ok);
-    CHECK(rollkin::testing::near(
+    CHECK(rollkin::check::near(sp.value().point, rho * N, 10 * t, 10 * t).ok);
+    CHECK(rollkin::check::near(
               sp.value().K, rollkin::sphere_curvature(S(rho), N.template cast<S>()), 10 * t, 10 * t)
               .ok);
   }
@@ -153,7 +153,7 @@ TEMPLATE_TEST_CASE_SIG(
         const auto Ki = rollkin::implicit_surface_curvature(V((2 * f * G * x).template cast<S>()),
                                                             M((2 * f * G).template cast<S>()));
         REQUIRE(Ki.ok());
-        CHECK(rollkin::testing::near(Ki.value(), sp.value().K, 100 * t, 100 * t * scale).ok);
+        CHECK(rollkin::check::near(Ki.value(), sp.value().K, 100 * t, 100 * t * scale).ok);
       }
       // the same recipe written out here in double
       {
@@ -161,8 +161,8 @@ TEMPLATE_TEST_CASE_SIG(
         const Vec<double, D> Ng = g.normalized();
         const Mat<double, D> P = Mat<double, D>::Identity() - Ng * Ng.transpose();
         const Mat<double, D> Kref = -P * (2 * G) * P / g.norm();
-        CHECK(rollkin::testing::near(K, Kref, 100 * t, 100 * t * scale).ok);
-        CHECK(rollkin::testing::near(N, Ng, 10 * t, 10 * t).ok);
+        CHECK(rollkin::check::near(K, Kref, 100 * t, 100 * t * scale).ok);
+        CHECK(rollkin::check::near(N, Ng, 10 * t, 10 * t).ok);
       }
 
       // closed-form invariants in body coordinates (independent of orientation)

@@ -94,7 +94,7 @@ TEMPLATE_TEST_CASE_SIG("decomposition: superposed rigid motion changes only rigi
           H4_CHECK_NEAR(y1.template head<C>().eval(), y0.template head<C>().eval(), rtol, rtol);
           H4_CHECK_NEAR((y1 - y0).template tail<C>().eval(), change, rtol, rtol);
           // and through the toolkit: the objective part has no defect
-          const auto rep = rk::testing::objectivity_defect(
+          const auto rep = rk::check::objectivity_defect(
               [&b, opt](const auto& cc, const auto& mm) {
                 return rk::decompose(cc, mm, b, opt).value().objective();
               },
@@ -113,7 +113,7 @@ TEMPLATE_TEST_CASE_SIG("decomposition: reference-point (in)dependence of the coo
                        "[decomposition][reference_points]", ((typename S, int D), S, D),
                        ROLLKIN_TEST_CONFIGS) {
   Rng g(0xdec5u + static_cast<unsigned>(D));
-  rk::testing::CheckOptions o;
+  rk::check::CheckOptions o;
   o.tolerance = 100 * tol<S>();
   for (int k = 0; k < 8; ++k) {
     CAPTURE(k);
@@ -130,14 +130,14 @@ TEMPLATE_TEST_CASE_SIG("decomposition: reference-point (in)dependence of the coo
       const auto yb_obj = [&b, ob](const auto& cc, const auto& mm) {
         return rk::decompose(cc, mm, b, ob).value().objective();
       };
-      const auto rc = rk::testing::reference_point_defect(yc, c, m, o);
+      const auto rc = rk::check::reference_point_defect(yc, c, m, o);
       INFO(rc.message());
       CHECK(rc.ok);
       CHECK(rc.trials > 0);
-      const auto ro = rk::testing::reference_point_defect(yb_obj, c, m, o);
+      const auto ro = rk::check::reference_point_defect(yb_obj, c, m, o);
       INFO(ro.message());
       CHECK(ro.ok);
-      const auto rb = rk::testing::reference_point_defect(yb_rigid, c, m, o);
+      const auto rb = rk::check::reference_point_defect(yb_rigid, c, m, o);
       INFO(rb.message());
       CHECK_FALSE(rb.ok);
       CHECK(rb.relative_defect > 1e-3);
@@ -155,7 +155,7 @@ TEMPLATE_TEST_CASE_SIG("decomposition: rigid coordinates invariant under relabel
     for (const auto rolling : kRolling) {
       for (const auto rigid : kRigid) {
         const rk::DecompositionOptions opt{rolling, rigid};
-        const auto r = rk::testing::relabel_check(
+        const auto r = rk::check::relabel_check(
             [opt](const auto& cc, const auto& mm) {
               const auto md = rk::decompose(cc, mm, opt).value();
               Eigen::Matrix<S, rk::core_dim(D), 1> v;

@@ -7,7 +7,7 @@
 #include "support/catch.hpp"
 
 TEST_CASE("rotation_increment is the log map of R1 R0^T", "[increments]") {
-  rollkin::testing::Random rng(7);
+  rollkin::check::Random rng(7);
   for (int k = 0; k < 50; ++k) {
     const Eigen::Vector3d a = rng.vector<Eigen::Vector3d>();
     const Eigen::Vector3d w = 2.5 * rng.vector<Eigen::Vector3d>().normalized() * std::abs(rng.uniform());

@@ -1,6 +1,6 @@
 // Property file, objectivity: every measure under superposed rigid motions (theory §2, §3, §5).
 //
-// Each objective measure is checked twice: with the toolkit (testing::objectivity_defect, which
+// Each objective measure is checked twice: with the toolkit (check::objectivity_defect, which
 // uses rollkin::superpose_rigid) and with a direct loop that superposes the rigid motion with
 // this file's own code (theory §2: du^{p,q} += dw + dΩ × x^{p,q}, dθ^{p,q} += dΩ). Each check
 // also requires the measure to be non-zero at the test motion, so that it is not vacuous.
@@ -17,11 +17,12 @@
 
 #include "support/catch.hpp"
 #include "support/independent_helpers.hpp"
+#include "support/measures.hpp"
 
 namespace {
 
 namespace rk = rollkin;
-namespace rt = rollkin::testing;
+namespace rt = rollkin::check;
 
 template <class S, int D>
 using V = rk::Vec<S, D>;
@@ -115,35 +116,10 @@ void require_objective(const std::string& name, F f, const rk::Contact<S, D>& c,
   }
 }
 
-/// Runs require_objective on every objective measure of the library at (c, m).
+/// Runs require_objective on every objective measure of the table (support/measures.hpp) at (c, m).
 template <class S, int D>
 void all_objective_measures(const rk::Contact<S, D>& c, const rk::PairMotion<S, D>& m,
                             rt::Random& rng) {
-  using C = rk::Contact<S, D>;
-  using PM = rk::PairMotion<S, D>;
-  require_objective("deformation", [](const C& cc, const PM& mm) { return rk::deformation(cc, mm); }, c, m);
-  require_objective("normal_deformation", [](const C& cc, const PM& mm) { return rk::normal_deformation(cc, mm); }, c, m);
-  require_objective("tangential_deformation", [](const C& cc, const PM& mm) { return rk::tangential_deformation(cc, mm); }, c, m);
-  require_objective("relative_rotation", [](const C& cc, const PM& mm) { return rk::relative_rotation(cc, mm); }, c, m);
-  require_objective("objective_core", [](const C& cc, const PM& mm) {
-    const auto core = rk::objective_core(cc, mm);
-    Eigen::Matrix<S, rk::core_dim(D), 1> v;
-    v << core.du_def, core.dth_rel;
-    return v;
-  }, c, m);
-  require_objective("rolling_type1", [](const C& cc, const PM& mm) { return rk::rolling_type1(cc, mm); }, c, m);
-  require_objective("rolling_type1_cross_n", [](const C& cc, const PM& mm) { return rk::rolling_type1_cross_n(cc, mm); }, c, m);
-  if constexpr (D == 3) {
-    require_objective("twist", [](const C& cc, const PM& mm) { return rk::twist(cc, mm); }, c, m);
-    require_objective("twist_vector", [](const C& cc, const PM& mm) { return rk::twist_vector(cc, mm); }, c, m);
-  }
-  require_objective("rolling_type3", [](const C& cc, const PM& mm) { return rk::rolling_type3(cc, mm); }, c, m);
-  require_objective("contact_travel", [](const C& cc, const PM& mm) {
-    const auto t = rk::contact_travel(cc, mm).value_or_fallback();
-    Eigen::Matrix<S, 2 * D, 1> v;
-    v << t.dr_p, t.dr_q;
-    return v;
-  }, c, m);
   // Type 2 along a fixed tangent and along a fixed arbitrary unit direction (theory §3.7).
   const V<S, D> t_tan = rk::tangent_basis(c.n()).t1();
   V<S, D> t_any = random_unit<S, D>(rng);
@@ -151,25 +127,9 @@ void all_objective_measures(const rk::Contact<S, D>& c, const rk::PairMotion<S, 
     const V<S, D> e = c.l() / c.l().norm();
     while ((t_any - t_any.dot(e) * e).norm() < S(0.3)) t_any = random_unit<S, D>(rng);
   }
-  require_objective("rolling_type2(t tangent)", [t_tan](const C& cc, const PM& mm) {
-    return rk::rolling_type2(cc, mm, t_tan);
-  }, c, m);
-  require_objective("rolling_type2(t arbitrary)", [t_any](const C& cc, const PM& mm) {
-    return rk::rolling_type2(cc, mm, t_any);
-  }, c, m);
-  require_objective("rolling_type2_vector", [](const C& cc, const PM& mm) { return rk::rolling_type2_vector(cc, mm); }, c, m);
-  require_objective("rolling_velocity_luding", [](const C& cc, const PM& mm) {
-    return rk::rolling_velocity_luding(cc, mm, S(0.75));
-  }, c, m);
-  require_objective("decompose(type3, C).objective", [](const C& cc, const PM& mm) {
-    return rk::decompose(cc, mm).value_or_fallback().objective();
-  }, c, m);
-  require_objective("decompose(type1, B).objective", [](const C& cc, const PM& mm) {
-    rk::DecompositionOptions o;
-    o.rolling = rk::RollingCoordinates::type1;
-    o.rigid = rk::RigidCoordinates::branch;
-    return rk::decompose(cc, mm, o).value_or_fallback().objective();
-  }, c, m);
+  rollkin_test_measures::for_each_measure<S, D>(t_tan, t_any, [&](auto row, auto f) {
+    if constexpr (decltype(row)::objective) require_objective(row.name, f, c, m);
+  });
 }
 
 }  // namespace

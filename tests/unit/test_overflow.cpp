@@ -22,7 +22,7 @@ namespace rk = rollkin;
 
 template <class T>
 bool finite_value(const T& x) {
-  return rk::testing::flatten(x).allFinite();
+  return rk::check::flatten(x).allFinite();
 }
 template <class S, int D>
 bool finite_value(const rk::Contact<S, D>& c) {
@@ -59,7 +59,7 @@ struct Sweep {
   using R = rk::Rot<S, D>;
   static constexpr int kExp = std::numeric_limits<S>::max_exponent10 - 3;  // 305 / 35
 
-  rk::testing::Random g;
+  rk::check::Random g;
   long results = 0;                      // checked results examined
   std::map<std::string, long> failures;  // function: broken results
   std::string first;                     // the first broken result

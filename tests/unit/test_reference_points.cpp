@@ -14,11 +14,12 @@
 
 #include "support/catch.hpp"
 #include "support/independent_helpers.hpp"
+#include "support/measures.hpp"
 
 namespace {
 
 namespace rk = rollkin;
-namespace rt = rollkin::testing;
+namespace rt = rollkin::check;
 
 template <class S, int D>
 using V = rk::Vec<S, D>;
@@ -77,7 +78,7 @@ rk::Contact<S, D> geometry(int kind, rt::Random& rng) {
   }
 }
 
-/// Own reference-point shift (theory §2), independent of testing::shift_reference_points.
+/// Own reference-point shift (theory §2), independent of check::shift_reference_points.
 template <class S, int D>
 std::pair<rk::Contact<S, D>, rk::PairMotion<S, D>> shift(const rk::Contact<S, D>& c,
                                                           const rk::PairMotion<S, D>& m,
@@ -134,85 +135,48 @@ void require_dependent(const std::string& name, F f, const rk::Contact<S, D>& c,
 
 }  // namespace
 
-TEMPLATE_TEST_CASE_SIG("refpoints: deformation, rotation, Types 1 and 3, twist, travel and "
-                       "Option C are reference-point independent",
+namespace {
+/// A unit direction well away from the branch vector (Type 2 is undefined along it).
+template <class S, int D>
+V<S, D> away_from_branch(const rk::Contact<S, D>& c, rt::Random& rng) {
+  const V<S, D> e = c.l() / c.l().norm();
+  for (;;) {
+    const V<S, D> v = rng.template vector<V<S, D>>();
+    if (v.norm() < S(0.25)) continue;
+    const V<S, D> u = v / v.norm();
+    if ((u - u.dot(e) * e).norm() >= S(0.3)) return u;
+  }
+}
+}  // namespace
+
+TEMPLATE_TEST_CASE_SIG("refpoints: the independent measures of the table (deformation, rotation, Types 1 "
+                       "and 3, twist, travel, Option C, ...) do not change",
                        "[reference-points]", ((typename S, int D), S, D), ROLLKIN_TEST_CONFIGS) {
-  using C = rk::Contact<S, D>;
-  using PM = rk::PairMotion<S, D>;
   rt::Random rng(3001);
   for (int kind = 0; kind < 6; ++kind) {
     CAPTURE(kind);
     const auto c = geometry<S, D>(kind, rng);
     const auto m = random_motion<S, D>(rng);
-    require_independent("deformation", [](const C& cc, const PM& mm) { return rk::deformation(cc, mm); }, c, m);
-    require_independent("normal_deformation", [](const C& cc, const PM& mm) { return rk::normal_deformation(cc, mm); }, c, m);
-    require_independent("tangential_deformation", [](const C& cc, const PM& mm) { return rk::tangential_deformation(cc, mm); }, c, m);
-    require_independent("relative_rotation", [](const C& cc, const PM& mm) { return rk::relative_rotation(cc, mm); }, c, m);
-    require_independent("rolling_type1", [](const C& cc, const PM& mm) { return rk::rolling_type1(cc, mm); }, c, m);
-    require_independent("rolling_type1_cross_n", [](const C& cc, const PM& mm) { return rk::rolling_type1_cross_n(cc, mm); }, c, m);
-    if constexpr (D == 3) {
-      require_independent("twist", [](const C& cc, const PM& mm) { return rk::twist(cc, mm); }, c, m);
-      require_independent("twist_vector", [](const C& cc, const PM& mm) { return rk::twist_vector(cc, mm); }, c, m);
-    }
-    require_independent("rolling_type3", [](const C& cc, const PM& mm) { return rk::rolling_type3(cc, mm); }, c, m);
-    require_independent("contact_travel", [](const C& cc, const PM& mm) {
-      const auto t = rk::contact_travel(cc, mm).value_or_fallback();
-      Eigen::Matrix<S, 2 * D, 1> v;
-      v << t.dr_p, t.dr_q;
-      return v;
-    }, c, m);
-    require_independent("contact velocities dv^p, dv^q", [](const C& cc, const PM& mm) {
-      Eigen::Matrix<S, 2 * D, 1> v;
-      v << rk::contact_velocity_p(cc, mm), rk::contact_velocity_q(cc, mm);
-      return v;
-    }, c, m);
-    require_independent("rigid_coordinates(C)", [](const C& cc, const PM& mm) {
-      const auto r = rk::rigid_coordinates(cc, mm, rk::RigidCoordinates::contact_mean);
-      Eigen::Matrix<S, rk::core_dim(D), 1> v;
-      v << r.dw_c, r.dOmega;
-      return v;
-    }, c, m);
-    require_independent("decompose(type3, C).y", [](const C& cc, const PM& mm) {
-      return rk::decompose(cc, mm).value_or_fallback().y;
-    }, c, m);
-    require_independent("decompose(type1, C).y", [](const C& cc, const PM& mm) {
-      rk::DecompositionOptions o;
-      o.rolling = rk::RollingCoordinates::type1;
-      return rk::decompose(cc, mm, o).value().y;
-    }, c, m);
-    require_independent("decompose(type3, B).objective", [](const C& cc, const PM& mm) {
-      rk::DecompositionOptions o;
-      o.rigid = rk::RigidCoordinates::branch;
-      return rk::decompose(cc, mm, o).value_or_fallback().objective();
-    }, c, m);
+    const V<S, D> t = rk::tangent_basis(c.n()).t1();
+    rollkin_test_measures::for_each_measure<S, D>(t, away_from_branch<S, D>(c, rng), [&](auto row, auto f) {
+      if constexpr (decltype(row)::reference_point_independent) require_independent(row.name, f, c, m);
+    });
   }
 }
 
-TEMPLATE_TEST_CASE_SIG("refpoints: Type 2 and Option B depend on the reference points",
+TEMPLATE_TEST_CASE_SIG("refpoints: the dependent measures of the table (Type 2, Option B, Iwashita-Oda) "
+                       "change by O(1)",
                        "[reference-points][type2][rigid]", ((typename S, int D), S, D),
                        ROLLKIN_TEST_CONFIGS) {
-  using C = rk::Contact<S, D>;
-  using PM = rk::PairMotion<S, D>;
   rt::Random rng(3002);
   for (int kind = 0; kind < 6; ++kind) {
     CAPTURE(kind);
     const auto c = geometry<S, D>(kind, rng);
     const auto m = random_motion<S, D>(rng);
     const V<S, D> t = rk::tangent_basis(c.n()).t1();
-    require_dependent("rolling_type2(t1)", [t](const C& cc, const PM& mm) { return rk::rolling_type2(cc, mm, t); }, c, m);
-    require_dependent("rolling_type2_vector", [](const C& cc, const PM& mm) { return rk::rolling_type2_vector(cc, mm); }, c, m);
-    require_dependent("rigid_coordinates(B)", [](const C& cc, const PM& mm) {
-      const auto r = rk::rigid_coordinates(cc, mm, rk::RigidCoordinates::branch);
-      Eigen::Matrix<S, rk::core_dim(D), 1> v;
-      v << r.dw_c, r.dOmega;
-      return v;
-    }, c, m);
-    require_dependent("decompose(type3, B).y", [](const C& cc, const PM& mm) {
-      rk::DecompositionOptions o;
-      o.rigid = rk::RigidCoordinates::branch;
-      return rk::decompose(cc, mm, o).value_or_fallback().y;
-    }, c, m);
-    require_dependent("iwashita_oda_rolling", [](const C& cc, const PM& mm) { return rk::iwashita_oda_rolling(cc, mm); }, c, m);
+    rollkin_test_measures::for_each_measure<S, D>(t, away_from_branch<S, D>(c, rng), [&](auto row, auto f) {
+      if constexpr (!decltype(row)::reference_point_independent) require_dependent(row.name, f, c, m);
+    });
   }
 }
 
@@ -242,7 +206,7 @@ TEMPLATE_TEST_CASE_SIG("refpoints: Type 2 changes with the reference points in c
   }
 }
 
-TEMPLATE_TEST_CASE_SIG("refpoints: testing::shift_reference_points agrees with the own shift",
+TEMPLATE_TEST_CASE_SIG("refpoints: check::shift_reference_points agrees with the own shift",
                        "[reference-points][toolkit]", ((typename S, int D), S, D), ROLLKIN_TEST_CONFIGS) {
   rt::Random rng(3003);
   const auto c = ellipsoid_pair<S, D>(rng);

@@ -1,6 +1,6 @@
 // Property file, relabelling: behaviour under p <-> q, every row of the table of theory §7, on
 // random geometries (unequal spheres, ellipsoids from rollkin::ellipsoid_at_normal, off-centre
-// reference points) in 2D and 3D: rollkin::testing::relabel_check plus direct comparisons
+// reference points) in 2D and 3D: rollkin::check::relabel_check plus direct comparisons
 // against a relabelled contact built by hand with make_contact (which also checks rollkin::swapped itself).
 #include <rollkin/rollkin.hpp>
 #include <rollkin/testing.hpp>
@@ -10,6 +10,7 @@
 #include <cmath>
 
 #include "support/catch.hpp"
+#include "support/measures.hpp"
 
 // ---- helpers local to this file (anonymous namespace: no clash with other test files) ----
 #include "support/random_geometry.hpp"
@@ -54,13 +55,13 @@ void relabel(const char* what, F&& f, double sign, const rk::Contact<S, D>& c,
              const rk::PairMotion<S, D>& m, const rk::Contact<S, D>& cs,
              const rk::PairMotion<S, D>& ms, double rtol) {
   INFO(what);
-  const auto r = rk::testing::relabel_check(f, c, m, sign, rtol);
+  const auto r = rk::check::relabel_check(f, c, m, sign, rtol);
   INFO("relabel_check: " << r.message);
   CHECK(r.ok);
-  const Eigen::VectorXd a = rk::testing::flatten(f(c, m));
-  const Eigen::VectorXd b = rk::testing::flatten(f(cs, ms));
+  const Eigen::VectorXd a = rk::check::flatten(f(c, m));
+  const Eigen::VectorXd b = rk::check::flatten(f(cs, ms));
   H4_CHECK_NEAR(b, Eigen::VectorXd(sign * a), rtol,
-                rtol * std::max(1.0, rk::testing::detail::inf_norm(a)));
+                rtol * std::max(1.0, rk::check::detail::inf_norm(a)));
 }
 #define H4_RELABEL(...) relabel(#__VA_ARGS__, __VA_ARGS__, c, m, cs, ms, rtol)
 }  // namespace
@@ -113,22 +114,13 @@ TEMPLATE_TEST_CASE_SIG("relabel: every row of the table of theory 7", "[relabel]
           basis.col(1) = c.n().cross(V<S, D>(basis.col(0)));
         }
 
-        // row 1: change sign
-        H4_RELABEL([](const auto& cc, const auto& mm) { return rk::deformation(cc, mm); }, -1.0);
-        H4_RELABEL([](const auto& cc, const auto& mm) { return rk::tangential_deformation(cc, mm); },
-                   -1.0);
-        H4_RELABEL([](const auto& cc, const auto& mm) { return rk::relative_rotation(cc, mm); }, -1.0);
-        H4_RELABEL([](const auto& cc, const auto& mm) { return rk::rolling_type1(cc, mm); }, -1.0);
-        if constexpr (D == 3)
-          H4_RELABEL([](const auto& cc, const auto& mm) { return rk::twist_vector(cc, mm); }, -1.0);
-        // row 2: unchanged
-        H4_RELABEL([](const auto& cc, const auto& mm) { return rk::normal_deformation(cc, mm); }, 1.0);
-        H4_RELABEL([](const auto& cc, const auto& mm) { return rk::rolling_type1_cross_n(cc, mm); },
-                   1.0);
-        if constexpr (D == 3)
-          H4_RELABEL([](const auto& cc, const auto& mm) { return rk::twist(cc, mm); }, 1.0);
-        // row 3: Type 3 unchanged, δr^p <-> δr^q
-        H4_RELABEL([](const auto& cc, const auto& mm) { return rk::rolling_type3(cc, mm); }, 1.0);
+        // rows 1, 2, 3 (Type 3), 4 (Type 2 along t and w, the Type 2 vector), 5 and 6: every
+        // measure of the table with a sign (support/measures.hpp); the others below
+        rollkin_test_measures::for_each_measure<S, D>(t, w, [&](auto row, auto f) {
+          if constexpr (decltype(row)::relabel != 0)
+            relabel(row.name, f, static_cast<double>(decltype(row)::relabel), c, m, cs, ms, rtol);
+        });
+        // row 3: δr^p <-> δr^q
         {
           const auto a = rk::contact_travel(c, m).value();
           const auto b = rk::contact_travel(cs, ms).value();
@@ -137,10 +129,7 @@ TEMPLATE_TEST_CASE_SIG("relabel: every row of the table of theory 7", "[relabel]
           const auto b2 = rk::contact_travel(rk::swapped(c), rk::swapped(m)).value();
           H4_CHECK_NEAR(b2.dr_p, a.dr_q, rtol, rtol * 4);
         }
-        // row 4: T2(t) for fixed t (tangent, any direction); Type 2 vector in any basis; the
-        // geometric-basis vector of the library
-        H4_RELABEL([&t](const auto& cc, const auto& mm) { return rk::rolling_type2(cc, mm, t); }, 1.0);
-        H4_RELABEL([&w](const auto& cc, const auto& mm) { return rk::rolling_type2(cc, mm, w); }, 1.0);
+        // row 4: the Type 2 vector in any basis
         H4_RELABEL(
             [&basis](const auto& cc, const auto& mm) {
               V<S, D> v = V<S, D>::Zero();
@@ -151,30 +140,10 @@ TEMPLATE_TEST_CASE_SIG("relabel: every row of the table of theory 7", "[relabel]
               return v;
             },
             1.0);
-        H4_RELABEL([](const auto& cc, const auto& mm) { return rk::rolling_type2_vector(cc, mm); },
-                   1.0);
         // (consequence of oddness in t: the Type 2 measure along the normal changes sign, n -> −n)
         if (shape == Shape::ellipsoids || off > 0)
           H4_RELABEL([](const auto& cc, const auto& mm) { return rk::rolling_type2_normal(cc, mm); },
                      -1.0);
-        // row 5: t-avr (fixed t), Iwashita–Oda vector (and the Luding velocity)
-        H4_RELABEL([&t](const auto& cc, const auto& mm) { return rk::tangential_average(cc, mm, t); },
-                   1.0);
-        H4_RELABEL([](const auto& cc, const auto& mm) { return rk::iwashita_oda_rolling(cc, mm); }, 1.0);
-        H4_RELABEL(
-            [](const auto& cc, const auto& mm) { return rk::rolling_velocity_luding(cc, mm, S(0.7)); },
-            1.0);
-        // row 6: rigid coordinates, both options
-        H4_RELABEL(
-            [](const auto& cc, const auto& mm) {
-              return stack(rk::rigid_coordinates(cc, mm, rk::RigidCoordinates::contact_mean));
-            },
-            1.0);
-        H4_RELABEL(
-            [](const auto& cc, const auto& mm) {
-              return stack(rk::rigid_coordinates(cc, mm, rk::RigidCoordinates::branch));
-            },
-            1.0);
       }
     }
   }
@@ -210,8 +179,8 @@ TEMPLATE_TEST_CASE_SIG("relabel: decomposition coordinates", "[relabel][decompos
           expect(Mo::i_rolling) = -y(Mo::i_rolling);
         }
         CAPTURE(k, static_cast<int>(rolling), static_cast<int>(rigid));
-        H4_CHECK_NEAR(ys, expect, rtol, rtol * std::max(1.0, rk::testing::detail::inf_norm(
-                                                                  rk::testing::flatten(y))));
+        H4_CHECK_NEAR(ys, expect, rtol, rtol * std::max(1.0, rk::check::detail::inf_norm(
+                                                                  rk::check::flatten(y))));
       }
     }
   }

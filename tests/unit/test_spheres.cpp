@@ -52,7 +52,7 @@ void check_same(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
 }
 template <class S, class A, class B>
 void check_same_measure(const A& a, const B& b) {
-  check_same<S>(rk::testing::flatten(a), rk::testing::flatten(b));
+  check_same<S>(rk::check::flatten(a), rk::check::flatten(b));
 }
 
 constexpr int kContacts = 200;

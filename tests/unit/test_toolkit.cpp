@@ -1,6 +1,7 @@
-// testing.hpp, testing/catch2.hpp: the objectivity toolkit itself — near(),
-// objectivity_defect, reference_point_defect, relabel_check, shift_reference_points, the
-// Catch2 matcher IsNear and the ROLLKIN_CHECK_* macros.
+// testing.hpp, testing/catch2.hpp: the objectivity toolkit itself (rollkin::check) — near(),
+// objectivity_defect, reference_point_defect, relabel_check, shift_reference_points (on Contact
+// and SphereContact, with `auto&` measures), the reports' messages, the Catch2 matcher IsNear
+// and the ROLLKIN_CHECK_* macros (their failure text: ctest toolkit.catch2_failure_message).
 
 #include "support/catch.hpp"
 
@@ -12,12 +13,14 @@
 
 #include <cmath>
 #include <limits>
+#include <sstream>
 #include <string>
+#include <type_traits>
 
 namespace {
 
 namespace rk = rollkin;
-namespace rt = rollkin::testing;
+namespace rt = rollkin::check;
 
 template <class S, int D>
 using V = rk::Vec<S, D>;
@@ -424,4 +427,188 @@ TEST_CASE("toolkit: ROLLKIN_CHECK_REFERENCE_POINT_INDEPENDENT fails for Type 2",
   ROLLKIN_CHECK_REFERENCE_POINT_INDEPENDENT([](const rk::Contact<double, 2>& cc, const rk::PairMotion<double, 2>& mm) {
     return rk::rolling_type2(cc, mm, rk::tangent_basis(cc.n()).t1());
   }, c, m);
+}
+
+// ---- SphereContact, `auto&` measures, the messages ----------------------------------------
+
+namespace {
+/// Spheres/disks ρp = 1, ρq = 2 with a normal off the axes, as a SphereContact.
+template <class S, int D>
+rk::SphereContact<S, D> test_sphere_contact() {
+  V<S, D> n;
+  if constexpr (D == 2) {
+    n << S(0.6), S(0.8);
+  } else {
+    n << S(3) / S(13), S(4) / S(13), S(12) / S(13);
+  }
+  const V<S, D> xp = V<S, D>::Constant(S(0.25));
+  const auto c = rk::make_sphere_contact(xp, V<S, D>(xp + S(2.9) * n), S(1), S(2));
+  REQUIRE(c.ok());
+  return c.value();
+}
+/// Type 3 of spheres written by hand from the radii (theory §3.6): R* (dθ^rel × n) + ½ (ρp−ρq)/(ρp+ρq) P du^def.
+template <class Cn, class M>
+auto type3_from_radii(const Cn& sc, const M& mm) {
+  using S = typename Cn::Scalar;
+  constexpr int D = Cn::Dim;
+  const S rp = sc.rho_p(), rq = sc.rho_q();
+  const V<S, D> n = sc.n();
+  const V<S, D> d = mm.du_q - mm.du_p + rot_x<S, D>(mm.dth_q, sc.r_q()) - rot_x<S, D>(mm.dth_p, sc.r_p());
+  const V<S, D> pd = d - n * n.dot(d);
+  const Rv<S, D> rel = mm.dth_q - mm.dth_p;
+  V<S, D> rel_x_n;
+  if constexpr (D == 2) {
+    rel_x_n << -rel(0) * n(1), rel(0) * n(0);  // (ω e3) × n
+  } else {
+    rel_x_n = rel.cross(n);
+  }
+  return V<S, D>(rp * rq / (rp + rq) * rel_x_n + S(0.5) * (rp - rq) / (rp + rq) * pd);
+}
+/// Iwashita–Oda-type mean surface velocity from the lever arms: not objective for ρp ≠ ρq.
+template <class Cn, class M>
+auto mean_surface_rotation(const Cn& sc, const M& mm) {
+  using S = typename Cn::Scalar;
+  constexpr int D = Cn::Dim;
+  return V<S, D>((rot_x<S, D>(mm.dth_p, sc.r_p()) + rot_x<S, D>(mm.dth_q, sc.r_q())) / S(2));
+}
+
+template <class F, class C, class M, class = void>
+struct has_reference_point_check : std::false_type {};
+template <class F, class C, class M>
+struct has_reference_point_check<
+    F, C, M, std::void_t<decltype(rt::reference_point_defect(std::declval<F>(), std::declval<const C&>(), std::declval<const M&>()))>>
+    : std::true_type {};
+}  // namespace
+
+TEMPLATE_TEST_CASE_SIG("toolkit: the checks take a SphereContact: a measure written with the radii, no adapter",
+                       "[toolkit][spheres]", ((typename S, int D), S, D), (double, 2), (double, 3)) {
+  const auto sc = test_sphere_contact<S, D>();
+  rt::Random rng(21);
+  const auto m = random_motion<S, D>(rng);
+  const auto by_radii = [](auto& cc, auto& mm) { return type3_from_radii(cc, mm); };
+  // the hand formula is rollkin's Type 3 (so the measure is the one we think it is) ...
+  CHECK(rt::near(by_radii(sc, m), rk::rolling_type3(sc.contact(), m).value(), 1e-12, 1e-15).ok);
+  // ... objective, on the sphere contact itself
+  const auto r3 = rt::objectivity_defect(by_radii, sc, m);
+  INFO(r3.message());
+  CHECK(r3.ok);
+  CHECK(r3.trials == rt::CheckOptions{}.trials + 2);
+  // the same superposed motions as on the general contact: the same worst draw, same defect size
+  const auto rg = rt::objectivity_defect([](auto& cc, auto& mm) { return rk::rolling_type3(cc, mm); }, sc.contact(), m);
+  CHECK(r3.relative_defect < rt::default_tolerance<S>());
+  CHECK(rg.relative_defect < rt::default_tolerance<S>());
+  // a non-objective measure on the sphere contact is flagged, with the contact of the worst case
+  const auto bad = rt::objectivity_defect([](auto& cc, auto& mm) { return mean_surface_rotation(cc, mm); }, sc, m);
+  INFO(bad.message());
+  CHECK_FALSE(bad.ok);
+  CHECK(bad.relative_defect > 1e-2);
+  CHECK(bad.contact.x_c() == sc.contact().x_c());
+  // rigid_motion_change: the change under the reported worst motion is the reported defect
+  const Eigen::VectorXd ch = rt::rigid_motion_change([](auto& cc, auto& mm) { return mean_surface_rotation(cc, mm); },
+                                                     sc, m, bad.dw, bad.dOmega);
+  CHECK(rt::near(rt::detail::inf_norm(ch), bad.max_defect, 1e-6).ok);
+  // relabelling swaps the radii: ρp − ρq changes sign, Type 3 (by radii and rollkin's) does not,
+  // du^def does
+  const auto diff = [](auto& cc, auto&) { return cc.rho_p() - cc.rho_q(); };
+  CHECK(rt::relabel_check(diff, sc, m, -1.0).ok);
+  CHECK_FALSE(rt::relabel_check(diff, sc, m, +1.0).ok);
+  CHECK(rt::relabel_check(by_radii, sc, m, +1.0).ok);
+  CHECK_FALSE(rt::relabel_check(by_radii, sc, m, -1.0).ok);
+  CHECK(rt::relabel_check([](auto& cc, auto& mm) { return rk::deformation(cc, mm); }, sc, m, -1.0).ok);
+  // the Catch2 macro takes it too
+  ROLLKIN_CHECK_OBJECTIVE(by_radii, sc, m);
+  // reference points: a SphereContact's are its centres, so the check is not offered for it
+  // (compile-time), and is for the general contact
+  using PM = rk::PairMotion<S, D>;
+  STATIC_REQUIRE(!has_reference_point_check<decltype(by_radii), rk::SphereContact<S, D>, PM>::value);
+  STATIC_REQUIRE(has_reference_point_check<decltype(by_radii), rk::Contact<S, D>, PM>::value);
+}
+
+TEST_CASE("toolkit: measures taking `auto&` work in every check (they get lvalues)", "[toolkit][auto-ref]") {
+  const auto c = test_contact<double, 3>();
+  rt::Random rng(22);
+  const auto m = random_motion<double, 3>(rng);
+  // (a non-const reference would not bind to the relabelled temporaries: this test compiles
+  // only because every check passes named values)
+  const auto t3 = [](auto& cc, auto& mm) { return rk::rolling_type3(cc, mm); };
+  const auto def = [](auto& cc, auto& mm) { return rk::deformation(cc, mm); };
+  CHECK(rt::objectivity_defect(t3, c, m).ok);
+  CHECK(rt::reference_point_defect(t3, c, m).ok);
+  CHECK(rt::relabel_check(t3, c, m, +1.0).ok);
+  CHECK(rt::relabel_check(def, c, m, -1.0).ok);
+  CHECK(rt::near(rt::rigid_motion_change(def, c, m, Eigen::Vector3d(1, 2, 3), Eigen::Vector3d(0.1, 0.2, 0.3)),
+                 Eigen::VectorXd::Zero(3), 0, 1e-13).ok);
+  ROLLKIN_CHECK_OBJECTIVE(t3, c, m);
+  ROLLKIN_CHECK_REFERENCE_POINT_INDEPENDENT(t3, c, m);
+  const auto sc = test_sphere_contact<double, 3>();
+  CHECK(rt::relabel_check(t3, sc, m, +1.0).ok);
+  CHECK(rt::objectivity_defect(t3, sc, m).ok);
+}
+
+TEST_CASE("toolkit: the report's message names the seed and the worst superposed motion", "[toolkit][message]") {
+  const auto c = test_contact<double, 3>();
+  rt::Random rng(23);
+  const auto m = random_motion<double, 3>(rng);
+  using C = rk::Contact<double, 3>;
+  using PM = rk::PairMotion<double, 3>;
+  const auto avg = [](const C& cc, const PM& mm) { return rk::tangential_average(cc, mm, rk::tangent_basis(cc.n()).t1()); };
+  rt::CheckOptions o;
+  o.seed = 4242;
+  const auto rep = rt::objectivity_defect(avg, c, m, o);
+  const std::string msg = rep.message();
+  INFO(msg);
+  REQUIRE_FALSE(rep.ok);
+  CHECK(contains(msg, "NOT objective: relative defect "));
+  CHECK(contains(msg, "66 trials, seed 4242)"));
+  CHECK(rep.seed == 4242u);
+  REQUIRE(rep.worst_trial >= 1);
+  REQUIRE(rep.worst_trial <= 66);
+  CHECK(contains(msg, "worst superposed rigid motion: trial " + std::to_string(rep.worst_trial) + " ("));
+  // the printed motion is the reported one: rotation, its spin about n, translation at x^c and at the origin
+  CHECK(contains(msg, "rotation dOmega = " + rt::detail::to_string(rt::flatten(rep.dOmega), 6)));
+  std::ostringstream spin;
+  spin.precision(6);
+  spin << "(spin about n " << rep.dOmega.dot(c.n()) << ")";
+  CHECK(contains(msg, spin.str()));
+  CHECK(contains(msg, "translation dw_c = " + rt::detail::to_string(rt::flatten(rep.dw_c), 6) + " at x^c"));
+  CHECK(contains(msg, "(dw = " + rt::detail::to_string(rt::flatten(rep.dw), 6) + " at the origin)"));
+  CHECK(contains(msg, "before = " + rt::detail::to_string(rep.before)));
+  CHECK(contains(msg, "after  = " + rt::detail::to_string(rep.after)));
+  // the trial number locates the draw: the first `worst_trial` draws of the seed contain it
+  if (rep.worst_trial <= o.trials) {
+    rt::CheckOptions first = o;
+    first.trials = rep.worst_trial;
+    CHECK(rt::objectivity_defect(avg, c, m, first).relative_defect >= rep.relative_defect);
+  }
+  // the special draws are named: only a spin about n moves dθ^p·n
+  rt::CheckOptions none;
+  none.trials = 0;
+  const auto sp = rt::objectivity_defect([](const C& cc, const PM& mm) { return mm.dth_p.dot(cc.n()); }, c, m, none);
+  CHECK(contains(sp.message(), "trial 1 (pure spin about n)"));
+  CHECK(sp.worst_draw == std::string("pure spin about n"));
+  const auto tr = rt::objectivity_defect([](const C&, const PM& mm) { return mm.du_p; }, c, m, none);
+  CHECK(contains(tr.message(), "(pure translation)"));
+  // the stream operator prints the message (Catch2 shows it as the expansion of a failed check)
+  std::ostringstream os;
+  os << rep;
+  CHECK(os.str() == msg);
+  CHECK_FALSE(static_cast<bool>(rep));
+  // the reference-point check names the worst shifts
+  const auto t2 = rt::reference_point_defect([](const C& cc, const PM& mm) { return rk::rolling_type2_vector(cc, mm); }, c, m);
+  REQUIRE_FALSE(t2.ok);
+  CHECK(contains(t2.message(), "NOT reference-point independent"));
+  CHECK(contains(t2.message(), "worst shift of the reference points: trial " + std::to_string(t2.worst_trial) +
+                                   ": s_p = " + rt::detail::to_string(rt::flatten(t2.dw), 6) +
+                                   ", s_q = " + rt::detail::to_string(rt::flatten(t2.shift_q), 6)));
+}
+
+// Not run by default ([.]): ctest toolkit.catch2_failure_message runs it and checks that Catch2
+// prints the user's expression and the report (tests/CMakeLists.txt).
+TEST_CASE("toolkit: failure message of the Catch2 macros", "[.][toolkit-failure-message]") {
+  const auto c = test_contact<double, 3>();
+  rt::Random rng(24);
+  const auto m = random_motion<double, 3>(rng);
+  const auto my_rolling = [](auto& cc, auto& mm) { return rk::tangential_average(cc, mm, rk::tangent_basis(cc.n()).t1()); };
+  ROLLKIN_CHECK_OBJECTIVE(my_rolling, c, m);
+  ROLLKIN_CHECK_REFERENCE_POINT_INDEPENDENT([](auto& cc, auto& mm) { return rk::rolling_type2_vector(cc, mm); }, c, m);
 }

@@ -2,7 +2,7 @@
 // known-good controls (exact and in-the-limit transports) and its known-bad controls, whose
 // defects are predicted in closed form (docs/objectivity-audit.md, "Predicted defects").
 #include <rollkin/rollkin.hpp>
-#include <rollkin/testing/catch2.hpp>
+#include <rollkin/testing/catch2_trajectory.hpp>
 #include <rollkin/testing/trajectory.hpp>
 #include <rollkin/transport.hpp>
 
@@ -14,7 +14,7 @@
 #include "support/catch.hpp"
 
 namespace {
-namespace rt = rollkin::testing;
+namespace rt = rollkin::check;
 using audit::Frame;
 using audit::Inc;
 using V3 = Eigen::Vector3d;

@@ -8,7 +8,7 @@
 #include "support/catch.hpp"
 
 namespace {
-namespace rt = rollkin::testing;
+namespace rt = rollkin::check;
 using audit::Frame;
 using audit::Inc;
 using V = rt::ObjectivityVerdict;

@@ -11,7 +11,7 @@
 
 namespace {
 namespace rk = rollkin;
-using Rng = rk::testing::Random;
+using Rng = rk::check::Random;
 using V3 = Eigen::Vector3d;
 using M3 = Eigen::Matrix3d;
 

@@ -15,7 +15,7 @@
 namespace {
 
 namespace rk = rollkin;
-namespace rt = rollkin::testing;
+namespace rt = rollkin::check;
 
 template <class S, int D>
 using V = rk::Vec<S, D>;

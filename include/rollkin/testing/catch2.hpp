@@ -2,12 +2,20 @@
 /// @file testing/catch2.hpp
 /// @brief Thin Catch2 adapter of the objectivity toolkit (v2.13 and v3): the matcher
 /// `IsNear(expected, rel_tol, abs_tol)` and the checks `ROLLKIN_CHECK_OBJECTIVE(f, c, m)`,
-/// `ROLLKIN_CHECK_REFERENCE_POINT_INDEPENDENT(f, c, m)`.
+/// `ROLLKIN_CHECK_REFERENCE_POINT_INDEPENDENT(f, c, m)` (c: a `Contact` or, for the first, a
+/// `SphereContact`). The trajectory checker's macro is in testing/catch2_trajectory.hpp.
 ///
 /// **Example**:
 /// ```cpp
-/// REQUIRE_THAT(rollkin::rolling_type3(c, m).value(), rollkin::testing::IsNear(expected, 1e-12));
+/// REQUIRE_THAT(rollkin::rolling_type3(c, m).value(), rollkin::check::IsNear(expected, 1e-12));
 /// ROLLKIN_CHECK_OBJECTIVE([](auto& c, auto& m) { return my_rolling(c, m); }, c, m);
+/// ```
+/// A failed check reads, with the report as Catch2's expansion:
+/// ```
+/// CHECK( ::rollkin::check::objectivity_defect([](auto& c, auto& m) { ... }, c, m) )
+/// with expansion:
+///   NOT objective: relative defect 0.192 (..., seed 20261212)
+///     worst superposed rigid motion: trial 17 (random): rotation dOmega = [...], ...
 /// ```
 
 #if __has_include(<catch2/matchers/catch_matchers.hpp>)
@@ -24,7 +32,7 @@
 #include "../testing.hpp"
 
 ROLLKIN_BEGIN_NAMESPACE
-namespace testing {
+namespace check {
 
 /// @brief Catch2 matcher for `near(actual, expected, rel_tol, abs_tol)`.
 template <class T>
@@ -56,36 +64,26 @@ auto IsNear(const T& expected, double rel_tol, double abs_tol = 0.0) {
   }
 }
 
-}  // namespace testing
+}  // namespace check
 ROLLKIN_END_NAMESPACE
 
 /// `ROLLKIN_CHECK_OBJECTIVE(f, c, m [, options])`: fails the current Catch2 test case unless
-/// measure `f` is objective at (c, m); prints the worst superposed motion and the values.
-#define ROLLKIN_CHECK_OBJECTIVE(...)                                               \
-  do {                                                                                      \
-    const auto rollkin_report_ = ::rollkin::testing::objectivity_defect(__VA_ARGS__); \
-    INFO(rollkin_report_.message());                                                        \
-    CHECK(rollkin_report_.ok);                                                              \
-  } while (false)
+/// measure `f` is objective at (c, m). The failure shows the call with the user's arguments and,
+/// as its expansion, the report: the defect, the worst superposed motion (seed, trial, rotation,
+/// spin about n, translation) and the values before and after it.
+#define ROLLKIN_CHECK_OBJECTIVE(...) CHECK(::rollkin::check::objectivity_defect(__VA_ARGS__))
 
-/// `ROLLKIN_CHECK_REFERENCE_POINT_INDEPENDENT(f, c, m [, options])`.
-#define ROLLKIN_CHECK_REFERENCE_POINT_INDEPENDENT(...)                                  \
-  do {                                                                                           \
-    const auto rollkin_report_ = ::rollkin::testing::reference_point_defect(__VA_ARGS__); \
-    INFO(rollkin_report_.message());                                                             \
-    CHECK(rollkin_report_.ok);                                                                   \
-  } while (false)
+/// `ROLLKIN_CHECK_REFERENCE_POINT_INDEPENDENT(f, c, m [, options])`: as above, with the worst
+/// shifts of the reference points.
+#define ROLLKIN_CHECK_REFERENCE_POINT_INDEPENDENT(...) \
+  CHECK(::rollkin::check::reference_point_defect(__VA_ARGS__))
 
-// ---- Objectivity over time (testing/trajectory.hpp): incremental contact laws.
-#include "trajectory.hpp"
-
-/// `ROLLKIN_CHECK_OBJECTIVE_OVER_TIME(model [, options])`: fails the current Catch2 test case
-/// unless the incremental contact law `model` is objective over time on the trajectory
-/// checker's seeded trajectories (`trajectory_check`; at least in the limit dt → 0, or exactly
-/// with `options.require_exact`); prints the defect, order and worst step of every trajectory.
-#define ROLLKIN_CHECK_OBJECTIVE_OVER_TIME(...)                                         \
-  do {                                                                                 \
-    const auto rollkin_traj_report_ = ::rollkin::testing::trajectory_check(__VA_ARGS__); \
-    INFO(rollkin_traj_report_.message());                                              \
-    CHECK(rollkin_traj_report_.ok);                                                    \
-  } while (false)
+/// The trajectory checker's macro lives in testing/catch2_trajectory.hpp (which includes this
+/// header), so that an instantaneous check does not compile the trajectory checker; until it is
+/// included, using the macro stops the build with this message.
+#ifndef ROLLKIN_CHECK_OBJECTIVE_OVER_TIME
+#define ROLLKIN_CHECK_OBJECTIVE_OVER_TIME(...)                  \
+  static_assert(sizeof(#__VA_ARGS__) == 0,                      \
+                "ROLLKIN_CHECK_OBJECTIVE_OVER_TIME needs "     \
+                "#include <rollkin/testing/catch2_trajectory.hpp>")
+#endif

@@ -1,12 +1,15 @@
 #pragma once
 /// @file testing/gtest.hpp
 /// @brief Thin GoogleTest adapter of the objectivity toolkit: predicates returning
-/// `::testing::AssertionResult`, for `EXPECT_TRUE(...)` / `ASSERT_TRUE(...)`.
+/// `::testing::AssertionResult`, for `EXPECT_TRUE(...)` / `ASSERT_TRUE(...)`; on failure
+/// GoogleTest prints the call and the report. The toolkit's namespace is `rollkin::check`, so
+/// `using namespace rollkin;` leaves GoogleTest's `testing::` unambiguous. The trajectory
+/// checker's predicate is in testing/gtest_trajectory.hpp.
 ///
 /// **Example**:
 /// ```cpp
-/// EXPECT_TRUE(rollkin::testing::gtest::IsObjective(my_rolling, c, m));
-/// EXPECT_TRUE(rollkin::testing::gtest::IsNear(actual, expected, 1e-12));
+/// EXPECT_TRUE(rollkin::check::gtest::IsObjective(my_rolling, c, m));
+/// EXPECT_TRUE(rollkin::check::gtest::IsNear(actual, expected, 1e-12));
 /// ```
 
 #include <gtest/gtest.h>
@@ -14,7 +17,7 @@
 #include "../testing.hpp"
 
 ROLLKIN_BEGIN_NAMESPACE
-namespace testing {
+namespace check {
 namespace gtest {
 
 /// @brief Success iff `near(actual, expected, rel_tol, abs_tol)`, with its message.
@@ -26,9 +29,10 @@ template <class A, class B>
               : ::testing::AssertionFailure() << r.message;
 }
 
-/// @brief Success iff measure `f` is objective at (c, m) (see `objectivity_defect`).
-template <class F, class S, int D>
-::testing::AssertionResult IsObjective(F&& f, const Contact<S, D>& c, const PairMotion<S, D>& m,
+/// @brief Success iff measure `f` is objective at (c, m) (see `objectivity_defect`; c: a
+/// `Contact` or a `SphereContact`).
+template <class F, class C, class S, int D>
+::testing::AssertionResult IsObjective(F&& f, const C& c, const PairMotion<S, D>& m,
                                        const CheckOptions& options = {}) {
   const auto r = objectivity_defect(f, c, m, options);
   return r.ok ? ::testing::AssertionSuccess() << r.message()
@@ -46,26 +50,5 @@ template <class F, class S, int D>
 }
 
 }  // namespace gtest
-}  // namespace testing
-ROLLKIN_END_NAMESPACE
-
-// ---- Objectivity over time (testing/trajectory.hpp): incremental contact laws.
-#include "trajectory.hpp"
-
-ROLLKIN_BEGIN_NAMESPACE
-namespace testing {
-namespace gtest {
-
-/// @brief Success iff the incremental contact law `model` is objective over time on the
-/// trajectory checker's trajectories (`trajectory_check`), with the report as its message.
-template <class Model>
-::testing::AssertionResult IsObjectiveOverTime(const Model& model,
-                                               const TrajectoryOptions& options = {}) {
-  const auto r = trajectory_check(model, options);
-  return r.ok ? ::testing::AssertionSuccess() << r.message()
-              : ::testing::AssertionFailure() << r.message();
-}
-
-}  // namespace gtest
-}  // namespace testing
+}  // namespace check
 ROLLKIN_END_NAMESPACE

@@ -2,7 +2,8 @@
 /// @file testing/trajectory.hpp
 /// @brief Objectivity over time: the trajectory checker for incremental contact laws
 /// (docs/unit-checking.md, "Incremental laws"; docs/objectivity-audit.md). Framework neutral;
-/// Catch2 and GoogleTest adapters in testing/catch2.hpp and testing/gtest.hpp.
+/// Catch2 and GoogleTest adapters in testing/catch2_trajectory.hpp and
+/// testing/gtest_trajectory.hpp.
 ///
 /// The instantaneous toolkit (testing.hpp) checks a measure f(contact, motion). A contact law
 /// that stores a history (a tangential, rolling or twisting spring) is objective only if its
@@ -23,7 +24,7 @@
 /// static constexpr int Dim = 3;          // 2 or 3
 /// struct State { ... };                  // its history
 /// State start(const rollkin::Contact<Scalar, Dim>& c) const;         // at first contact
-/// rollkin::testing::ContactResponse<Scalar, Dim> step(State& s,     // one step: update s and
+/// rollkin::check::ContactResponse<Scalar, Dim> step(State& s,     // one step: update s and
 ///     const rollkin::Contact<Scalar, Dim>& c,                        // return the force on q
 ///     const rollkin::PairMotion<Scalar, Dim>& dm, Scalar dt) const;  // and the torques
 /// ```
@@ -37,6 +38,7 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <ostream>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -49,7 +51,7 @@
 #include "../testing.hpp"
 
 ROLLKIN_BEGIN_NAMESPACE
-namespace testing {
+namespace check {
 
 /// @brief What a contact model returns for one step: the force on q (from p) and the torques on
 /// p and q about their reference points (2D: scalars about e3).
@@ -166,8 +168,8 @@ class ContactTrajectory {
   ContactTrajectory(TrajectoryShape shape, TrajectoryMotion motion, std::uint64_t seed)
       : shape_(shape), motion_(motion) {
     if (Dim == 2 && motion == TrajectoryMotion::twisting)
-      throw std::invalid_argument("rollkin::testing::ContactTrajectory: no twisting in 2D");
-    testing::Random g(seed);
+      throw std::invalid_argument("rollkin::check::ContactTrajectory: no twisting in 2D");
+    check::Random g(seed);
     using V = Vec<double, Dim>;
     x0_ = g.vector<V>();
     n0_ = detail::random_unit_vector<Dim>(g);
@@ -189,8 +191,8 @@ class ContactTrajectory {
     s_dir_ = detail::random_unit_vector<2>(g);
   }
 
-  const char* shape_name() const { return testing::name(shape_); }
-  const char* motion_name() const { return testing::name(motion_); }
+  const char* shape_name() const { return check::name(shape_); }
+  const char* motion_name() const { return check::name(motion_); }
   std::string name() const { return std::string(shape_name()) + ", " + motion_name(); }
   double duration() const { return 1.0; }
 
@@ -306,7 +308,7 @@ class ObserverMotion {
  public:
   ObserverMotion(double rate, const Vec<double, Dim>& n0, double length, std::uint64_t seed)
       : rate_(rate), length_(length) {
-    testing::Random g(seed ^ 0x5DEECE66Dull);
+    check::Random g(seed ^ 0x5DEECE66Dull);
     b1_ = detail::as3<Dim>(n0);
     b2_ = detail::random_axis(g);
     c1_ = g.vector<Vec<double, Dim>>();
@@ -398,7 +400,9 @@ struct TrajectoryResult {
   std::string trajectory;           ///< e.g. "spheres, sliding"
   std::vector<double> dt;           ///< the time steps, coarsest first
   std::vector<double> defect;       ///< max relative defect over the trajectory, per time step
-  double order = 0;                 ///< least-squares slope of log defect against log dt
+  /// Least-squares slope of log defect against log dt (rounding noise when `exact`: not reported
+  /// by `message()` then).
+  double order = 0;
   ObjectivityVerdict verdict = ObjectivityVerdict::exact;
   // where the worst defect occurred, at the coarsest time step
   int worst_step = 0;               ///< step index (1 = first step)
@@ -418,7 +422,7 @@ struct TrajectoryReport {
   bool ok = true;
   ObjectivityVerdict verdict = ObjectivityVerdict::exact;  ///< the worst over the trajectories
   double worst_defect = 0;          ///< the largest relative defect (coarsest time step)
-  double order = 0;                 ///< the smallest fitted order over the trajectories
+  double order = 0;                 ///< the smallest fitted order over the non-exact trajectories (0 if none)
   double tolerance = 0;
   std::vector<TrajectoryResult> results;
   /// The result with the largest defect at the coarsest time step.
@@ -428,21 +432,41 @@ struct TrajectoryReport {
       if (results[i].defect.front() > results[k].defect.front()) k = i;
     return results.at(k);
   }
+  explicit operator bool() const { return ok; }
+  /// The verdict and, per trajectory, the defect at every dt; where it is above rounding (the
+  /// verdict is not `exact`) also its fitted order in dt and its growth over the coarsest run
+  /// (the running maximum after N/16 and after N steps, and their ratio). An exact trajectory
+  /// has no order to report: its defects are rounding.
   std::string message() const {
     std::ostringstream os;
     os.precision(3);
-    os << name(verdict) << " over time: worst relative defect " << worst_defect << ", lowest order "
-       << order << " (" << (ok ? "ok" : "FAILED") << ", tolerance " << tolerance << ")";
+    os << name(verdict) << " over time: worst relative defect " << worst_defect;
+    if (verdict == ObjectivityVerdict::exact)
+      os << ", at rounding on every trajectory and time step";
+    else
+      os << ", lowest order in dt " << order;
+    os << " (" << (ok ? "ok" : "FAILED") << ", tolerance " << tolerance << ")";
     for (const auto& r : results) {
       os << "\n  " << r.trajectory << ": " << name(r.verdict) << ", defect";
       for (std::size_t i = 0; i < r.defect.size(); ++i) os << (i ? " | " : " ") << r.defect[i];
       os << " at dt";
       for (std::size_t i = 0; i < r.dt.size(); ++i) os << (i ? " | " : " ") << r.dt[i];
+      if (r.verdict == ObjectivityVerdict::exact) {
+        os << "; at rounding (no order)";
+        continue;
+      }
       os << "; order " << r.order << "; worst at step " << r.worst_step << " (t = " << r.worst_time
-         << ", " << r.worst_output << "); growth exponent " << r.growth_exponent;
+         << ", " << r.worst_output << ")";
+      if (r.growth.size() >= 2 && r.growth.front() > 0)
+        os << "; growth " << r.growth.front() << " after " << r.growth_steps.front() << " steps to "
+           << r.growth.back() << " after " << r.growth_steps.back() << " (x"
+           << r.growth.back() / r.growth.front() << ", exponent " << r.growth_exponent << ")";
     }
     return os.str();
   }
+  /// Prints `message()` (Catch2 shows it as the expansion of a failed
+  /// `ROLLKIN_CHECK_OBJECTIVE_OVER_TIME`).
+  friend std::ostream& operator<<(std::ostream& os, const TrajectoryReport& r) { return os << r.message(); }
 };
 
 /// @brief The default "exact" threshold of the trajectory checker: 1e6 ε (2.2e-10 in double;
@@ -519,7 +543,7 @@ TrajectoryResult trajectory_defect(const Model& model, const Trajectory& traject
   res.trajectory = std::move(label);
   const double tol = options.tolerance > 0 ? options.tolerance : default_trajectory_tolerance<S>();
   if (options.steps < 1 || options.halvings < 0)
-    throw std::invalid_argument("rollkin::testing: steps must be >= 1 and halvings >= 0");
+    throw std::invalid_argument("rollkin::check: steps must be >= 1 and halvings >= 0");
   const double ell0 = (trajectory(0.0).q.x - trajectory(0.0).p.x).norm();
   std::vector<double> logdt, logdef;
   for (int level = 0; level <= options.halvings; ++level) {
@@ -547,9 +571,9 @@ TrajectoryResult trajectory_defect(const Model& model, const Trajectory& traject
     // one scale, in force units, for the three outputs: max_j max(‖f_j‖, ‖τ^p_j‖/ℓ₀, ‖τ^q_j‖/ℓ₀)
     double fscale = 0;
     for (const auto& r : r1)
-      fscale = std::max({fscale, testing::detail::inf_norm(testing::flatten(r.force)),
-                         testing::detail::inf_norm(testing::flatten(r.torque_p)) / ell0,
-                         testing::detail::inf_norm(testing::flatten(r.torque_q)) / ell0});
+      fscale = std::max({fscale, check::detail::inf_norm(check::flatten(r.force)),
+                         check::detail::inf_norm(check::flatten(r.torque_p)) / ell0,
+                         check::detail::inf_norm(check::flatten(r.torque_q)) / ell0});
     if (!(fscale > 0)) fscale = 1.0;
     // the same scale at every time step (the coarsest one's), so that the defects of the
     // halved steps are comparable
@@ -565,11 +589,11 @@ TrajectoryResult trajectory_defect(const Model& model, const Trajectory& traject
     for (int k = 1; k <= n; ++k) {
       const auto i = static_cast<std::size_t>(k - 1);
       const Vec<S, D> fb = (Q[i].transpose().template cast<S>() * r2[i].force).eval();
-      const double ef = testing::detail::inf_norm(testing::flatten(Vec<S, D>(fb - r1[i].force))) / fscale;
-      const double ep = testing::detail::inf_norm(testing::flatten(
+      const double ef = check::detail::inf_norm(check::flatten(Vec<S, D>(fb - r1[i].force))) / fscale;
+      const double ep = check::detail::inf_norm(check::flatten(
                             Rot<S, D>(detail::rotate_back<S, D>(Q[i], r2[i].torque_p) - r1[i].torque_p))) /
                         tpscale;
-      const double eq = testing::detail::inf_norm(testing::flatten(
+      const double eq = check::detail::inf_norm(check::flatten(
                             Rot<S, D>(detail::rotate_back<S, D>(Q[i], r2[i].torque_q) - r1[i].torque_q))) /
                         tqscale;
       double e = std::max({ef, ep, eq});
@@ -637,8 +661,8 @@ TrajectoryReport trajectory_check(const Model& model, const TrajectoryOptions& o
         const double h = traj.duration() / probes;
         const ContactSample<D> a = traj(j * h), b = traj((j + 1) * h);
         const double nturn = std::acos(std::clamp(a.n.dot(b.n), -1.0, 1.0));
-        const double rp = testing::detail::inf_norm(testing::flatten(detail::rotation_step<D>(a.p.R, b.p.R)));
-        const double rq = testing::detail::inf_norm(testing::flatten(detail::rotation_step<D>(a.q.R, b.q.R)));
+        const double rp = check::detail::inf_norm(check::flatten(detail::rotation_step<D>(a.p.R, b.p.R)));
+        const double rq = check::detail::inf_norm(check::flatten(detail::rotation_step<D>(a.q.R, b.q.R)));
         own = std::max({own, nturn / h, rp / h, rq / h});
       }
       own = std::max(own, 1.0 / traj.duration());  // sliding on a resting plane turns nothing
@@ -646,7 +670,7 @@ TrajectoryReport trajectory_check(const Model& model, const TrajectoryOptions& o
       const ObserverMotion<D> obs(options.observer_rate * own, s0.n, ell, options.seed + 104729 * k);
       rep.results.push_back(trajectory_defect(model, traj, obs, traj.duration(), options, traj.name()));
     }
-  if (rep.results.empty()) throw std::invalid_argument("rollkin::testing::trajectory_check: no trajectory");
+  if (rep.results.empty()) throw std::invalid_argument("rollkin::check::trajectory_check: no trajectory");
   // One scale for the whole check: every trajectory's defect is measured against the model's
   // largest response F over all of them (the trajectories share duration and rates), so that a
   // response that vanishes in exact arithmetic on one trajectory (a tangential spring while the
@@ -668,5 +692,5 @@ TrajectoryReport trajectory_check(const Model& model, const TrajectoryOptions& o
   return rep;
 }
 
-}  // namespace testing
+}  // namespace check
 ROLLKIN_END_NAMESPACE
