@@ -1,10 +1,10 @@
 #pragma once
 /// @file testing.hpp
 /// @brief The objectivity toolkit, namespace `rollkin::check`, for the test suites of DEM codes:
-/// superposed rigid motions, p ↔ q relabelling, reference-point shifts, the worst-case
-/// objectivity defect of any measure over seeded random rigid motions, an absolute/relative
-/// tolerance helper, the seeded generator `Random` and `flatten` (any measure value as a vector
-/// of doubles). Framework neutral; thin adapters in testing/catch2.hpp and testing/gtest.hpp
+/// superposed rigid motions, p ↔ q relabelling, reference-point shifts and the worst-case
+/// objectivity defect of any measure over seeded random rigid motions; with testing/compare.hpp
+/// (included): an absolute/relative tolerance helper `near`, the seeded generator `Random` and
+/// `flatten` (any measure value as a vector of doubles). Framework neutral; thin adapters in testing/catch2.hpp and testing/gtest.hpp
 /// (the trajectory checker, testing/trajectory.hpp, has its own: testing/catch2_trajectory.hpp,
 /// testing/gtest_trajectory.hpp). The namespace is not `testing`, so that `using namespace
 /// rollkin;` next to GoogleTest leaves `testing::` unambiguous.
@@ -24,6 +24,7 @@
 #include <utility>
 
 #include "contact.hpp"
+#include "testing/compare.hpp"
 #include "motion.hpp"
 #include "rigid.hpp"
 #include "status.hpp"
@@ -34,52 +35,7 @@ class SphereContact;  // spheres.hpp: the checks take it as well as Contact
 
 namespace check {
 
-/// @brief Default relative tolerance for identities of O(1) inputs: 1000 ε (2.2e-13 double,
-/// 1.2e-4 float).
-template <class Scalar>
-double default_tolerance() {
-  return 1000.0 * static_cast<double>(Tolerance<Scalar>::epsilon());
-}
-
-/// @brief Outcome of a comparison: `ok`, the largest error and what was allowed, and a message.
-struct NearResult {
-  bool ok = true;
-  double max_error = 0;
-  double allowed = 0;
-  std::string message;
-  explicit operator bool() const { return ok; }
-  /// Prints `message` (Catch2 shows it as the expansion of `CHECK(near(...))`).
-  friend std::ostream& operator<<(std::ostream& os, const NearResult& r) { return os << r.message; }
-};
-
 namespace detail {
-/// Eigen objects and expressions (also those whose EigenBase is that of another type, such as
-/// VectorBlock, whose base is Block's).
-template <class D>
-std::true_type is_eigen_impl(const Eigen::EigenBase<D>*);
-std::false_type is_eigen_impl(...);
-template <class T>
-constexpr bool is_eigen_v = decltype(is_eigen_impl(std::declval<const T*>()))::value;
-
-template <class T>
-struct is_checked : std::false_type {};
-template <class T>
-struct is_checked<Checked<T>> : std::true_type {};
-
-/// Max norm that propagates NaN (Eigen's plain maxCoeff() skips a NaN after the first entry).
-inline double inf_norm(const Eigen::VectorXd& v) {
-  return v.size() ? v.cwiseAbs().template maxCoeff<Eigen::PropagateNaN>() : 0.0;
-}
-
-inline std::string to_string(const Eigen::VectorXd& v, int precision = 17) {
-  std::ostringstream os;
-  os.precision(precision);
-  os << "[";
-  for (Eigen::Index i = 0; i < v.size(); ++i) os << (i ? ", " : "") << v(i);
-  os << "]";
-  return os.str();
-}
-
 /// The contact of the general path behind a checked contact (a SphereContact's `contact()`).
 template <class S, int D>
 const Contact<S, D>& general_contact(const Contact<S, D>& c) { return c; }
@@ -93,80 +49,7 @@ template <class S, int D>
 SphereContact<S, D> swapped_contact(const SphereContact<S, D>& c) {
   return SphereContact<S, D>::unchecked_at(c.x_q(), c.x_p(), c.rho_q(), c.rho_p(), c.x_c());
 }
-
 }  // namespace detail
-
-/// @brief Seeded, portable uniform numbers in [−1, 1) (splitmix64; no std distributions, whose
-/// output differs between standard libraries): the same sequence on every platform. The
-/// toolkit's checks draw their superposed motions from it; tests may use it for their own
-/// seeded inputs (never seed from time).
-class Random {
- public:
-  explicit Random(std::uint64_t seed) : state_(seed) {}
-  /// The next number, uniform in [−1, 1) (53 random bits).
-  double uniform() {
-    std::uint64_t z = (state_ += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    z ^= z >> 31;
-    return 2.0 * static_cast<double>(z >> 11) * 0x1.0p-53 - 1.0;
-  }
-  /// A fixed-size Eigen vector V whose entries are successive `uniform()` numbers.
-  template <class V>
-  V vector() {
-    V v;
-    for (Eigen::Index i = 0; i < v.size(); ++i) v(i) = typename V::Scalar(uniform());
-    return v;
-  }
-
- private:
-  std::uint64_t state_;
-};
-
-/// @brief Any measure value as a vector of doubles: a scalar (1 entry), an Eigen object or
-/// expression (its entries in column-major order), or a `Checked` of those (its
-/// `value_or_fallback()`). The form in which the toolkit compares measures.
-template <class T>
-Eigen::VectorXd flatten(const T& x) {
-  if constexpr (detail::is_checked<T>::value) {
-    return flatten(x.value_or_fallback());
-  } else if constexpr (detail::is_eigen_v<T>) {
-    const auto e = x.eval();
-    Eigen::VectorXd v(e.size());
-    Eigen::Index k = 0;
-    for (Eigen::Index j = 0; j < e.cols(); ++j)
-      for (Eigen::Index i = 0; i < e.rows(); ++i) v(k++) = static_cast<double>(e(i, j));
-    return v;
-  } else {
-    Eigen::VectorXd v(1);
-    v(0) = static_cast<double>(x);
-    return v;
-  }
-}
-
-/// @brief Compares two values (scalars or Eigen objects of equal size):
-/// `‖a − b‖∞ ≤ max(abs_tol, rel_tol · max(‖a‖∞, ‖b‖∞))` — absolute near zero, relative
-/// elsewhere.
-template <class A, class B>
-NearResult near(const A& a, const B& b, double rel_tol, double abs_tol = 0.0) {
-  const Eigen::VectorXd va = flatten(a), vb = flatten(b);
-  NearResult r;
-  if (va.size() != vb.size()) {
-    r.ok = false;
-    r.message = "sizes differ: " + std::to_string(va.size()) + " vs " + std::to_string(vb.size());
-    return r;
-  }
-  r.max_error = detail::inf_norm(va - vb);
-  if (!std::isfinite(r.max_error)) r.max_error = INFINITY;
-  r.allowed = std::max(abs_tol, rel_tol * std::max(detail::inf_norm(va), detail::inf_norm(vb)));
-  r.ok = std::isfinite(r.max_error) && r.max_error <= r.allowed;  // NaN/Inf never pass
-  std::ostringstream os;
-  os.precision(6);
-  os << (r.ok ? "near" : "NOT near") << ": max error " << r.max_error << " (allowed "
-     << r.allowed << ")\n  a = " << detail::to_string(va) << "\n  b = " << detail::to_string(vb);
-  r.message = os.str();
-  return r;
-}
 
 /// @brief Options of the objectivity and reference-point checks.
 struct CheckOptions {

@@ -9,6 +9,8 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <sstream>
+#include <string>
 
 #include "audit/peer_models.hpp"
 #include "support/catch.hpp"
@@ -113,6 +115,14 @@ TEST_CASE("known good: rollkin's step-rotation transport is exactly objective on
   CHECK(rep.verdict == rt::ObjectivityVerdict::exact);
   CHECK(rep.worst_defect <= 1e-12);
   CHECK(rep.results.size() == 12);
+  // an exact law's report shows no orders (its defects are rounding) and says so
+  const std::string msg = rep.message();
+  CHECK(msg.find("at rounding on every trajectory and time step") != std::string::npos);
+  CHECK(msg.find("; order ") == std::string::npos);
+  CHECK(msg.find("lowest order") == std::string::npos);
+  CHECK(msg.find("growth") == std::string::npos);
+  CHECK(msg.find("spheres, sliding: exactly objective, defect ") != std::string::npos);
+  CHECK(msg.find("; at rounding (no order)") != std::string::npos);
   // the Catch2 adapter, asking for exactness
   rt::TrajectoryOptions o;
   o.require_exact = true;
@@ -242,6 +252,16 @@ TEST_CASE("the checker reports where the worst defect occurred and how it grows"
   CHECK(std::is_sorted(r.growth.begin(), r.growth.end()));
   CHECK(r.dt.size() == 4);
   CHECK(r.dt[3] == Catch::Approx(r.dt[0] / 8));
+  // the message gives the order, and the growth as values: the running maximum after N/16 and
+  // after N steps and their ratio
+  std::ostringstream growth;
+  growth.precision(3);
+  growth << "; growth " << r.growth.front() << " after 6 steps to " << r.growth.back() << " after 100 (x"
+         << r.growth.back() / r.growth.front() << ", exponent " << r.growth_exponent << ")";
+  CHECK(rep.message().find(growth.str()) != std::string::npos);
+  CHECK(r.growth.back() / r.growth.front() > 2);  // this law's defect accumulates
+  CHECK(rep.message().find("lowest order in dt ") != std::string::npos);
+  CHECK(rep.message().find("; order ") != std::string::npos);
 }
 
 namespace {
