@@ -77,12 +77,14 @@ target_compile_definitions(rollkin_unit_tests PRIVATE ROLLKIN_SOURCE_DIR="${PROJ
 catch_discover_tests(rollkin_unit_tests EXTRA_ARGS --rng-seed 20261212 --warn NoTests)
 
 # The Catch2 adapter's failure text (testing/catch2.hpp): the hidden test case "[toolkit-failure-
-# message]" of unit/test_toolkit.cpp fails on purpose, and its output must show the user's call
-# and, as the expansion, the report with the worst superposed motion and the worst shifts.
+# message]" of unit/test_toolkit.cpp fails on purpose, and its output (the XML reporter: no line
+# wrapping) must show the user's call and, as the expansion, the report with the seed, the worst
+# superposed motion and the worst shifts.
 add_test(NAME toolkit.catch2_failure_message
-  COMMAND rollkin_unit_tests "[toolkit-failure-message]" --rng-seed 20261212)
+  COMMAND rollkin_unit_tests "[toolkit-failure-message]" --rng-seed 20261212 --reporter xml)
 set_tests_properties(toolkit.catch2_failure_message PROPERTIES
-  PASS_REGULAR_EXPRESSION "FAILED:[^\n]*\n *CHECK\\( ::rollkin::check::objectivity_defect\\(my_rolling, c, m\\) \\)\nwith expansion:\n *NOT objective: relative defect [^\n]*seed 20261212\\)\n *worst superposed rigid motion: trial [0-9]+ \\([a-z ]+\\): rotation dOmega = \\[[^\n]*spin about n[^\n]*translation dw_c = .*CHECK\\( ::rollkin::check::reference_point_defect\\(\\[\\]\\(auto& cc, auto& mm\\) { return rk::rolling_type2_vector\\(cc, mm\\); }, c, m\\) \\)\nwith expansion:\n *NOT reference-point independent: [^\n]*\n *worst shift of the reference points: trial [0-9]+: s_p = \\["
+  PASS_REGULAR_EXPRESSION
+  "<Expression success=\"false\" type=\"CHECK\"[^>]*>[ \n]*<Original>[ \n]*::rollkin::check::objectivity_defect\\(my_rolling, c, m\\)[ \n]*</Original>[ \n]*<Expanded>[ \n]*NOT objective: relative defect [^\n]*, seed 20261212\\)\n *worst superposed rigid motion: trial [0-9]+ \\([a-z ]+\\): rotation dOmega = \\[[^\n]*\\(spin about n [^\n]*\\), translation dw_c = \\[[^\n]* at the origin\\)\n *before = \\[[^\n]*\n *after  = \\[.*<Original>[ \n]*::rollkin::check::reference_point_defect\\(\\[\\]\\(auto&amp; cc, auto&amp; mm\\) { return rk::rolling_type2_vector\\(cc, mm\\). }, c, m\\)[ \n]*</Original>[ \n]*<Expanded>[ \n]*NOT reference-point independent: [^\n]*, seed 20261212\\)\n *worst shift of the reference points: trial [0-9]+: s_p = \\["
   FAIL_REGULAR_EXPRESSION "rollkin_report_")
 
 # ---- The batched kernels with OpenMP: unit/test_batch.cpp compiled with -fopenmp, so that the
