@@ -16,7 +16,7 @@ struct AnyModel {
   static constexpr int Dim = 3;
   using C3 = rollkin::Contact<double, 3>;
   using PM3 = rollkin::PairMotion<double, 3>;
-  using Response = rollkin::testing::ContactResponse<double, 3>;
+  using Response = rollkin::check::ContactResponse<double, 3>;
   using State = std::shared_ptr<void>;
   std::function<State(const C3&)> start_;
   std::function<Response(State&, const C3&, const PM3&, double)> step_;

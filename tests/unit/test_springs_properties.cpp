@@ -45,7 +45,7 @@ rk::SpringLaw<double> random_law(HistoryTransport t, RollingSpringMeasure measur
 
 /// A random step motion of size about `h`.
 template <int D>
-rk::PairMotion<double, D> random_step(rk::testing::Random& r, double h) {
+rk::PairMotion<double, D> random_step(rk::check::Random& r, double h) {
   rk::PairMotion<double, D> m;
   m.du_p = h * r.vector<rk::Vec<double, D>>();
   m.du_q = h * r.vector<rk::Vec<double, D>>();
@@ -63,7 +63,7 @@ double max_abs(const rk::SpringResponse<double, D>& a) {
 /// calling f(contact at the end of the step, step motion).
 template <int D, class F>
 void random_walk(std::uint64_t seed, int steps, F&& f) {
-  rk::testing::Random r(seed);
+  rk::check::Random r(seed);
   using V = rk::Vec<double, D>;
   V xp = r.vector<V>(), dir = r.vector<V>();
   dir /= dir.norm();

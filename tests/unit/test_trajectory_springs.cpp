@@ -12,7 +12,7 @@
 namespace {
 namespace springs_traj {
 namespace rk = rollkin;
-namespace rt = rollkin::testing;
+namespace rt = rollkin::check;
 using V = rt::ObjectivityVerdict;
 using rk::HistoryTransport;
 
