@@ -13,7 +13,7 @@
 /// array per value). On a failed status the values are the fallback of the per-contact path (0).
 ///
 /// Bitwise identity: each contact runs the same inlined per-component arithmetic as the
-/// per-contact functions (sphere_kernels.hpp), with every multiply-add written out as one
+/// per-contact functions (detail/sphere_kernels.hpp), with every multiply-add written out as one
 /// `mul_add` (a fused multiply-add where the target has one: x86-64 with FMA, e.g. -march=native
 /// on Haswell or later, and AArch64; else a·b + c, which such a target cannot contract) and the
 /// square roots correctly rounded on both paths (not Eigen's AVX-512 packet sqrt). So nothing is
@@ -35,9 +35,9 @@
 
 #include <utility>
 
-#include "batch_kernels.hpp"
+#include "detail/batch_kernels.hpp"
 #include "batch_measures.hpp"
-#include "batch_runner.hpp"
+#include "detail/batch_runner.hpp"
 #include "batch_views.hpp"
 #include "config.hpp"
 #include "modes.hpp"

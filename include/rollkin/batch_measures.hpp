@@ -9,12 +9,12 @@
 #include <cstddef>
 #include <type_traits>
 
-#include "batch_kernels.hpp"
-#include "batch_runner.hpp"
+#include "detail/batch_kernels.hpp"
+#include "detail/batch_runner.hpp"
 #include "batch_views.hpp"
 #include "config.hpp"
 #include "modes.hpp"
-#include "sphere_kernels.hpp"
+#include "detail/sphere_kernels.hpp"
 #include "spheres.hpp"
 #include "status.hpp"
 #include "types.hpp"

@@ -15,7 +15,7 @@
 #include <cmath>
 #include <limits>
 
-#include "checks.hpp"
+#include "detail/checks.hpp"
 #include "config.hpp"
 #include "status.hpp"
 #include "types.hpp"

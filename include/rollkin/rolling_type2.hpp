@@ -7,7 +7,7 @@
 /// choice of reference points. For disks/spheres with the centres as reference points it equals
 /// minus Type 3 for every motion (theory §4).
 
-#include "checks.hpp"
+#include "detail/checks.hpp"
 #include "contact.hpp"
 #include "deformation.hpp"
 #include "motion.hpp"

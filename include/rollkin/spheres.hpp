@@ -35,8 +35,8 @@
 #include "motion.hpp"
 #include "rigid.hpp"
 #include "rolling.hpp"
-#include "sphere_checks.hpp"
-#include "sphere_kernels.hpp"
+#include "detail/sphere_checks.hpp"
+#include "detail/sphere_kernels.hpp"
 #include "status.hpp"
 #include "types.hpp"
 

@@ -30,8 +30,8 @@
 #include "contact.hpp"
 #include "motion.hpp"
 #include "spheres.hpp"
-#include "checks.hpp"
-#include "spring_kernels.hpp"
+#include "detail/checks.hpp"
+#include "detail/spring_kernels.hpp"
 #include "status.hpp"
 #include "types.hpp"
 

@@ -1,5 +1,5 @@
 #pragma once
-/// @file sphere_kernels.hpp
+/// @file detail/sphere_kernels.hpp
 /// @brief Internal (`detail`): the per-component arithmetic of the spheres/disks path (theory
 /// §3.6, §3.7, §5, §6, §6.1) on plain arrays: the mid-overlap geometry, the objective core,
 /// Type 3 and Type 2 in closed form, the robust basis and the mode coordinates (their checks:
@@ -14,16 +14,16 @@
 #include <cstddef>
 #include <type_traits>
 
-#include "config.hpp"
-#include "contact.hpp"
-#include "curvature.hpp"
-#include "deformation.hpp"
-#include "modes.hpp"
-#include "motion.hpp"
-#include "rigid.hpp"
-#include "rolling.hpp"
-#include "status.hpp"
-#include "types.hpp"
+#include "../config.hpp"
+#include "../contact.hpp"
+#include "../curvature.hpp"
+#include "../deformation.hpp"
+#include "../modes.hpp"
+#include "../motion.hpp"
+#include "../rigid.hpp"
+#include "../rolling.hpp"
+#include "../status.hpp"
+#include "../types.hpp"
 
 
 ROLLKIN_BEGIN_NAMESPACE

@@ -1,5 +1,5 @@
 #pragma once
-/// @file spring_kernels.hpp
+/// @file detail/spring_kernels.hpp
 /// @brief The arithmetic of springs.hpp's contact law (namespace `detail`): carrying the stored
 /// springs and the step's increments into the end-of-step frame (theory §13), the Coulomb-type
 /// caps, and the rolling measure of each path. Include springs.hpp, not this header.
@@ -9,14 +9,14 @@
 #include <cmath>
 #include <type_traits>
 
-#include "config.hpp"
-#include "contact.hpp"
-#include "deformation.hpp"
-#include "motion.hpp"
-#include "rolling.hpp"
-#include "status.hpp"
-#include "transport.hpp"
-#include "types.hpp"
+#include "../config.hpp"
+#include "../contact.hpp"
+#include "../deformation.hpp"
+#include "../motion.hpp"
+#include "../rolling.hpp"
+#include "../status.hpp"
+#include "../transport.hpp"
+#include "../types.hpp"
 
 ROLLKIN_BEGIN_NAMESPACE
 

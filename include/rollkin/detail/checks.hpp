@@ -1,5 +1,5 @@
 #pragma once
-/// @file checks.hpp
+/// @file detail/checks.hpp
 /// @brief The input check shared by the checked entry points (namespace `detail`): the status
 /// of a vector that must have unit length — a contact normal (`make_contact`,
 /// `make_tangent_basis`), a Type 2 direction (`rolling_type2`), a surface normal
@@ -8,9 +8,9 @@
 #include <Eigen/Core>
 #include <cmath>
 
-#include "config.hpp"
-#include "status.hpp"
-#include "types.hpp"
+#include "../config.hpp"
+#include "../status.hpp"
+#include "../types.hpp"
 
 ROLLKIN_BEGIN_NAMESPACE
 

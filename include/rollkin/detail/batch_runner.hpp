@@ -1,5 +1,5 @@
 #pragma once
-/// @file batch_runner.hpp
+/// @file detail/batch_runner.hpp
 /// @brief Internal (`detail`): the block runner of the batched kernels (batch.hpp): gather a block
 /// of 64 contacts from the particle arrays (a fast path for AoS arrays), compute it in
 /// vectorisable branch-free loops, redo failed lanes with the per-contact checked path, scatter
@@ -12,15 +12,15 @@
 #include <type_traits>
 #include <utility>
 
-#include "batch_views.hpp"
-#include "config.hpp"
-#include "modes.hpp"
-#include "motion.hpp"
+#include "../batch_views.hpp"
+#include "../config.hpp"
+#include "../modes.hpp"
+#include "../motion.hpp"
 #include "sphere_checks.hpp"
 #include "sphere_kernels.hpp"
-#include "spheres.hpp"
-#include "status.hpp"
-#include "types.hpp"
+#include "../spheres.hpp"
+#include "../status.hpp"
+#include "../types.hpp"
 
 #ifdef _OPENMP
 #include <omp.h>

@@ -1,5 +1,5 @@
 #pragma once
-/// @file batch_kernels.hpp
+/// @file detail/batch_kernels.hpp
 /// @brief Internal (`detail`): one kernel per batched measure (its width, its vectorisable
 /// compute on the per-component arithmetic of sphere_kernels.hpp, and its per-contact checked
 /// reference), run by batch_runner.hpp's BatchRunner. The public functions are in batch.hpp.
@@ -7,13 +7,13 @@
 #include <Eigen/Core>
 #include <cstddef>
 
-#include "config.hpp"
-#include "modes.hpp"
-#include "motion.hpp"
+#include "../config.hpp"
+#include "../modes.hpp"
+#include "../motion.hpp"
 #include "sphere_kernels.hpp"
-#include "spheres.hpp"
-#include "status.hpp"
-#include "types.hpp"
+#include "../spheres.hpp"
+#include "../status.hpp"
+#include "../types.hpp"
 
 
 ROLLKIN_BEGIN_NAMESPACE

@@ -1,5 +1,5 @@
 #pragma once
-/// @file sphere_checks.hpp
+/// @file detail/sphere_checks.hpp
 /// @brief Internal (`detail`): the checks of the spheres/disks path (theory §9 policy): the quick
 /// finiteness of a result and the status it then gets, the finiteness of a sphere geometry, and
 /// the input checks of `make_sphere_contact`. Used by spheres.hpp and the batched kernels.
@@ -7,10 +7,10 @@
 #include <cmath>
 #include <cstddef>
 
-#include "config.hpp"
-#include "motion.hpp"
+#include "../config.hpp"
+#include "../motion.hpp"
 #include "sphere_kernels.hpp"
-#include "status.hpp"
+#include "../status.hpp"
 
 ROLLKIN_BEGIN_NAMESPACE
 
