@@ -143,8 +143,8 @@ struct SphereBatch {
   ArrayView<S, D> shift_x{}, shift_v{};  ///< optional image shifts of q (data == nullptr: none)
 
   /// The same batch with image shifts of q (D per contact).
-  template <class D1, class D2>
-  SphereBatch with_shifts(const Eigen::DenseBase<D1>& dx, const Eigen::DenseBase<D2>& dv) const {
+  template <class E1, class E2>
+  SphereBatch with_shifts(const Eigen::DenseBase<E1>& dx, const Eigen::DenseBase<E2>& dv) const {
     SphereBatch b = *this;
     b.shift_x = array_view<D>(dx);
     b.shift_v = array_view<D>(dv);

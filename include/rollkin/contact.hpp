@@ -120,13 +120,13 @@ class Contact {
 
   /// @brief Builds a contact without validating it (hot loops); debug builds assert validity.
   /// Accepts any Eigen expressions or `Map`s of the right size.
-  template <class D1, class D2, class D3, class D4, class D5, class D6>
-  [[nodiscard]] static ROLLKIN_INLINE Contact unchecked(const Eigen::MatrixBase<D1>& x_p,
-                                          const Eigen::MatrixBase<D2>& x_q,
-                                          const Eigen::MatrixBase<D3>& x_c,
-                                          const Eigen::MatrixBase<D4>& n,
-                                          const Eigen::MatrixBase<D5>& K_p,
-                                          const Eigen::MatrixBase<D6>& K_q) {
+  template <class E1, class E2, class E3, class E4, class E5, class E6>
+  [[nodiscard]] static ROLLKIN_INLINE Contact unchecked(const Eigen::MatrixBase<E1>& x_p,
+                                          const Eigen::MatrixBase<E2>& x_q,
+                                          const Eigen::MatrixBase<E3>& x_c,
+                                          const Eigen::MatrixBase<E4>& n,
+                                          const Eigen::MatrixBase<E5>& K_p,
+                                          const Eigen::MatrixBase<E6>& K_q) {
     Contact c(x_p, x_q, x_c, n, K_p, K_q);
     ROLLKIN_ASSERT(validate(c.x_p_, c.x_q_, c.x_c_, c.n_, c.K_p_, c.K_q_) == Status::ok,
                    "rollkin::Contact::unchecked: invalid contact geometry");
@@ -182,10 +182,10 @@ class Contact {
   using TanT = Eigen::Matrix<Scalar, Dim - 1, Dim>;        // Tᵀ: rows t_i
   using TanMat = Eigen::Matrix<Scalar, Dim - 1, Dim - 1>;  // a tangent-plane block
 
-  template <class D1, class D2, class D3, class D4, class D5, class D6>
-  ROLLKIN_INLINE Contact(const Eigen::MatrixBase<D1>& x_p, const Eigen::MatrixBase<D2>& x_q,
-                         const Eigen::MatrixBase<D3>& x_c, const Eigen::MatrixBase<D4>& n,
-                         const Eigen::MatrixBase<D5>& K_p, const Eigen::MatrixBase<D6>& K_q)
+  template <class E1, class E2, class E3, class E4, class E5, class E6>
+  ROLLKIN_INLINE Contact(const Eigen::MatrixBase<E1>& x_p, const Eigen::MatrixBase<E2>& x_q,
+                         const Eigen::MatrixBase<E3>& x_c, const Eigen::MatrixBase<E4>& n,
+                         const Eigen::MatrixBase<E5>& K_p, const Eigen::MatrixBase<E6>& K_q)
       : x_p_(x_p), x_q_(x_q), x_c_(x_c), n_(n), K_p_(K_p), K_q_(K_q) {
     compute_tangent_form();
   }
@@ -302,13 +302,13 @@ struct ContactAccess {
 /// failed check: `non_finite_input`, `zero_normal`, `non_unit_normal`, `curvature_not_tangent`,
 /// `coincident_reference_points`. Every member of the returned contact is finite: a curvature
 /// sum whose inverse overflows is reported by `type3_status()` (`non_finite_result`).
-template <class D1, class D2, class D3, class D4, class D5, class D6>
-Checked<Contact<typename D4::Scalar, D4::RowsAtCompileTime>> make_contact(
-    const Eigen::MatrixBase<D1>& x_p, const Eigen::MatrixBase<D2>& x_q,
-    const Eigen::MatrixBase<D3>& x_c, const Eigen::MatrixBase<D4>& n,
-    const Eigen::MatrixBase<D5>& K_p, const Eigen::MatrixBase<D6>& K_q) {
-  using Scalar = typename D4::Scalar;
-  constexpr int Dim = D4::RowsAtCompileTime;
+template <class E1, class E2, class E3, class E4, class E5, class E6>
+Checked<Contact<typename E4::Scalar, E4::RowsAtCompileTime>> make_contact(
+    const Eigen::MatrixBase<E1>& x_p, const Eigen::MatrixBase<E2>& x_q,
+    const Eigen::MatrixBase<E3>& x_c, const Eigen::MatrixBase<E4>& n,
+    const Eigen::MatrixBase<E5>& K_p, const Eigen::MatrixBase<E6>& K_q) {
+  using Scalar = typename E4::Scalar;
+  constexpr int Dim = E4::RowsAtCompileTime;
   detail::check_dim<Dim>();
   using C = Contact<Scalar, Dim>;
   const typename C::VecT xp = x_p, xq = x_q, xc = x_c, nn = n;

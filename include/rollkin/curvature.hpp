@@ -65,11 +65,11 @@ Mat<Scalar, Dim> plane_curvature() {
 /// `N = ∇F/|∇F|`, `K = −P_N ∇²F P_N / |∇F|`.
 /// @return `invalid_size` for a zero gradient, `non_finite_input` for NaN/Inf, or
 /// `non_finite_result` when finite input overflows (K = 0 for all three).
-template <class D1, class D2>
-Checked<Mat<typename D1::Scalar, D1::RowsAtCompileTime>> implicit_surface_curvature(
-    const Eigen::MatrixBase<D1>& gradient, const Eigen::MatrixBase<D2>& hessian) {
-  using S = typename D1::Scalar;
-  constexpr int D = D1::RowsAtCompileTime;
+template <class E1, class E2>
+Checked<Mat<typename E1::Scalar, E1::RowsAtCompileTime>> implicit_surface_curvature(
+    const Eigen::MatrixBase<E1>& gradient, const Eigen::MatrixBase<E2>& hessian) {
+  using S = typename E1::Scalar;
+  constexpr int D = E1::RowsAtCompileTime;
   detail::check_dim<D>();
   using std::sqrt;
   using M = Mat<S, D>;
@@ -120,12 +120,12 @@ bool all_finite(const SurfacePoint<S, D>& sp) {
 /// @return `invalid_size` (A_i ≤ 0), `non_finite_input`, `point_not_on_surface` when
 /// `|Xᵀ M X − 1| > Tolerance::unit()`, or `non_finite_result` (finite input overflowed); the
 /// fallback is the zero point `{0, e1, 0}`.
-template <class D1, class D2, class D3>
-Checked<SurfacePoint<typename D1::Scalar, D1::RowsAtCompileTime>> ellipsoid_at_point(
-    const Eigen::MatrixBase<D1>& semi_axes, const Eigen::MatrixBase<D2>& R,
-    const Eigen::MatrixBase<D3>& X_body) {
-  using S = typename D1::Scalar;
-  constexpr int D = D1::RowsAtCompileTime;
+template <class E1, class E2, class E3>
+Checked<SurfacePoint<typename E1::Scalar, E1::RowsAtCompileTime>> ellipsoid_at_point(
+    const Eigen::MatrixBase<E1>& semi_axes, const Eigen::MatrixBase<E2>& R,
+    const Eigen::MatrixBase<E3>& X_body) {
+  using S = typename E1::Scalar;
+  constexpr int D = E1::RowsAtCompileTime;
   detail::check_dim<D>();
   using std::abs;
   using SP = SurfacePoint<S, D>;
@@ -147,12 +147,12 @@ Checked<SurfacePoint<typename D1::Scalar, D1::RowsAtCompileTime>> ellipsoid_at_p
 /// For body q of a contact pass its own outward normal, −n.
 /// @return `invalid_size`, `non_finite_input`, `zero_normal`, `non_unit_normal`, or
 /// `non_finite_result` (finite input overflowed); the fallback is the zero point `{0, e1, 0}`.
-template <class D1, class D2, class D3>
-Checked<SurfacePoint<typename D1::Scalar, D1::RowsAtCompileTime>> ellipsoid_at_normal(
-    const Eigen::MatrixBase<D1>& semi_axes, const Eigen::MatrixBase<D2>& R,
-    const Eigen::MatrixBase<D3>& normal) {
-  using S = typename D1::Scalar;
-  constexpr int D = D1::RowsAtCompileTime;
+template <class E1, class E2, class E3>
+Checked<SurfacePoint<typename E1::Scalar, E1::RowsAtCompileTime>> ellipsoid_at_normal(
+    const Eigen::MatrixBase<E1>& semi_axes, const Eigen::MatrixBase<E2>& R,
+    const Eigen::MatrixBase<E3>& normal) {
+  using S = typename E1::Scalar;
+  constexpr int D = E1::RowsAtCompileTime;
   detail::check_dim<D>();
   using std::sqrt;
   using SP = SurfacePoint<S, D>;

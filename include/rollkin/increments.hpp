@@ -16,10 +16,10 @@ ROLLKIN_BEGIN_NAMESPACE
 
 /// @brief The spatial rotation vector `log(R1 R0ᵀ)` (angle × unit axis, angle in [0, π]) that
 /// takes orientation R0 to R1. @pre R0, R1 rotation matrices.
-template <class D1, class D2>
-Vec<typename D1::Scalar, 3> rotation_increment(const Eigen::MatrixBase<D1>& R0,
-                                               const Eigen::MatrixBase<D2>& R1) {
-  using S = typename D1::Scalar;
+template <class E1, class E2>
+Vec<typename E1::Scalar, 3> rotation_increment(const Eigen::MatrixBase<E1>& R0,
+                                               const Eigen::MatrixBase<E2>& R1) {
+  using S = typename E1::Scalar;
   const Mat<S, 3> dR = R1 * R0.transpose();
   const Eigen::AngleAxis<S> aa(dR);
   return aa.angle() * aa.axis();

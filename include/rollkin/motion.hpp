@@ -61,25 +61,25 @@ struct PairMotion {
 
 /// @brief Builds and checks a pair motion from any Eigen vectors or `Map`s.
 /// @return the motion, or zeros with `Status::non_finite_input` if any component is NaN/Inf.
-template <class D1, class D2, class D3, class D4>
-Checked<PairMotion<typename D1::Scalar, D1::RowsAtCompileTime>> make_motion(
-    const Eigen::MatrixBase<D1>& du_p, const Eigen::MatrixBase<D2>& du_q,
-    const Eigen::MatrixBase<D3>& dth_p, const Eigen::MatrixBase<D4>& dth_q) {
-  using M = PairMotion<typename D1::Scalar, D1::RowsAtCompileTime>;
+template <class E1, class E2, class E3, class E4>
+Checked<PairMotion<typename E1::Scalar, E1::RowsAtCompileTime>> make_motion(
+    const Eigen::MatrixBase<E1>& du_p, const Eigen::MatrixBase<E2>& du_q,
+    const Eigen::MatrixBase<E3>& dth_p, const Eigen::MatrixBase<E4>& dth_q) {
+  using M = PairMotion<typename E1::Scalar, E1::RowsAtCompileTime>;
   M m{du_p, du_q, dth_p, dth_q};
   if (!m.finite()) return {M{}, Status::non_finite_input};
   return {m, Status::ok};
 }
 
 /// @brief 2D convenience: rotations given as plain scalars (about e3).
-template <class D1, class D2, class Scalar,
+template <class E1, class E2, class Scalar,
           class = std::enable_if_t<!std::is_base_of_v<Eigen::EigenBase<Scalar>, Scalar>>>
-Checked<PairMotion<typename D1::Scalar, 2>> make_motion(const Eigen::MatrixBase<D1>& du_p,
-                                                        const Eigen::MatrixBase<D2>& du_q,
+Checked<PairMotion<typename E1::Scalar, 2>> make_motion(const Eigen::MatrixBase<E1>& du_p,
+                                                        const Eigen::MatrixBase<E2>& du_q,
                                                         const Scalar& dth_p,
                                                         const Scalar& dth_q) {
-  static_assert(D1::RowsAtCompileTime == 2, "rollkin: scalar rotations are for 2D motions");
-  using S = typename D1::Scalar;
+  static_assert(E1::RowsAtCompileTime == 2, "rollkin: scalar rotations are for 2D motions");
+  using S = typename E1::Scalar;
   return make_motion(du_p, du_q, Rot<S, 2>(S(dth_p)), Rot<S, 2>(S(dth_q)));
 }
 

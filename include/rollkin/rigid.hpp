@@ -74,10 +74,10 @@ PairMotion<S, D> rigid_pair_motion(const Contact<S, D>& c, const RigidMotion<S, 
 /// @brief Superposes a rigid motion of the observer (theory §2): `du^{p,q} += dw + dΩ × x^{p,q}`,
 /// `dθ^{p,q} += dΩ`, with `dw` the velocity of the global origin; the geometry is unchanged.
 /// Every objective measure is invariant under it.
-template <class S, int D, class D1, class D2>
+template <class S, int D, class E1, class E2>
 PairMotion<S, D> superpose_rigid(const Contact<S, D>& c, const PairMotion<S, D>& m,
-                                 const Eigen::MatrixBase<D1>& dw,
-                                 const Eigen::MatrixBase<D2>& dOmega) {
+                                 const Eigen::MatrixBase<E1>& dw,
+                                 const Eigen::MatrixBase<E2>& dOmega) {
   const Vec<S, D> w = dw;
   const Rot<S, D> W = dOmega;
   return PairMotion<S, D>{m.du_p + w + detail::rot_cross<S, D>(W, c.x_p()),

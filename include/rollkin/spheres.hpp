@@ -67,9 +67,9 @@ class SphereContact {
 
   /// @brief Mid-overlap contact of the spheres centred at x_p, x_q with radii ρp, ρq, without
   /// validation (debug builds assert `validate(...) == ok`). Accepts `Eigen::Map`s.
-  template <class D1, class D2>
-  [[nodiscard]] static ROLLKIN_INLINE SphereContact unchecked(const Eigen::MatrixBase<D1>& x_p,
-                                                const Eigen::MatrixBase<D2>& x_q,
+  template <class E1, class E2>
+  [[nodiscard]] static ROLLKIN_INLINE SphereContact unchecked(const Eigen::MatrixBase<E1>& x_p,
+                                                const Eigen::MatrixBase<E2>& x_q,
                                                 const Scalar& rho_p, const Scalar& rho_q) {
     const auto xp = detail::to_arr<Scalar, Dim>(x_p), xq = detail::to_arr<Scalar, Dim>(x_q);
     ROLLKIN_ASSERT((detail::sphere_input_status<Scalar, Dim>(xp, xq, rho_p, rho_q, nullptr) == Status::ok),
@@ -78,11 +78,11 @@ class SphereContact {
   }
   /// @brief As `unchecked`, with the contact point x_c of your choice (lever arms x_c − x_p,
   /// x_c − x_q; n is still the unit centre line).
-  template <class D1, class D2, class D3>
-  [[nodiscard]] static ROLLKIN_INLINE SphereContact unchecked_at(const Eigen::MatrixBase<D1>& x_p,
-                                                   const Eigen::MatrixBase<D2>& x_q,
+  template <class E1, class E2, class E3>
+  [[nodiscard]] static ROLLKIN_INLINE SphereContact unchecked_at(const Eigen::MatrixBase<E1>& x_p,
+                                                   const Eigen::MatrixBase<E2>& x_q,
                                                    const Scalar& rho_p, const Scalar& rho_q,
-                                                   const Eigen::MatrixBase<D3>& x_c) {
+                                                   const Eigen::MatrixBase<E3>& x_c) {
     const auto xp = detail::to_arr<Scalar, Dim>(x_p), xq = detail::to_arr<Scalar, Dim>(x_q),
                xc = detail::to_arr<Scalar, Dim>(x_c);
     ROLLKIN_ASSERT((detail::sphere_input_status<Scalar, Dim>(xp, xq, rho_p, rho_q, &xc) == Status::ok),
@@ -144,25 +144,25 @@ Checked<SphereContact<S, D>> make_sphere_contact(const Arr<S, D>& xp, const Arr<
 /// @return the contact and `ok`, or the finite placeholder `SphereContact()` and the first failed
 /// check: `non_finite_input`, `invalid_size` (a radius ≤ 0), `coincident_reference_points`
 /// (ℓ ≤ Tolerance::coincident()·(ρp + ρq)), or `non_finite_result` (finite input overflowed).
-template <class D1, class D2>
-Checked<SphereContact<typename D1::Scalar, D1::RowsAtCompileTime>> make_sphere_contact(
-    const Eigen::MatrixBase<D1>& x_p, const Eigen::MatrixBase<D2>& x_q,
-    const typename D1::Scalar& rho_p, const typename D1::Scalar& rho_q) {
-  using S = typename D1::Scalar;
-  constexpr int D = D1::RowsAtCompileTime;
+template <class E1, class E2>
+Checked<SphereContact<typename E1::Scalar, E1::RowsAtCompileTime>> make_sphere_contact(
+    const Eigen::MatrixBase<E1>& x_p, const Eigen::MatrixBase<E2>& x_q,
+    const typename E1::Scalar& rho_p, const typename E1::Scalar& rho_q) {
+  using S = typename E1::Scalar;
+  constexpr int D = E1::RowsAtCompileTime;
   detail::check_dim<D>();
   return detail::make_sphere_contact<S, D>(detail::to_arr<S, D>(x_p), detail::to_arr<S, D>(x_q), rho_p,
                                            rho_q, nullptr);
 }
 
 /// @brief As `make_sphere_contact`, with a contact point of your own (x_c must be finite).
-template <class D1, class D2, class D3>
-Checked<SphereContact<typename D1::Scalar, D1::RowsAtCompileTime>> make_sphere_contact_at(
-    const Eigen::MatrixBase<D1>& x_p, const Eigen::MatrixBase<D2>& x_q,
-    const typename D1::Scalar& rho_p, const typename D1::Scalar& rho_q,
-    const Eigen::MatrixBase<D3>& x_c) {
-  using S = typename D1::Scalar;
-  constexpr int D = D1::RowsAtCompileTime;
+template <class E1, class E2, class E3>
+Checked<SphereContact<typename E1::Scalar, E1::RowsAtCompileTime>> make_sphere_contact_at(
+    const Eigen::MatrixBase<E1>& x_p, const Eigen::MatrixBase<E2>& x_q,
+    const typename E1::Scalar& rho_p, const typename E1::Scalar& rho_q,
+    const Eigen::MatrixBase<E3>& x_c) {
+  using S = typename E1::Scalar;
+  constexpr int D = E1::RowsAtCompileTime;
   detail::check_dim<D>();
   const auto xc = detail::to_arr<S, D>(x_c);
   return detail::make_sphere_contact<S, D>(detail::to_arr<S, D>(x_p), detail::to_arr<S, D>(x_q), rho_p,

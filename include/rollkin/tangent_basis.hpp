@@ -64,13 +64,13 @@ ROLLKIN_INLINE TangentBasis<typename Derived::Scalar, Derived::RowsAtCompileTime
 /// `not_tangent` when |t1·n| > Tolerance::unit(), or `non_finite_result` (an overflowed basis;
 /// it cannot happen for unit inputs, but the result is checked like every other). The fallback
 /// is `tangent_basis(e1)` (t1 = e2 in 3D, perp(e1) = e2 in 2D), finite.
-template <class D1, class D2>
-Checked<TangentBasis<typename D1::Scalar, D1::RowsAtCompileTime>> make_tangent_basis(
-    const Eigen::MatrixBase<D1>& n_in, const Eigen::MatrixBase<D2>& t1_in) {
-  using Scalar = typename D1::Scalar;
-  constexpr int Dim = D1::RowsAtCompileTime;
+template <class E1, class E2>
+Checked<TangentBasis<typename E1::Scalar, E1::RowsAtCompileTime>> make_tangent_basis(
+    const Eigen::MatrixBase<E1>& n_in, const Eigen::MatrixBase<E2>& t1_in) {
+  using Scalar = typename E1::Scalar;
+  constexpr int Dim = E1::RowsAtCompileTime;
   detail::check_dim<Dim>();
-  EIGEN_STATIC_ASSERT_VECTOR_SPECIFIC_SIZE(D2, Dim);
+  EIGEN_STATIC_ASSERT_VECTOR_SPECIFIC_SIZE(E2, Dim);
   using std::abs;
   const Vec<Scalar, Dim> n = n_in, t1 = t1_in;
   const TangentBasis<Scalar, Dim> fallback = tangent_basis(Vec<Scalar, Dim>(Vec<Scalar, Dim>::Unit(0)));

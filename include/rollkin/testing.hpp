@@ -114,10 +114,10 @@ struct DefectReport {
 
 /// @brief The change of a measure under one superposed rigid motion (dw, dΩ) (theory §2):
 /// `f(c, superpose_rigid(c, m, dw, dΩ)) − f(c, m)`, flattened (c: a Contact or a SphereContact).
-template <class F, class C, class S, int D, class D1, class D2>
+template <class F, class C, class S, int D, class E1, class E2>
 Eigen::VectorXd rigid_motion_change(F&& f, const C& c, const PairMotion<S, D>& m,
-                                    const Eigen::MatrixBase<D1>& dw,
-                                    const Eigen::MatrixBase<D2>& dOmega) {
+                                    const Eigen::MatrixBase<E1>& dw,
+                                    const Eigen::MatrixBase<E2>& dOmega) {
   const PairMotion<S, D> mm = superpose_rigid(detail::general_contact(c), m, dw, dOmega);
   return flatten(f(c, mm)) - flatten(f(c, m));
 }
@@ -201,10 +201,10 @@ DefectReport<S, D> objectivity_defect(F&& f, const SphereContact<S, D>& c, const
 /// @brief The contact and motion described with other reference points: χ^p moved by s_p and
 /// χ^q by s_q (material points of the same bodies): `x^p += s_p`, `du^p += dθ^p × s_p`
 /// (likewise q); contact point, normal and curvatures unchanged (theory §2).
-template <class S, int D, class D1, class D2>
+template <class S, int D, class E1, class E2>
 std::pair<Contact<S, D>, PairMotion<S, D>> shift_reference_points(
-    const Contact<S, D>& c, const PairMotion<S, D>& m, const Eigen::MatrixBase<D1>& s_p,
-    const Eigen::MatrixBase<D2>& s_q) {
+    const Contact<S, D>& c, const PairMotion<S, D>& m, const Eigen::MatrixBase<E1>& s_p,
+    const Eigen::MatrixBase<E2>& s_q) {
   const Vec<S, D> sp = s_p, sq = s_q;
   const auto cc = make_contact(Vec<S, D>(c.x_p() + sp), Vec<S, D>(c.x_q() + sq), c.x_c(), c.n(),
                                c.K_p(), c.K_q());

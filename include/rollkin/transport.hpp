@@ -34,7 +34,7 @@
 #include "config.hpp"
 #include "contact.hpp"
 #include "motion.hpp"
-#include "rotations.hpp"
+#include "detail/rotations.hpp"
 #include "status.hpp"
 #include "types.hpp"
 
@@ -121,11 +121,11 @@ ROLLKIN_INLINE Checked<FrameRotation<S, 3>> step_frame(FrameRotation<S, 3> f, co
 /// length and lands in the new tangent plane without a projection.
 /// @return `non_finite_input`, `zero_normal`, `non_unit_normal` (as `make_contact`), or
 /// `Status::opposite_normals` when n_new ≈ −n_old; the fallback is the identity.
-template <class D1, class D2>
-Checked<FrameRotation<typename D1::Scalar, D1::RowsAtCompileTime>> frame_rotation(
-    const Eigen::MatrixBase<D1>& n_old, const Eigen::MatrixBase<D2>& n_new) {
-  using S = typename D1::Scalar;
-  constexpr int D = D1::RowsAtCompileTime;
+template <class E1, class E2>
+Checked<FrameRotation<typename E1::Scalar, E1::RowsAtCompileTime>> frame_rotation(
+    const Eigen::MatrixBase<E1>& n_old, const Eigen::MatrixBase<E2>& n_new) {
+  using S = typename E1::Scalar;
+  constexpr int D = E1::RowsAtCompileTime;
   detail::check_dim<D>();
   return detail::checked_frame<S, D>(Vec<S, D>(n_old), Vec<S, D>(n_new));
 }
@@ -138,12 +138,12 @@ Checked<FrameRotation<typename D1::Scalar, D1::RowsAtCompileTime>> frame_rotatio
 /// YADE's `ScGeom::rotate`). The errors are measured in docs/objectivity-audit.md.
 /// @return the statuses of `frame_rotation(n_old, n_new)`, or `non_finite_input` for a
 /// non-finite spin.
-template <class D1, class D2>
-Checked<FrameRotation<typename D1::Scalar, 3>> frame_rotation(
-    const Eigen::MatrixBase<D1>& n_old, const Eigen::MatrixBase<D2>& n_new,
-    const typename D1::Scalar& spin) {
-  using S = typename D1::Scalar;
-  static_assert(D1::RowsAtCompileTime == 3,
+template <class E1, class E2>
+Checked<FrameRotation<typename E1::Scalar, 3>> frame_rotation(
+    const Eigen::MatrixBase<E1>& n_old, const Eigen::MatrixBase<E2>& n_new,
+    const typename E1::Scalar& spin) {
+  using S = typename E1::Scalar;
+  static_assert(E1::RowsAtCompileTime == 3,
                 "rollkin::frame_rotation: a spin about n exists only in 3D (in 2D use "
                 "frame_rotation(n_old, n_new))");
   auto f = detail::checked_frame<S, 3>(Vec<S, 3>(n_old), Vec<S, 3>(n_new));
@@ -201,12 +201,12 @@ Mat<S, D> rotation_matrix(const Rot<S, D>& phi) {
 /// @return the statuses of `frame_rotation(n_old, n_new)` (`Status::opposite_normals` when M n_old
 /// ≈ −n_new; the fallback is then the least rotation n_old → n_new), or `non_finite_input` for a
 /// non-finite rotation increment.
-template <class D1, class D2, class D3, class D4>
-Checked<FrameRotation<typename D1::Scalar, D1::RowsAtCompileTime>> frame_rotation(
-    const Eigen::MatrixBase<D1>& n_old, const Eigen::MatrixBase<D2>& n_new,
-    const Eigen::MatrixBase<D3>& dth_p, const Eigen::MatrixBase<D4>& dth_q) {
-  using S = typename D1::Scalar;
-  constexpr int D = D1::RowsAtCompileTime;
+template <class E1, class E2, class E3, class E4>
+Checked<FrameRotation<typename E1::Scalar, E1::RowsAtCompileTime>> frame_rotation(
+    const Eigen::MatrixBase<E1>& n_old, const Eigen::MatrixBase<E2>& n_new,
+    const Eigen::MatrixBase<E3>& dth_p, const Eigen::MatrixBase<E4>& dth_q) {
+  using S = typename E1::Scalar;
+  constexpr int D = E1::RowsAtCompileTime;
   detail::check_dim<D>();
   auto f = detail::checked_frame<S, D>(Vec<S, D>(n_old), Vec<S, D>(n_new));
   if constexpr (D == 2) {

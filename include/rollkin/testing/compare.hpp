@@ -40,8 +40,8 @@ struct NearResult {
 namespace detail {
 /// Eigen objects and expressions (also those whose EigenBase is that of another type, such as
 /// VectorBlock, whose base is Block's).
-template <class D>
-std::true_type is_eigen_impl(const Eigen::EigenBase<D>*);
+template <class Derived>
+std::true_type is_eigen_impl(const Eigen::EigenBase<Derived>*);
 std::false_type is_eigen_impl(...);
 template <class T>
 constexpr bool is_eigen_v = decltype(is_eigen_impl(std::declval<const T*>()))::value;

@@ -1,5 +1,5 @@
 #pragma once
-/// @file rotations.hpp
+/// @file detail/rotations.hpp
 /// @brief The rotation arithmetic of a DEM step (namespace `detail`): quaternions of rotation
 /// vectors and back (with series for DEM-size steps), products, the least rotation taking one
 /// unit vector to another, and the two bodies' step rotations (theory §10). Used by
@@ -8,8 +8,8 @@
 #include <Eigen/Core>
 #include <cmath>
 
-#include "config.hpp"
-#include "types.hpp"
+#include "../config.hpp"
+#include "../types.hpp"
 
 ROLLKIN_BEGIN_NAMESPACE
 
