@@ -41,7 +41,7 @@ ROLLKIN_BEGIN_NAMESPACE
 /// γ in 1/time); the twisting spring and dashpot give moments (ktw per radian; γ_tw m_eff θ̇ a
 /// moment, so γ_tw in length²/time). A mode is off when its stiffness is 0 (rolling: kr,
 /// twisting: ktw; twisting exists in 3D only). Every coefficient must be finite and ≥ 0
-/// (`check`).
+/// (`validate`).
 template <class Scalar>
 struct SpringLaw {
   Scalar kn = 0, gamma_n = 0;              ///< normal spring and dashpot (no cohesion: F_n ≥ 0)
@@ -67,7 +67,7 @@ ROLLKIN_INLINE bool law_ok(const SpringLaw<S>& l) {
 
 /// @brief `invalid_law_parameter` when a coefficient is negative or not finite, else `ok`.
 template <class Scalar>
-Status check(const SpringLaw<Scalar>& law) {
+Status validate(const SpringLaw<Scalar>& law) {
   return detail::law_ok(law) ? Status::ok : Status::invalid_law_parameter;
 }
 

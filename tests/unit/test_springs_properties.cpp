@@ -217,11 +217,11 @@ TEST_CASE("springs: bad input gives its status and leaves the history unchanged"
     for (const double v : {-1.0, nan, inf}) {
       auto l = law;
       l.*k = v;
-      CHECK(rk::check(l) == rk::Status::invalid_law_parameter);
+      CHECK(rk::validate(l) == rk::Status::invalid_law_parameter);
       expect(rk::Status::invalid_law_parameter, l, m, 0.01, 1.0, h0);
     }
-  CHECK(rk::check(law) == rk::Status::ok);
-  CHECK(rk::check(rk::SpringLaw<double>{}) == rk::Status::ok);  // all zero: valid (no force)
+  CHECK(rk::validate(law) == rk::Status::ok);
+  CHECK(rk::validate(rk::SpringLaw<double>{}) == rk::Status::ok);  // all zero: valid (no force)
   // a stored normal that is not unit, or opposite to the new one (exact and classical transports)
   for (const auto t : {HistoryTransport::exact, HistoryTransport::classical}) {
     auto l = law;
