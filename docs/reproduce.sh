@@ -20,9 +20,10 @@
 # `fig3`. --no-run reuses a finished run in RUNS/STUDY instead of running the driver.
 #
 # Environment: ROLLKIN_RUNS (default: out/ in the repository, which git ignores), ROLLKIN_DEM
-# (a driver binary, used as it is; default build/ci/examples/dem, brought up to date). Needs
-# cmake, ninja, g++, Eigen, CLI11 and Debian's /usr/bin/python3 with python3-matplotlib and
-# python3-numpy. The speed comparison with LAMMPS in reproduction.md is separate:
+# (a driver binary, used as it is; default build/release/examples/dem, the -O3 `release`
+# preset, brought up to date). Needs cmake, ninja, g++, Eigen, CLI11 and Debian's
+# /usr/bin/python3 with python3-matplotlib and python3-numpy. The speed comparison with LAMMPS
+# in reproduction.md is separate:
 # `bash bench/lammps_baseline.sh DEM RUNS/seed-3d/3d` (and RUNS/seed-2d/2d), which needs
 # Debian's `lammps` package.
 set -euo pipefail
@@ -43,7 +44,7 @@ done
 [[ -n $study ]] || { usage >&2; exit 2; }
 
 runs="${ROLLKIN_RUNS:-$root/out}"
-dem="${ROLLKIN_DEM:-$root/build/ci/examples/dem}"
+dem="${ROLLKIN_DEM:-$root/build/release/examples/dem}"
 py=/usr/bin/python3
 figs=docs/figures/seed
 res=docs/results
@@ -104,9 +105,9 @@ if ((run)); then
   if [[ -n ${ROLLKIN_DEM:-} ]]; then
     [[ -x $dem ]] || { echo "reproduce.sh: ROLLKIN_DEM=$dem is not an executable" >&2; exit 2; }
   else  # configure once, then an incremental build (nothing to do if the driver is up to date)
-    [[ -f build/ci/CMakeCache.txt ]] || { say "configuring: cmake --preset ci"; cmake --preset ci >/dev/null; }
-    say "building the driver: cmake --build build/ci --target rollkin_dem_driver"
-    cmake --build build/ci --target rollkin_dem_driver -j "${JOBS:-2}" >/dev/null
+    [[ -f build/release/CMakeCache.txt ]] || { say "configuring: cmake --preset release"; cmake --preset release >/dev/null; }
+    say "building the driver: cmake --build build/release --target rollkin_dem_driver"
+    cmake --build build/release --target rollkin_dem_driver -j "${JOBS:-2}" >/dev/null
   fi
   if [[ -e $out ]]; then
     echo "reproduce.sh: $out exists; remove it, or pass --no-run to reuse that run" >&2

@@ -1,7 +1,7 @@
 // Must not compile: there is no twist mode in 2D, so rollkin::twist rejects a 2D contact at
 // compile time. With -DROLLKIN_COMPILE_FAIL_CONTROL the same code is 3D and must compile.
 // expect-error: In instantiation of [^\n]*twist\(
-// expect-error: include/rollkin/[a-z_/]+\.hpp:[0-9]+:[0-9]+: error: static assertion failed
+// expect-error: include/rollkin/[a-z_/.]+\.hpp:[0-9]+:[0-9]+: error: static assertion failed
 #include <rollkin/rollkin.hpp>
 
 #ifdef ROLLKIN_COMPILE_FAIL_CONTROL
