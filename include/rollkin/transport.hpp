@@ -33,8 +33,9 @@
 
 #include "config.hpp"
 #include "contact.hpp"
-#include "motion.hpp"
+#include "detail/checks.hpp"
 #include "detail/rotations.hpp"
+#include "motion.hpp"
 #include "status.hpp"
 #include "types.hpp"
 
@@ -50,18 +51,6 @@ struct FrameRotation {
 };
 
 namespace detail {
-
-/// Validates a unit vector as `make_contact` does (non-finite, zero, non-unit).
-template <class S, int D>
-Status check_unit(const Vec<S, D>& n) {
-  using std::abs;
-  using std::sqrt;
-  if (!all_finite(n)) return Status::non_finite_input;
-  const S nn = n.squaredNorm();
-  if (nn == S(0)) return Status::zero_normal;
-  if (abs(sqrt(nn) - S(1)) > S(Tolerance<S>::unit())) return Status::non_unit_normal;
-  return Status::ok;
-}
 
 /// The rotation taking n_old to n_new is not unique: n_new ≈ −n_old (`Status::opposite_normals`).
 template <class S, int D>
@@ -85,7 +74,7 @@ template <class S, int D>
 Checked<FrameRotation<S, D>> checked_frame(const Vec<S, D>& n_old, const Vec<S, D>& n_new) {
   FrameRotation<S, D> f;
   for (const Vec<S, D>* n : {&n_old, &n_new}) {
-    const Status s = check_unit<S, D>(*n);
+    const Status s = unit_vector_status(*n);  // as make_contact checks n
     if (s != Status::ok) return {f, s};
   }
   f.n_old = n_old;
