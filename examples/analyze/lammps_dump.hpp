@@ -3,7 +3,8 @@
 // several. A snapshot is
 //   ITEM: TIMESTEP / step, [ITEM: TIME / t], [ITEM: UNITS / u], ITEM: NUMBER OF ATOMS|ENTRIES / n,
 //   ITEM: BOX BOUNDS [xy xz yz] b b b / three lines lo hi [tilt], ITEM: ATOMS|ENTRIES names,
-//   n data lines.
+//   n data lines. A dump local written with `dump_modify ... label NAME` has
+//   ITEM: NUMBER OF NAME and ITEM: NAME names instead; any label is read as ENTRIES.
 // Problems (truncation, a malformed header, a step that appears twice, a bad number in a column
 // that is used) throw InputError naming the file and the line.
 #include "text_input.hpp"
@@ -183,19 +184,31 @@ inline DumpSnapshot read_dump(const std::string& path, const std::string& kind,
       throw InputError(path, in.number(), "expected the timestep (an integer), found '" + line + "'");
     snap.step = st;
     long long count = -1;
+    std::string label;  // NAME of "ITEM: NUMBER OF NAME" (a dump_modify label, or ATOMS/ENTRIES)
     // Header items up to the column line.
     while (true) {
       if (!in.next(line))
         throw InputError(path, in.number(),
                          "truncated: the snapshot of step " + std::to_string(st) + " (line " +
                              std::to_string(snap.step_line) + ") has no 'ITEM: " + kind + "' line");
-      if (detail::starts_with(line, "ITEM: TIME")) {
+      const std::vector<std::string> item = split_fields(line);
+      if (!label.empty() && label != "ATOMS" && label != "ENTRIES" && snap.box.known &&
+          item.size() >= 2 && item[0] == "ITEM:" && item[1] == label) {
+        // The column line of a labelled dump local (it follows the box, as LAMMPS writes it).
+        snap.kind = "ENTRIES";
+        snap.columns.assign(item.begin() + 2, item.end());
+        snap.columns_line = in.number();
+        break;
+      }
+      if (item.size() == 2 && item[0] == "ITEM:" && item[1] == "TIME") {
         if (!in.next(line)) throw InputError(path, in.number(), "truncated after ITEM: TIME");
         snap.time = finite_field(split_fields(line).empty() ? line : split_fields(line)[0],
                                  "time", path, in.number());
-      } else if (detail::starts_with(line, "ITEM: UNITS")) {
+      } else if (item.size() == 2 && item[0] == "ITEM:" && item[1] == "UNITS") {
         if (!in.next(line)) throw InputError(path, in.number(), "truncated after ITEM: UNITS");
-      } else if (detail::starts_with(line, "ITEM: NUMBER OF ")) {
+      } else if (item.size() == 4 && item[0] == "ITEM:" && item[1] == "NUMBER" &&
+                 item[2] == "OF") {
+        label = item[3];
         if (!in.next(line)) throw InputError(path, in.number(), "truncated after the count item");
         const std::vector<std::string> cf = split_fields(line);
         if (cf.size() != 1 || !parse_int(cf[0], count) || count < 0)

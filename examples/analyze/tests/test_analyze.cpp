@@ -105,6 +105,28 @@ TEST_CASE("analyze: a well-formed pair of dumps reads", "[analyze][reader]") {
   CHECK(s.state.mean_diameter == Catch::Approx((1.0 + 0.8 + 1.0) / 3));
 }
 
+TEST_CASE("analyze: a dump local with a dump_modify label reads as ENTRIES", "[analyze][reader]") {
+  const std::string a = write("l_atoms.dump", atoms_dump(5, kRows));
+  std::string text = pairs_dump(5, "2 1\n");
+  for (const std::string from : {"NUMBER OF ENTRIES", "ITEM: ENTRIES"}) {
+    const std::string to = from[0] == 'N' ? "NUMBER OF PAIRS" : "ITEM: PAIRS";
+    text.replace(text.find(from), from.size(), to);
+  }
+  REQUIRE(text.find("ENTRIES") == std::string::npos);
+  const analyze::Pairs q = analyze::lammps_pairs(write("l_pairs.dump", text), std::nullopt, {}, {});
+  REQUIRE(q.size() == 1);
+  CHECK(q.p[0] == 1);
+  CHECK(q.q[0] == 2);
+  const analyze::Particles p = analyze::lammps_particles(a, std::nullopt, true, false);
+  CHECK(analyze::build_state<3>(p, nullptr, q, {}).state.contacts.size() == 1);
+  // A line of another label is still refused.
+  std::string other = text;
+  other.replace(other.find("ITEM: PAIRS"), 11, "ITEM: BONDS");
+  CHECK(error_of([&] {
+          analyze::lammps_pairs(write("l_other.dump", other), std::nullopt, {}, {});
+        }).find("l_other.dump:9: unexpected line in a dump header") != std::string::npos);
+}
+
 TEST_CASE("analyze: broken dumps, each with its message", "[analyze][reader]") {
   const std::string good_pairs = write("b_pairs.dump", pairs_dump(5, "2 1\n"));
   auto atoms = [&](const std::string& name, const std::string& text) {
