@@ -11,7 +11,9 @@
 // - increments (two snapshots): du = Δ of the unwrapped positions, dθ = ½ (ω_1 + ω_2) Δt, the
 //   image of q moves by Δ(x_q) + ΔH m; geometry and contacts of the first snapshot.
 // - q's image: given by the input, else the periodic image nearest to p.
-// - contacts: pairs with |l| >= r_p + r_q do not touch (LAMMPS's test) and are skipped.
+// - contacts: pairs with |l| >= r_p + r_q do not touch (LAMMPS's test) and are skipped and
+//   counted; none touching is an error, more than kNotTouchingWarn of them a warning. Image
+//   columns (a non-zero image) need a box.
 #include "particles.hpp"
 #include "text_input.hpp"
 
@@ -53,6 +55,21 @@ struct BuiltState {
   double dt_total = 0;             ///< Δt between the snapshots
   double time = 0;                 ///< of the (first) snapshot: ITEM: TIME, or the step
 };
+
+/// Above this fraction of the listed pairs not touching, rollkin-analyze warns on stderr.
+inline constexpr double kNotTouchingWarn = 0.05;
+
+/// The warning for a state whose listed pairs mostly or often do not touch ("" if none).
+template <int Dim>
+std::string not_touching_warning(const BuiltState<Dim>& b) {
+  const long listed = b.not_touching + static_cast<long>(b.state.contacts.size());
+  if (listed == 0 || !(static_cast<double>(b.not_touching) >
+                       kNotTouchingWarn * static_cast<double>(listed)))
+    return "";
+  return "WARNING: " + std::to_string(b.not_touching) + " of the " + std::to_string(listed) +
+         " listed pairs (more than 5 %) do not touch (|l| >= r_p + r_q) and were skipped: "
+         "check the positions (unwrapped, of the same step as the pairs), the images and the box";
+}
 
 namespace detail {
 
@@ -256,6 +273,10 @@ BuiltState<Dim> build_state(const Particles& a, const Particles* b, const Pairs&
     Eigen::Matrix<int, Dim, 1> m;
     if (!c.image.empty()) {
       m = c.image[k].head<Dim>();
+      if (!a.box.known && !m.isZero())
+        throw InputError(c.file, c.line[k],
+                         "an image (ix iy iz) is given but no box: give the cell with --box (and "
+                         "--periodic), else every contact across the boundary is lost");
       if (p == q && m.isZero())
         throw InputError(c.file, c.line[k], "a particle in contact with itself (image 0)");
     } else {
@@ -282,6 +303,11 @@ BuiltState<Dim> build_state(const Particles& a, const Particles* b, const Pairs&
     }
     s.contacts.push_back(r);
   }
+  if (c.size() > 0 && s.contacts.empty())
+    throw InputError(c.file, 0,
+                     "none of the " + std::to_string(c.size()) +
+                         " listed contacts touch (|l| >= r_p + r_q): check the positions "
+                         "(unwrapped, of the same step), the images and the box");
   return out;
 }
 

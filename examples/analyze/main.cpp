@@ -168,6 +168,8 @@ int run(const Options& o, std::vector<Job>& jobs) {
                                         "t1) with t1 = tangent_basis(n) (columns t1_*), twist, "
                                         "rigid dw_c and dOmega (Option C)")}};
     rows.push_back(dem::analyse_state(b.state, o.out, opt));
+    const std::string warning = analyze::not_touching_warning(b);
+    if (!warning.empty()) std::cerr << "rollkin-analyze: " << j.label << ": " << warning << "\n";
     if (!o.quiet)
       std::cerr << "rollkin-analyze: " << j.label << ": " << b.state.contacts.size()
                 << " contacts (" << b.not_touching << " pairs not touching, skipped) among "
@@ -224,7 +226,9 @@ int main(int argc, char** argv) {
       ->required()
       ->check(CLI::ExistingFile);
   lmp->add_option("--contacts", o.contacts,
-                  "dump local of compute property/local patom1 patom2 [cutoff radius]")
+                  "dump local of compute property/local patom1 patom2 [cutoff radius] (any "
+                  "dump_modify label). None touching is an error, more than 5 % not touching a "
+                  "warning")
       ->required()
       ->check(CLI::ExistingFile);
   lmp->add_option("--step", o.steps, "timestep(s) to analyse (default: the file's only one)");
@@ -243,7 +247,9 @@ int main(int argc, char** argv) {
   csv->add_option("--particles", o.particles, "id,radius,x,y[,z],vx,vy[,vz],omegaz|omegax,omegay,omegaz")
       ->required()
       ->check(CLI::ExistingFile);
-  csv->add_option("--contacts", o.csv_contacts, "id_p,id_q[,ix,iy[,iz]][,fx,fy[,fz]]")
+  csv->add_option("--contacts", o.csv_contacts,
+                  "id_p,id_q[,ix,iy[,iz]][,fx,fy[,fz]]; an image needs --box. None touching is "
+                  "an error, more than 5 % not touching a warning")
       ->required()
       ->check(CLI::ExistingFile);
   csv->add_option("--particles2", o.particles2, "second snapshot (continuous positions): increments")

@@ -246,6 +246,49 @@ TEST_CASE("analyze: the generic CSV pair", "[analyze][reader]") {
                   "line?)") != std::string::npos);
 }
 
+TEST_CASE("analyze: images without a box, and pairs that do not touch", "[analyze][reader]") {
+  // 10 and 11 touch inside; 10 and 12 touch only through the image ix = -1 of a box 0..10.
+  const std::string p = write("t.csv", "id,radius,x,y,vx,vy,omegaz\n10,0.5,0.5,1,0,0,0\n"
+                                       "11,0.5,1.45,1,0,0,0\n12,0.5,9.55,1,0,0,0\n");
+  analyze::Box none;
+  const analyze::Particles a = analyze::csv_particles(p, none, true);
+  const analyze::Pairs img = analyze::csv_pairs(write("t_img.csv", "id_p,id_q,ix,iy\n10,11,0,0\n"
+                                                                   "10,12,-1,0\n"));
+  CHECK(error_of([&] { analyze::build_state<2>(a, nullptr, img, {}); })
+            .find("t_img.csv:3: an image (ix iy iz) is given but no box: give the cell with "
+                  "--box") != std::string::npos);
+  // With the box, both touch and nothing is skipped.
+  analyze::Box box;
+  box.known = true;
+  box.H = Eigen::Vector3d(10, 10, 1).asDiagonal();
+  box.lo = Eigen::Vector3d(0, 0, -0.5);
+  box.periodic = {{true, true, false}};
+  const analyze::Particles ab = analyze::csv_particles(p, box, true);
+  const auto ok = analyze::build_state<2>(ab, nullptr, img, {});
+  CHECK(ok.state.contacts.size() == 2);
+  CHECK(ok.not_touching == 0);
+  CHECK(analyze::not_touching_warning(ok).empty());
+  // None touching: an error.
+  const analyze::Pairs far = analyze::csv_pairs(write("t_far.csv", "id_p,id_q\n11,12\n"));
+  CHECK(error_of([&] { analyze::build_state<2>(a, nullptr, far, {}); })
+            .find("t_far.csv: none of the 1 listed contacts touch") != std::string::npos);
+  // One of two (50 %) not touching: counted, and a warning; 1 of 20 (5 %) is not warned of.
+  const analyze::Pairs half = analyze::csv_pairs(write("t_half.csv", "id_p,id_q\n10,11\n11,12\n"));
+  const auto h = analyze::build_state<2>(a, nullptr, half, {});
+  CHECK(h.state.contacts.size() == 1);
+  CHECK(h.not_touching == 1);
+  CHECK(analyze::not_touching_warning(h).find("WARNING: 1 of the 2 listed pairs (more than 5 %) "
+                                              "do not touch") != std::string::npos);
+  std::string rows = "id_p,id_q\n11,12\n";
+  for (int k = 0; k < 19; ++k) rows += "10,11\n";
+  const auto few = analyze::build_state<2>(a, nullptr, analyze::csv_pairs(write("t_few.csv", rows)), {});
+  CHECK(few.not_touching == 1);
+  CHECK(analyze::not_touching_warning(few).empty());
+  rows += "11,12\n";  // 2 of 21 > 5 %
+  const auto more = analyze::build_state<2>(a, nullptr, analyze::csv_pairs(write("t_more.csv", rows)), {});
+  CHECK(analyze::not_touching_warning(more).find("2 of the 21") != std::string::npos);
+}
+
 // ---------------------------------------------------------------------------------------------
 // Geometry and conventions.
 
