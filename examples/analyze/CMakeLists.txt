@@ -20,6 +20,11 @@ if(ROLLKIN_BUILD_TESTS)
   rollkin_use_catch2(analyze_tests)
   catch_discover_tests(analyze_tests TEST_PREFIX "analyze." TEST_SPEC "~[lammps]"
                        EXTRA_ARGS --rng-seed 20261212 --warn NoTests)
+  # The executable as a user runs it: what it prints (--quiet, the table's rows).
+  add_test(NAME analyze.cli
+           COMMAND ${CMAKE_COMMAND} -DANALYZE=$<TARGET_FILE:rollkin_analyze>
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_work
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli.cmake)
   if(TARGET rollkin_lmp AND ROLLKIN_LAMMPS_TEST_WORK)
     foreach(_d 3 2)
       add_test(NAME lammps.direct${_d}d COMMAND analyze_tests "[direct${_d}d]")

@@ -187,7 +187,8 @@ int run(const Options& o, std::vector<Job>& jobs) {
   t.notes = "Notes: " + jobs.front().pairs.p_rule +
             ".\nStatistics over the contacts; std is the population standard deviation; strain, "
             "q/p0 are not known from a dump (nan).\n";
-  dem::write_tables(rows, Dim, o.out, std::cout, t);
+  std::ostream none(nullptr);  // --quiet: the table goes to the files only
+  dem::write_tables(rows, Dim, o.out, o.quiet ? none : std::cout, t);
   return 0;
 }
 
@@ -217,7 +218,7 @@ int main(int argc, char** argv) {
   app.add_option("--dt", o.dt, "time per step, for two snapshots (else ITEM: TIME)")
       ->check(CLI::PositiveNumber);
   app.add_flag("--no-modes", o.no_modes, "leave the mode coordinates out of the contacts CSV");
-  app.add_flag("--quiet", o.quiet, "no summary on stderr");
+  app.add_flag("--quiet", o.quiet, "print nothing but errors and warnings (the files are written)");
   app.fallthrough();
 
   CLI::App* lmp = app.add_subcommand("lammps", "LAMMPS text dumps");

@@ -1,0 +1,33 @@
+# ctest analyze.cli: rollkin-analyze run as a user would, on two touching disks (generic CSV),
+# checking what it prints. cmake -DANALYZE=<rollkin-analyze> -DWORK=<folder> -P cli.cmake
+file(REMOVE_RECURSE "${WORK}")
+file(MAKE_DIRECTORY "${WORK}")
+file(WRITE "${WORK}/p.csv" "id,radius,x,y,vx,vy,omegaz\n1,0.5,1,1,0.1,0,0.2\n2,0.5,1.95,1,0,0,0\n")
+file(WRITE "${WORK}/c.csv" "id_p,id_q\n1,2\n")
+set(input csv --particles "${WORK}/p.csv" --contacts "${WORK}/c.csv")
+
+function(analyze name)
+  execute_process(COMMAND "${ANALYZE}" --out "${WORK}/${name}" ${ARGN}
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "${name}: exit status ${rc}: ${err}")
+  endif()
+  set(out "${out}" PARENT_SCOPE)
+  set(err "${err}" PARENT_SCOPE)
+endfunction()
+
+# --quiet: nothing on stdout or stderr, the files still written.
+analyze(quiet --quiet ${input})
+if(NOT out STREQUAL "" OR NOT err STREQUAL "")
+  message(FATAL_ERROR "--quiet printed:\n${out}${err}")
+endif()
+if(NOT EXISTS "${WORK}/quiet/table.csv" OR NOT EXISTS "${WORK}/quiet/contacts_csv.csv")
+  message(FATAL_ERROR "--quiet wrote no table.csv or contacts_csv.csv")
+endif()
+
+# Without it: the table on stdout.
+analyze(loud ${input})
+if(NOT out MATCHES "Number of contacts, M")
+  message(FATAL_ERROR "no table on stdout:\n${out}")
+endif()
+message(STATUS "analyze.cli: passed")
