@@ -1,7 +1,9 @@
 #pragma once
 // LAMMPS text dumps (dump custom, dump local): one snapshot read from a file that may hold
 // several. A snapshot is
-//   ITEM: TIMESTEP / step, [ITEM: TIME / t], [ITEM: UNITS / u], ITEM: NUMBER OF ATOMS|ENTRIES / n,
+//   [ITEM: UNITS / u], [ITEM: TIME / t], ITEM: TIMESTEP / step (LAMMPS's order with
+//   dump_modify units/time yes; UNITS and TIME are also read after the step),
+//   ITEM: NUMBER OF ATOMS|ENTRIES / n,
 //   ITEM: BOX BOUNDS [xy xz yz] b b b / three lines lo hi [tilt], ITEM: ATOMS|ENTRIES names,
 //   n data lines. A dump local written with `dump_modify ... label NAME` has
 //   ITEM: NUMBER OF NAME and ITEM: NAME names instead; any label is read as ENTRIES.
@@ -169,13 +171,27 @@ inline DumpSnapshot read_dump(const std::string& path, const std::string& kind,
   bool have = false;
   std::map<std::int64_t, std::pair<long, std::size_t>> seen;  // step -> (line, count)
   std::string line;
+  double time_before = std::numeric_limits<double>::quiet_NaN();  // ITEM: TIME before the step
   while (in.next(line)) {
     if (blank(line)) continue;
+    const std::vector<std::string> lead = split_fields(line);
+    if (lead.size() == 2 && lead[0] == "ITEM:" && (lead[1] == "UNITS" || lead[1] == "TIME")) {
+      const bool is_time = lead[1] == "TIME";
+      if (!in.next(line))
+        throw InputError(path, in.number(), "truncated after ITEM: " + lead[1]);
+      if (is_time) {
+        const std::vector<std::string> tf = split_fields(line);
+        time_before = finite_field(tf.empty() ? line : tf[0], "time", path, in.number());
+      }
+      continue;
+    }
     if (line.rfind("ITEM: TIMESTEP", 0) != 0)
       throw InputError(path, in.number(),
                        "expected 'ITEM: TIMESTEP' (a LAMMPS text dump), found '" + line + "'");
     DumpSnapshot snap;
     snap.file = path;
+    snap.time = time_before;
+    time_before = std::numeric_limits<double>::quiet_NaN();
     snap.step_line = in.number();
     if (!in.next(line)) throw InputError(path, in.number(), "truncated after ITEM: TIMESTEP");
     long long st = 0;

@@ -127,6 +127,24 @@ TEST_CASE("analyze: a dump local with a dump_modify label reads as ENTRIES", "[a
         }).find("l_other.dump:9: unexpected line in a dump header") != std::string::npos);
 }
 
+TEST_CASE("analyze: ITEM: UNITS and ITEM: TIME before ITEM: TIMESTEP, as LAMMPS writes them",
+          "[analyze][reader]") {
+  // dump_modify units yes time yes: UNITS once before the first snapshot, TIME before each.
+  const std::string text = "ITEM: UNITS\nsi\nITEM: TIME\n0.25\n" + atoms_dump(5, kRows) +
+                           "ITEM: TIME\n0.5\n" + atoms_dump(6, kRows);
+  const std::string path = write("u_atoms.dump", text);
+  const analyze::Particles p5 = analyze::lammps_particles(path, 5, true, false);
+  const analyze::Particles p6 = analyze::lammps_particles(path, 6, false, false);
+  CHECK(p5.step == 5);
+  CHECK(p5.time == 0.25);
+  CHECK(p6.time == 0.5);
+  CHECK(p5.size() == 3);
+  CHECK(error_of([&] {
+          analyze::lammps_particles(write("u_bad.dump", "ITEM: TIME\nx\n" + atoms_dump(5, kRows)),
+                                    5, true, false);
+        }).find("u_bad.dump:2: column 'time'") != std::string::npos);
+}
+
 TEST_CASE("analyze: broken dumps, each with its message", "[analyze][reader]") {
   const std::string good_pairs = write("b_pairs.dump", pairs_dump(5, "2 1\n"));
   auto atoms = [&](const std::string& name, const std::string& text) {
