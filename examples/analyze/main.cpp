@@ -168,6 +168,8 @@ int run(const Options& o, std::vector<Job>& jobs) {
                                         "t1) with t1 = tangent_basis(n) (columns t1_*), twist, "
                                         "rigid dw_c and dOmega (Option C)")}};
     rows.push_back(dem::analyse_state(b.state, o.out, opt));
+    const std::string warning = analyze::not_touching_warning(b);
+    if (!warning.empty()) std::cerr << "rollkin-analyze: " << j.label << ": " << warning << "\n";
     if (!o.quiet)
       std::cerr << "rollkin-analyze: " << j.label << ": " << b.state.contacts.size()
                 << " contacts (" << b.not_touching << " pairs not touching, skipped) among "
@@ -185,7 +187,8 @@ int run(const Options& o, std::vector<Job>& jobs) {
   t.notes = "Notes: " + jobs.front().pairs.p_rule +
             ".\nStatistics over the contacts; std is the population standard deviation; strain, "
             "q/p0 are not known from a dump (nan).\n";
-  dem::write_tables(rows, Dim, o.out, std::cout, t);
+  std::ostream none(nullptr);  // --quiet: the table goes to the files only
+  dem::write_tables(rows, Dim, o.out, o.quiet ? none : std::cout, t);
   return 0;
 }
 
@@ -215,7 +218,7 @@ int main(int argc, char** argv) {
   app.add_option("--dt", o.dt, "time per step, for two snapshots (else ITEM: TIME)")
       ->check(CLI::PositiveNumber);
   app.add_flag("--no-modes", o.no_modes, "leave the mode coordinates out of the contacts CSV");
-  app.add_flag("--quiet", o.quiet, "no summary on stderr");
+  app.add_flag("--quiet", o.quiet, "print nothing but errors and warnings (the files are written)");
   app.fallthrough();
 
   CLI::App* lmp = app.add_subcommand("lammps", "LAMMPS text dumps");
@@ -224,7 +227,9 @@ int main(int argc, char** argv) {
       ->required()
       ->check(CLI::ExistingFile);
   lmp->add_option("--contacts", o.contacts,
-                  "dump local of compute property/local patom1 patom2 [cutoff radius]")
+                  "dump local of compute property/local patom1 patom2 [cutoff radius] (any "
+                  "dump_modify label). None touching is an error, more than 5 % not touching a "
+                  "warning")
       ->required()
       ->check(CLI::ExistingFile);
   lmp->add_option("--step", o.steps, "timestep(s) to analyse (default: the file's only one)");
@@ -243,7 +248,9 @@ int main(int argc, char** argv) {
   csv->add_option("--particles", o.particles, "id,radius,x,y[,z],vx,vy[,vz],omegaz|omegax,omegay,omegaz")
       ->required()
       ->check(CLI::ExistingFile);
-  csv->add_option("--contacts", o.csv_contacts, "id_p,id_q[,ix,iy[,iz]][,fx,fy[,fz]]")
+  csv->add_option("--contacts", o.csv_contacts,
+                  "id_p,id_q[,ix,iy[,iz]][,fx,fy[,fz]]; an image needs --box. None touching is "
+                  "an error, more than 5 % not touching a warning")
       ->required()
       ->check(CLI::ExistingFile);
   csv->add_option("--particles2", o.particles2, "second snapshot (continuous positions): increments")

@@ -105,6 +105,46 @@ TEST_CASE("analyze: a well-formed pair of dumps reads", "[analyze][reader]") {
   CHECK(s.state.mean_diameter == Catch::Approx((1.0 + 0.8 + 1.0) / 3));
 }
 
+TEST_CASE("analyze: a dump local with a dump_modify label reads as ENTRIES", "[analyze][reader]") {
+  const std::string a = write("l_atoms.dump", atoms_dump(5, kRows));
+  std::string text = pairs_dump(5, "2 1\n");
+  for (const std::string from : {"NUMBER OF ENTRIES", "ITEM: ENTRIES"}) {
+    const std::string to = from[0] == 'N' ? "NUMBER OF PAIRS" : "ITEM: PAIRS";
+    text.replace(text.find(from), from.size(), to);
+  }
+  REQUIRE(text.find("ENTRIES") == std::string::npos);
+  const analyze::Pairs q = analyze::lammps_pairs(write("l_pairs.dump", text), std::nullopt, {}, {});
+  REQUIRE(q.size() == 1);
+  CHECK(q.p[0] == 1);
+  CHECK(q.q[0] == 2);
+  const analyze::Particles p = analyze::lammps_particles(a, std::nullopt, true, false);
+  CHECK(analyze::build_state<3>(p, nullptr, q, {}).state.contacts.size() == 1);
+  // A line of another label is still refused.
+  std::string other = text;
+  other.replace(other.find("ITEM: PAIRS"), 11, "ITEM: BONDS");
+  CHECK(error_of([&] {
+          analyze::lammps_pairs(write("l_other.dump", other), std::nullopt, {}, {});
+        }).find("l_other.dump:9: unexpected line in a dump header") != std::string::npos);
+}
+
+TEST_CASE("analyze: ITEM: UNITS and ITEM: TIME before ITEM: TIMESTEP, as LAMMPS writes them",
+          "[analyze][reader]") {
+  // dump_modify units yes time yes: UNITS once before the first snapshot, TIME before each.
+  const std::string text = "ITEM: UNITS\nsi\nITEM: TIME\n0.25\n" + atoms_dump(5, kRows) +
+                           "ITEM: TIME\n0.5\n" + atoms_dump(6, kRows);
+  const std::string path = write("u_atoms.dump", text);
+  const analyze::Particles p5 = analyze::lammps_particles(path, 5, true, false);
+  const analyze::Particles p6 = analyze::lammps_particles(path, 6, false, false);
+  CHECK(p5.step == 5);
+  CHECK(p5.time == 0.25);
+  CHECK(p6.time == 0.5);
+  CHECK(p5.size() == 3);
+  CHECK(error_of([&] {
+          analyze::lammps_particles(write("u_bad.dump", "ITEM: TIME\nx\n" + atoms_dump(5, kRows)),
+                                    5, true, false);
+        }).find("u_bad.dump:2: column 'time'") != std::string::npos);
+}
+
 TEST_CASE("analyze: broken dumps, each with its message", "[analyze][reader]") {
   const std::string good_pairs = write("b_pairs.dump", pairs_dump(5, "2 1\n"));
   auto atoms = [&](const std::string& name, const std::string& text) {
@@ -222,6 +262,49 @@ TEST_CASE("analyze: the generic CSV pair", "[analyze][reader]") {
   CHECK(error_of([&] { analyze::csv_particles(write("p_bad.csv", "id,radius,x,y,vx,vy,omegaz\n1,0.5,1\n"), box, true); })
             .find("p_bad.csv:2: 3 values, but the header (line 1) names 7 columns (truncated "
                   "line?)") != std::string::npos);
+}
+
+TEST_CASE("analyze: images without a box, and pairs that do not touch", "[analyze][reader]") {
+  // 10 and 11 touch inside; 10 and 12 touch only through the image ix = -1 of a box 0..10.
+  const std::string p = write("t.csv", "id,radius,x,y,vx,vy,omegaz\n10,0.5,0.5,1,0,0,0\n"
+                                       "11,0.5,1.45,1,0,0,0\n12,0.5,9.55,1,0,0,0\n");
+  analyze::Box none;
+  const analyze::Particles a = analyze::csv_particles(p, none, true);
+  const analyze::Pairs img = analyze::csv_pairs(write("t_img.csv", "id_p,id_q,ix,iy\n10,11,0,0\n"
+                                                                   "10,12,-1,0\n"));
+  CHECK(error_of([&] { analyze::build_state<2>(a, nullptr, img, {}); })
+            .find("t_img.csv:3: an image (ix iy iz) is given but no box: give the cell with "
+                  "--box") != std::string::npos);
+  // With the box, both touch and nothing is skipped.
+  analyze::Box box;
+  box.known = true;
+  box.H = Eigen::Vector3d(10, 10, 1).asDiagonal();
+  box.lo = Eigen::Vector3d(0, 0, -0.5);
+  box.periodic = {{true, true, false}};
+  const analyze::Particles ab = analyze::csv_particles(p, box, true);
+  const auto ok = analyze::build_state<2>(ab, nullptr, img, {});
+  CHECK(ok.state.contacts.size() == 2);
+  CHECK(ok.not_touching == 0);
+  CHECK(analyze::not_touching_warning(ok).empty());
+  // None touching: an error.
+  const analyze::Pairs far = analyze::csv_pairs(write("t_far.csv", "id_p,id_q\n11,12\n"));
+  CHECK(error_of([&] { analyze::build_state<2>(a, nullptr, far, {}); })
+            .find("t_far.csv: none of the 1 listed contacts touch") != std::string::npos);
+  // One of two (50 %) not touching: counted, and a warning; 1 of 20 (5 %) is not warned of.
+  const analyze::Pairs half = analyze::csv_pairs(write("t_half.csv", "id_p,id_q\n10,11\n11,12\n"));
+  const auto h = analyze::build_state<2>(a, nullptr, half, {});
+  CHECK(h.state.contacts.size() == 1);
+  CHECK(h.not_touching == 1);
+  CHECK(analyze::not_touching_warning(h).find("WARNING: 1 of the 2 listed pairs (more than 5 %) "
+                                              "do not touch") != std::string::npos);
+  std::string rows = "id_p,id_q\n11,12\n";
+  for (int k = 0; k < 19; ++k) rows += "10,11\n";
+  const auto few = analyze::build_state<2>(a, nullptr, analyze::csv_pairs(write("t_few.csv", rows)), {});
+  CHECK(few.not_touching == 1);
+  CHECK(analyze::not_touching_warning(few).empty());
+  rows += "11,12\n";  // 2 of 21 > 5 %
+  const auto more = analyze::build_state<2>(a, nullptr, analyze::csv_pairs(write("t_more.csv", rows)), {});
+  CHECK(analyze::not_touching_warning(more).find("2 of the 21") != std::string::npos);
 }
 
 // ---------------------------------------------------------------------------------------------
