@@ -135,21 +135,15 @@ ROLLKIN_INLINE Checked<SpringResponse<S, D>> spring_law(const SpringLaw<S>& law,
   out.fn = fn;
   // sliding: the tangential part of eq. (1), added to the carried spring
   const V slide = fr.d - dn * n;
-  V xi = fr.xi + slide;
-  xi -= xi.dot(n) * n;
-  const V damp_t = (law.gamma_t * rate) * slide;
-  V ft = -law.kt * xi - damp_t;
-  out.sliding = coulomb_cap(ft, xi, law.kt, damp_t, law.mu * fn);
-  nh.tangential = xi;
+  V ft;
+  out.sliding = tangent_spring<S, D>(n, fr.xi, slide, law.kt, law.gamma_t * rate, law.mu * fn,
+                                     nh.tangential, ft);
   Rot<S, D> couple = Rot<S, D>::Zero();  // on q (−couple on p)
   if (rolling_on) {
     const V drho = roll.increment(n, fr.d, dn, fr.w);
-    V rho = fr.rho + drho;
-    rho -= rho.dot(n) * n;
-    const V damp_r = (law.gamma_r * rate) * drho;
-    V f_r = -law.kr * rho - damp_r;
-    out.rolling_limited = coulomb_cap(f_r, rho, law.kr, damp_r, law.mu_r * fn);
-    nh.rolling = rho;
+    V f_r;
+    out.rolling_limited = tangent_spring<S, D>(n, fr.rho, drho, law.kr, law.gamma_r * rate,
+                                               law.mu_r * fn, nh.rolling, f_r);
     couple += vec_cross<S, D>(n, roll.arm(f_r));
   }
   if constexpr (D == 3) {

@@ -315,39 +315,27 @@ struct ExactTransportLammpsRateUpdate : Base {
 
 /// The models under the names the tests use, with their feed (and options) as template
 /// parameters. Each one only sets the members of its `...Update`, which holds the code: compiled
-/// once whatever the feed.
-template <Inc I>
-struct NeverRotated : NeverRotatedUpdate {
-  NeverRotated() { inc = I; }
+/// once whatever the feed (`Fed` sets it).
+template <class Update, Inc I>
+struct Fed : Update {
+  Fed() { this->inc = I; }
 };
 template <Inc I>
-struct LammpsHookeHistory : LammpsHookeHistoryUpdate {
-  LammpsHookeHistory() { inc = I; }
-};
+using NeverRotated = Fed<NeverRotatedUpdate, I>;
 template <Inc I>
-struct LammpsGranular : LammpsGranularUpdate {
-  LammpsGranular() { inc = I; }
-};
+using LammpsHookeHistory = Fed<LammpsHookeHistoryUpdate, I>;
 template <Inc I>
-struct LammpsTwist : LammpsTwistUpdate {
-  LammpsTwist() { inc = I; }
-};
+using LammpsGranular = Fed<LammpsGranularUpdate, I>;
 template <Inc I>
-struct LiggghtsEpsd2 : LiggghtsEpsd2Update {
-  LiggghtsEpsd2() { inc = I; }
-};
+using LammpsTwist = Fed<LammpsTwistUpdate, I>;
 template <Inc I>
-struct YadeIncremental : YadeIncrementalUpdate {
-  YadeIncremental() { inc = I; }
-};
+using LiggghtsEpsd2 = Fed<LiggghtsEpsd2Update, I>;
 template <Inc I>
-struct MercuryRolling : MercuryRollingUpdate {
-  MercuryRolling() { inc = I; }
-};
+using YadeIncremental = Fed<YadeIncrementalUpdate, I>;
 template <Inc I>
-struct DriverCayley : DriverCayleyUpdate {
-  DriverCayley() { inc = I; }
-};
+using MercuryRolling = Fed<MercuryRollingUpdate, I>;
+template <Inc I>
+using DriverCayley = Fed<DriverCayleyUpdate, I>;
 template <Inc I, Frame F>
 struct Rollkin : RollkinUpdate {
   Rollkin() {

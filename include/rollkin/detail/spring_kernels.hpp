@@ -133,6 +133,19 @@ ROLLKIN_INLINE bool coulomb_cap(T& f, T& spring, S k, const T& damp, S fmax) {
   return true;
 }
 
+/// One tangent-plane spring mode of the law (theory §13, steps 1–3): the carried spring plus the
+/// step's increment, put in the tangent plane of n, then spring + dashpot `f = −k s − γ (m_eff/dt)
+/// Δs` capped at `fmax` (`coulomb_cap`). Sliding and rolling both use it. @return true when capped.
+template <class S, int D>
+ROLLKIN_INLINE bool tangent_spring(const Vec<S, D>& n, const Vec<S, D>& carried, const Vec<S, D>& inc,
+                                   S k, S damping_rate, S fmax, Vec<S, D>& spring, Vec<S, D>& f) {
+  spring = carried + inc;
+  spring -= spring.dot(n) * n;
+  const Vec<S, D> damp = damping_rate * inc;
+  f = -k * spring - damp;
+  return coulomb_cap(f, spring, k, damp, fmax);
+}
+
 /// The rolling measure and its moment arm on a sphere/disk contact: Type 3 =
 /// `R*(dθ^rel × n) + ½(ρp−ρq)/(ρp+ρq) P du^def` (theory §3.6), Type 1 = `R_eff (dθ^rel × n)`;
 /// the rolling force f_r acts as the couple `n × (R_eff f_r)` on q (the rotation part of either).
