@@ -58,12 +58,12 @@ ROLLKIN_INLINE bool opposite(const Vec<S, D>& n_old, const Vec<S, D>& n_new) {
   return S(1) + n_old.dot(n_new) <= S(Tolerance<S>::unit());
 }
 /// The step-rotation frame (theory §10) as a quaternion: the geodesic mean `M = ΔR^p exp(φ/2)` of
-/// the two step rotations, then the least rotation from `M n_old` onto `n_new`.
+/// the two step rotations qp, qq (`quat_mean`), then the least rotation from `M n_old` onto `n_new`.
 /// @return ok, or `opposite_normals` when M n_old ≈ −n_new (q is then not set).
 template <class S>
-ROLLKIN_INLINE Status step_frame_quat(const Vec<S, 3>& n_old, const Vec<S, 3>& n_new, const StepRotations<S>& s,
-                                      Eigen::Matrix<S, 4, 1>& q) {
-  const Eigen::Matrix<S, 4, 1> qm = quat_mul<S>(s.qp, quat_sqrt<S>(s.qr));
+ROLLKIN_INLINE Status step_frame_quat(const Vec<S, 3>& n_old, const Vec<S, 3>& n_new, const Eigen::Matrix<S, 4, 1>& qp,
+                                      const Eigen::Matrix<S, 4, 1>& qq, Eigen::Matrix<S, 4, 1>& q) {
+  const Eigen::Matrix<S, 4, 1> qm = quat_mean<S>(qp, qq);
   const Vec<S, 3> m_old = quat_rotate<S>(qm, n_old);
   if (opposite<S, 3>(m_old, n_new)) return Status::opposite_normals;
   q = quat_mul<S>(least_quat<S>(m_old, n_new), qm);
@@ -95,7 +95,7 @@ ROLLKIN_INLINE Eigen::Matrix<S, 4, 1> spin_frame_quat(const Vec<S, 3>& n_old, co
 template <class S>
 ROLLKIN_INLINE Checked<FrameRotation<S, 3>> step_frame(FrameRotation<S, 3> f, const StepRotations<S>& s) {
   Eigen::Matrix<S, 4, 1> q;
-  const Status st = step_frame_quat<S>(f.n_old, f.n_new, s, q);
+  const Status st = step_frame_quat<S>(f.n_old, f.n_new, s.qp, s.qq, q);
   if (st != Status::ok) return {f, st};
   f.R = quat_matrix<S>(q);
   return {f, Status::ok};
@@ -303,8 +303,7 @@ ROLLKIN_INLINE Vec<S, 3> end_deformation(const PairMotion<S, 3>& m, const Vec<S,
 /// The same in 2D (ΔRᵀ: the rotation by −dθ).
 template <class S>
 ROLLKIN_INLINE Vec<S, 2> end_deformation(const PairMotion<S, 2>& m, const Vec<S, 2>& r_p, const Vec<S, 2>& r_q) {
-  return m.du_q - m.du_p + (r_q - rotation_matrix<S, 2>(Rot<S, 2>(-m.dth_q)) * r_q) -
-         (r_p - rotation_matrix<S, 2>(Rot<S, 2>(-m.dth_p)) * r_p);
+  return m.du_q - m.du_p + (r_q - rotate_by_angle<S>(-m.dth_q(0), r_q)) - (r_p - rotate_by_angle<S>(-m.dth_p(0), r_p));
 }
 }  // namespace detail
 

@@ -121,12 +121,31 @@ ROLLKIN_INLINE StepRotations<S> step_rotations(const Vec<S, 3>& dth_p, const Vec
   if (r.qr(0) < S(0)) r.qr = -r.qr;
   return r;
 }
-/// The half rotation of a unit quaternion with w ≥ 0, `exp(log(q)/2)` = `(1 + q)/‖1 + q‖`.
+/// The geodesic mean of the two step rotations, `ΔR^p (ΔR^pᵀ ΔR^q)^½` (theory §10), as the slerp
+/// midpoint `(qp + s qq)/‖qp + s qq‖`, s = ±1 the sign that makes qp·(s qq) ≥ 0 (the same
+/// rotation as `qp ⊗ quat_sqrt(qr)`, without the products). Symmetric in p ↔ q.
 template <class S>
-ROLLKIN_INLINE Eigen::Matrix<S, 4, 1> quat_sqrt(Eigen::Matrix<S, 4, 1> q) {
+ROLLKIN_INLINE Eigen::Matrix<S, 4, 1> quat_mean(const Eigen::Matrix<S, 4, 1>& qp, const Eigen::Matrix<S, 4, 1>& qq) {
   using std::sqrt;
-  q(0) += S(1);
-  return q / sqrt(q.squaredNorm());
+  const S d = qp(0) * qq(0) + qp(1) * qq(1) + (qp(2) * qq(2) + qp(3) * qq(3));
+  const Eigen::Matrix<S, 4, 1> m = d < S(0) ? Eigen::Matrix<S, 4, 1>(qp - qq) : Eigen::Matrix<S, 4, 1>(qp + qq);
+  return m * (S(1) / sqrt(m.squaredNorm()));
+}
+/// 2D: `R(a) v`, the rotation of v by the angle a (a DEM step: series as `rotation_matrix`).
+template <class S>
+ROLLKIN_INLINE Vec<S, 2> rotate_by_angle(S a, const Vec<S, 2>& v) {
+  using std::cos;
+  using std::sin;
+  const S a2 = a * a;
+  S c, s;
+  if (a2 < S(1e-4)) {  // series to a⁷, error below a⁸/40320
+    c = S(1) - a2 / S(2) * (S(1) - a2 / S(12) * (S(1) - a2 / S(30)));
+    s = a * (S(1) - a2 / S(6) * (S(1) - a2 / S(20) * (S(1) - a2 / S(42))));
+  } else {
+    c = cos(a);
+    s = sin(a);
+  }
+  return Vec<S, 2>(c * v(0) - s * v(1), s * v(0) + c * v(1));
 }
 /// The quaternion of the least rotation taking unit a to unit b, `(1 + a·b, a × b)` normalised.
 /// @pre 1 + a·b > 0.

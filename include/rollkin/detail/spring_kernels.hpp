@@ -98,18 +98,24 @@ ROLLKIN_INLINE Status spring_carry(HistoryTransport transport, const Vec<S, D>& 
     out.xi = R * h.tangential;
     out.rho = R * h.rolling;
   } else {
-    const StepRotations<S> sr = step_rotations<S>(m.dth_p, m.dth_q);
+    const Eigen::Matrix<S, 4, 1> qp = quat_of<S>(m.dth_p), qq = quat_of<S>(m.dth_q);
     Mat<S, 3> R;
     if (transport == HistoryTransport::exact) {
       Eigen::Matrix<S, 4, 1> q;
-      const Status st = step_frame_quat<S>(n_old, n, sr, q);
+      const Status st = step_frame_quat<S>(n_old, n, qp, qq, q);
       if (st != Status::ok) return st;
       R = quat_matrix<S>(q);
     } else {
       R = quat_matrix<S>(spin_frame_quat<S>(n_old, n, frame_spin<S>(n_old, n, m)));
     }
-    out.d = R * end_deformation<S>(m, r_p, r_q, sr.qp, sr.qq);
-    out.w = rotation ? Vec<S, 3>(R * rotvec_of<S>(sr.qr)) : Vec<S, 3>::Zero();
+    out.d = R * end_deformation<S>(m, r_p, r_q, qp, qq);
+    if (rotation) {  // φ = log(ΔR^pᵀ ΔR^q), w ≥ 0
+      Eigen::Matrix<S, 4, 1> qr = quat_mul<S>(quat_conj<S>(qp), qq);
+      if (qr(0) < S(0)) qr = -qr;
+      out.w = R * rotvec_of<S>(qr);
+    } else {
+      out.w = Vec<S, 3>::Zero();
+    }
     out.xi = R * h.tangential;
     out.rho = rolling ? Vec<S, 3>(R * h.rolling) : Vec<S, 3>::Zero();
   }
