@@ -4,7 +4,7 @@
 # one thread / one process, interleaved repetitions, medians and their ratio.
 #
 #   bash bench/lammps_baseline.sh DEM_BINARY RUN_DIR [--steps N] [--reps R] [--checkpoint CK]
-#       [--kernels BENCH_BINARY]
+#       [--kernels BENCH_BINARY] [--rolling] [--preset P]
 #
 # RUN_DIR is the 3d/ (or 2d/) folder of a full `dem --preset seed-3d` (seed-2d) run: its
 # state_zero.json and particles_zero.csv give LAMMPS the packing at the start of loading. The
@@ -21,6 +21,12 @@
 # kernels) also times, after each repetition, rollkin's full decomposition per contact (spheres
 # path and batched, double, this dimension; CPU time) and prints it against LAMMPS's whole step
 # per contact (its CPU time per particle-step x particles / contacts at the start of loading).
+# --rolling turns rolling and twisting resistance on in both (3D only): the driver with
+# `--mu-roll 0.1 --k-roll 1e5 --gamma-roll 50 --mu-twist 0.1 --k-twist 100 --gamma-twist 1`
+# (rollkin's law, contact_law.hpp), LAMMPS with `pair granular` (hooke, linear_history,
+# `rolling sds 1e5 50 0.1`, `twisting marshall`; in.triaxial_rolling, erate = the preset's).
+# --preset P (default seed-3d / seed-2d) times another packing size, e.g. `--preset quick` with
+# the 3d/ folder of a quick run (the driver is always run with `--dim` of RUN_DIR).
 # Needs `apt-get install lammps` (installed if missing, as root).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
@@ -28,6 +34,8 @@ steps=4000
 reps=3
 ckdir=""
 kernels=""
+rolling=0
+preset=""
 args=()
 while (($#)); do
   case "$1" in
@@ -35,7 +43,9 @@ while (($#)); do
     --reps) reps="$2"; shift 2 ;;
     --checkpoint) ckdir="$2"; shift 2 ;;
     --kernels) kernels="$2"; shift 2 ;;
-    -h|--help) sed -n '2,26p' "$0"; exit 0 ;;
+    --rolling) rolling=1; shift ;;
+    --preset) preset="$2"; shift 2 ;;
+    -h|--help) sed -n '2,32p' "$0"; exit 0 ;;
     *) args+=("$1"); shift ;;
   esac
 done
@@ -49,7 +59,17 @@ run="${args[1]}"
 [[ -f "$run/state_zero.json" && -f "$run/particles_zero.csv" ]] ||
   { echo "$run lacks state_zero.json / particles_zero.csv (a seed run's 3d/ or 2d/ folder)" >&2; exit 2; }
 read -r dim natoms < <(/usr/bin/python3 -c "import json,sys; m=json.load(open(sys.argv[1])); print(m['dim'], m['particles'])" "$run/state_zero.json")
-if [[ $dim == 3 ]]; then preset=seed-3d; input=in.triaxial; else preset=seed-2d; input=in.biaxial; fi
+if [[ $dim == 3 ]]; then input=in.triaxial; else input=in.biaxial; fi
+[[ -n $preset ]] || preset=seed-$dim"d"
+extra=(--dim "$dim")
+lvars=()
+if ((rolling)); then
+  [[ $dim == 3 ]] || { echo "--rolling: 3D only (LAMMPS's twisting marshall)" >&2; exit 2; }
+  input=in.triaxial_rolling
+  extra+=(--mu-roll 0.1 --k-roll 1e5 --gamma-roll 50 --mu-twist 0.1 --k-twist 100 --gamma-twist 1)
+  if [[ $preset == quick ]]; then erate=-1e-2; else erate=-2e-3; fi
+  lvars=(-var kroll 1e5 -var groll 50 -var muroll 0.1 -var erate "$erate")
+fi
 if ! command -v lmp > /dev/null; then
   sudo_cmd=()
   [[ $(id -u) -ne 0 ]] && sudo_cmd=(sudo)
@@ -64,8 +84,8 @@ if [[ -n "$ckdir" ]]; then
   cp -r "$ckdir" "$work/ck"
   cp "$ckdir/ck.log" "$work/ck.log"
 else
-  "$dem" --preset "$preset" --threads 1 --no-analysis -o "$work/ck" --max-loading-steps 0 \
-    --status-every 1000 > "$work/ck.log" 2>&1
+  "$dem" --preset "$preset" "${extra[@]}" --threads 1 --no-analysis -o "$work/ck" \
+    --max-loading-steps 0 --status-every 1000 > "$work/ck.log" 2>&1
   cp "$work/ck.log" "$work/ck/ck.log"
 fi
 dt=$(sed -n 's/.*dt \([0-9.e+-]*\) (stability.*/\1/p' "$work/ck.log")
@@ -76,17 +96,17 @@ if [[ "$got" != "$want" ]]; then
   echo "the driver's packing differs from $run (contacts $got vs $want): other build or parameters?" >&2
   exit 1
 fi
-echo "packing: $natoms particles (${dim}D), $want contacts at the start of loading; dt $dt; $steps steps"
+echo "packing: $natoms particles (${dim}D, --preset $preset${lvars:+, rolling and twisting on}), $want contacts at the start of loading; dt $dt; $steps steps"
 declare -a ours cpus theirs tcpus kjson
 for ((r = 1; r <= reps; ++r)); do
   rm -rf "$work/run"
   cp -r "$work/ck" "$work/run"
-  line=$("$dem" --preset "$preset" --threads 1 --no-analysis -o "$work/run" --resume \
+  line=$("$dem" --preset "$preset" "${extra[@]}" --threads 1 --no-analysis -o "$work/run" --resume \
     --max-loading-steps "$steps" --status-every 1000 2>&1 | grep "loading:")
   a=$(sed -n 's/.* = \([0-9.]*\) ns\/particle-step wall.*/\1/p' <<<"$line")
   c=$(sed -n 's/.*(\([0-9.]*\) CPU.*/\1/p' <<<"$line")
   lout=$(cd "$work" && lmp -in "$here/lammps/$input" -var data "$work/packing.data" \
-    -var dt "$dt" -var steps "$steps" -log none -echo none 2>&1)
+    -var dt "$dt" -var steps "$steps" "${lvars[@]}" -log none -echo none 2>&1)
   loop=$(sed -n 's/^Loop time of \([0-9.e+-]*\) .*/\1/p' <<<"$lout")
   [[ -n "$loop" ]] || { echo "LAMMPS printed no loop time" >&2; exit 1; }
   pct=$(sed -n 's/^\([0-9.]*\)% CPU use.*/\1/p' <<<"$lout")  # LAMMPS's CPU time / its loop time

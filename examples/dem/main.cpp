@@ -52,6 +52,19 @@ int main(int argc, char** argv) {
   ov.add(app, "--mu", &P::mu, "friction coefficient during loading");
   ov.add(app, "--gamma-n", &P::gamma_n, "normal contact damping (force = gamma_n m_eff v_n)");
   ov.add(app, "--gamma-t", &P::gamma_t, "tangential contact damping");
+  ov.add(app, "--mu-roll", &P::mu_roll,
+         "rolling friction during loading: the rolling moment is capped at mu_roll F_n R* (0: off)");
+  ov.add(app, "--k-roll", &P::k_roll, "rolling spring stiffness (force/length, as kt; the moment is R* n x f_roll); 0: off");
+  ov.add(app, "--gamma-roll", &P::gamma_roll, "rolling dashpot: force = gamma-roll m_eff v_roll (1/time, as gamma-t)");
+  ov.add(app, "--mu-twist", &P::mu_twist,
+         "twisting friction during loading: the twisting moment is capped at mu_twist F_n a (0: off)");
+  ov.add(app, "--k-twist", &P::k_twist, "twisting spring stiffness (moment per radian); 3D only");
+  ov.add(app, "--gamma-twist", &P::gamma_twist, "twisting dashpot: moment = gamma-twist m_eff dtheta_twist/dt (length^2/time)");
+  ov.add(app, "--rolling-measure", &P::rolling_measure,
+         "rolling spring increment: type3 (objective, eq. (11)) or type1 (R* dtheta_rel x n, LAMMPS-like)");
+  ov.add(app, "--transport", &P::transport,
+         "history transport over a step: exact (objective), classical (2nd order) or project (LAMMPS)");
+  ov.add(app, "--twist-arm", &P::twist_arm, "arm a of the twisting limit: contact (contact radius) or reff (R*)");
   ov.add(app, "--density", &P::density, "particle density");
   ov.add(app, "--p0", &P::p0, "confining pressure");
   ov.add(app, "--d2-min", &P::d2_min, "smallest disk diameter / nominal mean");

@@ -1,6 +1,6 @@
 #pragma once
 // The geometry of two touching disks or spheres, the one rule shared by the contact law
-// (contact_law.hpp) and the measures (measure.hpp).
+// (the contact law's touching test) and the measures (measure.hpp).
 //
 // For particle i at x_i and the image of j at x_j (the branch l = x_j - x_i, of length r):
 // the normal n = l / r points from i to j, the overlap is delta = R_i + R_j - r, and the contact
@@ -16,7 +16,7 @@
 namespace dem {
 
 /// Overlap of two spheres of radii ri, rj whose centres are r apart (> 0: they overlap); T is a
-/// double or a pack of lanes (lanes.hpp).
+/// double.
 template <class T>
 DEM_INLINE T overlap(T ri, T rj, T r) {
   return ri + rj - r;

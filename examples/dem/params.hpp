@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <fstream>
+#include <initializer_list>
 #include <filesystem>
 #include <functional>
 #include <random>
@@ -33,6 +34,12 @@ struct Params {
   double density = 1;
   // contact law
   double kn = 1e5, kt = 1e5, mu = 0.5, gamma_n = 200, gamma_t = 100;
+  // rolling and twisting resistance (off by default: mu_roll = mu_twist = 0), during loading
+  double mu_roll = 0, k_roll = 0, gamma_roll = 0;     ///< limit mu_r F_n R*, spring, dashpot
+  double mu_twist = 0, k_twist = 0, gamma_twist = 0;  ///< limit mu_t F_n a, spring, dashpot
+  std::string rolling_measure = "type3";  ///< type3 (eq. (11)) or type1 (R* dθ^rel × n)
+  std::string transport = "exact";        ///< history transport: exact, classical, project
+  std::string twist_arm = "contact";      ///< a of the twisting limit: contact (radius) or reff
   double p0 = 100;        ///< confining pressure (force/length in 2D, force/area in 3D)
   double dt = 0;          ///< time step; 0 = dt_factor * stability limit
   double dt_factor = 0.5; ///< fraction of the stability limit
@@ -76,7 +83,9 @@ struct Params {
       << compaction_tol_p << ' ' << compaction_tol_imb << ' ' << compaction_max_steps << ' '
       << strain_rate << ' ' << final_strain << ' ' << loading_drag << ' ' << servo_gain << ' '
       << servo_ti << ' ' << servo_max_rate << ' ' << d_eps << ' ' << peak_drop << ' '
-      << peak_past << ' ' << history_points;
+      << peak_past << ' ' << history_points << ' ' << mu_roll << ' ' << k_roll << ' '
+      << gamma_roll << ' ' << mu_twist << ' ' << k_twist << ' ' << gamma_twist << ' '
+      << rolling_measure << ' ' << transport << ' ' << twist_arm;
     return s.str();
   }
 };
@@ -173,13 +182,17 @@ inline double placement_side(const std::vector<double>& diam, double phi, int d)
 
 /// Stability limit of the explicit integration (Gershgorin bound of the stiffest mode of the
 /// smallest particle): 2 / omega_max with omega_max^2 = 2 z k_n (1 + (k_t/k_n) R^2 m / I) / m_min,
-/// z = 6 (2D) or 12 (3D) contacts, R^2 m / I = 2 (disk) or 2.5 (sphere).
+/// z = 6 (2D) or 12 (3D) contacts, R^2 m / I = 2 (disk) or 2.5 (sphere); the rolling spring adds
+/// k_roll R^2 m / I (its moment arm R* <= R) and the twisting spring (3D) k_twist m / I, both 0
+/// when off.
 inline double stability_limit(const Params& p, int d) {
   const double dmin = d == 2 ? p.d2_min : p.d3_min;
   const double m = particle_mass(d, dmin, p.density);
   const double z = d == 2 ? 6 : 12;
   const double rot = d == 2 ? 2.0 : 2.5;
-  const double w2 = 2 * z * (p.kn + p.kt * rot) / m;
+  const double r = 0.5 * dmin;
+  const double resist = p.k_roll * rot + (d == 3 ? p.k_twist * rot / (r * r) : 0.0);
+  const double w2 = 2 * z * (p.kn + p.kt * rot + resist) / m;
   return 2 / std::sqrt(w2);
 }
 inline double time_step(const Params& p, int d) {
@@ -215,6 +228,40 @@ inline void check_final_height(const Params& p, int d) {
   throw ParameterError(s.str());
 }
 
+/// The rolling and twisting options (contact_law.hpp): finite, non-negative, a limit only with
+/// a spring to hold it, and the named choices among their known values.
+inline void check_resistance(const Params& p) {
+  auto need = [](bool ok, const std::string& msg) {
+    if (!ok) throw ParameterError(msg);
+  };
+  auto nonneg = [&](double v, const char* name) {
+    std::ostringstream s;
+    s << name << " must be finite and >= 0 (got " << v << ")";
+    need(std::isfinite(v) && v >= 0, s.str());
+  };
+  nonneg(p.mu_roll, "rolling friction --mu-roll");
+  nonneg(p.k_roll, "rolling stiffness --k-roll");
+  nonneg(p.gamma_roll, "rolling damping --gamma-roll");
+  nonneg(p.mu_twist, "twisting friction --mu-twist");
+  nonneg(p.k_twist, "twisting stiffness --k-twist");
+  nonneg(p.gamma_twist, "twisting damping --gamma-twist");
+  need(p.mu_roll == 0 || p.k_roll > 0,
+       "--mu-roll > 0 needs a rolling spring: give --k-roll > 0 (e.g. the tangential kt)");
+  need(p.mu_twist == 0 || p.k_twist > 0,
+       "--mu-twist > 0 needs a twisting spring: give --k-twist > 0");
+  auto one_of = [&](const std::string& v, const char* name, std::initializer_list<const char*> ok) {
+    std::string list;
+    for (const char* o : ok) {
+      if (v == o) return;
+      list += list.empty() ? o : std::string(", ") + o;
+    }
+    need(false, std::string(name) + " must be one of " + list + " (got '" + v + "')");
+  };
+  one_of(p.rolling_measure, "--rolling-measure", {"type3", "type1"});
+  one_of(p.transport, "--transport", {"exact", "classical", "project"});
+  one_of(p.twist_arm, "--twist-arm", {"contact", "reff"});
+}
+
 /// Check everything before any work is done; throws ParameterError with a clear message.
 inline void validate(const Params& p) {
   auto need = [](bool ok, const std::string& msg) {
@@ -225,6 +272,7 @@ inline void validate(const Params& p) {
   need(p.kt > 0, "tangential stiffness kt must be positive (got " + std::to_string(p.kt) + ")");
   need(p.mu >= 0, "friction coefficient mu must be >= 0 (got " + std::to_string(p.mu) + ")");
   need(p.gamma_n >= 0 && p.gamma_t >= 0, "damping gamma_n, gamma_t must be >= 0");
+  check_resistance(p);
   need(p.density > 0, "density must be positive");
   need(p.p0 > 0, "confining pressure p0 must be positive");
   need(p.d2_min > 0 && p.d2_max > 0 && p.d3_min > 0 && p.d3_max > 0,

@@ -22,6 +22,40 @@
 
 namespace dem {
 
+/// The contact law of a run's parameters: frictionless (mu = mu_r = mu_tw = 0) during the
+/// compaction, the limits of the options during the loading (validate() checked them).
+inline ContactLaw contact_law(const Params& P, bool loading) {
+  ContactLaw law;
+  law.kn = P.kn;
+  law.kt = P.kt;
+  law.gamma_n = P.gamma_n;
+  law.gamma_t = P.gamma_t;
+  law.kr = P.k_roll;
+  law.gamma_r = P.gamma_roll;
+  law.ktw = P.k_twist;
+  law.gamma_tw = P.gamma_twist;
+  law.mu = loading ? P.mu : 0.0;
+  law.mu_r = loading ? P.mu_roll : 0.0;
+  law.mu_tw = loading ? P.mu_twist : 0.0;
+  using rollkin::HistoryTransport;
+  law.transport = P.transport == "classical" ? HistoryTransport::classical
+                  : P.transport == "project" ? HistoryTransport::project
+                                             : HistoryTransport::exact;
+  law.rolling = P.rolling_measure == "type1" ? rollkin::RollingSpringMeasure::type1
+                                             : rollkin::RollingSpringMeasure::type3;
+  law.twist_arm = P.twist_arm == "reff" ? rollkin::TwistArm::effective_radius
+                                        : rollkin::TwistArm::contact_radius;
+  return law;
+}
+
+/// Every field of a contact law, in the checkpoints' order (one by one: no padding on disk).
+template <class Law, class F>
+void law_fields(Law& law, F f) {
+  f(law.kn); f(law.kt); f(law.mu); f(law.gamma_n); f(law.gamma_t);
+  f(law.kr); f(law.gamma_r); f(law.mu_r); f(law.ktw); f(law.gamma_tw); f(law.mu_tw);
+  f(law.transport); f(law.rolling); f(law.twist_arm);
+}
+
 /// Writes the whole system (state, list with history, parameters, diagnostics).
 template <int Dim>
 void save_system(Writer& w, const System<Dim>& s) {
@@ -30,12 +64,14 @@ void save_system(Writer& w, const System<Dim>& s) {
   w.vec(s.rad); w.vec(s.mass); w.vec(s.inv_m); w.vec(s.inv_I);
   w.vec_fields(s.list.entries, [](auto& put, const Entry<Dim>& e) {
     put(e.j); put(e.slot); put(e.meff); put(e.code);
-    put(e.h.xi); put(e.h.n_old); put(e.h.touching); put(e.h.sliding);
+    put(e.h.s.tangential); put(e.h.s.rolling); put(e.h.s.twist); put(e.h.s.n);
+    put(e.h.touching); put(e.h.sliding);
   });
   w.vec(s.list.row);
   w.vec_fields(s.list.jside, [](auto& put, const JSide<Dim>& e) { put(e.f); put(e.t); });
   w.vec(s.list.inc_row); w.vec(s.list.x_build); w.pod(s.list.H_build); w.pod(s.list.builds);
-  w.pod(s.law); w.pod(s.dt); w.pod(s.skin); w.pod(s.drag);
+  law_fields(s.law, [&](const auto& v) { w.pod(v); });
+  w.pod(s.dt); w.pod(s.skin); w.pod(s.drag);
   w.pod(s.stress); w.pod(s.n_contacts); w.pod(s.sum_fc); w.pod(s.sum_fi);
 }
 /// Reads what save_system wrote.
@@ -46,7 +82,8 @@ void load_system(Reader& r, System<Dim>& s) {
   r.vec(s.rad); r.vec(s.mass); r.vec(s.inv_m); r.vec(s.inv_I);
   r.vec(s.list.entries); r.vec(s.list.row); r.vec(s.list.jside); r.vec(s.list.inc_row);
   r.vec(s.list.x_build); r.pod(s.list.H_build); r.pod(s.list.builds);
-  r.pod(s.law); r.pod(s.dt); r.pod(s.skin); r.pod(s.drag);
+  law_fields(s.law, [&](auto& v) { r.pod(v); });
+  r.pod(s.dt); r.pod(s.skin); r.pod(s.drag);
   r.pod(s.stress); r.pod(s.n_contacts); r.pod(s.sum_fc); r.pod(s.sum_fi);
 }
 
@@ -115,14 +152,14 @@ class Run {
   std::string checkpoint_path() const { return dir + "/checkpoint.bin"; }
   /// Format tag: version plus the layouts of the raw records (same build/machine kind only).
   static std::string format_tag() {
-    return "rollkin-dem-checkpoint-4 " + std::to_string(Dim) + " " +
+    return "rollkin-dem-checkpoint-5 " + std::to_string(Dim) + " " +
            std::to_string(sizeof(Entry<Dim>)) + " " + std::to_string(sizeof(HistoryRow));
   }
 
   /// Placement and the system's parameters for the compaction.
   void setup() {
     place_random<Dim>(sys, P, placement_seed(P.seed, Dim));
-    sys.law = {P.kn, P.kt, 0.0, P.gamma_n, P.gamma_t};
+    sys.law = contact_law(P, false);
     sys.dt = dt;
     sys.skin = P.skin;
     sys.drag = P.compaction_drag / tc;
@@ -285,7 +322,7 @@ class Run {
     write_history_csv(dir + "/compaction.csv", compaction);
     sys.Hdot.setZero();
     sys.spatial_sort();
-    sys.law.mu = P.mu;
+    sys.law = contact_law(P, true);
     sys.drag = P.loading_drag / tc;
     for (auto& wv : sys.v) wv.setZero();
     for (auto& wv : sys.w) wv.setZero();

@@ -21,6 +21,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace dem {
@@ -141,7 +143,7 @@ class System {
       cand.skin = candidate_skin();
       cand.prepare_full(n, ne);
     }
-    RowsPass<Dim> pass{x, v, w, rad, f, t, list, cand, law, dt};
+    RowsPass<Dim> pass{x, v, w, rad, f, t, list, cand, law.spring(), dt};
     std::vector<double> blk_fi(kBlocks, 0.0);
     // pass 1: rows (entries owned by i), accumulating i's side directly
 #pragma omp parallel for schedule(static) if (parallel())
@@ -160,6 +162,11 @@ class System {
           pass.template run<false, false>(i0, i1, L, shift, blk[b]);
       }
     }
+    for (const auto& b : blk)  // the law refused a pair (bad input): stop, naming it
+      if (b.status != rollkin::Status::ok)
+        throw std::runtime_error("contact law: " + std::string(rollkin::describe(b.status)) +
+                                 " at the pair (" + std::to_string(b.bad_i) + ", " +
+                                 std::to_string(b.bad_j) + ")");
     if (only_cand) {
       ++cand.walks;
     } else {

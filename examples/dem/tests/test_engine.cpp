@@ -112,7 +112,7 @@ TEMPLATE_TEST_CASE_SIG("Coulomb limit on a sliding contact", "[dem][friction]", 
   const double fn = 1e5 * 0.01;
   double ft_first = 0;
   for (int k = 0; k < 2000; ++k) {
-    contact_force<Dim>(l, l.norm(), 0.5, 0.5, dv, w0, w0, 0.5, law, 1e-4, h, c);
+    contact_force<Dim>(l, 0.5, 0.5, dv, w0, w0, 0.5, law.spring(), 1e-4, h, c);
     const double ft = std::abs(c.f(1));
     if (k == 0) ft_first = ft;
     CHECK(ft <= 0.5 * fn * (1 + 1e-12));
@@ -129,7 +129,7 @@ TEMPLATE_TEST_CASE_SIG("Coulomb limit on a sliding contact", "[dem][friction]", 
   }
   // reversing the sliding releases the spring first (no jump in force)
   dv = -dv;
-  contact_force<Dim>(l, l.norm(), 0.5, 0.5, dv, w0, w0, 0.5, law, 1e-4, h, c);
+  contact_force<Dim>(l, 0.5, 0.5, dv, w0, w0, 0.5, law.spring(), 1e-4, h, c);
   CHECK(std::abs(c.f(1)) <= 0.5 * fn);
 }
 
@@ -142,24 +142,29 @@ TEST_CASE("objective tangential history: rigid rotation of a loaded pair (3D)",
   ContactForce<3> c;
   // load the spring tangentially (j moves along y and z relative to i)
   for (int k = 0; k < 50; ++k)
-    contact_force<3>(l0, l0.norm(), ri, rj, Vec<3>(0, 0.2, -0.1), Vec<3>::Zero(),
-                     Vec<3>::Zero(), 0.5, law, dt, h, c);
+    contact_force<3>(l0, ri, rj, Vec<3>(0, 0.2, -0.1), Vec<3>::Zero(),
+                     Vec<3>::Zero(), 0.5, law.spring(), dt, h, c);
   const Vec<3> ft0 = c.f - c.f.dot(l0.normalized()) * l0.normalized();
   REQUIRE(ft0.norm() > 0);
-  // rigid rotation of the pair (positions, velocities, spins) about a skew axis
+  // rigid rotation of the pair (positions, step displacements, spins) about a skew axis: the
+  // law takes each step's finite motion (the displacement l_k - l_{k-1}, the rotation Omega dt,
+  // as the driver's integrator gives them), and its exact transport turns the spring with the
+  // pair, to rounding at every step
   const Vec<3> Omega = Vec<3>(0.3, -1.0, 2.0).normalized() * 3.0;
   const int nsteps = 5000;  // total angle 1.5 rad
+  Vec<3> l_prev = l0;
   for (int k = 1; k <= nsteps; ++k) {
     const Eigen::AngleAxisd R(Omega.norm() * dt * k, Omega.normalized());
     const Vec<3> l = R * l0;
-    contact_force<3>(l, l.norm(), ri, rj, Omega.cross(l), Omega, Omega, 0.5, law, dt, h, c);
+    contact_force<3>(l, ri, rj, (l - l_prev) / dt, Omega, Omega, 0.5, law.spring(), dt, h, c);
+    l_prev = l;
     const Vec<3> n = l.normalized();
     const Vec<3> ft = c.f - c.f.dot(n) * n;
     REQUIRE(ft.norm() == Catch::Approx(ft0.norm()).epsilon(1e-12));
     if (k == nsteps) {
       const Vec<3> expect = R * ft0;
       CAPTURE(ft.transpose(), expect.transpose());
-      CHECK((ft - expect).norm() < 1e-3 * ft0.norm());
+      CHECK((ft - expect).norm() < 1e-10 * ft0.norm());
     }
   }
 }
@@ -173,18 +178,95 @@ TEST_CASE("objective tangential history: rigid rotation of a loaded pair (2D)",
   ContactForce<2> c;
   const Rot<2> zero = Rot<2>::Zero();
   for (int k = 0; k < 50; ++k)
-    contact_force<2>(l0, l0.norm(), 0.5, 0.5, Vec<2>(0, 0.2), zero, zero, 0.5, law, dt, h, c);
+    contact_force<2>(l0, 0.5, 0.5, Vec<2>(0, 0.2), zero, zero, 0.5, law.spring(), dt, h, c);
   const double ft0 = c.f(1);
   const double Om = 2.0;
   Rot<2> w;
   w(0) = Om;
-  for (int k = 1; k <= 5000; ++k) {
+  Vec<2> l_prev = l0;
+  for (int k = 1; k <= 5000; ++k) {  // finite step motions, as in 3D
     const Eigen::Rotation2Dd R(Om * dt * k);
     const Vec<2> l = R * l0;
-    contact_force<2>(l, l.norm(), 0.5, 0.5, Om * detail::perp(l), w, w, 0.5, law, dt, h, c);
+    contact_force<2>(l, 0.5, 0.5, (l - l_prev) / dt, w, w, 0.5, law.spring(), dt, h, c);
+    l_prev = l;
     const Vec<2> expect = R * Vec<2>(c.fn, ft0);
     REQUIRE((c.f - expect).norm() < 1e-9 * std::abs(ft0));
   }
+}
+
+namespace {
+/// Two equal spheres (disks) in a cell 1.98 wide along x, each touching the other on both
+/// sides (overlap 0.01, normal forces balanced, no drift), turning as meshing gears (i at +w,
+/// j at -w: no slip at either contact, so only the rolling resistance can act) about e3, or
+/// (3D, `twist`) both spinning about the normal e1 in opposite senses (pure twist). Returns
+/// the system after `steps` steps and i's total rotation about the spin axis in *angle.
+template <int Dim>
+System<Dim> gear_pair(const ContactLaw& law, bool twist, int steps, double* angle) {
+  System<Dim> s;
+  s.H = Mat<Dim>::Identity() * 10.0;
+  s.H(0, 0) = 1.98;
+  Vec<Dim> c = Vec<Dim>::Constant(5.0);
+  c(0) = 0.0;
+  s.add(c, 0.5, 1.0);
+  c(0) = 0.99;
+  s.add(c, 0.5, 1.0);
+  s.law = law;
+  s.dt = 1e-4;
+  const int axis = twist ? 0 : (Dim == 2 ? 0 : 2);
+  s.w[0](axis) = 1.0;
+  s.w[1](axis) = -1.0;
+  s.prepare();
+  REQUIRE(s.n_contacts == 2);
+  *angle = 0;
+  for (int k = 0; k < steps; ++k) {
+    s.step();
+    *angle += s.w[0](axis) * s.dt;
+  }
+  REQUIRE(s.n_contacts == 2);
+  return s;
+}
+}  // namespace
+
+TEMPLATE_TEST_CASE_SIG("rolling resistance stops meshing gears; off, or mu_r = 0, they turn on",
+                       "[dem][rolling]", ((int Dim), Dim), 2, 3) {
+  const ContactLaw off{1e5, 1e5, 0.5, 0, 0};
+  ContactLaw zero = off;  // springs and dashpot, but no limit: no moment at all
+  zero.kr = 1e5;
+  zero.gamma_r = 50;
+  ContactLaw on = zero;
+  on.mu_r = 0.1;
+  const int steps = 2000;  // 0.2 time units: 0.2 rad of free turning
+  double a_off = 0, a_zero = 0, a_on = 0;
+  const System<Dim> s_off = gear_pair<Dim>(off, false, steps, &a_off);
+  const System<Dim> s_zero = gear_pair<Dim>(zero, false, steps, &a_zero);
+  const System<Dim> s_on = gear_pair<Dim>(on, false, steps, &a_on);
+  // off: no slip, nothing resists, the gears keep turning (to rounding)
+  CHECK(a_off == Catch::Approx(0.2).epsilon(1e-9));
+  CHECK(s_off.w[0].norm() == Catch::Approx(1.0).epsilon(1e-9));
+  // mu_r = 0 is off, bitwise
+  CHECK(s_zero.x == s_off.x);
+  CHECK(s_zero.w == s_off.w);
+  CHECK(s_zero.t == s_off.t);
+  // on: the rolling springs (and the moment mu_r F_n R* per contact, 1e5 x 0.01 x 0.1 x 0.25
+  // = 25) stop them within a few steps; what is left is an elastic wobble of ~1e-3 rad
+  CHECK(std::abs(a_on) < 0.01);
+  const double moment_cap = 0.1 * (1e5 * 0.01) * 0.25;
+  for (std::size_t i = 0; i < 2; ++i)  // the centres stay put: the moments are couples
+    CHECK((s_on.x[i] - s_off.x[i]).norm() < 1e-9);
+  CHECK(s_on.t[0].norm() <= 2 * moment_cap * (1 + 1e-9));
+}
+
+TEST_CASE("twisting resistance stops a pair spinning about its normal", "[dem][rolling]") {
+  const ContactLaw off{1e5, 1e5, 0.5, 0, 0};
+  ContactLaw on = off;
+  on.ktw = 1e3;
+  on.gamma_tw = 1;
+  on.mu_tw = 0.1;
+  double a_off = 0, a_on = 0;
+  gear_pair<3>(off, true, 2000, &a_off);
+  gear_pair<3>(on, true, 2000, &a_on);
+  CHECK(a_off == Catch::Approx(0.2).epsilon(1e-9));  // nothing resists a twist
+  CHECK(std::abs(a_on) < 0.02);
 }
 
 TEMPLATE_TEST_CASE_SIG("a pair across the periodic boundary equals the same pair inside",

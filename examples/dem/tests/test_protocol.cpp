@@ -97,14 +97,23 @@ TEMPLATE_TEST_CASE_SIG("frictionless compaction reaches p0", "[dem][compaction]"
         (Dim == 2 ? 3.0 : 4.5));
 }
 
-TEST_CASE("checkpoint resume equals an uninterrupted run (bitwise)", "[dem][checkpoint]") {
+TEMPLATE_TEST_CASE_SIG("checkpoint resume equals an uninterrupted run (bitwise)",
+                       "[dem][checkpoint]", ((int Dim), Dim), 2, 3) {
   Params p;
   apply_preset("tiny", p);
   p.n2 = 250;
+  p.n3 = 250;
   p.out = temp_dir("checkpoint");
   p.checkpoint_every = 400;
+  // rolling (and in 3D twisting) resistance on: their springs are part of the history
+  p.mu_roll = 0.1;
+  p.k_roll = 5e4;
+  p.gamma_roll = 20;
+  p.mu_twist = 0.1;
+  p.k_twist = 200;
+  p.rolling_measure = "type1";
   validate(p);
-  Run<2> a(p, p.out);
+  Run<Dim> a(p, p.out);
   a.quiet = true;
   a.setup();
   a.compact();
@@ -112,9 +121,29 @@ TEST_CASE("checkpoint resume equals an uninterrupted run (bitwise)", "[dem][chec
   a.load();
   REQUIRE(a.step == a.load_step0 + 600);
   a.save_checkpoint();  // "killed" here: resume from this file
-  Run<2> b(p, p.out);
+  Run<Dim> b(p, p.out);
   b.quiet = true;
   b.load_checkpoint();
+  // the law and every history came back, rolling springs (and twists) among them
+  CHECK(b.sys.law.mu_r == 0.1);
+  CHECK(b.sys.law.kr == 5e4);
+  CHECK(b.sys.law.mu_tw == 0.1);
+  CHECK(b.sys.law.rolling == rollkin::RollingSpringMeasure::type1);
+  REQUIRE(a.sys.list.entries.size() == b.sys.list.entries.size());
+  int rolled = 0, twisted = 0;
+  for (std::size_t k = 0; k < a.sys.list.entries.size(); ++k) {
+    const auto& ha = a.sys.list.entries[k].h;
+    const auto& hb = b.sys.list.entries[k].h;
+    REQUIRE(ha.s.tangential == hb.s.tangential);
+    REQUIRE(ha.s.rolling == hb.s.rolling);
+    REQUIRE(ha.s.twist == hb.s.twist);
+    REQUIRE(ha.s.n == hb.s.n);
+    REQUIRE(ha.sliding == hb.sliding);
+    rolled += ha.touching && ha.s.rolling.norm() > 0 ? 1 : 0;
+    twisted += ha.touching && ha.s.twist != 0 ? 1 : 0;
+  }
+  CHECK(rolled > 10);
+  if (Dim == 3) CHECK(twisted > 10);
   a.P.max_loading_steps = 1500;
   b.P.max_loading_steps = 1500;
   a.load();
@@ -188,6 +217,18 @@ TEST_CASE("bad parameters are rejected with a clear message", "[dem][params]") {
   expect([](Params& p) { p.dt_factor = 1.5; }, "stability limit");
   expect([](Params& p) { p.out = "/proc/rollkin-not-writable"; }, "not writable");
   expect([](Params& p) { p.threads = -3; }, "threads must be >= 0");
+  expect([](Params& p) { p.mu_roll = -0.1; }, "--mu-roll must be finite and >= 0");
+  expect([](Params& p) { p.k_roll = std::nan(""); }, "--k-roll must be finite");
+  expect([](Params& p) { p.gamma_roll = -1; }, "--gamma-roll");
+  expect([](Params& p) { p.mu_twist = HUGE_VAL; }, "--mu-twist must be finite");
+  expect([](Params& p) { p.k_twist = -2; }, "--k-twist");
+  expect([](Params& p) { p.gamma_twist = -1; }, "--gamma-twist");
+  expect([](Params& p) { p.mu_roll = 0.1; }, "--mu-roll > 0 needs a rolling spring");
+  expect([](Params& p) { p.mu_twist = 0.1; }, "--mu-twist > 0 needs a twisting spring");
+  expect([](Params& p) { p.rolling_measure = "type2"; },
+         "--rolling-measure must be one of type3, type1 (got 'type2')");
+  expect([](Params& p) { p.transport = "cayley"; }, "--transport must be one of exact, classical");
+  expect([](Params& p) { p.twist_arm = "radius"; }, "--twist-arm must be one of contact, reff");
   Params p;
   try {
     apply_preset("seed-4d", p);

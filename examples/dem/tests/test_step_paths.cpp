@@ -1,6 +1,5 @@
-// Tests of the driver's fast paths and probes: the 3D contact law side by side in lanes
-// (lanes.hpp, contact_law.hpp's contact_lanes) against the same law one pair at a time, the
-// thread-count independence of the 3D step (where the lanes are used), the walk over the
+// Tests of the driver's fast paths and probes: the thread-count independence of the 3D step
+// (with rolling and twisting resistance on), the walk over the
 // touching candidates only (candidates.hpp) against every entry, the --measure-every-step
 // probe (insitu.hpp), and checkpoints that are the same bytes for the same run.
 #include "insitu.hpp"
@@ -29,33 +28,6 @@ namespace {
 
 double uniform(std::mt19937_64& g, double a, double b) {
   return a + (b - a) * std::uniform_real_distribution<double>(0.0, 1.0)(g);
-}
-
-/// A random touching pair with its history; the stored spring spans four decades, so that
-/// some pairs slide, some are capped by the dashpot and some stick.
-PairIn<double> random_pair(std::mt19937_64& g) {
-  PairIn<double> in;
-  in.ri = uniform(g, 0.3, 0.7);
-  in.rj = uniform(g, 0.3, 0.7);
-  double l2 = 0;
-  for (int d = 0; d < 3; ++d) {
-    in.l[d] = uniform(g, -1, 1);
-    l2 += in.l[d] * in.l[d];
-  }
-  const double r = (in.ri + in.rj) * uniform(g, 0.95, 0.999);
-  for (int d = 0; d < 3; ++d) in.l[d] *= r / std::sqrt(l2);
-  in.r = r;
-  const double spring = std::pow(10.0, uniform(g, -5, -1));
-  for (int d = 0; d < 3; ++d) {
-    in.dv[d] = uniform(g, -1, 1);
-    in.wi[d] = uniform(g, -2, 2);
-    in.wj[d] = uniform(g, -2, 2);
-    in.xi[d] = spring * uniform(g, -1, 1);
-    in.n_old[d] = in.l[d] / r + 1e-3 * uniform(g, -1, 1);
-  }
-  in.meff = uniform(g, 0.05, 0.5);
-  in.touching = uniform(g, 0, 1) < 0.8 ? 1.0 : 0.0;
-  return in;
 }
 
 template <class T>
@@ -94,7 +66,8 @@ bool same_state(const System<Dim>& a, const System<Dim>& b) {
     const History<Dim>& hb = b.list.entries[k].h;
     const JSide<Dim>& ja = a.list.jside[k];
     const JSide<Dim>& jb = b.list.jside[k];
-    if (!(ha.xi == hb.xi && ha.n_old == hb.n_old && ha.touching == hb.touching &&
+    if (!(ha.s.tangential == hb.s.tangential && ha.s.rolling == hb.s.rolling &&
+          ha.s.twist == hb.s.twist && ha.s.n == hb.s.n && ha.touching == hb.touching &&
           ha.sliding == hb.sliding && ja.f == jb.f && ja.t == jb.t))
       return false;
   }
@@ -109,56 +82,16 @@ std::vector<char> checkpoint_bytes(const std::string& path) {
 
 }  // namespace
 
-#if DEM_HAVE_PACK
-TEST_CASE("the 3D law in two lanes equals the law one pair at a time (bitwise)", "[dem][lanes]") {
-  std::mt19937_64 g(20261216);
-  const ContactLaw law{1e5, 1e5, 0.5, 200, 100};
-  const double dt = 1e-4;
-  int slid = 0, stuck = 0;
-  for (int k = 0; k < 2000; ++k) {
-    const PairIn<double> a = random_pair(g), b = random_pair(g);
-    PairOut<double> oa, ob;
-    contact_lanes<double>(a, law, dt, oa);
-    contact_lanes<double>(b, law, dt, ob);
-    (oa.sliding != 0 ? slid : stuck) += 1;
-    // lane 0 = a, lane 1 = b: every field of PairIn<Pack> is the pair of the doubles'
-    constexpr std::size_t nin = sizeof(PairIn<double>) / sizeof(double);
-    constexpr std::size_t nout = sizeof(PairOut<double>) / sizeof(double);
-    static_assert(sizeof(PairIn<lanes::Pack>) == 2 * sizeof(PairIn<double>), "lane layout");
-    static_assert(sizeof(PairOut<lanes::Pack>) == 2 * sizeof(PairOut<double>), "lane layout");
-    double da[nin], db[nin], dab[2 * nin];
-    std::memcpy(da, &a, sizeof da);
-    std::memcpy(db, &b, sizeof db);
-    for (std::size_t m = 0; m < nin; ++m) {
-      dab[2 * m] = da[m];
-      dab[2 * m + 1] = db[m];
-    }
-    PairIn<lanes::Pack> ab;
-    std::memcpy(&ab, dab, sizeof ab);
-    PairOut<lanes::Pack> oab;
-    contact_lanes<lanes::Pack>(ab, law, dt, oab);
-    double dout[2 * nout], dua[nout], dub[nout];
-    std::memcpy(dout, &oab, sizeof dout);
-    for (std::size_t m = 0; m < nout; ++m) {
-      dua[m] = dout[2 * m];
-      dub[m] = dout[2 * m + 1];
-    }
-    PairOut<double> ua, ub;
-    std::memcpy(&ua, dua, sizeof ua);
-    std::memcpy(&ub, dub, sizeof ub);
-    REQUIRE(same_bytes(ua, oa));
-    REQUIRE(same_bytes(ub, ob));
-  }
-  CHECK(slid > 100);  // both sides of the Coulomb test were exercised
-  CHECK(stuck > 100);
-}
-#endif
-
 #ifdef _OPENMP
 TEST_CASE("3D results do not depend on the number of threads (bitwise)", "[dem][threads]") {
   auto run = [](int threads) {
     omp_set_num_threads(threads);
     System<3> s = loaded_cloud<3>(1200, 10.0, 5);
+    s.law.kr = 1e5;  // rolling and twisting resistance on
+    s.law.gamma_r = 50;
+    s.law.mu_r = 0.1;
+    s.law.ktw = 500;
+    s.law.mu_tw = 0.1;
     s.prepare();
     REQUIRE(s.parallel());
     InSituSums probe;

@@ -1,0 +1,149 @@
+// Instructions per contact evaluation of the DEM driver's contact law (bench/contact_law_cost.sh):
+// 4,096 random touching pairs with their histories, evaluated for 20 steps by `run_law`, the
+// function callgrind counts. Built once against the driver's current contact_law.hpp (rollkin's
+// spring_update, one pair at a time) and once against an earlier revision's (-DOLD_LAW: the
+// driver's own law with the Cayley transport; -DOLD_LANES: that law two pairs side by side, as
+// its 3D force loop ran it). The pairs, their motion and the loop around the law are the same.
+//
+// Options (environment-free): argv[1] = 2 or 3 (dimension), argv[2] = "on" to turn rolling and
+// twisting resistance on (current law only).
+#include "contact_law.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <random>
+#include <vector>
+
+using namespace dem;
+
+namespace {
+
+double uniform(std::mt19937_64& g, double a, double b) {
+  return a + (b - a) * std::uniform_real_distribution<double>(0.0, 1.0)(g);
+}
+
+template <int Dim>
+struct Pair {
+  Vec<Dim> l, dv;
+  Rot<Dim> wi, wj;
+  double ri, rj, meff;
+  History<Dim> h;
+};
+
+/// Touching pairs (overlap 0.1 % to 5 % of R_i + R_j) moving slowly: some stick, some slide.
+template <int Dim>
+std::vector<Pair<Dim>> pairs(std::size_t n) {
+  std::mt19937_64 g(20261223);
+  std::vector<Pair<Dim>> out(n);
+  for (Pair<Dim>& p : out) {
+    p.ri = uniform(g, 0.3, 0.7);
+    p.rj = uniform(g, 0.3, 0.7);
+    Vec<Dim> u;
+    for (int d = 0; d < Dim; ++d) u(d) = uniform(g, -1, 1);
+    p.l = u.normalized() * ((p.ri + p.rj) * uniform(g, 0.95, 0.999));
+    for (int d = 0; d < Dim; ++d) p.dv(d) = uniform(g, -0.5, 0.5);
+    for (int d = 0; d < p.wi.size(); ++d) {
+      p.wi(d) = uniform(g, -1, 1);
+      p.wj(d) = uniform(g, -1, 1);
+    }
+    p.meff = uniform(g, 0.05, 0.5);
+  }
+  return out;
+}
+
+volatile double sink;  // keeps the results alive
+
+/// The law on every pair, `steps` times (callgrind counts this function only).
+template <int Dim, class Law>
+__attribute__((noinline)) void run_law(std::vector<Pair<Dim>>& ps, const Law& law, double dt,
+                                       int steps) {
+  double acc = 0;
+  for (int s = 0; s < steps; ++s) {
+#if defined(OLD_LANES)
+    if constexpr (Dim == 3) {
+      for (std::size_t k = 0; k + 1 < ps.size(); k += 2) {
+        PairIn<lanes::Pack> in;
+        Pair<3>* q[2] = {&ps[k], &ps[k + 1]};
+        for (int d = 0; d < 3; ++d) {
+          in.l[d] = lanes::Pack{q[0]->l(d), q[1]->l(d)};
+          in.dv[d] = lanes::Pack{q[0]->dv(d), q[1]->dv(d)};
+          in.wi[d] = lanes::Pack{q[0]->wi(d), q[1]->wi(d)};
+          in.wj[d] = lanes::Pack{q[0]->wj(d), q[1]->wj(d)};
+          in.xi[d] = lanes::Pack{q[0]->h.xi(d), q[1]->h.xi(d)};
+          in.n_old[d] = lanes::Pack{q[0]->h.n_old(d), q[1]->h.n_old(d)};
+        }
+        in.r = lanes::Pack{q[0]->l.norm(), q[1]->l.norm()};
+        in.ri = lanes::Pack{q[0]->ri, q[1]->ri};
+        in.rj = lanes::Pack{q[0]->rj, q[1]->rj};
+        in.meff = lanes::Pack{q[0]->meff, q[1]->meff};
+        in.touching = lanes::Pack{double(q[0]->h.touching), double(q[1]->h.touching)};
+        PairOut<lanes::Pack> o;
+        contact_lanes<lanes::Pack>(in, law, dt, o);
+        for (std::size_t u = 0; u < 2; ++u) {
+          lanes::put3(q[u]->h.xi.data(), o.xi, u);
+          lanes::put3(q[u]->h.n_old.data(), o.n, u);
+          q[u]->h.touching = 1;
+          acc += lanes::lane(o.f[0], u) + lanes::lane(o.ti[1], u) + lanes::lane(o.tj[2], u);
+        }
+      }
+      continue;
+    }
+#endif
+    for (Pair<Dim>& p : ps) {
+      ContactForce<Dim> c;
+#if defined(OLD_LAW) || defined(OLD_LANES)
+      contact_force<Dim>(p.l, p.l.norm(), p.ri, p.rj, p.dv, p.wi, p.wj, p.meff, law, dt, p.h, c);
+#else
+      contact_force<Dim>(p.l, p.ri, p.rj, p.dv, p.wi, p.wj, p.meff, law, dt, p.h, c);
+#endif
+      acc += c.f(0) + c.ti(0) + c.tj(Dim == 3 ? 2 : 0);
+    }
+  }
+  sink = acc;
+}
+
+/// Moves every branch by its relative velocity (the motion between two law steps).
+template <int Dim>
+void turn(std::vector<Pair<Dim>>& ps, double dt) {
+  for (Pair<Dim>& p : ps) p.l += p.dv * dt;
+}
+
+template <int Dim>
+int run(bool on) {
+  std::vector<Pair<Dim>> ps = pairs<Dim>(4096);
+  ContactLaw law{1e5, 1e5, 0.5, 200, 100};
+#if !defined(OLD_LAW) && !defined(OLD_LANES)
+  if (on) {
+    law.kr = 1e5;
+    law.gamma_r = 50;
+    law.mu_r = 0.1;
+    law.ktw = 100;
+    law.gamma_tw = 1;
+    law.mu_tw = 0.1;
+  }
+  const auto lw = law.spring();
+#else
+  if (on) {
+    std::fprintf(stderr, "the old law has no rolling resistance\n");
+    return 2;
+  }
+  const ContactLaw lw = law;
+#endif
+  const double dt = 1e-4;
+  for (int s = 0; s < 40; ++s) {  // histories of every kind build up (sticking, sliding)
+    run_law<Dim>(ps, lw, dt, 1);
+    turn<Dim>(ps, dt);
+  }
+  std::printf("evaluations %zu\n", ps.size() * 40);  // what callgrind counts in run_law
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int dim = argc > 1 ? std::atoi(argv[1]) : 3;
+  const bool on = argc > 2 && std::strcmp(argv[2], "on") == 0;
+  return dim == 2 ? run<2>(on) : run<3>(on);
+}

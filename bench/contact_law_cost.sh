@@ -1,0 +1,52 @@
+#!/usr/bin/env bash
+# Instructions (callgrind Ir) per contact evaluation of the DEM driver's contact law against an
+# earlier revision's law, in the same run (docs/contact-law.md, "Speed"):
+#
+#   bash bench/contact_law_cost.sh [OLD_REV]      (default OLD_REV: b3aecdb, the last driver
+#                                                  with its own Cayley-transport law)
+#
+# Builds bench/contact_law_cost.cpp (-O3, no -march) against examples/dem/contact_law.hpp of the
+# work tree (rollkin's spring_update) and against OLD_REV's examples/dem (git show: its
+# contact_law.hpp, lanes.hpp, pair_geometry.hpp, types.hpp), then counts each under callgrind:
+# 2D and 3D, the current law with rolling and twisting off and on, the old law one pair at a
+# time and (3D) two pairs side by side as its force loop ran it. Prints Ir per evaluation and
+# the ratios to the old law. Needs g++, Eigen and valgrind.
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+old="${1:-b3aecdb}"
+command -v valgrind > /dev/null || { echo "valgrind not found (apt-get install valgrind)" >&2; exit 1; }
+work="$(mktemp -d /tmp/contact_law_cost.XXXXXX)"
+trap 'rm -rf "$work"' EXIT
+mkdir -p "$work/old"
+for f in contact_law.hpp lanes.hpp pair_geometry.hpp types.hpp; do
+  git -C "$root" show "$old:examples/dem/$f" > "$work/old/$f"
+done
+cxx=(g++ -std=c++17 -O3 -DNDEBUG -fno-math-errno -isystem /usr/include/eigen3 -I "$root/include")
+"${cxx[@]}" -I "$root/examples/dem" "$root/bench/contact_law_cost.cpp" -o "$work/new"
+"${cxx[@]}" -I "$work/old" -DOLD_LAW "$root/bench/contact_law_cost.cpp" -o "$work/old1"
+"${cxx[@]}" -I "$work/old" -DOLD_LANES "$root/bench/contact_law_cost.cpp" -o "$work/old2"
+count() {  # binary, args...: Ir per evaluation
+  local out="$work/cg.$RANDOM"
+  local n
+  n=$(valgrind --tool=callgrind --callgrind-out-file="$out" --collect-atstart=no \
+        "--toggle-collect=*run_law*" "$@" 2>/dev/null | sed -n 's/^evaluations //p')
+  local ir
+  ir=$(sed -n 's/^summary: *\([0-9]*\).*/\1/p' "$out")
+  /usr/bin/python3 -c "import sys; print('%.1f' % (int(sys.argv[1]) / int(sys.argv[2])))" "$ir" "$n"
+}
+echo "Ir per contact evaluation (callgrind; 4,096 pairs x 40 steps; old = $old):"
+for dim in 2 3; do
+  o1=$(count "$work/old1" $dim)
+  n0=$(count "$work/new" $dim off)
+  n1=$(count "$work/new" $dim on)
+  line="${dim}D: old law $o1"
+  ref=$o1
+  if [[ $dim == 3 ]]; then
+    o2=$(count "$work/old2" $dim)
+    line+=", old law two side by side $o2"
+    ref=$o2
+  fi
+  line+="; rollkin's law, rolling and twisting off $n0, on $n1"
+  echo "$line"
+  /usr/bin/python3 -c "import sys; r, a, b, c = map(float, sys.argv[1:5]); print('   ratios to the old law as the driver ran it: off %.2f, on %.2f (one pair at a time: off %.2f)' % (a / r, b / r, a / c))" "$ref" "$n0" "$n1" "$o1"
+done
