@@ -8,6 +8,13 @@
 #   seed-2d-rate   the 2D rate check, strain rate 5e-4   (~43 min)
 #   seed-3d-rate   the 3D rate check, strain rate 1e-3   (~68 min)
 #   fig3           only the combined 2D + 3D Fig. 3, from existing seed-2d and seed-3d runs
+#   contact-law    docs/contact-law.md: rolling resistance mu_r = 0, 0.05, 0.1, 0.2 (Type 3) and
+#                  0.2 (Type 1), each on the quick preset's 1,200 disks (to 30 % axial strain)
+#                  and 500 spheres (to 15 %, at strain rate 0.02): ten runs, ~2-5 min each on
+#                  one idle core; `CL_JOBS=N` runs N side by side
+#   contact-law-seed  the same study at the seed sizes and protocol (seed-2d and seed-3d presets,
+#                  to 59 % strain: ten runs, ~0.5 to ~3 h each with the present law's cost);
+#                  its summary goes to docs/results/contact-law-seed/ (not committed)
 #   tiny           a self-check of this script in seconds (writes nothing under docs/)
 #
 # Each study: builds the example DEM driver (CMake preset `ci`, Release; incremental), runs
@@ -56,6 +63,7 @@ case "$study" in
   seed-3d-rate) opts=(--preset seed-3d --strain-rate 1e-3); dims=(3d);    prefix=seed-3d_rate1e-3; withfigs=0 ;;
   tiny)         opts=(--preset tiny);                       dims=(2d 3d); prefix=tiny;             withfigs=1 ;;
   fig3)         opts=();                                    dims=();      prefix="";               withfigs=0 ;;
+  contact-law|contact-law-seed) opts=();                      dims=();      prefix="";               withfigs=0 ;;
   *) echo "reproduce.sh: unknown study '$study'" >&2; usage >&2; exit 2 ;;
 esac
 
@@ -90,6 +98,57 @@ combined_fig3() {
 
 if [[ $study == fig3 ]]; then
   combined_fig3
+  exit
+fi
+
+# The rolling-resistance study (docs/contact-law.md): one driver run per case, then
+# docs/contact_law_study.py (summary.csv and figures) and its numbers check.
+if [[ $study == contact-law || $study == contact-law-seed ]]; then
+  cases=("mu0 0" "mu0.05 0.05" "mu0.1 0.1" "mu0.2 0.2" "mu0.2-type1 0.2 type1")
+  law=(--k-roll 1e5 --gamma-roll 100)
+  if [[ $study == contact-law ]]; then  # the committed study: quick sizes, shorter loadings
+    sizes=("2d --preset quick --dim 2 --final-strain -0.3"
+           "3d --preset quick --dim 3 --final-strain -0.15 --strain-rate 0.02")
+    cres="$res/contact-law"
+  else
+    sizes=("2d --preset seed-2d" "3d --preset seed-3d")
+    cres="$res/contact-law-seed"
+  fi
+  out="$runs/$study"
+  if ((run)); then
+    if [[ -z ${ROLLKIN_DEM:-} ]]; then
+      [[ -f build/ci/CMakeCache.txt ]] || { say "configuring: cmake --preset ci"; cmake --preset ci >/dev/null; }
+      say "building the driver: cmake --build build/ci --target rollkin_dem_driver"
+      cmake --build build/ci --target rollkin_dem_driver -j "${JOBS:-2}" >/dev/null
+    fi
+    [[ ! -e $out ]] || { echo "reproduce.sh: $out exists; remove it, or pass --no-run to reuse its runs" >&2; exit 2; }
+    pids=()
+    for c in "${cases[@]}"; do
+      read -r name mu meas <<<"$c"
+      for sz in "${sizes[@]}"; do
+        read -r d szopts <<<"$sz"
+        mkdir -p "$out/$name"
+        # shellcheck disable=SC2206
+        cmd=("$dem" $szopts "${law[@]}" --mu-roll "$mu" --rolling-measure "${meas:-type3}" --threads 1 -o "$out/$name")
+        say "running: ${cmd[*]}   (log: $out/$name/run-$d.log)"
+        "${cmd[@]}" >"$out/$name/run-$d.log" 2>&1 &
+        pids+=($!)
+        if ((${#pids[@]} >= ${CL_JOBS:-1})); then
+          wait "${pids[0]}" || { echo "a run failed (see its run log)" >&2; exit 1; }
+          pids=("${pids[@]:1}")
+        fi
+      done
+    done
+    for p in "${pids[@]}"; do wait "$p" || { echo "a run failed (see its run log)" >&2; exit 1; }; done
+    say "runs finished after $(( (SECONDS - started) / 60 )) min"
+  fi
+  if [[ $study == contact-law ]]; then
+    "$py" docs/contact_law_study.py "$out" --results "$cres" --figures docs/figures/contact-law --tables
+    say "numbers check: $py docs/check_contact_law.py"
+    "$py" docs/check_contact_law.py || say "(the numbers quoted in docs/contact-law.md no longer all match: see above)"
+  else  # not committed: the summary beside the committed one, the figures in the run folder
+    "$py" docs/contact_law_study.py "$out" --results "$cres" --figures "$out/figures" --tables
+  fi
   exit
 fi
 

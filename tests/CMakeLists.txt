@@ -186,6 +186,12 @@ add_test(NAME docs.reproduction
 add_test(NAME docs.reproduction_check_detects_slips
   COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/docs/test_check_reproduction.py"
           "${PROJECT_SOURCE_DIR}")
+# ... and so does every number of docs/contact-law.md's study tables (docs/check_contact_law.py).
+add_test(NAME docs.contact_law
+  COMMAND Python3::Interpreter "${PROJECT_SOURCE_DIR}/docs/check_contact_law.py")
+add_test(NAME docs.contact_law_check_detects_slips
+  COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/docs/test_check_contact_law.py"
+          "${PROJECT_SOURCE_DIR}")
 
 # ---- Packaging: install, find_package, add_subdirectory and pkg-config consumers.
 if(ROLLKIN_BUILD_PACKAGE_TESTS)

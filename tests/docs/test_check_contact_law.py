@@ -1,0 +1,51 @@
+#!/usr/bin/env python3
+"""docs/check_contact_law.py can fail: one number of either study table changed by one unit of
+its last printed digit, or a case's row removed, must each make it exit 1 and name the place.
+
+Usage: test_check_contact_law.py SOURCE_DIR. Works on a copy of the page in a temporary folder.
+"""
+import os
+import re
+import subprocess
+import sys
+import tempfile
+
+
+def main():
+    root = os.path.abspath(sys.argv[1] if len(sys.argv) > 1 else ".")
+    script = os.path.join(root, "docs", "check_contact_law.py")
+    with open(os.path.join(root, "docs", "contact-law.md"), encoding="utf-8") as f:
+        doc = f.read()
+    rows = [l for l in doc.split("\n") if l.startswith("| 3D | mu0.1 |")]
+    errors = []
+    if len(rows) != 2:
+        errors.append("expected the 3D mu0.1 row in both tables, found %d" % len(rows))
+        rows = []
+    with tempfile.TemporaryDirectory() as tmp:
+        path = os.path.join(tmp, "contact-law.md")
+
+        def expect(label, text, named):
+            with open(path, "w", encoding="utf-8") as f:
+                f.write(text)
+            p = subprocess.run([sys.executable, script, "--doc", path], stdout=subprocess.PIPE,
+                               stderr=subprocess.STDOUT, universal_newlines=True)
+            if p.returncode != (0 if named is None else 1) or (named and named not in p.stdout):
+                errors.append("%s: exit %d, expected %s\n%s" % (label, p.returncode, named or "a pass", p.stdout))
+
+        expect("unchanged page", doc, None)
+        for k, row in enumerate(rows):
+            # the last digit of the row's last number, plus one
+            m = list(re.finditer(r"(\d)(?=\D*$)", row))[-1]
+            d = str((int(m.group(1)) + 1) % 10)
+            wrong = row[:m.start()] + d + row[m.end():]
+            expect("table %d, last cell" % (k + 1), doc.replace(row, wrong, 1), "3D mu0.1")
+            expect("table %d, row removed" % (k + 1), doc.replace(row + "\n", "", 1),
+                   "no row for 3D mu0.1")
+    for e in errors:
+        print("test_check_contact_law: " + e)
+    print("test_check_contact_law: %d problem(s)" % len(errors))
+    return 1 if errors else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
