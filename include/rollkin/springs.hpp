@@ -8,7 +8,7 @@
 ///
 /// With `HistoryTransport::exact` (the default) the law is exactly objective at any time step:
 /// a superposed rigid motion of the pair, spin about n included, leaves its forces and torques
-/// unchanged up to the rotation (tests/unit/test_springs.cpp checks it with the trajectory
+/// unchanged up to the rotation (tests/unit/test_trajectory_springs.cpp checks it with the trajectory
 /// checker). `classical` is objective to second order in dt, `project` is LAMMPS `pair
 /// granular`'s update (not objective under a spin about n; docs/objectivity-audit.md).
 ///
@@ -37,7 +37,7 @@
 
 ROLLKIN_BEGIN_NAMESPACE
 
-/// @brief The law's parameters. Forces are `F = k x + γ m_eff v` per mode (damping as LAMMPS:
+/// @brief The law's parameters. Forces are `F = −(k x + γ m_eff v)` per mode (damping as LAMMPS:
 /// γ in 1/time); the twisting spring and dashpot give moments (ktw per radian; γ_tw m_eff θ̇ a
 /// moment, so γ_tw in length²/time). A mode is off when its stiffness is 0 (rolling: kr,
 /// twisting: ktw; twisting exists in 3D only). Every coefficient must be finite and ≥ 0
