@@ -6,7 +6,8 @@
 // its 3D force loop ran it). The pairs, their motion and the loop around the law are the same.
 //
 // Options (environment-free): argv[1] = 2 or 3 (dimension), argv[2] = "on" to turn rolling and
-// twisting resistance on (current law only).
+// twisting resistance on ("off" otherwise), argv[3] = the history transport, exact (default),
+// classical or project (current law only).
 #include "contact_law.hpp"
 
 #include <cmath>
@@ -111,7 +112,7 @@ void turn(std::vector<Pair<Dim>>& ps, double dt) {
 }
 
 template <int Dim>
-int run(bool on) {
+int run(bool on, const char* transport) {
   std::vector<Pair<Dim>> ps = pairs<Dim>(4096);
   ContactLaw law{1e5, 1e5, 0.5, 200, 100};
 #if !defined(OLD_LAW) && !defined(OLD_LANES)
@@ -123,8 +124,12 @@ int run(bool on) {
     law.gamma_tw = 1;
     law.mu_tw = 0.1;
   }
+  if (std::strcmp(transport, "classical") == 0) law.transport = rollkin::HistoryTransport::classical;
+  else if (std::strcmp(transport, "project") == 0) law.transport = rollkin::HistoryTransport::project;
+  else if (std::strcmp(transport, "exact") != 0) return 2;
   const auto lw = law.spring();
 #else
+  (void)transport;
   if (on) {
     std::fprintf(stderr, "the old law has no rolling resistance\n");
     return 2;
@@ -145,5 +150,6 @@ int run(bool on) {
 int main(int argc, char** argv) {
   const int dim = argc > 1 ? std::atoi(argv[1]) : 3;
   const bool on = argc > 2 && std::strcmp(argv[2], "on") == 0;
-  return dim == 2 ? run<2>(on) : run<3>(on);
+  const char* transport = argc > 3 ? argv[3] : "exact";
+  return dim == 2 ? run<2>(on, transport) : run<3>(on, transport);
 }

@@ -8,8 +8,9 @@
 # Builds bench/contact_law_cost.cpp (-O3, no -march) against examples/dem/contact_law.hpp of the
 # work tree (rollkin's spring_update) and against OLD_REV's examples/dem (git show: its
 # contact_law.hpp, lanes.hpp, pair_geometry.hpp, types.hpp), then counts each under callgrind:
-# 2D and 3D, the current law with rolling and twisting off and on, the old law one pair at a
-# time and (3D) two pairs side by side as its force loop ran it. Prints Ir per evaluation and
+# 2D and 3D, the current law with rolling and twisting off and on (and off with the classical
+# and project transports), the old law one pair at a time and (3D) two pairs side by side as
+# its force loop ran it. Prints Ir per evaluation and
 # the ratios to the old law. Needs g++, Eigen and valgrind.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -47,6 +48,7 @@ for dim in 2 3; do
     ref=$o2
   fi
   line+="; rollkin's law, rolling and twisting off $n0, on $n1"
+  line+="; off with the classical transport $(count "$work/new" $dim off classical), project $(count "$work/new" $dim off project)"
   echo "$line"
   /usr/bin/python3 -c "import sys; r, a, b, c = map(float, sys.argv[1:5]); print('   ratios to the old law as the driver ran it: off %.2f, on %.2f (one pair at a time: off %.2f)' % (a / r, b / r, a / c))" "$ref" "$n0" "$n1" "$o1"
 done

@@ -160,17 +160,8 @@ S frame_spin(const Vec<S, 3>& n_old, const Vec<S, 3>& n_new, const PairMotion<S,
 template <class S, int D>
 Mat<S, D> rotation_matrix(const Rot<S, D>& phi) {
   if constexpr (D == 2) {
-    using std::cos;
-    using std::sin;
-    const S a = phi(0), a2 = a * a;
     S c, s;
-    if (a2 < S(1e-4)) {  // DEM steps: series to a⁷, error below a⁸/40320
-      c = S(1) - a2 / S(2) * (S(1) - a2 / S(12) * (S(1) - a2 / S(30)));
-      s = a * (S(1) - a2 / S(6) * (S(1) - a2 / S(20) * (S(1) - a2 / S(42))));
-    } else {
-      c = cos(a);
-      s = sin(a);
-    }
+    detail::angle_cos_sin<S>(phi(0), c, s);
     Mat<S, 2> R;
     R << c, -s, s, c;
     return R;
@@ -303,7 +294,7 @@ ROLLKIN_INLINE Vec<S, 3> end_deformation(const PairMotion<S, 3>& m, const Vec<S,
 /// The same in 2D (ΔRᵀ: the rotation by −dθ).
 template <class S>
 ROLLKIN_INLINE Vec<S, 2> end_deformation(const PairMotion<S, 2>& m, const Vec<S, 2>& r_p, const Vec<S, 2>& r_q) {
-  return m.du_q - m.du_p + (r_q - rotate_by_angle<S>(-m.dth_q(0), r_q)) - (r_p - rotate_by_angle<S>(-m.dth_p(0), r_p));
+  return m.du_q - m.du_p + turned_back_displacement<S>(m.dth_q(0), r_q) - turned_back_displacement<S>(m.dth_p(0), r_p);
 }
 }  // namespace detail
 

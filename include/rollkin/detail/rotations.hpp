@@ -24,8 +24,9 @@ ROLLKIN_INLINE Eigen::Matrix<S, 4, 1> quat_of(const Vec<S, 3>& phi) {
   const S a2 = phi.squaredNorm();
   S w, k;  // q = (cos(a/2), sin(a/2)/a φ)
   if (a2 < S(1e-4)) {  // DEM steps (a = |ω| dt < 0.01): series to a⁶, error below a⁸/10⁷
-    w = S(1) - a2 / S(8) * (S(1) - a2 / S(48) * (S(1) - a2 / S(120)));
-    k = S(0.5) - a2 / S(48) * (S(1) - a2 / S(80) * (S(1) - a2 / S(168)));
+    // (products with the reciprocals: no division in a DEM step's rotation)
+    w = S(1) - a2 * S(1.0 / 8) * (S(1) - a2 * S(1.0 / 48) * (S(1) - a2 * S(1.0 / 120)));
+    k = S(0.5) - a2 * S(1.0 / 48) * (S(1) - a2 * S(1.0 / 80) * (S(1) - a2 * S(1.0 / 168)));
   } else {
     const S a = sqrt(a2);
     w = cos(a / S(2));
@@ -45,7 +46,7 @@ ROLLKIN_INLINE Vec<S, 3> rotvec_of(Eigen::Matrix<S, 4, 1> q) {
   const S s2 = v.squaredNorm();
   if (s2 < S(1e-4)) {  // 2 atan(x)/x v/w, x = s/w: the series to x⁸ (error below x¹⁰/11)
     const S w = q(0), x2 = s2 / (w * w);
-    return (S(2) / w) * (S(1) - x2 * (S(1) / S(3) - x2 * (S(1) / S(5) - x2 * (S(1) / S(7) - x2 / S(9))))) * v;
+    return (S(2) / w) * (S(1) - x2 * (S(1.0 / 3) - x2 * (S(1.0 / 5) - x2 * (S(1.0 / 7) - x2 * S(1.0 / 9))))) * v;
   }
   const S s = sqrt(s2);
   return (S(2) * atan2(s, q(0)) / s) * v;
@@ -131,21 +132,35 @@ ROLLKIN_INLINE Eigen::Matrix<S, 4, 1> quat_mean(const Eigen::Matrix<S, 4, 1>& qp
   const Eigen::Matrix<S, 4, 1> m = d < S(0) ? Eigen::Matrix<S, 4, 1>(qp - qq) : Eigen::Matrix<S, 4, 1>(qp + qq);
   return m * (S(1) / sqrt(m.squaredNorm()));
 }
-/// 2D: `R(a) v`, the rotation of v by the angle a (a DEM step: series as `rotation_matrix`).
+/// 2D: sin a and the versine `1 − cos a` of a rotation angle (a DEM step's: series below
+/// |a| = 0.01, to a⁷, error below a⁸/40320; the versine without the cancellation of 1 − cos).
 template <class S>
-ROLLKIN_INLINE Vec<S, 2> rotate_by_angle(S a, const Vec<S, 2>& v) {
-  using std::cos;
+ROLLKIN_INLINE void angle_sin_versine(S a, S& s, S& v) {
   using std::sin;
   const S a2 = a * a;
-  S c, s;
-  if (a2 < S(1e-4)) {  // series to a⁷, error below a⁸/40320
-    c = S(1) - a2 / S(2) * (S(1) - a2 / S(12) * (S(1) - a2 / S(30)));
-    s = a * (S(1) - a2 / S(6) * (S(1) - a2 / S(20) * (S(1) - a2 / S(42))));
+  if (a2 < S(1e-4)) {  // (products with the reciprocals: no division in a step)
+    v = a2 * S(0.5) * (S(1) - a2 * S(1.0 / 12) * (S(1) - a2 * S(1.0 / 30)));
+    s = a * (S(1) - a2 * S(1.0 / 6) * (S(1) - a2 * S(1.0 / 20) * (S(1) - a2 * S(1.0 / 42))));
   } else {
-    c = cos(a);
+    const S h = sin(a * S(0.5));
+    v = S(2) * h * h;
     s = sin(a);
   }
-  return Vec<S, 2>(c * v(0) - s * v(1), s * v(0) + c * v(1));
+}
+/// 2D: cos a and sin a of a rotation angle (`angle_sin_versine`).
+template <class S>
+ROLLKIN_INLINE void angle_cos_sin(S a, S& c, S& s) {
+  S v;
+  angle_sin_versine<S>(a, s, v);
+  c = S(1) - v;
+}
+/// 2D: `(I − R(−a)) r` = `(1 − cos a) r + sin a perp(r)`, the finite-step displacement of the
+/// material point at r of a body turned by a, seen from the end of the step.
+template <class S>
+ROLLKIN_INLINE Vec<S, 2> turned_back_displacement(S a, const Vec<S, 2>& r) {
+  S s, v;
+  angle_sin_versine<S>(a, s, v);
+  return Vec<S, 2>(v * r(0) - s * r(1), v * r(1) + s * r(0));
 }
 /// The quaternion of the least rotation taking unit a to unit b, `(1 + a·b, a × b)` normalised.
 /// @pre 1 + a·b > 0.
@@ -155,7 +170,7 @@ ROLLKIN_INLINE Eigen::Matrix<S, 4, 1> least_quat(const Vec<S, 3>& a, const Vec<S
   Eigen::Matrix<S, 4, 1> q;
   q(0) = S(1) + a.dot(b);
   q.template tail<3>() = a.cross(b);
-  return q / sqrt(q.squaredNorm());
+  return q * (S(1) / sqrt(q.squaredNorm()));
 }
 }  // namespace detail
 
