@@ -92,7 +92,7 @@ int main(int argc, char** argv) {
   row({"Luding rolling spring (MercuryDPM `FrictionInteraction`)",
        "spring += (2 Reff relrot × n − (spring·v_rel/d) n) dt: follows the tilt of n to first order, never the spin about n"},
       audit::erase(audit::MercuryRolling<Inc::coded>{}), audit::erase(audit::MercuryRolling<Inc::exact>{}));
-  row({"example driver (`contact_law.hpp`)",
+  row({"example driver's earlier law (b3aecdb)",
        "Cayley rotation by ½(n_old × n + ½ dt (ωi+ωj)·n n), normal part dropped, then += vt dt"},
       audit::erase(audit::DriverCayley<Inc::coded>{}), audit::erase(audit::DriverCayley<Inc::exact>{}));
   row({"rollkin `frame_rotation(n_old, n, frame_spin)`",

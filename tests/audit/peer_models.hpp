@@ -258,7 +258,8 @@ struct MercuryRollingUpdate : Base {
   }
 };
 
-/// The example driver's contact law (examples/dem/contact_law.hpp): the tangential spring turned
+/// The example driver's earlier contact law (examples/dem/contact_law.hpp at b3aecdb, before it
+/// took rollkin's springs.hpp): the tangential spring turned
 /// by the Cayley rotation of `a = ½(n_old × n + ½ dt (ωi + ωj)·n n)`, its normal remainder
 /// dropped, then incremented.
 struct DriverCayleyUpdate : Base {
