@@ -23,6 +23,8 @@ project(rollkin
 
 option(ROLLKIN_BUILD_TESTS "Build rollkin's tests" ${PROJECT_IS_TOP_LEVEL})
 option(ROLLKIN_BUILD_EXAMPLES "Build rollkin's examples" ${PROJECT_IS_TOP_LEVEL})
+option(ROLLKIN_BUILD_PYTHON
+  "Build the Python module rollkin (python/; needs Debian's python3-numpy and pybind11-dev)" ${PROJECT_IS_TOP_LEVEL})
 option(ROLLKIN_BUILD_BENCH "Build rollkin's benchmarks (never run by ctest)" OFF)
 option(ROLLKIN_INSTALL "Generate rollkin's install rules" ${PROJECT_IS_TOP_LEVEL})
 option(ROLLKIN_COMPILE_CHECKS
@@ -66,6 +68,9 @@ if(ROLLKIN_BUILD_TESTS)
 endif()
 if(ROLLKIN_BUILD_EXAMPLES)
   add_subdirectory(examples)
+endif()
+if(ROLLKIN_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
 if(ROLLKIN_BUILD_BENCH)
   add_subdirectory(bench)

@@ -1,0 +1,1 @@
+"""rollkin.yade: placeholder (see docs/python.md)."""
