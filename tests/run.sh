@@ -12,7 +12,8 @@ cd "$(dirname "${BASH_SOURCE[0]}")/.."
 # the driver's figures.
 packages=(cmake ninja-build g++ clang libclang-rt-14-dev libeigen3-dev catch2 libgtest-dev
           libbenchmark-dev pkg-config libcli11-dev zlib1g-dev python3-matplotlib python3-numpy
-          lammps liblammps-dev libfmt-dev openmpi-bin libopenmpi-dev python3-lammps)
+          lammps liblammps-dev libfmt-dev openmpi-bin libopenmpi-dev python3-lammps
+          pybind11-dev python3-dev python3-pytest yade)
 missing=()
 for pkg in "${packages[@]}"; do
   status=$(dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null || true)

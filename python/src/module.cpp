@@ -186,8 +186,8 @@ void bind_dim(py::module_& m) {
       "rigid='branch' Option B. strict=False returns (y, status name) instead of raising StatusError.");
   m.def(
       "tangent_basis",
-      [](const C& c) { return Eigen::Matrix<S, D, D - 1>(rollkin::tangent_basis(c.n()).matrix); },
-      py::arg("contact"), "the basis of decompose's tangential coordinates: the columns t1 (and t2 in 3D)");
+      [](const C& c) { return Eigen::Matrix<S, D, Eigen::Dynamic>(rollkin::tangent_basis(c.n()).matrix); },
+      py::arg("contact"), "the basis of decompose's tangential coordinates: a (D, D-1) array, columns t1 (and t2 in 3D)");
 
   using Report = rollkin::check::DefectReport<S, D>;
   py::class_<Report>(m, ("DefectReport" + dim).c_str(),
