@@ -58,6 +58,12 @@ if(ROLLKIN_BUILD_TESTS)
     add_test(NAME python.pytest
              COMMAND ${ROLLKIN_SYSTEM_PYTHON} -m pytest -q -p no:cacheprovider "${CMAKE_CURRENT_SOURCE_DIR}/tests")
     set_tests_properties(python.pytest PROPERTIES ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR}")
+    if(ROLLKIN_INSTALL)
+      add_test(NAME python.install
+               COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DPREFIX=${CMAKE_CURRENT_BINARY_DIR}/install
+                       -DSITE=${ROLLKIN_PYTHON_INSTALL_DIR} -DPYTHON=${ROLLKIN_SYSTEM_PYTHON}
+                       -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/install.cmake)
+    endif()
   else()
     message(STATUS "rollkin: no pytest (Debian: python3-pytest), ctest python.pytest is not added")
   endif()
