@@ -58,6 +58,17 @@ if(ROLLKIN_BUILD_TESTS)
     add_test(NAME python.pytest
              COMMAND ${ROLLKIN_SYSTEM_PYTHON} -m pytest -q -p no:cacheprovider "${CMAKE_CURRENT_SOURCE_DIR}/tests")
     set_tests_properties(python.pytest PROPERTIES ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR}")
+    find_program(ROLLKIN_YADE NAMES yade)
+    if(ROLLKIN_YADE)
+      # a small periodic YADE run checked against YADE's own geometry and velocities (seconds)
+      add_test(NAME python.yade COMMAND ${ROLLKIN_YADE} -n -x "${CMAKE_CURRENT_SOURCE_DIR}/tests/yade_check.py"
+               WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+      set_tests_properties(python.yade PROPERTIES ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR}"
+                           FAIL_REGULAR_EXPRESSION "FAILED;Traceback"
+                           TIMEOUT 120)
+    else()
+      message(STATUS "rollkin: no yade (Debian: yade), ctest python.yade is not added")
+    endif()
     if(ROLLKIN_INSTALL)
       add_test(NAME python.install
                COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DPREFIX=${CMAKE_CURRENT_BINARY_DIR}/install
