@@ -33,6 +33,7 @@ struct Options {
   double dt = 0;
   bool no_modes = false;
   bool quiet = false;
+  int precision = 17;  // significant digits of the output CSVs
   // lammps
   std::string atoms, contacts, atoms2;
   std::vector<std::int64_t> steps;
@@ -134,6 +135,7 @@ int run(const Options& o, std::vector<Job>& jobs) {
     b.state.label = j.label.c_str();
     dem::AnalysisOptions opt;
     opt.measure.modes = !o.no_modes;
+    opt.digits = o.precision;
     opt.ids = b.ids;
     opt.pvd_time = b.time;
     const bool incr = b.increments;
@@ -184,9 +186,12 @@ int run(const Options& o, std::vector<Job>& jobs) {
       << ")";
   t.subtitle = sub.str();
   t.paper = false;
+  t.digits = o.precision;
   t.notes = "Notes: " + jobs.front().pairs.p_rule +
-            ".\nStatistics over the contacts; std is the population standard deviation; strain, "
-            "q/p0 are not known from a dump (nan).\n";
+            ".\nStatistics over the contacts; std is the population standard deviation; the "
+            "strain and q/p0 of a state are not known from a dump (left out).\n";
+  t.omit = {"strain", "q_over_p0"};
+  t.labels = {{"d_eps", incr ? "Strain increment dε = strain rate × Δt" : "Strain rate (the dε of the rows below)"}};
   std::ostream none(nullptr);  // --quiet: the table goes to the files only
   dem::write_tables(rows, Dim, o.out, o.quiet ? none : std::cout, t);
   return 0;
@@ -218,6 +223,9 @@ int main(int argc, char** argv) {
   app.add_option("--dt", o.dt, "time per step, for two snapshots (else ITEM: TIME)")
       ->check(CLI::PositiveNumber);
   app.add_flag("--no-modes", o.no_modes, "leave the mode coordinates out of the contacts CSV");
+  app.add_option("--precision", o.precision,
+                 "significant digits of the CSVs written (default 17: every value reads back exactly)")
+      ->check(CLI::Range(1, 17));
   app.add_flag("--quiet", o.quiet, "print nothing but errors and warnings (the files are written)");
   app.fallthrough();
 

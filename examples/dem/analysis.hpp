@@ -45,6 +45,7 @@ struct AnalysisOptions {
   std::vector<std::pair<std::string, std::string>> json;
   /// Time of the state in states.pvd (NaN: −strain, the driver's choice).
   double pvd_time = std::numeric_limits<double>::quiet_NaN();
+  int digits = 10;  ///< significant digits of the contacts and particles CSVs (17: round trip)
 };
 
 namespace detail {
@@ -146,8 +147,8 @@ StateSummary summarise(const StateIncrement<Dim>& s,
 namespace detail {
 
 template <int Dim>
-void append_vec(std::ostringstream& os, const Vec<Dim>& v) {
-  for (int k = 0; k < Dim; ++k) os << "," << csv_value(v(k));
+void append_vec(std::ostringstream& os, const Vec<Dim>& v, int digits) {
+  for (int k = 0; k < Dim; ++k) os << "," << csv_value(v(k), digits);
 }
 inline const char* axis(int k) { return k == 0 ? "x" : k == 1 ? "y" : "z"; }
 /// The id written for particle k: its id if ids are given, else its index.
@@ -161,6 +162,7 @@ inline void append_header(std::ostringstream& os, const char* name, int dim) {
 template <int Dim>
 std::string contacts_csv(const StateIncrement<Dim>& s, const std::vector<ContactMeasures<Dim>>& ms,
                          const AnalysisOptions& opt) {
+  const int d = opt.digits;
   std::ostringstream os;
   os << (opt.ids.empty() ? "i,j" : "id_p,id_q");
   append_header(os, "image", Dim);
@@ -184,20 +186,20 @@ std::string contacts_csv(const StateIncrement<Dim>& s, const std::vector<Contact
     const ContactMeasures<Dim>& m = ms[k];
     os << particle_id(opt, c.i) << "," << particle_id(opt, c.j);
     for (int a = 0; a < Dim; ++a) os << "," << c.image(a);
-    append_vec<Dim>(os, m.n);
-    append_vec<Dim>(os, m.x_c);
-    os << "," << csv_value(m.overlap) << "," << csv_value(c.force_n.norm()) << ","
-       << csv_value(c.force_t.norm()) << "," << (c.sliding ? 1 : 0) << "," << csv_value(m.def_n);
-    append_vec<Dim>(os, m.def_t);
-    append_vec<Dim>(os, m.type1_x_n);
-    if (Dim == 3) os << "," << csv_value(m.twist);
-    append_vec<Dim>(os, m.type2);
-    append_vec<Dim>(os, m.type3);
-    os << "," << csv_value(m.type2_ok ? m.type2.norm() / len_scale : NAN) << ","
-       << csv_value(m.type3_ok ? m.type3.norm() / len_scale : NAN);
+    append_vec<Dim>(os, m.n, d);
+    append_vec<Dim>(os, m.x_c, d);
+    os << "," << csv_value(m.overlap, d) << "," << csv_value(c.force_n.norm(), d) << ","
+       << csv_value(c.force_t.norm(), d) << "," << (c.sliding ? 1 : 0) << "," << csv_value(m.def_n, d);
+    append_vec<Dim>(os, m.def_t, d);
+    append_vec<Dim>(os, m.type1_x_n, d);
+    if (Dim == 3) os << "," << csv_value(m.twist, d);
+    append_vec<Dim>(os, m.type2, d);
+    append_vec<Dim>(os, m.type3, d);
+    os << "," << csv_value(m.type2_ok ? m.type2.norm() / len_scale : NAN, d) << ","
+       << csv_value(m.type3_ok ? m.type3.norm() / len_scale : NAN, d);
     if (opt.measure.modes) {
-      append_vec<Dim>(os, m.t1);
-      for (int y = 0; y < mode_count<Dim>; ++y) os << "," << csv_value(m.modes(y));
+      append_vec<Dim>(os, m.t1, d);
+      for (int y = 0; y < mode_count<Dim>; ++y) os << "," << csv_value(m.modes(y), d);
     }
     os << "," << m.status << "\n";
   }
@@ -206,6 +208,7 @@ std::string contacts_csv(const StateIncrement<Dim>& s, const std::vector<Contact
 
 template <int Dim>
 std::string particles_csv(const StateIncrement<Dim>& s, const AnalysisOptions& opt) {
+  const int d = opt.digits;
   std::ostringstream os;
   const int nr = Dim == 2 ? 1 : 3;
   os << "id";
@@ -225,12 +228,12 @@ std::string particles_csv(const StateIncrement<Dim>& s, const AnalysisOptions& o
   const std::vector<int> count = contact_counts(s.x.size(), s.contacts);
   for (std::size_t p = 0; p < s.x.size(); ++p) {
     os << particle_id(opt, static_cast<std::int64_t>(p));
-    append_vec<Dim>(os, s.x[p]);
-    os << "," << csv_value(s.radius[p]);
-    append_vec<Dim>(os, s.velocity.empty() ? Vec<Dim>::Zero().eval() : s.velocity[p]);
-    for (int a = 0; a < nr; ++a) os << "," << csv_value(s.spin.empty() ? 0.0 : s.spin[p](a));
-    append_vec<Dim>(os, s.du[p]);
-    for (int a = 0; a < nr; ++a) os << "," << csv_value(s.dtheta[p](a));
+    append_vec<Dim>(os, s.x[p], d);
+    os << "," << csv_value(s.radius[p], d);
+    append_vec<Dim>(os, s.velocity.empty() ? Vec<Dim>::Zero().eval() : s.velocity[p], d);
+    for (int a = 0; a < nr; ++a) os << "," << csv_value(s.spin.empty() ? 0.0 : s.spin[p](a), d);
+    append_vec<Dim>(os, s.du[p], d);
+    for (int a = 0; a < nr; ++a) os << "," << csv_value(s.dtheta[p](a), d);
     os << "," << count[p] << "\n";
   }
   return os.str();

@@ -22,6 +22,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "atomic_file.hpp"
@@ -89,11 +90,11 @@ inline std::string format_value(double v, Fmt f) {
   return buf;
 }
 
-/// Full-precision representation for CSV.
-inline std::string csv_value(double v) {
+/// A CSV value with `digits` significant digits (17: every double reads back exactly).
+inline std::string csv_value(double v, int digits = 10) {
   if (!std::isfinite(v)) return "nan";
   char buf[64];
-  std::snprintf(buf, sizeof buf, "%.10g", v);
+  std::snprintf(buf, sizeof buf, "%.*g", digits, v);
   return buf;
 }
 
@@ -223,6 +224,10 @@ struct TableOptions {
   std::string subtitle = ", reproduced with rollkin (rates normalised by |dε|; see table.hpp)";
   bool paper = true;                ///< print the paper's values beside ours
   std::string notes = table_notes;  ///< printed under the tables
+  int digits = 10;                  ///< significant digits of table.csv (17: round trip)
+  /// Rows by key (first column of table.csv): other labels, and rows left out.
+  std::vector<std::pair<std::string, std::string>> labels;
+  std::vector<std::string> omit;
 };
 
 /// Prints the paper-style table (rows = quantities, columns = states, then the paper's values
@@ -240,7 +245,13 @@ inline void write_tables(const std::vector<StateSummary>& rows, int dim, const s
   std::filesystem::create_directories(out_dir);
   std::vector<const detail::TableRow*> sel;
   for (const detail::TableRow& r : detail::table_rows())
-    if (r.dims == 0 || r.dims == dim) sel.push_back(&r);
+    if ((r.dims == 0 || r.dims == dim) && std::find(opt.omit.begin(), opt.omit.end(), r.key) == opt.omit.end())
+      sel.push_back(&r);
+  const auto label = [&opt](const detail::TableRow* r) {
+    for (const auto& [key, text] : opt.labels)
+      if (key == r->key) return text;
+    return std::string(r->label);
+  };
   const std::string title = !opt.title.empty() ? opt.title
                             : dim == 2        ? "Table 1 (2D biaxial compression, disks)"
                                               : "Table 2 (3D triaxial compression, spheres)";
@@ -252,7 +263,7 @@ inline void write_tables(const std::vector<StateSummary>& rows, int dim, const s
   if (opt.paper) head.push_back("paper: zero | peak | steady");
   cells.push_back(head);
   for (const detail::TableRow* r : sel) {
-    std::vector<std::string> line{r->label};
+    std::vector<std::string> line{label(r)};
     for (const StateSummary& s : rows) line.push_back(detail::format_value(r->get(s), r->fmt));
     const char* paper = dim == 2 ? r->paper2d : r->paper3d;
     std::string p;
@@ -294,8 +305,8 @@ inline void write_tables(const std::vector<StateSummary>& rows, int dim, const s
   for (const StateSummary& s : rows) csv << "," << detail::csv_quote(s.label);
   csv << "\n";
   for (const detail::TableRow* r : sel) {
-    csv << r->key << "," << detail::csv_quote(r->label);
-    for (const StateSummary& s : rows) csv << "," << detail::csv_value(r->get(s));
+    csv << r->key << "," << detail::csv_quote(label(r));
+    for (const StateSummary& s : rows) csv << "," << detail::csv_value(r->get(s), opt.digits);
     csv << "\n";
   }
 
@@ -308,7 +319,7 @@ inline void write_tables(const std::vector<StateSummary>& rows, int dim, const s
   for (std::size_t k = 0; k < rows.size(); ++k) md << "---|";
   md << (opt.paper ? "---|---|---|\n" : "\n");
   for (const detail::TableRow* r : sel) {
-    md << "| " << detail::md_cell(r->label) << " |";
+    md << "| " << detail::md_cell(label(r)) << " |";
     for (const StateSummary& s : rows) md << " " << detail::format_value(r->get(s), r->fmt) << " |";
     if (opt.paper) {
       const std::vector<std::string> v = detail::split_bar(dim == 2 ? r->paper2d : r->paper3d);
