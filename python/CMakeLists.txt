@@ -61,7 +61,7 @@ if(ROLLKIN_BUILD_TESTS)
     find_program(ROLLKIN_YADE NAMES yade)
     if(ROLLKIN_YADE)
       # a small periodic YADE run checked against YADE's own geometry and velocities (seconds)
-      add_test(NAME python.yade COMMAND ${ROLLKIN_YADE} -n -x "${CMAKE_CURRENT_SOURCE_DIR}/tests/yade_check.py"
+      add_test(NAME python.yade COMMAND ${ROLLKIN_YADE} -j1 -n -x "${CMAKE_CURRENT_SOURCE_DIR}/tests/yade_check.py"
                WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
       set_tests_properties(python.yade PROPERTIES ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR}"
                            FAIL_REGULAR_EXPRESSION "FAILED;Traceback"

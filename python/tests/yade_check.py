@@ -2,10 +2,9 @@
 # sheared through velGrad[2,0] and compressed; a PyRunner between InteractionLoop and
 # NewtonIntegrator checks rollkin.yade's numbers against YADE's own i.geom.normal,
 # i.geom.contactPoint and incidentVel (avoidGranularRatcheting=False).
-# Run: PYTHONPATH=<build>/python yade -n -x yade_check.py   (exit status 0: passed)
+# Run: PYTHONPATH=<build>/python yade -j1 -n -x yade_check.py   (exit status 0: passed; one
+# thread, so that the run is repeatable)
 import os
-import random
-import sys
 
 import numpy as np
 
@@ -13,15 +12,15 @@ import rollkin
 import rollkin.yade
 from yade import pack
 
-random.seed(20261212)
+rng = np.random.default_rng(20261212)  # yade's script namespace has its own 'random'
 O.periodic = True
 O.cell.setBox(6, 6, 6)
 sp = pack.SpherePack()
 sp.makeCloud((0, 0, 0), (6, 6, 6), rMean=0.35, rRelFuzz=0.3, periodic=True, seed=20261212)
 sp.toSimulation()
 for b in O.bodies:
-    b.state.angVel = Vector3(random.uniform(-1, 1), random.uniform(-1, 1), random.uniform(-1, 1))
-    b.state.vel = Vector3(random.uniform(-0.1, 0.1), random.uniform(-0.1, 0.1), random.uniform(-0.1, 0.1))
+    b.state.angVel = Vector3(*rng.uniform(-1, 1, 3))
+    b.state.vel = Vector3(*rng.uniform(-0.1, 0.1, 3))
 O.cell.velGrad = Matrix3(-0.4, 0, 0, 0, -0.4, 0, 0.3, 0, -0.4)  # compression and a shear velGrad[2,0]
 
 checked = {"steps": 0, "contacts": 0, "crossing": 0, "worst": 0.0}
