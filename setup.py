@@ -35,7 +35,7 @@ setup(
     package_dir={"": "python"},
     ext_modules=[Extension(
         "rollkin._rollkin", ["python/src/module.cpp"],
-        include_dirs=[os.path.join(HERE, "include"), eigen_include()],
+        include_dirs=[os.path.join(HERE, "include"), os.path.join(HERE, "examples", "dem"), eigen_include()],
         extra_compile_args=["-std=c++17", "-O2", "-fvisibility=hidden", "-fno-math-errno"],
         language="c++")],
     python_requires=">=3.8",

@@ -26,6 +26,8 @@ set(_rollkin_py_files __init__.py yade.py)
 # NO_EXTRAS: no LTO (the link would cost more than the whole compile) and no strip.
 pybind11_add_module(rollkin_python MODULE NO_EXTRAS src/module.cpp)
 target_link_libraries(rollkin_python PRIVATE rollkin::rollkin)
+# the driver's measuring half and table (statistics.hpp), as rollkin-analyze uses them
+target_include_directories(rollkin_python PRIVATE "${PROJECT_SOURCE_DIR}/examples/dem")
 target_compile_options(rollkin_python PRIVATE -fno-math-errno)
 set_target_properties(rollkin_python PROPERTIES OUTPUT_NAME _rollkin
                       LIBRARY_OUTPUT_DIRECTORY "${_rollkin_py_stage}")

@@ -190,8 +190,7 @@ int run(const Options& o, std::vector<Job>& jobs) {
   t.notes = "Notes: " + jobs.front().pairs.p_rule +
             ".\nStatistics over the contacts; std is the population standard deviation; the "
             "strain and q/p0 of a state are not known from a dump (left out).\n";
-  t.omit = {"strain", "q_over_p0"};
-  t.labels = {{"d_eps", incr ? "Strain increment dε = strain rate × Δt" : "Strain rate (the dε of the rows below)"}};
+  dem::outside_driver_rows(t, incr);
   std::ostream none(nullptr);  // --quiet: the table goes to the files only
   dem::write_tables(rows, Dim, o.out, o.quiet ? none : std::cout, t);
   return 0;

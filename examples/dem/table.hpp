@@ -230,6 +230,16 @@ struct TableOptions {
   std::vector<std::string> omit;
 };
 
+/// The rows of a table of states measured outside the driver (a dump, a Python array): the first
+/// row names what normalises the others — the strain rate (rates) or the increment dε = strain
+/// rate × Δt (increments) — and the strain and q/p0 of a state, which such input does not give,
+/// are left out.
+inline void outside_driver_rows(TableOptions& t, bool increments) {
+  t.omit = {"strain", "q_over_p0"};
+  t.labels = {{"d_eps", increments ? "Strain increment dε = strain rate × Δt"
+                                   : "Strain rate (the dε of the rows below)"}};
+}
+
 /// Prints the paper-style table (rows = quantities, columns = states, then the paper's values
 /// for zero | peak | steady) to `os`, and writes `out_dir/table.csv` (key, quantity, one column
 /// per state; full precision) and `out_dir/table.md` (Markdown, with the paper's values).

@@ -13,6 +13,11 @@ Single contacts of any shape (the general path, curvature tensors)::
     m = rollkin.motion(du_p, du_q, dth_p, dth_q)
     y = rollkin.decompose(c, m)
 
+Statistics and the paper-style table of the example driver::
+
+    s = rollkin.statistics(x, v, omega, radius, contacts, strain_rate=0.05, label="peak")
+    print(rollkin.table([s]))     # s.as_dict(): the rows by key
+
 The objectivity checker on your own measure (a Python function of (contact, motion))::
 
     report = rollkin.objectivity_defect(my_measure, c, m)
@@ -32,6 +37,7 @@ from ._rollkin import (STATUS_DESCRIPTIONS, STATUS_NAMES, StatusError, __version
                        rolling_type3, sphere_contact, sphere_curvature, tangent_basis,
                        tangential_deformation, twist)
 from . import _rollkin
+from ._rollkin import Summary, statistics
 
 StatusError.status = property(lambda self: self.args[1] if len(self.args) > 1 else None,
                               doc="the rollkin::Status name, e.g. 'non_finite_input'")
@@ -140,7 +146,22 @@ def measures(positions, velocities, spins, radii, contacts, images=None, box=Non
     return result
 
 
-__all__ = ["measures", "Measures", "MODE_NAMES", "STATUS_NAMES", "STATUS_DESCRIPTIONS",
+def table(summaries, out=None, title="rollkin", increments=False):
+    """The paper-style table of rollkin.statistics summaries, side by side -> str.
+
+    With out (a folder, created), also writes out/table.csv (17 significant digits) and
+    out/table.md. The first row is the strain rate (increments=True: the increment dε) that
+    normalises the rows below.
+    """
+    summaries = list(summaries)
+    if out is not None:
+        return _rollkin.table(summaries, str(out), title, increments)
+    import tempfile
+    with tempfile.TemporaryDirectory() as tmp:
+        return _rollkin.table(summaries, tmp, title, increments)
+
+
+__all__ = ["measures", "Measures", "statistics", "Summary", "table", "MODE_NAMES", "STATUS_NAMES", "STATUS_DESCRIPTIONS",
            "StatusError", "decompose", "deformation", "make_contact", "motion",
            "normal_deformation", "objectivity_defect", "reference_point_defect",
            "relative_rotation", "rigid_coordinates", "rolling_type1_cross_n",

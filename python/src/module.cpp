@@ -1,7 +1,8 @@
 // The Python module rollkin._rollkin (python/rollkin/__init__.py re-exports it): the spheres/disks
-// batch over numpy arrays (batch.hpp here), the general path for single contacts, and the
-// instantaneous objectivity checks of testing.hpp on Python functions. A consumer of the public
-// API in include/: nothing here computes a measure itself.
+// batch over numpy arrays (batch.hpp here), the general path for single contacts, the
+// instantaneous objectivity checks of testing.hpp on Python functions, and the example driver's
+// statistics and table (statistics.hpp here). A consumer of the public API in include/ and of
+// examples/dem's measuring half: nothing here computes a measure itself.
 
 #include <pybind11/eigen.h>
 #include <pybind11/functional.h>
@@ -17,6 +18,7 @@
 
 #include "arrays.hpp"
 #include "batch.hpp"
+#include "statistics.hpp"
 
 namespace rollkin_py {
 namespace py = pybind11;
@@ -256,6 +258,7 @@ PYBIND11_MODULE(_rollkin, m) {
   m.attr("__version__") = ROLLKIN_VERSION_STRING;
   rollkin_py::bind_dim<3>(m);
   rollkin_py::bind_dim<2>(m);
+  rollkin_py::bind_statistics(m);
   m.def("measures", &rollkin_py::measures_any, py::arg("positions"), py::arg("velocities"), py::arg("spins"),
         py::arg("radii"), py::arg("contacts"), py::arg("images") = py::none(), py::arg("box") = py::none(),
         py::arg("box_rate") = py::none(), py::arg("rolling") = "type3", py::arg("rigid") = "contact_mean",
