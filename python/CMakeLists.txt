@@ -71,6 +71,16 @@ if(ROLLKIN_BUILD_TESTS)
     else()
       message(STATUS "rollkin: no yade (Debian: yade), ctest python.yade is not added")
     endif()
+    execute_process(COMMAND ${ROLLKIN_SYSTEM_PYTHON} -c "import lammps" RESULT_VARIABLE _rollkin_no_pylammps
+                    OUTPUT_QUIET ERROR_QUIET)
+    if(TARGET rollkin_lammps AND _rollkin_no_pylammps EQUAL 0 AND NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+      # LAMMPS from Python: rollkin.statistics of the gathered atoms and pairs = the in-situ compute
+      add_test(NAME python.lammps
+               COMMAND ${ROLLKIN_SYSTEM_PYTHON} "${CMAKE_CURRENT_SOURCE_DIR}/examples/lammps_compress.py"
+                       $<TARGET_FILE:rollkin_lammps> --check)
+      set_tests_properties(python.lammps PROPERTIES ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR}"
+                           FAIL_REGULAR_EXPRESSION "FAILED;Traceback" TIMEOUT 120)
+    endif()
     if(ROLLKIN_INSTALL)
       add_test(NAME python.install
                COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DPREFIX=${CMAKE_CURRENT_BINARY_DIR}/install
