@@ -207,35 +207,38 @@ void bind_dim(py::module_& m) {
       .def("__bool__", [](const Report& r) { return r.ok; })
       .def("__repr__", &Report::message);
 
-  const auto options = [](int trials, std::uint64_t seed, double tolerance) {
-    if (trials < 1) throw py::value_error("trials: must be at least 1");
-    if (!(tolerance >= 0)) throw py::value_error("tolerance: must be >= 0 (0: the default for float64)");
-    rollkin::check::CheckOptions o;
-    o.trials = trials;
-    o.seed = seed;
-    o.tolerance = tolerance;
-    return o;
+  // The checks of testing.hpp on a Python measure: `check(measure, c, m, options)`.
+  const auto def_check = [&m](const char* name, auto check, const char* doc) {
+    m.def(
+        name,
+        [check](const py::function& f, const C& c, const M& mm, int trials, std::uint64_t seed, double tolerance) {
+          if (trials < 1) throw py::value_error("trials: must be at least 1");
+          if (!(tolerance >= 0)) throw py::value_error("tolerance: must be >= 0 (0: the default for float64)");
+          rollkin::check::CheckOptions o;
+          o.trials = trials;
+          o.seed = seed;
+          o.tolerance = tolerance;
+          const auto measure = [&f](const C& cc, const M& m2) { return as_vector(f(cc, m2)); };
+          return check(measure, c, mm, o);
+        },
+        py::arg("measure"), py::arg("contact"), py::arg("motion"), py::arg("trials") = 64,
+        py::arg("seed") = 20261212, py::arg("tolerance") = 0.0, doc);
   };
-  m.def(
+  def_check(
       "objectivity_defect",
-      [options](const py::function& f, const C& c, const M& mm, int trials, std::uint64_t seed, double tolerance) {
-        const auto measure = [&f](const C& cc, const M& m2) { return as_vector(f(cc, m2)); };
-        return rollkin::check::objectivity_defect(measure, c, mm, options(trials, seed, tolerance));
+      [](const auto& f, const C& c, const M& mm, const rollkin::check::CheckOptions& o) {
+        return rollkin::check::objectivity_defect(f, c, mm, o);
       },
-      py::arg("measure"), py::arg("contact"), py::arg("motion"), py::arg("trials") = 64,
-      py::arg("seed") = 20261212, py::arg("tolerance") = 0.0,
       "objectivity_defect(measure, contact, motion, trials=64, seed=20261212, tolerance=0) -> DefectReport\n\n"
       "Worst change of measure(contact, motion) (a Python function returning a number or an array)\n"
       "under seeded random superposed rigid motions, plus a pure spin about n and a pure translation\n"
       "(theory §2). report.ok: relative defect <= tolerance; report.message() names the worst draw.");
-  m.def(
+  def_check(
       "reference_point_defect",
-      [options](const py::function& f, const C& c, const M& mm, int trials, std::uint64_t seed, double tolerance) {
-        const auto measure = [&f](const C& cc, const M& m2) { return as_vector(f(cc, m2)); };
-        return rollkin::check::reference_point_defect(measure, c, mm, options(trials, seed, tolerance));
+      [](const auto& f, const C& c, const M& mm, const rollkin::check::CheckOptions& o) {
+        return rollkin::check::reference_point_defect(f, c, mm, o);
       },
-      py::arg("measure"), py::arg("contact"), py::arg("motion"), py::arg("trials") = 64,
-      py::arg("seed") = 20261212, py::arg("tolerance") = 0.0,
+      "reference_point_defect(measure, contact, motion, trials=64, seed=20261212, tolerance=0) -> DefectReport\n\n"
       "Worst change of measure(contact, motion) when both reference points move by up to l/2 (seeded).");
 }
 
