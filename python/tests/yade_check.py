@@ -1,7 +1,8 @@
 # ctest python.yade: a small periodic YADE run (Debian's yade, Ig2_Sphere_Sphere_ScGeom6D), a cell
 # sheared through velGrad[2,0] and compressed; a PyRunner between InteractionLoop and
 # NewtonIntegrator checks rollkin.yade's numbers against YADE's own i.geom.normal,
-# i.geom.contactPoint and incidentVel (avoidGranularRatcheting=False).
+# i.geom.contactPoint, incidentVel and shearInc (the Ig2 with avoidGranularRatcheting=False: with
+# YADE's default True, shearInc/dt is not the tangential deformation rate).
 # Run: PYTHONPATH=<build>/python yade -j1 -n -x yade_check.py   (exit status 0: passed; one
 # thread, so that the run is repeatable)
 import os
@@ -60,6 +61,7 @@ def check():
             "relative rotation": np.abs(res.relative_rotation[k] - dth).max() / scale,
             "Type 3": np.abs(res.rolling_type3[k] - type3).max() / scale,
             "twist": abs(res.twist[k] - dth.dot(n)) / scale,
+            "shearInc": np.abs(res.tangential_deformation[k] - vec(i.geom.shearInc) / O.dt).max() / scale,
         }
         for name, e in errs.items():
             worst = max(worst, e)
@@ -75,7 +77,7 @@ def check():
 O.engines = [
     ForceResetter(),
     InsertionSortCollider([Bo1_Sphere_Aabb()]),
-    InteractionLoop([Ig2_Sphere_Sphere_ScGeom6D()], [Ip2_FrictMat_FrictMat_FrictPhys()],
+    InteractionLoop([Ig2_Sphere_Sphere_ScGeom6D(avoidGranularRatcheting=False)], [Ip2_FrictMat_FrictMat_FrictPhys()],
                     [Law2_ScGeom_FrictPhys_CundallStrack()]),
     PyRunner(command="check()", iterPeriod=50),
     NewtonIntegrator(damping=0.2),
