@@ -154,6 +154,8 @@ def table(summaries, out=None, title="rollkin", increments=False):
     normalises the rows below.
     """
     summaries = list(summaries)
+    if len({s.dim for s in summaries}) > 1:  # checked before anything is written
+        raise ValueError("table: the summaries mix 2D and 3D states")
     if out is not None:
         return _rollkin.table(summaries, str(out), title, increments)
     import tempfile

@@ -72,3 +72,11 @@ def test_statistics_bad_input():
         rollkin.statistics(x, v, w, r, np.array([[0, len(x)]]))
     with pytest.raises(ValueError, match="no summaries"):
         rollkin.table([])
+
+
+def test_table_refuses_mixed_dimensions_and_writes_nothing(tmp_path):
+    a = rollkin.statistics(*packing(3)[:4], packing(3)[4])
+    b = rollkin.statistics(*packing(2)[:4], packing(2)[4])
+    with pytest.raises(ValueError, match="mix 2D and 3D"):
+        rollkin.table([a, b], out=tmp_path / "t")
+    assert not (tmp_path / "t").exists()
