@@ -106,3 +106,16 @@ def measures(O=None, errors="raise", **options):
     res = rollkin.measures(a.positions, a.velocities, a.spins, a.radii, a.contacts, images=a.images,
                            box=a.box, box_rate=a.box_rate, errors=errors, **options)
     return res, a.interaction_ids
+
+
+def statistics(O=None, strain_rate=1.0, label="yade", **options):
+    """The statistics of rollkin-analyze and the example driver over O's sphere contacts ->
+    rollkin.Summary (print several with rollkin.table). strain_rate normalises the rates
+    (Types 2, 3 by D-bar * strain_rate, twist and Type 1 by strain_rate); options:
+    mean_diameter."""
+    if O is None:
+        from yade.wrapper import Omega
+        O = Omega()
+    a = YadeArrays(O)
+    return rollkin.statistics(a.positions, a.velocities, a.spins, a.radii, a.contacts, images=a.images,
+                              box=a.box, box_rate=a.box_rate, strain_rate=strain_rate, label=label, **options)

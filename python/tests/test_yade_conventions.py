@@ -77,3 +77,12 @@ def test_other_homodeform_refused_while_the_cell_deforms():
     O, *_ = omega(homo=1)
     with pytest.raises(ValueError, match="homoDeform = 1"):
         rollkin.yade.measures(O)
+
+
+def test_statistics_of_o():
+    O, *_ = omega()
+    s = rollkin.yade.statistics(O, strain_rate=0.1).as_dict()
+    res, _ = rollkin.yade.measures(O)
+    assert s["contacts"] == 1 and s["particles"] == 2
+    dbar = 0.5 + 0.4  # mean diameter of the two spheres
+    np.testing.assert_allclose(s["type3_mean_mag"], np.linalg.norm(res.rolling_type3[0]) / (dbar * 0.1), rtol=1e-14)

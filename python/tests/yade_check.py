@@ -69,6 +69,10 @@ def check():
                 failures.append(f"step {O.iter}, interaction ({i.id1}, {i.id2}) cellDist {tuple(i.cellDist)}: "
                                 f"{name} differs by {e:.3g}")
         checked["crossing"] += int(any(c != 0 for c in i.cellDist))
+    st = rollkin.yade.statistics(O, strain_rate=0.4).as_dict()
+    if st["contacts"] != len(ids) or st["particles"] != len(O.bodies):
+        failures.append(f"step {O.iter}: rollkin.yade.statistics counts {st['contacts']} contacts, "
+                        f"{st['particles']} particles")
     checked["steps"] += 1
     checked["contacts"] += len(ids)
     checked["worst"] = max(checked["worst"], worst)
