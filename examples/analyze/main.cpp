@@ -260,7 +260,8 @@ int main(int argc, char** argv) {
                   "an error, more than 5 % not touching a warning")
       ->required()
       ->check(CLI::ExistingFile);
-  csv->add_option("--particles2", o.particles2, "second snapshot (continuous positions): increments")
+  csv->add_option("--particles2", o.particles2,
+                  "second snapshot (continuous positions) --dt later: increments")
       ->check(CLI::ExistingFile);
   csv->add_option("--box", o.box, "xlo xhi ylo yhi [zlo zhi]")->expected(4, 6);
   csv->add_option("--tilt", o.tilt, "xy xz yz")->expected(3);
@@ -303,9 +304,11 @@ int main(int argc, char** argv) {
       Job j;
       j.atoms = analyze::csv_particles(o.particles, box, !incr);
       j.pairs = analyze::csv_pairs(o.csv_contacts);
-      if (incr)
+      if (incr) {
         j.atoms2 =
             std::make_unique<analyze::Particles>(analyze::csv_particles(o.particles2, box, false));
+        j.atoms2->step = j.atoms.step + 1;  // a CSV pair is one interval of --dt (CSVs carry no step)
+      }
       j.label = o.label;
       jobs.push_back(std::move(j));
     }

@@ -50,4 +50,23 @@ execute_process(COMMAND "${ANALYZE}" --out "${WORK}/bad" --precision 18 ${input}
 if(rc EQUAL 0 OR EXISTS "${WORK}/bad")
   message(FATAL_ERROR "--precision 18 was accepted")
 endif()
+# Two CSV snapshots (--particles2) --dt apart: increments. p moves 0.01 towards q, so the normal
+# deformation increment is -0.01 (to the rounding of 1.01 - 1); without --dt a clear error.
+file(WRITE "${WORK}/p2.csv" "id,radius,x,y,vx,vy,omegaz\n1,0.5,1.01,1,0.1,0,0.2\n2,0.5,1.95,1,0,0,0\n")
+analyze(two --quiet ${input} --particles2 "${WORK}/p2.csv" --dt 0.1)
+file(STRINGS "${WORK}/two/contacts_csv.csv" rows)
+list(GET rows 0 head)
+list(GET rows 1 row)
+string(REPLACE "," ";" head "${head}")
+string(REPLACE "," ";" row "${row}")
+list(FIND head "def_n" col)
+list(GET row ${col} def_n)
+if(NOT def_n MATCHES "^-0\\.0(1|0999999999999999[0-9]*|1000000000000000[0-9]*)$")  # -0.01 to rounding
+  message(FATAL_ERROR "two snapshots: def_n = ${def_n}, expected -0.01\n${rows}")
+endif()
+execute_process(COMMAND "${ANALYZE}" --out "${WORK}/two_no_dt" ${input} --particles2 "${WORK}/p2.csv"
+                RESULT_VARIABLE rc OUTPUT_QUIET ERROR_VARIABLE err)
+if(rc EQUAL 0 OR NOT err MATCHES "need --dt")
+  message(FATAL_ERROR "two CSV snapshots without --dt: exit ${rc}, ${err}")
+endif()
 message(STATUS "analyze.cli: passed")
