@@ -214,7 +214,8 @@ int main(int argc, char** argv) {
   app.add_option("--mean-diameter", o.mean_diameter, "D̄ (default: the particles' mean diameter)")
       ->check(CLI::PositiveNumber);
   app.add_option("--box-rate", o.box_rate,
-                 "dH/dt: xx yy zz [yz xz xy] (LAMMPS's h_rate order); rates only")
+                 "dH/dt: 3 or 6 values xx yy zz [yz xz xy], LAMMPS's h_rate order (not --tilt's "
+                 "xy xz yz); rates only")
       ->expected(3, 6);
   app.add_option("--velocities", o.velocities,
                  "full (fix deform remap v, or no deformation) or fluctuating (remap x: v + L x)")
@@ -264,7 +265,7 @@ int main(int argc, char** argv) {
                   "second snapshot (continuous positions) --dt later: increments")
       ->check(CLI::ExistingFile);
   csv->add_option("--box", o.box, "xlo xhi ylo yhi [zlo zhi]")->expected(4, 6);
-  csv->add_option("--tilt", o.tilt, "xy xz yz")->expected(3);
+  csv->add_option("--tilt", o.tilt, "xy xz yz (the order of a LAMMPS dump header; not --box-rate's)")->expected(3);
   csv->add_option("--periodic", o.periodic, "periodic axes, e.g. xyz or xy");
   csv->add_option("--label", o.label, "name of the state in the file names (default csv)");
 
