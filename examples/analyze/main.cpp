@@ -28,7 +28,7 @@ struct Options {
   std::string dim = "auto";
   double strain_rate = 1;
   double mean_diameter = 0;
-  std::vector<double> box_rate;
+  std::vector<double> box_rate, cell_rate;
   std::string velocities = "full";
   double dt = 0;
   bool no_modes = false;
@@ -41,9 +41,17 @@ struct Options {
   std::vector<std::string> pair_columns, force_columns;
   // csv
   std::string particles, particles2, csv_contacts, label = "csv";
-  std::vector<double> box, tilt;
+  std::vector<double> box, tilt, cell;
   std::string periodic;
 };
+
+/// A 3 × 3 matrix from 9 numbers, row by row.
+Eigen::Matrix3d row_major(const std::vector<double>& v) {
+  Eigen::Matrix3d m;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) m(r, c) = v[static_cast<std::size_t>(3 * r + c)];
+  return m;
+}
 
 std::string json_str(const std::string& s) {
   std::string o = "\"";
@@ -80,6 +88,19 @@ Eigen::Matrix3d box_rate_matrix(const std::vector<double>& r) {
 
 analyze::Box csv_box(const Options& o) {
   analyze::Box b;
+  if (!o.cell.empty()) {  // a general cell (YADE's O.cell.hSize), origin 0
+    if (!o.box.empty() || !o.tilt.empty()) throw CLI::ValidationError("--cell", "replaces --box and --tilt");
+    b.known = true;
+    b.H = row_major(o.cell);
+    b.triclinic = true;
+    if (!(b.H.determinant() > 0))
+      throw CLI::ValidationError("--cell", "the cell vectors (columns) must be right-handed and independent");
+    for (char c : o.periodic) {
+      if (c < 'x' || c > 'z') throw CLI::ValidationError("--periodic", "takes axes among x, y, z");
+      b.periodic[static_cast<std::size_t>(c - 'x')] = true;
+    }
+    return b;
+  }
   if (o.box.empty()) {
     if (!o.periodic.empty()) throw CLI::ValidationError("--periodic", "needs --box");
     return b;
@@ -119,7 +140,9 @@ int run(const Options& o, std::vector<Job>& jobs) {
   analyze::Conventions conv;
   conv.velocities =
       o.velocities == "fluctuating" ? analyze::Velocities::fluctuating : analyze::Velocities::full;
-  conv.box_rate = box_rate_matrix(o.box_rate);
+  if (!o.cell_rate.empty() && !o.box_rate.empty())
+    throw CLI::ValidationError("--cell-rate", "replaces --box-rate");
+  conv.box_rate = o.cell_rate.empty() ? box_rate_matrix(o.box_rate) : row_major(o.cell_rate);
   conv.strain_rate = o.strain_rate;
   conv.mean_diameter = o.mean_diameter;
   conv.dt = o.dt;
@@ -143,6 +166,9 @@ int run(const Options& o, std::vector<Job>& jobs) {
     rate << "[" << json_num(conv.box_rate(0, 0)) << ", " << json_num(conv.box_rate(1, 1)) << ", "
          << json_num(conv.box_rate(2, 2)) << ", " << json_num(conv.box_rate(1, 2)) << ", "
          << json_num(conv.box_rate(0, 2)) << ", " << json_num(conv.box_rate(0, 1)) << "]";
+    std::ostringstream cell_rate;  // all 9, row by row (a general --cell-rate)
+    for (int e = 0; e < 9; ++e) cell_rate << (e ? ", " : "[") << json_num(conv.box_rate(e / 3, e % 3));
+    cell_rate << "]";
     opt.json = {
         {"source", "{\"atoms\": " + json_str(j.atoms.file) + ", \"contacts\": " +
                        json_str(j.pairs.file) +
@@ -158,6 +184,7 @@ int run(const Options& o, std::vector<Job>& jobs) {
                       ? "fluctuating: each centre moves at v + L x, L = Hdot H^-1 (dl/dt = dv + L l)"
                       : "full: v as dumped; an image shifted by H m moves at v + Hdot m")},
         {"box_rate", incr ? std::string("null") : rate.str()},
+        {"cell_rate", incr ? std::string("null") : cell_rate.str()},
         {"normalisation", json_str(incr ? "Types 2, 3 / (Dbar * strain_rate * dt); Type 1, twist "
                                           "/ (strain_rate * dt)"
                                         : "Types 2, 3 / (Dbar * strain_rate); Type 1, twist / "
@@ -217,6 +244,9 @@ int main(int argc, char** argv) {
                  "dH/dt: 3 or 6 values xx yy zz [yz xz xy], LAMMPS's h_rate order (not --tilt's "
                  "xy xz yz); rates only")
       ->expected(3, 6);
+  app.add_option("--cell-rate", o.cell_rate,
+                 "dH/dt as 9 numbers row by row, any 3 x 3 (YADE: velGrad * prevHSize); rates only")
+      ->expected(9);
   app.add_option("--velocities", o.velocities,
                  "full (fix deform remap v, or no deformation) or fluctuating (remap x: v + L x)")
       ->check(CLI::IsMember({"full", "fluctuating"}));
@@ -266,6 +296,10 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile);
   csv->add_option("--box", o.box, "xlo xhi ylo yhi [zlo zhi]")->expected(4, 6);
   csv->add_option("--tilt", o.tilt, "xy xz yz (the order of a LAMMPS dump header; not --box-rate's)")->expected(3);
+  csv->add_option("--cell", o.cell,
+                  "the cell H as 9 numbers row by row, columns = cell vectors, origin 0, any 3 x 3 "
+                  "(YADE: O.cell.hSize); instead of --box and --tilt")
+      ->expected(9);
   csv->add_option("--periodic", o.periodic, "periodic axes, e.g. xyz or xy");
   csv->add_option("--label", o.label, "name of the state in the file names (default csv)");
 
@@ -283,7 +317,7 @@ int main(int argc, char** argv) {
       const bool incr = o.step2.has_value();
       if (incr && o.steps.size() > 1)
         throw CLI::ValidationError("--step2", "takes one --step (the first snapshot)");
-      if (incr && !o.box_rate.empty())
+      if (incr && !(o.box_rate.empty() && o.cell_rate.empty()))
         throw CLI::ValidationError("--box-rate", "is for rates (one snapshot); increments use "
                                                  "the two boxes");
       std::vector<std::optional<std::int64_t>> steps;

@@ -69,4 +69,24 @@ execute_process(COMMAND "${ANALYZE}" --out "${WORK}/two_no_dt" ${input} --partic
 if(rc EQUAL 0 OR NOT err MATCHES "need --dt")
   message(FATAL_ERROR "two CSV snapshots without --dt: exit ${rc}, ${err}")
 endif()
+# A general cell (--cell, --cell-rate: YADE's hSize sheared through H[2,0], and velGrad * prevHSize):
+# q's image at x + H m moving at v + Hdot m gives the same row as q placed there without a cell.
+file(WRITE "${WORK}/g.csv" "id,radius,x,y,z,vx,vy,vz,omegax,omegay,omegaz\n"
+           "1,0.5,0.25,1,1,0.1,0,0,0,0,1\n2,0.4,3.75,1,1,0,0.2,0,1,0,0\n")
+file(WRITE "${WORK}/gc.csv" "id_p,id_q,ix,iy,iz\n2,1,1,0,0\n")
+file(WRITE "${WORK}/s.csv" "id,radius,x,y,z,vx,vy,vz,omegax,omegay,omegaz\n"
+           "1,0.5,4.25,1,1.5,0.2,0,0.2,0,0,1\n2,0.4,3.75,1,1,0,0.2,0,1,0,0\n")
+file(WRITE "${WORK}/sc.csv" "id_p,id_q\n2,1\n")
+analyze(cell --quiet --cell-rate 0.1 0 0 0 0 0 0.2 0 0
+        csv --particles "${WORK}/g.csv" --contacts "${WORK}/gc.csv" --cell 4 0 0 0 4 0 0.5 0 4 --periodic xyz)
+analyze(shifted --quiet csv --particles "${WORK}/s.csv" --contacts "${WORK}/sc.csv")
+file(STRINGS "${WORK}/cell/contacts_csv.csv" cell_rows)
+file(STRINGS "${WORK}/shifted/contacts_csv.csv" shifted_rows)
+list(GET cell_rows 1 a)
+list(GET shifted_rows 1 b)
+string(REGEX REPLACE "^2,1,1,0,0," "" a "${a}")  # the image columns
+string(REGEX REPLACE "^2,1,0,0,0," "" b "${b}")
+if(NOT a STREQUAL b OR a STREQUAL "")
+  message(FATAL_ERROR "--cell: the row differs from q placed at its image\n${a}\n${b}")
+endif()
 message(STATUS "analyze.cli: passed")
