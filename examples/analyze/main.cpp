@@ -303,6 +303,23 @@ int main(int argc, char** argv) {
   csv->add_option("--periodic", o.periodic, "periodic axes, e.g. xyz or xy");
   csv->add_option("--label", o.label, "name of the state in the file names (default csv)");
 
+  // A subcommand's option given before the subcommand: say where it goes (CLI11 would report it
+  // as missing from the subcommand, or as unexpected).
+  for (int a = 1; a < argc; ++a) {
+    const std::string arg = argv[a];
+    if (arg == "lammps" || arg == "csv") break;
+    const std::string name = arg.substr(0, arg.find('='));
+    if (name.rfind("--", 0) != 0 || app.get_option_no_throw(name) != nullptr) continue;
+    std::string subs;
+    for (CLI::App* sub : {lmp, csv})
+      if (sub->get_option_no_throw(name) != nullptr) subs += (subs.empty() ? "'" : " or '") + sub->get_name() + "'";
+    if (!subs.empty()) {
+      std::cerr << "rollkin-analyze: " << name << " is an option of the subcommand (" << subs
+                << "): put it after the subcommand's name (rollkin-analyze --out DIR [general "
+                   "options] SUBCOMMAND " << name << " ...)\n";
+      return 2;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -89,4 +89,12 @@ string(REGEX REPLACE "^2,1,0,0,0," "" b "${b}")
 if(NOT a STREQUAL b OR a STREQUAL "")
   message(FATAL_ERROR "--cell: the row differs from q placed at its image\n${a}\n${b}")
 endif()
+# A subcommand's option before the subcommand: a hint where it goes, nothing written.
+execute_process(COMMAND "${ANALYZE}" --out "${WORK}/early" --particles "${WORK}/p.csv" csv
+                        --contacts "${WORK}/c.csv"
+                RESULT_VARIABLE rc OUTPUT_QUIET ERROR_VARIABLE err)
+if(rc EQUAL 0 OR NOT err MATCHES "--particles is an option of the subcommand \\('csv'\\): put it after the subcommand's name"
+   OR EXISTS "${WORK}/early")
+  message(FATAL_ERROR "an option before its subcommand: exit ${rc}, ${err}")
+endif()
 message(STATUS "analyze.cli: passed")
