@@ -39,10 +39,16 @@ if(ROLLKIN_BUILD_TESTS)
   rollkin_use_catch2(dem_analysis_tests)
   catch_discover_tests(dem_analysis_tests TEST_PREFIX "dem_analysis."
                        EXTRA_ARGS --rng-seed 20261212 --warn NoTests)
+  # ellipse/ellipsoid contact detection and rigid-body dynamics (examples/dem/shapes)
+  add_executable(dem_shapes_tests dem/tests/test_ellipsoid_contact.cpp dem/tests/test_rigid_body.cpp)
+  target_link_libraries(dem_shapes_tests PRIVATE rollkin_dem)
+  rollkin_use_catch2(dem_shapes_tests)
+  catch_discover_tests(dem_shapes_tests TEST_PREFIX "dem_shapes."
+                       EXTRA_ARGS --rng-seed 20261212 --warn NoTests)
   # The test files of one executable share the driver's headers: one unity TU each (compile
   # cost; ROLLKIN_TEST_UNITY, tests/CMakeLists.txt).
   if(ROLLKIN_TEST_UNITY)
-    set_target_properties(dem_tests dem_analysis_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
+    set_target_properties(dem_tests dem_analysis_tests dem_shapes_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
   endif()
   # the README's main job at the smallest size, figures included (needs Debian's matplotlib)
   find_program(ROLLKIN_SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
