@@ -40,7 +40,8 @@ if(ROLLKIN_BUILD_TESTS)
   catch_discover_tests(dem_analysis_tests TEST_PREFIX "dem_analysis."
                        EXTRA_ARGS --rng-seed 20261212 --warn NoTests)
   # ellipse/ellipsoid contact detection and rigid-body dynamics (examples/dem/shapes)
-  add_executable(dem_shapes_tests dem/tests/test_ellipsoid_contact.cpp dem/tests/test_rigid_body.cpp)
+  add_executable(dem_shapes_tests dem/tests/test_ellipsoid_contact.cpp dem/tests/test_rigid_body.cpp
+                                dem/tests/test_overlap_travel.cpp)
   target_link_libraries(dem_shapes_tests PRIVATE rollkin_dem)
   rollkin_use_catch2(dem_shapes_tests)
   catch_discover_tests(dem_shapes_tests TEST_PREFIX "dem_shapes."
