@@ -5,8 +5,12 @@
 // (shapes/ellipsoid_contact.hpp) conserving energy to O(dt²) and momenta to rounding.
 #include "shapes/ellipsoid.hpp"
 #include "shapes/ellipsoid_contact.hpp"
+#include "shapes/overlap_travel.hpp"
 #include "shapes/rigid_body.hpp"
 #include "support/catch.hpp"
+
+#include <rollkin/contact.hpp>
+#include <rollkin/rolling.hpp>
 
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -107,6 +111,7 @@ struct Pair {
   double k = 1e4;
   Vec<Dim> warm = Vec<Dim>::Zero();
   double overlap = 0, max_overlap = 0;
+  EllipsoidContact<Dim> last;  ///< the contact of the last force evaluation
   Vec<Dim> f[2];
   Rot<Dim> tau[2];
 
@@ -124,6 +129,7 @@ struct Pair {
     }
     overlap = 0;
     const auto c = ellipsoid_contact(shape(0), shape(1), warm);
+    last = c;
     REQUIRE((c.touching() || c.status == ContactStatus::separated));
     if (!c.touching()) return;
     warm = c.n;
@@ -219,4 +225,84 @@ TEMPLATE_TEST_CASE_SIG(
   CAPTURE(c_min, c_max);
   CHECK(e_coarse < 2e-3);
   CHECK(c_max / c_min < 2.5);
+}
+
+namespace {
+
+/// Rotation vector of R1 R0ᵀ (the step's rotation, global axes).
+template <int Dim>
+Rot<Dim> step_rotation(const RigidBody<Dim>& b0, const RigidBody<Dim>& b1) {
+  if constexpr (Dim == 2) {
+    return Rot<2>::Constant(b1.orientation - b0.orientation);
+  } else {
+    const Eigen::AngleAxisd a(Mat<3>(b1.rotation() * b0.rotation().transpose()));
+    return a.angle() * a.axis();
+  }
+}
+
+/// The travel over each surface predicted at one end of a step, in that body's own frame.
+template <int Dim>
+void predicted_in_body(const RigidBody<Dim> (&b)[2], const EllipsoidContact<Dim>& c,
+                       const rollkin::PairMotion<double, Dim>& m, bool overlap_form,
+                       Vec<Dim> (&out)[2]) {
+  const auto rc = rollkin::make_contact(b[0].x, b[1].x, c.x_c, c.n, c.K_p, c.K_q).value();
+  Vec<Dim> dr[2];
+  if (overlap_form) {
+    const auto t = overlap_travel(rc, c.overlap, m).value();
+    dr[0] = t.dr_p;
+    dr[1] = t.dr_q;
+  } else {
+    const auto t = rollkin::contact_travel(rc, m).value();
+    const Mat<Dim> P = Mat<Dim>::Identity() - c.n * c.n.transpose();
+    dr[0] = P * t.dr_p;
+    dr[1] = P * t.dr_q;
+  }
+  for (int i = 0; i < 2; ++i) out[i] = b[i].rotation().transpose() * dr[i];
+}
+
+/// Over the collision: the solver's surface points' travel in each body's frame, step by step,
+/// against the trapezoidal integral of the predicted travel (overlap form or touching form);
+/// returns Σ|measured − predicted| / Σ|measured|.
+template <int Dim>
+double travel_mismatch(double dt, bool overlap_form) {
+  Pair<Dim> s = colliding_pair<Dim>();
+  double miss = 0, total = 0;
+  for (int k = 0; k < static_cast<int>(std::lround(0.5 / dt)); ++k) {
+    const EllipsoidContact<Dim> c0 = s.last;
+    RigidBody<Dim> b0[2] = {s.body[0], s.body[1]};
+    s.step(dt);
+    const EllipsoidContact<Dim> c1 = s.last;
+    if (!c0.touching() || !c1.touching()) continue;
+    const rollkin::PairMotion<double, Dim> m{s.body[0].x - b0[0].x, s.body[1].x - b0[1].x,
+                                             step_rotation(b0[0], s.body[0]),
+                                             step_rotation(b0[1], s.body[1])};
+    Vec<Dim> start[2], end[2];
+    predicted_in_body(b0, c0, m, overlap_form, start);
+    predicted_in_body(s.body, c1, m, overlap_form, end);
+    const Vec<Dim>* x0[2] = {&c0.x_p, &c0.x_q};
+    const Vec<Dim>* x1[2] = {&c1.x_p, &c1.x_q};
+    for (int i = 0; i < 2; ++i) {
+      const Vec<Dim> measured = s.body[i].rotation().transpose() * (*x1[i] - s.body[i].x) -
+                                b0[i].rotation().transpose() * (*x0[i] - b0[i].x);
+      miss += (measured - 0.5 * (start[i] + end[i])).norm();
+      total += measured.norm();
+    }
+  }
+  return miss / total;
+}
+
+}  // namespace
+
+TEMPLATE_TEST_CASE_SIG(
+    "in a run: the contact point's travel over each body = the integral of the overlap travel",
+    "[shapes][travel][collision]", ((int Dim), Dim), 2, 3) {
+  const double o1 = travel_mismatch<Dim>(2e-4, true), o2 = travel_mismatch<Dim>(1e-4, true);
+  const double t1 = travel_mismatch<Dim>(2e-4, false), t2 = travel_mismatch<Dim>(1e-4, false);
+  CAPTURE(o1, o2, t1, t2);
+  WARN("travel mismatch, overlap form: " << o1 << " (dt 2e-4), " << o2
+                                         << " (1e-4); touching form: " << t1 << ", " << t2);
+  CHECK(o2 < 1e-6);
+  CHECK(o1 / o2 == Catch::Approx(4.0).margin(1.0));  // the trapezoidal integral: O(dt²)
+  CHECK(t2 > 10 * o2);  // the touching form keeps its O(δ/ρ) error
+  CHECK(t1 / t2 == Catch::Approx(1.0).margin(0.1));
 }
