@@ -17,8 +17,8 @@ template <int Dim>
 struct Ellipsoid {
   using Point = Vec<Dim>;
   Vec<Dim> centre = Vec<Dim>::Zero();
-  Mat<Dim> R = Mat<Dim>::Identity();        ///< body → global; its columns are the principal axes
-  Vec<Dim> semi_axes = Vec<Dim>::Ones();    ///< A, in the body frame
+  Mat<Dim> R = Mat<Dim>::Identity();      ///< body → global; its columns are the principal axes
+  Vec<Dim> semi_axes = Vec<Dim>::Ones();  ///< A, in the body frame
 
   /// The radius of the smallest centred sphere (disk) holding the body: max A_i.
   double bounding_radius() const { return semi_axes.maxCoeff(); }

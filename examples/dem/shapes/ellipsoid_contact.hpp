@@ -4,12 +4,11 @@
 // circle/sphere (docs/shapes.md has the formulation, why it was chosen, the tolerance and the
 // caveats). The result gives what rollkin::make_contact takes: normal n out of p into q,
 // contact point, and K^p, K^q from the library's curvature helper (theory §1).
-#include <rollkin/curvature.hpp>
-
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <rollkin/curvature.hpp>
 
 #include "../types.hpp"
 #include "ellipsoid.hpp"
@@ -19,10 +18,10 @@ namespace dem::shapes {
 /// What the solver found. Only `touching` is a contact; every other status comes with no
 /// contact to use (the fields are the last iterate, for diagnostics).
 enum class ContactStatus {
-  touching,       ///< converged, overlap δ ≥ 0 within the depth limit: a contact
-  separated,      ///< the bodies do not touch (overlap < 0 is minus their gap)
-  too_deep,       ///< converged, but δ > depth_limit · (smallest principal radius of Ρ^p + Ρ^q):
-                  ///< the common normal is ill-conditioned or not unique
+  touching,   ///< converged, overlap δ ≥ 0 within the depth limit: a contact
+  separated,  ///< the bodies do not touch (overlap < 0 is minus their gap)
+  too_deep,   ///< converged, but δ > depth_limit · (smallest principal radius of Ρ^p + Ρ^q):
+              ///< the common normal is ill-conditioned or not unique
   not_converged,  ///< the iteration limit was reached before the tolerance
   invalid_shape,  ///< a semi-axis ≤ 0, a NaN/Inf, a rotation that is not proper, or a warm-start
                   ///< normal that is not a unit vector
@@ -30,11 +29,16 @@ enum class ContactStatus {
 
 inline const char* status_name(ContactStatus s) {
   switch (s) {
-    case ContactStatus::touching: return "touching";
-    case ContactStatus::separated: return "separated";
-    case ContactStatus::too_deep: return "too_deep";
-    case ContactStatus::not_converged: return "not_converged";
-    case ContactStatus::invalid_shape: return "invalid_shape";
+    case ContactStatus::touching:
+      return "touching";
+    case ContactStatus::separated:
+      return "separated";
+    case ContactStatus::too_deep:
+      return "too_deep";
+    case ContactStatus::not_converged:
+      return "not_converged";
+    case ContactStatus::invalid_shape:
+      return "invalid_shape";
   }
   return "?";
 }
@@ -131,10 +135,10 @@ GapAt<Dim> gap_at(const Ellipsoid<Dim>& p, const Mat<Dim>& Bp, const Ellipsoid<D
 /// (the last step's normal; zero: the centre line). A pair whose bounding spheres do not
 /// overlap is `separated` without iterating (overlap: minus a lower bound of the gap).
 template <int Dim>
-EllipsoidContact<Dim> ellipsoid_contact(const Ellipsoid<Dim>& p, const Ellipsoid<Dim>& q,
-                                        const typename Ellipsoid<Dim>::Point& warm =
-                                            Ellipsoid<Dim>::Point::Zero(),
-                                        const ContactSolverOptions& opt = {}) {
+EllipsoidContact<Dim> ellipsoid_contact(
+    const Ellipsoid<Dim>& p, const Ellipsoid<Dim>& q,
+    const typename Ellipsoid<Dim>::Point& warm = Ellipsoid<Dim>::Point::Zero(),
+    const ContactSolverOptions& opt = {}) {
   using Tangent = Eigen::Matrix<double, Dim - 1, 1>;
   using TangentMat = Eigen::Matrix<double, Dim - 1, Dim - 1>;
   EllipsoidContact<Dim> c;
@@ -166,7 +170,7 @@ EllipsoidContact<Dim> ellipsoid_contact(const Ellipsoid<Dim>& p, const Ellipsoid
     const Tangent s = (newton ? hessian : radii).inverse() * b;
     Vec<Dim> t = T * s;
     if (t.norm() > 0.5) t *= 0.5 / t.norm();  // at most half a radian per step
-    const double slope = t.dot(e.grad);        // > 0: an ascent direction
+    const double slope = t.dot(e.grad);       // > 0: an ascent direction
     detail::GapAt<Dim> trial = e;
     Vec<Dim> n_trial = n;
     double alpha = 1;

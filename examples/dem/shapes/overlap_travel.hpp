@@ -3,13 +3,12 @@
 // common normal (docs/shapes.md, "Travel with an overlap"): the first-order motion of the
 // common-normal surface points x^p, x^q of ellipsoid_contact.hpp, relative to each body's
 // material. At δ = 0 it is rollkin::contact_travel's tangential part (theory §3.6, eq. 11).
+#include <Eigen/Core>
+#include <Eigen/LU>
 #include <rollkin/contact.hpp>
 #include <rollkin/deformation.hpp>
 #include <rollkin/motion.hpp>
 #include <rollkin/status.hpp>
-
-#include <Eigen/Core>
-#include <Eigen/LU>
 
 #include "../types.hpp"
 #include "ellipsoid_contact.hpp"
@@ -42,7 +41,8 @@ rollkin::Checked<SurfaceTravel<Dim>> overlap_travel(const rollkin::Contact<doubl
   Eigen::Matrix<double, N, N> A;
   A << I + 0.5 * delta * Kp, -(I + 0.5 * delta * Kq), Kp, Kq;
   const Vec<Dim> du = rollkin::deformation(c, m);
-  const Vec<Dim> spin_n = rollkin::detail::rot_cross<double, Dim>(rollkin::relative_rotation(c, m), n);
+  const Vec<Dim> spin_n =
+      rollkin::detail::rot_cross<double, Dim>(rollkin::relative_rotation(c, m), n);
   Eigen::Matrix<double, N, 1> rhs;
   rhs << T.transpose() * du, -(T.transpose() * spin_n);
   Eigen::FullPivLU<Eigen::Matrix<double, N, N>> lu(A);

@@ -2,18 +2,17 @@
 // axis-aligned pairs against closed forms, constructed random contacts with a known normal and
 // overlap, the normal normal to both surfaces, p <-> q relabelling, rigid-motion invariance,
 // 2D = 3D embedding, and the statuses of separated, too deep, unconverged and invalid input.
-#include "shapes/ellipsoid_contact.hpp"
-#include "support/catch.hpp"
-
-#include <rollkin/contact.hpp>
-#include <rollkin/curvature.hpp>
-
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <Eigen/LU>
 #include <cmath>
 #include <limits>
 #include <random>
+#include <rollkin/contact.hpp>
+#include <rollkin/curvature.hpp>
+
+#include "shapes/ellipsoid_contact.hpp"
+#include "support/catch.hpp"
 
 using namespace dem;
 using namespace dem::shapes;

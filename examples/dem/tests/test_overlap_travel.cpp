@@ -2,15 +2,14 @@
 // it is rollkin::contact_travel's tangential part; for overlapping ellipses/ellipsoids under
 // small finite rigid motions it matches the travel of the solver's surface points in each body's
 // frame to second order, where the touching-surface travel misses by a term of order δ/ρ.
-#include "shapes/ellipsoid_contact.hpp"
-#include "shapes/overlap_travel.hpp"
-#include "support/catch.hpp"
-
-#include <rollkin/rolling.hpp>
-
 #include <Eigen/Geometry>
 #include <cmath>
 #include <random>
+#include <rollkin/rolling.hpp>
+
+#include "shapes/ellipsoid_contact.hpp"
+#include "shapes/overlap_travel.hpp"
+#include "support/catch.hpp"
 
 using namespace dem;
 using namespace dem::shapes;
@@ -71,9 +70,10 @@ TEMPLATE_TEST_CASE_SIG("overlap travel: at zero overlap it is rollkin's contact 
     const auto c = ellipsoid_contact(p, q);
     REQUIRE(c.touching());
     const auto rc = library_contact(p, q, c);
-    const rollkin::PairMotion<double, Dim> m{gaussian_vec<Dim>(rng), gaussian_vec<Dim>(rng),
-                                             Rot<Dim>(gaussian_vec<Dim>(rng).template head<Rot<Dim>::RowsAtCompileTime>()),
-                                             Rot<Dim>(gaussian_vec<Dim>(rng).template head<Rot<Dim>::RowsAtCompileTime>())};
+    const rollkin::PairMotion<double, Dim> m{
+        gaussian_vec<Dim>(rng), gaussian_vec<Dim>(rng),
+        Rot<Dim>(gaussian_vec<Dim>(rng).template head<Rot<Dim>::RowsAtCompileTime>()),
+        Rot<Dim>(gaussian_vec<Dim>(rng).template head<Rot<Dim>::RowsAtCompileTime>())};
     const auto lib = rollkin::contact_travel(rc, m).value();
     const auto mine = overlap_travel(rc, 0.0, m).value();
     const Mat<Dim> P = Mat<Dim>::Identity() - c.n * c.n.transpose();
@@ -118,10 +118,12 @@ TEMPLATE_TEST_CASE_SIG(
       const auto cm = ellipsoid_contact(pm, qm, c.n);
       REQUIRE(cm.touching());
       // the surface points' travel in each body's frame, back in the old global axes
-      const Vec<Dim> dr_p = p.R * (pm.R.transpose() * (cm.x_p - pm.centre) -
-                                   p.R.transpose() * (c.x_p - p.centre)) / eps;
-      const Vec<Dim> dr_q = q.R * (qm.R.transpose() * (cm.x_q - qm.centre) -
-                                   q.R.transpose() * (c.x_q - q.centre)) / eps;
+      const Vec<Dim> dr_p =
+          p.R * (pm.R.transpose() * (cm.x_p - pm.centre) - p.R.transpose() * (c.x_p - p.centre)) /
+          eps;
+      const Vec<Dim> dr_q =
+          q.R * (qm.R.transpose() * (cm.x_q - qm.centre) - q.R.transpose() * (c.x_q - q.centre)) /
+          eps;
       const double err = ((dr_p - predicted.dr_p).norm() + (dr_q - predicted.dr_q).norm()) / scale;
       const double err_touching =
           ((dr_p - P * touching.dr_p).norm() + (dr_q - P * touching.dr_q).norm()) / scale;
@@ -135,8 +137,8 @@ TEMPLATE_TEST_CASE_SIG(
   }
   CAPTURE(worst_overlap_form[0], worst_overlap_form[1], mean_touching_form, worst_touching_form);
   WARN("overlap form: worst " << worst_overlap_form[0] << " (eps 1e-4), " << worst_overlap_form[1]
-                               << " (5e-5); touching form: mean " << mean_touching_form
-                               << ", worst " << worst_touching_form);
+                              << " (5e-5); touching form: mean " << mean_touching_form << ", worst "
+                              << worst_touching_form);
   // halving the motion halves the overlap form's (second-order) remainder ...
   CHECK(worst_overlap_form[0] / worst_overlap_form[1] == Catch::Approx(2.0).margin(0.3));
   // ... while the touching form keeps an error of order δ/ρ, far above it
@@ -146,9 +148,10 @@ TEMPLATE_TEST_CASE_SIG(
 
 TEST_CASE("overlap travel: bad input", "[shapes][travel]") {
   const Vec<3> z = Vec<3>::Zero(), n = Vec<3>::UnitZ();
-  const auto rc = rollkin::make_contact(z, Vec<3>(2 * n), n, n, rollkin::plane_curvature<double, 3>(),
-                                        rollkin::plane_curvature<double, 3>())
-                      .value();
+  const auto rc =
+      rollkin::make_contact(z, Vec<3>(2 * n), n, n, rollkin::plane_curvature<double, 3>(),
+                            rollkin::plane_curvature<double, 3>())
+          .value();
   const rollkin::PairMotion<double, 3> m{z, Vec<3>::UnitX(), z, z};
   CHECK(overlap_travel(rc, 0.01, m).status() == rollkin::Status::singular_curvature_sum);
   const auto sc = rollkin::make_contact(z, Vec<3>(2 * n), n, n, rollkin::sphere_curvature(1.0, n),

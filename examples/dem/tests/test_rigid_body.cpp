@@ -3,18 +3,17 @@
 // order), free triaxial rotation (energy O(dt²), angular momentum exact, unit quaternion), the
 // inertia of spheres and disks, and a frictionless undamped collision of two ellipses/ellipsoids
 // (shapes/ellipsoid_contact.hpp) conserving energy to O(dt²) and momenta to rounding.
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <rollkin/contact.hpp>
+#include <rollkin/rolling.hpp>
+
 #include "shapes/ellipsoid.hpp"
 #include "shapes/ellipsoid_contact.hpp"
 #include "shapes/overlap_travel.hpp"
 #include "shapes/rigid_body.hpp"
 #include "support/catch.hpp"
-
-#include <rollkin/contact.hpp>
-#include <rollkin/rolling.hpp>
-
-#include <Eigen/Geometry>
-#include <algorithm>
-#include <cmath>
 
 using namespace dem;
 using namespace dem::shapes;
@@ -42,11 +41,10 @@ double top_error(double dt, double T) {
   for (int k = 1; k <= steps; ++k) {
     rotate_free(b, dt);
     const double t = k * dt;
-    const Mat<3> exact = Eigen::AngleAxisd(Lnorm * t / b.inertia(0), Lhat).toRotationMatrix() *
-                         R0 *
-                         Eigen::AngleAxisd((1 / b.inertia(2) - 1 / b.inertia(0)) * L3 * t,
-                                           Vec<3>::UnitZ())
-                             .toRotationMatrix();
+    const Mat<3> exact =
+        Eigen::AngleAxisd(Lnorm * t / b.inertia(0), Lhat).toRotationMatrix() * R0 *
+        Eigen::AngleAxisd((1 / b.inertia(2) - 1 / b.inertia(0)) * L3 * t, Vec<3>::UnitZ())
+            .toRotationMatrix();
     worst = std::max(worst, rotation_angle_between(b.rotation(), exact));
   }
   return worst;
@@ -174,7 +172,8 @@ Pair<Dim> colliding_pair() {
     s.body[0].orientation = 0.3;
     s.body[1].L << 0.05;
   } else {
-    s.body[0].orientation = Eigen::Quaterniond(Eigen::AngleAxisd(0.3, Vec<3>(1, 1, 2).normalized()));
+    s.body[0].orientation =
+        Eigen::Quaterniond(Eigen::AngleAxisd(0.3, Vec<3>(1, 1, 2).normalized()));
     s.body[1].L = Vec<3>(0.02, -0.03, 0.05);
   }
   s.forces();
@@ -303,6 +302,6 @@ TEMPLATE_TEST_CASE_SIG(
                                          << " (1e-4); touching form: " << t1 << ", " << t2);
   CHECK(o2 < 1e-6);
   CHECK(o1 / o2 == Catch::Approx(4.0).margin(1.0));  // the trapezoidal integral: O(dt²)
-  CHECK(t2 > 10 * o2);  // the touching form keeps its O(δ/ρ) error
+  CHECK(t2 > 10 * o2);                               // the touching form keeps its O(δ/ρ) error
   CHECK(t1 / t2 == Catch::Approx(1.0).margin(0.1));
 }
