@@ -56,7 +56,8 @@ TEST_CASE("rigid body: the torque-free symmetric top precesses as the closed for
           "[shapes][rigid]") {
   const double e1 = top_error(0.02, 10.0), e2 = top_error(0.01, 10.0);
   CAPTURE(e1, e2);
-  CHECK(e1 < 2e-3);
+  WARN("symmetric top, worst angle error: " << e1 << " (dt 0.02), " << e2 << " (0.01)");
+  CHECK(e1 < 5e-4);                                  // measured 2.0e-4 rad
   CHECK(e1 / e2 == Catch::Approx(4.0).margin(0.2));  // second order
 }
 
@@ -78,7 +79,8 @@ TEST_CASE("rigid body: free triaxial rotation keeps L exactly, |q| = 1, energy w
   RigidBody<3> b1, b2;
   const double e1 = run(0.02, &b1), e2 = run(0.01, &b2);
   CAPTURE(e1, e2);
-  CHECK(e1 < 5e-3);
+  WARN("triaxial rotor, worst relative energy error: " << e1 << " (dt 0.02), " << e2 << " (0.01)");
+  CHECK(e1 < 1e-5);  // measured 1.2e-6
   CHECK(e1 / e2 == Catch::Approx(4.0).margin(0.4));
   CHECK(b2.L == Vec<3>(0.3, 1.0, 0.2));  // the global angular momentum is not touched
   CHECK(std::abs(b2.orientation.norm() - 1) < 1e-14);
@@ -222,6 +224,8 @@ TEMPLATE_TEST_CASE_SIG(
     CHECK(dl < 1e-12);       // angular momentum: both torques about the one contact point
   }
   CAPTURE(c_min, c_max);
+  WARN("collision, energy error / dt^2 from " << c_min << " to " << c_max
+                                              << "; at dt 4e-4: " << e_coarse);
   CHECK(e_coarse < 2e-3);
   CHECK(c_max / c_min < 2.5);
 }
@@ -304,4 +308,47 @@ TEMPLATE_TEST_CASE_SIG(
   CHECK(o1 / o2 == Catch::Approx(4.0).margin(1.0));  // the trapezoidal integral: O(dt²)
   CHECK(t2 > 10 * o2);                               // the touching form keeps its O(δ/ρ) error
   CHECK(t1 / t2 == Catch::Approx(1.0).margin(0.1));
+}
+
+TEMPLATE_TEST_CASE_SIG("a rigidly rotated and shifted initial state gives the rotated run",
+                       "[shapes][rigid][collision][objectivity]", ((int Dim), Dim), 2, 3) {
+  const double angle = 0.7;
+  Mat<Dim> Q = Mat<Dim>::Identity();
+  if constexpr (Dim == 2) {
+    Q << std::cos(angle), -std::sin(angle), std::sin(angle), std::cos(angle);
+  } else {
+    Q = Eigen::AngleAxisd(angle, Vec<3>(2, -1, 3).normalized()).toRotationMatrix();
+  }
+  const Vec<Dim> shift = Vec<Dim>::Constant(3.25);
+  Pair<Dim> a = colliding_pair<Dim>(), b = a;
+  for (auto& body : b.body) {
+    body.x = Q * body.x + shift;
+    body.v = Q * body.v;
+    if constexpr (Dim == 2) {
+      body.orientation += angle;
+    } else {
+      body.orientation = Eigen::Quaterniond(Q) * body.orientation;
+      body.L = Q * body.L;
+    }
+  }
+  b.forces();
+  const double dt = 1e-4;
+  for (int k = 0; k < 5000; ++k) {
+    a.step(dt);
+    b.step(dt);
+  }
+  REQUIRE(a.max_overlap > 0.002);
+  // to rounding: 5000 steps of O(1) positions, the worst seen is a few 1e-12
+  double worst = 0;
+  for (int i = 0; i < 2; ++i) {
+    Rot<Dim> L_expected = a.body[i].L;  // 2D: a scalar about e3, unchanged
+    if constexpr (Dim == 3) L_expected = Q * a.body[i].L;
+    const double dev[4] = {(b.body[i].x - (Q * a.body[i].x + shift)).norm(),
+                           (b.body[i].v - Q * a.body[i].v).norm(),
+                           (b.body[i].rotation() - Q * a.body[i].rotation()).cwiseAbs().maxCoeff(),
+                           (b.body[i].L - L_expected).norm()};
+    for (const double d : dev) worst = std::max(worst, d);
+  }
+  WARN("rotated run, worst deviation of x, v, R, L after 5000 steps: " << worst);
+  CHECK(worst < 1e-10);
 }
