@@ -1,7 +1,8 @@
 // Newton iterations of the ellipse/ellipsoid contact solver (examples/dem/shapes/
 // ellipsoid_contact.hpp) on 2000 seeded random contacts per aspect ratio (overlap up to 1e-3 of
 // the semi-axis, random orientations): from the centre line and warm-started with a normal off
-// by ~1e-3. Counts only (no timings). Built and run by bench/shapes_iterations.sh; docs/shapes.md.
+// by ~1e-3; "wrong": not touching, or a normal off the constructed one by > 1e-8. Counts only
+// (no timings). Built and run by bench/shapes_iterations.sh; docs/shapes.md.
 #include <Eigen/Geometry>
 #include <cstdio>
 #include <random>
@@ -46,17 +47,17 @@ void run(double aspect) {
       Vec<Dim> w =
           warm ? Vec<Dim>((N[k] + 1e-3 * Vec<Dim>::Ones()).normalized()) : Vec<Dim>::Zero();
       const auto c = ellipsoid_contact(P[k], Q[k], w);
-      if (!c.touching()) ++bad;
+      if (!c.touching() || (c.n - N[k]).norm() > 1e-8) ++bad;
       maxit = std::max(maxit, c.iterations);
       sumit += c.iterations;
     }
-    std::printf("Dim %d aspect %.2f %-27s mean iterations %.2f, max %d, not touching %d\n", Dim,
-                aspect, warm ? "warm (normal off by ~1e-3):" : "cold (centre line):",
+    std::printf("Dim %d aspect %.2f %-27s mean iterations %.2f, max %d, wrong %d\n", Dim, aspect,
+                warm ? "warm (normal off by ~1e-3):" : "cold (centre line):",
                 sumit / double(P.size()), maxit, bad);
   }
 }
 int main() {
-  for (double a : {1.25, 1.5, 2.0, 3.0}) {
+  for (double a : {1.25, 1.5, 2.0, 3.0, 5.0, 10.0}) {
     run<2>(a);
     run<3>(a);
   }
