@@ -217,7 +217,7 @@ TEMPLATE_TEST_CASE_SIG("ellipsoid contact: the solver's radii are the pseudo-inv
   }
 }
 
-TEMPLATE_TEST_CASE_SIG("ellipsoid contact: p <-> q flips n; a rigid motion of both moves it",
+TEMPLATE_TEST_CASE_SIG("ellipsoid contact: p <-> q flips n, a rigid motion of both moves it",
                        "[shapes][contact]", ((int Dim), Dim), 2, 3) {
   std::mt19937 rng(18004);
   for (int k = 0; k < 50; ++k) {
@@ -313,6 +313,24 @@ TEMPLATE_TEST_CASE_SIG("ellipsoid contact: separated, too deep, not converged, i
     const auto crossed = ellipsoid_contact(p, make_body<Dim>(Vec<Dim>::Unit(0) * 0.1, Rz, A));
     CHECK(crossed.overlap == Catch::Approx(3.4).margin(1e-12));
     CHECK(crossed.status == (Dim == 3 ? ContactStatus::too_deep : ContactStatus::touching));
+  }
+  SECTION("from the antipodal warm start: the contact, or too deep at a stationary minimum") {
+    // For ellipsoids the antipodal normal is not stationary and the ascent finds the contact.
+    std::mt19937 rng(18007);
+    for (int k = 0; k < 20; ++k) {
+      const auto s = constructed_pair<Dim>(rng, 3.0, 0.01);
+      const auto c = ellipsoid_contact(s.p, s.q, Vec<Dim>(-s.n));
+      CHECK(c.status == ContactStatus::touching);
+      CHECK((c.n - s.n).norm() < 1e-9);
+    }
+    // For spheres it is a stationary minimum of the gap, where δ exceeds the radius sum
+    // (−Hess = Ρ − δ P is not positive): too deep, never a contact.
+    const auto a = make_body<Dim>(Vec<Dim>::Zero(), I, Vec<Dim>::Constant(1.0));
+    const auto b = make_body<Dim>(Vec<Dim>::Unit(0) * 1.99, I, Vec<Dim>::Constant(1.0));
+    CHECK(ellipsoid_contact(a, b).status == ContactStatus::touching);
+    const auto m = ellipsoid_contact(a, b, Vec<Dim>(-Vec<Dim>::Unit(0)));
+    CHECK(m.status == ContactStatus::too_deep);
+    CHECK(m.overlap == Catch::Approx(3.99));
   }
   SECTION("not converged within the iteration limit") {
     std::mt19937 rng(18006);

@@ -83,7 +83,7 @@ TEMPLATE_TEST_CASE_SIG("overlap travel: at zero overlap it is rollkin's contact 
 }
 
 TEMPLATE_TEST_CASE_SIG(
-    "overlap travel: finite rigid motions of overlapping bodies, second order; the touching "
+    "overlap travel: finite rigid motions of overlapping bodies, second order, the touching "
     "form misses by O(delta/rho)",
     "[shapes][travel]", ((int Dim), Dim), 2, 3) {
   std::mt19937 rng(18102);

@@ -86,7 +86,7 @@ TEST_CASE("rigid body: free triaxial rotation keeps L exactly, |q| = 1, energy w
   CHECK(std::abs(b2.orientation.norm() - 1) < 1e-14);
 }
 
-TEST_CASE("rigid body: 2D rotation is exact; inertia of spheres and disks", "[shapes][rigid]") {
+TEST_CASE("rigid body: 2D rotation is exact, inertia of spheres and disks", "[shapes][rigid]") {
   RigidBody<2> d;
   d.inertia << 0.5;
   d.L << 0.25;
