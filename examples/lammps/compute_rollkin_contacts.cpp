@@ -3,6 +3,7 @@
 // Every call into LAMMPS that reports an error passes a std::string (the non-template
 // overloads; see compat/fmt/format.h for why).
 #include "compute_rollkin_contacts.h"
+#include "pair_rollkin_granular.h"
 
 #include "measure.hpp"  // examples/dem: ContactInput, measure_contact, rolling_stats, fabric
 
@@ -62,7 +63,7 @@ bool yes_no(const char *value, const std::string &keyword, Error *error) {
 /// The granular pair styles whose neighbour list the compute walks.
 bool granular_style(const char *style) {
   if (!style) return false;
-  for (const char *s : {"gran/hooke", "gran/hooke/history", "gran/hertz/history", "granular"})
+  for (const char *s : {"gran/hooke", "gran/hooke/history", "gran/hertz/history", "granular", "rollkin/granular"})
     if (std::strcmp(style, s) == 0) return true;
   return false;
 }
@@ -173,7 +174,7 @@ ComputeRollkinContacts::ComputeRollkinContacts(LAMMPS *instance, int narg, char 
 void ComputeRollkinContacts::init() {
   if (!force->pair || !granular_style(force->pair_style))
     error->all(FLERR, std::string("compute rollkin/contacts needs pair_style gran/hooke, "
-                                  "gran/hooke/history, gran/hertz/history or granular"));
+                                  "gran/hooke/history, gran/hertz/history, granular or rollkin/granular"));
   if (affine_ && domain->deform_vremap)
     error->all(FLERR, std::string("compute rollkin/contacts: affine yes is for fix deform remap "
                                   "x; with remap v the velocities already include the "
@@ -383,7 +384,10 @@ Compute *create_contacts(LAMMPS *lmp, int narg, char **arg) {
 }
 }  // namespace
 
-void register_styles(LAMMPS *lmp) { (*lmp->modify->compute_map)["rollkin/contacts"] = &create_contacts; }
+void register_styles(LAMMPS *lmp) {
+  (*lmp->modify->compute_map)["rollkin/contacts"] = &create_contacts;
+  register_pair_style(lmp);
+}
 
 }  // namespace rollkin_lammps
 

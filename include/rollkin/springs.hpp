@@ -37,6 +37,12 @@
 
 ROLLKIN_BEGIN_NAMESPACE
 
+/// @brief The sign of a twisting moment at its limit μ_tw F_n a.
+enum class TwistCap {
+  moment,     ///< the sign of the spring-dashpot moment (the cap of the other modes; default)
+  rate_sign,  ///< `−sign(twist rate)`, as LAMMPS `pair granular` (Marshall's eq. 34; the compatible mode)
+};
+
 /// @brief The law's parameters. Forces are `F = −(k x + γ m_eff v)` per mode (damping as LAMMPS:
 /// γ in 1/time); the twisting spring and dashpot give moments (ktw per radian; γ_tw m_eff θ̇ a
 /// moment, so γ_tw in length²/time). A mode is off when its stiffness is 0 (rolling: kr,
@@ -51,6 +57,7 @@ struct SpringLaw {
   HistoryTransport transport = HistoryTransport::exact;
   RollingSpringMeasure rolling = RollingSpringMeasure::type3;
   TwistArm twist_arm = TwistArm::contact_radius;
+  TwistCap twist_cap = TwistCap::moment;
 };
 
 namespace detail {
@@ -107,22 +114,27 @@ ROLLKIN_INLINE Status spring_input_status(const SpringLaw<S>& law, const PairMot
 }
 
 /// The law (theory §13) on the end-of-step geometry: normal n, lever arms r_p, r_q, overlap δ,
-/// R_eff, and the rolling measure `roll` of the path.
+/// R_eff, and the rolling measure `roll` of the path. `a_p`, `a_q` are the arms of the
+/// `project` transport's rates (the spheres path: the radii ρp n, −ρq n, as LAMMPS's `vtr`).
 template <class S, int D, class Rolling>
 ROLLKIN_INLINE Checked<SpringResponse<S, D>> spring_law(const SpringLaw<S>& law, const Vec<S, D>& n,
                                                         const Vec<S, D>& r_p, const Vec<S, D>& r_q, S delta,
                                                         S r_eff, const Rolling& roll,
                                                         const PairMotion<S, D>& m, S dt, S m_eff,
-                                                        SpringHistory<S, D>& h) {
+                                                        SpringHistory<S, D>& h, const Vec<S, D>& a_p,
+                                                        const Vec<S, D>& a_q) {
   using R = SpringResponse<S, D>;
   using V = Vec<S, D>;
+  using std::abs;
   using std::max;
   using std::sqrt;
   Status s = spring_input_status(law, m, dt, m_eff, h);
   if (s != Status::ok) return {R{}, s};
   const bool rolling_on = law.kr > S(0), twisting_on = D == 3 && law.ktw > S(0);
   SpringFrame<S, D> fr;
-  s = spring_carry<S, D>(law.transport, n, r_p, r_q, m, h, rolling_on, rolling_on || twisting_on, fr);
+  const bool project = law.transport == HistoryTransport::project;
+  s = spring_carry<S, D>(law.transport, n, project ? a_p : r_p, project ? a_q : r_q, m, h, rolling_on,
+                         rolling_on || twisting_on, fr);
   if (s != Status::ok) return {R{}, s};
 
   R out;
@@ -153,7 +165,16 @@ ROLLKIN_INLINE Checked<SpringResponse<S, D>> spring_law(const SpringLaw<S>& law,
       const S damp_w = law.gamma_tw * rate * dtw;
       S mt = -law.ktw * tw - damp_w;
       const S a = law.twist_arm == TwistArm::effective_radius ? r_eff : sqrt(max(S(0), r_eff * delta));
-      out.twisting_limited = coulomb_cap(mt, tw, law.ktw, damp_w, law.mu_tw * fn * a);
+      const S mt_max = law.mu_tw * fn * a;
+      if (law.twist_cap == TwistCap::rate_sign) {
+        out.twisting_limited = abs(mt) > mt_max;
+        if (out.twisting_limited) {
+          mt = -mt_max * S((dtw > S(0)) - (dtw < S(0)));
+          tw = law.ktw > S(0) ? -(mt + damp_w) / law.ktw : S(0);
+        }
+      } else {
+        out.twisting_limited = coulomb_cap(mt, tw, law.ktw, damp_w, mt_max);
+      }
       nh.twist = tw;
       couple += mt * n;
     }
@@ -192,8 +213,9 @@ ROLLKIN_INLINE Checked<SpringResponse<S, D>> spring_update(const SpringLaw<S>& l
                                                            const PairMotion<S, D>& step, S dt, S m_eff,
                                                            SpringHistory<S, D>& h) {
   const detail::SphereRolling<S, D> roll{c.effective_radius(), c.sliding_coupling(), law.rolling};
-  return detail::spring_law<S, D>(law, c.n(), c.r_p(), c.r_q(), c.overlap(), c.effective_radius(), roll, step,
-                                  dt, m_eff, h);
+  const Vec<S, D> n = c.n();
+  return detail::spring_law<S, D>(law, n, c.r_p(), c.r_q(), c.overlap(), c.effective_radius(), roll, step,
+                                  dt, m_eff, h, Vec<S, D>(c.rho_p() * n), Vec<S, D>(-c.rho_q() * n));
 }
 
 /// @brief One step of the law for any curved bodies (theory §13): as the spheres overload, with
@@ -212,7 +234,8 @@ ROLLKIN_INLINE Checked<SpringResponse<S, D>> spring_update(const SpringLaw<S>& l
   if (law.kr > S(0) && law.rolling == RollingSpringMeasure::type3 && c.type3_status() != Status::ok)
     return {R{}, c.type3_status()};
   const detail::ContactRolling<S, D> roll{c, r_eff, law.rolling};
-  return detail::spring_law<S, D>(law, c.n(), c.r_p(), c.r_q(), overlap, r_eff, roll, step, dt, m_eff, h);
+  return detail::spring_law<S, D>(law, c.n(), c.r_p(), c.r_q(), overlap, r_eff, roll, step, dt, m_eff, h,
+                                  c.r_p(), c.r_q());
 }
 
 ROLLKIN_END_NAMESPACE

@@ -73,8 +73,9 @@ ROLLKIN_INLINE Vec<S, D> project_rescale(const Vec<S, D>& h, const Vec<S, D>& n)
 /// - exact / classical: the finite forms `finite_deformation_at_end` and `φ = log(ΔR^pᵀ ΔR^q)`
 ///   (start-of-step axes, exactly objective) turned by the same frame rotation F as the springs
 ///   (φ only when `rotation` is needed: rolling or twisting on);
-/// - project: the rates at the end-of-step contact, `du^q + dθ^q × r^q − du^p − dθ^p × r^p` and
-///   `dθ^q − dθ^p` (LAMMPS's `vtr dt`, `relrot dt`, with the lever arms to the contact point).
+/// - project: the rates `du^q + dθ^q × r^q − du^p − dθ^p × r^p` and `dθ^q − dθ^p` (LAMMPS's
+///   `vtr dt`, `relrot dt`), with the arms the caller gives: the spheres path passes the radii
+///   ρp n and −ρq n, as LAMMPS's `vtr` does, the general path the lever arms.
 /// @pre h.n is zero or unit (checked by the caller). @return ok, or `opposite_normals`.
 template <class S, int D>
 ROLLKIN_INLINE Status spring_carry(HistoryTransport transport, const Vec<S, D>& n, const Vec<S, D>& r_p,

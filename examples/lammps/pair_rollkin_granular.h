@@ -1,0 +1,80 @@
+// pair_style rollkin/granular: rollkin's objective contact law (include/rollkin/springs.hpp,
+// theory §13) as a LAMMPS pair style for spheres (atom_style sphere), with pair_coeff modelled on
+// pair granular's (docs/pair-style.md). The physics is rollkin::spring_update; this class only
+// maps the coefficients, keeps the history in LAMMPS's fix NEIGH_HISTORY and applies the result.
+//
+// p and q: LAMMPS's normal (x_i - x_j)/r points from j to i; rollkin's points out of p into q.
+// So p = j and q = i of the neighbour list.
+#pragma once
+
+#include "pair.h"
+
+namespace LAMMPS_NS {
+class Fix;
+}
+
+#include <string>
+#include <vector>
+
+namespace rollkin_lammps {
+
+/// The coefficients of one type pair, as given to pair_coeff (pair granular's meaning).
+struct GranularCoeffs {
+  double kn = 0, eta_n = 0;             // hooke kn eta_n (damping mass_velocity)
+  double kt = 0, xt = 0, mu = 0;        // tangential linear_history kt x_gamma_t mu
+  int rolling = 0;                      // 0 none, 1 sds
+  double kr = 0, gr = 0, mur = 0;       // rolling sds kr gamma_r mu_r
+  int twisting = 0;                     // 0 none, 1 sds, 2 marshall
+  double ktw = 0, gtw = 0, mutw = 0;    // twisting sds ktw gamma_tw mu_tw
+  int measure = 0;                      // rolling_measure: 0 type3, 1 type1
+  int transport = 0;                    // transport: 0 exact, 1 classical, 2 project
+  double cutoff = -1;                   // cutoff value (< 0: from the radii)
+  static constexpr int kSize = 19;      // doubles in to_array / from_array (restart files)
+  void to_array(double *a) const;
+  void from_array(const double *a);
+  std::string words() const;            // the pair_coeff words after "I J" (write_data)
+};
+
+/// The pair style "rollkin/granular".
+class PairRollkinGranular : public LAMMPS_NS::Pair {
+ public:
+  explicit PairRollkinGranular(LAMMPS_NS::LAMMPS *instance);
+  ~PairRollkinGranular() override;
+  void compute(int eflag, int vflag) override;
+  void settings(int narg, char **arg) override;
+  void coeff(int narg, char **arg) override;
+  void init_style() override;
+  double init_one(int i, int j) override;
+  void write_restart(FILE *fp) override;
+  void read_restart(FILE *fp) override;
+  void write_data(FILE *fp) override;
+  void write_data_all(FILE *fp) override;
+  double single(int i, int j, int itype, int jtype, double rsq, double factor_coul, double factor_lj,
+                double &fforce) override;
+  void transfer_history(double *source, double *target) override;
+  double memory_usage() override;
+
+  /// Doubles of history per neighbour: tangential (3), rolling (3), twist, normal (3).
+  static constexpr int kHistory = 10;
+
+ private:
+  void allocate();
+  void error_all(const std::string &message);
+  /// One contact: the law's response for pair (i, j) with history `hist` (updated when
+  /// `update`); returns false (history zeroed) when they do not touch.
+  template <class Response>
+  bool contact(int i, int j, double *hist, bool update, Response &out);
+
+  std::vector<GranularCoeffs> coeffs_;  // (ntypes+1)^2, [i*(ntypes+1)+j]
+  std::vector<double> maxrad_;          // largest radius per type
+  LAMMPS_NS::Fix *fix_history_ = nullptr;
+  int freeze_group_bit_ = 0;
+  bool lammps_transfer_ = false;  // every type pair uses transport project: pair granular's transfer
+  GranularCoeffs &at(int i, int j) { return coeffs_[static_cast<std::size_t>(i * (ntypes_ + 1) + j)]; }
+  int ntypes_ = 0;
+};
+
+/// Adds "rollkin/granular" to this LAMMPS instance's pair styles.
+void register_pair_style(LAMMPS_NS::LAMMPS *lmp);
+
+}  // namespace rollkin_lammps
