@@ -85,6 +85,13 @@ if(ROLLKIN_BUILD_TESTS)
     rollkin_lammps_test(trajectory REQUIRES lammps3d)
     rollkin_lammps_test(periodic_pair)
     rollkin_lammps_test(broken_cli REQUIRES lammps3d)
+    # pair_style rollkin/granular: tests/pair_tests.py, one case per test
+    foreach(_case pair_faithful pair_restart pair_errors)
+      add_test(NAME lammps.${_case}
+               COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/tests/pair_tests.py ${_case}
+                       --work ${_lmp_work} --lmp $<TARGET_FILE:rollkin_lmp> --mpirun ${ROLLKIN_MPIRUN})
+      set_tests_properties(lammps.${_case} PROPERTIES TIMEOUT 120 PROCESSORS 2)
+    endforeach()
     # Route A: the stock lmp's embedded Python imports the lammps module (python3-lammps)
     set(_lmp_py 1)
     if(EXISTS /usr/bin/python3)

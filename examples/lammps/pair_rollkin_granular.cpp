@@ -5,6 +5,7 @@
 
 #include "atom.h"
 #include "comm.h"
+#include "domain.h"
 #include "error.h"
 #include "fix.h"
 #include "force.h"
@@ -116,14 +117,16 @@ PairRollkinGranular::PairRollkinGranular(LAMMPS *instance) : Pair(instance) {
   single_enable = 1;
   no_virial_fdotr_compute = 1;
   finitecutflag = 1;
+  writedata = 1;
   single_extra = 12;
   svector = new double[12];
   // fix NEIGH_HISTORY records every neighbour (the list is a plain half list, not pair
   // granular's size list, whose request flags Debian's headers do not declare)
   beyond_contact = 1;
   nondefault_history_transfer = 1;
-  // placeholder, replaced by fix NEIGH_HISTORY in init_style (keeps the fix order of the input)
-  modify->add_fix(std::string(kDummyId) + " all DUMMY");
+  // placeholder, replaced by fix NEIGH_HISTORY in init_style (keeps the fix order of the input);
+  // before the box exists (pair_style, then read_data with its PairIJ Coeffs) fixes cannot be made
+  if (domain->box_exist) add_placeholder();
 }
 
 PairRollkinGranular::~PairRollkinGranular() {
@@ -134,6 +137,11 @@ PairRollkinGranular::~PairRollkinGranular() {
     memory->destroy(setflag);
     memory->destroy(cutsq);
   }
+}
+
+void PairRollkinGranular::add_placeholder() {
+  if (modify->find_fix(kDummyId) < 0 && modify->find_fix(kFixId) < 0)
+    modify->add_fix(std::string(kDummyId) + " all DUMMY");
 }
 
 void PairRollkinGranular::error_all(const std::string &message) {
@@ -161,6 +169,7 @@ void PairRollkinGranular::settings(int narg, char **arg) {
 void PairRollkinGranular::coeff(int narg, char **arg) {
   if (narg < 2) error_all("pair_coeff needs I J and the coefficients");
   if (!allocated) allocate();
+  add_placeholder();  // pair_style came before the box (read_data's PairIJ Coeffs)
   int ilo, ihi, jlo, jhi;
   utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
   utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
@@ -278,8 +287,11 @@ void PairRollkinGranular::init_style() {
 
   neighbor->request(this, instance_me);
 
-  if (modify->find_fix(kFixId) < 0)
-    modify->replace_fix(kDummyId, std::string(kFixId) + " all NEIGH_HISTORY " + std::to_string(kHistory), 1);
+  if (modify->find_fix(kFixId) < 0) {
+    const std::string fix = std::string(kFixId) + " all NEIGH_HISTORY " + std::to_string(kHistory);
+    if (modify->find_fix(kDummyId) >= 0) modify->replace_fix(kDummyId, fix, 1);
+    else modify->add_fix(fix, 1);
+  }
   const int ifix = modify->find_fix(kFixId);
   if (ifix < 0 || std::strcmp(modify->fix[ifix]->style, "NEIGH_HISTORY") != 0)
     error_all("could not create its fix NEIGH_HISTORY");

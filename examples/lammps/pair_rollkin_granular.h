@@ -60,6 +60,7 @@ class PairRollkinGranular : public LAMMPS_NS::Pair {
  private:
   void allocate();
   void error_all(const std::string &message);
+  void add_placeholder();  // fix DUMMY where fix NEIGH_HISTORY will be
   /// One contact: the law's response for pair (i, j) with history `hist` (updated when
   /// `update`); returns false (history zeroed) when they do not touch.
   template <class Response>

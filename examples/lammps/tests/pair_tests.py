@@ -1,0 +1,211 @@
+#!/usr/bin/env python3
+"""LAMMPS runs of pair_style rollkin/granular (ctest lammps.pair_*).
+
+  pair_faithful  with rolling_measure type1 transport project the style reproduces pair granular
+                 (hooke, damping mass_velocity, limit_damping, tangential linear_history, rolling
+                 sds, twisting marshall) on a small packing compressed by fix deform (re-neighbouring
+                 and atom sorting included): positions, velocities, spins, forces and torques after
+                 3000 steps to 1e-9 of their largest value (rounding: 1e-11 measured), on 1 and 2
+                 ranks with newton on and off; the default mode (type3, exact) differs (> 1e-6)
+  pair_restart   write_restart / read_restart continue the run with the stored springs (to 1e-9;
+                 a fresh pair style, springs lost, differs); write_data writes pair_coeff lines
+                 that read_data reads back to the same forces
+  pair_errors    every bad coefficient or missing requirement stops the run with its message
+Standard library only; the helpers are lammps_fixture.py's.
+"""
+import argparse
+import os
+
+from lammps_fixture import ARGS, check, fail, lammps, run, workdir  # noqa: F401
+
+STEPS = 3000
+GRANULAR = ("pair_style granular\n"
+            "pair_coeff * * hooke 1000 5 damping mass_velocity limit_damping tangential "
+            "linear_history 800 0.5 0.5 rolling sds 500 10 0.2 twisting marshall\n")
+ROLLKIN_COEFF = ("hooke 1000 5 damping mass_velocity tangential linear_history 800 0.5 0.5 "
+                 "rolling sds 500 10 0.2 twisting marshall")
+COMPATIBLE = ("pair_style rollkin/granular\npair_coeff * * " + ROLLKIN_COEFF +
+              " rolling_measure type1 transport project\n")
+EXACT1 = COMPATIBLE.replace("project", "exact")  # Type 1 rolling, exact transport
+DEFAULT = "pair_style rollkin/granular\npair_coeff * * " + ROLLKIN_COEFF + "\n"
+DUMP = ("write_dump all custom {out} id x y z vx vy vz omegax omegay omegaz fx fy fz tqx tqy tqz "
+        "modify sort id format float %.17g\n")
+
+
+def header(newton="on", atom_style="sphere", comm="comm_modify vel yes\n"):
+    """125 polydisperse spheres on a jiggled cubic lattice, overlapping (a dense start), at rest."""
+    return ("units lj\natom_style %s\nboundary p p p\n%snewton %s\nneighbor 0.05 bin\n"
+            "atom_modify sort 200 1.0\nlattice sc 1.0\nregion box block 0 5 0 5 0 5\n"
+            "create_box 1 box\ncreate_atoms 1 box\n"
+            "%s"
+            "displace_atoms all random 0.08 0.08 0.08 4928459 units box\n" %
+            (atom_style, comm, newton, SIZES if atom_style == "sphere" else "mass 1 1.0\n"))
+
+
+SIZES = ("variable d atom 1.0+0.1*((id*7919)%101)/101\n"
+         "set group all diameter v_d\nset group all density 1.9\n")
+
+
+MOTION = ("fix 1 all nve/sphere\n"
+          "fix 2 all deform 1 x erate -0.03 y erate -0.03 z erate -0.03 remap x\n"
+          "timestep 0.0005\nthermo 1000\n")
+
+
+def pack_input(pair, steps, out, newton="on"):
+    return header(newton) + pair + MOTION + "run %d\n" % steps + DUMP.format(out=out)
+
+
+def read_atoms(path):
+    lines = open(path).read().splitlines()
+    start = lines.index(next(l for l in lines if l.startswith("ITEM: ATOMS"))) + 1
+    return {int(l.split()[0]): [float(v) for v in l.split()[1:]] for l in lines[start:] if l.strip()}
+
+
+QUANTITIES = ("x", "v", "omega", "f", "torque")
+
+
+def differences(a, b):
+    """Largest |a - b| of each quantity over its largest |a| (ids must match)."""
+    check(sorted(a) == sorted(b), "the two runs have different atoms")
+    out = []
+    for q in range(5):
+        scale = max(abs(v) for r in a.values() for v in r[3 * q:3 * q + 3]) or 1.0
+        out.append(max(abs(a[i][k] - b[i][k]) for i in a for k in range(3 * q, 3 * q + 3)) / scale)
+    return out
+
+
+def fmt(d):
+    return " ".join("%s %.1e" % (n, v) for n, v in zip(QUANTITIES, d))
+
+
+def neighbor_builds(log):
+    for line in open(log):
+        if line.startswith("Neighbor list builds"):
+            return int(line.split("=")[1])
+    return 0
+
+
+def case_faithful():
+    d = workdir("pair_faithful")
+    worst = 0.0
+    for np, newton in ((1, "on"), (1, "off"), (2, "on"), (2, "off")):
+        tag = "np%d_%s" % (np, newton)
+        for name, pair in (("granular", GRANULAR), ("compatible", COMPATIBLE)):
+            with open(os.path.join(d, "in.%s_%s" % (name, tag)), "w") as f:
+                f.write(pack_input(pair, STEPS, "%s_%s.dump" % (name, tag), newton))
+            lammps("in.%s_%s" % (name, tag), d, np=np)
+        diff = differences(read_atoms(os.path.join(d, "granular_%s.dump" % tag)),
+                           read_atoms(os.path.join(d, "compatible_%s.dump" % tag)))
+        builds = neighbor_builds(os.path.join(d, "log.in.compatible_%s.%d" % (tag, np)))
+        check(builds >= 10, "%s: only %d neighbour list builds" % (tag, builds))
+        check(max(diff) <= 1e-9, "%s: rollkin/granular (type1, project) vs pair granular after %d "
+              "steps: %s (> 1e-9)" % (tag, STEPS, fmt(diff)))
+        worst = max(worst, max(diff))
+        print("pair_faithful %s: %d steps, %d neighbour builds, %s" % (tag, STEPS, builds, fmt(diff)))
+    # the control: the default mode is another law, visibly
+    with open(os.path.join(d, "in.default"), "w") as f:
+        f.write(pack_input(DEFAULT, STEPS, "default.dump"))
+    lammps("in.default", d)
+    diff = differences(read_atoms(os.path.join(d, "granular_np1_on.dump")),
+                       read_atoms(os.path.join(d, "default.dump")))
+    check(max(diff) > 1e-6, "the default mode equals pair granular: %s" % fmt(diff))
+    print("pair_faithful: worst %.1e; default mode (type3, exact) vs pair granular: %s" % (worst, fmt(diff)))
+
+
+def case_restart():
+    d = workdir("pair_restart")
+    half = STEPS // 2
+    first = header() + EXACT1 + MOTION
+    with open(os.path.join(d, "in.whole"), "w") as f:
+        f.write(first + "run %d\nwrite_restart half.restart\nwrite_data half.data pair ij\n"
+                "run %d\n" % (half, half) + DUMP.format(out="whole.dump"))
+    lammps("in.whole", d)
+    cont = ("read_restart half.restart\ncomm_modify vel yes\nneighbor 0.05 bin\n"
+            "atom_modify sort 200 1.0\n{pair}" + MOTION + "run %d\n" % half + DUMP.format(out="{out}"))
+    with open(os.path.join(d, "in.restart"), "w") as f:
+        f.write(cont.format(pair="", out="restart.dump"))
+    # the control: the same state from the data file, which has no springs
+    with open(os.path.join(d, "in.fresh"), "w") as f:
+        f.write(cont.replace("read_restart half.restart\n", "units lj\natom_style sphere\nboundary p p p\n"
+                             "pair_style rollkin/granular\nread_data half.data\n").format(pair="", out="fresh.dump"))
+    for name in ("restart", "fresh"):
+        lammps("in." + name, d)
+    whole = read_atoms(os.path.join(d, "whole.dump"))
+    rs = differences(whole, read_atoms(os.path.join(d, "restart.dump")))
+    fr = differences(whole, read_atoms(os.path.join(d, "fresh.dump")))
+    check(max(rs) <= 1e-9, "restarted run vs the whole run: %s" % fmt(rs))  # bitwise measured
+    check(max(fr) > 1e-6, "the run from the data file (springs lost) equals the whole run: %s" % fmt(fr))
+    print("pair_restart: read_restart continues to %s; with the springs lost %s" % (fmt(rs), fmt(fr)))
+    text = open(os.path.join(d, "half.data")).read()
+    check("PairIJ Coeffs" in text and "rolling_measure type1 transport exact" in text,
+          "write_data: no PairIJ Coeffs lines with the keywords")
+    # read_data of those lines and the same state: the forces of a fresh style, bitwise
+    run0 = ("units lj\natom_style sphere\nboundary p p p\ncomm_modify vel yes\n"
+            "{read}\n{pair}timestep 0.0005\nfix 1 all nve/sphere\nrun 0\n" + DUMP.format(out="{out}"))
+    with open(os.path.join(d, "in.data"), "w") as f:
+        f.write(run0.format(read="pair_style rollkin/granular\nread_data half.data", pair="", out="data.dump"))
+    with open(os.path.join(d, "in.coeff"), "w") as f:
+        f.write(run0.format(read="pair_style rollkin/granular\nread_data half.data nocoeff",
+                            pair=EXACT1.split("\n", 1)[1], out="coeff.dump"))
+    lammps("in.data", d)
+    lammps("in.coeff", d)
+    dd = differences(read_atoms(os.path.join(d, "coeff.dump")), read_atoms(os.path.join(d, "data.dump")))
+    check(max(dd) == 0, "read_data's coefficients give other forces: %s" % fmt(dd))
+    print("pair_restart: write_data / read_data: the same forces (bitwise)")
+
+
+ERRORS = [
+    ("atom_style atomic", dict(atom_style="atomic"), DEFAULT, "requires atom_style sphere"),
+    ("no comm_modify vel yes", dict(comm=""), DEFAULT, "comm_modify vel yes"),
+    ("pair_style argument", {}, "pair_style rollkin/granular 2.0\npair_coeff * * " + ROLLKIN_COEFF + "\n",
+     "takes no arguments"),
+    ("negative kn", {}, DEFAULT.replace("hooke 1000", "hooke -1000"), "hooke kn must be > 0"),
+    ("kn not a number", {}, DEFAULT.replace("hooke 1000", "hooke 1e3x"), "must be a finite number"),
+    ("negative mu", {}, DEFAULT.replace("0.5 0.5 rolling", "0.5 -0.5 rolling"), "tangential mu must be >= 0"),
+    ("zero kr", {}, DEFAULT.replace("sds 500", "sds 0"), "rolling kr must be > 0"),
+    ("viscoelastic damping", {}, DEFAULT.replace("mass_velocity", "viscoelastic"), "only mass_velocity"),
+    ("no damping", {}, DEFAULT.replace("damping mass_velocity ", ""), "'damping mass_velocity' is required"),
+    ("no tangential", {}, DEFAULT.replace("tangential linear_history 800 0.5 0.5 ", ""),
+     "'tangential linear_history kt x_gamma_t mu' is required"),
+    ("hertz", {}, DEFAULT.replace("hooke 1000 5", "hertz 1000 5"), "normal model 'hertz' is not supported"),
+    ("mindlin", {}, DEFAULT.replace("linear_history", "mindlin"), "only linear_history"),
+    ("truncated", {}, "pair_style rollkin/granular\npair_coeff * * hooke 1000\n", "'hooke' needs 2 value(s)"),
+    ("bad transport", {}, DEFAULT.replace("marshall", "marshall transport lammps"),
+     "transport takes exact, classical or project"),
+    ("bad measure", {}, DEFAULT.replace("marshall", "marshall rolling_measure type2"),
+     "rolling_measure takes type3 or type1"),
+    ("unknown keyword", {}, DEFAULT.replace("marshall", "marshall cohesion 1"), "unknown keyword 'cohesion'"),
+    ("zero timestep", {}, DEFAULT + "timestep 0\n", "positive finite timestep"),
+]
+
+
+def case_errors():
+    d = workdir("pair_errors")
+    for k, (name, hdr, pair, message) in enumerate(ERRORS):
+        inp = "in.err%d" % k
+        with open(os.path.join(d, inp), "w") as f:
+            f.write(header(**hdr) + pair + "fix 1 all nve\nrun 0\n")
+        p = run([ARGS.lmp, "-in", inp, "-log", "none", "-echo", "none"], d, expect_ok=False)
+        check(p.returncode != 0, "%s: the run did not fail" % name)
+        check(message in p.stdout, "%s: the output\n%s\nlacks '%s'" % (name, p.stdout[-2000:], message))
+        print("pair_errors %s: %s" % (name, [l for l in p.stdout.splitlines() if "ERROR" in l][-1]))
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("case")
+    ap.add_argument("--work", required=True)
+    ap.add_argument("--lmp", required=True, help="rollkin-lmp")
+    ap.add_argument("--mpirun", default="mpirun")
+    ARGS.__dict__.update(vars(ap.parse_args()))
+    cases = {"pair_faithful": case_faithful, "pair_restart": case_restart, "pair_errors": case_errors}
+    if ARGS.case not in cases:
+        fail("unknown case " + ARGS.case)
+    os.makedirs(ARGS.work, exist_ok=True)
+    os.environ.setdefault("OMPI_MCA_mpi_yield_when_idle", "1")
+    cases[ARGS.case]()
+    print("ok")
+
+
+if __name__ == "__main__":
+    main()
