@@ -11,9 +11,16 @@
                  a fresh pair style, springs lost, differs); write_data writes pair_coeff lines
                  that read_data reads back to the same forces
   pair_errors    every bad coefficient or missing requirement stops the run with its message
+  pair_objectivity
+                 two pressed spheres with loaded springs turned rigidly by 90 degrees (fix move):
+                 spun about n, the default mode's force and torque turn with the pair to 1e-12,
+                 project's and pair granular's stay fixed in space (1.41); tumbled about a
+                 transverse axis, the default mode's defect falls as dt^2 (fix move's velocity is
+                 not its step's chord), project's and pair granular's stays (5.3)
 Standard library only; the helpers are lammps_fixture.py's.
 """
 import argparse
+import math
 import os
 
 from lammps_fixture import ARGS, check, fail, lammps, run, workdir  # noqa: F401
@@ -191,6 +198,71 @@ def case_errors():
         print("pair_errors %s: %s" % (name, [l for l in p.stdout.splitlines() if "ERROR" in l][-1]))
 
 
+
+def rotation(axis, angle):
+    """The rotation matrix about the unit axis x, y or z by angle (rows)."""
+    c, s = math.cos(angle), math.sin(angle)
+    return {"x": [[1, 0, 0], [0, c, -s], [0, s, c]], "y": [[c, 0, s], [0, 1, 0], [-s, 0, c]],
+            "z": [[c, -s, 0], [s, c, 0], [0, 0, 1]]}[axis]
+
+
+def turn(m, v):
+    return [sum(m[r][k] * v[k] for k in range(3)) for r in range(3)]
+
+
+def rel(a, b):
+    return math.sqrt(sum((x - y) ** 2 for x, y in zip(a, b))) / math.sqrt(sum(y * y for y in b))
+
+
+PAIR2 = ("units lj\natom_style sphere\nboundary f f f\ncomm_modify vel yes\n"
+         "region box block -2 2 -2 2 -2 2\ncreate_box 1 box\n"
+         "create_atoms 1 single 0 0 0\ncreate_atoms 1 single 0 0 0.95\n"
+         "set group all diameter 1.0\nset group all density 1.9\n{pair}timestep {dt}\n"
+         "# load the springs: q (atom 2) spins about y on a still p: it slides and rolls\n"
+         "set atom 2 omega 0 0.5 0\nfix hold all move linear 0 0 0\nrun {load}\n"
+         "# at rest (no dashpot forces): the state to turn\nset atom 2 omega 0 0 0\nrun 10\n" +
+         DUMP.format(out="{tag}_0.dump") +
+         "unfix hold\n# then the pair turns rigidly by 90 degrees about {axis} through its midpoint\n"
+         "fix turn all move rotate 0 0 0.475 {ax} 0.4\nrun {steps}\n" + DUMP.format(out="{tag}_1.dump"))
+
+
+def case_objectivity():
+    """Two pressed spheres, springs loaded, then turned rigidly by 90 degrees: the default mode's
+    force and torques turn with the pair, the project mode's and pair granular's do not."""
+    d = workdir("pair_objectivity")
+    styles = (("default", DEFAULT), ("project", COMPATIBLE), ("granular", GRANULAR))
+    defect = {}
+    # spin about n; tumble about a transverse axis (fix move sets v = the end-of-step velocity,
+    # not the chord of the step that the law takes as v dt: the default mode's defect is then
+    # the integration's, falling with dt, not the law's)
+    for axis, ax in (("z", "0 0 1"), ("y", "0 1 0")):
+        for name, pair in styles:
+            for k, dt in enumerate((1e-4, 5e-5)):
+                tag = "%s_%s_%d" % (name, axis, k)
+                steps = int(round(0.1 / dt))
+                with open(os.path.join(d, "in." + tag), "w") as f:
+                    f.write(PAIR2.format(pair=pair, tag=tag, axis=axis, ax=ax, dt=dt, steps=steps,
+                                         load=int(round(0.02 / dt))))
+                lammps("in." + tag, d)
+                a, b = (read_atoms(os.path.join(d, "%s_%d.dump" % (tag, s))) for s in (0, 1))
+                a, b = a[2], b[2]
+                rot = rotation(axis, math.pi / 2)
+                n0, n1 = [0, 0, 1], turn(rot, [0, 0, 1])
+                ft = [[f[i] - sum(f[m] * n[m] for m in range(3)) * n[i] for i in range(3)]
+                      for f, n in ((a[9:12], n0), (b[9:12], n1))]
+                defect[(name, axis, k)] = (rel(ft[1], turn(rot, ft[0])), rel(b[12:15], turn(rot, a[12:15])))
+            (f0, t0), (f1, t1) = defect[(name, axis, 0)], defect[(name, axis, 1)]
+            print("pair_objectivity %-8s turned 90 deg about %s: tangential force changes by %.2e (dt 1e-4), "
+                  "%.2e (dt 5e-5) of itself; torque on q by %.2e, %.2e" % (name, axis, f0, f1, t0, t1))
+    f0, t0 = defect[("default", "z", 0)]
+    check(max(f0, t0) <= 1e-12, "default mode, spin about n: not turned with the pair (%.2e, %.2e)" % (f0, t0))
+    f0, f1 = defect[("default", "y", 0)][0], defect[("default", "y", 1)][0]
+    check(f1 <= 0.3 * f0 and f0 <= 1e-3, "default mode, tumble: %.2e at dt, %.2e at dt/2 (not falling)" % (f0, f1))
+    for name in ("project", "granular"):
+        f0 = defect[(name, "z", 0)][0]
+        check(f0 > 1.0, "%s, spin about n: the spring turned with the pair (%.2e)" % (name, f0))
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("case")
@@ -198,7 +270,8 @@ def main():
     ap.add_argument("--lmp", required=True, help="rollkin-lmp")
     ap.add_argument("--mpirun", default="mpirun")
     ARGS.__dict__.update(vars(ap.parse_args()))
-    cases = {"pair_faithful": case_faithful, "pair_restart": case_restart, "pair_errors": case_errors}
+    cases = {"pair_faithful": case_faithful, "pair_restart": case_restart, "pair_errors": case_errors,
+             "pair_objectivity": case_objectivity}
     if ARGS.case not in cases:
         fail("unknown case " + ARGS.case)
     os.makedirs(ARGS.work, exist_ok=True)
