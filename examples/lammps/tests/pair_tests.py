@@ -17,6 +17,12 @@
                  project's and pair granular's stay fixed in space (1.41); tumbled about a
                  transverse axis, the default mode's defect falls as dt^2 (fix move's velocity is
                  not its step's chord), project's and pair granular's stays (5.3)
+  pair_slip      a ball launched sliding without spin on a fixed sphere of radius 10^4: slip falls
+                 as v0 (1 - t/t*), stops at t* = 2 v0/(7 mu g), the ball rolls on at 5 v0/7 (exact
+                 and project)
+  pair_with_compute
+                 the trajectory is bitwise the same with and without compute rollkin/contacts
+                 (every step, dump local), 1 and 2 ranks
 Standard library only; the helpers are lammps_fixture.py's.
 """
 import argparse
@@ -263,6 +269,67 @@ def case_objectivity():
         check(f0 > 1.0, "%s, spin about n: the spring turned with the pair (%.2e)" % (name, f0))
 
 
+SLIP = ("units lj\natom_style sphere\natom_modify map array\nboundary f f f\ncomm_modify vel yes\nneighbor 0.1 nsq\n"
+        "region box block -2 2 -2 2 -10002 2\ncreate_box 1 box\n"
+        "create_atoms 1 single 0 0 -10000\ncreate_atoms 1 single 0 0 {z}\n"
+        "set atom 1 diameter 20000\nset atom 2 diameter 1.0\nset group all density 1.0\n"
+        "group big id 1\ngroup ball id 2\n{pair}"
+        "fix frozen big freeze\nfix 1 ball nve/sphere\nfix g ball gravity 1.0 vector 0 0 -1\n"
+        "velocity ball set 0.1 0 0\ntimestep 0.0002\n"
+        "compute w ball property/atom omegay\ncompute ws ball reduce sum c_w\n"
+        "variable vx equal vx[2]\nvariable wy equal c_ws\nvariable dz equal 0.5-z[2]\n"
+        "fix out all ave/time 1 1 1 v_vx v_wy v_dz file {tag}.txt format ' %.17g'\nthermo 1000\nrun 3000\n")
+SLIP_COEFF = ("hooke 100000 50 damping mass_velocity tangential linear_history 28571 0.5 0.1")
+
+
+def case_slip():
+    """A ball launched sliding without spin on a fixed sphere of radius 10^4: the slip stops at
+    t* = 2 v0 / (7 mu g) and the ball rolls on at 5 v0 / 7 (lever arm a = R - delta/2)."""
+    d = workdir("pair_slip")
+    m = math.pi / 6  # density 1, diameter 1
+    delta0 = m / 1e5  # m g / kn
+    for mode in ("exact", "project"):
+        pair = "pair_style rollkin/granular\npair_coeff * * %s transport %s\n" % (SLIP_COEFF, mode)
+        with open(os.path.join(d, "in." + mode), "w") as f:
+            f.write(SLIP.format(z=repr(0.5 - delta0), pair=pair, tag=mode))
+        lammps("in." + mode, d)
+        rows = [[float(v) for v in l.split()] for l in open(os.path.join(d, mode + ".txt")) if l[0] != "#"]
+        a = 0.5 - 0.5 * delta0
+        t_star = 0.1 / (0.1 * 1.0 * 3.5)  # v0 / (mu g (1 + m a^2 / I))
+        # while it slides the slip s = v - a omega falls linearly, v0 (1 - t / t*)
+        slip = {int(r[0]): r[1] - a * r[2] for r in rows}
+        half = int(round(0.5 * t_star / 2e-4))
+        s_half = slip[half] / 0.1
+        t_stick = next(k * 2e-4 for k in sorted(slip) if k > 10 and abs(slip[k]) < 1e-3 * 0.1)
+        v_end, w_end = rows[-1][1], rows[-1][2]
+        print("pair_slip %s: slip at t*/2 = %.5f v0 (0.5), below 1e-3 v0 from t = %.4f (t* = %.4f), then v = "
+              "%.6f v0 (5/7 = %.6f), a omega / v = %.7f" % (mode, s_half, t_stick, t_star, v_end / 0.1, 5 / 7,
+                                                             a * w_end / v_end))
+        check(abs(s_half - 0.5) <= 1e-3, "%s: slip at t*/2 is %.5f v0, not v0/2" % (mode, s_half))
+        check(abs(t_stick - t_star) <= 0.02 * t_star, "%s: slip stops at %.4f, t* %.4f" % (mode, t_stick, t_star))
+        check(abs(v_end / 0.1 - 5 / 7) <= 1e-4, "%s: rolls at %.6f v0, not 5/7" % (mode, v_end / 0.1))
+        check(abs(a * w_end / v_end - 1) <= 1e-5, "%s: a omega / v = %.7f at the end" % (mode, a * w_end / v_end))
+
+
+def case_with_compute():
+    """The trajectory is bitwise the same with and without compute rollkin/contacts (evaluated
+    and dumped every step), 1 and 2 ranks."""
+    d = workdir("pair_with_compute")
+    extra = ("compute rk all rollkin/contacts\nthermo_style custom step c_rk[1] c_rk[4]\nthermo 1\n"
+             "dump dl all local 1 pairs.dump c_rk[*]\n")
+    for np in (1, 2):
+        for name, x in (("without", ""), ("with", extra)):
+            tag = "%s_np%d" % (name, np)
+            with open(os.path.join(d, "in." + tag), "w") as f:
+                f.write(header() + DEFAULT + MOTION + x + "run 500\n" + DUMP.format(out=tag + ".dump"))
+            lammps("in." + tag, d, np=np)
+        a = open(os.path.join(d, "without_np%d.dump" % np)).read()
+        b = open(os.path.join(d, "with_np%d.dump" % np)).read()
+        check(a == b, "np %d: the trajectory changes with compute rollkin/contacts" % np)
+        check(os.path.getsize(os.path.join(d, "pairs.dump")) > 0, "no dump local written")
+        print("pair_with_compute np %d: 500 steps, bitwise the same with the compute every step" % np)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("case")
@@ -271,7 +338,8 @@ def main():
     ap.add_argument("--mpirun", default="mpirun")
     ARGS.__dict__.update(vars(ap.parse_args()))
     cases = {"pair_faithful": case_faithful, "pair_restart": case_restart, "pair_errors": case_errors,
-             "pair_objectivity": case_objectivity}
+             "pair_objectivity": case_objectivity, "pair_slip": case_slip,
+             "pair_with_compute": case_with_compute}
     if ARGS.case not in cases:
         fail("unknown case " + ARGS.case)
     os.makedirs(ARGS.work, exist_ok=True)
