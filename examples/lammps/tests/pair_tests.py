@@ -23,6 +23,8 @@
   pair_with_compute
                  the trajectory is bitwise the same with and without compute rollkin/contacts
                  (every step, dump local), 1 and 2 ranks
+  pair_single    single() (compute pair/local force p1-p9) rebuilds the force and torque compute()
+                 applied on a pair with loaded sliding, rolling and twisting springs
 Standard library only; the helpers are lammps_fixture.py's.
 """
 import argparse
@@ -330,6 +332,43 @@ def case_with_compute():
         print("pair_with_compute np %d: 500 steps, bitwise the same with the compute every step" % np)
 
 
+def cross(a, b):
+    return [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+
+
+def case_single():
+    """single() (compute pair/local) against compute(): on a loaded pair (sliding, rolling and
+    twist springs) its normal force, tangential force, rolling force and twisting moment rebuild
+    the force and the torque that the run applied."""
+    d = workdir("pair_single")
+    inp = PAIR2.split("# then")[0].format(pair=DEFAULT, tag="single", dt=1e-4, load=200)
+    inp = inp.replace("set atom 2 omega 0 0.5 0\n", "set atom 2 omega 0.3 0.5 0.4\n")
+    inp = inp.replace("set atom 2 omega 0 0 0\nrun 10\n", "run 0\n")  # the loaded state, dashpots on
+    inp = inp.replace("run 0\n", "compute pl all pair/local force p1 p2 p3 p4 p5 p6 p7 p8 p9\n"
+                      "compute pp all property/local patom1 patom2\n"
+                      "dump dl all local 1 single.local c_pp[*] c_pl[*]\n"
+                      "dump_modify dl format float %.17g\nrun 0\n", 1)
+    with open(os.path.join(d, "in.single"), "w") as f:
+        f.write(inp)
+    lammps("in.single", d)
+    atoms = read_atoms(os.path.join(d, "single_0.dump"))
+    lines = open(os.path.join(d, "single.local")).read().splitlines()
+    row = [float(v) for v in lines[lines.index(next(l for l in lines if l.startswith("ITEM: ENTRIES"))) + 1].split()]
+    i, j = int(row[0]), int(row[1])
+    fn, ft, fr, mtw = row[2], row[3:6], row[7:10], row[11]
+    xi, xj = atoms[i][0:3], atoms[j][0:3]
+    dist = math.sqrt(sum((a - b) ** 2 for a, b in zip(xi, xj)))
+    n = [(a - b) / dist for a, b in zip(xi, xj)]
+    arm = 0.5 - 0.5 * (1.0 - dist)  # radius 0.5 each
+    force = [fn * n[k] + ft[k] for k in range(3)]
+    torque = [-arm * c + 0.25 * r + mtw * m for c, r, m in zip(cross(n, force), cross(n, fr), n)]  # R_eff = 0.25
+    df, dt = rel(force, atoms[i][9:12]), rel(torque, atoms[i][12:15])
+    print("pair_single: |F| %.4g, |f_t| %.3g, |f_r| %.3g, M_tw %.3g; force rebuilt to %.1e, torque to %.1e"
+          % (fn, row[6], row[10], mtw, df, dt))
+    check(row[6] > 0 and row[10] > 0 and abs(mtw) > 0, "a spring is not loaded: %r" % row)
+    check(df <= 1e-12 and dt <= 1e-12, "single() does not rebuild compute(): force %.2e, torque %.2e" % (df, dt))
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("case")
@@ -339,7 +378,7 @@ def main():
     ARGS.__dict__.update(vars(ap.parse_args()))
     cases = {"pair_faithful": case_faithful, "pair_restart": case_restart, "pair_errors": case_errors,
              "pair_objectivity": case_objectivity, "pair_slip": case_slip,
-             "pair_with_compute": case_with_compute}
+             "pair_with_compute": case_with_compute, "pair_single": case_single}
     if ARGS.case not in cases:
         fail("unknown case " + ARGS.case)
     os.makedirs(ARGS.work, exist_ok=True)
