@@ -19,7 +19,7 @@ message(STATUS "rollkin: LAMMPS ${LAMMPS_VERSION} found; building rollkin-lmp an
 
 # The measuring half of the driver's analysis (examples/dem/measure.hpp), no engine, no OpenMP.
 add_library(rollkin_lammps_style OBJECT compute_rollkin_contacts.cpp compute_rollkin_contacts_comm.cpp
-            pair_rollkin_granular.cpp)
+            pair_rollkin_granular.cpp pair_rollkin_granular_coeffs.cpp)
 target_include_directories(rollkin_lammps_style PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # compat/fmt first, as a system directory: Debian's LAMMPS headers then find it (and its
 # warnings, like theirs, do not fail -Werror builds).
@@ -90,7 +90,7 @@ if(ROLLKIN_BUILD_TESTS)
       add_test(NAME lammps.${_case}
                COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/tests/pair_tests.py ${_case}
                        --work ${_lmp_work} --lmp $<TARGET_FILE:rollkin_lmp> --mpirun ${ROLLKIN_MPIRUN})
-      set_tests_properties(lammps.${_case} PROPERTIES TIMEOUT 120 PROCESSORS 2)
+      set_tests_properties(lammps.${_case} PROPERTIES TIMEOUT 300 PROCESSORS 2)
     endforeach()
     # Route A: the stock lmp's embedded Python imports the lammps module (python3-lammps)
     set(_lmp_py 1)

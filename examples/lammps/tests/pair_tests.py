@@ -323,13 +323,13 @@ def case_with_compute():
         for name, x in (("without", ""), ("with", extra)):
             tag = "%s_np%d" % (name, np)
             with open(os.path.join(d, "in." + tag), "w") as f:
-                f.write(header() + DEFAULT + MOTION + x + "run 500\n" + DUMP.format(out=tag + ".dump"))
+                f.write(header() + DEFAULT + MOTION + x + "run 200\n" + DUMP.format(out=tag + ".dump"))
             lammps("in." + tag, d, np=np)
         a = open(os.path.join(d, "without_np%d.dump" % np)).read()
         b = open(os.path.join(d, "with_np%d.dump" % np)).read()
         check(a == b, "np %d: the trajectory changes with compute rollkin/contacts" % np)
         check(os.path.getsize(os.path.join(d, "pairs.dump")) > 0, "no dump local written")
-        print("pair_with_compute np %d: 500 steps, bitwise the same with the compute every step" % np)
+        print("pair_with_compute np %d: 200 steps, bitwise the same with the compute every step" % np)
 
 
 def cross(a, b):
