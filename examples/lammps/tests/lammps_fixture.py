@@ -267,3 +267,24 @@ def rerun_input(dim, newton="on", extra="", vector_files=True):
     if vector_files:
         s += vector_fix("r", "vec_r_${tag}.txt") + vector_fix("ra", "vec_ra_${tag}.txt")
     return s + "run 1\n"
+
+
+def main_with(doc, cases, options=()):
+    """Parse the command line (the case, --work, --lmp, --mpirun and `options`: (flag, default,
+    help) triples) into ARGS and run the case."""
+    ap = argparse.ArgumentParser(description=doc.split("\n")[0])
+    ap.add_argument("case")
+    ap.add_argument("--work", required=True)
+    ap.add_argument("--lmp", required=True, help="rollkin-lmp")
+    ap.add_argument("--mpirun", default="mpirun")
+    for flag, default, text in options:
+        ap.add_argument(flag, required=default is None, default=default, help=text)
+    ARGS.__dict__.update(vars(ap.parse_args()))
+    if ARGS.case not in cases:
+        fail("unknown case " + ARGS.case)
+    os.makedirs(ARGS.work, exist_ok=True)
+    # Open MPI polls while it waits; on a machine whose cores are busy with other jobs two
+    # polling ranks crawl (10x). Yielding costs little here (a few hundred atoms).
+    os.environ.setdefault("OMPI_MCA_mpi_yield_when_idle", "1")
+    cases[ARGS.case]()
+    print("ok")

@@ -28,7 +28,6 @@ compare the numbers. Standard library only.
   broken_cli            rollkin-analyze on broken dumps: exit status 2, file:line in the
                         message, nothing written
 """
-import argparse
 import math
 import os
 import shutil
@@ -442,30 +441,16 @@ def case_broken_cli():
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("case")
-    ap.add_argument("--work", required=True)
-    ap.add_argument("--lmp", required=True, help="rollkin-lmp")
-    ap.add_argument("--analyze", required=True, help="rollkin-analyze")
-    ap.add_argument("--mpirun", default="mpirun")
-    ap.add_argument("--stock-lmp", default="lmp")
-    ap.add_argument("--lib", default="", help="librollkin_lammps.so")
-    ARGS.__dict__.update(vars(ap.parse_args()))
-    cases = {"setup3d": lambda: setup(3), "setup2d": lambda: setup(2),
-             "mpi3d": lambda: case_mpi(3), "mpi2d": lambda: case_mpi(2),
-             "analyze3d": lambda: case_analyze(3), "analyze2d": lambda: case_analyze(2),
-             "pair_local3d": lambda: case_pair_local(3), "pair_local2d": lambda: case_pair_local(2),
-             "pair_styles": case_pair_styles, "trajectory": case_trajectory,
-             "periodic_pair": case_periodic_pair, "route_a": case_route_a,
-             "broken_cli": case_broken_cli}
-    if ARGS.case not in cases:
-        fail("unknown case " + ARGS.case)
-    os.makedirs(ARGS.work, exist_ok=True)
-    # Open MPI polls while it waits; on a machine whose cores are busy with other jobs two
-    # polling ranks crawl (10x). Yielding costs little here (a few hundred atoms).
-    os.environ.setdefault("OMPI_MCA_mpi_yield_when_idle", "1")
-    cases[ARGS.case]()
-    print("ok")
+    main_with(__doc__, {
+        "setup3d": lambda: setup(3), "setup2d": lambda: setup(2),
+        "mpi3d": lambda: case_mpi(3), "mpi2d": lambda: case_mpi(2),
+        "analyze3d": lambda: case_analyze(3), "analyze2d": lambda: case_analyze(2),
+        "pair_local3d": lambda: case_pair_local(3), "pair_local2d": lambda: case_pair_local(2),
+        "pair_styles": case_pair_styles, "trajectory": case_trajectory,
+        "periodic_pair": case_periodic_pair, "route_a": case_route_a,
+        "broken_cli": case_broken_cli},
+        [("--analyze", None, "rollkin-analyze"), ("--stock-lmp", "lmp", "Debian's lmp"),
+         ("--lib", "", "librollkin_lammps.so")])
 
 
 if __name__ == "__main__":

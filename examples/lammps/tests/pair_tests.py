@@ -27,11 +27,10 @@
                  applied on a pair with loaded sliding, rolling and twisting springs
 Standard library only; the helpers are lammps_fixture.py's.
 """
-import argparse
 import math
 import os
 
-from lammps_fixture import ARGS, check, fail, lammps, run, workdir  # noqa: F401
+from lammps_fixture import ARGS, check, lammps, main_with, run, workdir
 
 STEPS = 3000
 GRANULAR = ("pair_style granular\n"
@@ -369,23 +368,7 @@ def case_single():
     check(df <= 1e-12 and dt <= 1e-12, "single() does not rebuild compute(): force %.2e, torque %.2e" % (df, dt))
 
 
-def main():
-    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("case")
-    ap.add_argument("--work", required=True)
-    ap.add_argument("--lmp", required=True, help="rollkin-lmp")
-    ap.add_argument("--mpirun", default="mpirun")
-    ARGS.__dict__.update(vars(ap.parse_args()))
-    cases = {"pair_faithful": case_faithful, "pair_restart": case_restart, "pair_errors": case_errors,
-             "pair_objectivity": case_objectivity, "pair_slip": case_slip,
-             "pair_with_compute": case_with_compute, "pair_single": case_single}
-    if ARGS.case not in cases:
-        fail("unknown case " + ARGS.case)
-    os.makedirs(ARGS.work, exist_ok=True)
-    os.environ.setdefault("OMPI_MCA_mpi_yield_when_idle", "1")
-    cases[ARGS.case]()
-    print("ok")
-
-
 if __name__ == "__main__":
-    main()
+    main_with(__doc__, {"pair_faithful": case_faithful, "pair_restart": case_restart, "pair_errors": case_errors,
+                        "pair_objectivity": case_objectivity, "pair_slip": case_slip,
+                        "pair_with_compute": case_with_compute, "pair_single": case_single})
