@@ -1,0 +1,63 @@
+#!/usr/bin/env bash
+# Instructions (callgrind Ir) per particle-step in the pair style's compute() of
+# pair_style rollkin/granular against pair granular with the same sub-models, and against
+# gran/hooke/history with rolling and twisting off, on the same packing (1,000 overlapping
+# polydisperse spheres compressed by fix deform, 200 steps, 1 rank) in one run of this script.
+#
+#   bash bench/lammps/pair_cost.sh [rollkin-lmp]   (default build/release/examples/lammps/rollkin-lmp;
+#                                                   needs valgrind)
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
+lmp="${1:-$root/build/release/examples/lammps/rollkin-lmp}"
+[[ -x "$lmp" ]] || { echo "no $lmp: cmake --preset release && cmake --build build/release --target rollkin_lmp" >&2; exit 1; }
+lmp="$(realpath "$lmp")"
+command -v valgrind > /dev/null || { echo "valgrind not found (apt-get install valgrind)" >&2; exit 1; }
+work="$(mktemp -d /tmp/pair_cost.XXXXXX)"
+trap 'rm -rf "$work"' EXIT
+atoms=1000 steps=200
+cat > "$work/in.pack" <<'EOF'
+units lj
+atom_style sphere
+boundary p p p
+comm_modify vel yes
+neighbor 0.05 bin
+lattice sc 1.0
+region box block 0 10 0 10 0 10
+create_box 1 box
+create_atoms 1 box
+variable d atom 1.0+0.1*((id*7919)%101)/101
+set group all diameter v_d
+set group all density 1.9
+displace_atoms all random 0.08 0.08 0.08 4928459 units box
+include ${pair}
+fix 1 all nve/sphere
+fix 2 all deform 1 x erate -0.03 y erate -0.03 z erate -0.03 remap x
+timestep 0.0005
+thermo 100
+run 200
+EOF
+t="tangential linear_history 800 0.5 0.5"
+rt="rolling sds 500 10 0.2 twisting marshall"
+k="hooke 1000 5 damping mass_velocity"
+printf 'pair_style granular\npair_coeff * * %s limit_damping %s %s\n' "$k" "$t" "$rt" > "$work/granular"
+printf 'pair_style rollkin/granular\npair_coeff * * %s %s %s rolling_measure type1 transport project\n' "$k" "$t" "$rt" > "$work/compatible"
+printf 'pair_style rollkin/granular\npair_coeff * * %s %s %s\n' "$k" "$t" "$rt" > "$work/default"
+printf 'pair_style granular\npair_coeff * * %s limit_damping %s\n' "$k" "$t" > "$work/granular_off"
+printf 'pair_style gran/hooke/history 1000 800 5 2.5 0.5 1\npair_coeff * *\n' > "$work/hooke_history"
+printf 'pair_style rollkin/granular\npair_coeff * * %s %s\n' "$k" "$t" > "$work/default_off"
+count() {  # Ir per particle-step inside the pair style's compute()
+  local out="$work/cg.$1"
+  (cd "$work" && valgrind --tool=callgrind --callgrind-out-file="$out" --collect-atstart=no \
+     "--toggle-collect=*Pair*::compute(int, int)" "$lmp" -in in.pack -var pair "$1" -log none -screen none \
+     > /dev/null 2>&1)
+  awk -v a="$(sed -n 's/^summary: *\([0-9]*\).*/\1/p' "$out")" -v n=$((atoms * (steps + 1))) \
+    'BEGIN { printf "%.0f", a / n }'
+}
+g=$(count granular); c=$(count compatible); d=$(count default)
+h=$(count hooke_history); go=$(count granular_off); o=$(count default_off)
+r() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.2fx", a / b }'; }
+echo "Ir per particle-step in compute() (callgrind; $atoms spheres, $steps steps, 1 rank; $(basename "$lmp"))"
+echo "| sub-models | pair granular | rollkin/granular compatible | rollkin/granular default | gran/hooke/history |"
+echo "|---|---:|---:|---:|---:|"
+echo "| hooke, linear_history, rolling sds, twisting marshall | $g | $c ($(r $c $g)) | $d ($(r $d $g)) | |"
+echo "| hooke, linear_history | $go | | $o ($(r $o $go); $(r $o $h) of gran/hooke/history) | $h |"
