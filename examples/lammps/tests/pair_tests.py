@@ -23,6 +23,10 @@
   pair_with_compute
                  the trajectory is bitwise the same with and without compute rollkin/contacts
                  (every step, dump local), 1 and 2 ranks
+  pair_size_ratio
+                 a ball launched sliding round a fixed sphere ten times larger (gravity towards its
+                 centre): exact, project and pair granular all end rolling at 5 v0/7 (reported;
+                 checked for exact)
   pair_single    single() (compute pair/local force p1-p9) rebuilds the force and torque compute()
                  applied on a pair with loaded sliding, rolling and twisting springs
 Standard library only; the helpers are lammps_fixture.py's.
@@ -368,7 +372,51 @@ def case_single():
     check(df <= 1e-12 and dt <= 1e-12, "single() does not rebuild compute(): force %.2e, torque %.2e" % (df, dt))
 
 
+RATIO = ("units lj\natom_style sphere\natom_modify map array\nboundary f f f\ncomm_modify vel yes\n"
+         "neighbor 0.1 nsq\nregion box block -8 8 -8 8 -8 8\ncreate_box 1 box\n"
+         "create_atoms 1 single 0 0 0\ncreate_atoms 1 single 0 0 {z}\n"
+         "set atom 1 diameter 10\nset atom 2 diameter 1.0\nset group all density 1.0\n"
+         "group big id 1\ngroup ball id 2\n{pair}"
+         "fix frozen big freeze\nfix 1 ball nve/sphere\n"
+         "# gravity towards the big sphere's centre, m g = m\n"
+         "variable r equal sqrt(x[2]^2+y[2]^2+z[2]^2)\nvariable m equal mass[2]\n"
+         "variable fx equal -v_m*x[2]/v_r\nvariable fy equal -v_m*y[2]/v_r\nvariable fz equal -v_m*z[2]/v_r\n"
+         "fix g ball addforce v_fx v_fy v_fz\n"
+         "velocity ball set 1.0 0 0\ntimestep 0.0002\n"
+         "compute w ball property/atom omegay\ncompute ws ball reduce sum c_w\n"
+         "variable vx equal vx[2]\nvariable vz equal vz[2]\nvariable wy equal c_ws\n"
+         "thermo_style custom step v_vx v_vz v_wy\nthermo 5000\nrun 20000\nprint \"final $(v_vx:%.17g) $(v_vz:%.17g) $(v_wy:%.17g) $(x[2]:%.17g) $(z[2]:%.17g)\"\n")
+
+
+def case_size_ratio():
+    """A ball (radius 0.5) launched sliding round a fixed sphere ten times larger, under gravity
+    towards its centre: the angular momentum about the contact point is conserved, so every law
+    should end rolling at 5 v0/7 (lever arm a = R - delta/2). What each update gives."""
+    d = workdir("pair_size_ratio")
+    m = math.pi / 6
+    delta0 = m / 1e5
+    styles = (("exact", "pair_style rollkin/granular\npair_coeff * * %s\n" % SLIP_COEFF),
+              ("project", "pair_style rollkin/granular\npair_coeff * * %s rolling_measure type1 transport project\n"
+               % SLIP_COEFF),
+              ("granular", "pair_style granular\npair_coeff * * %s limit_damping\n" % SLIP_COEFF))
+    out = {}
+    for name, pair in styles:
+        with open(os.path.join(d, "in." + name), "w") as f:
+            f.write(RATIO.format(z=repr(5.5 - delta0), pair=pair))
+        p = lammps("in." + name, d)
+        vals = [float(v) for v in next(l for l in p.stdout.splitlines() if l.startswith("final ")).split()[1:]]
+        vx, vz, wy, x, z = vals
+        speed = math.hypot(vx, vz)
+        a = 0.5 - 0.5 * delta0
+        out[name] = (speed, a * abs(wy) / speed, math.degrees(math.atan2(x, z)))
+        print("pair_size_ratio %-8s after t = 4: speed %.6f v0 (5/7 = %.6f), a omega / v = %.6f, %.1f degrees "
+              "round the big sphere" % ((name, speed, 5 / 7) + out[name][1:]))
+    check(abs(out["exact"][0] - 5 / 7) <= 1e-3 and abs(out["exact"][1] - 1) <= 1e-3,
+          "exact: speed %.6f, a omega / v %.6f" % out["exact"][:2])
+
+
 if __name__ == "__main__":
     main_with(__doc__, {"pair_faithful": case_faithful, "pair_restart": case_restart, "pair_errors": case_errors,
                         "pair_objectivity": case_objectivity, "pair_slip": case_slip,
-                        "pair_with_compute": case_with_compute, "pair_single": case_single})
+                        "pair_with_compute": case_with_compute, "pair_single": case_single,
+                        "pair_size_ratio": case_size_ratio})
