@@ -6,7 +6,8 @@
                  sds, twisting marshall) on a small packing compressed by fix deform (re-neighbouring
                  and atom sorting included): positions, velocities, spins, forces and torques after
                  3000 steps to 1e-9 of their largest value (rounding: 1e-11 measured), on 1 and 2
-                 ranks with newton on and off; the default mode (type3, exact) differs (> 1e-6)
+                 ranks with newton on and off, and 100 disks in 2D; the default mode (type3,
+                 exact) differs (> 1e-6)
   pair_restart   write_restart / read_restart continue the run with the stored springs (to 1e-9;
                  a fresh pair style, springs lost, differs); write_data writes pair_coeff lines
                  that read_data reads back to the same forces
@@ -120,6 +121,19 @@ def case_faithful():
               "steps: %s (> 1e-9)" % (tag, STEPS, fmt(diff)))
         worst = max(worst, max(diff))
         print("pair_faithful %s: %d steps, %d neighbour builds, %s" % (tag, STEPS, builds, fmt(diff)))
+    # 2D: 100 disks (atom_style sphere, enforce2d), 1 rank
+    for name, pair in (("granular", GRANULAR), ("compatible", COMPATIBLE)):
+        inp = pack_input(pair, 2000, "%s_2d.dump" % name)
+        inp = inp.replace("units lj\n", "units lj\ndimension 2\n").replace("lattice sc", "lattice sq")
+        inp = inp.replace("block 0 5 0 5 0 5", "block 0 10 0 10 -0.5 0.5").replace("0.08 0.08 0.08", "0.08 0.08 0")
+        inp = inp.replace("fix 1 all nve/sphere\n", "fix 1 all nve/sphere\nfix 2d all enforce2d\n")
+        inp = inp.replace("z erate -0.03 ", "")
+        with open(os.path.join(d, "in.%s_2d" % name), "w") as f:
+            f.write(inp)
+        lammps("in.%s_2d" % name, d)
+    diff = differences(read_atoms(os.path.join(d, "granular_2d.dump")), read_atoms(os.path.join(d, "compatible_2d.dump")))
+    check(max(diff) <= 1e-9, "2D: rollkin/granular (type1, project) vs pair granular: %s (> 1e-9)" % fmt(diff))
+    print("pair_faithful 2D: 2000 steps, %s" % fmt(diff))
     # the control: the default mode is another law, visibly
     with open(os.path.join(d, "in.default"), "w") as f:
         f.write(pack_input(DEFAULT, STEPS, "default.dump"))
