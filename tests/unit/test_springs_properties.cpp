@@ -145,7 +145,7 @@ TEST_CASE("springs: the 2D law is the 3D law of an in-plane motion", "[springs]"
     }
 }
 
-TEMPLATE_TEST_CASE_SIG("springs: the spheres path is the general path with sphere_curvature", "[springs]", ((int D), D), 2,
+TEMPLATE_TEST_CASE_SIG("springs: the spheres path is the general path with sphere_curvature (project: with the radii)", "[springs]", ((int D), D), 2,
                        3) {
   using namespace springs_props;
   for (const auto t : {HistoryTransport::exact, HistoryTransport::classical, HistoryTransport::project})
@@ -155,7 +155,16 @@ TEMPLATE_TEST_CASE_SIG("springs: the spheres path is the general path with spher
       random_walk<D>(13, 60, [&](const rk::SphereContact<double, D>& c, const rk::PairMotion<double, D>& m, double,
                                  double) {
         const auto a = rk::spring_update(law, c, m, 0.01, 0.7, h1).value();
-        const auto b = rk::spring_update(law, c.contact(), c.overlap(), c.effective_radius(), m, 0.01, 0.7, h2).value();
+        // project's rates take the radii on the spheres path (LAMMPS's vtr), the lever arms on the
+        // general one: the spheres path is the general path fed du^q − (δ/2) dθ^q × n and
+        // du^p + (δ/2) dθ^p × n (radius − lever arm = δ/2 along n)
+        auto mg = m;
+        if (t == HistoryTransport::project) {
+          const double h = c.overlap() / 2;
+          mg.du_q -= h * rk::detail::rot_cross<double, D>(m.dth_q, c.n());
+          mg.du_p += h * rk::detail::rot_cross<double, D>(m.dth_p, c.n());
+        }
+        const auto b = rk::spring_update(law, c.contact(), c.overlap(), c.effective_radius(), mg, 0.01, 0.7, h2).value();
         const double tol = 1e-12 * std::max(1.0, max_abs<D>(a));
         CHECK((a.force - b.force).cwiseAbs().maxCoeff() <= tol);
         CHECK((a.torque_p - b.torque_p).cwiseAbs().maxCoeff() <= tol);
