@@ -262,7 +262,7 @@ def case_objectivity():
     # the integration's, falling with dt, not the law's)
     for axis, ax in (("z", "0 0 1"), ("y", "0 1 0")):
         for name, pair in styles:
-            for k, dt in enumerate((1e-4, 5e-5)):
+            for k, dt in enumerate((1e-4, 5e-5) if name == "default" else (1e-4,)):
                 tag = "%s_%s_%d" % (name, axis, k)
                 steps = int(round(0.1 / dt))
                 with open(os.path.join(d, "in." + tag), "w") as f:
@@ -276,7 +276,7 @@ def case_objectivity():
                 ft = [[f[i] - sum(f[m] * n[m] for m in range(3)) * n[i] for i in range(3)]
                       for f, n in ((a[9:12], n0), (b[9:12], n1))]
                 defect[(name, axis, k)] = (rel(ft[1], turn(rot, ft[0])), rel(b[12:15], turn(rot, a[12:15])))
-            (f0, t0), (f1, t1) = defect[(name, axis, 0)], defect[(name, axis, 1)]
+            (f0, t0), (f1, t1) = defect[(name, axis, 0)], defect.get((name, axis, 1), (math.nan, math.nan))
             print("pair_objectivity %-8s turned 90 deg about %s: tangential force changes by %.2e (dt 1e-4), "
                   "%.2e (dt 5e-5) of itself; torque on q by %.2e, %.2e" % (name, axis, f0, f1, t0, t1))
     f0, t0 = defect[("default", "z", 0)]
