@@ -18,7 +18,8 @@ endif()
 message(STATUS "rollkin: LAMMPS ${LAMMPS_VERSION} found; building rollkin-lmp and rollkin_lammps")
 
 # The measuring half of the driver's analysis (examples/dem/measure.hpp), no engine, no OpenMP.
-add_library(rollkin_lammps_style OBJECT compute_rollkin_contacts.cpp compute_rollkin_contacts_comm.cpp)
+add_library(rollkin_lammps_style OBJECT compute_rollkin_contacts.cpp compute_rollkin_contacts_comm.cpp
+            pair_rollkin_granular.cpp pair_rollkin_granular_coeffs.cpp)
 target_include_directories(rollkin_lammps_style PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # compat/fmt first, as a system directory: Debian's LAMMPS headers then find it (and its
 # warnings, like theirs, do not fail -Werror builds).
@@ -84,6 +85,13 @@ if(ROLLKIN_BUILD_TESTS)
     rollkin_lammps_test(trajectory REQUIRES lammps3d)
     rollkin_lammps_test(periodic_pair)
     rollkin_lammps_test(broken_cli REQUIRES lammps3d)
+    # pair_style rollkin/granular: tests/pair_tests.py, one case per test
+    foreach(_case pair_faithful pair_restart pair_errors pair_objectivity pair_slip pair_with_compute pair_single pair_size_ratio)
+      add_test(NAME lammps.${_case}
+               COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/tests/pair_tests.py ${_case}
+                       --work ${_lmp_work} --lmp $<TARGET_FILE:rollkin_lmp> --mpirun ${ROLLKIN_MPIRUN})
+      set_tests_properties(lammps.${_case} PROPERTIES TIMEOUT 300 PROCESSORS 2)
+    endforeach()
     # Route A: the stock lmp's embedded Python imports the lammps module (python3-lammps)
     set(_lmp_py 1)
     if(EXISTS /usr/bin/python3)

@@ -1,0 +1,325 @@
+// pair_style rollkin/granular (pair_rollkin_granular.h; docs/pair-style.md): the history, the
+// force loop and single(); the coefficients are in pair_rollkin_granular_coeffs.cpp.
+#include "pair_rollkin_granular.h"
+
+#include <rollkin/springs.hpp>
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "fix.h"
+#include "force.h"
+#include "memory.h"
+#include "modify.h"
+#include "neigh_list.h"
+#include "neighbor.h"
+#include "update.h"
+#include "utils.h"
+
+#include <Eigen/Core>
+#include <mpi.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <limits>
+
+using namespace LAMMPS_NS;
+
+namespace rollkin_lammps {
+namespace {
+
+constexpr const char *kFixId = "NEIGH_HISTORY_ROLLKIN";
+constexpr const char *kDummyId = "NEIGH_HISTORY_ROLLKIN_DUMMY";
+
+/// The public data members at the head of LAMMPS_NS::FixNeighHistory (29 Sep 2021), whose
+/// header Debian does not ship: the per-neighbour flags and values the fix keeps for the
+/// pair's list, and the pair it serves. A view of the fix "NEIGH_HISTORY" creates; never built.
+struct NeighHistoryView : public Fix {
+  int nlocal_neigh, nall_neigh, use_bit_flag;
+  int **firstflag;
+  double **firstvalue;
+  Pair *pair;
+};
+NeighHistoryView *view(Fix *f) { return static_cast<NeighHistoryView *>(f); }
+
+using V3 = Eigen::Vector3d;
+using Map3 = Eigen::Map<const Eigen::Vector3d>;
+
+/// The law's parameters for one contact from pair granular's coefficients (docs/pair-style.md):
+/// the dashpots of `rolling sds` and `twisting sds` are per velocity (no m_eff), `twisting sds`'s
+/// limit has no arm, and `twisting marshall` takes kt a²/2, γ_t a²/2, 2μ/3 with a = √(R_eff δ).
+rollkin::SpringLaw<double> law_of(const GranularCoeffs &c, double meff, double reff, double delta) {
+  rollkin::SpringLaw<double> l;
+  l.kn = c.kn;
+  l.gamma_n = c.eta_n;
+  l.kt = c.kt;
+  l.gamma_t = c.xt * c.eta_n;
+  l.mu = c.mu;
+  if (c.rolling) {
+    l.kr = c.kr;
+    l.gamma_r = c.gr / meff;
+    l.mu_r = c.mur;
+  }
+  const double a2 = reff * delta, a = std::sqrt(a2);
+  if (c.twisting == 1) {
+    l.ktw = c.ktw;
+    l.gamma_tw = c.gtw / meff;
+    l.mu_tw = a > 0 ? c.mutw / a : 0.0;
+  } else if (c.twisting == 2) {
+    l.ktw = 0.5 * c.kt * a2;
+    l.gamma_tw = 0.5 * l.gamma_t * a2;
+    l.mu_tw = 2.0 / 3.0 * c.mu;
+  }
+  l.twist_arm = rollkin::TwistArm::contact_radius;
+  l.rolling = c.measure == 1 ? rollkin::RollingSpringMeasure::type1 : rollkin::RollingSpringMeasure::type3;
+  l.transport = static_cast<rollkin::HistoryTransport>(c.transport);
+  // the compatible mode caps the twist as pair granular does (the moment takes -sign(rate))
+  if (l.transport == rollkin::HistoryTransport::project) l.twist_cap = rollkin::TwistCap::rate_sign;
+  return l;
+}
+
+}  // namespace
+
+PairRollkinGranular::PairRollkinGranular(LAMMPS *instance) : Pair(instance) {
+  single_enable = 1;
+  no_virial_fdotr_compute = 1;
+  finitecutflag = 1;
+  writedata = 1;
+  single_extra = 12;
+  svector = new double[12];
+  // fix NEIGH_HISTORY records every neighbour (the list is a plain half list, not pair
+  // granular's size list, whose request flags Debian's headers do not declare)
+  beyond_contact = 1;
+  nondefault_history_transfer = 1;
+  // placeholder, replaced by fix NEIGH_HISTORY in init_style (keeps the fix order of the input);
+  // before the box exists (pair_style, then read_data with its PairIJ Coeffs) fixes cannot be made
+  if (domain->box_exist) add_placeholder();
+}
+
+PairRollkinGranular::~PairRollkinGranular() {
+  delete[] svector;
+  if (modify->find_fix(kFixId) >= 0) modify->delete_fix(kFixId);
+  if (modify->find_fix(kDummyId) >= 0) modify->delete_fix(kDummyId);
+  if (allocated) {
+    memory->destroy(setflag);
+    memory->destroy(cutsq);
+  }
+}
+
+void PairRollkinGranular::add_placeholder() {
+  if (modify->find_fix(kDummyId) < 0 && modify->find_fix(kFixId) < 0)
+    modify->add_fix(std::string(kDummyId) + " all DUMMY");
+}
+
+void PairRollkinGranular::error_all(const std::string &message) {
+  error->all(FLERR, std::string("pair rollkin/granular: ") + message);
+}
+
+
+void PairRollkinGranular::init_style() {
+  if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
+    error_all("requires atom_style sphere (radius, rmass, omega, torque)");
+  if (comm->ghost_velocity == 0) error_all("requires ghost atoms store velocity: comm_modify vel yes");
+  if (!atom->tag_enable) error_all("requires atom IDs (for the contact history)");
+  if (!(update->dt > 0) || !std::isfinite(update->dt)) error_all("requires a positive finite timestep");
+
+  neighbor->request(this, instance_me);
+
+  if (modify->find_fix(kFixId) < 0) {
+    const std::string fix = std::string(kFixId) + " all NEIGH_HISTORY " + std::to_string(kHistory);
+    if (modify->find_fix(kDummyId) >= 0) modify->replace_fix(kDummyId, fix, 1);
+    else modify->add_fix(fix, 1);
+  }
+  const int ifix = modify->find_fix(kFixId);
+  if (ifix < 0 || std::strcmp(modify->fix[ifix]->style, "NEIGH_HISTORY") != 0)
+    error_all("could not create its fix NEIGH_HISTORY");
+  fix_history_ = modify->fix[ifix];
+  view(fix_history_)->pair = this;
+
+  for (int i = 0; i < modify->nfix; i++)
+    if (modify->fix[i]->rigid_flag) error_all("does not support rigid bodies (fix rigid)");
+  const int ifreeze = modify->find_fix_by_style("^freeze");
+  freeze_group_bit_ = ifreeze < 0 ? 0 : modify->fix[ifreeze]->groupbit;
+  if (modify->find_fix_by_style("^pour") >= 0 || modify->find_fix_by_style("^deposit") >= 0)
+    error_all("does not support fix pour/deposit (cutoffs from the radii present at init)");
+
+  // largest radius of each type, over the ranks; and the lightest mass for the time step check
+  std::vector<double> local(static_cast<std::size_t>(ntypes_ + 1), 0.0);
+  double mmin = std::numeric_limits<double>::max();
+  for (int i = 0; i < atom->nlocal; i++) {
+    double &r = local[static_cast<std::size_t>(atom->type[i])];
+    r = std::max(r, atom->radius[i]);
+    if (atom->rmass[i] > 0) mmin = std::min(mmin, atom->rmass[i]);
+  }
+  MPI_Allreduce(local.data(), maxrad_.data(), ntypes_ + 1, MPI_DOUBLE, MPI_MAX, world);
+  double mall = mmin;
+  MPI_Allreduce(&mmin, &mall, 1, MPI_DOUBLE, MPI_MIN, world);
+
+  // the history transfer of pair granular (every value negated) where every type pair uses it
+  lammps_transfer_ = true;
+  double knmax = 0;
+  for (int i = 1; i <= ntypes_; i++)
+    for (int j = i; j <= ntypes_; j++)
+      if (setflag[i][j]) {
+        lammps_transfer_ = lammps_transfer_ && at(i, j).transport == 2;
+        knmax = std::max({knmax, at(i, j).kn, at(i, j).kt});
+      }
+  // a sane time step: the normal contact period of the lightest pair is pi sqrt(m_eff / kn)
+  if (knmax > 0 && mall < std::numeric_limits<double>::max()) {
+    const double period = M_PI * std::sqrt(0.5 * mall / knmax);
+    if (update->dt > 0.2 * period && comm->me == 0)
+      error->warning(FLERR, std::string("pair rollkin/granular: timestep ") + std::to_string(update->dt) +
+                                " is above 1/5 of the shortest contact period " + std::to_string(period));
+  }
+}
+
+
+template <class Response>
+bool PairRollkinGranular::contact(int i, int j, double *hist, bool update_history, Response &out) {
+  double **x = atom->x, **v = atom->v, **omega = atom->omega;
+  const double *radius = atom->radius, *rmass = atom->rmass;
+  const double radi = radius[i], radj = radius[j], radsum = radi + radj;
+  const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
+  if (dx * dx + dy * dy + dz * dz >= radsum * radsum) return false;
+  auto fail = [&](const char *why) {
+    error->one(FLERR, std::string("pair rollkin/granular: atoms ") + std::to_string(atom->tag[i]) + " and " +
+                          std::to_string(atom->tag[j]) + ": " + why);
+  };
+  // p = j, q = i (LAMMPS's normal points from j to i)
+  const auto c = rollkin::make_sphere_contact(Map3(x[j]), Map3(x[i]), radj, radi);
+  if (!c) fail(c.message());
+  const auto &sc = c.value();
+  double mi = rmass[i], mj = rmass[j];
+  double meff = mi * mj / (mi + mj);
+  if (atom->mask[i] & freeze_group_bit_) meff = mj;
+  if (atom->mask[j] & freeze_group_bit_) meff = mi;
+  const GranularCoeffs &cf = at(atom->type[i], atom->type[j]);
+  const auto law = law_of(cf, meff, sc.effective_radius(), sc.overlap());
+  // the setup force (no step taken, history kept as pair granular does): the limit of a
+  // vanishing step, dt 2^-64, the dashpots' rates unchanged
+  const double dt = update_history ? update->dt : std::ldexp(update->dt, -64);
+  const rollkin::PairMotion<double, 3> step{Map3(v[j]) * dt, Map3(v[i]) * dt, Map3(omega[j]) * dt,
+                                            Map3(omega[i]) * dt};
+  rollkin::SpringHistory<double, 3> h;
+  h.tangential = Map3(hist);
+  h.rolling = Map3(hist + 3);
+  h.twist = hist[6];
+  h.n = Map3(hist + 7);
+  const auto r = rollkin::spring_update(law, sc, step, dt, meff, h);
+  if (!r) fail(r.message());
+  out = r.value();
+  if (update_history) {
+    for (int d = 0; d < 3; d++) {
+      hist[d] = h.tangential[d];
+      hist[3 + d] = h.rolling[d];
+      hist[7 + d] = h.n[d];
+    }
+    hist[6] = h.twist;
+  }
+  return true;
+}
+
+void PairRollkinGranular::compute(int eflag, int vflag) {
+  ev_init(eflag, vflag);
+  const bool update_history = !update->setupflag;
+  double **x = atom->x, **f = atom->f, **torque = atom->torque;
+  const int nlocal = atom->nlocal, newton_pair = force->newton_pair;
+  const int inum = list->inum;
+  int *ilist = list->ilist, *numneigh = list->numneigh, **firstneigh = list->firstneigh;
+  int **firsttouch = view(fix_history_)->firstflag;
+  double **firsthistory = view(fix_history_)->firstvalue;
+  rollkin::SpringResponse<double, 3> r;
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    int *touch = firsttouch[i], *jlist = firstneigh[i];
+    double *allhistory = firsthistory[i];
+    for (int jj = 0; jj < numneigh[i]; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      double *hist = &allhistory[kHistory * jj];
+      if (!contact(i, j, hist, update_history, r)) {
+        touch[jj] = 0;
+        for (int k = 0; k < kHistory; k++) hist[k] = 0.0;
+        continue;
+      }
+      touch[jj] = 1;
+      for (int d = 0; d < 3; d++) {
+        f[i][d] += r.force[d];
+        torque[i][d] += r.torque_q[d];
+      }
+      if (newton_pair || j < nlocal)
+        for (int d = 0; d < 3; d++) {
+          f[j][d] -= r.force[d];
+          torque[j][d] += r.torque_p[d];
+        }
+      if (evflag)
+        ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, r.force[0], r.force[1], r.force[2], x[i][0] - x[j][0],
+                     x[i][1] - x[j][1], x[i][2] - x[j][2]);
+    }
+  }
+}
+
+void PairRollkinGranular::transfer_history(double *source, double *target) {
+  // j's copy of pair (i, j), read when the list has (j, i): the sliding spring and the normal
+  // change sign under p <-> q, the rolling spring and the twist do not (theory §13). Pair
+  // granular negates every value; with transport project everywhere this style does the same.
+  static constexpr double kSign[kHistory] = {-1, -1, -1, 1, 1, 1, 1, -1, -1, -1};
+  for (int k = 0; k < kHistory; k++) target[k] = (lammps_transfer_ ? -1.0 : kSign[k]) * source[k];
+}
+
+double PairRollkinGranular::single(int i, int j, int /*itype*/, int /*jtype*/, double rsq, double /*factor_coul*/,
+                                   double /*factor_lj*/, double &fforce) {
+  fforce = 0.0;
+  for (int m = 0; m < single_extra; m++) svector[m] = 0.0;
+  if (i >= atom->nlocal + atom->nghost || j >= atom->nlocal + atom->nghost)
+    error_all("single() on atoms that are not on this rank");
+  // the stored history of the pair: in i's list, or in j's (then transferred) if j is owned
+  double hist[kHistory] = {0};
+  auto find = [&](int a, int b) -> double * {
+    if (a >= atom->nlocal || !list || !fix_history_) return nullptr;
+    for (int jj = 0; jj < list->numneigh[a]; jj++)
+      if ((list->firstneigh[a][jj] & NEIGHMASK) == b) return &view(fix_history_)->firstvalue[a][kHistory * jj];
+    return nullptr;
+  };
+  if (const double *h = find(i, j)) {
+    std::copy(h, h + kHistory, hist);
+  } else if (double *h2 = find(j, i)) {
+    transfer_history(h2, hist);
+  }
+  rollkin::SpringResponse<double, 3> r;
+  if (!contact(i, j, hist, false, r)) return 0.0;
+  double **x = atom->x;
+  const V3 del(x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]);
+  const double dist = std::sqrt(rsq);
+  const V3 n = del / dist;
+  const double fn = r.force.dot(n);
+  const V3 ft = r.force - fn * n;
+  // the couple on q (i): torque_q = r_q x F + couple, r_q = -(radi - delta/2) n
+  const double arm = atom->radius[i] - 0.5 * (atom->radius[i] + atom->radius[j] - dist);
+  const V3 couple = r.torque_q + arm * n.cross(r.force);
+  const double reff = atom->radius[i] * atom->radius[j] / (atom->radius[i] + atom->radius[j]);
+  const V3 fr = couple.cross(n) / reff;  // couple = R_eff n x f_r + M_tw n
+  fforce = fn / dist;
+  for (int d = 0; d < 3; d++) {
+    svector[d] = ft[d];
+    svector[4 + d] = fr[d];
+    svector[9 + d] = del[d];
+  }
+  svector[3] = ft.norm();
+  svector[7] = fr.norm();
+  svector[8] = couple.dot(n);
+  return 0.0;
+}
+
+double PairRollkinGranular::memory_usage() {
+  return static_cast<double>(coeffs_.capacity() * sizeof(GranularCoeffs));
+}
+
+namespace {
+Pair *create_pair(LAMMPS *lmp) { return new PairRollkinGranular(lmp); }
+}  // namespace
+
+void register_pair_style(LAMMPS *lmp) { (*lmp->force->pair_map)["rollkin/granular"] = &create_pair; }
+
+}  // namespace rollkin_lammps
