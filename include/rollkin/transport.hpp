@@ -284,12 +284,11 @@ Vec<S, D> finite_deformation(const Contact<S, D>& c_old, const PairMotion<S, D>&
 
 namespace detail {
 /// `finite_deformation_at_end` from the lever arms and the step rotations' quaternions (3D):
-/// `ΔRᵀ r` is r turned by the conjugate quaternion.
+/// `(I − ΔRᵀ) r` by `turned_back_displacement`.
 template <class S>
 ROLLKIN_INLINE Vec<S, 3> end_deformation(const PairMotion<S, 3>& m, const Vec<S, 3>& r_p, const Vec<S, 3>& r_q,
                                          const Eigen::Matrix<S, 4, 1>& qp, const Eigen::Matrix<S, 4, 1>& qq) {
-  return m.du_q - m.du_p + (r_q - quat_rotate<S>(quat_conj<S>(qq), r_q)) -
-         (r_p - quat_rotate<S>(quat_conj<S>(qp), r_p));
+  return m.du_q - m.du_p + turned_back_displacement<S>(qq, r_q) - turned_back_displacement<S>(qp, r_p);
 }
 /// The same in 2D (ΔRᵀ: the rotation by −dθ).
 template <class S>

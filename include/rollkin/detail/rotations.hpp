@@ -162,6 +162,16 @@ ROLLKIN_INLINE Vec<S, 2> turned_back_displacement(S a, const Vec<S, 2>& r) {
   angle_sin_versine<S>(a, s, v);
   return Vec<S, 2>(v * r(0) - s * r(1), v * r(1) + s * r(0));
 }
+/// 3D: `(I − ΔRᵀ) r` for the unit quaternion q = (w, u) of ΔR, `2 (w (u × r) − u × (u × r))`:
+/// the finite-step displacement of the material point at r of a body turned by ΔR, seen from the
+/// end of the step (as the 2D overload; without the cancellation of r − ΔRᵀ r).
+template <class S>
+ROLLKIN_INLINE Vec<S, 3> turned_back_displacement(const Eigen::Matrix<S, 4, 1>& q, const Vec<S, 3>& r) {
+  const S w = q(0), x = q(1), y = q(2), z = q(3);
+  const S a = y * r(2) - z * r(1), b = z * r(0) - x * r(2), c = x * r(1) - y * r(0);  // u × r
+  return Vec<S, 3>(S(2) * (w * a - (y * c - z * b)), S(2) * (w * b - (z * a - x * c)),
+                   S(2) * (w * c - (x * b - y * a)));
+}
 /// The quaternion of the least rotation taking unit a to unit b, `(1 + a·b, a × b)` normalised.
 /// @pre 1 + a·b > 0.
 template <class S>
