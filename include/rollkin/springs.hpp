@@ -92,9 +92,11 @@ template <class S, int D>
 ROLLKIN_INLINE Status spring_input_status(const SpringLaw<S>& law, const PairMotion<S, D>& m, S dt, S m_eff,
                                           const SpringHistory<S, D>& h) {
   const S nn = h.n.squaredNorm();
-  const S sum = (m.du_p - m.du_p).sum() + (m.du_q - m.du_q).sum() + (m.dth_p - m.dth_p).sum() +
-                (m.dth_q - m.dth_q).sum() + (h.tangential - h.tangential).sum() + (h.rolling - h.rolling).sum() +
-                (h.twist - h.twist) + (nn - nn) + (dt - dt) + (m_eff - m_eff);
+  // x − x is 0 for finite x, NaN otherwise: summed as vectors first, one reduction per kind
+  const S sum =
+      ((m.du_p - m.du_p) + (m.du_q - m.du_q) + (h.tangential - h.tangential) + (h.rolling - h.rolling)).sum() +
+      ((m.dth_p - m.dth_p) + (m.dth_q - m.dth_q)).sum() + (h.twist - h.twist) + (nn - nn) + (dt - dt) +
+      (m_eff - m_eff);
   const S lo = S(1) - S(Tolerance<S>::unit()), hi = S(1) + S(Tolerance<S>::unit());
   const bool n_ok = nn == S(0) || (nn >= lo * lo && nn <= hi * hi);
   if (sum == S(0) && dt > S(0) && m_eff > S(0) && n_ok && law_ok(law)) return Status::ok;
@@ -162,9 +164,9 @@ ROLLKIN_INLINE Checked<SpringResponse<S, D>> spring_law(const SpringLaw<S>& law,
   out.force = f;
   out.torque_q = vec_cross<S, D>(r_q, f) + couple;
   out.torque_p = vec_cross<S, D>(f, r_p) - couple;  // r_p × (−f)
-  const bool finite = (out.force - out.force).sum() + (out.torque_p - out.torque_p).sum() +
-                          (out.torque_q - out.torque_q).sum() + (nh.tangential - nh.tangential).sum() +
-                          (nh.rolling - nh.rolling).sum() + (nh.twist - nh.twist) ==
+  const bool finite = ((out.force - out.force) + (nh.tangential - nh.tangential) + (nh.rolling - nh.rolling)).sum() +
+                          ((out.torque_p - out.torque_p) + (out.torque_q - out.torque_q)).sum() +
+                          (nh.twist - nh.twist) ==
                       S(0);
   if (!finite) return {R{}, Status::non_finite_result};
   h = nh;
