@@ -23,10 +23,10 @@ ROLLKIN_INLINE Eigen::Matrix<S, 4, 1> quat_of(const Vec<S, 3>& phi) {
   using std::sqrt;
   const S a2 = phi.squaredNorm();
   S w, k;  // q = (cos(a/2), sin(a/2)/a φ)
-  if (a2 < S(1e-4)) {  // DEM steps (a = |ω| dt < 0.01): series to a⁶, error below a⁸/10⁷
-    // (products with the reciprocals: no division in a DEM step's rotation)
-    w = S(1) - a2 * S(1.0 / 8) * (S(1) - a2 * S(1.0 / 48) * (S(1) - a2 * S(1.0 / 120)));
-    k = S(0.5) - a2 * S(1.0 / 48) * (S(1) - a2 * S(1.0 / 80) * (S(1) - a2 * S(1.0 / 168)));
+  if (a2 < S(1e-4)) {  // DEM steps (a = |ω| dt < 0.01): series to a⁴, error below a⁶/46080
+    // (< 2.2e-17: a fifth of w's ulp, 0.03 of k's; products with the reciprocals, no division)
+    w = S(1) - a2 * S(1.0 / 8) * (S(1) - a2 * S(1.0 / 48));
+    k = S(0.5) - a2 * S(1.0 / 48) * (S(1) - a2 * S(1.0 / 80));
   } else {
     const S a = sqrt(a2);
     w = cos(a / S(2));
@@ -44,9 +44,9 @@ ROLLKIN_INLINE Vec<S, 3> rotvec_of(Eigen::Matrix<S, 4, 1> q) {
   if (q(0) < S(0)) q = -q;
   const Vec<S, 3> v = q.template tail<3>();
   const S s2 = v.squaredNorm();
-  if (s2 < S(1e-4)) {  // 2 atan(x)/x v/w, x = s/w: the series to x⁸ (error below x¹⁰/11)
+  if (s2 < S(1e-4)) {  // 2 atan(x)/x v/w, x = s/w: the series to x⁶ (relative error below x⁸/9 < 1.2e-17)
     const S w = q(0), x2 = s2 / (w * w);
-    return (S(2) / w) * (S(1) - x2 * (S(1.0 / 3) - x2 * (S(1.0 / 5) - x2 * (S(1.0 / 7) - x2 * S(1.0 / 9))))) * v;
+    return (S(2) / w) * (S(1) - x2 * (S(1.0 / 3) - x2 * (S(1.0 / 5) - x2 * S(1.0 / 7)))) * v;
   }
   const S s = sqrt(s2);
   return (S(2) * atan2(s, q(0)) / s) * v;
