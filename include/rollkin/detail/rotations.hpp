@@ -71,10 +71,19 @@ ROLLKIN_INLINE Eigen::Matrix<S, 4, 1> quat_conj(Eigen::Matrix<S, 4, 1> q) {
 template <class S>
 ROLLKIN_INLINE Mat<S, 3> quat_matrix(const Eigen::Matrix<S, 4, 1>& q) {
   const S w = q(0), x = q(1), y = q(2), z = q(3);
+  const S tx = S(2) * x, ty = S(2) * y, tz = S(2) * z;  // the products once (as Eigen's toRotationMatrix)
+  const S twx = tx * w, twy = ty * w, twz = tz * w, txx = tx * x, txy = ty * x, txz = tz * x;
+  const S tyy = ty * y, tyz = tz * y, tzz = tz * z;
   Mat<S, 3> R;
-  R << S(1) - S(2) * (y * y + z * z), S(2) * (x * y - w * z), S(2) * (x * z + w * y),
-      S(2) * (x * y + w * z), S(1) - S(2) * (x * x + z * z), S(2) * (y * z - w * x),
-      S(2) * (x * z - w * y), S(2) * (y * z + w * x), S(1) - S(2) * (x * x + y * y);
+  R(0, 0) = S(1) - (tyy + tzz);
+  R(0, 1) = txy - twz;
+  R(0, 2) = txz + twy;
+  R(1, 0) = txy + twz;
+  R(1, 1) = S(1) - (txx + tzz);
+  R(1, 2) = tyz - twx;
+  R(2, 0) = txz - twy;
+  R(2, 1) = tyz + twx;
+  R(2, 2) = S(1) - (txx + tyy);
   return R;
 }
 /// The least rotation taking unit a to unit b: `I + [v]× + [v]×²/(1 + c)`, v = a × b, c = a·b
