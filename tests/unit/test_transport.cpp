@@ -3,6 +3,7 @@
 #include <rollkin/testing.hpp>
 #include <rollkin/transport.hpp>
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <unsupported/Eigen/AutoDiff>
 
@@ -234,4 +235,18 @@ TEST_CASE("transport works with autodiff scalars: d(R xi)/d(spin) = n x R xi", "
   }
   CHECK((der - V3(0, 0.6, 0.8).cross(val)).norm() <= 1e-15);
   CHECK(rk::frame_rotation(n0, n1, VA(AD(0.1), AD(0.2), AD(0)), VA(AD(0), AD(0.3), AD(0.1))).ok());
+}
+
+TEST_CASE("the step rotations' series agree with the closed forms to rounding", "[transport]") {
+  // quat_of's series (|φ| < 0.01) and rotvec_of's (sin(|φ|/2) < 0.01) on both sides of their
+  // thresholds: a term too few would miss by 1e-13 or more
+  Rng g(43);
+  for (const double a : {1e-3, 5e-3, 9.99e-3, 1.01e-2, 1.99e-2}) {
+    for (int k = 0; k < 5; ++k) {
+      const V3 axis = unit<double, 3>(g), phi = a * axis;
+      CHECK((rot(phi) - Eigen::AngleAxisd(a, axis).toRotationMatrix()).cwiseAbs().maxCoeff() <= 1e-15);
+      // log(exp(φ)): the quaternion of φ and back
+      CHECK((rk::relative_rotation_increment<double, 3>(V3::Zero(), phi) - phi).norm() <= 1e-15 * a);
+    }
+  }
 }
