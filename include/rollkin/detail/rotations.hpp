@@ -23,10 +23,10 @@ ROLLKIN_INLINE Eigen::Matrix<S, 4, 1> quat_of(const Vec<S, 3>& phi) {
   using std::sqrt;
   const S a2 = phi.squaredNorm();
   S w, k;  // q = (cos(a/2), sin(a/2)/a φ)
-  if (a2 < S(1e-4)) {  // DEM steps (a = |ω| dt < 0.01): series to a⁶, error below a⁸/10⁷
-    // (products with the reciprocals: no division in a DEM step's rotation)
-    w = S(1) - a2 * S(1.0 / 8) * (S(1) - a2 * S(1.0 / 48) * (S(1) - a2 * S(1.0 / 120)));
-    k = S(0.5) - a2 * S(1.0 / 48) * (S(1) - a2 * S(1.0 / 80) * (S(1) - a2 * S(1.0 / 168)));
+  if (a2 < S(1e-4)) {  // DEM steps (a = |ω| dt < 0.01): series to a⁴, error below a⁶/46080
+    // (< 2.2e-17: a fifth of w's ulp, 0.03 of k's; products with the reciprocals, no division)
+    w = S(1) - a2 * S(1.0 / 8) * (S(1) - a2 * S(1.0 / 48));
+    k = S(0.5) - a2 * S(1.0 / 48) * (S(1) - a2 * S(1.0 / 80));
   } else {
     const S a = sqrt(a2);
     w = cos(a / S(2));
@@ -44,9 +44,9 @@ ROLLKIN_INLINE Vec<S, 3> rotvec_of(Eigen::Matrix<S, 4, 1> q) {
   if (q(0) < S(0)) q = -q;
   const Vec<S, 3> v = q.template tail<3>();
   const S s2 = v.squaredNorm();
-  if (s2 < S(1e-4)) {  // 2 atan(x)/x v/w, x = s/w: the series to x⁸ (error below x¹⁰/11)
+  if (s2 < S(1e-4)) {  // 2 atan(x)/x v/w, x = s/w: the series to x⁶ (relative error below x⁸/9 < 1.2e-17)
     const S w = q(0), x2 = s2 / (w * w);
-    return (S(2) / w) * (S(1) - x2 * (S(1.0 / 3) - x2 * (S(1.0 / 5) - x2 * (S(1.0 / 7) - x2 * S(1.0 / 9))))) * v;
+    return (S(2) / w) * (S(1) - x2 * (S(1.0 / 3) - x2 * (S(1.0 / 5) - x2 * S(1.0 / 7)))) * v;
   }
   const S s = sqrt(s2);
   return (S(2) * atan2(s, q(0)) / s) * v;
@@ -71,10 +71,19 @@ ROLLKIN_INLINE Eigen::Matrix<S, 4, 1> quat_conj(Eigen::Matrix<S, 4, 1> q) {
 template <class S>
 ROLLKIN_INLINE Mat<S, 3> quat_matrix(const Eigen::Matrix<S, 4, 1>& q) {
   const S w = q(0), x = q(1), y = q(2), z = q(3);
+  const S tx = S(2) * x, ty = S(2) * y, tz = S(2) * z;  // the products once (as Eigen's toRotationMatrix)
+  const S twx = tx * w, twy = ty * w, twz = tz * w, txx = tx * x, txy = ty * x, txz = tz * x;
+  const S tyy = ty * y, tyz = tz * y, tzz = tz * z;
   Mat<S, 3> R;
-  R << S(1) - S(2) * (y * y + z * z), S(2) * (x * y - w * z), S(2) * (x * z + w * y),
-      S(2) * (x * y + w * z), S(1) - S(2) * (x * x + z * z), S(2) * (y * z - w * x),
-      S(2) * (x * z - w * y), S(2) * (y * z + w * x), S(1) - S(2) * (x * x + y * y);
+  R(0, 0) = S(1) - (tyy + tzz);
+  R(0, 1) = txy - twz;
+  R(0, 2) = txz + twy;
+  R(1, 0) = txy + twz;
+  R(1, 1) = S(1) - (txx + tzz);
+  R(1, 2) = tyz - twx;
+  R(2, 0) = txz - twy;
+  R(2, 1) = tyz + twx;
+  R(2, 2) = S(1) - (txx + tyy);
   return R;
 }
 /// The least rotation taking unit a to unit b: `I + [v]× + [v]×²/(1 + c)`, v = a × b, c = a·b
@@ -161,6 +170,16 @@ ROLLKIN_INLINE Vec<S, 2> turned_back_displacement(S a, const Vec<S, 2>& r) {
   S s, v;
   angle_sin_versine<S>(a, s, v);
   return Vec<S, 2>(v * r(0) - s * r(1), v * r(1) + s * r(0));
+}
+/// 3D: `(I − ΔRᵀ) r` for the unit quaternion q = (w, u) of ΔR, `2 (w (u × r) − u × (u × r))`:
+/// the finite-step displacement of the material point at r of a body turned by ΔR, seen from the
+/// end of the step (as the 2D overload; without the cancellation of r − ΔRᵀ r).
+template <class S>
+ROLLKIN_INLINE Vec<S, 3> turned_back_displacement(const Eigen::Matrix<S, 4, 1>& q, const Vec<S, 3>& r) {
+  const S w = q(0), x = q(1), y = q(2), z = q(3);
+  const S a = y * r(2) - z * r(1), b = z * r(0) - x * r(2), c = x * r(1) - y * r(0);  // u × r
+  return Vec<S, 3>(S(2) * (w * a - (y * c - z * b)), S(2) * (w * b - (z * a - x * c)),
+                   S(2) * (w * c - (x * b - y * a)));
 }
 /// The quaternion of the least rotation taking unit a to unit b, `(1 + a·b, a × b)` normalised.
 /// @pre 1 + a·b > 0.
