@@ -228,7 +228,7 @@ System<Dim> gear_pair(const ContactLaw& law, bool twist, int steps, double* angl
 }
 }  // namespace
 
-TEMPLATE_TEST_CASE_SIG("rolling resistance stops meshing gears; off, or mu_r = 0, they turn on",
+TEMPLATE_TEST_CASE_SIG("rolling resistance stops meshing gears, which turn with it off or with mu_r = 0",
                        "[dem][rolling]", ((int Dim), Dim), 2, 3) {
   const ContactLaw off{1e5, 1e5, 0.5, 0, 0};
   ContactLaw zero = off;  // springs and dashpot, but no limit: no moment at all
