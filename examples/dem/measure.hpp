@@ -341,6 +341,19 @@ struct Fabric {
   double effective_coordination = 0;  ///< 2M/N̄
 };
 
+/// Fabric from the totals M, N and N̄ over all parts (already reduced): part = {M, N, N̄}.
+inline Fabric fabric_from_totals(const double part[3]) {
+  Fabric r;
+  r.contacts = static_cast<long>(part[0]);
+  r.particles = static_cast<long>(part[1]);
+  r.effective_particles = static_cast<long>(part[2]);
+  const double m2 = 2.0 * static_cast<double>(r.contacts);
+  r.coordination = r.particles > 0 ? m2 / static_cast<double>(r.particles) : 0.0;
+  r.effective_coordination =
+      r.effective_particles > 0 ? m2 / static_cast<double>(r.effective_particles) : 0.0;
+  return r;
+}
+
 /// Fabric of `contacts` contacts among the n particles whose contact numbers are count[0..n).
 /// For a split set (MPI), each part passes its own contacts and particles (each counted once
 /// over all parts, count including the part's contacts with other parts' particles) and `red`
@@ -352,15 +365,7 @@ inline Fabric fabric_from_counts(long contacts, const int* count, std::size_t n,
   double part[3] = {static_cast<double>(contacts), static_cast<double>(n),
                     static_cast<double>(effective)};
   red.sum(part, 3);
-  Fabric r;
-  r.contacts = static_cast<long>(part[0]);
-  r.particles = static_cast<long>(part[1]);
-  r.effective_particles = static_cast<long>(part[2]);
-  const double m2 = 2.0 * static_cast<double>(r.contacts);
-  r.coordination = r.particles > 0 ? m2 / static_cast<double>(r.particles) : 0.0;
-  r.effective_coordination =
-      r.effective_particles > 0 ? m2 / static_cast<double>(r.effective_particles) : 0.0;
-  return r;
+  return fabric_from_totals(part);
 }
 
 /// Fabric of n particles with these contacts (records with indices i and j).

@@ -4,7 +4,10 @@
 // overloads; see compat/fmt/format.h for why).
 #include "compute_rollkin_contacts.h"
 
-#include "measure.hpp"  // examples/dem: ContactInput, measure_contact, rolling_stats, fabric
+#include "measure.hpp"      // examples/dem: ContactInput, measure_contact, fabric_from_totals
+#include "moment_sums.hpp"  // examples/dem: the statistics' one-pass sums
+
+#include <rollkin/batch.hpp>
 
 #include "atom.h"
 #include "comm.h"
@@ -36,21 +39,6 @@ namespace {
 
 /// Columns of the local array before the optional mode coordinates.
 constexpr int kBaseColumns = 17;
-
-/// Sums and maxima over the ranks of `world` (MPI_Allreduce, in place).
-class MpiReduction : public dem::StatsReduction {
- public:
-  explicit MpiReduction(MPI_Comm world) : world_(world) {}
-  void sum(double *values, int n) const override {
-    MPI_Allreduce(MPI_IN_PLACE, values, n, MPI_DOUBLE, MPI_SUM, world_);
-  }
-  void max(double *values, int n) const override {
-    MPI_Allreduce(MPI_IN_PLACE, values, n, MPI_DOUBLE, MPI_MAX, world_);
-  }
-
- private:
-  MPI_Comm world_;
-};
 
 bool yes_no(const char *value, const std::string &keyword, Error *error) {
   if (std::strcmp(value, "yes") == 0) return true;
@@ -108,20 +96,24 @@ Eigen::Vector3d to3(const dem::Vec<Dim> &v) {
 
 }  // namespace
 
-/// The measures of the last evaluation (kept to reuse their storage).
+/// The contact list of the last evaluation (p, q: local atom indices) and the batched
+/// kernels' statuses; kept so that their storage is reused.
 struct ComputeRollkinContacts::Workspace {
-  std::vector<dem::ContactMeasures<2>> m2;
-  std::vector<dem::ContactMeasures<3>> m3;
-  std::vector<std::int64_t> id_p, id_q;
-  std::vector<int> owned;
-  template <int Dim>
-  std::vector<dem::ContactMeasures<Dim>> &measures() {
-    if constexpr (Dim == 2)
-      return m2;
-    else
-      return m3;
-  }
+  std::size_t m = 0;                    // contacts
+  std::vector<int> p, q;                // capacity >= m
+  std::vector<double> values;           // the statistics' measures, W per contact (evaluate)
+  std::vector<double> modes;            // with modes yes: their values in evaluate (unused)
+  std::vector<rollkin::Status> status;  // the batched kernels' statuses
 };
+
+namespace {
+/// Grows v to at least n elements (by a quarter more, so that a slowly growing contact count
+/// does not reallocate every evaluation); never shrinks.
+template <class T>
+void grow(std::vector<T> &v, std::size_t n) {
+  if (v.size() < n) v.resize(n + n / 4);
+}
+}  // namespace
 
 ComputeRollkinContacts::~ComputeRollkinContacts() = default;
 
@@ -166,7 +158,7 @@ ComputeRollkinContacts::ComputeRollkinContacts(LAMMPS *instance, int narg, char 
   size_local_cols = kBaseColumns + (modes_ ? nmodes : 0);
   size_local_rows = 0;
 
-  comm_forward = 9;  // x, v and omega of the ghosts
+  comm_forward = 9;  // v and omega of the ghosts, and x when the box changes (forward_x_)
   comm_reverse = 1;  // contacts of the ghosts
 }
 
@@ -212,27 +204,103 @@ void ComputeRollkinContacts::compute_local() {
   seconds_ += MPI_Wtime() - t0;
 }
 
+void ComputeRollkinContacts::fill_vector_timing() {
+  if (!timing_) return;
+  double t = seconds_;
+  MPI_Allreduce(MPI_IN_PLACE, &t, 1, MPI_DOUBLE, MPI_MAX, world);
+  vec_[kVectorSize] = t;
+}
+
+const double *ComputeRollkinContacts::positions() const {
+  if (forward_x_) return pos_.data();
+  return atom->nlocal + atom->nghost > 0 ? atom->x[0] : nullptr;
+}
+
+namespace {
+/// The batch of the contact list: particle arrays as the evaluation used them (x: `x0`, the
+/// velocities with their affine part and the spins: the compute's copies), AoS, 3 per atom.
+template <int Dim>
+rollkin::SphereBatch<double, Dim, int> contact_batch(const double *x0, const double *vel,
+                                                     const double *spin, const double *radius,
+                                                     const std::vector<int> &p,
+                                                     const std::vector<int> &q, std::size_t m) {
+  rollkin::SphereBatch<double, Dim, int> in;
+  in.x = rollkin::aos<Dim>(x0, 3);
+  in.v = rollkin::aos<Dim>(vel, 3);
+  in.omega = rollkin::aos<rollkin::rot_dim(Dim)>(spin + (Dim == 2 ? 2 : 0), 3);  // 2D: omega_z
+  in.radius = rollkin::aos<1>(radius, 1);
+  in.p = rollkin::aos<1>(p.data(), 1);
+  in.q = rollkin::aos<1>(q.data(), 1);
+  in.count = static_cast<std::ptrdiff_t>(m);
+  return in;
+}
+/// Contact (p, q) again through measure_contact, the per-contact path with its statuses (and
+/// NaN for what it could not compute), on the arrays of contact_batch.
+template <int Dim>
+dem::ContactMeasures<Dim> measure_again(const double *x0, const double *vel, const double *spin,
+                                        const double *radius, int p, int q, bool modes) {
+  const auto sp = 3 * static_cast<std::size_t>(p), sq = 3 * static_cast<std::size_t>(q);
+  dem::ContactInput<Dim> in;
+  in.x_p = head<Dim>(x0 + sp);
+  in.x_q = head<Dim>(x0 + sq);
+  in.r_p = radius[p];
+  in.r_q = radius[q];
+  in.du_p = head<Dim>(vel + sp);
+  in.du_q = head<Dim>(vel + sq);
+  in.dtheta_p = rotation<Dim>(spin + sp);
+  in.dtheta_q = rotation<Dim>(spin + sq);
+  dem::MeasureOptions opt;
+  opt.type2 = false;  // not reported here
+  opt.modes = modes;
+  return dem::measure_contact(in, opt);
+}
+}  // namespace
+
 template <int Dim>
 void ComputeRollkinContacts::fill_rows() {
-  const std::vector<dem::ContactMeasures<Dim>> &measures = work_->measures<Dim>();
-  const std::size_t m = measures.size(), ncols = static_cast<std::size_t>(size_local_cols);
-  rows_.resize(m * ncols);
-  row_ptr_.resize(m);
+  const std::size_t m = work_->m, ncols = static_cast<std::size_t>(size_local_cols);
+  grow(rows_, m * ncols);
+  grow(row_ptr_, m);
+  const double *x0 = positions(), *radius = atom->radius;
+  const tagint *tag = atom->tag;
   for (std::size_t k = 0; k < m; ++k) {
     double *row = &rows_[k * ncols];
     row_ptr_[k] = row;
-    const dem::ContactMeasures<Dim> &c = measures[k];
-    row[0] = static_cast<double>(work_->id_p[k]);
-    row[1] = static_cast<double>(work_->id_q[k]);
-    const Eigen::Vector3d l = to3<Dim>(c.x_q - c.x_p), dt = to3<Dim>(c.def_t),
-                          t1 = to3<Dim>(c.type1_x_n), t3 = to3<Dim>(c.type3);
+    const int p = work_->p[k], q = work_->q[k];
+    const dem::Vec<Dim> l = head<Dim>(x0 + 3 * static_cast<std::size_t>(q)) -
+                            head<Dim>(x0 + 3 * static_cast<std::size_t>(p));
+    row[0] = static_cast<double>(tag[p]);
+    row[1] = static_cast<double>(tag[q]);
+    for (int a = 0; a < 3; ++a) row[2 + a] = a < Dim ? l(a) : 0.0;
+    row[5] = dem::overlap(radius[p], radius[q], l.norm());
+    if constexpr (Dim == 2) row[9] = row[12] = row[13] = row[16] = 0.0;  // no z, no twist
+  }
+  // Every measure of the rows in one batched pass, written into them.
+  const auto stride = static_cast<std::ptrdiff_t>(ncols);
+  double *r0 = rows_.data();
+  rollkin::batch::Outputs<double, Dim> out;
+  out.normal_deformation = {r0 + 6, stride, 1};
+  out.tangential_deformation = {r0 + 7, stride, 1};
+  out.rolling_type1_cross_n = {r0 + 10, stride, 1};
+  if constexpr (Dim == 3) out.twist = {r0 + 13, stride, 1};
+  out.rolling_type3 = {r0 + 14, stride, 1};
+  if (modes_) out.modes = {r0 + kBaseColumns, stride, 1};
+  std::vector<rollkin::Status> &status = work_->status;
+  rollkin::batch::measures(
+      contact_batch<Dim>(x0, vel_.data(), spin_.data(), radius, work_->p, work_->q, m), out,
+      status.data());
+  for (std::size_t k = 0; k < m; ++k) {
+    if (status[k] == rollkin::Status::ok) continue;
+    const dem::ContactMeasures<Dim> c = measure_again<Dim>(
+        x0, vel_.data(), spin_.data(), radius, work_->p[k], work_->q[k], modes_);
+    double *row = &rows_[k * ncols];
+    const Eigen::Vector3d dt = to3<Dim>(c.def_t), t1 = to3<Dim>(c.type1_x_n),
+                          t3 = to3<Dim>(c.type3);
     for (int a = 0; a < 3; ++a) {
-      row[2 + a] = l(a);
       row[7 + a] = dt(a);
       row[10 + a] = t1(a);
       row[14 + a] = t3(a);
     }
-    row[5] = c.overlap;
     row[6] = c.def_n;
     row[13] = Dim == 3 ? c.twist : 0.0;
     if (modes_)
@@ -240,13 +308,6 @@ void ComputeRollkinContacts::fill_rows() {
   }
   size_local_rows = static_cast<int>(m);
   array_local = m ? row_ptr_.data() : nullptr;
-}
-
-void ComputeRollkinContacts::fill_vector_timing() {
-  if (!timing_) return;
-  double t = seconds_;
-  MPI_Allreduce(MPI_IN_PLACE, &t, 1, MPI_DOUBLE, MPI_MAX, world);
-  vec_[kVectorSize] = t;
 }
 
 template <int Dim>
@@ -258,51 +319,52 @@ void ComputeRollkinContacts::evaluate() {
   const int nlocal = atom->nlocal;
   const int nall = nlocal + atom->nghost;
   const auto nall3 = 3 * static_cast<std::size_t>(nall);
-  double **v = atom->v;
-  double **omega = atom->omega;
+  const auto nlocal3 = 3 * static_cast<std::size_t>(nlocal);
   const double *radius = atom->radius;
   const int *mask = atom->mask;
   const tagint *tag = atom->tag;
 
-  // Positions, velocities and spins of the ghosts, current at this point of the step. At the
-  // end of a step the ghosts still hold what the force computation used: half-step velocities,
-  // and positions from before fix deform's remap of the box. So the compute communicates its
-  // own copy, with the image shift and, under fix deform remap v, the image velocity, as
-  // LAMMPS's ghost communication does. atom->x, v and omega are not touched.
-  if (vel_.size() < nall3) {
-    pos_.resize(nall3);
-    vel_.resize(nall3);
-    spin_.resize(nall3);
-    count_.resize(static_cast<std::size_t>(nall));
+  // Velocities and spins of the ghosts, current at this point of the step. At the end of a step
+  // the ghosts still hold what the force computation used: half-step velocities and, if a fix
+  // changed the box at the end of the step (fix deform's remap x, a barostat), positions from
+  // before that change. So the compute communicates its own copy of v and omega, and of x when
+  // the box changes, with the image shift and, under fix deform remap v, the image velocity, as
+  // LAMMPS's ghost communication does; otherwise the ghosts' x are current and used as they
+  // are. atom->x, v and omega are not touched.
+  forward_x_ = domain->box_change != 0;
+  grow(vel_, nall3);
+  grow(spin_, nall3);
+  grow(count_, static_cast<std::size_t>(nall));
+  if (forward_x_) grow(pos_, nall3);
+  if (nlocal > 0) {  // LAMMPS's per-atom arrays are contiguous (x[i] = x[0] + 3 i)
+    std::memcpy(vel_.data(), atom->v[0], nlocal3 * sizeof(double));
+    std::memcpy(spin_.data(), atom->omega[0], nlocal3 * sizeof(double));
+    if (forward_x_) std::memcpy(pos_.data(), atom->x[0], nlocal3 * sizeof(double));
   }
-  for (int i = 0; i < nlocal; ++i)
-    for (int a = 0; a < 3; ++a) {
-      const std::size_t s = 3 * static_cast<std::size_t>(i) + static_cast<std::size_t>(a);
-      pos_[s] = atom->x[i][a];
-      vel_[s] = v[i][a];
-      spin_[s] = omega[i][a];
-    }
   comm->forward_comm_compute(this);
-  const double *x0 = pos_.data();
+  const double *x0 = forward_x_ ? pos_.data() : (nall > 0 ? atom->x[0] : nullptr);
   auto xat = [x0](int k) { return x0 + 3 * static_cast<std::size_t>(k); };
 
-  // Affine velocity gradient L = dH/dt H^-1 (affine yes: every centre moves at v + L x).
-  Eigen::Matrix<double, Dim, Dim> L = Eigen::Matrix<double, Dim, Dim>::Zero();
+  // Affine velocity gradient L = dH/dt H^-1 (affine yes: every centre moves at v + L x), added
+  // to the copy of the velocities once per atom.
   if (affine_) {
     const Eigen::Matrix3d H = voigt_upper(domain->h), Hdot = voigt_upper(domain->h_rate);
-    L = (Hdot * H.inverse()).topLeftCorner<Dim, Dim>();
+    const Eigen::Matrix<double, Dim, Dim> L = (Hdot * H.inverse()).topLeftCorner<Dim, Dim>();
+    for (int k = 0; k < nall; ++k) {
+      double *vk = &vel_[3 * static_cast<std::size_t>(k)];
+      const dem::Vec<Dim> u = head<Dim>(vk) + L * head<Dim>(xat(k));
+      for (int a = 0; a < Dim; ++a) vk[a] = u(a);
+    }
   }
 
-  dem::MeasureOptions opt;
-  opt.type2 = false;  // not reported here
-  opt.modes = modes_;
-  std::vector<dem::ContactMeasures<Dim>> &measures = work_->measures<Dim>();
-  std::vector<std::int64_t> &id_p = work_->id_p, &id_q = work_->id_q;
-  measures.clear();
-  id_p.clear();
-  id_q.clear();
+  // The touching pairs: the contact list (p = j, q = i: LAMMPS's normal points from j to i)
+  // and the contacts per atom. With newton_pair off a pair (i, ghost j) is also listed by the
+  // rank that owns j, which counts it for j: this rank counts it for i only, and no reverse
+  // communication is needed.
+  std::vector<int> &cp = work_->p, &cq = work_->q;
   std::fill(count_.begin(), count_.begin() + nall, 0.0);
   const int newton_pair = force->newton_pair;
+  std::size_t m = 0;
   for (int ii = 0; ii < list->inum; ++ii) {
     const int i = list->ilist[ii];
     if (!(mask[i] & groupbit)) continue;
@@ -314,67 +376,109 @@ void ComputeRollkinContacts::evaluate() {
       const double dx = xi[0] - xj[0], dy = xi[1] - xj[1], dz = xi[2] - xj[2];
       const double radsum = radius[i] + radius[j];
       if (dx * dx + dy * dy + dz * dz >= radsum * radsum) continue;  // not touching (as LAMMPS)
-      if (!newton_pair && j >= nlocal && !counted_here(tag[i], tag[j], xi, xj)) continue;
-      // p = j, q = i (LAMMPS's normal points from j to i).
-      const auto si = 3 * static_cast<std::size_t>(i), sj = 3 * static_cast<std::size_t>(j);
-      dem::ContactInput<Dim> in;
-      in.x_p = head<Dim>(xj);
-      in.x_q = head<Dim>(xi);
-      in.r_p = radius[j];
-      in.r_q = radius[i];
-      in.du_p = head<Dim>(&vel_[sj]) + L * in.x_p;
-      in.du_q = head<Dim>(&vel_[si]) + L * in.x_q;
-      in.dtheta_p = rotation<Dim>(&spin_[sj]);
-      in.dtheta_q = rotation<Dim>(&spin_[si]);
-      measures.push_back(dem::measure_contact(in, opt));  // the one per-contact call
-      id_p.push_back(tag[j]);
-      id_q.push_back(tag[i]);
       count_[static_cast<std::size_t>(i)] += 1;
-      count_[static_cast<std::size_t>(j)] += 1;
+      if (newton_pair || j < nlocal) count_[static_cast<std::size_t>(j)] += 1;
+      if (!newton_pair && j >= nlocal && !counted_here(tag[i], tag[j], xi, xj)) continue;
+      if (m == cp.size()) {  // more contacts than ever before
+        grow(cp, m + 1);
+        cq.resize(cp.size());
+      }
+      cp[m] = j;
+      cq[m] = i;
+      ++m;
     }
   }
+  work_->m = m;
 
-  // (The local array is filled from `measures` when it is asked for: fill_rows.)
-  // Contacts per atom: the ghosts' counts go to their owners.
-  const std::size_t m = measures.size();
-  comm->reverse_comm_compute(this);
-  std::vector<int> &owned = work_->owned;
-  owned.clear();
-  double dsum = 0;
+  // The measures of the statistics in one batched pass: per contact Type 3, Type 1 x n and
+  // (3D) the twist, W values.
+  constexpr int W = 2 * Dim + (Dim == 3 ? 1 : 0);
+  constexpr std::ptrdiff_t uW = W;
+  std::vector<double> &v = work_->values;
+  std::vector<rollkin::Status> &status = work_->status;
+  grow(v, m * static_cast<std::size_t>(W));
+  grow(status, m);
+  rollkin::batch::Outputs<double, Dim> out;
+  out.rolling_type3 = {v.data(), uW, 1};
+  out.rolling_type1_cross_n = {v.data() + Dim, uW, 1};
+  if constexpr (Dim == 3) out.twist = {v.data() + 2 * Dim, uW, 1};
+  if (modes_) {  // their statuses count in not_ok (the values are the local array's)
+    grow(work_->modes, m * static_cast<std::size_t>(dem::mode_count<Dim>));
+    out.modes = {work_->modes.data(), dem::mode_count<Dim>, 1};
+  }
+  rollkin::batch::measures(
+      contact_batch<Dim>(x0, vel_.data(), spin_.data(), radius, cp, cq, m), out, status.data());
+
+  // Contacts per atom: the ghosts' counts go to their owners (newton on only; see above).
+  if (newton_pair) comm->reverse_comm_compute(this);
+
+  // The statistics' partial sums on this rank, reduced over the ranks in one call.
+  constexpr std::size_t S1 = dem::moment_size<Dim>, S3 = dem::moment_size<1>;
+  enum { kContacts, kParticles, kEffective, kDiameters, kNotOk, kType3, kType1 = kType3 + S1,
+         kTwist = kType1 + S1, kSums = kTwist + S3 };
+  double t3[S1] = {}, t1[S1] = {}, tw[S3] = {};  // kept apart from sums: in registers
+  double not_ok = 0;
+  for (std::size_t k = 0; k < m; ++k) {
+    if (status[k] != rollkin::Status::ok) {  // the per-contact path says what was computed
+      const dem::ContactMeasures<Dim> c =
+          measure_again<Dim>(x0, vel_.data(), spin_.data(), radius, cp[k], cq[k], modes_);
+      not_ok += !c.ok();
+      if (!c.geometry_ok) continue;
+      if constexpr (Dim == 3) dem::moment_add<1>(tw, &c.twist);
+      dem::moment_add<Dim>(t1, c.type1_x_n.data());
+      if (c.type3_ok) dem::moment_add<Dim>(t3, c.type3.data());
+      continue;
+    }
+    const double *y = &v[k * static_cast<std::size_t>(W)];
+    dem::moment_add<Dim>(t3, y);
+    dem::moment_add<Dim>(t1, y + Dim);
+    if constexpr (Dim == 3) dem::moment_add<1>(tw, y + 2 * Dim);
+  }
+  double sums[kSums] = {};
+  sums[kContacts] = static_cast<double>(m);
+  sums[kNotOk] = not_ok;
+  std::copy(t3, t3 + S1, sums + kType3);
+  std::copy(t1, t1 + S1, sums + kType1);
+  std::copy(tw, tw + S3, sums + kTwist);
   for (int i = 0; i < nlocal; ++i)
     if (mask[i] & groupbit) {
-      owned.push_back(static_cast<int>(count_[static_cast<std::size_t>(i)]));
-      dsum += 2.0 * radius[i];
+      sums[kParticles] += 1;
+      sums[kEffective] += count_[static_cast<std::size_t>(i)] >= 2;
+      sums[kDiameters] += 2.0 * radius[i];
     }
+  MPI_Allreduce(MPI_IN_PLACE, sums, kSums, MPI_DOUBLE, MPI_SUM, world);
 
-  const MpiReduction red(world);
-  const dem::Fabric f =
-      dem::fabric_from_counts(static_cast<long>(m), owned.data(), owned.size(), red);
-  red.sum(&dsum, 1);
+  const dem::Fabric f = dem::fabric_from_totals(sums);
   const double dbar = diameter_ > 0 ? diameter_
-                      : f.particles > 0 ? dsum / static_cast<double>(f.particles)
+                      : f.particles > 0 ? sums[kDiameters] / static_cast<double>(f.particles)
                                         : 1.0;
-  const dem::RollingStats r = dem::rolling_stats<Dim>(measures, dbar, rate_, red);
+  // measure.hpp's normalisations: lengths by D-bar |rate|, rotations by |rate|
+  const dem::VectorStats s3 = dem::moment_stats<Dim>(sums + kType3, dbar * std::abs(rate_)),
+                         s1 = dem::moment_stats<Dim>(sums + kType1, std::abs(rate_)),
+                         sw = dem::moment_stats<1>(sums + kTwist, std::abs(rate_));
   vec_[0] = static_cast<double>(f.contacts);
   vec_[1] = static_cast<double>(f.particles);
   vec_[2] = static_cast<double>(f.effective_particles);
   vec_[3] = f.coordination;
   vec_[4] = f.effective_coordination;
-  vec_[5] = r.type3.mean_mag;
-  vec_[6] = r.type3.std_mag;
-  vec_[7] = r.type1.mean_mag;
-  vec_[8] = r.type1.std_mag;
-  vec_[9] = r.twist.mean_mag;
-  vec_[10] = r.twist.std_mag;
-  vec_[11] = r.type3.abs_mean;
-  vec_[12] = static_cast<double>(r.not_ok);
+  vec_[5] = s3.mean_mag;
+  vec_[6] = s3.std_mag;
+  vec_[7] = s1.mean_mag;
+  vec_[8] = s1.std_mag;
+  vec_[9] = sw.mean_mag;
+  vec_[10] = sw.std_mag;
+  vec_[11] = s3.abs_mean;
+  vec_[12] = sums[kNotOk];
 }
 
 double ComputeRollkinContacts::memory_usage() {
-  return static_cast<double>((pos_.capacity() + vel_.capacity() + spin_.capacity() + count_.capacity() +
-                              rows_.capacity()) *
-                                 sizeof(double) +
-                             row_ptr_.capacity() * sizeof(double *));
+  return static_cast<double>(
+      (pos_.capacity() + vel_.capacity() + spin_.capacity() + count_.capacity() +
+       rows_.capacity()) * sizeof(double) +
+      row_ptr_.capacity() * sizeof(double *) +
+      (work_->values.capacity() + work_->modes.capacity()) * sizeof(double) +
+      (work_->p.capacity() + work_->q.capacity()) * sizeof(int) +
+      work_->status.capacity() * sizeof(rollkin::Status));
 }
 
 namespace {

@@ -5,9 +5,13 @@
 // the overlap, the deformation rates (normal, sliding), Type 1 rolling x n, twist, Type 3
 // rolling and optionally the mode coordinates. Global vector (thermo, fix ave/time): contact
 // count, coordination numbers, means and standard deviations of |Type 3|, |Type 1 x n| and
-// |twist|, reduced over the ranks. The per-contact work is examples/dem/measure.hpp's
-// measure_contact (rollkin's spheres path) and the statistics are its rolling_stats and
-// fabric_from_counts, the code the driver and rollkin-analyze use.
+// |twist|, reduced over the ranks. The touching pairs of the neighbour list are gathered into
+// a contact list and measured by rollkin's batched spheres kernels (batch::measures, every
+// output in one pass, written straight into the local array); a contact with a status other
+// than ok is redone by examples/dem/measure.hpp's measure_contact, the per-contact code of the
+// driver and rollkin-analyze. The statistics are measure.hpp's definitions, from one-pass sums
+// (moment_sums.hpp) reduced over the ranks in one MPI_Allreduce per evaluation. Nothing is
+// allocated per evaluation once the buffers have grown to the contact count.
 //
 // p and q: LAMMPS's normal (x_i - x_j)/r points from j to i; rollkin's points out of p into q.
 // So p = j and q = i of the pair style's neighbour list.
@@ -15,6 +19,7 @@
 
 #include "compute.h"
 
+#include <cstddef>
 #include <memory>
 #include <vector>
 
@@ -39,9 +44,10 @@ class ComputeRollkinContacts : public LAMMPS_NS::Compute {
 
  private:
   template <int Dim>
-  void evaluate();  // walks the contacts: the measures and the vector
+  void evaluate();  // walks the contacts: the contact list and the vector
   template <int Dim>
-  void fill_rows();  // the local array from the measures
+  void fill_rows();  // the local array of the contact list
+  const double *positions() const;  // x of owned and ghost atoms as the evaluation used them
   void ensure_current();
   void fill_vector_timing();
 
@@ -55,12 +61,15 @@ class ComputeRollkinContacts : public LAMMPS_NS::Compute {
   LAMMPS_NS::bigint rows_step_ = -1;       // step of the local array
   double seconds_ = 0;                     // time spent evaluating, this rank
 
-  std::vector<double> pos_, vel_, spin_;  // x, v, omega of owned and ghost atoms (own comm)
+  // v and omega of owned and ghost atoms (own forward comm); x too when the box changed at the
+  // end of the step (forward_x_), else the ghosts' atom->x are current and used as they are
+  std::vector<double> pos_, vel_, spin_;
+  bool forward_x_ = false;
   std::vector<double> count_;       // contacts per owned and ghost atom (reverse comm)
   std::vector<double> rows_;        // local array storage, ncols per contact
   std::vector<double *> row_ptr_;
   std::vector<double> vec_;
-  struct Workspace;  // the per-contact measures (compute_rollkin_contacts.cpp)
+  struct Workspace;  // the contact list and statuses (compute_rollkin_contacts.cpp)
   std::unique_ptr<Workspace> work_;
 };
 

@@ -1,6 +1,7 @@
 // compute rollkin/contacts: its ghost communication (see compute_rollkin_contacts.h): the
-// positions, velocities and spins of the ghosts forward, with the image shifts LAMMPS's own ghost
-// communication applies, and the contact counts of the ghosts back to their owners.
+// velocities and spins of the ghosts forward, and their positions when the box changed at the end
+// of the step (forward_x_), with the image shifts LAMMPS's own ghost communication applies, and
+// the contact counts of the ghosts back to their owners (newton_pair on).
 #include "compute_rollkin_contacts.h"
 
 #include "atom.h"
@@ -36,7 +37,8 @@ int ComputeRollkinContacts::pack_forward_comm(int n, int *list, double *buf, int
     const int j = list[k];
     const auto s = 3 * static_cast<std::size_t>(j);
     const bool moved = shift && (mask[j] & domain->deform_groupbit);
-    for (int a = 0; a < 3; ++a) buf[m++] = pos_[s + static_cast<std::size_t>(a)] + dx[a];
+    if (forward_x_)
+      for (int a = 0; a < 3; ++a) buf[m++] = pos_[s + static_cast<std::size_t>(a)] + dx[a];
     for (int a = 0; a < 3; ++a)
       buf[m++] = vel_[s + static_cast<std::size_t>(a)] + (moved ? dv[a] : 0.0);
     for (int a = 0; a < 3; ++a) buf[m++] = spin_[s + static_cast<std::size_t>(a)];
@@ -48,7 +50,8 @@ void ComputeRollkinContacts::unpack_forward_comm(int n, int first, double *buf) 
   int m = 0;
   for (int i = first; i < first + n; ++i) {
     const auto s = 3 * static_cast<std::size_t>(i);
-    for (int a = 0; a < 3; ++a) pos_[s + static_cast<std::size_t>(a)] = buf[m++];
+    if (forward_x_)
+      for (int a = 0; a < 3; ++a) pos_[s + static_cast<std::size_t>(a)] = buf[m++];
     for (int a = 0; a < 3; ++a) vel_[s + static_cast<std::size_t>(a)] = buf[m++];
     for (int a = 0; a < 3; ++a) spin_[s + static_cast<std::size_t>(a)] = buf[m++];
   }

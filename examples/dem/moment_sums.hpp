@@ -1,0 +1,51 @@
+#pragma once
+/// @file moment_sums.hpp
+/// @brief One-pass partial sums for measure.hpp's VectorStats, for callers that combine many
+/// statistics over MPI ranks in one reduction (the in-situ LAMMPS compute): per set of N-vectors
+/// the count, Σv, Σ|v| and Σ|v|², as moment_size<N> consecutive doubles of the caller's array,
+/// so that every set's sums (and the caller's own) are reduced in one call.
+///
+/// The result is vector_stats's (the same definitions: |mean vector|, mean magnitude, population
+/// standard deviation of the magnitudes) to rounding: the variance is Σ|v|²/n − (Σ|v|/n)², whose
+/// relative error is about ε mean²/std² (vector_stats computes it in a second pass).
+#include "measure.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace dem {
+
+/// Doubles of one set's sums: count, Σv (N), Σ|v|, Σ|v|².
+template <int N>
+inline constexpr int moment_size = N + 3;
+
+/// Adds the N-vector v (N values) to the sums s (moment_size<N> doubles).
+template <int N>
+inline void moment_add(double* s, const double* v) {
+  double mag2 = 0;
+  for (int k = 0; k < N; ++k) {
+    s[1 + k] += v[k];
+    mag2 += v[k] * v[k];
+  }
+  s[0] += 1;
+  s[N + 1] += std::sqrt(mag2);
+  s[N + 2] += mag2;
+}
+
+/// The statistics of the vectors v / scale from their (reduced) sums s.
+template <int N>
+inline VectorStats moment_stats(const double* s, double scale) {
+  VectorStats st;
+  st.count = static_cast<long>(s[0]);
+  if (st.count == 0) return st;
+  const double n = s[0];
+  double m2 = 0;
+  for (int k = 0; k < N; ++k) m2 += (s[1 + k] / n) * (s[1 + k] / n);
+  st.abs_mean = std::sqrt(m2) / scale;
+  const double mean = s[N + 1] / n;
+  st.mean_mag = mean / scale;
+  st.std_mag = std::sqrt(std::max(0.0, s[N + 2] / n - mean * mean)) / scale;
+  return st;
+}
+
+}  // namespace dem
