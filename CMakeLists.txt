@@ -53,6 +53,26 @@ target_include_directories(rollkin ${_rollkin_warning_guard} INTERFACE
 target_link_libraries(rollkin INTERFACE Eigen3::Eigen)
 target_compile_features(rollkin INTERFACE cxx_std_17)
 
+# Opt-in cheap include (include/rollkin/extern.hpp): the static library rollkin::instantiations
+# compiles the heavy entry points once (<rollkin/instantiate.hpp>) and makes every TU that links
+# it declare them extern (ROLLKIN_EXTERN_TEMPLATES). The tests build it for tests/extern.
+option(ROLLKIN_EXTERN_TEMPLATES
+  "Build rollkin::instantiations (the heavy entry points compiled once; include/rollkin/extern.hpp)" OFF)
+if(ROLLKIN_EXTERN_TEMPLATES OR ROLLKIN_BUILD_TESTS)
+  set(_rollkin_instantiations_tu "${PROJECT_BINARY_DIR}/rollkin_instantiations.cpp")
+  set(_content "#include <rollkin/instantiate.hpp>\n")
+  if(NOT EXISTS "${_rollkin_instantiations_tu}")
+    file(WRITE "${_rollkin_instantiations_tu}" "${_content}")
+  endif()
+  add_library(rollkin_instantiations STATIC "${_rollkin_instantiations_tu}")
+  add_library(rollkin::instantiations ALIAS rollkin_instantiations)
+  target_link_libraries(rollkin_instantiations PUBLIC rollkin::rollkin)
+  target_compile_definitions(rollkin_instantiations INTERFACE ROLLKIN_EXTERN_TEMPLATES)
+  if(NOT ROLLKIN_EXTERN_TEMPLATES)
+    set_target_properties(rollkin_instantiations PROPERTIES EXCLUDE_FROM_ALL ON)
+  endif()
+endif()
+
 if(ROLLKIN_INSTALL)
   include(cmake/rollkinInstall.cmake)
 endif()

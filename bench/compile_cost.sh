@@ -2,8 +2,11 @@
 # Compile cost of rollkin (header-only: paid in every TU that includes it). Compiles, 3 times
 # each, a TU that includes only <Eigen/Core> and TUs that include <rollkin/rollkin.hpp> (alone,
 # with decompose<double, 3> on a general Contact instantiated, and with decompose on a
-# SphereContact), and prints the smallest CPU time (user + sys) and the largest peak memory
-# (/usr/bin/time -v "Maximum resident set size") of each, per optimisation level.
+# SphereContact), the general decompose TU again with the opt-in instantiations declared extern
+# (-DROLLKIN_EXTERN_TEMPLATES: what a TU linked with rollkin::instantiations compiles), and the
+# one TU that compiles those instantiations (<rollkin/instantiate.hpp>, once per program), and
+# prints the smallest CPU time (user + sys) and the largest peak memory (/usr/bin/time -v
+# "Maximum resident set size") of each, per optimisation level.
 #
 # usage: bench/compile_cost.sh [OPT ...]     default: -O0 -O2
 # env:   CXX (default g++), EIGEN_INCLUDE (default /usr/include/eigen3)
@@ -37,15 +40,19 @@ rollkin::Checked<rollkin::Modes<double, 3>> run(const rollkin::SphereContact<dou
   return rollkin::decompose(c, m);
 }
 CPP
+cp "$dir/rollkin_decompose.cpp" "$dir/rollkin_decompose_extern.cpp"
+echo '#include <rollkin/instantiate.hpp>' >"$dir/rollkin_instantiations.cpp"
+declare -A extra=([rollkin_decompose_extern]=-DROLLKIN_EXTERN_TEMPLATES)
 echo "| TU | flags | CPU s | peak MB | extra CPU s | extra MB |"
 echo "|---|---|---:|---:|---:|---:|"
 for opt in "${opts[@]}"; do
   base_t="" base_m=""
-  for tu in eigen_only rollkin_include rollkin_decompose rollkin_spheres_decompose; do
+  for tu in eigen_only rollkin_include rollkin_decompose rollkin_spheres_decompose \
+            rollkin_decompose_extern rollkin_instantiations; do
     best="" rss=0
     for _ in 1 2 3; do
-      /usr/bin/time -v -o "$dir/time.txt" "$cxx" -std=c++17 $opt -I"$root/include" -isystem "$eigen" \
-        -c "$dir/$tu.cpp" -o /dev/null
+      /usr/bin/time -v -o "$dir/time.txt" "$cxx" -std=c++17 $opt ${extra[$tu]:-} -I"$root/include" \
+        -isystem "$eigen" -c "$dir/$tu.cpp" -o /dev/null
       u=$(sed -n 's/.*User time (seconds): //p' "$dir/time.txt")
       s=$(sed -n 's/.*System time (seconds): //p' "$dir/time.txt")
       m=$(sed -n 's/.*Maximum resident set size (kbytes): //p' "$dir/time.txt")
@@ -55,7 +62,7 @@ for opt in "${opts[@]}"; do
     done
     mb=$(awk -v m="$rss" 'BEGIN { printf "%.0f", m / 1024 }')
     [[ -n $base_t ]] || { base_t=$best; base_m=$mb; }
-    printf '| %s | %s | %s | %s | %+.2f | %+d |\n' "$tu" "$opt" "$best" "$mb" \
+    printf '| %s | %s | %s | %s | %+.2f | %+d |\n' "$tu" "$opt ${extra[$tu]:-}" "$best" "$mb" \
       "$(awk -v a="$best" -v b="$base_t" 'BEGIN { print a - b }')" "$((mb - base_m))"
   done
 done

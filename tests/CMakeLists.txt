@@ -37,8 +37,16 @@ endif()
 if(ROLLKIN_TEST_OPENMP AND OpenMP_CXX_FOUND)
   list(REMOVE_ITEM _rollkin_unit_sources "${CMAKE_CURRENT_SOURCE_DIR}/unit/test_batch.cpp")
 endif()
+# With float (the ci preset) the unit tests' instantiations are the library's opt-in ones,
+# rollkin::instantiations (include/rollkin/extern.hpp: the same list and the batched kernels),
+# compiled once for them and for tests/extern; with double only (asan), unit/instantiate_double.cpp.
+set(_rollkin_unit_instantiations "")
+if(ROLLKIN_TEST_FLOAT)
+  list(FILTER _rollkin_unit_sources EXCLUDE REGEX "/unit/instantiate_(float|double)\\.cpp$")
+  set(_rollkin_unit_instantiations rollkin::instantiations)
+endif()
 add_executable(rollkin_unit_tests ${_rollkin_unit_sources})
-target_link_libraries(rollkin_unit_tests PRIVATE rollkin::rollkin)
+target_link_libraries(rollkin_unit_tests PRIVATE rollkin::rollkin ${_rollkin_unit_instantiations})
 rollkin_use_catch2(rollkin_unit_tests)
 # The typed tests instantiate every kernel for float/double x 2D/3D: at -O3 a single TU takes
 # minutes and GiBs to compile. -O1 (last -O wins) keeps CI within budget; the tests run in
@@ -183,11 +191,39 @@ add_executable(rollkin_odr_test odr/odr_a.cpp odr/odr_b.cpp odr/odr_main.cpp)
 target_link_libraries(rollkin_odr_test PRIVATE rollkin::rollkin)
 add_test(NAME odr_two_translation_units COMMAND rollkin_odr_test)
 
+# ---- The opt-in instantiations (include/rollkin/extern.hpp): extern/extern_results.cpp built
+# header-only and linked with rollkin::instantiations gives the same output to the bit, and the
+# linked object leaves the listed functions undefined (the plain one defines them: the control).
+# Not in the sanitized build (its unit tests do not use the library's float instantiations).
+if(NOT ROLLKIN_TEST_SANITIZED)
+add_library(rollkin_extern_plain_object OBJECT extern/extern_results.cpp)
+target_link_libraries(rollkin_extern_plain_object PRIVATE rollkin::rollkin)
+add_executable(rollkin_extern_plain $<TARGET_OBJECTS:rollkin_extern_plain_object>)
+target_link_libraries(rollkin_extern_plain PRIVATE rollkin::rollkin)
+add_library(rollkin_extern_linked_object OBJECT extern/extern_results.cpp)
+target_link_libraries(rollkin_extern_linked_object PRIVATE rollkin::instantiations)
+add_executable(rollkin_extern_linked $<TARGET_OBJECTS:rollkin_extern_linked_object>)
+target_link_libraries(rollkin_extern_linked PRIVATE rollkin::instantiations)
+foreach(_t rollkin_extern_plain_object rollkin_extern_linked_object)
+  target_compile_options(${_t} PRIVATE ${ROLLKIN_TEST_OPTIMIZATION})
+endforeach()
+add_test(NAME extern_templates.same_results
+  COMMAND "${CMAKE_COMMAND}" -DPLAIN=$<TARGET_FILE:rollkin_extern_plain>
+          -DLINKED=$<TARGET_FILE:rollkin_extern_linked> -DMODE=results
+          -P "${CMAKE_CURRENT_SOURCE_DIR}/extern/check_extern.cmake")
+add_test(NAME extern_templates.not_instantiated
+  COMMAND "${CMAKE_COMMAND}" -DNM=${CMAKE_NM} "-DLINKED=$<TARGET_OBJECTS:rollkin_extern_linked_object>"
+          "-DPLAIN=$<TARGET_OBJECTS:rollkin_extern_plain_object>" -DMODE=symbols
+          -P "${CMAKE_CURRENT_SOURCE_DIR}/extern/check_extern.cmake")
+endif()
+
 if(ROLLKIN_COMPILE_CHECKS)
   # ---- Every public header compiles on its own (it includes what it uses). The optional
   # adapters rollkin/testing/{catch2,gtest}.hpp get their framework's include path.
   file(GLOB_RECURSE _rollkin_public_headers CONFIGURE_DEPENDS
     RELATIVE "${PROJECT_SOURCE_DIR}/include" "${PROJECT_SOURCE_DIR}/include/rollkin/*.hpp")
+  # instantiate.hpp is the instantiations' TU itself: compiled by rollkin::instantiations
+  list(REMOVE_ITEM _rollkin_public_headers "rollkin/instantiate.hpp")
   set(_rollkin_header_tus "")
   foreach(_hdr IN LISTS _rollkin_public_headers)
     string(MAKE_C_IDENTIFIER "${_hdr}" _id)

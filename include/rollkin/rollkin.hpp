@@ -31,3 +31,6 @@
 #include "spheres.hpp"
 #include "batch.hpp"
 #include "springs.hpp"
+#ifdef ROLLKIN_EXTERN_TEMPLATES
+#include "extern.hpp"  // opt-in: the heavy entry points compiled once, elsewhere (extern.hpp)
+#endif

@@ -10,111 +10,16 @@
 //
 // A TU that defines ROLLKIN_TEST_INSTANTIATE_DEFINITIONS before including this header gets no
 // extern declarations and writes ROLLKIN_TEST_INSTANTIATE(, S, D) itself.
+#include <rollkin/detail/instantiation_list.hpp>  // the list of <rollkin/extern.hpp>
 #include <rollkin/rollkin.hpp>
 #include <rollkin/testing.hpp>
 
 #include "support/configs.hpp"
 
-// X is `extern` (declaration) or empty (definition); S the scalar, D the dimension.
-#define ROLLKIN_TEST_INSTANTIATE_COMMON(X, S, D)                                                 \
-  X template rollkin::Checked<rollkin::Contact<S, D>>                                            \
-  rollkin::make_contact<rollkin::Vec<S, D>, rollkin::Vec<S, D>, rollkin::Vec<S, D>,              \
-                        rollkin::Vec<S, D>, rollkin::Mat<S, D>, rollkin::Mat<S, D>>(             \
-      const Eigen::MatrixBase<rollkin::Vec<S, D>>&, const Eigen::MatrixBase<rollkin::Vec<S, D>>&, \
-      const Eigen::MatrixBase<rollkin::Vec<S, D>>&, const Eigen::MatrixBase<rollkin::Vec<S, D>>&, \
-      const Eigen::MatrixBase<rollkin::Mat<S, D>>&, const Eigen::MatrixBase<rollkin::Mat<S, D>>&); \
-  X template rollkin::Checked<rollkin::TangentBasis<S, D>>                                       \
-  rollkin::make_tangent_basis<rollkin::Vec<S, D>, rollkin::Vec<S, D>>(                          \
-      const Eigen::MatrixBase<rollkin::Vec<S, D>>&, const Eigen::MatrixBase<rollkin::Vec<S, D>>&); \
-  X template rollkin::TangentBasis<S, D> rollkin::geometric_tangent_basis<S, D>(                \
-      const rollkin::Contact<S, D>&);                                                            \
-  X template rollkin::Contact<S, D> rollkin::swapped<S, D>(const rollkin::Contact<S, D>&);       \
-  X template rollkin::PairMotion<S, D> rollkin::swapped<S, D>(const rollkin::PairMotion<S, D>&); \
-  X template S rollkin::normal_deformation<S, D>(const rollkin::Contact<S, D>&,                  \
-                                                 const rollkin::PairMotion<S, D>&);              \
-  X template rollkin::Vec<S, D> rollkin::tangential_deformation<S, D>(                          \
-      const rollkin::Contact<S, D>&, const rollkin::PairMotion<S, D>&);                          \
-  X template rollkin::Rot<S, D> rollkin::rolling_type1<S, D>(const rollkin::Contact<S, D>&,      \
-                                                             const rollkin::PairMotion<S, D>&);  \
-  X template rollkin::Vec<S, D> rollkin::rolling_type1_cross_n<S, D>(                           \
-      const rollkin::Contact<S, D>&, const rollkin::PairMotion<S, D>&);                          \
-  X template rollkin::Checked<rollkin::Vec<S, D>> rollkin::rolling_type3<S, D>(                 \
-      const rollkin::Contact<S, D>&, const rollkin::PairMotion<S, D>&);                          \
-  X template rollkin::Checked<rollkin::ContactTravel<S, D>> rollkin::contact_travel<S, D>(      \
-      const rollkin::Contact<S, D>&, const rollkin::PairMotion<S, D>&);                          \
-  X template rollkin::Checked<S> rollkin::rolling_type2<S, D, rollkin::Vec<S, D>>(              \
-      const rollkin::Contact<S, D>&, const rollkin::PairMotion<S, D>&,                          \
-      const Eigen::MatrixBase<rollkin::Vec<S, D>>&);                                             \
-  X template rollkin::Checked<rollkin::Vec<S, D>> rollkin::rolling_type2_vector<S, D>(          \
-      const rollkin::Contact<S, D>&, const rollkin::PairMotion<S, D>&);                          \
-  X template rollkin::Checked<S> rollkin::rolling_type2_normal<S, D>(                           \
-      const rollkin::Contact<S, D>&, const rollkin::PairMotion<S, D>&);                          \
-  X template S rollkin::tangential_average<S, D, rollkin::Vec<S, D>>(                           \
-      const rollkin::Contact<S, D>&, const rollkin::PairMotion<S, D>&,                          \
-      const Eigen::MatrixBase<rollkin::Vec<S, D>>&);                                             \
-  X template rollkin::Vec<S, D> rollkin::iwashita_oda_rolling<S, D>(                            \
-      const rollkin::Contact<S, D>&, const rollkin::PairMotion<S, D>&);                          \
-  X template rollkin::Vec<S, D> rollkin::rolling_velocity_luding<S, D>(                         \
-      const rollkin::Contact<S, D>&, const rollkin::PairMotion<S, D>&, const S&);                \
-  X template rollkin::PairMotion<S, D> rollkin::rigid_pair_motion<S, D>(                        \
-      const rollkin::Contact<S, D>&, const rollkin::RigidMotion<S, D>&);                         \
-  X template rollkin::PairMotion<S, D>                                                           \
-  rollkin::superpose_rigid<S, D, rollkin::Vec<S, D>, rollkin::Rot<S, D>>(                       \
-      const rollkin::Contact<S, D>&, const rollkin::PairMotion<S, D>&,                          \
-      const Eigen::MatrixBase<rollkin::Vec<S, D>>&, const Eigen::MatrixBase<rollkin::Rot<S, D>>&); \
-  X template rollkin::Checked<rollkin::Modes<S, D>> rollkin::decompose<S, D>(                   \
-      const rollkin::Contact<S, D>&, const rollkin::PairMotion<S, D>&,                          \
-      const rollkin::TangentBasis<S, D>&, const rollkin::DecompositionOptions&);                 \
-  X template rollkin::Checked<rollkin::PairMotion<S, D>> rollkin::reconstruct<S, D>(           \
-      const rollkin::Contact<S, D>&, const rollkin::Modes<S, D>&);                               \
-  X template rollkin::CoreMatrix<S, D> rollkin::core_matrix<S, D>(const rollkin::Contact<S, D>&); \
-  X template rollkin::RigidBasisMatrix<S, D> rollkin::rigid_basis_matrix<S, D>(                 \
-      const rollkin::Contact<S, D>&);                                                            \
-  X template rollkin::CoreMatrix<S, D> rollkin::rigid_projector<S, D>(                          \
-      const rollkin::Contact<S, D>&, rollkin::RigidCoordinates);                                 \
-  X template rollkin::Checked<Eigen::Matrix<S, rollkin::core_dim(D), rollkin::core_dim(D)>>      \
-  rollkin::objective_coordinate_matrix<S, D>(const rollkin::Contact<S, D>&,                     \
-                                             const rollkin::TangentBasis<S, D>&,                 \
-                                             rollkin::RollingCoordinates);                       \
-  X template rollkin::Checked<rollkin::MotionMatrix<S, D>> rollkin::decomposition_matrix<S, D>( \
-      const rollkin::Contact<S, D>&, const rollkin::TangentBasis<S, D>&,                         \
-      const rollkin::DecompositionOptions&);                                                     \
-  X template rollkin::Checked<rollkin::MotionMatrix<S, D>> rollkin::decomposition_matrix<S, D>( \
-      const rollkin::Contact<S, D>&, const rollkin::DecompositionOptions&);                      \
-  X template rollkin::Checked<rollkin::MotionMatrix<S, D>> rollkin::reconstruction_matrix<S, D>( \
-      const rollkin::Contact<S, D>&, const rollkin::TangentBasis<S, D>&,                         \
-      const rollkin::DecompositionOptions&);                                                     \
-  X template rollkin::Checked<rollkin::Mat<S, D>>                                                \
-  rollkin::implicit_surface_curvature<rollkin::Vec<S, D>, rollkin::Mat<S, D>>(                  \
-      const Eigen::MatrixBase<rollkin::Vec<S, D>>&, const Eigen::MatrixBase<rollkin::Mat<S, D>>&); \
-  X template rollkin::Checked<rollkin::SurfacePoint<S, D>>                                       \
-  rollkin::ellipsoid_at_point<rollkin::Vec<S, D>, rollkin::Mat<S, D>, rollkin::Vec<S, D>>(      \
-      const Eigen::MatrixBase<rollkin::Vec<S, D>>&, const Eigen::MatrixBase<rollkin::Mat<S, D>>&, \
-      const Eigen::MatrixBase<rollkin::Vec<S, D>>&);                                             \
-  X template rollkin::Checked<rollkin::SurfacePoint<S, D>>                                       \
-  rollkin::ellipsoid_at_normal<rollkin::Vec<S, D>, rollkin::Mat<S, D>, rollkin::Vec<S, D>>(     \
-      const Eigen::MatrixBase<rollkin::Vec<S, D>>&, const Eigen::MatrixBase<rollkin::Mat<S, D>>&, \
-      const Eigen::MatrixBase<rollkin::Vec<S, D>>&);
-
-/// The 3D-only measures (a 2D instantiation does not compile: no twist in 2D).
-#define ROLLKIN_TEST_INSTANTIATE_3D(X, S)                                                        \
-  X template S rollkin::twist<S, 3>(const rollkin::Contact<S, 3>&, const rollkin::PairMotion<S, 3>&); \
-  X template rollkin::Vec<S, 3> rollkin::twist_vector<S, 3>(const rollkin::Contact<S, 3>&,       \
-                                                            const rollkin::PairMotion<S, 3>&);
-
-/// The 2D-only ones: the embedding into 3D and the ellipse helper.
-#define ROLLKIN_TEST_INSTANTIATE_2D(X, S)                                                        \
-  X template rollkin::Contact<S, 3> rollkin::embed<S>(const rollkin::Contact<S, 2>&);           \
-  X template rollkin::PairMotion<S, 3> rollkin::embed<S>(const rollkin::PairMotion<S, 2>&);     \
-  X template rollkin::Checked<rollkin::SurfacePoint<S, 2>> rollkin::ellipse_at_parameter<S>(     \
-      const S&, const S&, const S&, const S&);
-
-/// Everything for one scalar type, both dimensions.
-#define ROLLKIN_TEST_INSTANTIATE(X, S)      \
-  ROLLKIN_TEST_INSTANTIATE_COMMON(X, S, 2) \
-  ROLLKIN_TEST_INSTANTIATE_COMMON(X, S, 3) \
-  ROLLKIN_TEST_INSTANTIATE_2D(X, S)        \
-  ROLLKIN_TEST_INSTANTIATE_3D(X, S)
+// The list (X is `extern` or empty; S the scalar): that of the library's opt-in instantiations
+// (<rollkin/extern.hpp>) without its batched kernels (test_batch.cpp is also built alone, with
+// -fopenmp and with -march=native).
+#define ROLLKIN_TEST_INSTANTIATE(X, S) ROLLKIN_INSTANTIATIONS(X, S)
 
 #ifndef ROLLKIN_TEST_INSTANTIATE_DEFINITIONS
 #if ROLLKIN_TEST_FLOAT
