@@ -83,7 +83,11 @@ if(ROLLKIN_BUILD_TESTS)
     rollkin_lammps_test(pair_styles REQUIRES lammps3d)
     rollkin_lammps_test(trajectory REQUIRES lammps3d)
     rollkin_lammps_test(periodic_pair)
-    rollkin_lammps_test(ghosts REQUIRES lammps3d)
+    add_test(NAME lammps.ghosts  # tests/ghosts_test.py: LAMMPS's ghost positions or the copy
+             COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/tests/ghosts_test.py
+                     --work ${_lmp_work} --lmp $<TARGET_FILE:rollkin_lmp> --mpirun ${ROLLKIN_MPIRUN})
+    set_tests_properties(lammps.ghosts PROPERTIES TIMEOUT 120 PROCESSORS 2
+                         FIXTURES_REQUIRED lammps3d)
     rollkin_lammps_test(broken_cli REQUIRES lammps3d)
     # Route A: the stock lmp's embedded Python imports the lammps module (python3-lammps)
     set(_lmp_py 1)

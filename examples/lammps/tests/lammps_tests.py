@@ -22,8 +22,6 @@ compare the numbers. Standard library only.
                         pair styles, 1 rank newton off and 2 ranks newton on
   trajectory            the trajectory is bitwise the same with and without the compute
                         (evaluated every step, dump local every step), 1 and 2 ranks
-  ghosts                the ghosts' positions as LAMMPS communicated them and the compute's
-                        own copy (under a box change) give bitwise the same output
   periodic_pair         two spheres touching across the periodic boundary of a deforming box:
                         closed-form values, remap v (image velocity) and remap x (affine yes)
   route_a               the stock lmp loading librollkin_lammps.so through its python command
@@ -272,34 +270,6 @@ def case_trajectory():
               "with dump local every step)" % (np, TRAJECTORY_STEPS, evaluations))
 
 
-def case_ghosts():
-    """The ghosts' positions as LAMMPS communicated them (no box change) and the compute's own
-    copy (a fix deform, here of rate 0, changes the box at the end of the step): at step 0 of the
-    same state the local array and the vector are bitwise equal, 1 and 2 ranks."""
-    d = workdir("ghosts")
-    for label, fix in (("lammps", ""), ("copy", "fix def all deform 1 x erate 0 remap x\n")):
-        s = (header(3) + "read_data ../setup3d/final.data\n" + CASES[3]["pair"] +
-             "neighbor 0.2 bin\ntimestep 0.001\nfix nve all nve/sphere\n" + fix +
-             "compute r all rollkin/contacts rate 0.1 modes yes\n" +
-             vector_fix("r", "vec.${tag}.txt") +
-             "dump r all local 1 insitu.${tag}.dump c_r[*]\ndump_modify r format float %.17g\n"
-             "run 0\n")
-        with open(os.path.join(d, "in." + label), "w") as f:
-            f.write(s)
-    for np in (1, 2):
-        got = {}
-        for label in ("lammps", "copy"):
-            tag = "%s_np%d" % (label, np)
-            lammps("in." + label, d, np=np, extra=["-var", "tag", tag])
-            got[label] = (read_vector(os.path.join(d, "vec.%s.txt" % tag), 0),
-                          sorted(read_dump(os.path.join(d, "insitu.%s.dump" % tag), 0)[1]))
-        check(got["lammps"][0] == got["copy"][0], "np %d: the vectors differ" % np)
-        check(got["lammps"][1] == got["copy"][1], "np %d: the local arrays differ" % np)
-        check(len(got["copy"][1]) > 100, "np %d: %d contacts" % (np, len(got["copy"][1])))
-        print("ghosts np %d: %d contacts, vector and local array bitwise the same with LAMMPS's "
-              "ghost positions and with the compute's copy" % (np, len(got["copy"][1])))
-
-
 def case_periodic_pair():
     """Two spheres touching across x = 0 in a deforming box; closed-form rates (theory §3.6)."""
     d = workdir("periodic_pair")
@@ -486,7 +456,7 @@ def main():
              "analyze3d": lambda: case_analyze(3), "analyze2d": lambda: case_analyze(2),
              "pair_local3d": lambda: case_pair_local(3), "pair_local2d": lambda: case_pair_local(2),
              "pair_styles": case_pair_styles, "trajectory": case_trajectory,
-             "periodic_pair": case_periodic_pair, "ghosts": case_ghosts, "route_a": case_route_a,
+             "periodic_pair": case_periodic_pair, "route_a": case_route_a,
              "broken_cli": case_broken_cli}
     if ARGS.case not in cases:
         fail("unknown case " + ARGS.case)
