@@ -84,6 +84,11 @@ if(ROLLKIN_BUILD_TESTS)
     rollkin_lammps_test(pair_styles REQUIRES lammps3d)
     rollkin_lammps_test(trajectory REQUIRES lammps3d)
     rollkin_lammps_test(periodic_pair)
+    add_test(NAME lammps.ghosts  # tests/ghosts_test.py: LAMMPS's ghost positions or the copy
+             COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/tests/ghosts_test.py
+                     --work ${_lmp_work} --lmp $<TARGET_FILE:rollkin_lmp> --mpirun ${ROLLKIN_MPIRUN})
+    set_tests_properties(lammps.ghosts PROPERTIES TIMEOUT 120 PROCESSORS 2
+                         FIXTURES_REQUIRED lammps3d)
     rollkin_lammps_test(broken_cli REQUIRES lammps3d)
     # pair_style rollkin/granular: tests/pair_tests.py, one case per test
     foreach(_case pair_faithful pair_restart pair_errors pair_objectivity pair_slip pair_with_compute pair_single pair_size_ratio)
