@@ -6,6 +6,7 @@
 #include "candidates.hpp"
 #include "contact_law.hpp"
 #include "neighbour_list.hpp"
+#include "shapes/ellipse_law.hpp"
 #include "types.hpp"
 
 #include <cmath>
@@ -31,6 +32,8 @@ struct RowsPass {
   Candidates<Dim>& cand;
   rollkin::SpringLaw<double> law;  ///< copied: the loops read locals (a reference could alias the stores)
   double dt;
+  const double* angle = nullptr;  ///< ellipses (2D): the orientations; null for disks
+  double aspect = 1;
 
   /// Sums of one block of rows.
   struct BlockSums {
@@ -38,7 +41,8 @@ struct RowsPass {
     double fc = 0;       ///< sum of |f| (diagnostic evaluations only)
     std::size_t nc = 0;  ///< touching pairs
     rollkin::Status status = rollkin::Status::ok;  ///< the first refusal of the law, if any
-    std::int64_t bad_i = -1, bad_j = -1;             ///< and its pair
+    shapes::ContactStatus solver = shapes::ContactStatus::touching;  ///< ellipses: the first failure
+    std::int64_t bad_i = -1, bad_j = -1;             ///< and its pair (of either)
   };
 
   /// Pass 1 over the rows [i0, i1), each touching pair evaluated when found and applied in
@@ -64,6 +68,8 @@ struct RowsPass {
     R* const ts = t.data();
     JSide<Dim>* const jsides = list.jside.data();
     const double cs = cand.skin;
+    const double* const ang = angle;
+    const double asp = aspect;
     for (std::size_t i = i0; i < i1; ++i) {
       V fi = V::Zero();
       R ti = R::Zero();
@@ -81,9 +87,28 @@ struct RowsPass {
         } else {
           const V dv = vs[j] - vs[i] + L * l;
           ContactForce<Dim> c;
-          const rollkin::Status st = contact_force<Dim>(l, ri, rad_[j], dv, ws[i], ws[j], e.meff,
-                                                        lw, step, e.h, c);
-          if (st != rollkin::Status::ok && out.status == rollkin::Status::ok) {
+          rollkin::Status st = rollkin::Status::ok;
+          if constexpr (Dim == 2) {
+            if (ang) {  // ellipses: the bounding circles overlap; the solver decides
+              const shapes::EllipsePairStatus es = shapes::ellipse_contact_force(
+                  l, ri, rad_[j], asp, ang[i], ang[j], dv, ws[i], ws[j], e.meff, lw, step, e.h, c);
+              if (es.solver == shapes::ContactStatus::separated) {
+                if (e.h.touching) release(e);
+                return true;  // a candidate (its bounding circles overlap)
+              }
+              if (es.solver != shapes::ContactStatus::touching &&
+                  out.solver == shapes::ContactStatus::touching && out.status == rollkin::Status::ok) {
+                out.solver = es.solver;
+                out.bad_i = static_cast<std::int64_t>(i);
+                out.bad_j = static_cast<std::int64_t>(j);
+              }
+              st = es.law;
+            }
+          }
+          if (!ang)
+            st = contact_force<Dim>(l, ri, rad_[j], dv, ws[i], ws[j], e.meff, lw, step, e.h, c);
+          if (st != rollkin::Status::ok && out.status == rollkin::Status::ok &&
+              out.solver == shapes::ContactStatus::touching) {
             out.status = st;
             out.bad_i = static_cast<std::int64_t>(i);
             out.bad_j = static_cast<std::int64_t>(j);

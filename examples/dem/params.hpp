@@ -32,6 +32,10 @@ struct Params {
   double d2_min = 0.56, d2_max = 1.7;
   double d3_min = 0.49, d3_max = 1.35;
   double density = 1;
+  // particle shape (2D): disk (default) or ellipse of semi-axes a = D/2 sqrt(aspect),
+  // b = D/2 / sqrt(aspect) (the disk's area; docs/shapes.md)
+  std::string shape = "disk";
+  double aspect = 1;      ///< a / b of the ellipses, in [1, 3]
   // contact law
   double kn = 1e5, kt = 1e5, mu = 0.5, gamma_n = 200, gamma_t = 100;
   // rolling and twisting resistance (off by default: mu_roll = mu_twist = 0), during loading
@@ -86,6 +90,7 @@ struct Params {
       << peak_past << ' ' << history_points << ' ' << mu_roll << ' ' << k_roll << ' '
       << gamma_roll << ' ' << mu_twist << ' ' << k_twist << ' ' << gamma_twist << ' '
       << rolling_measure << ' ' << transport << ' ' << twist_arm;
+    if (d == 2 && shape != "disk") s << ' ' << shape << ' ' << aspect;  // disks: as before
     return s.str();
   }
 };
@@ -140,6 +145,17 @@ inline double size_exponent(double a, double b) {
   return 0.5 * (lo + hi);
 }
 
+/// True when dimension d runs ellipses (--shape ellipse, 2D only).
+inline bool ellipses(const Params& p, int d) { return d == 2 && p.shape == "ellipse"; }
+
+/// The bounding diameter of a particle of (area-equivalent) diameter D: D sqrt(aspect) for
+/// ellipses (their major axis), D for disks and spheres.
+inline std::vector<double> bounding_diameters(std::vector<double> diam, const Params& p, int d) {
+  if (ellipses(p, d))
+    for (double& dd : diam) dd *= std::sqrt(p.aspect);
+  return diam;
+}
+
 inline double particle_mass(int d, double diameter, double rho) {
   const double r = 0.5 * diameter;
   return d == 2 ? rho * M_PI * r * r : rho * 4.0 / 3.0 * M_PI * r * r * r;
@@ -182,14 +198,16 @@ inline double placement_side(const std::vector<double>& diam, double phi, int d)
 
 /// Stability limit of the explicit integration (Gershgorin bound of the stiffest mode of the
 /// smallest particle): 2 / omega_max with omega_max^2 = 2 z k_n (1 + (k_t/k_n) R^2 m / I) / m_min,
-/// z = 6 (2D) or 12 (3D) contacts, R^2 m / I = 2 (disk) or 2.5 (sphere); the rolling spring adds
+/// z = 6 (2D) or 12 (3D) contacts, R^2 m / I = 2 (disk) or 2.5 (sphere), 4 A^2 / (1 + A^2) for an
+/// ellipse of aspect A (R its semi-major axis, I = m (a^2 + b^2)/4, the disk's mass); the rolling spring adds
 /// k_roll R^2 m / I (its moment arm R* <= R) and the twisting spring (3D) k_twist m / I, both 0
 /// when off.
 inline double stability_limit(const Params& p, int d) {
   const double dmin = d == 2 ? p.d2_min : p.d3_min;
   const double m = particle_mass(d, dmin, p.density);
   const double z = d == 2 ? 6 : 12;
-  const double rot = d == 2 ? 2.0 : 2.5;
+  const double rot = ellipses(p, d) ? 4 * p.aspect * p.aspect / (1 + p.aspect * p.aspect)
+                     : d == 2 ? 2.0 : 2.5;
   const double r = 0.5 * dmin;
   const double resist = p.k_roll * rot + (d == 3 ? p.k_twist * rot / (r * r) : 0.0);
   const double w2 = 2 * z * (p.kn + p.kt * rot + resist) / m;
@@ -213,8 +231,8 @@ inline double contact_time(const Params& p, int d) {
 inline void check_final_height(const Params& p, int d) {
   std::mt19937_64 g(placement_seed(p.seed, d));
   const int n = d == 2 ? p.n2 : p.n3;
-  const std::vector<double> diam =
-      draw_diameters(g, n, d == 2 ? p.d2_min : p.d3_min, d == 2 ? p.d2_max : p.d3_max);
+  const std::vector<double> diam = bounding_diameters(
+      draw_diameters(g, n, d == 2 ? p.d2_min : p.d3_min, d == 2 ? p.d2_max : p.d3_max), p, d);
   const double side = placement_side(diam, d == 2 ? p.phi0_2 : p.phi0_3, d);
   const double height = side * (1 + p.final_strain);
   const double cut = diam.front() + p.skin;  // the list's cutoff, 2 max(R) + skin
@@ -262,6 +280,26 @@ inline void check_resistance(const Params& p) {
   one_of(p.twist_arm, "--twist-arm", {"contact", "reff"});
 }
 
+/// The shape options: disk or ellipse (2D only), the aspect ratio in [1, 3] and only with
+/// ellipses; the in-situ probe is the spheres' path (disks only yet).
+inline void check_shape(const Params& p) {
+  auto need = [](bool ok, const std::string& msg) {
+    if (!ok) throw ParameterError(msg);
+  };
+  need(p.shape == "disk" || p.shape == "ellipse",
+       "--shape must be one of disk, ellipse (got '" + p.shape + "')");
+  std::ostringstream a;
+  a << p.aspect;
+  need(std::isfinite(p.aspect) && p.aspect >= 1 && p.aspect <= 3,
+       "--aspect must be in [1, 3] (got " + a.str() + ")");
+  if (p.shape == "disk") {
+    need(p.aspect == 1, "--aspect " + a.str() + " needs --shape ellipse");
+    return;
+  }
+  need(p.dim == 2, "--shape ellipse needs --dim 2 (ellipsoids in 3D are not in the driver yet)");
+  need(!p.measure_every_step, "--measure-every-step is for disks and spheres only (not --shape ellipse)");
+}
+
 /// Check everything before any work is done; throws ParameterError with a clear message.
 inline void validate(const Params& p) {
   auto need = [](bool ok, const std::string& msg) {
@@ -273,6 +311,7 @@ inline void validate(const Params& p) {
   need(p.mu >= 0, "friction coefficient mu must be >= 0 (got " + std::to_string(p.mu) + ")");
   need(p.gamma_n >= 0 && p.gamma_t >= 0, "damping gamma_n, gamma_t must be >= 0");
   check_resistance(p);
+  check_shape(p);
   need(p.density > 0, "density must be positive");
   need(p.p0 > 0, "confining pressure p0 must be positive");
   need(p.d2_min > 0 && p.d2_max > 0 && p.d3_min > 0 && p.d3_max > 0,

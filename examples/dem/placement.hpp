@@ -19,12 +19,19 @@ namespace dem {
 template <int Dim>
 void place_random(System<Dim>& s, const Params& p, std::uint64_t seed) {
   std::mt19937_64 g(seed);
-  const std::vector<double> diam = draw_diameters(
-      g, Dim == 2 ? p.n2 : p.n3, Dim == 2 ? p.d2_min : p.d3_min, Dim == 2 ? p.d2_max : p.d3_max);
+  const bool ell = ellipses(p, Dim);
+  s.ellipses = ell;
+  s.aspect = p.aspect;
+  // ellipses: placed by their bounding circles (solid fraction phi0 / aspect)
+  const std::vector<double> diam = bounding_diameters(
+      draw_diameters(g, Dim == 2 ? p.n2 : p.n3, Dim == 2 ? p.d2_min : p.d3_min,
+                     Dim == 2 ? p.d2_max : p.d3_max),
+      p, Dim);
   const double L = placement_side(diam, Dim == 2 ? p.phi0_2 : p.phi0_3, Dim);
   s.H = Mat<Dim>::Identity() * L;
   // hash grid for the overlap checks, bins at least one largest diameter wide
-  const int nb = std::max(1, static_cast<int>(std::floor(L / (Dim == 2 ? p.d2_max : p.d3_max))));
+  const double dmax = Dim == 2 ? p.d2_max : p.d3_max;
+  const int nb = std::max(1, static_cast<int>(std::floor(L / (ell ? dmax * std::sqrt(p.aspect) : dmax))));
   const double bw = L / nb;
   std::size_t nbins = 1;
   for (int d = 0; d < Dim; ++d) nbins *= static_cast<std::size_t>(nb);
@@ -76,6 +83,10 @@ void place_random(System<Dim>& s, const Params& p, std::uint64_t seed) {
     }
     if (!ok) throw std::runtime_error("random placement failed: lower the initial solid fraction");
   }
+  // ellipses: seeded orientations of the major axes, drawn after the positions (which are
+  // then those of disks of the bounding radii)
+  if (ell)
+    for (double& th : s.angle) th = M_PI * uniform01(g);
 }
 
 }  // namespace dem

@@ -73,6 +73,7 @@ void save_system(Writer& w, const System<Dim>& s) {
   law_fields(s.law, [&](const auto& v) { w.pod(v); });
   w.pod(s.dt); w.pod(s.skin); w.pod(s.drag);
   w.pod(s.stress); w.pod(s.n_contacts); w.pod(s.sum_fc); w.pod(s.sum_fi);
+  if (s.ellipses) w.vec(s.angle);  // disks: the file as before
 }
 /// Reads what save_system wrote.
 template <int Dim>
@@ -85,6 +86,7 @@ void load_system(Reader& r, System<Dim>& s) {
   law_fields(s.law, [&](auto& v) { r.pod(v); });
   r.pod(s.dt); r.pod(s.skin); r.pod(s.drag);
   r.pod(s.stress); r.pod(s.n_contacts); r.pod(s.sum_fc); r.pod(s.sum_fi);
+  if (s.ellipses) r.vec(s.angle);  // s.ellipses set from the parameters (Run's constructor)
 }
 
 /// The touching pairs of a system as contact records (force on j split along the normal).
@@ -147,6 +149,10 @@ class Run {
   Run(const Params& p, std::string out_dir) : P(p), dir(std::move(out_dir)) {
     dt = time_step(P, Dim);
     tc = contact_time(P, Dim);
+    for (System<Dim>* s : {&sys, &zero.sys, &peak.sys}) {  // the shape, before a checkpoint is read
+      s->ellipses = ellipses(P, Dim);
+      s->aspect = P.aspect;
+    }
   }
 
   std::string checkpoint_path() const { return dir + "/checkpoint.bin"; }

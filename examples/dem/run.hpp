@@ -54,7 +54,8 @@ void start_or_resume(Run<Dim>& run) {
 #else
   const int threads = 1;
 #endif
-  std::cerr << "[" << Dim << "D] " << run.sys.size() << (Dim == 2 ? " disks" : " spheres")
+  std::cerr << "[" << Dim << "D] " << run.sys.size()
+            << (run.sys.ellipses ? " ellipses" : Dim == 2 ? " disks" : " spheres")
             << ", D-bar (sample mean diameter) " << run.dbar << ", dt " << run.dt
             << " (stability limit " << stability_limit(P, Dim) << "), loading steps "
             << run.load_steps << ", threads " << threads << "\n";
@@ -148,7 +149,11 @@ RunResult run_dimension(const Params& P, const std::string& dir, std::ostream& t
     if (run.phase != Run<Dim>::Done) return res;  // stopped early (max_loading_steps)
   }
   res.finished = true;
-  if (!P.no_analysis) detail::measure_states(run, table_os);
+  if (!P.no_analysis && run.sys.ellipses)  // measure.hpp is the disks' path yet (docs/shapes.md)
+    std::cerr << "[" << Dim << "D] the measured states are for disks only yet: skipped for "
+              << "--shape ellipse (history.csv has the run)\n";
+  else if (!P.no_analysis)
+    detail::measure_states(run, table_os);
   return res;
 }
 

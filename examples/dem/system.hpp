@@ -1,7 +1,7 @@
 #pragma once
 // The integrator of the driver: the particle system in its homogeneously deforming periodic
-// cell, its force loop and the velocity-Verlet step. One code for Dim = 2 (disks) and 3
-// (spheres).
+// cell, its force loop and the velocity-Verlet step. One code for Dim = 2 (disks, or ellipses:
+// docs/shapes.md) and 3 (spheres).
 //
 // Conventions (see docs/driver.md):
 // - Particle j's image touching i sits at x[j] + H * image (periodic_cell.hpp).
@@ -14,6 +14,7 @@
 #include "force_pass.hpp"
 #include "neighbour_list.hpp"
 #include "periodic_cell.hpp"
+#include "shapes/ellipsoid.hpp"
 #include "types.hpp"
 
 #include <Eigen/LU>
@@ -47,6 +48,11 @@ class System {
   std::vector<R> w, t;         ///< angular velocities, torques
   std::vector<double> rad, mass, inv_m, inv_I;
   NeighbourList<Dim> list;     ///< pairs with their contact history
+  /// Ellipses (2D, --shape ellipse): the angle of each major axis (saved with them); rad is then
+  /// the semi-major axis a (the bounding radius: the list and candidates use it), b = a/aspect.
+  std::vector<double> angle;
+  bool ellipses = false;  ///< set before add() and before a checkpoint is read
+  double aspect = 1;
   Candidates<Dim> cand;        ///< entries that may touch (derived from the state, not saved)
 
   // ---- parameters ----
@@ -82,7 +88,7 @@ class System {
   double solid_volume() const {
     double s = 0;
     for (double r : rad) s += Dim == 2 ? M_PI * r * r : 4.0 / 3.0 * M_PI * r * r * r;
-    return s;
+    return ellipses ? s / aspect : s;
   }
   double max_radius() const { return *std::max_element(rad.begin(), rad.end()); }
   double min_mass() const { return *std::min_element(mass.begin(), mass.end()); }
@@ -91,10 +97,15 @@ class System {
   /// Distance below which the list keeps a pair: largest diameter + skin.
   double list_cutoff() const { return 2 * max_radius() + skin; }
 
-  /// Add a particle of radius r and density rho at x0.
+  /// Add a particle of radius r (ellipses: semi-major axis, at angle 0) and density rho at x0.
   void add(const V& x0, double r, double rho) {
-    const double m = Dim == 2 ? rho * M_PI * r * r : rho * 4.0 / 3.0 * M_PI * r * r * r;
-    const double I = Dim == 2 ? 0.5 * m * r * r : 0.4 * m * r * r;
+    double m = Dim == 2 ? rho * M_PI * r * r : rho * 4.0 / 3.0 * M_PI * r * r * r;
+    double I = Dim == 2 ? 0.5 * m * r * r : 0.4 * m * r * r;
+    if (ellipses) {
+      m = rho * M_PI * r * (r / aspect);
+      I = shapes::principal_inertia<2>(m, Vec<2>(r, r / aspect))(0);  // m (a² + b²)/4
+      angle.push_back(0);
+    }
     x.push_back(x0);
     v.push_back(V::Zero());
     f.push_back(V::Zero());
@@ -115,6 +126,7 @@ class System {
     };
     apply(x); apply(v); apply(f); apply(w); apply(t);
     apply(rad); apply(mass); apply(inv_m); apply(inv_I);
+    if (ellipses) apply(angle);
     list.clear();
   }
 
@@ -143,7 +155,8 @@ class System {
       cand.skin = candidate_skin();
       cand.prepare_full(n, ne);
     }
-    RowsPass<Dim> pass{x, v, w, rad, f, t, list, cand, law.spring(), dt};
+    RowsPass<Dim> pass{x, v, w, rad, f, t, list, cand, law.spring(), dt,
+                       ellipses ? angle.data() : nullptr, aspect};
     std::vector<double> blk_fi(kBlocks, 0.0);
     // pass 1: rows (entries owned by i), accumulating i's side directly
 #pragma omp parallel for schedule(static) if (parallel())
@@ -167,6 +180,11 @@ class System {
         throw std::runtime_error("contact law: " + std::string(rollkin::describe(b.status)) +
                                  " at the pair (" + std::to_string(b.bad_i) + ", " +
                                  std::to_string(b.bad_j) + ")");
+    for (const auto& b : blk)  // the ellipse contact solver failed: stop, naming the pair
+      if (b.solver != shapes::ContactStatus::touching)
+        throw std::runtime_error("ellipse contact solver: " +
+                                 std::string(shapes::status_name(b.solver)) + " at the pair (" +
+                                 std::to_string(b.bad_i) + ", " + std::to_string(b.bad_j) + ")");
     if (only_cand) {
       ++cand.walks;
     } else {
@@ -239,6 +257,7 @@ class System {
       const V* const xb = check ? list.x_build.data() : nullptr;
       V* const du = acc_du ? acc_du->data() : nullptr;
       R* const rot = acc_rot ? acc_rot->data() : nullptr;
+      double* const ang = ellipses ? angle.data() : nullptr;
       const double step = dt;
       const M A_ = A, F_ = F;
       double d2 = 0, v2 = 0;
@@ -253,6 +272,9 @@ class System {
         const V xn = A_ * (xi + step * vi);
         if (du) du[i] += xn - xi;
         if (rot) rot[i] += step * wi;
+        // the angle by the mid-step spin: rigid_body.hpp's rotate_free in 2D (exact)
+        if constexpr (Dim == 2)
+          if (ang) ang[i] += step * wi(0);
         xs[i] = xn;
         if (xb) {
           const V d = xn - F_ * xb[i];  // as in NeighbourList::stale()
