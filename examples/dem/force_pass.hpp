@@ -48,8 +48,10 @@ struct RowsPass {
   /// Pass 1 over the rows [i0, i1), each touching pair evaluated when found and applied in
   /// entry order, so every sum is in the order of the entries. Walk: only the candidates of
   /// each row (Candidates::usable), or every entry, recording the candidates (candidates.hpp),
-  /// both in entry order.
-  template <bool Diag, bool OnlyCandidates>
+  /// both in entry order. Ellipses (2D): each pair whose bounding circles overlap goes to the
+  /// contact solver (shapes/ellipse_law.hpp); a compile-time choice, so that the disks' loop is
+  /// the same code as without it.
+  template <bool Diag, bool OnlyCandidates, bool Ellipses = false>
   void run(std::size_t i0, std::size_t i1, const M& L, const V* shift, BlockSums& out) {
     M sig = M::Zero();
     double fc = 0;
@@ -87,31 +89,28 @@ struct RowsPass {
         } else {
           const V dv = vs[j] - vs[i] + L * l;
           ContactForce<Dim> c;
-          rollkin::Status st = rollkin::Status::ok;
-          if constexpr (Dim == 2) {
-            if (ang) {  // ellipses: the bounding circles overlap; the solver decides
-              const shapes::EllipsePairStatus es = shapes::ellipse_contact_force(
-                  l, ri, rad_[j], asp, ang[i], ang[j], dv, ws[i], ws[j], e.meff, lw, step, e.h, c);
-              if (es.solver == shapes::ContactStatus::separated) {
-                if (e.h.touching) release(e);
-                return true;  // a candidate (its bounding circles overlap)
-              }
-              if (es.solver != shapes::ContactStatus::touching &&
-                  out.solver == shapes::ContactStatus::touching && out.status == rollkin::Status::ok) {
-                out.solver = es.solver;
-                out.bad_i = static_cast<std::int64_t>(i);
-                out.bad_j = static_cast<std::int64_t>(j);
-              }
-              st = es.law;
+          if constexpr (Ellipses && Dim == 2) {  // the bounding circles overlap: the solver decides
+            const shapes::EllipsePairStatus es = shapes::ellipse_contact_force(
+                l, ri, rad_[j], asp, ang[i], ang[j], dv, ws[i], ws[j], e.meff, lw, step, e.h, c);
+            if (es.solver == shapes::ContactStatus::separated) {
+              if (e.h.touching) release(e);
+              return true;  // a candidate (its bounding circles overlap)
             }
-          }
-          if (!ang)
-            st = contact_force<Dim>(l, ri, rad_[j], dv, ws[i], ws[j], e.meff, lw, step, e.h, c);
-          if (st != rollkin::Status::ok && out.status == rollkin::Status::ok &&
-              out.solver == shapes::ContactStatus::touching) {
-            out.status = st;
-            out.bad_i = static_cast<std::int64_t>(i);
-            out.bad_j = static_cast<std::int64_t>(j);
+            if (!es.touching() && out.solver == shapes::ContactStatus::touching &&
+                out.status == rollkin::Status::ok) {
+              out.solver = es.solver;
+              out.status = es.law;
+              out.bad_i = static_cast<std::int64_t>(i);
+              out.bad_j = static_cast<std::int64_t>(j);
+            }
+          } else {
+            const rollkin::Status st = contact_force<Dim>(l, ri, rad_[j], dv, ws[i], ws[j], e.meff,
+                                                          lw, step, e.h, c);
+            if (st != rollkin::Status::ok && out.status == rollkin::Status::ok) {
+              out.status = st;
+              out.bad_i = static_cast<std::int64_t>(i);
+              out.bad_j = static_cast<std::int64_t>(j);
+            }
           }
           JSide<Dim>& js = jsides[static_cast<std::size_t>(e.slot)];
           js.f = c.f;

@@ -150,7 +150,7 @@ class System {
     for (int c = 0; c < kImages<Dim>; ++c) shift[c] = H * image_of_code<Dim>(c);
     std::vector<typename RowsPass<Dim>::BlockSums> blk(kBlocks);
     const std::size_t ne = list.entries.size();
-    const bool only_cand = cand.usable(H, list.builds, n, ne);
+    const bool only_cand = !ellipses && cand.usable(H, list.builds, n, ne);  // ellipses: every entry
     if (!only_cand) {
       cand.skin = candidate_skin();
       cand.prepare_full(n, ne);
@@ -163,7 +163,12 @@ class System {
     for (std::int64_t bb = 0; bb < static_cast<std::int64_t>(kBlocks); ++bb) {
       const auto b = static_cast<std::size_t>(bb);
       const std::size_t i0 = n * b / kBlocks, i1 = n * (b + 1) / kBlocks;
-      if (only_cand) {
+      if (ellipses) {
+        if (want_diag)
+          pass.template run<true, false, true>(i0, i1, L, shift, blk[b]);
+        else
+          pass.template run<false, false, true>(i0, i1, L, shift, blk[b]);
+      } else if (only_cand) {
         if (want_diag)
           pass.template run<true, true>(i0, i1, L, shift, blk[b]);
         else
@@ -257,7 +262,6 @@ class System {
       const V* const xb = check ? list.x_build.data() : nullptr;
       V* const du = acc_du ? acc_du->data() : nullptr;
       R* const rot = acc_rot ? acc_rot->data() : nullptr;
-      double* const ang = ellipses ? angle.data() : nullptr;
       const double step = dt;
       const M A_ = A, F_ = F;
       double d2 = 0, v2 = 0;
@@ -272,9 +276,6 @@ class System {
         const V xn = A_ * (xi + step * vi);
         if (du) du[i] += xn - xi;
         if (rot) rot[i] += step * wi;
-        // the angle by the mid-step spin: rigid_body.hpp's rotate_free in 2D (exact)
-        if constexpr (Dim == 2)
-          if (ang) ang[i] += step * wi(0);
         xs[i] = xn;
         if (xb) {
           const V d = xn - F_ * xb[i];  // as in NeighbourList::stale()
@@ -289,6 +290,9 @@ class System {
       dmax2 = std::max(dmax2, blk_d2[b]);
       vmax2 = std::max(vmax2, blk_v2[b]);
     }
+    if constexpr (Dim == 2)  // ellipses: the angle by the mid-step spin (rotate_free in 2D, exact)
+      if (ellipses)
+        for (std::size_t i = 0; i < n; ++i) angle[i] += dt * w[i](0);
     cand.drifted(H, Hn, vmax2, dt);
     if (built) {  // ListDrift: bound, or the exact max (in the pass above or in one more)
       const double eps = (F - M::Identity()).norm();  // as in NeighbourList::stale_from
