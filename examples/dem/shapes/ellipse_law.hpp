@@ -21,8 +21,8 @@ inline Ellipsoid<2> ellipse(const Vec<2>& c, double a, double aspect, double the
   Ellipsoid<2> e;
   e.centre = c;
   const double co = std::cos(theta), si = std::sin(theta);
-  e.R(0, 0) = co;  // not Eigen's comma initialiser: its out-of-line instances are shared with
-  e.R(0, 1) = -si;  // the disks' law, whose inlining they would change (bench/dem_callgrind.sh)
+  e.R(0, 0) = co;
+  e.R(0, 1) = -si;
   e.R(1, 0) = si;
   e.R(1, 1) = co;
   e.semi_axes = Vec<2>(a, a / aspect);
