@@ -1,7 +1,7 @@
 #pragma once
 // The integrator of the driver: the particle system in its homogeneously deforming periodic
-// cell, its force loop and the velocity-Verlet step. One code for Dim = 2 (disks) and 3
-// (spheres).
+// cell, its force loop and the velocity-Verlet step. One code for Dim = 2 (disks, or ellipses:
+// docs/shapes.md) and 3 (spheres).
 //
 // Conventions (see docs/driver.md):
 // - Particle j's image touching i sits at x[j] + H * image (periodic_cell.hpp).
@@ -14,6 +14,7 @@
 #include "force_pass.hpp"
 #include "neighbour_list.hpp"
 #include "periodic_cell.hpp"
+#include "shapes/ellipsoid.hpp"
 #include "types.hpp"
 
 #include <Eigen/LU>
@@ -47,6 +48,11 @@ class System {
   std::vector<R> w, t;         ///< angular velocities, torques
   std::vector<double> rad, mass, inv_m, inv_I;
   NeighbourList<Dim> list;     ///< pairs with their contact history
+  /// Ellipses (2D, --shape ellipse): the angle of each major axis (saved with them); rad is then
+  /// the semi-major axis a (the bounding radius: the list and candidates use it), b = a/aspect.
+  std::vector<double> angle;
+  bool ellipses = false;  ///< set before add() and before a checkpoint is read
+  double aspect = 1;
   Candidates<Dim> cand;        ///< entries that may touch (derived from the state, not saved)
 
   // ---- parameters ----
@@ -82,7 +88,7 @@ class System {
   double solid_volume() const {
     double s = 0;
     for (double r : rad) s += Dim == 2 ? M_PI * r * r : 4.0 / 3.0 * M_PI * r * r * r;
-    return s;
+    return ellipses ? s / aspect : s;
   }
   double max_radius() const { return *std::max_element(rad.begin(), rad.end()); }
   double min_mass() const { return *std::min_element(mass.begin(), mass.end()); }
@@ -91,10 +97,15 @@ class System {
   /// Distance below which the list keeps a pair: largest diameter + skin.
   double list_cutoff() const { return 2 * max_radius() + skin; }
 
-  /// Add a particle of radius r and density rho at x0.
+  /// Add a particle of radius r (ellipses: semi-major axis, at angle 0) and density rho at x0.
   void add(const V& x0, double r, double rho) {
-    const double m = Dim == 2 ? rho * M_PI * r * r : rho * 4.0 / 3.0 * M_PI * r * r * r;
-    const double I = Dim == 2 ? 0.5 * m * r * r : 0.4 * m * r * r;
+    double m = Dim == 2 ? rho * M_PI * r * r : rho * 4.0 / 3.0 * M_PI * r * r * r;
+    double I = Dim == 2 ? 0.5 * m * r * r : 0.4 * m * r * r;
+    if (ellipses) {
+      m = rho * M_PI * r * (r / aspect);
+      I = shapes::principal_inertia<2>(m, Vec<2>(r, r / aspect))(0);  // m (a² + b²)/4
+      angle.push_back(0);
+    }
     x.push_back(x0);
     v.push_back(V::Zero());
     f.push_back(V::Zero());
@@ -115,6 +126,7 @@ class System {
     };
     apply(x); apply(v); apply(f); apply(w); apply(t);
     apply(rad); apply(mass); apply(inv_m); apply(inv_I);
+    if (ellipses) apply(angle);
     list.clear();
   }
 
@@ -138,19 +150,25 @@ class System {
     for (int c = 0; c < kImages<Dim>; ++c) shift[c] = H * image_of_code<Dim>(c);
     std::vector<typename RowsPass<Dim>::BlockSums> blk(kBlocks);
     const std::size_t ne = list.entries.size();
-    const bool only_cand = cand.usable(H, list.builds, n, ne);
+    const bool only_cand = !ellipses && cand.usable(H, list.builds, n, ne);  // ellipses: every entry
     if (!only_cand) {
       cand.skin = candidate_skin();
       cand.prepare_full(n, ne);
     }
-    RowsPass<Dim> pass{x, v, w, rad, f, t, list, cand, law.spring(), dt};
+    RowsPass<Dim> pass{x, v, w, rad, f, t, list, cand, law.spring(), dt,
+                       ellipses ? angle.data() : nullptr, aspect};
     std::vector<double> blk_fi(kBlocks, 0.0);
     // pass 1: rows (entries owned by i), accumulating i's side directly
 #pragma omp parallel for schedule(static) if (parallel())
     for (std::int64_t bb = 0; bb < static_cast<std::int64_t>(kBlocks); ++bb) {
       const auto b = static_cast<std::size_t>(bb);
       const std::size_t i0 = n * b / kBlocks, i1 = n * (b + 1) / kBlocks;
-      if (only_cand) {
+      if (ellipses) {
+        if (want_diag)
+          pass.template run<true, false, true>(i0, i1, L, shift, blk[b]);
+        else
+          pass.template run<false, false, true>(i0, i1, L, shift, blk[b]);
+      } else if (only_cand) {
         if (want_diag)
           pass.template run<true, true>(i0, i1, L, shift, blk[b]);
         else
@@ -167,6 +185,11 @@ class System {
         throw std::runtime_error("contact law: " + std::string(rollkin::describe(b.status)) +
                                  " at the pair (" + std::to_string(b.bad_i) + ", " +
                                  std::to_string(b.bad_j) + ")");
+    for (const auto& b : blk)  // the ellipse contact solver failed: stop, naming the pair
+      if (b.solver != shapes::ContactStatus::touching)
+        throw std::runtime_error("ellipse contact solver: " +
+                                 std::string(shapes::status_name(b.solver)) + " at the pair (" +
+                                 std::to_string(b.bad_i) + ", " + std::to_string(b.bad_j) + ")");
     if (only_cand) {
       ++cand.walks;
     } else {
@@ -267,6 +290,9 @@ class System {
       dmax2 = std::max(dmax2, blk_d2[b]);
       vmax2 = std::max(vmax2, blk_v2[b]);
     }
+    if constexpr (Dim == 2)  // ellipses: the angle by the mid-step spin (rotate_free in 2D, exact)
+      if (ellipses)
+        for (std::size_t i = 0; i < n; ++i) angle[i] += dt * w[i](0);
     cand.drifted(H, Hn, vmax2, dt);
     if (built) {  // ListDrift: bound, or the exact max (in the pass above or in one more)
       const double eps = (F - M::Identity()).norm();  // as in NeighbourList::stale_from
