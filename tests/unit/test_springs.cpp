@@ -246,14 +246,14 @@ TEST_CASE("springs: the rolling spring under a reversal of rolling traces the el
 TEST_CASE("springs: project's sliding rate takes the radii on the spheres path, the lever arms on the general one",
           "[springs]") {
   namespace rk = rollkin;
-  using V3 = Eigen::Vector3d;
+  using Vec3 = Eigen::Vector3d;
   // p (ρp = 1) at the origin, q (ρq = 0.5) on +z with overlap δ = 0.1; q spins by dθ about y
   // and translates so that its material at the contact point (lever arm a_q = ρq − δ/2) does not
   // move: du_q = a_q dθ × n. With the radii (LAMMPS's vtr) the sliding is −(δ/2) dθ × n.
   const double rho_p = 1, rho_q = 0.5, delta = 0.1, aq = rho_q - delta / 2, kt = 100, dt = 1e-3;
-  const V3 n = V3::UnitZ(), dth(0, 1e-4, 0);
-  const auto sc = rk::SphereContact<double, 3>::unchecked(V3::Zero(), V3(0, 0, rho_p + rho_q - delta), rho_p, rho_q);
-  const rk::PairMotion<double, 3> m{V3::Zero(), aq * dth.cross(n), V3::Zero(), dth};
+  const Vec3 n = Vec3::UnitZ(), dth(0, 1e-4, 0);
+  const auto sc = rk::SphereContact<double, 3>::unchecked(Vec3::Zero(), Vec3(0, 0, rho_p + rho_q - delta), rho_p, rho_q);
+  const rk::PairMotion<double, 3> m{Vec3::Zero(), aq * dth.cross(n), Vec3::Zero(), dth};
   rk::SpringLaw<double> law;
   law.kn = 1e4;
   law.kt = kt;
@@ -261,8 +261,8 @@ TEST_CASE("springs: project's sliding rate takes the radii on the spheres path, 
   law.transport = rk::HistoryTransport::project;
   rk::SpringHistory<double, 3> h;
   const auto r = rk::spring_update(law, sc, m, dt, 1.0, h).value();
-  const V3 expected = kt * (delta / 2) * dth.cross(n);  // −kt × the spring −(δ/2) dθ × n
-  const V3 ft = r.force - r.fn * n;
+  const Vec3 expected = kt * (delta / 2) * dth.cross(n);  // −kt × the spring −(δ/2) dθ × n
+  const Vec3 ft = r.force - r.fn * n;
   CHECK((ft - expected).norm() <= 1e-12 * expected.norm());
   CHECK((h.tangential + (delta / 2) * dth.cross(n)).norm() <= 1e-15);
   // the general path (the same spheres as a Contact) takes the lever arms: no sliding
@@ -279,19 +279,19 @@ TEST_CASE("springs: project's sliding rate takes the radii on the spheres path, 
 
 TEST_CASE("springs: TwistCap::rate_sign caps the twist at −sign(twist rate), as LAMMPS pair granular", "[springs]") {
   namespace rk = rollkin;
-  using V3 = Eigen::Vector3d;
+  using Vec3 = Eigen::Vector3d;
   // a twist spring loaded past its limit (+0.5 rad) and a step that untwists (−1e-3 rad): the
   // moment −ktw θ − γ θ̇ is negative; its default cap keeps that sign, rate_sign takes +M_max
   const double ktw = 2, gtw = 0.5, dt = 1e-3, dtw = -1e-3;
-  const auto sc = rk::SphereContact<double, 3>::unchecked(V3::Zero(), V3(0, 0, 1.9), 1.0, 1.0);
-  const V3 n = V3::UnitZ();
+  const auto sc = rk::SphereContact<double, 3>::unchecked(Vec3::Zero(), Vec3(0, 0, 1.9), 1.0, 1.0);
+  const Vec3 n = Vec3::UnitZ();
   rk::SpringLaw<double> law;
   law.kn = 100;
   law.ktw = ktw;
   law.gamma_tw = gtw;
   law.mu_tw = 0.1;
   const double fn = law.kn * 0.1, a = std::sqrt(0.5 * 0.1), mmax = law.mu_tw * fn * a, damp = gtw * dtw / dt;
-  const rk::PairMotion<double, 3> m{V3::Zero(), V3::Zero(), V3::Zero(), dtw * n};
+  const rk::PairMotion<double, 3> m{Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), dtw * n};
   for (const auto cap : {rk::TwistCap::moment, rk::TwistCap::rate_sign}) {
     law.twist_cap = cap;
     rk::SpringHistory<double, 3> h;
