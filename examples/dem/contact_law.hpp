@@ -68,6 +68,19 @@ struct ContactForce {
   double fn = 0;                  ///< normal force magnitude
 };
 
+/// Takes the library's response of one pair into the driver's force and history (one home for
+/// the sphere and the ellipse paths): the force on j, the torques, and the limit bits.
+template <int Dim>
+DEM_INLINE void take_response(const rollkin::SpringResponse<double, Dim>& o, History<Dim>& h,
+                              ContactForce<Dim>& out) {
+  out.f = o.force;
+  out.ti = o.torque_p;
+  out.tj = o.torque_q;
+  out.fn = o.fn;
+  h.sliding = (o.sliding ? 1 : 0) | (o.rolling_limited ? 2 : 0) | (o.twisting_limited ? 4 : 0);
+  h.touching = 1;
+}
+
 /// One contact evaluation (rollkin::spring_update), updating the history in place. The law
 /// takes the step's finite motion and the contact at the end of the step (the current
 /// positions): i's centre fixed (only relative motion enters), j's moved by dv dt, the
@@ -93,13 +106,7 @@ DEM_INLINE rollkin::Status contact_force(const Vec<Dim>& l, double ri, double rj
     out = ContactForce<Dim>{};
     return r.status();
   }
-  const auto& o = r.value_or_fallback();
-  out.f = o.force;
-  out.ti = o.torque_p;
-  out.tj = o.torque_q;
-  out.fn = o.fn;
-  h.sliding = (o.sliding ? 1 : 0) | (o.rolling_limited ? 2 : 0) | (o.twisting_limited ? 4 : 0);
-  h.touching = 1;
+  take_response<Dim>(r.value_or_fallback(), h, out);
   return rollkin::Status::ok;
 }
 

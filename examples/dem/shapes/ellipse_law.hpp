@@ -73,13 +73,7 @@ inline EllipsePairStatus ellipse_contact_force(const Vec<2>& l, double ai, doubl
     st.law = r.status();
     return st;
   }
-  const auto& o = r.value_or_fallback();
-  out.f = o.force;
-  out.ti = o.torque_p;
-  out.tj = o.torque_q;
-  out.fn = o.fn;
-  h.sliding = (o.sliding ? 1 : 0) | (o.rolling_limited ? 2 : 0) | (o.twisting_limited ? 4 : 0);
-  h.touching = 1;
+  take_response<2>(r.value_or_fallback(), h, out);
   return st;
 }
 
