@@ -91,11 +91,12 @@ ROLLKIN_INLINE Eigen::Matrix<S, 4, 1> spin_frame_quat(const Vec<S, 3>& n_old, co
   return quat_mul<S>(quat_of<S>(Vec<S, 3>(spin * n_new)), least_quat<S>(n_old, n_new));
 }
 
-/// `step_frame_quat` on the checked normals of f, as a matrix.
+/// `step_frame_quat` on the checked normals of f and the step quaternions qp, qq, as a matrix.
 template <class S>
-ROLLKIN_INLINE Checked<FrameRotation<S, 3>> step_frame(FrameRotation<S, 3> f, const StepRotations<S>& s) {
+ROLLKIN_INLINE Checked<FrameRotation<S, 3>> step_frame(FrameRotation<S, 3> f, const Eigen::Matrix<S, 4, 1>& qp,
+                                                      const Eigen::Matrix<S, 4, 1>& qq) {
   Eigen::Matrix<S, 4, 1> q;
-  const Status st = step_frame_quat<S>(f.n_old, f.n_new, s.qp, s.qq, q);
+  const Status st = step_frame_quat<S>(f.n_old, f.n_new, qp, qq, q);
   if (st != Status::ok) return {f, st};
   f.R = quat_matrix<S>(q);
   return {f, Status::ok};
@@ -198,7 +199,7 @@ Checked<FrameRotation<typename E1::Scalar, E1::RowsAtCompileTime>> frame_rotatio
     const Vec<S, 3> ap = dth_p, aq = dth_q;
     if (!detail::all_finite(ap) || !detail::all_finite(aq))
       return {f.value_or_fallback(), Status::non_finite_input};
-    return detail::step_frame<S>(f.value_or_fallback(), detail::step_rotations<S>(ap, aq));
+    return detail::step_frame<S>(f.value_or_fallback(), detail::quat_of<S>(ap), detail::quat_of<S>(aq));
   }
 }
 
@@ -263,8 +264,8 @@ Rot<S, D> relative_rotation_increment(const Rot<S, D>& dth_p, const Rot<S, D>& d
   if constexpr (D == 2) {
     return dth_q - dth_p;
   } else {
-    const detail::StepRotations<S> s = detail::step_rotations<S>(dth_p, dth_q);
-    return detail::quat_rotate<S>(s.qp, detail::rotvec_of<S>(s.qr));
+    const Eigen::Matrix<S, 4, 1> qp = detail::quat_of<S>(dth_p);
+    return detail::quat_rotate<S>(qp, detail::rotvec_of<S>(detail::relative_quat<S>(qp, detail::quat_of<S>(dth_q))));
   }
 }
 

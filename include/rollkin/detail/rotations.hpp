@@ -112,28 +112,19 @@ ROLLKIN_INLINE Vec<S, 3> quat_rotate(const Eigen::Matrix<S, 4, 1>& q, const Vec<
                    v(2) + S(2) * (w * c + (x * b - y * a)));
 }
 
-/// The two bodies' step rotations as quaternions (from the log-map increments dθ^p, dθ^q) and
-/// their relative rotation `ΔR^pᵀ ΔR^q` (w ≥ 0), whose rotation vector `φ = log(ΔR^pᵀ ΔR^q)`
-/// (`rotvec_of(qr)`) is in the axes of the start of the step (a superposed rigid motion changes
-/// φ into Q_k φ; theory §10). Computed once and shared by the step-rotation frame,
+/// The relative step rotation `ΔR^pᵀ ΔR^q` of the two bodies' step quaternions, with w ≥ 0:
+/// its rotation vector `φ = log(ΔR^pᵀ ΔR^q)` (`rotvec_of`) is in the axes of the start of the
+/// step (a superposed rigid motion changes φ into Q_k φ; theory §10). Used by
 /// `relative_rotation_increment` and the finite increments of springs.hpp.
 template <class S>
-struct StepRotations {
-  Eigen::Matrix<S, 4, 1> qp, qq;  ///< ΔR^p, ΔR^q
-  Eigen::Matrix<S, 4, 1> qr;      ///< ΔR^pᵀ ΔR^q, w ≥ 0
-};
-template <class S>
-ROLLKIN_INLINE StepRotations<S> step_rotations(const Vec<S, 3>& dth_p, const Vec<S, 3>& dth_q) {
-  StepRotations<S> r;
-  r.qp = quat_of<S>(dth_p);
-  r.qq = quat_of<S>(dth_q);
-  r.qr = quat_mul<S>(quat_conj<S>(r.qp), r.qq);
-  if (r.qr(0) < S(0)) r.qr = -r.qr;
-  return r;
+ROLLKIN_INLINE Eigen::Matrix<S, 4, 1> relative_quat(const Eigen::Matrix<S, 4, 1>& qp, const Eigen::Matrix<S, 4, 1>& qq) {
+  Eigen::Matrix<S, 4, 1> qr = quat_mul<S>(quat_conj<S>(qp), qq);
+  if (qr(0) < S(0)) qr = -qr;
+  return qr;
 }
 /// The geodesic mean of the two step rotations, `ΔR^p (ΔR^pᵀ ΔR^q)^½` (theory §10), as the slerp
 /// midpoint `(qp + s qq)/‖qp + s qq‖`, s = ±1 the sign that makes qp·(s qq) ≥ 0 (the same
-/// rotation as `qp ⊗ quat_sqrt(qr)`, without the products). Symmetric in p ↔ q.
+/// rotation as `qp ⊗ relative_quat(qp, qq)^½`, without the products). Symmetric in p ↔ q.
 template <class S>
 ROLLKIN_INLINE Eigen::Matrix<S, 4, 1> quat_mean(const Eigen::Matrix<S, 4, 1>& qp, const Eigen::Matrix<S, 4, 1>& qq) {
   using std::sqrt;

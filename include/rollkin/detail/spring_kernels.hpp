@@ -111,9 +111,7 @@ ROLLKIN_INLINE Status spring_carry(HistoryTransport transport, const Vec<S, D>& 
     }
     out.d = R * end_deformation<S>(m, r_p, r_q, qp, qq);
     if (rotation) {  // φ = log(ΔR^pᵀ ΔR^q), w ≥ 0
-      Eigen::Matrix<S, 4, 1> qr = quat_mul<S>(quat_conj<S>(qp), qq);
-      if (qr(0) < S(0)) qr = -qr;
-      out.w = R * rotvec_of<S>(qr);
+      out.w = R * rotvec_of<S>(relative_quat<S>(qp, qq));
     } else {
       out.w = Vec<S, 3>::Zero();
     }
