@@ -58,16 +58,13 @@ struct MeasureOptions {
 template <int Dim>
 inline constexpr int mode_count = Dim == 3 ? 12 : 6;
 
-/// Names of the mode coordinates, in the order of rollkin's decompose (theory §6): normal,
-/// sliding on (t1, t2), rolling (Type 3) on (t1, t2), twist, the rigid translation dw_c and
-/// rotation dΩ (Option C, global axes). 2D: normal, slide, roll, wc_x, wc_y, omega.
+/// Names of the mode coordinates, in the order of rollkin's decompose (`rollkin::mode_names`).
 template <int Dim>
 const std::vector<std::string>& mode_names() {
-  static const std::vector<std::string> names =
-      Dim == 3 ? std::vector<std::string>{"normal", "slide_1", "slide_2", "roll_1", "roll_2",
-                                          "twist", "wc_x", "wc_y", "wc_z", "omega_x", "omega_y",
-                                          "omega_z"}
-               : std::vector<std::string>{"normal", "slide", "roll", "wc_x", "wc_y", "omega"};
+  static const std::vector<std::string> names = [] {
+    const auto a = rollkin::mode_names<Dim>();
+    return std::vector<std::string>(a.begin(), a.end());
+  }();
   return names;
 }
 

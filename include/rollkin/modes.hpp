@@ -8,6 +8,9 @@
 /// units) or `dθ^rel × n` (Type 1, rotation units) and (dw_c, dΩ) the rigid coordinates.
 /// The first `core_dim(Dim)` entries are objective; the rest are the rigid coordinates.
 
+#include <array>
+#include <cstddef>
+
 #include "contact.hpp"
 #include "rigid.hpp"
 #include "rolling_coordinates.hpp"
@@ -20,6 +23,21 @@ struct DecompositionOptions {
   RollingCoordinates rolling = RollingCoordinates::type3;
   RigidCoordinates rigid = RigidCoordinates::contact_mean;
 };
+
+/// @brief The names of the mode coordinates y, in their order (the layout above): 3D `normal,
+/// slide_1, slide_2, roll_1, roll_2, twist, wc_x, wc_y, wc_z, omega_x, omega_y, omega_z`; 2D
+/// `normal, slide, roll, wc_x, wc_y, omega` (theory §6, §8). Outputs that label mode columns
+/// (the example driver's CSV, Python's `MODE_NAMES`) take them from here.
+template <int Dim>
+constexpr std::array<const char*, static_cast<std::size_t>(motion_dim(Dim))> mode_names() {
+  static_assert(Dim == 2 || Dim == 3, "rollkin: Dim is 2 or 3");
+  if constexpr (Dim == 3) {
+    return {{"normal", "slide_1", "slide_2", "roll_1", "roll_2", "twist", "wc_x", "wc_y", "wc_z",
+             "omega_x", "omega_y", "omega_z"}};
+  } else {
+    return {{"normal", "slide", "roll", "wc_x", "wc_y", "omega"}};
+  }
+}
 
 /// @brief Mode coordinates of a pair motion, with the tangent basis and options they refer to.
 template <class Scalar, int Dim>

@@ -45,12 +45,9 @@ StatusError.__str__ = lambda self: str(self.args[0]) if self.args else ""
 
 #: The names of the mode coordinates of decompose and Measures.modes, by dimension (theory §6):
 #: normal and tangential deformation, rolling on the tangent basis, twist (3D), the rigid
-#: translation dw_c and rotation dOmega of the pair (Option C: global axes).
-MODE_NAMES = {
-    3: ("normal", "slide_1", "slide_2", "roll_1", "roll_2", "twist",
-        "wc_x", "wc_y", "wc_z", "omega_x", "omega_y", "omega_z"),
-    2: ("normal", "slide", "roll", "wc_x", "wc_y", "omega"),
-}
+#: translation dw_c and rotation dOmega of the pair (Option C: global axes); from the library
+#: (rollkin::mode_names).
+MODE_NAMES = _rollkin.MODE_NAMES
 
 _FIELDS = ("normal", "basis", "modes", "deformation", "normal_deformation",
            "tangential_deformation", "relative_rotation", "rolling_type1_cross_n", "twist",

@@ -258,6 +258,15 @@ PYBIND11_MODULE(_rollkin, m) {
   py::list descriptions;
   for (const rollkin::Status s : rollkin::all_statuses) descriptions.append(rollkin::describe(s));
   m.attr("STATUS_DESCRIPTIONS") = descriptions;
+  py::dict mode_names;  // rollkin.MODE_NAMES: the library's names of decompose's coordinates
+  const auto as_tuple = [](const auto& a) {
+    py::list l;
+    for (const char* name : a) l.append(name);
+    return py::tuple(l);
+  };
+  mode_names[py::int_(3)] = as_tuple(rollkin::mode_names<3>());
+  mode_names[py::int_(2)] = as_tuple(rollkin::mode_names<2>());
+  m.attr("MODE_NAMES") = mode_names;
   m.attr("__version__") = ROLLKIN_VERSION_STRING;
   rollkin_py::bind_dim<3>(m);
   rollkin_py::bind_dim<2>(m);

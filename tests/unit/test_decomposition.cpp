@@ -15,6 +15,8 @@
 #include "support/instantiations.hpp"
 
 #include <cmath>
+#include <cstddef>
+#include <string>
 
 #include "support/catch.hpp"
 
@@ -168,4 +170,24 @@ TEMPLATE_TEST_CASE_SIG("decomposition: rigid coordinates invariant under relabel
       }
     }
   }
+}
+
+TEST_CASE("decomposition: mode_names label the coordinates at Modes' indices", "[decomposition]") {
+  using M3 = rollkin::Modes<double, 3>;
+  using M2 = rollkin::Modes<double, 2>;
+  constexpr auto n3 = rollkin::mode_names<3>();
+  constexpr auto n2 = rollkin::mode_names<2>();
+  STATIC_REQUIRE(n3.size() == std::size_t(M3::size));
+  STATIC_REQUIRE(n2.size() == std::size_t(M2::size));
+  const auto name = [](const char* s) { return std::string(s); };
+  CHECK(name(n3[M3::i_normal]) == "normal");
+  CHECK(name(n3[M3::i_tangential + 1]) == "slide_2");
+  CHECK(name(n3[M3::i_rolling]) == "roll_1");
+  CHECK(name(n3[M3::i_twist]) == "twist");
+  CHECK(name(n3[M3::i_translation + 2]) == "wc_z");
+  CHECK(name(n3[M3::i_rotation]) == "omega_x");
+  CHECK(name(n2[M2::i_tangential]) == "slide");
+  CHECK(name(n2[M2::i_rolling]) == "roll");
+  CHECK(name(n2[M2::i_translation + 1]) == "wc_y");
+  CHECK(name(n2[M2::i_rotation]) == "omega");
 }
