@@ -3,8 +3,8 @@
 # (deterministic, so repeatable on a loaded machine, unlike timings), for one or more driver
 # binaries from the same checkpoint.
 #
-#   bash bench/dem_callgrind.sh [--preset seed-3d|seed-2d] [--steps N] [--keep DIR] \
-#       [--extra "ARGS"] CKDIR BIN [BIN ...]
+#   bash bench/dem_callgrind.sh [--preset seed-3d|seed-2d|quick] [--dim 2|3] [--steps N] \
+#       [--keep DIR] [--extra "ARGS"] CKDIR BIN [BIN ...]
 #
 # CKDIR is the output folder of `BIN --preset P --threads 1 --no-analysis -o CKDIR
 # --max-loading-steps 0` (a checkpoint at the start of loading; all BINs must read its format).
@@ -12,8 +12,10 @@
 # collecting only inside Run<Dim>::load() (the loading loop: steps, servo, history rows); the
 # count divided by N x particles is printed. --extra passes more driver options (e.g.
 # "--measure-every-step"); --keep DIR keeps the callgrind.out files (for callgrind_annotate).
+# --dim picks the dimension of a preset with both (quick; default 3, seed-2d: 2) and passes it on.
 set -euo pipefail
 preset=seed-3d
+dim=""
 steps=200
 keep=""
 extra=""
@@ -21,17 +23,21 @@ args=()
 while (($#)); do
   case "$1" in
     --preset) preset="$2"; shift 2 ;;
+    --dim) dim="$2"; shift 2 ;;
     --steps) steps="$2"; shift 2 ;;
     --keep) keep="$2"; shift 2 ;;
     --extra) extra="$2"; shift 2 ;;
-    -h|--help) sed -n '2,14p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,15p' "$0"; exit 0 ;;
     *) args+=("$1"); shift ;;
   esac
 done
 ((${#args[@]} >= 2)) || { echo "usage: bash bench/dem_callgrind.sh [options] CKDIR BIN [BIN ...]" >&2; exit 2; }
 command -v valgrind > /dev/null || { echo "valgrind not found (apt-get install valgrind)" >&2; exit 1; }
 ck="${args[0]}"
-if [[ $preset == seed-2d ]]; then dim=2; else dim=3; fi
+if [[ -z $dim ]]; then
+  if [[ $preset == seed-2d ]]; then dim=2; else dim=3; fi
+fi
+extra="--dim $dim $extra"
 [[ -f "$ck/${dim}d/checkpoint.bin" ]] || { echo "no $ck/${dim}d/checkpoint.bin" >&2; exit 2; }
 work="$(mktemp -d /tmp/dem_callgrind.XXXXXX)"
 trap 'rm -rf "$work"' EXIT

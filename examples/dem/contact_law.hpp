@@ -18,35 +18,23 @@
 
 namespace dem {
 
-/// Contact law parameters: LAMMPS gran/hooke/history-like normal and tangential springs, and
-/// the optional rolling and twisting resistance (all off when mu_r = mu_tw = 0). Plain data:
-/// checkpoints store it as it is (protocol.hpp).
-struct ContactLaw {
-  double kn = 1e5;       ///< normal stiffness
-  double kt = 1e5;       ///< tangential stiffness
-  double mu = 0.5;       ///< Coulomb friction coefficient
-  double gamma_n = 200;  ///< normal viscous damping, force = gamma_n * m_eff * v_n (LAMMPS meaning)
-  double gamma_t = 100;  ///< tangential viscous damping (not applied while sliding)
-  double kr = 0, gamma_r = 0, mu_r = 0;     ///< rolling spring, dashpot, limit mu_r F_n R*
-  double ktw = 0, gamma_tw = 0, mu_tw = 0;  ///< twisting spring, dashpot, limit mu_tw F_n a
-  rollkin::HistoryTransport transport = rollkin::HistoryTransport::exact;
-  rollkin::RollingSpringMeasure rolling = rollkin::RollingSpringMeasure::type3;
-  rollkin::TwistArm twist_arm = rollkin::TwistArm::contact_radius;
-
-  /// The library's law with these parameters.
-  rollkin::SpringLaw<double> spring() const {
-    rollkin::SpringLaw<double> s{kn, gamma_n, kt, gamma_t, mu};
-    s.kr = kr;
-    s.gamma_r = gamma_r;
-    s.mu_r = mu_r;
-    s.ktw = ktw;
-    s.gamma_tw = gamma_tw;
-    s.mu_tw = mu_tw;
-    s.transport = transport;
-    s.rolling = rolling;
-    s.twist_arm = twist_arm;
-    return s;
+/// Contact law parameters: the library's law itself (rollkin::SpringLaw holds every field, one
+/// home) with the driver's defaults, LAMMPS gran/hooke/history-like normal and tangential
+/// springs; rolling and twisting resistance off (kr = ktw = 0, mu_r = mu_tw = 0). Checkpoints
+/// store its fields one by one (protocol.hpp's law_fields).
+struct ContactLaw : rollkin::SpringLaw<double> {
+  ContactLaw() : ContactLaw(1e5, 1e5, 0.5, 200, 100) {}
+  /// Normal and tangential stiffness, Coulomb friction, normal and tangential viscous damping
+  /// (force = gamma m_eff v, the LAMMPS meaning; the tangential dashpot is off while sliding).
+  ContactLaw(double kn_, double kt_, double mu_, double gamma_n_, double gamma_t_) {
+    kn = kn_;
+    kt = kt_;
+    mu = mu_;
+    gamma_n = gamma_n_;
+    gamma_t = gamma_t_;
   }
+  /// The library's law: this object, no copy.
+  const rollkin::SpringLaw<double>& spring() const { return *this; }
 };
 
 /// Per-contact history carried by a neighbour-list entry.
@@ -101,12 +89,15 @@ DEM_INLINE rollkin::Status contact_force(const Vec<Dim>& l, double ri, double rj
   if (!h.touching) h.s = rollkin::SpringHistory<double, Dim>{};
   const auto c = rollkin::SphereContact<double, Dim>::unchecked(Vec<Dim>::Zero(), l, ri, rj);
   const rollkin::PairMotion<double, Dim> step{Vec<Dim>::Zero(), dv * dt, wi * dt, wj * dt};
-  const auto r = rollkin::spring_update<double, Dim>(law, c, step, dt, meff, h.s);
-  if (!r.ok()) {
+  // unchecked: the law is validated before any work (params.hpp), dt and meff are positive, and
+  // a non-finite step or history comes back as non_finite_result
+  rollkin::SpringResponse<double, Dim> r;
+  const rollkin::Status st = rollkin::spring_update_unchecked<double, Dim>(law, c, step, dt, meff, h.s, r);
+  if (st != rollkin::Status::ok) {
     out = ContactForce<Dim>{};
-    return r.status();
+    return st;
   }
-  take_response<Dim>(r.value_or_fallback(), h, out);
+  take_response<Dim>(r, h, out);
   return rollkin::Status::ok;
 }
 

@@ -30,7 +30,7 @@ struct RowsPass {
   std::vector<R>& t;
   NeighbourList<Dim>& list;
   Candidates<Dim>& cand;
-  rollkin::SpringLaw<double> law;  ///< copied: the loops read locals (a reference could alias the stores)
+  const rollkin::SpringLaw<double>& law;  ///< System's (run() reads it through one local copy per block)
   double dt;
   const double* angle = nullptr;  ///< ellipses (2D): the orientations; null for disks
   double aspect = 1;
@@ -56,7 +56,7 @@ struct RowsPass {
     M sig = M::Zero();
     double fc = 0;
     std::size_t nc = 0;
-    const rollkin::SpringLaw<double> lw = law;
+    const rollkin::SpringLaw<double> lw = law;  // a local: the stores below cannot alias it
     const double step = dt;
     const V* xs = x.data();
     const V* vs = v.data();

@@ -115,9 +115,97 @@ ROLLKIN_INLINE Status spring_input_status(const SpringLaw<S>& law, const PairMot
   return unit_vector_status(h.n);  // zero_normal cannot occur (zero is a new contact)
 }
 
-/// The law (theory §13) on the end-of-step geometry: normal n, lever arms r_p, r_q, overlap δ,
-/// R_eff, and the rolling measure `roll` of the path. `a_p`, `a_q` are the arms of the
+/// The law's arithmetic (theory §13) on the end-of-step geometry: normal n, lever arms r_p, r_q,
+/// overlap δ, R_eff, and the rolling measure `roll` of the path. `a_p`, `a_q` are the arms of the
 /// `project` transport's rates (the spheres path: the radii ρp n, −ρq n, as LAMMPS's `vtr`).
+/// No input checks (`spring_input_status`: the checked entries make them first). @return ok
+/// (`out` and `h` updated), or `opposite_normals` / `non_finite_result` (`out` the zero
+/// response, `h` unchanged).
+template <class S, int D, class Rolling>
+ROLLKIN_INLINE Status spring_kernel(const SpringLaw<S>& law, const Vec<S, D>& n, const Vec<S, D>& r_p,
+                                    const Vec<S, D>& r_q, S delta, S r_eff, const Rolling& roll,
+                                    const PairMotion<S, D>& m, S dt, S m_eff, SpringHistory<S, D>& h,
+                                    const Vec<S, D>& a_p, const Vec<S, D>& a_q, SpringResponse<S, D>& out) {
+  using V = Vec<S, D>;
+  using std::abs;
+  using std::max;
+  using std::sqrt;
+  const bool rolling_on = law.kr > S(0), twisting_on = D == 3 && law.ktw > S(0);
+  SpringFrame<S, D> fr;
+  const bool project = law.transport == HistoryTransport::project;
+  const Status s = spring_carry<S, D>(law.transport, n, project ? a_p : r_p, project ? a_q : r_q, m, h,
+                                      rolling_on, rolling_on || twisting_on, fr);
+  if (s != Status::ok) {
+    out = SpringResponse<S, D>{};
+    return s;
+  }
+
+  V tangential, rolling = V::Zero();
+  S twist = S(0);
+  const S rate = m_eff / dt;  // γ m_eff v = γ (m_eff / dt) × increment
+  // normal: Hooke spring and dashpot on the normal increment, no cohesion
+  const S dn = dot_of<S, D>(n, fr.d);
+  const S fn = max(S(0), law.kn * delta - law.gamma_n * rate * dn);
+  // sliding: the tangential part of eq. (1), added to the carried spring
+  const V slide = fr.d - dn * n;
+  V ft;
+  const bool sliding = tangent_spring<S, D>(n, fr.xi, slide, law.kt, law.gamma_t * rate, law.mu * fn,
+                                            tangential, ft);
+  bool rolling_limited = false, twisting_limited = false;
+  Rot<S, D> couple = Rot<S, D>::Zero();  // on q (−couple on p)
+  if (rolling_on) {
+    const V drho = roll.increment(n, fr.d, dn, fr.w);
+    V f_r;
+    rolling_limited = tangent_spring<S, D>(n, fr.rho, drho, law.kr, law.gamma_r * rate, law.mu_r * fn,
+                                           rolling, f_r);
+    couple += vec_cross<S, D>(n, roll.arm(f_r));
+  }
+  if constexpr (D == 3) {
+    if (twisting_on) {
+      const S dtw = dot_of<S, 3>(fr.w, n);  // eq. (6)
+      S tw = h.twist + dtw;
+      const S damp_w = law.gamma_tw * rate * dtw;
+      S mt = -law.ktw * tw - damp_w;
+      const S a = law.twist_arm == TwistArm::effective_radius ? r_eff : sqrt(max(S(0), r_eff * delta));
+      const S mt_max = law.mu_tw * fn * a;
+      if (law.twist_cap == TwistCap::rate_sign) {
+        twisting_limited = abs(mt) > mt_max;
+        if (twisting_limited) {
+          mt = -mt_max * S((dtw > S(0)) - (dtw < S(0)));
+          tw = law.ktw > S(0) ? -(mt + damp_w) / law.ktw : S(0);
+        }
+      } else {
+        twisting_limited = coulomb_cap(mt, tw, law.ktw, damp_w, mt_max);
+      }
+      twist = tw;
+      couple += mt * n;
+    }
+  }
+  const V f = fn * n + ft;
+  const Rot<S, D> t_q = vec_cross<S, D>(r_q, f) + couple;
+  const Rot<S, D> t_p = vec_cross<S, D>(f, r_p) - couple;  // r_p × (−f)
+  const bool finite = ((f - f) + (tangential - tangential) + (rolling - rolling)).sum() +
+                          ((t_p - t_p) + (t_q - t_q)).sum() + (twist - twist) ==
+                      S(0);
+  if (!finite) {
+    out = SpringResponse<S, D>{};
+    return Status::non_finite_result;
+  }
+  out.force = f;
+  out.torque_p = t_p;
+  out.torque_q = t_q;
+  out.fn = fn;
+  out.sliding = sliding;
+  out.rolling_limited = rolling_limited;
+  out.twisting_limited = twisting_limited;
+  h.tangential = tangential;
+  h.rolling = rolling;
+  h.twist = twist;
+  h.n = n;
+  return Status::ok;
+}
+
+/// The checked law: `spring_input_status`, then `spring_kernel`, the response written in place.
 template <class S, int D, class Rolling>
 ROLLKIN_INLINE Checked<SpringResponse<S, D>> spring_law(const SpringLaw<S>& law, const Vec<S, D>& n,
                                                         const Vec<S, D>& r_p, const Vec<S, D>& r_q, S delta,
@@ -125,76 +213,33 @@ ROLLKIN_INLINE Checked<SpringResponse<S, D>> spring_law(const SpringLaw<S>& law,
                                                         const PairMotion<S, D>& m, S dt, S m_eff,
                                                         SpringHistory<S, D>& h, const Vec<S, D>& a_p,
                                                         const Vec<S, D>& a_q) {
-  using R = SpringResponse<S, D>;
-  using V = Vec<S, D>;
-  using std::abs;
-  using std::max;
-  using std::sqrt;
+  Checked<SpringResponse<S, D>> r = CheckedAccess::make<SpringResponse<S, D>>();
   Status s = spring_input_status(law, m, dt, m_eff, h);
-  if (s != Status::ok) return {R{}, s};
-  const bool rolling_on = law.kr > S(0), twisting_on = D == 3 && law.ktw > S(0);
-  SpringFrame<S, D> fr;
-  const bool project = law.transport == HistoryTransport::project;
-  s = spring_carry<S, D>(law.transport, n, project ? a_p : r_p, project ? a_q : r_q, m, h, rolling_on,
-                         rolling_on || twisting_on, fr);
-  if (s != Status::ok) return {R{}, s};
-
-  R out;
-  SpringHistory<S, D> nh;
-  nh.n = n;
-  const S rate = m_eff / dt;  // γ m_eff v = γ (m_eff / dt) × increment
-  // normal: Hooke spring and dashpot on the normal increment, no cohesion
-  const S dn = n.dot(fr.d);
-  const S fn = max(S(0), law.kn * delta - law.gamma_n * rate * dn);
-  out.fn = fn;
-  // sliding: the tangential part of eq. (1), added to the carried spring
-  const V slide = fr.d - dn * n;
-  V ft;
-  out.sliding = tangent_spring<S, D>(n, fr.xi, slide, law.kt, law.gamma_t * rate, law.mu * fn,
-                                     nh.tangential, ft);
-  Rot<S, D> couple = Rot<S, D>::Zero();  // on q (−couple on p)
-  if (rolling_on) {
-    const V drho = roll.increment(n, fr.d, dn, fr.w);
-    V f_r;
-    out.rolling_limited = tangent_spring<S, D>(n, fr.rho, drho, law.kr, law.gamma_r * rate,
-                                               law.mu_r * fn, nh.rolling, f_r);
-    couple += vec_cross<S, D>(n, roll.arm(f_r));
-  }
-  if constexpr (D == 3) {
-    if (twisting_on) {
-      const S dtw = fr.w.dot(n);  // eq. (6)
-      S tw = h.twist + dtw;
-      const S damp_w = law.gamma_tw * rate * dtw;
-      S mt = -law.ktw * tw - damp_w;
-      const S a = law.twist_arm == TwistArm::effective_radius ? r_eff : sqrt(max(S(0), r_eff * delta));
-      const S mt_max = law.mu_tw * fn * a;
-      if (law.twist_cap == TwistCap::rate_sign) {
-        out.twisting_limited = abs(mt) > mt_max;
-        if (out.twisting_limited) {
-          mt = -mt_max * S((dtw > S(0)) - (dtw < S(0)));
-          tw = law.ktw > S(0) ? -(mt + damp_w) / law.ktw : S(0);
-        }
-      } else {
-        out.twisting_limited = coulomb_cap(mt, tw, law.ktw, damp_w, mt_max);
-      }
-      nh.twist = tw;
-      couple += mt * n;
-    }
-  }
-  const V f = fn * n + ft;
-  out.force = f;
-  out.torque_q = vec_cross<S, D>(r_q, f) + couple;
-  out.torque_p = vec_cross<S, D>(f, r_p) - couple;  // r_p × (−f)
-  const bool finite = ((out.force - out.force) + (nh.tangential - nh.tangential) + (nh.rolling - nh.rolling)).sum() +
-                          ((out.torque_p - out.torque_p) + (out.torque_q - out.torque_q)).sum() +
-                          (nh.twist - nh.twist) ==
-                      S(0);
-  if (!finite) return {R{}, Status::non_finite_result};
-  h = nh;
-  return {out, Status::ok};
+  if (s == Status::ok)
+    s = spring_kernel<S, D>(law, n, r_p, r_q, delta, r_eff, roll, m, dt, m_eff, h, a_p, a_q,
+                            CheckedAccess::value(r));
+  CheckedAccess::set_status(r, s);
+  return r;
 }
 
 }  // namespace detail
+
+/// @brief `spring_update` (below) for hot loops: the same arithmetic without the input checks, the
+/// response written to `out` (no `Checked`). For a law checked once by `validate`, a positive
+/// `dt` and `m_eff`, a finite step, and a history this law wrote (or a zero one); debug builds
+/// assert it. A non-finite step or history still comes back as `non_finite_result`.
+/// @return ok; or `opposite_normals` / `non_finite_result` with `out` zero and `h` unchanged.
+template <class S, int D>
+ROLLKIN_INLINE Status spring_update_unchecked(const SpringLaw<S>& law, const SphereContact<S, D>& c,
+                                              const PairMotion<S, D>& step, S dt, S m_eff,
+                                              SpringHistory<S, D>& h, SpringResponse<S, D>& out) {
+  ROLLKIN_ASSERT(detail::spring_input_status(law, step, dt, m_eff, h) == Status::ok,
+                 "rollkin::spring_update_unchecked: invalid law, step, dt, m_eff or history");
+  const detail::SphereRolling<S, D> roll{c.effective_radius(), c.sliding_coupling(), law.rolling};
+  const Vec<S, D> n = c.n();
+  return detail::spring_kernel<S, D>(law, n, c.r_p(), c.r_q(), c.overlap(), c.effective_radius(), roll, step,
+                                     dt, m_eff, h, Vec<S, D>(c.rho_p() * n), Vec<S, D>(-c.rho_q() * n), out);
+}
 
 /// @brief One step of the law for two spheres (3D) or disks (2D) (theory §13).
 ///
@@ -214,10 +259,12 @@ template <class S, int D>
 ROLLKIN_INLINE Checked<SpringResponse<S, D>> spring_update(const SpringLaw<S>& law, const SphereContact<S, D>& c,
                                                            const PairMotion<S, D>& step, S dt, S m_eff,
                                                            SpringHistory<S, D>& h) {
-  const detail::SphereRolling<S, D> roll{c.effective_radius(), c.sliding_coupling(), law.rolling};
-  const Vec<S, D> n = c.n();
-  return detail::spring_law<S, D>(law, n, c.r_p(), c.r_q(), c.overlap(), c.effective_radius(), roll, step,
-                                  dt, m_eff, h, Vec<S, D>(c.rho_p() * n), Vec<S, D>(-c.rho_q() * n));
+  using A = detail::CheckedAccess;
+  Checked<SpringResponse<S, D>> r = A::make<SpringResponse<S, D>>();
+  Status s = detail::spring_input_status(law, step, dt, m_eff, h);
+  if (s == Status::ok) s = spring_update_unchecked(law, c, step, dt, m_eff, h, A::value(r));
+  A::set_status(r, s);
+  return r;
 }
 
 /// @brief One step of the law for any curved bodies (theory §13): as the spheres overload, with

@@ -55,7 +55,7 @@ namespace detail {
 /// The rotation taking n_old to n_new is not unique: n_new ≈ −n_old (`Status::opposite_normals`).
 template <class S, int D>
 ROLLKIN_INLINE bool opposite(const Vec<S, D>& n_old, const Vec<S, D>& n_new) {
-  return S(1) + n_old.dot(n_new) <= S(Tolerance<S>::unit());
+  return S(1) + dot_of<S, D>(n_old, n_new) <= S(Tolerance<S>::unit());
 }
 /// The step-rotation frame (theory §10) as a quaternion: the geodesic mean `M = ΔR^p exp(φ/2)` of
 /// the two step rotations qp, qq (`quat_mean`), then the least rotation from `M n_old` onto `n_new`.

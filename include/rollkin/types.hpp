@@ -52,13 +52,44 @@ ROLLKIN_INLINE Vec<Scalar, 2> perp(const Vec<Scalar, 2>& a) {
   return Vec<Scalar, 2>(-a(1), a(0));
 }
 
+/// a × b in 3D, per component (Eigen's `cross` is the same arithmetic, but not always inlined
+/// into a large loop body, where its call costs more than the product; docs/performance.md).
+template <class Scalar>
+ROLLKIN_INLINE Vec<Scalar, 3> cross3(const Vec<Scalar, 3>& a, const Vec<Scalar, 3>& b) {
+  return Vec<Scalar, 3>(a(1) * b(2) - a(2) * b(1), a(2) * b(0) - a(0) * b(2), a(0) * b(1) - a(1) * b(0));
+}
+/// a · b per component (as `cross3`).
+template <class Scalar, int N>
+ROLLKIN_INLINE Scalar dot_of(const Eigen::Matrix<Scalar, N, 1>& a, const Eigen::Matrix<Scalar, N, 1>& b) {
+  Scalar s = a(0) * b(0);
+  for (int i = 1; i < N; ++i) s += a(i) * b(i);
+  return s;
+}
+/// |a|² per component (as `cross3`).
+template <class Scalar, int N>
+ROLLKIN_INLINE Scalar norm2(const Eigen::Matrix<Scalar, N, 1>& a) {
+  return dot_of<Scalar, N>(a, a);
+}
+/// The matrix product R v per component (as `cross3`).
+template <class Scalar, int N>
+ROLLKIN_INLINE Eigen::Matrix<Scalar, N, 1> mat_apply(const Eigen::Matrix<Scalar, N, N>& R,
+                                                     const Eigen::Matrix<Scalar, N, 1>& v) {
+  Eigen::Matrix<Scalar, N, 1> out;
+  for (int i = 0; i < N; ++i) {
+    Scalar s = R(i, 0) * v(0);
+    for (int j = 1; j < N; ++j) s += R(i, j) * v(j);
+    out(i) = s;
+  }
+  return out;
+}
+
 /// Rotation × vector: w × r (3D), w e3 × r = w perp(r) (2D).
 template <class Scalar, int Dim>
 ROLLKIN_INLINE Vec<Scalar, Dim> rot_cross(const Rot<Scalar, Dim>& w, const Vec<Scalar, Dim>& r) {
   if constexpr (Dim == 2) {
     return w(0) * perp<Scalar>(r);
   } else {
-    return w.cross(r);
+    return cross3<Scalar>(w, r);
   }
 }
 
@@ -68,7 +99,7 @@ ROLLKIN_INLINE Rot<Scalar, Dim> vec_cross(const Vec<Scalar, Dim>& a, const Vec<S
   if constexpr (Dim == 2) {
     return Rot<Scalar, 2>(a(0) * b(1) - a(1) * b(0));
   } else {
-    return a.cross(b);
+    return cross3<Scalar>(a, b);
   }
 }
 

@@ -1,7 +1,8 @@
 // The contact law of springs.hpp (theory §13): p <-> q relabelling (theory §7), 2D = 3D embedding
 // (theory §8), the spheres path against the general path with sphere_curvature, every bad-input
-// status with the history unchanged, float against double; along seeded random walks of two
-// overlapping spheres with every mode on and the limits reached now and then.
+// status with the history unchanged, the unchecked entry against the checked one, float against
+// double; along seeded random walks of two overlapping spheres with every mode on and the limits
+// reached now and then.
 #include <rollkin/rollkin.hpp>
 #include <rollkin/springs.hpp>
 #include <rollkin/testing.hpp>
@@ -173,6 +174,62 @@ TEMPLATE_TEST_CASE_SIG("springs: the spheres path is the general path with spher
         CHECK(a.sliding == b.sliding);
         CHECK((h1.rolling - h2.rolling).norm() <= 1e-12);
       });
+    }
+}
+
+TEMPLATE_TEST_CASE_SIG("springs: spring_update_unchecked is spring_update without the checks, bitwise", "[springs]",
+                       ((int D), D), 2, 3) {
+  using namespace springs_props;
+  using V = rk::Vec<double, D>;
+  for (const auto t : {HistoryTransport::exact, HistoryTransport::classical, HistoryTransport::project})
+    for (const auto measure : {RollingSpringMeasure::type3, RollingSpringMeasure::type1}) {
+      const auto law = random_law(t, measure);
+      rk::SpringHistory<double, D> h1, h2;
+      int limited = 0;
+      random_walk<D>(17, 60, [&](const rk::SphereContact<double, D>& c, const rk::PairMotion<double, D>& m, double,
+                                 double) {
+        const auto a = rk::spring_update(law, c, m, 0.01, 0.7, h1);
+        rk::SpringResponse<double, D> b;
+        b.fn = -1;  // overwritten
+        REQUIRE(rk::spring_update_unchecked(law, c, m, 0.01, 0.7, h2, b) == rk::Status::ok);
+        REQUIRE(a.ok());
+        const auto& av = a.value();
+        CHECK(av.force == b.force);
+        CHECK(av.torque_p == b.torque_p);
+        CHECK(av.torque_q == b.torque_q);
+        CHECK(av.fn == b.fn);
+        CHECK(av.sliding == b.sliding);
+        CHECK(av.rolling_limited == b.rolling_limited);
+        CHECK(av.twisting_limited == b.twisting_limited);
+        CHECK(h1.tangential == h2.tangential);
+        CHECK(h1.rolling == h2.rolling);
+        CHECK(h1.twist == h2.twist);
+        CHECK(h1.n == h2.n);
+        limited += av.sliding + av.rolling_limited;
+      });
+      CHECK(limited > 0);
+      // what it still refuses: a non-finite step (it reaches the result) and opposite normals,
+      // with the zero response and the history unchanged
+      const auto c = rk::SphereContact<double, D>::unchecked(V::Zero(), V::Unit(0), 0.6, 0.6);
+      rk::PairMotion<double, D> m;
+      m.du_q(D - 1) = std::numeric_limits<double>::quiet_NaN();
+      rk::SpringHistory<double, D> h4;
+      h4.n = V::Unit(0);
+      h4.tangential = 1e-3 * V::Unit(1);
+      rk::SpringResponse<double, D> r;
+      r.fn = 1;
+      CHECK(rk::spring_update_unchecked(law, c, m, 0.01, 0.7, h4, r) == rk::Status::non_finite_result);
+      CHECK(r.fn == 0);
+      CHECK(r.force == V::Zero());
+      CHECK(h4.tangential == 1e-3 * V::Unit(1));
+      CHECK(h4.n == V::Unit(0));
+      if (t != HistoryTransport::project) {
+        rk::SpringHistory<double, D> h3;
+        h3.n = -V::Unit(0);
+        CHECK(rk::spring_update_unchecked(law, c, rk::PairMotion<double, D>{}, 0.01, 0.7, h3, r) ==
+              rk::Status::opposite_normals);
+        CHECK(h3.n == -V::Unit(0));
+      }
     }
 }
 

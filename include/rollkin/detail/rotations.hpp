@@ -21,7 +21,7 @@ ROLLKIN_INLINE Eigen::Matrix<S, 4, 1> quat_of(const Vec<S, 3>& phi) {
   using std::cos;
   using std::sin;
   using std::sqrt;
-  const S a2 = phi.squaredNorm();
+  const S a2 = norm2<S, 3>(phi);
   S w, k;  // q = (cos(a/2), sin(a/2)/a φ)
   if (a2 < S(1e-4)) {  // DEM steps (a = |ω| dt < 0.01): series to a⁴, error below a⁶/46080
     // (< 2.2e-17: a fifth of w's ulp, 0.03 of k's; products with the reciprocals, no division)
@@ -32,9 +32,7 @@ ROLLKIN_INLINE Eigen::Matrix<S, 4, 1> quat_of(const Vec<S, 3>& phi) {
     w = cos(a / S(2));
     k = sin(a / S(2)) / a;
   }
-  Eigen::Matrix<S, 4, 1> q;
-  q << w, k * phi(0), k * phi(1), k * phi(2);
-  return q;
+  return Eigen::Matrix<S, 4, 1>(w, k * phi(0), k * phi(1), k * phi(2));
 }
 /// Rotation vector of a unit quaternion, angle in [0, π] (q and −q give the same).
 template <class S>
@@ -42,8 +40,8 @@ ROLLKIN_INLINE Vec<S, 3> rotvec_of(Eigen::Matrix<S, 4, 1> q) {
   using std::atan2;
   using std::sqrt;
   if (q(0) < S(0)) q = -q;
-  const Vec<S, 3> v = q.template tail<3>();
-  const S s2 = v.squaredNorm();
+  const Vec<S, 3> v(q(1), q(2), q(3));
+  const S s2 = norm2<S, 3>(v);
   if (s2 < S(1e-4)) {  // 2 atan(x)/x v/w, x = s/w: the series to x⁶ (relative error below x⁸/9 < 1.2e-17)
     const S w = q(0), x2 = s2 / (w * w);
     return (S(2) / w) * (S(1) - x2 * (S(1.0 / 3) - x2 * (S(1.0 / 5) - x2 * S(1.0 / 7)))) * v;
@@ -63,9 +61,8 @@ ROLLKIN_INLINE Eigen::Matrix<S, 4, 1> quat_mul(const Eigen::Matrix<S, 4, 1>& a, 
   return r;
 }
 template <class S>
-ROLLKIN_INLINE Eigen::Matrix<S, 4, 1> quat_conj(Eigen::Matrix<S, 4, 1> q) {
-  q.template tail<3>() = -q.template tail<3>();
-  return q;
+ROLLKIN_INLINE Eigen::Matrix<S, 4, 1> quat_conj(const Eigen::Matrix<S, 4, 1>& q) {
+  return Eigen::Matrix<S, 4, 1>(q(0), -q(1), -q(2), -q(3));
 }
 /// Rotation matrix of a unit quaternion.
 template <class S>
@@ -130,7 +127,7 @@ ROLLKIN_INLINE Eigen::Matrix<S, 4, 1> quat_mean(const Eigen::Matrix<S, 4, 1>& qp
   using std::sqrt;
   const S d = qp(0) * qq(0) + qp(1) * qq(1) + (qp(2) * qq(2) + qp(3) * qq(3));
   const Eigen::Matrix<S, 4, 1> m = d < S(0) ? Eigen::Matrix<S, 4, 1>(qp - qq) : Eigen::Matrix<S, 4, 1>(qp + qq);
-  return m * (S(1) / sqrt(m.squaredNorm()));
+  return m * (S(1) / sqrt(norm2<S, 4>(m)));
 }
 /// 2D: sin a and the versine `1 − cos a` of a rotation angle (a DEM step's: series below
 /// |a| = 0.01, to a⁷, error below a⁸/40320; the versine without the cancellation of 1 − cos).
@@ -177,10 +174,9 @@ ROLLKIN_INLINE Vec<S, 3> turned_back_displacement(const Eigen::Matrix<S, 4, 1>& 
 template <class S>
 ROLLKIN_INLINE Eigen::Matrix<S, 4, 1> least_quat(const Vec<S, 3>& a, const Vec<S, 3>& b) {
   using std::sqrt;
-  Eigen::Matrix<S, 4, 1> q;
-  q(0) = S(1) + a.dot(b);
-  q.template tail<3>() = a.cross(b);
-  return q * (S(1) / sqrt(q.squaredNorm()));
+  const Vec<S, 3> v = cross3<S>(a, b);
+  const Eigen::Matrix<S, 4, 1> q(S(1) + (a(0) * b(0) + a(1) * b(1) + a(2) * b(2)), v(0), v(1), v(2));
+  return q * (S(1) / sqrt(norm2<S, 4>(q)));
 }
 }  // namespace detail
 

@@ -62,9 +62,9 @@ struct SpringFrame {
 template <class S, int D>
 ROLLKIN_INLINE Vec<S, D> project_rescale(const Vec<S, D>& h, const Vec<S, D>& n) {
   using std::sqrt;
-  const S mag2 = h.squaredNorm();
-  const Vec<S, D> p = h - h.dot(n) * n;
-  const S p2 = p.squaredNorm();
+  const S mag2 = norm2<S, D>(h);
+  const Vec<S, D> p = h - dot_of<S, D>(h, n) * n;
+  const S p2 = norm2<S, D>(p);
   return p2 > S(0) ? Vec<S, D>(p * sqrt(mag2 / p2)) : Vec<S, D>::Zero();
 }
 
@@ -89,15 +89,15 @@ ROLLKIN_INLINE Status spring_carry(HistoryTransport transport, const Vec<S, D>& 
     out.rho = rolling ? project_rescale<S, D>(h.rolling, n) : Vec<S, D>::Zero();
     return Status::ok;
   }
-  const Vec<S, D> n_old = h.n.squaredNorm() == S(0) ? n : h.n;
+  const Vec<S, D> n_old = norm2<S, D>(h.n) == S(0) ? n : h.n;
   if (opposite<S, D>(n_old, n)) return Status::opposite_normals;
   if constexpr (D == 2) {
     (void)rotation;
     const Mat<S, 2> R = least_rotation<S>(n_old, n);  // every rotation n_old -> n is this one in 2D
-    out.d = R * end_deformation<S>(m, r_p, r_q);
+    out.d = mat_apply<S, 2>(R, end_deformation<S>(m, r_p, r_q));
     out.w = m.dth_q - m.dth_p;
-    out.xi = R * h.tangential;
-    out.rho = R * h.rolling;
+    out.xi = mat_apply<S, 2>(R, h.tangential);
+    out.rho = mat_apply<S, 2>(R, h.rolling);
   } else {
     const Eigen::Matrix<S, 4, 1> qp = quat_of<S>(m.dth_p), qq = quat_of<S>(m.dth_q);
     Mat<S, 3> R;
@@ -109,14 +109,14 @@ ROLLKIN_INLINE Status spring_carry(HistoryTransport transport, const Vec<S, D>& 
     } else {
       R = quat_matrix<S>(spin_frame_quat<S>(n_old, n, frame_spin<S>(n_old, n, m)));
     }
-    out.d = R * end_deformation<S>(m, r_p, r_q, qp, qq);
+    out.d = mat_apply<S, 3>(R, end_deformation<S>(m, r_p, r_q, qp, qq));
     if (rotation) {  // φ = log(ΔR^pᵀ ΔR^q), w ≥ 0
-      out.w = R * rotvec_of<S>(relative_quat<S>(qp, qq));
+      out.w = mat_apply<S, 3>(R, rotvec_of<S>(relative_quat<S>(qp, qq)));
     } else {
       out.w = Vec<S, 3>::Zero();
     }
-    out.xi = R * h.tangential;
-    out.rho = rolling ? Vec<S, 3>(R * h.rolling) : Vec<S, 3>::Zero();
+    out.xi = mat_apply<S, 3>(R, h.tangential);
+    out.rho = rolling ? mat_apply<S, 3>(R, h.rolling) : Vec<S, 3>::Zero();
   }
   return Status::ok;
 }
@@ -130,7 +130,7 @@ ROLLKIN_INLINE bool coulomb_cap(T& f, T& spring, S k, const T& damp, S fmax) {
   using std::sqrt;
   S f2;
   if constexpr (std::is_same_v<T, S>) f2 = f * f;
-  else f2 = f.squaredNorm();
+  else f2 = norm2(f);
   if (!(f2 > fmax * fmax)) return false;
   f = f * (fmax / sqrt(f2));
   if (k > S(0)) spring = (f + damp) * (S(-1) / k);
@@ -145,7 +145,7 @@ template <class S, int D>
 ROLLKIN_INLINE bool tangent_spring(const Vec<S, D>& n, const Vec<S, D>& carried, const Vec<S, D>& inc,
                                    S k, S damping_rate, S fmax, Vec<S, D>& spring, Vec<S, D>& f) {
   spring = carried + inc;
-  spring -= spring.dot(n) * n;
+  spring -= dot_of<S, D>(spring, n) * n;
   const Vec<S, D> damp = damping_rate * inc;
   f = -k * spring - damp;
   return coulomb_cap(f, spring, k, damp, fmax);
