@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <type_traits>
 
 #include "config.hpp"
 
@@ -52,33 +53,57 @@ ROLLKIN_INLINE Vec<Scalar, 2> perp(const Vec<Scalar, 2>& a) {
   return Vec<Scalar, 2>(-a(1), a(0));
 }
 
-/// a × b in 3D, per component (Eigen's `cross` is the same arithmetic, but not always inlined
-/// into a large loop body, where its call costs more than the product; docs/performance.md).
+/// a × b in 3D, per component. This helper and the three below do the arithmetic of Eigen's
+/// `cross`, `dot`, `squaredNorm` and `R * v` on fixed sizes, which a compiler does not always
+/// inline into a large loop body (there the calls cost more than the products;
+/// docs/performance.md), and sum in the order of Eigen's SSE2 code, so that their results are
+/// bitwise those of the Eigen expressions on x86-64: the entries that one packet holds (two
+/// doubles; a float 3-vector is not packed) left to right, other sums as a + (b + c).
 template <class Scalar>
 ROLLKIN_INLINE Vec<Scalar, 3> cross3(const Vec<Scalar, 3>& a, const Vec<Scalar, 3>& b) {
   return Vec<Scalar, 3>(a(1) * b(2) - a(2) * b(1), a(2) * b(0) - a(0) * b(2), a(0) * b(1) - a(1) * b(0));
 }
-/// a · b per component (as `cross3`).
+/// a · b (N ≤ 3).
 template <class Scalar, int N>
 ROLLKIN_INLINE Scalar dot_of(const Eigen::Matrix<Scalar, N, 1>& a, const Eigen::Matrix<Scalar, N, 1>& b) {
-  Scalar s = a(0) * b(0);
-  for (int i = 1; i < N; ++i) s += a(i) * b(i);
-  return s;
+  static_assert(N <= 3, "rollkin: dot_of is for 1- to 3-vectors");
+  if constexpr (N == 1) {
+    return a(0) * b(0);
+  } else if constexpr (N == 2) {
+    return a(0) * b(0) + a(1) * b(1);
+  } else if constexpr (std::is_same_v<Scalar, double>) {
+    return (a(0) * b(0) + a(1) * b(1)) + a(2) * b(2);
+  } else {
+    return a(0) * b(0) + (a(1) * b(1) + a(2) * b(2));
+  }
 }
-/// |a|² per component (as `cross3`).
+/// |a|² (N ≤ 3 as `dot_of`; N = 4, a quaternion: (a0² + a2²) + (a1² + a3²) in double and float,
+/// the packets' order, else (a0² + a1²) + (a2² + a3²)).
 template <class Scalar, int N>
 ROLLKIN_INLINE Scalar norm2(const Eigen::Matrix<Scalar, N, 1>& a) {
-  return dot_of<Scalar, N>(a, a);
+  if constexpr (N == 4) {
+    if constexpr (std::is_same_v<Scalar, double> || std::is_same_v<Scalar, float>)
+      return (a(0) * a(0) + a(2) * a(2)) + (a(1) * a(1) + a(3) * a(3));
+    else
+      return (a(0) * a(0) + a(1) * a(1)) + (a(2) * a(2) + a(3) * a(3));
+  } else {
+    return dot_of<Scalar, N>(a, a);
+  }
 }
-/// The matrix product R v per component (as `cross3`).
+/// R v (2×2 or 3×3; in double the first two rows of a 3×3 are one packet, left to right).
 template <class Scalar, int N>
 ROLLKIN_INLINE Eigen::Matrix<Scalar, N, 1> mat_apply(const Eigen::Matrix<Scalar, N, N>& R,
                                                      const Eigen::Matrix<Scalar, N, 1>& v) {
+  static_assert(N == 2 || N == 3, "rollkin: mat_apply is for 2x2 and 3x3");
   Eigen::Matrix<Scalar, N, 1> out;
-  for (int i = 0; i < N; ++i) {
-    Scalar s = R(i, 0) * v(0);
-    for (int j = 1; j < N; ++j) s += R(i, j) * v(j);
-    out(i) = s;
+  if constexpr (N == 2) {
+    out(0) = R(0, 0) * v(0) + R(0, 1) * v(1);
+    out(1) = R(1, 0) * v(0) + R(1, 1) * v(1);
+  } else {
+    constexpr int packed = std::is_same_v<Scalar, double> ? 2 : 0;
+    for (int i = 0; i < 3; ++i)
+      out(i) = i < packed ? (R(i, 0) * v(0) + R(i, 1) * v(1)) + R(i, 2) * v(2)
+                          : R(i, 0) * v(0) + (R(i, 1) * v(1) + R(i, 2) * v(2));
   }
   return out;
 }

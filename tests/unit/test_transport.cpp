@@ -5,6 +5,7 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <limits>
 #include <unsupported/Eigen/AutoDiff>
 
 #include "support/catch.hpp"
@@ -248,5 +249,35 @@ TEST_CASE("the step rotations' series agree with the closed forms to rounding", 
       // log(exp(φ)): the quaternion of φ and back
       CHECK((rk::relative_rotation_increment<double, 3>(V3::Zero(), phi) - phi).norm() <= 1e-15 * a);
     }
+  }
+}
+
+TEMPLATE_TEST_CASE("the per-component products of the step arithmetic are Eigen's expressions", "[transport]", float,
+                   double) {
+  // detail::cross3, dot_of, norm2, mat_apply (types.hpp) replace Eigen's cross, dot, squaredNorm
+  // and R * v in the law's loop; on x86-64's SSE2 code they sum in Eigen's order, bitwise (so
+  // the driver's results did not change when they came in), elsewhere to rounding.
+  using S = TestType;
+  namespace d = rk::detail;
+  Rng g(20261224);
+  for (int k = 0; k < 200; ++k) {
+    Eigen::Matrix<S, 3, 3> R;
+    for (int c = 0; c < 3; ++c) R.col(c) = g.vector<V3>().template cast<S>();
+    const Eigen::Matrix<S, 2, 2> R2 = R.template topLeftCorner<2, 2>();
+    const rk::Vec<S, 3> a = g.vector<V3>().template cast<S>(), b = g.vector<V3>().template cast<S>();
+    const Eigen::Matrix<S, 4, 1> q = g.vector<Eigen::Vector4d>().template cast<S>();
+    const rk::Vec<S, 2> a2 = a.template head<2>(), b2 = b.template head<2>();
+#if defined(EIGEN_VECTORIZE_SSE2) && !defined(EIGEN_VECTORIZE_AVX) && !defined(__FMA__)
+    const S tol = 0;
+#else
+    const S tol = 8 * std::numeric_limits<S>::epsilon();
+#endif
+    CHECK((d::cross3<S>(a, b) - a.cross(b)).cwiseAbs().maxCoeff() <= tol);
+    CHECK(std::abs(d::dot_of<S, 3>(a, b) - a.dot(b)) <= tol);
+    CHECK(std::abs(d::dot_of<S, 2>(a2, b2) - a2.dot(b2)) <= tol);
+    CHECK(std::abs(d::norm2<S, 3>(a) - a.squaredNorm()) <= tol);
+    CHECK(std::abs(d::norm2<S, 4>(q) - q.squaredNorm()) <= tol);
+    CHECK((d::mat_apply<S, 3>(R, a) - R * a).cwiseAbs().maxCoeff() <= tol);
+    CHECK((d::mat_apply<S, 2>(R2, a2) - R2 * a2).cwiseAbs().maxCoeff() <= tol);
   }
 }
