@@ -20,6 +20,9 @@
 /// const rollkin::PairMotion<double, 3> step{v_p * dt, v_q * dt, w_p * dt, w_q * dt};
 /// const auto r = rollkin::spring_update(law, c, step, dt, m_eff, h);  // updates h
 /// // r.value_or_fallback().force on q (−force on p), .torque_p, .torque_q
+/// // or, in a hot loop with the law validated once, the same arithmetic without the input checks:
+/// rollkin::SpringResponse<double, 3> out;
+/// const rollkin::Status s = rollkin::spring_update_unchecked(law, c, step, dt, m_eff, h, out);
 /// ```
 
 #include <Eigen/Core>
