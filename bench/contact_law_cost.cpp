@@ -1,9 +1,9 @@
 // Instructions per contact evaluation of the DEM driver's contact law (bench/contact_law_cost.sh):
 // 4,096 random touching pairs with their histories, evaluated for 20 steps by `run_law`, the
 // function callgrind counts. Built once against the driver's current contact_law.hpp (rollkin's
-// spring_update, one pair at a time) and once against an earlier revision's (-DOLD_LAW: the
-// driver's own law with the Cayley transport; -DOLD_LANES: that law two pairs side by side, as
-// its 3D force loop ran it). The pairs, their motion and the loop around the law are the same.
+// spring_update_unchecked, one pair at a time) and once against an earlier revision's
+// (-DOLD_LAW: the driver's own law with the Cayley transport; -DOLD_LANES: that law two pairs side
+// by side, as its 3D force loop ran it). The pairs, their motion and the loop around the law are the same.
 //
 // Options (environment-free): argv[1] = 2 or 3 (dimension), argv[2] = "on" to turn rolling and
 // twisting resistance on ("off" otherwise), argv[3] = the history transport, exact (default),

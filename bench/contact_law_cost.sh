@@ -6,7 +6,7 @@
 #                                                  with its own Cayley-transport law)
 #
 # Builds bench/contact_law_cost.cpp (-O3, no -march) against examples/dem/contact_law.hpp of the
-# work tree (rollkin's spring_update) and against OLD_REV's examples/dem (git show: its
+# work tree (rollkin's spring_update_unchecked) and against OLD_REV's examples/dem (git show: its
 # contact_law.hpp, lanes.hpp, pair_geometry.hpp, types.hpp), then counts each under callgrind:
 # 2D and 3D, the current law with rolling and twisting off and on (and off with the classical
 # and project transports), the old law one pair at a time and (3D) two pairs side by side as

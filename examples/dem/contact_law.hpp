@@ -69,8 +69,8 @@ DEM_INLINE void take_response(const rollkin::SpringResponse<double, Dim>& o, His
   h.touching = 1;
 }
 
-/// One contact evaluation (rollkin::spring_update), updating the history in place. The law
-/// takes the step's finite motion and the contact at the end of the step (the current
+/// One contact evaluation (rollkin::spring_update_unchecked), updating the history in place. The
+/// law takes the step's finite motion and the contact at the end of the step (the current
 /// positions): i's centre fixed (only relative motion enters), j's moved by dv dt, the
 /// rotations w dt, with the mid-step velocities of velocity Verlet. dv dt is the step's change
 /// of the branch exactly (to rounding): the drift x <- A (x + dt v) with A = I + dt L makes
