@@ -1,8 +1,8 @@
 #pragma once
 // Pass 1 of the driver's force loop (System::compute_forces, system.hpp): the rows of the
 // neighbour list, each touching pair's force computed once by the row owner (contact_law.hpp:
-// rollkin's spring_update, one pair at a time), i's side summed directly, j's side written to
-// its slot.
+// rollkin's spring_update_unchecked, one pair at a time), i's side summed directly, j's side
+// written to its slot.
 #include "candidates.hpp"
 #include "contact_law.hpp"
 #include "neighbour_list.hpp"
@@ -30,7 +30,7 @@ struct RowsPass {
   std::vector<R>& t;
   NeighbourList<Dim>& list;
   Candidates<Dim>& cand;
-  rollkin::SpringLaw<double> law;  ///< copied: the loops read locals (a reference could alias the stores)
+  const rollkin::SpringLaw<double>& law;  ///< System's (run() reads it through one local copy per block)
   double dt;
   const double* angle = nullptr;  ///< ellipses (2D): the orientations; null for disks
   double aspect = 1;
@@ -56,7 +56,7 @@ struct RowsPass {
     M sig = M::Zero();
     double fc = 0;
     std::size_t nc = 0;
-    const rollkin::SpringLaw<double> lw = law;
+    const rollkin::SpringLaw<double> lw = law;  // a local: the stores below cannot alias it
     const double step = dt;
     const V* xs = x.data();
     const V* vs = v.data();
