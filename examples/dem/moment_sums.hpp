@@ -10,8 +10,11 @@
 /// relative error is about ε mean²/std² (vector_stats computes it in a second pass).
 #include "measure.hpp"
 
+#include <Eigen/Core>
+
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 
 namespace dem {
 
@@ -30,6 +33,38 @@ inline void moment_add(double* s, const double* v) {
   s[0] += 1;
   s[N + 1] += std::sqrt(mag2);
   s[N + 2] += mag2;
+}
+
+/// Adds n N-vectors given as N rows (SoA: component c of vector k at a[c * stride + k]) to the
+/// sums s, as n calls of moment_add would: the same terms (|v|² as moment_add's, in the same
+/// order), in one pass, four vectors at a time in Eigen packets (vectorised, square roots
+/// included), so summed in another order: equal to rounding.
+template <int N>
+inline void moment_add_rows(double* s, const double* a, std::ptrdiff_t stride, std::ptrdiff_t n) {
+  using P = Eigen::Array4d;  // four vectors' values: two SSE2 packets, one AVX packet
+  constexpr std::size_t uN = N;
+  P sum[uN], mag = P::Zero(), mag2 = P::Zero();
+  for (std::size_t c = 0; c < uN; ++c) sum[c].setZero();
+  std::ptrdiff_t k = 0;
+  for (; k + 4 <= n; k += 4) {
+    P m2 = P::Zero();
+    for (std::size_t c = 0; c < uN; ++c) {
+      const P x = P::Map(a + static_cast<std::ptrdiff_t>(c) * stride + k);
+      sum[c] += x;
+      m2 += x * x;
+    }
+    mag += m2.sqrt();
+    mag2 += m2;
+  }
+  for (std::size_t c = 0; c < uN; ++c) s[1 + c] += sum[c].sum();
+  s[N + 1] += mag.sum();
+  s[N + 2] += mag2.sum();
+  s[0] += static_cast<double>(k);
+  double v[uN];
+  for (; k < n; ++k) {  // the last n mod 4
+    for (std::size_t c = 0; c < uN; ++c) v[c] = a[static_cast<std::ptrdiff_t>(c) * stride + k];
+    moment_add<N>(s, v);
+  }
 }
 
 /// The statistics of the vectors v / scale from their (reduced) sums s.

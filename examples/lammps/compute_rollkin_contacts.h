@@ -10,7 +10,8 @@
 // output in one pass, written straight into the local array); a contact with a status other
 // than ok is redone by examples/dem/measure.hpp's measure_contact, the per-contact code of the
 // driver and rollkin-analyze. The statistics are measure.hpp's definitions, from one-pass sums
-// (moment_sums.hpp) reduced over the ranks in one MPI_Allreduce per evaluation. Nothing is
+// (moment_sums.hpp) reduced over the ranks in one MPI_Allreduce per evaluation. The pairs of the
+// neighbour list are read out of it once per build (compute_rollkin_contacts_walk.h). Nothing is
 // allocated per evaluation once the buffers have grown to the contact count.
 //
 // p and q: LAMMPS's normal (x_i - x_j)/r points from j to i; rollkin's points out of p into q.
@@ -48,6 +49,7 @@ class ComputeRollkinContacts : public LAMMPS_NS::Compute {
   template <int Dim>
   void fill_rows();  // the local array of the contact list
   const double *positions() const;  // x of owned and ghost atoms as the evaluation used them
+  bool ghost_positions_stale() const;  // a fix changed the box since LAMMPS's ghost communication
   void ensure_current();
   void fill_vector_timing();
 
@@ -61,15 +63,16 @@ class ComputeRollkinContacts : public LAMMPS_NS::Compute {
   LAMMPS_NS::bigint rows_step_ = -1;       // step of the local array
   double seconds_ = 0;                     // time spent evaluating, this rank
 
-  // v and omega of owned and ghost atoms (own forward comm); x too when the box changed at the
-  // end of the step (forward_x_), else the ghosts' atom->x are current and used as they are
+  // v and omega of owned and ghost atoms (own forward comm); x too when the box changed since
+  // LAMMPS's ghost communication (forward_x_), else the ghosts' atom->x are current and used as
+  // they are
   std::vector<double> pos_, vel_, spin_;
   bool forward_x_ = false;
-  std::vector<double> count_;       // contacts per owned and ghost atom (reverse comm)
+  std::vector<int> count_;          // contacts per owned and ghost atom (reverse comm)
   std::vector<double> rows_;        // local array storage, ncols per contact
   std::vector<double *> row_ptr_;
   std::vector<double> vec_;
-  struct Workspace;  // the contact list and statuses (compute_rollkin_contacts.cpp)
+  struct Workspace;  // the candidates, the contact list and statuses (compute_rollkin_contacts_work.h)
   std::unique_ptr<Workspace> work_;
 };
 

@@ -64,7 +64,7 @@ int ComputeRollkinContacts::pack_reverse_comm(int n, int first, double *buf) {
 }
 
 void ComputeRollkinContacts::unpack_reverse_comm(int n, int *list, double *buf) {
-  for (int k = 0; k < n; ++k) count_[static_cast<std::size_t>(list[k])] += buf[k];
+  for (int k = 0; k < n; ++k) count_[static_cast<std::size_t>(list[k])] += static_cast<int>(buf[k]);
 }
 
 }  // namespace rollkin_lammps

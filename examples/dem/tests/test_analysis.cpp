@@ -1,14 +1,18 @@
 // Tests of the DEM driver's measures (measure.hpp, through analysis.hpp's adapter): hand-built
 // states with known answers (rigid motions, meshing gears, sphere rolling on a sphere, a pair
-// across the periodic boundary), read back from the per-contact CSV.
+// across the periodic boundary), read back from the per-contact CSV; the statistics' one-pass
+// sums (moment_sums.hpp) against vector_stats.
 #include <Eigen/Geometry>
 #include <cmath>
+#include <cstddef>
+#include <random>
 #include <string>
 #include <vector>
 
 #include "analysis.hpp"
 #include "analysis_test_support.hpp"
 #include "measure.hpp"
+#include "moment_sums.hpp"
 #include "support/catch.hpp"
 
 using namespace analysis_test;
@@ -350,4 +354,36 @@ TEST_CASE("measures: hand-filled contact inputs give the gear answers, linearly 
   CHECK(f.effective_particles == 1);
   CHECK(f.coordination == Catch::Approx(1.5));
   CHECK(f.effective_coordination == Catch::Approx(6.0));
+}
+
+// ---------------------------------------------------------------------------------------------
+
+TEMPLATE_TEST_CASE_SIG("moment sums: moment_add_rows (SoA, vectorised) equals moment_add per "
+                       "vector and vector_stats, to rounding",
+                       "[analysis][dem][moments]", ((int N), N), 1, 2, 3) {
+  std::mt19937 rng(20261223);
+  std::uniform_real_distribution<double> u(-2.0, 3.0);
+  for (const std::ptrdiff_t n : {std::ptrdiff_t(1), std::ptrdiff_t(2), std::ptrdiff_t(37)}) {
+    const std::ptrdiff_t stride = n + 3;  // rows with room between them: the stride is used
+    std::vector<double> rows(static_cast<std::size_t>(N * stride), 1e300);
+    std::vector<Eigen::Matrix<double, N, 1>> vecs(static_cast<std::size_t>(n));
+    double by_vector[dem::moment_size<N>] = {}, by_rows[dem::moment_size<N>] = {};
+    for (std::ptrdiff_t k = 0; k < n; ++k) {
+      for (int c = 0; c < N; ++c) vecs[static_cast<std::size_t>(k)](c) = rows[static_cast<std::size_t>(c * stride + k)] = u(rng);
+      dem::moment_add<N>(by_vector, vecs[static_cast<std::size_t>(k)].data());
+    }
+    dem::moment_add_rows<N>(by_rows, rows.data(), stride, n);
+    for (int e = 0; e < dem::moment_size<N>; ++e)
+      CHECK(by_rows[e] == Approx(by_vector[e]).epsilon(1e-14).margin(1e-14));
+    const dem::VectorStats got = dem::moment_stats<N>(by_rows, 2.0);
+    const dem::VectorStats ref = dem::vector_stats<N>(vecs);
+    CHECK(got.count == ref.count);
+    CHECK(got.abs_mean == Approx(ref.abs_mean / 2.0).epsilon(1e-12));
+    CHECK(got.mean_mag == Approx(ref.mean_mag / 2.0).epsilon(1e-12));
+    // one pass: Σ|v|²/n − mean², off by about √ε mean where the std is 0 (n = 1; moment_sums.hpp)
+    CHECK(got.std_mag == Approx(ref.std_mag / 2.0).epsilon(1e-12).margin(n == 1 ? 1e-7 * got.mean_mag : 0.0));
+  }
+  double none[dem::moment_size<N>] = {};
+  dem::moment_add_rows<N>(none, nullptr, 0, 0);  // no vectors: nothing added
+  for (int e = 0; e < dem::moment_size<N>; ++e) CHECK(none[e] == 0.0);
 }

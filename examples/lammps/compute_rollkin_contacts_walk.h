@@ -1,0 +1,108 @@
+// compute rollkin/contacts: the walk over the pair style's neighbour list (see
+// compute_rollkin_contacts.h). LAMMPS's list changes only when it is rebuilt (the local indices of
+// owned and ghost atoms too), so the pairs of the compute's group are read out of it once per
+// build into a flat candidate list (p = j, q = i; LAMMPS's normal points from j to i), with what
+// each pair needs decided once: which of its atoms this rank counts and whether this rank keeps
+// it. Every evaluation then tests the candidates for touching in one branch-free loop over
+// contiguous arrays.
+#pragma once
+
+#include "lmptype.h"
+#include "neigh_list.h"
+
+#include <cstddef>
+#include <vector>
+
+namespace rollkin_lammps {
+
+/// Exactly once over the ranks: with newton_pair off a pair (i, ghost j) is also in the list of
+/// the rank that owns j, as (j, ghost i). Keep it where the tag parity says (the rule LAMMPS's
+/// own per-pair computes follow; itag != jtag) ...
+inline bool kept_by_tags(LAMMPS_NS::tagint itag, LAMMPS_NS::tagint jtag) {
+  return itag < jtag ? (itag + jtag) % 2 == 0 : (itag + jtag) % 2 == 1;
+}
+/// ... and a contact with its own periodic image (equal tags) where j lies above i (z, then y,
+/// then x).
+inline bool kept_by_position(const double *xi, const double *xj) {
+  if (xj[2] != xi[2]) return xj[2] > xi[2];
+  if (xj[1] != xi[1]) return xj[1] > xi[1];
+  return xj[0] > xi[0];
+}
+
+/// The candidate pairs of one neighbour-list build and their touching test.
+class ContactWalk {
+ public:
+  /// Whether the candidates are those of `list` as built `build` (Neighbor::ncalls).
+  bool current(const LAMMPS_NS::NeighList *list, LAMMPS_NS::bigint build) const {
+    return list == list_ && build == build_;
+  }
+  void invalidate() { list_ = nullptr; }
+
+  /// Reads the pairs (i, j) of `list` whose atoms are both in the group (mask & groupbit) into the
+  /// candidates, for build `build`.
+  void read(const LAMMPS_NS::NeighList *list, LAMMPS_NS::bigint build, const int *mask,
+            int groupbit, const LAMMPS_NS::tagint *tag, int nlocal, bool newton_pair) {
+    p_.clear();
+    q_.clear();
+    flags_.clear();
+    for (int ii = 0; ii < list->inum; ++ii) {
+      const int i = list->ilist[ii];
+      if (!(mask[i] & groupbit)) continue;
+      const int *jlist = list->firstneigh[i];
+      for (int jj = 0; jj < list->numneigh[i]; ++jj) {
+        const int j = jlist[jj] & NEIGHMASK;
+        if (!(mask[j] & groupbit)) continue;
+        // With newton_pair off a pair (i, ghost j) is also listed by the rank that owns j, which
+        // counts it for j: this rank counts it for i only, and keeps it by counted_here.
+        const bool shared = !newton_pair && j >= nlocal;
+        unsigned char f = shared ? 0 : kCountP | kKeep;
+        if (shared && tag[i] == tag[j])
+          f |= kByPosition;
+        else if (shared && kept_by_tags(tag[i], tag[j]))
+          f |= kKeep;
+        p_.push_back(j);
+        q_.push_back(i);
+        flags_.push_back(f);
+      }
+    }
+    list_ = list;
+    build_ = build;
+  }
+
+  std::size_t size() const { return p_.size(); }
+
+  /// The touching candidates at positions x (3 per atom; |x_i - x_j| < r_i + r_j, LAMMPS's
+  /// test): this rank's contacts into p, q (size() elements of room each), the contacts of each
+  /// atom added to count. Returns the number of contacts.
+  std::size_t touching(const double *x, const double *radius, int *count, int *p, int *q) const {
+    std::size_t m = 0;
+    const std::size_t n = p_.size();
+    for (std::size_t k = 0; k < n; ++k) {
+      const int j = p_[k], i = q_[k];
+      const unsigned char f = flags_[k];
+      const double *xi = x + 3 * static_cast<std::size_t>(i), *xj = x + 3 * static_cast<std::size_t>(j);
+      const double dx = xi[0] - xj[0], dy = xi[1] - xj[1], dz = xi[2] - xj[2];
+      const double radsum = radius[i] + radius[j];
+      if (dx * dx + dy * dy + dz * dz >= radsum * radsum) continue;
+      bool keep = (f & kKeep) != 0;
+      if (f & kByPosition) keep = kept_by_position(xi, xj);  // rare: a contact with its own image
+      count[static_cast<std::size_t>(i)] += 1;
+      count[static_cast<std::size_t>(j)] += f & kCountP;
+      p[m] = j;
+      q[m] = i;
+      m += keep;
+    }
+    return m;
+  }
+
+  std::size_t memory() const { return (p_.capacity() + q_.capacity()) * sizeof(int) + flags_.capacity(); }
+
+ private:
+  static constexpr unsigned char kCountP = 1, kKeep = 2, kByPosition = 4;
+  std::vector<int> p_, q_;
+  std::vector<unsigned char> flags_;
+  const LAMMPS_NS::NeighList *list_ = nullptr;
+  LAMMPS_NS::bigint build_ = -1;
+};
+
+}  // namespace rollkin_lammps
