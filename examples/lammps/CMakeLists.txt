@@ -91,7 +91,7 @@ if(ROLLKIN_BUILD_TESTS)
                          FIXTURES_REQUIRED lammps3d)
     rollkin_lammps_test(broken_cli REQUIRES lammps3d)
     # pair_style rollkin/granular: tests/pair_tests.py, one case per test
-    foreach(_case pair_faithful pair_restart pair_errors pair_objectivity pair_slip pair_with_compute pair_single pair_size_ratio)
+    foreach(_case pair_faithful pair_restart pair_errors pair_objectivity pair_slip pair_with_compute pair_single pair_size_ratio pair_hertz)
       add_test(NAME lammps.${_case}
                COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/tests/pair_tests.py ${_case}
                        --work ${_lmp_work} --lmp $<TARGET_FILE:rollkin_lmp> --mpirun ${ROLLKIN_MPIRUN})

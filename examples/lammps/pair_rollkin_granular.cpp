@@ -47,22 +47,25 @@ NeighHistoryView *view(Fix *f) { return static_cast<NeighHistoryView *>(f); }
 using V3 = Eigen::Vector3d;
 using Map3 = Eigen::Map<const Eigen::Vector3d>;
 
-/// The law's parameters for one contact from pair granular's coefficients (docs/pair-style.md):
-/// the dashpots of `rolling sds` and `twisting sds` are per velocity (no m_eff), `twisting sds`'s
-/// limit has no arm, and `twisting marshall` takes kt a²/2, γ_t a²/2, 2μ/3 with a = √(R_eff δ).
+/// The law's parameters for one contact from pair granular's coefficients (docs/pair-style.md).
+/// The law's dashpots are γ m_eff v, so pair granular's damping prefactor η_n d (d = m_eff for
+/// `mass_velocity`, 1 for `velocity`, a m_eff for `viscoelastic`) becomes γ_n = η_n d / m_eff;
+/// `hertz` scales the normal spring by a = √(R_eff δ) (F_n = kn a δ). The dashpots of `rolling
+/// sds` and `twisting sds` are per velocity (no m_eff), `twisting sds`'s limit has no arm, and
+/// `twisting marshall` takes kt a²/2, γ_t a²/2, 2μ/3.
 rollkin::SpringLaw<double> law_of(const GranularCoeffs &c, double meff, double reff, double delta) {
   rollkin::SpringLaw<double> l;
-  l.kn = c.kn;
-  l.gamma_n = c.eta_n;
+  const double a2 = reff * delta, a = std::sqrt(a2);
+  l.kn = c.normal == 1 ? c.kn * a : c.kn;
+  l.gamma_n = c.damping == 0 ? c.eta_n : c.damping == 1 ? c.eta_n / meff : c.eta_n * a;
   l.kt = c.kt;
-  l.gamma_t = c.xt * c.eta_n;
+  l.gamma_t = c.xt * l.gamma_n;
   l.mu = c.mu;
   if (c.rolling) {
     l.kr = c.kr;
     l.gamma_r = c.gr / meff;
     l.mu_r = c.mur;
   }
-  const double a2 = reff * delta, a = std::sqrt(a2);
   if (c.twisting == 1) {
     l.ktw = c.ktw;
     l.gamma_tw = c.gtw / meff;
@@ -164,7 +167,8 @@ void PairRollkinGranular::init_style() {
     for (int j = i; j <= ntypes_; j++)
       if (setflag[i][j]) {
         lammps_transfer_ = lammps_transfer_ && at(i, j).transport == 2;
-        knmax = std::max({knmax, at(i, j).kn, at(i, j).kt});
+        // hertz's normal stiffness kn a depends on the overlap: only its kt counts here
+        knmax = std::max({knmax, at(i, j).normal == 0 ? at(i, j).kn : 0.0, at(i, j).kt});
       }
   // a sane time step: the normal contact period of the lightest pair is pi sqrt(m_eff / kn)
   if (knmax > 0 && mall < std::numeric_limits<double>::max()) {

@@ -20,7 +20,9 @@ namespace rollkin_lammps {
 
 /// The coefficients of one type pair, as given to pair_coeff (pair granular's meaning).
 struct GranularCoeffs {
-  double kn = 0, eta_n = 0;             // hooke kn eta_n (damping mass_velocity)
+  int normal = 0;                       // 0 hooke (F = kn δ), 1 hertz (F = kn a δ, a = √(R_eff δ))
+  double kn = 0, eta_n = 0;             // hooke|hertz kn eta_n
+  int damping = 2;                      // 0 mass_velocity, 1 velocity, 2 viscoelastic (pair granular's default)
   double kt = 0, xt = 0, mu = 0;        // tangential linear_history kt x_gamma_t mu
   int rolling = 0;                      // 0 none, 1 sds
   double kr = 0, gr = 0, mur = 0;       // rolling sds kr gamma_r mu_r

@@ -22,12 +22,15 @@ namespace rollkin_lammps {
 namespace {
 const char *const kTransport[] = {"exact", "classical", "project"};
 const char *const kMeasure[] = {"type3", "type1"};
+const char *const kNormal[] = {"hooke", "hertz"};
+const char *const kDamping[] = {"mass_velocity", "velocity", "viscoelastic"};
 }  // namespace
 
 void GranularCoeffs::to_array(double *a) const {
   const double v[kSize] = {kn,  eta_n, kt,   xt,   mu,   static_cast<double>(rolling), kr, gr, mur,
                            static_cast<double>(twisting), ktw, gtw, mutw, static_cast<double>(measure),
-                           static_cast<double>(transport), cutoff, 0, 0, 0};
+                           static_cast<double>(transport), cutoff, static_cast<double>(normal),
+                           static_cast<double>(damping), 0};
   for (int k = 0; k < kSize; ++k) a[k] = v[k];
 }
 
@@ -36,13 +39,14 @@ void GranularCoeffs::from_array(const double *a) {
   rolling = static_cast<int>(a[5]), kr = a[6], gr = a[7], mur = a[8];
   twisting = static_cast<int>(a[9]), ktw = a[10], gtw = a[11], mutw = a[12];
   measure = static_cast<int>(a[13]), transport = static_cast<int>(a[14]), cutoff = a[15];
+  normal = static_cast<int>(a[16]), damping = static_cast<int>(a[17]);
 }
 
 std::string GranularCoeffs::words() const {
   std::ostringstream s;
   s.precision(17);
-  s << "hooke " << kn << ' ' << eta_n << " damping mass_velocity tangential linear_history " << kt << ' ' << xt
-    << ' ' << mu;
+  s << kNormal[normal] << ' ' << kn << ' ' << eta_n << " damping " << kDamping[damping]
+    << " tangential linear_history " << kt << ' ' << xt << ' ' << mu;
   if (rolling) s << " rolling sds " << kr << ' ' << gr << ' ' << mur;
   if (twisting == 1) s << " twisting sds " << ktw << ' ' << gtw << ' ' << mutw;
   if (twisting == 2) s << " twisting marshall";
@@ -94,23 +98,25 @@ void PairRollkinGranular::coeff(int narg, char **arg) {
                 s + "'");
     return v;
   };
-  bool normal = false, damping = false, tangential = false;
+  bool normal = false, tangential = false;
   while (k < narg) {
     const std::string w = arg[k++];
-    if (w == "hooke") {
-      need(2, "hooke");
-      c.kn = number("hooke kn", true);
-      c.eta_n = number("hooke damping eta_n", false);
+    if (w == "hooke" || w == "hertz") {
+      need(2, w.c_str());
+      c.normal = w == "hertz" ? 1 : 0;
+      c.kn = number((w + " kn").c_str(), true);
+      c.eta_n = number((w + " damping eta_n").c_str(), false);
       normal = true;
-    } else if (w == "hertz" || w == "hertz/material" || w == "dmt" || w == "jkr") {
-      error_all("pair_coeff: normal model '" + w + "' is not supported (only hooke)");
+    } else if (w == "hertz/material" || w == "dmt" || w == "jkr") {
+      error_all("pair_coeff: normal model '" + w + "' is not supported (hooke or hertz)");
     } else if (w == "damping") {
       need(1, "damping");
       const std::string m = arg[k++];
-      if (m != "mass_velocity")
-        error_all("pair_coeff: damping '" + m +
-                  "' is not supported; only mass_velocity (the law's dashpot F = -eta_n m_eff v)");
-      damping = true;
+      if (m == "mass_velocity") c.damping = 0;
+      else if (m == "velocity") c.damping = 1;
+      else if (m == "viscoelastic") c.damping = 2;
+      else
+        error_all("pair_coeff: damping '" + m + "' is not supported; mass_velocity, velocity or viscoelastic");
     } else if (w == "tangential") {
       need(4, "tangential");
       const std::string m = arg[k++];
@@ -165,9 +171,7 @@ void PairRollkinGranular::coeff(int narg, char **arg) {
       error_all("pair_coeff: unknown keyword '" + w + "'");
     }
   }
-  if (!normal) error_all("pair_coeff: the normal model 'hooke kn eta_n' is required");
-  if (!damping) error_all("pair_coeff: 'damping mass_velocity' is required (pair granular's default, "
-                          "viscoelastic, is not supported)");
+  if (!normal) error_all("pair_coeff: a normal model, 'hooke kn eta_n' or 'hertz kn eta_n', is required");
   if (!tangential) error_all("pair_coeff: 'tangential linear_history kt x_gamma_t mu' is required");
 
   int count = 0;
@@ -187,7 +191,7 @@ double PairRollkinGranular::init_one(int i, int j) {
       error_all("pair_coeff for types " + std::to_string(i) + " " + std::to_string(j) +
                 " is missing and cannot be mixed");
     const GranularCoeffs &a = at(i, i), &b = at(j, j);
-    if (a.rolling != b.rolling || a.twisting != b.twisting || a.measure != b.measure ||
+    if (a.normal != b.normal || a.damping != b.damping || a.rolling != b.rolling || a.twisting != b.twisting || a.measure != b.measure ||
         a.transport != b.transport)
       error_all("types " + std::to_string(i) + " and " + std::to_string(j) +
                 " use different sub-models or keywords: set pair_coeff " + std::to_string(i) + " " +

@@ -30,6 +30,11 @@
                  checked for exact)
   pair_single    single() (compute pair/local force p1-p9) rebuilds the force and torque compute()
                  applied on a pair with loaded sliding, rolling and twisting springs
+  pair_hertz     hertz normal force: with type1 / project the style reproduces pair granular hertz
+                 (its default damping, viscoelastic, and velocity; tangential linear_history, rolling
+                 sds, twisting marshall) on pair_faithful's packing, 1 and 2 ranks, to 1e-9; and
+                 two pressed approaching spheres give F_n = kn a delta + eta_n d v_n (a = sqrt(R_eff
+                 delta), d = a m_eff, 1 or m_eff) to 1e-12 for each damping
 Standard library only; the helpers are lammps_fixture.py's.
 """
 import math
@@ -195,11 +200,14 @@ ERRORS = [
     ("kn not a number", {}, DEFAULT.replace("hooke 1000", "hooke 1e3x"), "must be a finite number"),
     ("negative mu", {}, DEFAULT.replace("0.5 0.5 rolling", "0.5 -0.5 rolling"), "tangential mu must be >= 0"),
     ("zero kr", {}, DEFAULT.replace("sds 500", "sds 0"), "rolling kr must be > 0"),
-    ("viscoelastic damping", {}, DEFAULT.replace("mass_velocity", "viscoelastic"), "only mass_velocity"),
-    ("no damping", {}, DEFAULT.replace("damping mass_velocity ", ""), "'damping mass_velocity' is required"),
+    ("tsuji damping", {}, DEFAULT.replace("mass_velocity", "tsuji"),
+     "damping 'tsuji' is not supported; mass_velocity, velocity or viscoelastic"),
+    ("no normal model", {}, DEFAULT.replace("hooke 1000 5 ", ""), "a normal model, 'hooke kn eta_n' or 'hertz"),
     ("no tangential", {}, DEFAULT.replace("tangential linear_history 800 0.5 0.5 ", ""),
      "'tangential linear_history kt x_gamma_t mu' is required"),
-    ("hertz", {}, DEFAULT.replace("hooke 1000 5", "hertz 1000 5"), "normal model 'hertz' is not supported"),
+    ("hertz/material", {}, DEFAULT.replace("hooke 1000 5", "hertz/material 1000 5 0.3"),
+     "normal model 'hertz/material' is not supported"),
+    ("negative hertz kn", {}, DEFAULT.replace("hooke 1000", "hertz -1000"), "hertz kn must be > 0"),
     ("mindlin", {}, DEFAULT.replace("linear_history", "mindlin"), "only linear_history"),
     ("truncated", {}, "pair_style rollkin/granular\npair_coeff * * hooke 1000\n", "'hooke' needs 2 value(s)"),
     ("bad transport", {}, DEFAULT.replace("marshall", "marshall transport lammps"),
@@ -429,8 +437,55 @@ def case_size_ratio():
           "exact: speed %.6f, a omega / v %.6f" % out["exact"][:2])
 
 
+HERTZ_COEFF = ("hertz 5000 30 tangential linear_history 800 0.5 0.5 rolling sds 500 10 0.2 "
+               "twisting marshall")
+
+
+def case_hertz():
+    """hertz: pair granular's, to rounding (compatible mode); and the closed form on one pair."""
+    d = workdir("pair_hertz")
+    # the closed form: radii 0.5, distance 0.95 (delta 0.05, R_eff 0.25), q approaching at 0.1
+    m = 1.9 * math.pi / 6
+    meff, delta = m / 2, 0.05
+    a = math.sqrt(0.25 * delta)
+    for damping, eta, dfac in (("viscoelastic", 30.0, a * meff), ("velocity", 3.0, 1.0),
+                               ("mass_velocity", 5.0, meff)):
+        coeff = "hertz 5000 %g damping %s tangential linear_history 800 0.5 0.5" % (eta, damping)
+        inp = ("units lj\natom_style sphere\nboundary f f f\ncomm_modify vel yes\n"
+               "region box block -2 2 -2 2 -2 2\ncreate_box 1 box\n"
+               "create_atoms 1 single 0 0 0\ncreate_atoms 1 single 0 0 0.95\n"
+               "set group all diameter 1.0\nset group all density 1.9\nset atom 2 vz -0.1\n"
+               "pair_style rollkin/granular\npair_coeff * * %s\ntimestep 1e-4\nfix 1 all nve/sphere\n"
+               "run 0\n" % coeff + DUMP.format(out="closed_%s.dump" % damping))
+        with open(os.path.join(d, "in.closed_" + damping), "w") as f:
+            f.write(inp)
+        lammps("in.closed_" + damping, d)
+        fz = read_atoms(os.path.join(d, "closed_%s.dump" % damping))[2][11]
+        want = 5000 * a * delta + eta * dfac * 0.1
+        print("pair_hertz closed form, damping %s: F_n %.15g, kn a delta + eta_n d v_n %.15g" % (damping, fz, want))
+        check(abs(fz - want) <= 1e-12 * want, "hertz, damping %s: F_n %.17g, not %.17g" % (damping, fz, want))
+    # pair granular hertz on pair_faithful's packing (its default damping viscoelastic, then velocity)
+    runs = (("visco_np1", 1, ""), ("visco_np2", 2, ""), ("velocity_np1", 1, " damping velocity"))
+    for tag, np, extra in runs:
+        coeff = HERTZ_COEFF.replace("hertz 5000 30", "hertz 5000 %s%s" % ("30" if not extra else "3", extra))
+        for name, pair in (("granular", "pair_style granular\npair_coeff * * %s limit_damping\n" % coeff),
+                           ("compatible", "pair_style rollkin/granular\npair_coeff * * %s rolling_measure type1 "
+                            "transport project\n" % coeff)):
+            with open(os.path.join(d, "in.%s_%s" % (name, tag)), "w") as f:
+                f.write(pack_input(pair, STEPS, "%s_%s.dump" % (name, tag)))
+            lammps("in.%s_%s" % (name, tag), d, np=np)
+        diff = differences(read_atoms(os.path.join(d, "granular_%s.dump" % tag)),
+                           read_atoms(os.path.join(d, "compatible_%s.dump" % tag)))
+        builds = neighbor_builds(os.path.join(d, "log.in.compatible_%s.%d" % (tag, np)))
+        check(builds >= 10, "%s: only %d neighbour list builds" % (tag, builds))
+        print("pair_hertz %s: %d steps, %d neighbour builds, %s" % (tag, STEPS, builds, fmt(diff)))
+        check(max(diff) <= 1e-9, "hertz %s: rollkin/granular (type1, project) vs pair granular after %d steps: "
+              "%s (> 1e-9)" % (tag, STEPS, fmt(diff)))
+
+
 if __name__ == "__main__":
     main_with(__doc__, {"pair_faithful": case_faithful, "pair_restart": case_restart, "pair_errors": case_errors,
                         "pair_objectivity": case_objectivity, "pair_slip": case_slip,
                         "pair_with_compute": case_with_compute, "pair_single": case_single,
-                        "pair_size_ratio": case_size_ratio})
+                        "pair_size_ratio": case_size_ratio,
+                        "pair_hertz": case_hertz})
