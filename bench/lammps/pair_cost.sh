@@ -6,8 +6,17 @@
 #
 #   bash bench/lammps/pair_cost.sh [rollkin-lmp]   (default build/release/examples/lammps/rollkin-lmp;
 #                                                   needs valgrind)
+#   bash bench/lammps/pair_cost.sh --split rollkin-lmp
+#       the pair style's compute() split into the law (rollkin::spring_update) and the pair
+#       style's own walk, for a rollkin-lmp built with -DROLLKIN_LAMMPS_LAW_NOINLINE, e.g.
+#       cmake -S . -B build/split -G Ninja -DCMAKE_BUILD_TYPE=Release \
+#         "-DCMAKE_CXX_FLAGS_RELEASE=-O3 -DNDEBUG -DROLLKIN_LAMMPS_LAW_NOINLINE" -DROLLKIN_BUILD_TESTS=OFF
+#       cmake --build build/split --target rollkin_lmp
+#       (the law's own call costs a few Ir more there than inlined)
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
+split=0
+if [[ "${1:-}" == "--split" ]]; then split=1; shift; fi
 lmp="${1:-$root/build/release/examples/lammps/rollkin-lmp}"
 [[ -x "$lmp" ]] || { echo "no $lmp: cmake --preset release && cmake --build build/release --target rollkin_lmp" >&2; exit 1; }
 lmp="$(realpath "$lmp")"
@@ -53,6 +62,20 @@ count() {  # Ir per particle-step inside the pair style's compute()
   awk -v a="$(sed -n 's/^summary: *\([0-9]*\).*/\1/p' "$out")" -v n=$((atoms * (steps + 1))) \
     'BEGIN { printf "%.0f", a / n }'
 }
+if ((split)); then
+  echo "Ir per particle-step in compute() and in the law (callgrind; $atoms spheres, $steps steps, 1 rank)"
+  echo "| mode | compute() | the law (spring_update) | the pair style's own walk | law share |"
+  echo "|---|---:|---:|---:|---:|"
+  for m in compatible default; do
+    all=$(count $m)
+    law=$(callgrind_annotate --inclusive=yes "$work/cg.$m" 2> /dev/null | grep 'law_step' | head -1 |
+          awk '{ gsub(",", "", $1); print $1 }')
+    [[ -n "$law" ]] || { echo "no law_step in the profile: build with -DROLLKIN_LAMMPS_LAW_NOINLINE" >&2; exit 1; }
+    awk -v a="$all" -v l="$law" -v n=$((atoms * (steps + 1))) -v m=$m \
+      'BEGIN { printf "| %s | %.0f | %.0f | %.0f | %.0f%% |\n", m, a, l / n, a - l / n, 100 * l / n / a }'
+  done
+  exit 0
+fi
 g=$(count granular); c=$(count compatible); d=$(count default)
 h=$(count hooke_history); go=$(count granular_off); o=$(count default_off)
 r() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.2fx", a / b }'; }

@@ -55,7 +55,7 @@ using Map3 = Eigen::Map<const Eigen::Vector3d>;
 /// `twisting marshall` takes kt a²/2, γ_t a²/2, 2μ/3.
 rollkin::SpringLaw<double> law_of(const GranularCoeffs &c, double meff, double reff, double delta) {
   rollkin::SpringLaw<double> l;
-  const double a2 = reff * delta, a = std::sqrt(a2);
+  const double a2 = reff * delta, a = c.needs_arm() ? std::sqrt(a2) : 0.0;
   l.kn = c.normal == 1 ? c.kn * a : c.kn;
   l.gamma_n = c.damping == 0 ? c.eta_n : c.damping == 1 ? c.eta_n / meff : c.eta_n * a;
   l.kt = c.kt;
@@ -83,6 +83,19 @@ rollkin::SpringLaw<double> law_of(const GranularCoeffs &c, double meff, double r
   return l;
 }
 
+/// The law's call. Built with -DROLLKIN_LAMMPS_LAW_NOINLINE it stays a function of its own, so
+/// that callgrind tells the law's instructions from the pair style's (bench/lammps/pair_cost.sh
+/// --split).
+#ifdef ROLLKIN_LAMMPS_LAW_NOINLINE
+[[gnu::noinline]]
+#else
+ROLLKIN_INLINE
+#endif
+rollkin::Checked<rollkin::SpringResponse<double, 3>> law_step(
+    const rollkin::SpringLaw<double> &law, const rollkin::SphereContact<double, 3> &c,
+    const rollkin::PairMotion<double, 3> &step, double dt, double meff, rollkin::SpringHistory<double, 3> &h) {
+  return rollkin::spring_update(law, c, step, dt, meff, h);
+}
 }  // namespace
 
 PairRollkinGranular::PairRollkinGranular(LAMMPS *instance) : Pair(instance) {
@@ -180,21 +193,23 @@ void PairRollkinGranular::init_style() {
 }
 
 
-template <class Response>
-bool PairRollkinGranular::contact(int i, int j, double *hist, bool update_history, Response &out) {
+auto PairRollkinGranular::contact(int i, int j, double rsq, double *hist, bool update_history) {
   double **x = atom->x, **v = atom->v, **omega = atom->omega;
   const double *radius = atom->radius, *rmass = atom->rmass;
   const double radi = radius[i], radj = radius[j], radsum = radi + radj;
-  const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
-  if (dx * dx + dy * dy + dz * dz >= radsum * radsum) return false;
   auto fail = [&](const char *why) {
     error->one(FLERR, std::string("pair rollkin/granular: atoms ") + std::to_string(atom->tag[i]) + " and " +
                           std::to_string(atom->tag[j]) + ": " + why);
   };
-  // p = j, q = i (LAMMPS's normal points from j to i)
-  const auto c = rollkin::make_sphere_contact(Map3(x[j]), Map3(x[i]), radj, radi);
-  if (!c) fail(c.message());
-  const auto &sc = c.value();
+  // p = j, q = i (LAMMPS's normal points from j to i). The checks of make_sphere_contact in
+  // three comparisons (positive radii; centres apart, which a NaN fails); the checked factory
+  // only for the message when one fails.
+  const double tol = rollkin::Tolerance<double>::coincident() * radsum;
+  if (!(radi > 0 && radj > 0 && rsq > tol * tol)) {
+    const auto c = rollkin::make_sphere_contact(Map3(x[j]), Map3(x[i]), radj, radi);
+    fail(c ? "coincident centres" : c.message());
+  }
+  const auto sc = rollkin::SphereContact<double, 3>::unchecked(Map3(x[j]), Map3(x[i]), radj, radi);
   double mi = rmass[i], mj = rmass[j];
   double meff = mi * mj / (mi + mj);
   if (atom->mask[i] & freeze_group_bit_) meff = mj;
@@ -211,9 +226,8 @@ bool PairRollkinGranular::contact(int i, int j, double *hist, bool update_histor
   h.rolling = Map3(hist + 3);
   h.twist = hist[6];
   h.n = Map3(hist + 7);
-  const auto r = rollkin::spring_update(law, sc, step, dt, meff, h);
+  const auto r = law_step(law, sc, step, dt, meff, h);
   if (!r) fail(r.message());
-  out = r.value();
   if (update_history) {
     for (int d = 0; d < 3; d++) {
       hist[d] = h.tangential[d];
@@ -222,31 +236,40 @@ bool PairRollkinGranular::contact(int i, int j, double *hist, bool update_histor
     }
     hist[6] = h.twist;
   }
-  return true;
+  return r;
 }
 
 void PairRollkinGranular::compute(int eflag, int vflag) {
   ev_init(eflag, vflag);
   const bool update_history = !update->setupflag;
   double **x = atom->x, **f = atom->f, **torque = atom->torque;
+  const double *radius = atom->radius;
   const int nlocal = atom->nlocal, newton_pair = force->newton_pair;
   const int inum = list->inum;
   int *ilist = list->ilist, *numneigh = list->numneigh, **firstneigh = list->firstneigh;
   int **firsttouch = view(fix_history_)->firstflag;
   double **firsthistory = view(fix_history_)->firstvalue;
-  rollkin::SpringResponse<double, 3> r;
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
     int *touch = firsttouch[i], *jlist = firstneigh[i];
     double *allhistory = firsthistory[i];
+    const double xi = x[i][0], yi = x[i][1], zi = x[i][2], radi = radius[i];
     for (int jj = 0; jj < numneigh[i]; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
       double *hist = &allhistory[kHistory * jj];
-      if (!contact(i, j, hist, update_history, r)) {
-        touch[jj] = 0;
-        for (int k = 0; k < kHistory; k++) hist[k] = 0.0;
+      const double dx = xi - x[j][0], dy = yi - x[j][1], dz = zi - x[j][2], radsum = radi + radius[j];
+      const double rsq = dx * dx + dy * dy + dz * dz;
+      if (rsq >= radsum * radsum) {
+        // fix NEIGH_HISTORY gives new neighbours zero history and touch 0, and this loop zeroes
+        // the history where touch goes to 0: untouched histories are zero already
+        if (touch[jj]) {
+          touch[jj] = 0;
+          for (int k = 0; k < kHistory; k++) hist[k] = 0.0;
+        }
         continue;
       }
+      const auto response = contact(i, j, rsq, hist, update_history);
+      const auto &r = response.value_or_fallback();  // ok: contact() stopped the run otherwise
       touch[jj] = 1;
       for (int d = 0; d < 3; d++) {
         f[i][d] += r.force[d];
@@ -291,8 +314,10 @@ double PairRollkinGranular::single(int i, int j, int /*itype*/, int /*jtype*/, d
   } else if (double *h2 = find(j, i)) {
     transfer_history(h2, hist);
   }
-  rollkin::SpringResponse<double, 3> r;
-  if (!contact(i, j, hist, false, r)) return 0.0;
+  const double radsum = atom->radius[i] + atom->radius[j];
+  if (rsq >= radsum * radsum) return 0.0;
+  const auto response = contact(i, j, rsq, hist, false);
+  const auto &r = response.value_or_fallback();  // ok: contact() stopped the run otherwise
   double **x = atom->x;
   const V3 del(x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]);
   const double dist = std::sqrt(rsq);

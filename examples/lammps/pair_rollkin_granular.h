@@ -35,6 +35,8 @@ struct GranularCoeffs {
   void to_array(double *a) const;
   void from_array(const double *a);
   std::string words() const;            // the pair_coeff words after "I J" (write_data)
+  /// the contact radius a = √(R_eff δ) enters (hertz, viscoelastic, any twisting)
+  bool needs_arm() const { return normal == 1 || damping == 2 || twisting != 0; }
 };
 
 /// The pair style "rollkin/granular".
@@ -63,10 +65,10 @@ class PairRollkinGranular : public LAMMPS_NS::Pair {
   void allocate();
   void error_all(const std::string &message);
   void add_placeholder();  // fix DUMMY where fix NEIGH_HISTORY will be
-  /// One contact: the law's response for pair (i, j) with history `hist` (updated when
-  /// `update`); returns false (history zeroed) when they do not touch.
-  template <class Response>
-  bool contact(int i, int j, double *hist, bool update, Response &out);
+  /// One contact: the law's response for the overlapping pair (i, j) at squared distance rsq
+  /// with history `hist` (updated when `update`): rollkin::spring_update's Checked result
+  /// (stops the run with its message unless ok).
+  auto contact(int i, int j, double rsq, double *hist, bool update);
 
   std::vector<GranularCoeffs> coeffs_;  // (ntypes+1)^2, [i*(ntypes+1)+j]
   std::vector<double> maxrad_;          // largest radius per type
