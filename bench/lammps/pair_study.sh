@@ -1,0 +1,149 @@
+#!/usr/bin/env bash
+# The pair style in a LAMMPS study (issue 16, item 4; docs/pair-style.md, "Triaxial study"): a
+# driver packing in triaxial compression under `fix deform ... remap v` (bench/lammps/
+# in.pair_study: in.triaxial_remap's servo with damping time 0.003, which holds the lateral
+# stress within 2 % of p0 at strain rate 0.02; the driver's time step and strain rate), with
+# mu_r in {0, 0.1}:
+#   granular    pair granular  hooke 1e5 200 damping mass_velocity limit_damping tangential
+#               linear_history 1e5 0.5 0.5 rolling sds 1e5 GR mu_r twisting marshall
+#   rollkin     pair rollkin/granular, default mode (Type 3, exact), the same coefficients
+#   rollkin_nt  the same without twisting: the driver's law
+#   driver      the driver's own run of that law (its history.csv)
+# RUN0 and RUN1 are the 3d/ folders of driver runs with --k-roll 1e5 --gamma-roll 100 and
+# --mu-roll 0 and 0.1, twisting off (the contact-law study's: `docs/reproduce.sh contact-law`,
+# quick preset, 500 spheres, strain rate 0.02). LAMMPS starts from each run's state at the start
+# of loading (packing_to_lammps.py). The driver's rolling dashpot is gamma_r m_eff v, LAMMPS's
+# per velocity: GR = 100 x the mean m_eff (printed). Writes OUT/<case>_mu<mu_r>.csv (step,
+# strain, q/p0, lateral stress/p0, contacts, 2M/N, mean |Type 3|/(D e'), mean |Type 1 x n|/e',
+# mean |twist|/e', every 200 steps; the driver's, to the same strain: step, strain, q/p0,
+# lateral stress/p0 = p/p0 - q/(3 p0), contacts) and prints the tables.
+#
+#   bash bench/lammps/pair_study.sh RMP OUT RUN0 RUN1 [--strain S] [--erate E] [--dt DT]
+#        RMP: build/release/examples/lammps/rollkin-lmp; S: the LAMMPS runs' final strain
+#        (default -0.041); E: the driver's strain rate (default 0.02); DT: its time step (default:
+#        from RUN1/../run-3d.log or run.log)
+#   bash bench/lammps/pair_study.sh --report OUT          (the tables again)
+set -euo pipefail
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+report() {  # OUT
+  /usr/bin/python3 - "$1" <<'EOF'
+import csv, os, sys
+out = sys.argv[1]
+
+def rows(name):
+    p = os.path.join(out, name)
+    return [{k: float(v) for k, v in r.items()} for r in csv.DictReader(open(p))] if os.path.exists(p) else []
+
+def at(rs, s, key):
+    """key at strain s, linear in the record (strain decreasing)."""
+    for a, b in zip(rs, rs[1:]):
+        if (a["strain"] - s) * (b["strain"] - s) <= 0 and a["strain"] != b["strain"]:
+            return a[key] + (b[key] - a[key]) * (s - a["strain"]) / (b["strain"] - a["strain"])
+    return float("nan")
+
+print("q/p0 at matched strain")
+print("| mu_r | strain | pair granular | rollkin (default) | rollkin / granular "
+      "| rollkin, no twisting | driver | no twisting / driver | σ_lat/p0 no twisting | σ_lat/p0 driver |")
+print("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|")
+for mu in ("0", "0.1"):
+    g, r, n, d = (rows("%s_mu%s.csv" % (c, mu)) for c in ("granular", "rollkin", "rollkin_nt", "driver"))
+    end = max(x[-1]["strain"] for x in (g, r, n))
+    for s in (-1.7e-3, -3.4e-3, -0.01, -0.02, -0.04):
+        if s < end - 1e-9:
+            continue
+        qg, qr, qn, qd = (at(x, s, "q_over_p0") for x in (g, r, n, d))
+        ln, ld = (at(x, s, "lateral_over_p0") for x in (n, d))
+        print("| %s | %.3g | %.3f | %.3f | %.4f | %.3f | %.3f | %.3f | %.3f | %.3f |"
+              % (mu, s, qg, qr, qr / qg, qn, qd, qn / qd, ln, ld))
+print()
+print("compute rollkin/contacts, means over the records of the last quarter of the strain (rates; e' the strain rate)")
+print("| mu_r | run | strain | contacts | 2M/N | mean \\|Type 3\\|/(D e') | mean \\|Type 1 x n\\|/e' "
+      "| mean \\|twist\\|/e' |")
+print("|---|---|---|---:|---:|---:|---:|---:|")
+keys = ("contacts", "coordination", "type3_mean", "type1_mean", "twist_mean")
+for mu in ("0", "0.1"):
+    for c in ("granular", "rollkin", "rollkin_nt"):
+        x = rows("%s_mu%s.csv" % (c, mu))
+        if x:
+            late = [r for r in x if r["strain"] <= 0.75 * x[-1]["strain"]]
+            m = [sum(r[k] for r in late) / len(late) for k in keys]
+            print("| %s | %s | %.3g to %.3g | %.0f | %.3f | %.3f | %.3f | %.3f |"
+                  % ((mu, c, late[0]["strain"], late[-1]["strain"]) + tuple(m)))
+EOF
+}
+if [[ "${1:-}" == "--report" ]]; then report "$2"; exit 0; fi
+(($# >= 4)) || { sed -n '2,24p' "$0" >&2; exit 2; }
+lmp="$(realpath "$1")" out="$(realpath -m "$2")" run0="$(realpath "$3")" run1="$(realpath "$4")"
+shift 4
+strain=-0.041 erate=0.02 dt=""
+while (($#)); do
+  case "$1" in
+    --strain) strain="$2"; shift 2 ;;
+    --erate) erate="$2"; shift 2 ;;
+    --dt) dt="$2"; shift 2 ;;
+    *) echo "unknown option $1" >&2; exit 2 ;;
+  esac
+done
+[[ -x "$lmp" ]] || { echo "not an executable: $lmp" >&2; exit 2; }
+for r in "$run0" "$run1"; do
+  [[ -f "$r/state_zero.json" && -f "$r/particles_zero.csv" && -f "$r/history.csv" ]] ||
+    { echo "$r is not a finished driver run's 3d/ folder" >&2; exit 2; }
+done
+if [[ -z "$dt" ]]; then
+  log="$run1/../run-3d.log"  # docs/reproduce.sh's name; run.log otherwise
+  [[ -f "$log" ]] || log="$run1/../run.log"
+  dt=$(sed -n 's/^\[3D\].*, dt \([0-9.e+-]*\) (stability.*/\1/p' "$log" 2> /dev/null | head -1 || true)
+  [[ -n "$dt" ]] || { echo "no time step in $log: give --dt" >&2; exit 2; }
+fi
+work="$(mktemp -d /tmp/pair_study.XXXXXX)"
+trap 'rm -rf "$work"' EXIT
+mkdir -p "$out"
+start=$SECONDS
+steps=$(/usr/bin/python3 -c "import sys; print(round(-float(sys.argv[1]) / (float(sys.argv[2]) * float(sys.argv[3]))))" \
+  "$strain" "$erate" "$dt")
+gr=""
+for mu in 0 0.1; do
+  run="$run0"; [[ $mu == 0.1 ]] && run="$run1"
+  /usr/bin/python3 "$here/packing_to_lammps.py" "$run" zero "$work/mu$mu.data" > /dev/null
+  # the rolling dashpot: 100 m_eff for two spheres of the mean mass (density 1)
+  [[ -n "$gr" ]] || gr=$(/usr/bin/python3 - "$run/particles_zero.csv" <<'EOF'
+import csv, math, sys
+m = [4 / 3 * math.pi * float(r["radius"]) ** 3 for r in csv.DictReader(open(sys.argv[1]))]
+m = sum(m) / len(m)
+print("%.4g" % (100 * m / 2))
+EOF
+)
+  /usr/bin/python3 - "$run/history.csv" "$out/driver_mu$mu.csv" "$strain" <<'EOF'
+import csv, sys
+rows = [r for r in csv.DictReader(open(sys.argv[1])) if float(r["strain"]) >= float(sys.argv[3]) - 1e-3]
+with open(sys.argv[2], "w") as f:
+    f.write("step,strain,q_over_p0,lateral_over_p0,contacts\n")
+    for r in rows:  # triaxial: the lateral stress is p - q/3
+        lat = float(r["p_over_p0"]) - float(r["q_over_p0"]) / 3
+        f.write("%s,%s,%s,%.6g,%s\n" % (r["step"], r["strain"], r["q_over_p0"], lat, r["contacts"]))
+EOF
+  base="hooke 1e5 200 damping mass_velocity limit_damping tangential linear_history 1e5 0.5 0.5"
+  printf 'pair_style granular\npair_coeff * * %s rolling sds 1e5 %s %s twisting marshall\n' "$base" "$gr" "$mu" > "$work/granular_mu$mu"
+  printf 'pair_style rollkin/granular\npair_coeff * * %s rolling sds 1e5 %s %s twisting marshall\n' "$base" "$gr" "$mu" > "$work/rollkin_mu$mu"
+  printf 'pair_style rollkin/granular\npair_coeff * * %s rolling sds 1e5 %s %s\n' "$base" "$gr" "$mu" > "$work/rollkin_nt_mu$mu"
+done
+echo "dt $dt, strain rate $erate, $steps steps to strain $strain, rolling dashpot gamma_r $gr" >&2
+lammps_case() {  # case mu
+  local c="$1" mu="$2"
+  (cd "$work" && nice -n 10 "$lmp" -in "$here/in.pair_study" -var data "$work/mu$mu.data" \
+     -var pair "$work/${c}_mu$mu" -var dt "$dt" -var steps "$steps" -var every 200 -var erate "$erate" -var pdamp 0.003 \
+     -log "$work/log.${c}_mu$mu" -echo none -screen none)
+  { echo "step,strain,q_over_p0,lateral_over_p0,contacts,coordination,type3_mean,type1_mean,twist_mean"
+    sed -n 's/^qp: //p' "$work/log.${c}_mu$mu" | tr ' ' ','; } > "$out/${c}_mu$mu.csv"
+  [[ $(wc -l < "$out/${c}_mu$mu.csv") -gt 10 ]] || { echo "LAMMPS $c mu_r $mu printed no q/p0" >&2; exit 1; }
+  echo "$c mu_r $mu: $(grep -m1 '^Loop time' "$work/log.${c}_mu$mu") ($((SECONDS - start)) s)" >&2
+}
+for mu in 0 0.1; do
+  lammps_case rollkin $mu &
+  p=$!
+  lammps_case granular $mu
+  wait $p
+  lammps_case rollkin_nt $mu
+done
+report "$out"
+echo "wall time: $((SECONDS - start)) s" >&2
