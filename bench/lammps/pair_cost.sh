@@ -6,6 +6,8 @@
 #
 #   bash bench/lammps/pair_cost.sh [rollkin-lmp]   (default build/release/examples/lammps/rollkin-lmp;
 #                                                   needs valgrind)
+#   bash bench/lammps/pair_cost.sh --np 2 [rollkin-lmp]   (the same on 2 ranks, newton on: Ir of
+#                                                   both ranks' compute() per particle-step)
 #   bash bench/lammps/pair_cost.sh --split rollkin-lmp
 #       the pair style's compute() split into the law (rollkin::spring_update) and the pair
 #       style's own walk, for a rollkin-lmp built with -DROLLKIN_LAMMPS_LAW_NOINLINE, e.g.
@@ -15,7 +17,8 @@
 #       (the law's own call costs a few Ir more there than inlined)
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
-split=0
+split=0 np=1
+if [[ "${1:-}" == "--np" ]]; then np="$2"; shift 2; fi
 if [[ "${1:-}" == "--split" ]]; then split=1; shift; fi
 lmp="${1:-$root/build/release/examples/lammps/rollkin-lmp}"
 [[ -x "$lmp" ]] || { echo "no $lmp: cmake --preset release && cmake --build build/release --target rollkin_lmp" >&2; exit 1; }
@@ -54,13 +57,16 @@ printf 'pair_style rollkin/granular\npair_coeff * * %s %s %s\n' "$k" "$t" "$rt" 
 printf 'pair_style granular\npair_coeff * * %s limit_damping %s\n' "$k" "$t" > "$work/granular_off"
 printf 'pair_style gran/hooke/history 1000 800 5 2.5 0.5 1\npair_coeff * *\n' > "$work/hooke_history"
 printf 'pair_style rollkin/granular\npair_coeff * * %s %s\n' "$k" "$t" > "$work/default_off"
-count() {  # Ir per particle-step inside the pair style's compute()
-  local out="$work/cg.$1"
-  (cd "$work" && valgrind --tool=callgrind --callgrind-out-file="$out" --collect-atstart=no \
-     "--toggle-collect=*Pair*::compute(int, int)" "$lmp" -in in.pack -var pair "$1" -log none -screen none \
-     > /dev/null 2>&1)
-  awk -v a="$(sed -n 's/^summary: *\([0-9]*\).*/\1/p' "$out")" -v n=$((atoms * (steps + 1))) \
-    'BEGIN { printf "%.0f", a / n }'
+count() {  # Ir per particle-step inside the pair style's compute(), summed over the ranks
+  local out="$work/cg.$1" run=()
+  ((np > 1)) && run=(mpirun --allow-run-as-root --oversubscribe -np "$np")
+  rm -f "$out" "$out".*
+  (cd "$work" && "${run[@]}" valgrind --tool=callgrind --callgrind-out-file="$out$( ((np > 1)) && echo .%p)" \
+     --collect-atstart=no "--toggle-collect=*Pair*::compute(int, int)" "$lmp" -in in.pack -var pair "$1" \
+     -log none -screen none > /dev/null 2>&1)
+  ((np > 1)) && cat "$out".* > "$out"  # the summary lines of every rank
+  sed -n 's/^summary: *\([0-9]*\).*/\1/p' "$out" |
+    awk -v n=$((atoms * (steps + 1))) '{ a += $1 } END { printf "%.0f", a / n }'
 }
 if ((split)); then
   echo "Ir per particle-step in compute() and in the law (callgrind; $atoms spheres, $steps steps, 1 rank)"
@@ -79,7 +85,7 @@ fi
 g=$(count granular); c=$(count compatible); d=$(count default)
 h=$(count hooke_history); go=$(count granular_off); o=$(count default_off)
 r() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.2fx", a / b }'; }
-echo "Ir per particle-step in compute() (callgrind; $atoms spheres, $steps steps, 1 rank; $(basename "$lmp"))"
+echo "Ir per particle-step in compute() (callgrind; $atoms spheres, $steps steps, $np rank(s); $(basename "$lmp"))"
 echo "| sub-models | pair granular | rollkin/granular compatible | rollkin/granular default | gran/hooke/history |"
 echo "|---|---:|---:|---:|---:|"
 echo "| hooke, linear_history, rolling sds, twisting marshall | $g | $c ($(r $c $g)) | $d ($(r $d $g)) | |"
