@@ -20,7 +20,9 @@ namespace rollkin_lammps {
 
 /// The coefficients of one type pair, as given to pair_coeff (pair granular's meaning).
 struct GranularCoeffs {
-  double kn = 0, eta_n = 0;             // hooke kn eta_n (damping mass_velocity)
+  int normal = 0;                       // 0 hooke (F = kn δ), 1 hertz (F = kn a δ, a = √(R_eff δ))
+  double kn = 0, eta_n = 0;             // hooke|hertz kn eta_n
+  int damping = 2;                      // 0 mass_velocity, 1 velocity, 2 viscoelastic (pair granular's default)
   double kt = 0, xt = 0, mu = 0;        // tangential linear_history kt x_gamma_t mu
   int rolling = 0;                      // 0 none, 1 sds
   double kr = 0, gr = 0, mur = 0;       // rolling sds kr gamma_r mu_r
@@ -33,6 +35,8 @@ struct GranularCoeffs {
   void to_array(double *a) const;
   void from_array(const double *a);
   std::string words() const;            // the pair_coeff words after "I J" (write_data)
+  /// the contact radius a = √(R_eff δ) enters (hertz, viscoelastic, any twisting)
+  bool needs_arm() const { return normal == 1 || damping == 2 || twisting != 0; }
 };
 
 /// The pair style "rollkin/granular".
@@ -61,10 +65,10 @@ class PairRollkinGranular : public LAMMPS_NS::Pair {
   void allocate();
   void error_all(const std::string &message);
   void add_placeholder();  // fix DUMMY where fix NEIGH_HISTORY will be
-  /// One contact: the law's response for pair (i, j) with history `hist` (updated when
-  /// `update`); returns false (history zeroed) when they do not touch.
-  template <class Response>
-  bool contact(int i, int j, double *hist, bool update, Response &out);
+  /// One contact: the law's response for the overlapping pair (i, j) at squared distance rsq
+  /// with history `hist` (updated when `update`): rollkin::spring_update's Checked result
+  /// (stops the run with its message unless ok).
+  auto contact(int i, int j, double rsq, double *hist, bool update);
 
   std::vector<GranularCoeffs> coeffs_;  // (ntypes+1)^2, [i*(ntypes+1)+j]
   std::vector<double> maxrad_;          // largest radius per type
