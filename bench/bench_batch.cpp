@@ -1,7 +1,8 @@
 // bench/bench_batch.cpp — Google Benchmark of the batched kernels (rollkin/batch.hpp) over
 // 2^20 sphere contacts, against a streaming pass that reads the same input bytes through the
 // same contact list and writes the same output bytes, in the same binary run, on 1 and 2
-// OpenMP threads, double and float (docs/performance.md).
+// OpenMP threads, double and float, on every vector path the CPU has (rollkin::SimdPath:
+// generic, avx2, avx512; docs/performance.md).
 //
 // Workload (seeded): 3D, 2^20 contacts between 2^20/3 particles (about 6 contacts per particle,
 // as in a dense packing); contact k is between particle p = k/3 and q = p + 1..64 (mod N), the
@@ -10,18 +11,22 @@
 // 3 per particle; radius), as in LAMMPS; the outputs are y (12 per contact, AoS) and a Status
 // per contact.
 //
-// Before timing, the batched results of the first 65,536 contacts are checked bitwise against
-// the per-contact checked path (make_sphere_contact + decompose) in this -O3 build; a mismatch
-// aborts the run.
+// Before timing, the batched results of the first 65,536 contacts are checked against the
+// per-contact checked path (make_sphere_contact + decompose) in this -O3 build: bitwise on the
+// generic path, to the documented bound on the others (docs/api.md; the largest deviation is
+// printed); a mismatch aborts the run.
 //
 //   rollkin_bench_batch --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 //   bench/run_batch.sh   (the same, and the ratios of the medians)
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -83,9 +88,9 @@ struct Batch {
                                  Eigen::Map<const Eigen::Matrix<S, Eigen::Dynamic, 1>>(radius.data(), np),
                                  MI(p.data(), nc), MI(q.data(), nc));
   }
-  void decompose(int threads) {
+  void decompose(int threads, rollkin::SimdPath path) {
     rollkin::batch::decompose(view(), Eigen::Map<Eigen::Matrix<S, W, Eigen::Dynamic>>(y.data(), W, nc),
-                              status.data(), {}, rollkin::Execution{threads});
+                              status.data(), {}, rollkin::Execution{threads, path});
   }
   /// The streaming pass: the same gathers through the contact list (x, v, ω at p and q: 18
   /// values, the two radii, the two indices), the same 12 values and one Status written per
@@ -127,11 +132,14 @@ Batch<S>& batch() {
   return b;
 }
 
-/// Bitwise check of the batched result against the per-contact checked path (first 65,536).
+/// The batched result against the per-contact checked path (first 65,536 contacts): bitwise on
+/// the generic path, else within kSimdUlps ulp of the contact's largest |y_i| (docs/api.md).
+constexpr double kSimdUlps = 16;
 template <class S>
-void verify() {
+void verify(rollkin::SimdPath path) {
   Batch<S>& b = batch<S>();
-  b.decompose(2);
+  b.decompose(2, path);
+  double worst = 0;
   for (std::ptrdiff_t k = 0; k < 65536; ++k) {
     const std::size_t a = std::size_t(b.p[std::size_t(k)]), c = std::size_t(b.q[std::size_t(k)]);
     using CV = Eigen::Map<const rollkin::Vec<S, 3>>;
@@ -139,20 +147,31 @@ void verify() {
     const rollkin::PairMotion<S, 3> m{CV(&b.v[3 * a]), CV(&b.v[3 * c]), CV(&b.w[3 * a]), CV(&b.w[3 * c])};
     const auto d = rollkin::decompose(sc.value_or_fallback(), m);
     const S* y = &b.y[std::size_t(W * k)];
-    if (!sc.ok() || d.status() != b.status[std::size_t(k)] ||
-        std::memcmp(d.value_or_fallback().y.data(), y, sizeof(S) * W) != 0) {
+    const auto& ref = d.value_or_fallback().y;
+    double scale = 0, err = 0;
+    for (int i = 0; i < W; ++i) {
+      scale = std::max(scale, double(std::abs(ref(i))));
+      err = std::max(err, double(std::abs(ref(i) - y[i])));
+    }
+    const double ulps = err / (scale * double(std::numeric_limits<S>::epsilon()));
+    worst = std::max(worst, ulps);
+    const bool same = path == rollkin::SimdPath::generic ? std::memcmp(ref.data(), y, sizeof(S) * W) == 0
+                                                         : ulps <= kSimdUlps;
+    if (!sc.ok() || d.status() != b.status[std::size_t(k)] || !same) {
       std::fprintf(stderr, "bench_batch: contact %td differs from the per-contact path\n", k);
       std::abort();
     }
   }
+  std::fprintf(stderr, "# %s path %d: largest deviation from the per-contact path %.2f ulp\n",
+               sizeof(S) == 8 ? "double" : "float", int(path), worst);
 }
 
 template <class S>
-void BM_batch_decompose(benchmark::State& st) {
+void BM_batch_decompose(benchmark::State& st, rollkin::SimdPath path) {
   Batch<S>& b = batch<S>();
   const int threads = int(st.range(0));
   for (auto _ : st) {
-    b.decompose(threads);
+    b.decompose(threads, path);
     benchmark::ClobberMemory();
   }
   st.SetItemsProcessed(st.iterations() * b.nc);
@@ -174,15 +193,29 @@ void BM_stream(benchmark::State& st) {
 }
 
 BENCHMARK_TEMPLATE(BM_stream, double)->Arg(1)->Arg(2)->MeasureProcessCPUTime()->UseRealTime()->Unit(benchmark::kMillisecond);
-BENCHMARK_TEMPLATE(BM_batch_decompose, double)->Arg(1)->Arg(2)->MeasureProcessCPUTime()->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK_TEMPLATE(BM_stream, float)->Arg(1)->Arg(2)->MeasureProcessCPUTime()->UseRealTime()->Unit(benchmark::kMillisecond);
-BENCHMARK_TEMPLATE(BM_batch_decompose, float)->Arg(1)->Arg(2)->MeasureProcessCPUTime()->UseRealTime()->Unit(benchmark::kMillisecond);
+
+const char* path_name(rollkin::SimdPath p) {
+  return p == rollkin::SimdPath::avx512 ? "avx512" : p == rollkin::SimdPath::avx2 ? "avx2" : "generic";
+}
+
+/// BM_batch_decompose<S>/<path>/<threads> for every path this CPU runs, after its check.
+template <class S>
+void register_paths(const char* scalar) {
+  for (const rollkin::SimdPath p : {rollkin::SimdPath::generic, rollkin::SimdPath::avx2, rollkin::SimdPath::avx512}) {
+    if (!rollkin::batch::simd_supported(p)) continue;
+    verify<S>(p);
+    const std::string name = std::string("BM_batch_decompose<") + scalar + ">/" + path_name(p);
+    benchmark::RegisterBenchmark(name.c_str(), BM_batch_decompose<S>, p)
+        ->Arg(1)->Arg(2)->MeasureProcessCPUTime()->UseRealTime()->Unit(benchmark::kMillisecond);
+  }
+}
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  verify<double>();
-  verify<float>();
+  register_paths<double>("double");
+  register_paths<float>("float");
 #ifdef _OPENMP
   benchmark::AddCustomContext("openmp", "yes");
 #else

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The batched-kernel benchmark (bench/bench_batch.cpp) and its ratios, from one run: batched
-# decompose / streaming pass (same bytes in and out) on 1 and 2 threads, and float / double
-# throughput. Both the wall-clock time and the process CPU time (all threads) are reported:
+# decompose / streaming pass (same bytes in and out) on 1 and 2 threads, on every vector path
+# the CPU has (generic, avx2, avx512: rollkin::SimdPath), and float / double throughput. Both the wall-clock time and the process CPU time (all threads) are reported:
 # on a loaded shared machine the CPU time is the steadier of the two.
 #
 # usage: bench/run_batch.sh [extra Google Benchmark flags]
@@ -26,14 +26,16 @@ d = json.load(open(sys.argv[1]))
 med = {b["run_name"]: b for b in d["benchmarks"] if b.get("aggregate_name") == "median"}
 def t(name, key):
     return med[name][key]
-print("| measure | threads | wall ratio | CPU ratio |")
-print("|---|---:|---:|---:|")
+paths = [p for p in ("generic", "avx2", "avx512") if f"BM_batch_decompose<double>/{p}/1/process_time/real_time" in med]
+print("| measure | path | threads | wall ratio | CPU ratio |")
+print("|---|---|---:|---:|---:|")
 for th in (1, 2):
-    for s in ("double", "float"):
-        b, st = f"BM_batch_decompose<{s}>/{th}/process_time/real_time", f"BM_stream<{s}>/{th}/process_time/real_time"
-        print(f"| batched decompose / streaming pass, {s} | {th} | {t(b,'real_time')/t(st,'real_time'):.2f} | {t(b,'cpu_time')/t(st,'cpu_time'):.2f} |")
-    bd, bf = f"BM_batch_decompose<double>/{th}/process_time/real_time", f"BM_batch_decompose<float>/{th}/process_time/real_time"
-    print(f"| float / double throughput (batched decompose) | {th} | {t(bd,'real_time')/t(bf,'real_time'):.2f} | {t(bd,'cpu_time')/t(bf,'cpu_time'):.2f} |")
+    for p in paths:
+        for s in ("double", "float"):
+            b, st = f"BM_batch_decompose<{s}>/{p}/{th}/process_time/real_time", f"BM_stream<{s}>/{th}/process_time/real_time"
+            print(f"| batched decompose / streaming pass, {s} | {p} | {th} | {t(b,'real_time')/t(st,'real_time'):.2f} | {t(b,'cpu_time')/t(st,'cpu_time'):.2f} |")
+        bd, bf = f"BM_batch_decompose<double>/{p}/{th}/process_time/real_time", f"BM_batch_decompose<float>/{p}/{th}/process_time/real_time"
+        print(f"| float / double throughput (batched decompose) | {p} | {th} | {t(bd,'real_time')/t(bf,'real_time'):.2f} | {t(bd,'cpu_time')/t(bf,'cpu_time'):.2f} |")
 print()
 print("| benchmark (median) | wall ms | CPU ms (all threads) | wall ns/contact |")
 print("|---|---:|---:|---:|")

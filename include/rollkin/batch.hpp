@@ -38,6 +38,7 @@
 #include "detail/batch_kernels.hpp"
 #include "batch_measures.hpp"
 #include "detail/batch_runner.hpp"
+#include "detail/batch_simd.hpp"
 #include "batch_views.hpp"
 #include "config.hpp"
 #include "modes.hpp"
@@ -49,6 +50,12 @@ ROLLKIN_BEGIN_NAMESPACE
 /// (an `Eigen::Map` W × count, AoS or SoA, or an `ArraySpan`) and, if `status` is not null, the
 /// per-contact status into status[0 .. count).
 namespace batch {
+
+/// The vector path a batched call with `ex` runs (never `automatic`): `ex.simd`, ROLLKIN_SIMD or
+/// the CPU's widest, lowered to one the CPU and compiler have (detail/batch_simd.hpp).
+inline SimdPath simd_path(const Execution& ex = {}) { return detail::resolve_simd_path(ex.simd); }
+/// Whether this CPU and build run path p (`generic` and `automatic` always do).
+inline bool simd_supported(SimdPath p) { return p == SimdPath::automatic || detail::resolve_simd_path(p) == p; }
 
 /// The 12-mode (6 in 2D) coordinates y of every contact (theory §6), on the robust basis
 /// `tangent_basis(n)`: W = 12 (3D) or 6 (2D).

@@ -11,6 +11,7 @@
 
 #include "detail/batch_kernels.hpp"
 #include "detail/batch_runner.hpp"
+#include "detail/batch_simd.hpp"
 #include "batch_views.hpp"
 #include "config.hpp"
 #include "modes.hpp"
@@ -95,7 +96,8 @@ namespace detail {
 
 /// One pass of `batch::measures`: per block, gather, square roots, geometry and basis once (kept
 /// one array per member), then one vectorisable loop per requested output (the same compute as
-/// its own kernel), its failed lanes redone by the per-contact path, and its scatter.
+/// its own kernel), its failed lanes redone by the per-contact path, and its scatter; the block
+/// once per vector path (batch_simd.hpp), everything in it inlined.
 template <class S, int D, class I>
 struct MeasuresRunner {
   using Ops = BlockOps<S, D, I>;
@@ -103,9 +105,19 @@ struct MeasuresRunner {
   static constexpr std::size_t uD = D, uB = kBatchBlock;
 
   /// The geometry and basis of a block's lanes, one array per member (`SphereGeometry`, `SphereBasis`).
-  struct GeometryBlock {
-    S x_p[uD][uB], x_q[uD][uB], n[uD][uB], r_p[uD][uB], r_q[uD][uB], t1[uD][uB], t2[uD][uB];
-    S rho_p[uB], rho_q[uB], ell[uB], reff[uB], coupling[uB];
+  struct alignas(64) GeometryBlock {
+    alignas(64) S x_p[uD][uB];
+    alignas(64) S x_q[uD][uB];
+    alignas(64) S n[uD][uB];
+    alignas(64) S r_p[uD][uB];
+    alignas(64) S r_q[uD][uB];
+    alignas(64) S t1[uD][uB];
+    alignas(64) S t2[uD][uB];
+    alignas(64) S rho_p[uB];
+    alignas(64) S rho_q[uB];
+    alignas(64) S ell[uB];
+    alignas(64) S reff[uB];
+    alignas(64) S coupling[uB];
   };
   static ROLLKIN_INLINE void store(GeometryBlock& gb, std::ptrdiff_t b, const SphereGeometry<S, D>& g,
                                    const SphereBasis<S, D>& t) {
@@ -125,12 +137,12 @@ struct MeasuresRunner {
   }
 
   template <class Kernel>
-  static void output(const InputBlock<S, D>& bl, const GeometryBlock& gb,
+  static ROLLKIN_INLINE void output(const InputBlock<S, D>& bl, const GeometryBlock& gb,
                      const ArraySpan<S, Kernel::template width<D>>& out, Status* st, std::ptrdiff_t k0,
                      std::ptrdiff_t nb) {
     constexpr int W = Kernel::template width<D>;
     if (!out) return;
-    typename Ops::template Values<W> v;
+    alignas(64) typename Ops::template Values<W> v;
     unsigned char bad[uB];
     for (std::ptrdiff_t b = 0; b < nb; ++b) {  // BatchRunner::compute on the stored geometry
       SphereGeometry<S, D> g;
@@ -155,12 +167,31 @@ struct MeasuresRunner {
     Ops::template scatter<W>(v, out, k0, nb);
   }
 
-  static void block(const SphereBatch<S, D, I>& in, const Out& o, Status* status, std::ptrdiff_t k0,
-                    std::ptrdiff_t nb) {
+  /// The modes output for run-time options (no lambda: GCC would keep it out of line, compiled
+  /// for the generic target).
+  static ROLLKIN_INLINE void modes(const InputBlock<S, D>& bl, const GeometryBlock& gb, const Out& o, Status* st,
+                                   std::ptrdiff_t k0, std::ptrdiff_t nb) {
+    using RC = RollingCoordinates;
+    using GC = RigidCoordinates;
+    if (o.options.rolling == RC::type1) {
+      if (o.options.rigid == GC::branch)
+        output<DecomposeKernel<RC::type1, GC::branch>>(bl, gb, o.modes, st, k0, nb);
+      else
+        output<DecomposeKernel<RC::type1, GC::contact_mean>>(bl, gb, o.modes, st, k0, nb);
+    } else if (o.options.rigid == GC::branch) {
+      output<DecomposeKernel<RC::type3, GC::branch>>(bl, gb, o.modes, st, k0, nb);
+    } else {
+      output<DecomposeKernel<RC::type3, GC::contact_mean>>(bl, gb, o.modes, st, k0, nb);
+    }
+  }
+
+  template <SimdPath P>
+  static ROLLKIN_INLINE void block_on(const SphereBatch<S, D, I>& in, const Out& o, Status* status, std::ptrdiff_t k0,
+                                      std::ptrdiff_t nb, SimdTag<P> path) {
     InputBlock<S, D> bl;
     Ops::gather(in, k0, nb, bl);
     const bool basis = bool(o.basis) || bool(o.modes);
-    Ops::block_roots(nb, bl, basis);
+    Ops::block_roots(nb, bl, basis, path);
     GeometryBlock gb;
     for (std::ptrdiff_t b = 0; b < nb; ++b) {
       SphereGeometry<S, D> g;
@@ -173,11 +204,7 @@ struct MeasuresRunner {
     for (std::ptrdiff_t b = 0; b < nb; ++b) st[b] = Status::ok;
     output<NormalKernel>(bl, gb, o.normal, st, k0, nb);
     output<BasisKernel>(bl, gb, o.basis, st, k0, nb);
-    if (o.modes) {
-      visit_options(o.options, [&](auto ro, auto ri) {
-        output<DecomposeKernel<decltype(ro)::value, decltype(ri)::value>>(bl, gb, o.modes, st, k0, nb);
-      });
-    }
+    if (o.modes) modes(bl, gb, o, st, k0, nb);
     output<DeformationKernel>(bl, gb, o.deformation, st, k0, nb);
     output<NormalDeformationKernel>(bl, gb, o.normal_deformation, st, k0, nb);
     output<TangentialDeformationKernel>(bl, gb, o.tangential_deformation, st, k0, nb);
@@ -191,6 +218,21 @@ struct MeasuresRunner {
     if (status)
       for (std::ptrdiff_t b = 0; b < nb; ++b) status[k0 + b] = st[b];
   }
+  /// One block on each vector path: block_on compiled for that path's unit (batch_simd.hpp).
+  static void block(const SphereBatch<S, D, I>& in, const Out& o, Status* status, std::ptrdiff_t k0, std::ptrdiff_t nb,
+                    SimdTag<SimdPath::generic> path) {
+    block_on(in, o, status, k0, nb, path);
+  }
+#if ROLLKIN_SIMD_DISPATCH
+  ROLLKIN_TARGET_AVX2 static void block(const SphereBatch<S, D, I>& in, const Out& o, Status* status,
+                                        std::ptrdiff_t k0, std::ptrdiff_t nb, SimdTag<SimdPath::avx2> path) {
+    block_on(in, o, status, k0, nb, path);
+  }
+  ROLLKIN_TARGET_AVX512 static void block(const SphereBatch<S, D, I>& in, const Out& o, Status* status,
+                                          std::ptrdiff_t k0, std::ptrdiff_t nb, SimdTag<SimdPath::avx512> path) {
+    block_on(in, o, status, k0, nb, path);
+  }
+#endif
 };
 
 }  // namespace detail
@@ -206,8 +248,10 @@ template <class S, int D, class I>
 void measures(const SphereBatch<S, D, I>& in, const Outputs<S, D>& out, Status* status = nullptr,
               const Execution& ex = {}) {
   using Run = detail::MeasuresRunner<S, D, I>;
-  detail::BlockOps<S, D, I>::for_blocks(in.count, ex, [&](std::ptrdiff_t k0, std::ptrdiff_t nb) {
-    Run::block(in, out, status, k0, nb);
+  detail::on_simd_path(ex, [&](auto path) {
+    detail::BlockOps<S, D, I>::for_blocks(in.count, ex, [&](std::ptrdiff_t k0, std::ptrdiff_t nb) {
+      Run::block(in, out, status, k0, nb, path);
+    });
   });
 }
 

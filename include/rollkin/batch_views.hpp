@@ -184,11 +184,21 @@ SphereBatch<typename XD::Scalar, XD::RowsAtCompileTime, typename PD::Scalar> sph
   return b;
 }
 
+/// @brief The vector path of the batched kernels (detail/batch_simd.hpp). `automatic`: the
+/// environment variable ROLLKIN_SIMD (generic, avx2, avx512; read once) if set, else the widest
+/// path the CPU has. `generic`: the code the TU was compiled for (bitwise the per-contact path).
+/// `avx2` (AVX2 + FMA) and `avx512` (AVX-512 F/DQ/VL/BW): the same kernels compiled for that unit
+/// on x86-64 with GCC or Clang; a path the CPU (or compiler) lacks runs the widest one below it
+/// (`batch::simd_path` says which). They agree with `generic` to the bound of docs/api.md (FMA
+/// contraction rounds differently), and each is bitwise reproducible.
+enum class SimdPath { automatic, generic, avx2, avx512 };
+
 /// @brief How a batched kernel runs. `threads`: 1 (default) serial; 0 OpenMP's default; n > 1 that
 /// many OpenMP threads. Without OpenMP (no -fopenmp) every value runs serially. The results do not
-/// depend on it (contacts are independent).
+/// depend on it (contacts are independent). `simd`: the vector path (`SimdPath`).
 struct Execution {
   int threads = 1;
+  SimdPath simd = SimdPath::automatic;
 };
 
 /// Contacts per block of the batched kernels (gathered into local arrays, computed vectorised).

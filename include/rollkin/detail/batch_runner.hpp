@@ -3,7 +3,8 @@
 /// @brief Internal (`detail`): the block runner of the batched kernels (batch.hpp): gather a block
 /// of 64 contacts from the particle arrays (a fast path for AoS arrays), compute it in
 /// vectorisable branch-free loops, redo failed lanes with the per-contact checked path, scatter
-/// (a fast path for AoS output); OpenMP over blocks. The kernels it runs are in batch_kernels.hpp.
+/// (a fast path for AoS output); OpenMP over blocks; the block function once per vector path
+/// (batch_simd.hpp). The kernels it runs are in batch_kernels.hpp.
 
 #include <Eigen/Core>
 #include <algorithm>
@@ -14,6 +15,7 @@
 
 #include "../batch_views.hpp"
 #include "../config.hpp"
+#include "batch_simd.hpp"
 #include "../modes.hpp"
 #include "../motion.hpp"
 #include "sphere_checks.hpp"
@@ -25,21 +27,27 @@
 #ifdef _OPENMP
 #include <omp.h>
 #endif
-#if defined(__SSE2__)
-#include <immintrin.h>
-#endif
 
 ROLLKIN_BEGIN_NAMESPACE
 
 namespace detail {
 
 /// A block of up to kBatchBlock contacts gathered from the particle arrays, one array per
-/// component (so that the compute loops vectorise across contacts).
+/// component (so that the compute loops vectorise across contacts), each aligned to the widest
+/// vector unit (64 bytes: an AVX-512 register).
 template <class S, int D>
-struct InputBlock {
+struct alignas(64) InputBlock {
   static constexpr std::size_t uD = D, uR = rot_dim(D), uB = kBatchBlock;
-  S xp[uD][uB], xq[uD][uB], vp[uD][uB], vq[uD][uB], wp[uR][uB], wq[uR][uB], rp[uB], rq[uB];
-  S ell[uB], norm[uB];  ///< ℓ and the basis seed's norm (`block_roots`)
+  alignas(64) S xp[uD][uB];
+  alignas(64) S xq[uD][uB];
+  alignas(64) S vp[uD][uB];
+  alignas(64) S vq[uD][uB];
+  alignas(64) S wp[uR][uB];
+  alignas(64) S wq[uR][uB];
+  alignas(64) S rp[uB];
+  alignas(64) S rq[uB];
+  alignas(64) S ell[uB];   ///< ℓ (`block_roots`)
+  alignas(64) S norm[uB];  ///< the basis seed's norm (`block_roots`)
 };
 
 /// The block's gather, square roots, lane inputs and per-contact reference, shared by every
@@ -122,38 +130,18 @@ struct BlockOps {
     }
   }
 
-  /// Square roots of a block at once, bitwise std::sqrt (IEEE 754 correctly rounded, as the
-  /// per-contact path's). Double on x86-64: the vector square-root instruction of the widest
-  /// enabled ISA (sqrtpd, vsqrtpd: correctly rounded, as std::sqrt's sqrtsd). Not Eigen's packet
-  /// sqrt: with AVX-512 and Eigen's default EIGEN_FAST_MATH it is an rsqrt14 approximation and
-  /// two Newton steps, a few ulp off. A plain loop of std::sqrt does not vectorise (errno).
-  /// Other types and targets: std::sqrt per lane.
-  static ROLLKIN_INLINE void sqrt_block(S* a, std::ptrdiff_t nb) {
-    std::ptrdiff_t b = 0;
-    if constexpr (std::is_same_v<S, double>) {
-#if defined(__AVX512F__)
-      for (; b + 8 <= nb; b += 8) _mm512_storeu_pd(a + b, _mm512_sqrt_pd(_mm512_loadu_pd(a + b)));
-#elif defined(__AVX__)
-      for (; b + 4 <= nb; b += 4) _mm256_storeu_pd(a + b, _mm256_sqrt_pd(_mm256_loadu_pd(a + b)));
-#elif defined(__SSE2__)
-      for (; b + 2 <= nb; b += 2) _mm_storeu_pd(a + b, _mm_sqrt_pd(_mm_loadu_pd(a + b)));
-#endif
-    }
-    using std::sqrt;
-    for (; b < nb; ++b) a[b] = sqrt(a[b]);
-  }
-
   /// ℓ of every lane and, with `basis` (3D), the norm of its basis seed: the two square roots of
   /// the per-contact path, each for the whole block at once. Each pass repeats the cheap
-  /// arithmetic before it rather than storing it.
-  static ROLLKIN_INLINE void block_roots(std::ptrdiff_t nb, Block& bl, bool basis) {
+  /// arithmetic before it rather than storing it. P: the vector path (`sqrt_lanes`).
+  template <SimdPath P>
+  static ROLLKIN_INLINE void block_roots(std::ptrdiff_t nb, Block& bl, bool basis, SimdTag<P> path) {
     for (std::ptrdiff_t b = 0; b < nb; ++b) {
       Arr<S, D> xp, xq;
       MotionArrays<S, D> m;
       lane_inputs(bl, b, xp, xq, m);
       bl.ell[b] = centre_distance2<S, D>(xp, xq);
     }
-    sqrt_block(bl.ell, nb);
+    sqrt_lanes(bl.ell, nb, path);
     if constexpr (D == 3) {
       if (basis) {
         for (std::ptrdiff_t b = 0; b < nb; ++b) {
@@ -163,7 +151,7 @@ struct BlockOps {
           const SphereGeometry<S, D> g = sphere_geometry<S, D>(xp, xq, bl.rp[b], bl.rq[b], bl.ell[b]);
           bl.norm[b] = basis_seed<S, D>(g.n).tt;
         }
-        sqrt_block(bl.norm, nb);
+        sqrt_lanes(bl.norm, nb, path);
       }
     }
   }
@@ -263,13 +251,14 @@ struct BatchRunner {
     }
   }
 
-  static void block(const SphereBatch<S, D, I>& in, const ArraySpan<S, W>& out, Status* status,
-                    std::ptrdiff_t k0, std::ptrdiff_t nb) {
+  template <SimdPath P>
+  static ROLLKIN_INLINE void block_on(const SphereBatch<S, D, I>& in, const ArraySpan<S, W>& out, Status* status,
+                                      std::ptrdiff_t k0, std::ptrdiff_t nb, SimdTag<P> path) {
     InputBlock<S, D> bl;
-    typename Ops::template Values<W> v;
+    alignas(64) typename Ops::template Values<W> v;
     unsigned char bad[uB];
     Ops::gather(in, k0, nb, bl);
-    Ops::block_roots(nb, bl, Kernel::needs_basis);
+    Ops::block_roots(nb, bl, Kernel::needs_basis, path);
     compute(nb, bl, v, bad);
     for (std::ptrdiff_t b = 0; b < nb; ++b) {
       Status s = Status::ok;
@@ -282,10 +271,28 @@ struct BatchRunner {
     }
     Ops::template scatter<W>(v, out, k0, nb);
   }
+  /// One block on each vector path: block_on compiled for that path's unit (batch_simd.hpp).
+  static void block(const SphereBatch<S, D, I>& in, const ArraySpan<S, W>& out, Status* status, std::ptrdiff_t k0,
+                    std::ptrdiff_t nb, SimdTag<SimdPath::generic> path) {
+    block_on(in, out, status, k0, nb, path);
+  }
+#if ROLLKIN_SIMD_DISPATCH
+  ROLLKIN_TARGET_AVX2 static void block(const SphereBatch<S, D, I>& in, const ArraySpan<S, W>& out, Status* status,
+                                        std::ptrdiff_t k0, std::ptrdiff_t nb, SimdTag<SimdPath::avx2> path) {
+    block_on(in, out, status, k0, nb, path);
+  }
+  ROLLKIN_TARGET_AVX512 static void block(const SphereBatch<S, D, I>& in, const ArraySpan<S, W>& out,
+                                          Status* status, std::ptrdiff_t k0, std::ptrdiff_t nb,
+                                          SimdTag<SimdPath::avx512> path) {
+    block_on(in, out, status, k0, nb, path);
+  }
+#endif
 
   static void run(const SphereBatch<S, D, I>& in, const ArraySpan<S, W>& out, Status* status,
                   const Execution& ex) {
-    Ops::for_blocks(in.count, ex, [&](std::ptrdiff_t k0, std::ptrdiff_t nb) { block(in, out, status, k0, nb); });
+    on_simd_path(ex, [&](auto path) {
+      Ops::for_blocks(in.count, ex, [&](std::ptrdiff_t k0, std::ptrdiff_t nb) { block(in, out, status, k0, nb, path); });
+    });
   }
 };
 

@@ -1,0 +1,166 @@
+#pragma once
+/// @file detail/batch_simd.hpp
+/// @brief Internal (`detail`): the vector paths of the batched kernels (`SimdPath`,
+/// batch_views.hpp): each path's target attribute, the one run-time choice (the CPU's features
+/// checked once, ROLLKIN_SIMD read once) and the square roots of a block on each path.
+///
+/// The kernels are the same templates on every path: batch_runner.hpp and batch_measures.hpp
+/// define their block function once per path, each with its path's `__attribute__((target))`,
+/// and everything under it is ROLLKIN_INLINE, so it is compiled for that unit. Not function
+/// multiversioning (`target_clones`, ifunc resolvers): its resolver picks by CPU alone, one per
+/// function, where here one check chooses the path of a whole batch and a caller can force any
+/// path the CPU has (tests, comparisons), with no ifunc support needed from the loader.
+/// Without GCC/Clang on x86-64 (or with ROLLKIN_NO_SIMD_DISPATCH) there is only `generic`.
+
+#include <cmath>
+#include <cstddef>
+#include <cstdlib>
+#include <cstring>
+#include <type_traits>
+
+#include "../batch_views.hpp"
+#include "../config.hpp"
+
+#if !defined(ROLLKIN_NO_SIMD_DISPATCH) && defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#define ROLLKIN_SIMD_DISPATCH 1
+#define ROLLKIN_TARGET_AVX2 __attribute__((target("avx2,fma")))
+#define ROLLKIN_TARGET_AVX512 __attribute__((target("avx512f,avx512dq,avx512vl,avx512bw,avx2,fma")))
+#else
+#define ROLLKIN_SIMD_DISPATCH 0
+#endif
+#if defined(__SSE2__) || ROLLKIN_SIMD_DISPATCH
+#include <immintrin.h>
+#endif
+
+ROLLKIN_BEGIN_NAMESPACE
+
+namespace detail {
+
+/// The path a block function is compiled for (an overload tag).
+template <SimdPath P>
+struct SimdTag {
+  static constexpr SimdPath path = P;
+};
+
+/// ROLLKIN_SIMD's path (generic, avx2, avx512), automatic if unset or another value.
+inline SimdPath simd_path_from_env() {
+  const char* e = std::getenv("ROLLKIN_SIMD");
+  if (e == nullptr) return SimdPath::automatic;
+  if (std::strcmp(e, "generic") == 0) return SimdPath::generic;
+  if (std::strcmp(e, "avx2") == 0) return SimdPath::avx2;
+  if (std::strcmp(e, "avx512") == 0) return SimdPath::avx512;
+  return SimdPath::automatic;
+}
+
+/// The CPU's paths and ROLLKIN_SIMD, found once per program.
+struct SimdPaths {
+  bool avx2 = false, avx512 = false;
+  SimdPath env = SimdPath::automatic;
+  static SimdPaths detect() {
+    SimdPaths s;
+#if ROLLKIN_SIMD_DISPATCH
+    __builtin_cpu_init();
+    s.avx2 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+    s.avx512 = s.avx2 && __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
+               __builtin_cpu_supports("avx512vl") && __builtin_cpu_supports("avx512bw");
+#endif
+    s.env = simd_path_from_env();
+    return s;
+  }
+  static const SimdPaths& get() {
+    static const SimdPaths s = detect();
+    return s;
+  }
+};
+
+/// The path a request runs: automatic is ROLLKIN_SIMD, else the widest the CPU has; a path the
+/// CPU lacks falls to the widest one below it.
+inline SimdPath resolve_simd_path(SimdPath requested) {
+  const SimdPaths& s = SimdPaths::get();
+  SimdPath p = requested == SimdPath::automatic ? s.env : requested;
+  if (p == SimdPath::automatic) p = SimdPath::avx512;
+  if (p == SimdPath::avx512 && !s.avx512) p = SimdPath::avx2;
+  if (p == SimdPath::avx2 && !s.avx2) p = SimdPath::generic;
+  return p;
+}
+
+/// f(SimdTag<P>{}) for the path that ex runs.
+template <class F>
+void on_simd_path(const Execution& ex, F&& f) {
+  switch (resolve_simd_path(ex.simd)) {
+#if ROLLKIN_SIMD_DISPATCH
+    case SimdPath::avx512:
+      f(SimdTag<SimdPath::avx512>{});
+      return;
+    case SimdPath::avx2:
+      f(SimdTag<SimdPath::avx2>{});
+      return;
+#endif
+    default:
+      f(SimdTag<SimdPath::generic>{});
+      return;
+  }
+}
+
+/// Square roots of a block at once, bitwise std::sqrt (IEEE 754 correctly rounded, as the
+/// per-contact path's): the vector square-root instruction of the path (sqrtps/pd, vsqrtps/pd:
+/// correctly rounded, as std::sqrt's sqrtss/sd). Not Eigen's packet sqrt: with AVX-512 and
+/// Eigen's default EIGEN_FAST_MATH it is an rsqrt14 approximation and two Newton steps, a few
+/// ulp off. A plain loop of std::sqrt does not vectorise (errno). `generic`: the widest ISA the
+/// TU enables; other types and targets: std::sqrt per lane. AVX-512: the zero-masked form with
+/// every lane set (the same instruction; GCC 12 warns -Wmaybe-uninitialized on the plain one's
+/// undefined pass-through operand).
+template <class S>
+ROLLKIN_INLINE void sqrt_lanes(S* a, std::ptrdiff_t nb, SimdTag<SimdPath::generic>) {
+  std::ptrdiff_t b = 0;
+  if constexpr (std::is_same_v<S, double>) {
+#if defined(__AVX512F__)
+    for (; b + 8 <= nb; b += 8) _mm512_storeu_pd(a + b, _mm512_maskz_sqrt_pd(__mmask8(0xFF), _mm512_loadu_pd(a + b)));
+#elif defined(__AVX__)
+    for (; b + 4 <= nb; b += 4) _mm256_storeu_pd(a + b, _mm256_sqrt_pd(_mm256_loadu_pd(a + b)));
+#elif defined(__SSE2__)
+    for (; b + 2 <= nb; b += 2) _mm_storeu_pd(a + b, _mm_sqrt_pd(_mm_loadu_pd(a + b)));
+#endif
+  } else if constexpr (std::is_same_v<S, float>) {
+#if defined(__AVX512F__)
+    for (; b + 16 <= nb; b += 16) _mm512_storeu_ps(a + b, _mm512_maskz_sqrt_ps(__mmask16(0xFFFF), _mm512_loadu_ps(a + b)));
+#elif defined(__AVX__)
+    for (; b + 8 <= nb; b += 8) _mm256_storeu_ps(a + b, _mm256_sqrt_ps(_mm256_loadu_ps(a + b)));
+#elif defined(__SSE2__)
+    for (; b + 4 <= nb; b += 4) _mm_storeu_ps(a + b, _mm_sqrt_ps(_mm_loadu_ps(a + b)));
+#endif
+  }
+  using std::sqrt;
+  for (; b < nb; ++b) a[b] = sqrt(a[b]);
+}
+
+#if ROLLKIN_SIMD_DISPATCH
+// Not ROLLKIN_INLINE: Clang rejects an always-inline function with target features called from
+// one without (the block function's inlined body); a call per block, inlined where it can be.
+template <class S>
+ROLLKIN_TARGET_AVX2 inline void sqrt_lanes(S* a, std::ptrdiff_t nb, SimdTag<SimdPath::avx2>) {
+  std::ptrdiff_t b = 0;
+  if constexpr (std::is_same_v<S, double>) {
+    for (; b + 4 <= nb; b += 4) _mm256_storeu_pd(a + b, _mm256_sqrt_pd(_mm256_loadu_pd(a + b)));
+  } else if constexpr (std::is_same_v<S, float>) {
+    for (; b + 8 <= nb; b += 8) _mm256_storeu_ps(a + b, _mm256_sqrt_ps(_mm256_loadu_ps(a + b)));
+  }
+  using std::sqrt;
+  for (; b < nb; ++b) a[b] = sqrt(a[b]);
+}
+template <class S>
+ROLLKIN_TARGET_AVX512 inline void sqrt_lanes(S* a, std::ptrdiff_t nb, SimdTag<SimdPath::avx512>) {
+  std::ptrdiff_t b = 0;
+  if constexpr (std::is_same_v<S, double>) {
+    for (; b + 8 <= nb; b += 8) _mm512_storeu_pd(a + b, _mm512_maskz_sqrt_pd(__mmask8(0xFF), _mm512_loadu_pd(a + b)));
+  } else if constexpr (std::is_same_v<S, float>) {
+    for (; b + 16 <= nb; b += 16) _mm512_storeu_ps(a + b, _mm512_maskz_sqrt_ps(__mmask16(0xFFFF), _mm512_loadu_ps(a + b)));
+  }
+  using std::sqrt;
+  for (; b < nb; ++b) a[b] = sqrt(a[b]);
+}
+#endif
+
+}  // namespace detail
+
+ROLLKIN_END_NAMESPACE
