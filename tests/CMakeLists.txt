@@ -107,6 +107,9 @@ if(ROLLKIN_TEST_OPENMP AND OpenMP_CXX_FOUND)
   target_compile_options(rollkin_batch_openmp_tests PRIVATE ${ROLLKIN_TEST_OPTIMIZATION})
   add_test(NAME batch_openmp COMMAND rollkin_batch_openmp_tests --rng-seed 20261212 --warn NoTests)
   set_tests_properties(batch_openmp PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2;OMP_WAIT_POLICY=passive")
+  # ROLLKIN_SIMD, read once, chooses the automatic vector path (detail/batch_simd.hpp).
+  add_test(NAME batch_simd_env COMMAND rollkin_batch_openmp_tests "[simd_env]")
+  set_tests_properties(batch_simd_env PROPERTIES ENVIRONMENT "ROLLKIN_SIMD=generic;OMP_WAIT_POLICY=passive")
 endif()
 
 # ---- The batched kernels' bitwise identity with the per-contact path under the flags of an
@@ -139,7 +142,10 @@ if(ROLLKIN_TEST_NATIVE AND NOT ROLLKIN_TEST_SANITIZED)
     rollkin_use_catch2(rollkin_batch_native_tests)
     target_compile_options(rollkin_batch_native_tests PRIVATE ${ROLLKIN_TEST_OPTIMIZATION}
                            ${ROLLKIN_TEST_NATIVE_FLAGS})
-    target_compile_definitions(rollkin_batch_native_tests PRIVATE ROLLKIN_BATCH_TEST_NATIVE=1)
+    # Without the run-time vector paths (ROLLKIN_NO_SIMD_DISPATCH): under -march=native the generic
+    # path is already the native unit's, and the paths cost compile time (tested in batch_openmp).
+    target_compile_definitions(rollkin_batch_native_tests PRIVATE ROLLKIN_BATCH_TEST_NATIVE=1
+                               ROLLKIN_NO_SIMD_DISPATCH)
     add_test(NAME batch_native COMMAND rollkin_batch_native_tests --rng-seed 20261212 --warn NoTests)
   else()
     message(STATUS "rollkin: -march=native has no FMA here; the native build of test_batch.cpp is skipped")

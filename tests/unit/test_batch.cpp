@@ -2,16 +2,20 @@
 // the status of the per-contact checked path of spheres.hpp (make_sphere_contact, then the
 // measure), whatever the layout of the particle arrays (AoS, SoA, strided inside a particle
 // struct), of the contact list and of the output (AoS, SoA), with and without image shifts, and
-// whatever the thread count (also built with OpenMP as rollkin_batch_openmp_tests). Bad lanes
-// (zero radius, coincident centres, NaN, overflow) get the per-contact status and the value 0.
+// whatever the thread count (also built with OpenMP as rollkin_batch_openmp_tests), on the
+// generic vector path; the other paths (SimdPath) agree with it to 16 ulp and are bitwise
+// reproducible. Bad lanes (zero radius, coincident centres, NaN, overflow) get the per-contact
+// status and the value 0.
 #include <rollkin/rollkin.hpp>
 #include <rollkin/testing.hpp>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <iterator>
 #include <limits>
+#include <tuple>
 #include <type_traits>
 #include <vector>
 
@@ -222,20 +226,20 @@ void check_kernel(const System<S, D>& s, Run&& run, Measure&& measure, bool shif
       std::vector<rk::Status> status(std::size_t(nc), rk::Status::not_tangent);
       Eigen::Matrix<S, W, Eigen::Dynamic> y_aos = Eigen::Matrix<S, W, Eigen::Dynamic>::Constant(W, nc, S(-7));
       run(in, Eigen::Map<Eigen::Matrix<S, W, Eigen::Dynamic>>(y_aos.data(), W, nc), status.data(),
-          rk::Execution{threads});
+          rk::Execution{threads, rk::SimdPath::generic});
       CHECK(differences<W>(ref, y_aos, status) == 0);
       Eigen::Matrix<S, W, Eigen::Dynamic, Eigen::RowMajor> y_soa(W, nc);
       y_soa.setConstant(S(-7));
       std::vector<rk::Status> status2(std::size_t(nc), rk::Status::not_tangent);
       run(in, Eigen::Map<Eigen::Matrix<S, W, Eigen::Dynamic, Eigen::RowMajor>>(y_soa.data(), W, nc),
-          status2.data(), rk::Execution{threads});
+          status2.data(), rk::Execution{threads, rk::SimdPath::generic});
       CHECK(differences<W>(ref, y_soa, status2) == 0);
     }
   }
   // No status array: the values alone.
   Eigen::Matrix<S, W, Eigen::Dynamic> y(W, nc);
   run(shifts ? aos.with_shifts(dx, dv) : aos, Eigen::Map<Eigen::Matrix<S, W, Eigen::Dynamic>>(y.data(), W, nc),
-      nullptr, rk::Execution{1});
+      nullptr, rk::Execution{1, rk::SimdPath::generic});
   CHECK(differences<W>(ref, y, ref.status) == 0);
 }
 
@@ -476,7 +480,7 @@ TEMPLATE_TEST_CASE_SIG("batch: measures gives the requested outputs in one pass,
       auto out = all.outputs();
       out.options = o;
       std::vector<rk::Status> status(std::size_t(nc), rk::Status::not_tangent);
-      rk::batch::measures(in, out, status.data(), rk::Execution{threads});
+      rk::batch::measures(in, out, status.data(), rk::Execution{threads, rk::SimdPath::generic});
       CHECK(differences<D>(ref.n, all.n, ref.n.status) == 0);
       CHECK(differences<D*(D - 1)>(ref.basis, all.basis, ref.basis.status) == 0);
       CHECK(differences<M>(ref.modes, all.modes, ref.modes.status) == 0);
@@ -519,12 +523,115 @@ TEMPLATE_TEST_CASE_SIG("batch: measures gives the requested outputs in one pass,
       out.normal = Eigen::Map<Eigen::Matrix<S, D, Eigen::Dynamic, Eigen::RowMajor>>(n.data(), D, nc);
       out.rolling_type3 = Eigen::Map<Eigen::Matrix<S, D, Eigen::Dynamic, Eigen::RowMajor>>(t3.data(), D, nc);
       std::vector<rk::Status> status(std::size_t(nc), rk::Status::not_tangent);
-      rk::batch::measures(in, out, status.data(), rk::Execution{threads});
+      rk::batch::measures(in, out, status.data(), rk::Execution{threads, rk::SimdPath::generic});
       CHECK(differences<D>(ref.n, n, ref.n.status) == 0);
       CHECK(differences<D>(ref.type3, t3, ref.type3.status) == 0);
       CHECK(status == first_failure(std::size_t(nc), ref.n, ref.type3));
     }
   }
+}
+
+namespace {
+/// The largest deviation of out from ref (W × nc each) in ulp of the contact's largest |ref|
+/// value; infinite where that is 0 (a failed contact's fallback) and out is not the same 0.
+template <class S, class A>
+double ulps_from(const A& ref, const A& out) {
+  double worst = 0;
+  for (Eigen::Index k = 0; k < ref.cols(); ++k) {
+    const double scale = double(ref.col(k).cwiseAbs().maxCoeff());
+    const double err = double((out.col(k) - ref.col(k)).cwiseAbs().maxCoeff());
+    if (!(err <= scale * double(std::numeric_limits<S>::epsilon()) * 1e6)) return std::numeric_limits<double>::infinity();
+    if (scale > 0) worst = std::max(worst, err / (scale * double(std::numeric_limits<S>::epsilon())));
+  }
+  return worst;
+}
+template <class A>
+bool same_bits(const A& a, const A& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), sizeof(typename A::Scalar) * std::size_t(a.size())) == 0;
+}
+/// The bound of docs/api.md: a vector path's values are within this many ulp of the contact's
+/// largest |value| of the generic path's (FMA contraction rounds each product-sum once).
+constexpr double kSimdUlps = 16;
+}  // namespace
+
+TEMPLATE_TEST_CASE_SIG("batch: every vector path is the generic one to 16 ulp, bitwise reproducible", "[batch]",
+                       ((typename S, int D), S, D), ROLLKIN_BATCH_TEST_CONFIGS) {
+  constexpr int R = rk::rot_dim(D), M = rk::motion_dim(D);
+  using P = rk::SimdPath;
+  const System<S, D> s(0xBA81, 150, 64 * 5 + 37);
+  const Eigen::Index np = s.np, nc = s.nc;
+  using MX = Eigen::Map<const Eigen::Matrix<S, D, Eigen::Dynamic>>;
+  using MW = Eigen::Map<const Eigen::Matrix<S, R, Eigen::Dynamic>>;
+  using MI = Eigen::Map<const Eigen::VectorXi>;
+  const auto in = rk::sphere_batch(MX(s.x.data(), D, np), MX(s.v.data(), D, np), MW(s.w.data(), R, np),
+                                   Eigen::Map<const Eigen::Matrix<S, Eigen::Dynamic, 1>>(s.radius.data(), np),
+                                   MI(s.p.data(), nc), MI(s.q.data(), nc))
+                      .with_shifts(MX(s.shift_x.data(), D, nc), MX(s.shift_v.data(), D, nc));
+  const rk::DecompositionOptions o{rk::RollingCoordinates::type3, rk::RigidCoordinates::branch};
+  const auto run = [&](const rk::Execution& ex, std::vector<rk::Status>& status) {
+    AllOutputs<S, D> all(nc);
+    auto out = all.outputs();
+    out.options = o;
+    status.assign(std::size_t(nc), rk::Status::not_tangent);
+    rk::batch::measures(in, out, status.data(), ex);
+    return all;
+  };
+  const auto outputs = [](AllOutputs<S, D>& a) {
+    return std::make_tuple(&a.n, &a.basis, &a.modes, &a.deformation, &a.normal, &a.tangential, &a.relative,
+                           &a.type1, &a.twist, &a.type3, &a.type2, &a.travel, &a.rigid);
+  };
+  std::vector<rk::Status> st_generic;
+  AllOutputs<S, D> generic = run(rk::Execution{1, P::generic}, st_generic);
+  CHECK(rk::batch::simd_path(rk::Execution{1, P::generic}) == P::generic);
+  CHECK(rk::batch::simd_supported(P::generic));
+  for (const P path : {P::avx2, P::avx512}) {
+    CAPTURE(int(path));
+    if (!rk::batch::simd_supported(path)) {
+      CHECK(int(rk::batch::simd_path(rk::Execution{1, path})) < int(path));  // the widest path below it
+      WARN("this CPU or compiler has no path " << int(path) << ": not exercised");
+      continue;
+    }
+    CHECK(rk::batch::simd_path(rk::Execution{1, path}) == path);
+    std::vector<rk::Status> st1, st2;
+    AllOutputs<S, D> one = run(rk::Execution{1, path}, st1), two = run(rk::Execution{2, path}, st2);
+    CHECK(st1 == st_generic);
+    CHECK(st2 == st_generic);
+    int differing = 0;
+    std::apply([&](auto*... g) {
+      std::apply([&](auto*... a) {
+        std::apply([&](auto*... b) {
+          const auto each = [&](const auto* ref, const auto* x, const auto* y) {
+            const double u = ulps_from<S>(*ref, *x);
+            CAPTURE(u);
+            CHECK(u <= kSimdUlps);
+            CHECK(same_bits(*x, *y));  // bitwise reproducible: the same path on 1 and 2 threads
+            differing += !same_bits(*ref, *x);
+          };
+          (each(g, a, b), ...);
+        }, outputs(two));
+      }, outputs(one));
+    }, outputs(generic));
+    // batch::decompose on the same path: the modes of measures, bitwise (the same kernel).
+    Eigen::Matrix<S, M, Eigen::Dynamic> y(M, nc);
+    rk::batch::decompose(in, y, nullptr, o, rk::Execution{1, path});
+    CHECK(same_bits(y, one.modes));
+    // How many outputs differ from generic's in some bit (FMA contraction: at -O2 and above; the
+    // ci preset's -O1 forms no FMA, so there the paths may round alike).
+    INFO(differing << " outputs differ from the generic path's in some bit");
+  }
+}
+
+TEST_CASE("batch: the automatic vector path is ROLLKIN_SIMD's, else the widest the CPU has", "[batch][simd_env]") {
+  using P = rk::SimdPath;
+  const char* env = std::getenv("ROLLKIN_SIMD");
+  const P widest = rk::batch::simd_supported(P::avx512) ? P::avx512
+                   : rk::batch::simd_supported(P::avx2) ? P::avx2 : P::generic;
+  P expected = widest;
+  if (env && std::strcmp(env, "generic") == 0) expected = P::generic;
+  if (env && std::strcmp(env, "avx2") == 0 && widest == P::avx512) expected = P::avx2;
+  CAPTURE(env ? env : "(unset)");
+  CHECK(rk::batch::simd_path() == expected);
+  CHECK(rk::batch::simd_path(rk::Execution{2}) == expected);
 }
 
 #if ROLLKIN_BATCH_TEST_NATIVE
