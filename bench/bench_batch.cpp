@@ -81,12 +81,12 @@ struct Batch {
     y.assign(W * unc, S(0));
     status.assign(unc, rollkin::Status::ok);
   }
-  rollkin::SphereBatch<S, 3, int> view() const {
+  rollkin::SphereBatch<S, 3, int> view(std::ptrdiff_t first = 0, std::ptrdiff_t count = kContacts) const {
     using MX = Eigen::Map<const Eigen::Matrix<S, 3, Eigen::Dynamic>>;
     using MI = Eigen::Map<const Eigen::VectorXi>;
     return rollkin::sphere_batch(MX(x.data(), 3, np), MX(v.data(), 3, np), MX(w.data(), 3, np),
                                  Eigen::Map<const Eigen::Matrix<S, Eigen::Dynamic, 1>>(radius.data(), np),
-                                 MI(p.data(), nc), MI(q.data(), nc));
+                                 MI(p.data() + first, count), MI(q.data() + first, count));
   }
   void decompose(int threads, rollkin::SimdPath path) {
     rollkin::batch::decompose(view(), Eigen::Map<Eigen::Matrix<S, W, Eigen::Dynamic>>(y.data(), W, nc),
@@ -133,7 +133,7 @@ Batch<S>& batch() {
 }
 
 /// The batched result against the per-contact checked path (first 65,536 contacts): bitwise on
-/// the generic path, else within kSimdUlps ulp of the contact's largest |y_i| (docs/api.md).
+/// the generic path, else within kSimdUlps ε times the contact's motion scale (docs/api.md).
 constexpr double kSimdUlps = 16;
 template <class S>
 void verify(rollkin::SimdPath path) {
@@ -148,11 +148,17 @@ void verify(rollkin::SimdPath path) {
     const auto d = rollkin::decompose(sc.value_or_fallback(), m);
     const S* y = &b.y[std::size_t(W * k)];
     const auto& ref = d.value_or_fallback().y;
+    // The contact's motion scale (tests/unit/test_batch.cpp, motion_scales): max |du|, L|dθ| with
+    // L = max(1, ρ_p, ρ_q, ℓ) (the lever arms are at most ℓ/2 + |ρ_p − ρ_q|/2).
+    double ell2 = 0;
+    for (int i = 0; i < 3; ++i) ell2 += std::pow(double(b.x[3 * c + std::size_t(i)]) - double(b.x[3 * a + std::size_t(i)]), 2);
+    const double rho = std::max({1.0, double(b.radius[a]), double(b.radius[c]), std::sqrt(ell2)});
     double scale = 0, err = 0;
-    for (int i = 0; i < W; ++i) {
-      scale = std::max(scale, double(std::abs(ref(i))));
-      err = std::max(err, double(std::abs(ref(i) - y[i])));
+    for (int i = 0; i < 3; ++i) {
+      scale = std::max({scale, double(std::abs(b.v[3 * a + std::size_t(i)])), double(std::abs(b.v[3 * c + std::size_t(i)])),
+                        rho * double(std::abs(b.w[3 * a + std::size_t(i)])), rho * double(std::abs(b.w[3 * c + std::size_t(i)]))});
     }
+    for (int i = 0; i < W; ++i) err = std::max(err, double(std::abs(ref(i) - y[i])));
     const double ulps = err / (scale * double(std::numeric_limits<S>::epsilon()));
     worst = std::max(worst, ulps);
     const bool same = path == rollkin::SimdPath::generic ? std::memcmp(ref.data(), y, sizeof(S) * W) == 0
@@ -162,7 +168,16 @@ void verify(rollkin::SimdPath path) {
       std::abort();
     }
   }
-  std::fprintf(stderr, "# %s path %d: largest deviation from the per-contact path %.2f ulp\n",
+  // A contact's bits do not depend on its place in a block (vector body or remainder): the same
+  // contacts from contact 5 on, so that every one sits 5 lanes further along.
+  std::vector<S> shifted(std::size_t(W * 65536));
+  rollkin::batch::decompose(b.view(5, 65536), Eigen::Map<Eigen::Matrix<S, W, Eigen::Dynamic>>(shifted.data(), W, 65536),
+                            nullptr, {}, rollkin::Execution{1, path});
+  if (std::memcmp(shifted.data(), &b.y[std::size_t(W * 5)], sizeof(S) * W * 65536) != 0) {
+    std::fprintf(stderr, "bench_batch: path %d: a contact's result depends on its place in the block\n", int(path));
+    std::abort();
+  }
+  std::fprintf(stderr, "# %s path %d: largest deviation from the per-contact path %.2f eps x motion scale\n",
                sizeof(S) == 8 ? "double" : "float", int(path), worst);
 }
 

@@ -532,25 +532,51 @@ TEMPLATE_TEST_CASE_SIG("batch: measures gives the requested outputs in one pass,
 }
 
 namespace {
-/// The largest deviation of out from ref (W × nc each) in ulp of the contact's largest |ref|
-/// value; infinite where that is 0 (a failed contact's fallback) and out is not the same 0.
+/// The largest deviation of out from ref (W × nc each) in units of ε·scale[k] for contact k;
+/// infinite where a failed contact's fallback (0) is not the same 0.
 template <class S, class A>
-double ulps_from(const A& ref, const A& out) {
+double ulps_from(const A& ref, const A& out, const std::vector<double>& scale) {
   double worst = 0;
   for (Eigen::Index k = 0; k < ref.cols(); ++k) {
-    const double scale = double(ref.col(k).cwiseAbs().maxCoeff());
     const double err = double((out.col(k) - ref.col(k)).cwiseAbs().maxCoeff());
-    if (!(err <= scale * double(std::numeric_limits<S>::epsilon()) * 1e6)) return std::numeric_limits<double>::infinity();
-    if (scale > 0) worst = std::max(worst, err / (scale * double(std::numeric_limits<S>::epsilon())));
+    if (ref.col(k).isZero(0) && err != 0) return std::numeric_limits<double>::infinity();
+    if (!(err <= scale[std::size_t(k)] * 1e9)) return std::numeric_limits<double>::infinity();
+    worst = std::max(worst, err / (scale[std::size_t(k)] * double(std::numeric_limits<S>::epsilon())));
   }
   return worst;
+}
+/// The motion scale of contact k: max |du| and L |dθ| over its two particles, L = max(1, ρ_p,
+/// ρ_q, ℓ) (the lever arms are at most ℓ/2 + |ρ_p − ρ_q|/2): the motion outputs are sums of such
+/// terms, and their bound is in ulps of it.
+template <class S, int D>
+std::vector<double> motion_scales(const System<S, D>& s) {
+  constexpr int R = rk::rot_dim(D);
+  std::vector<double> sc(std::size_t(s.nc), 0.0);
+  for (int k = 0; k < s.nc; ++k) {
+    const std::size_t a = std::size_t(s.p[std::size_t(k)]), b = std::size_t(s.q[std::size_t(k)]);
+    double ell2 = 0;
+    for (int c = 0; c < D; ++c)
+      ell2 += std::pow(double(s.x[D * b + std::size_t(c)]) + double(s.shift_x[D * std::size_t(k) + std::size_t(c)]) -
+                           double(s.x[D * a + std::size_t(c)]), 2);
+    const double rho = std::max({1.0, double(s.radius[a]), double(s.radius[b]), std::sqrt(ell2)});
+    double m = 0;
+    for (int c = 0; c < D; ++c) {
+      m = std::max({m, std::abs(double(s.v[D * a + std::size_t(c)])),
+                    std::abs(double(s.v[D * b + std::size_t(c)]) + double(s.shift_v[D * std::size_t(k) + std::size_t(c)]))});
+    }
+    for (int c = 0; c < R; ++c)
+      for (const std::size_t i : {a, b}) m = std::max(m, rho * std::abs(double(s.w[R * i + std::size_t(c)])));
+    sc[std::size_t(k)] = std::isfinite(m) ? m : 1.0;
+  }
+  return sc;
 }
 template <class A>
 bool same_bits(const A& a, const A& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), sizeof(typename A::Scalar) * std::size_t(a.size())) == 0;
 }
-/// The bound of docs/api.md: a vector path's values are within this many ulp of the contact's
-/// largest |value| of the generic path's (FMA contraction rounds each product-sum once).
+/// The bound of docs/api.md: a vector path's values are within this many ε of the generic path's,
+/// ε times the contact's motion scale (`motion_scales`; 1 for n and the basis): FMA contraction
+/// rounds each product-sum once instead of twice.
 constexpr double kSimdUlps = 16;
 }  // namespace
 
@@ -580,6 +606,7 @@ TEMPLATE_TEST_CASE_SIG("batch: every vector path is the generic one to 16 ulp, b
     return std::make_tuple(&a.n, &a.basis, &a.modes, &a.deformation, &a.normal, &a.tangential, &a.relative,
                            &a.type1, &a.twist, &a.type3, &a.type2, &a.travel, &a.rigid);
   };
+  const std::vector<double> scales = motion_scales(s), ones(std::size_t(nc), 1.0);
   std::vector<rk::Status> st_generic;
   AllOutputs<S, D> generic = run(rk::Execution{1, P::generic}, st_generic);
   CHECK(rk::batch::simd_path(rk::Execution{1, P::generic}) == P::generic);
@@ -596,13 +623,14 @@ TEMPLATE_TEST_CASE_SIG("batch: every vector path is the generic one to 16 ulp, b
     AllOutputs<S, D> one = run(rk::Execution{1, path}, st1), two = run(rk::Execution{2, path}, st2);
     CHECK(st1 == st_generic);
     CHECK(st2 == st_generic);
-    int differing = 0;
+    int differing = 0, output = 0;
     std::apply([&](auto*... g) {
       std::apply([&](auto*... a) {
         std::apply([&](auto*... b) {
           const auto each = [&](const auto* ref, const auto* x, const auto* y) {
-            const double u = ulps_from<S>(*ref, *x);
-            CAPTURE(u);
+            const double u = ulps_from<S>(*ref, *x, output < 2 ? ones : scales);  // n, basis: unit vectors
+            CAPTURE(output, u);
+            ++output;
             CHECK(u <= kSimdUlps);
             CHECK(same_bits(*x, *y));  // bitwise reproducible: the same path on 1 and 2 threads
             differing += !same_bits(*ref, *x);
