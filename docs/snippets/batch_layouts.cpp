@@ -29,7 +29,10 @@ int main() {
   // Outputs: W values per contact, W × nc (AoS: a contact's W values contiguous).
   double y[12 * nc];
   rollkin::Status status[nc];
-  rollkin::batch::decompose(aos, Map<Eigen::Matrix<double, 12, Dynamic>>(y, 12, nc), status);
+  // The generic vector path, for the bitwise checks below (the default, SimdPath::automatic, runs
+  // the CPU's widest: AVX2 or AVX-512, equal to the per-contact path to rounding; docs/api.md).
+  const rollkin::Execution generic{1, rollkin::SimdPath::generic};
+  rollkin::batch::decompose(aos, Map<Eigen::Matrix<double, 12, Dynamic>>(y, 12, nc), status, {}, generic);
 
   // 2. SoA particle arrays (x_s[c][i]: component c of particle i) and separate p, q arrays.
   double xs[3][N], vs[3][N], ws[3][N];
@@ -43,7 +46,8 @@ int main() {
                                          Map<const Eigen::VectorXi>(q, nc));
   // SoA output: y_s[w][k], one array per mode coordinate.
   double y_soa[12 * nc];
-  rollkin::batch::decompose(soa, Map<Eigen::Matrix<double, 12, Dynamic, Eigen::RowMajor>>(y_soa, 12, nc));
+  rollkin::batch::decompose(soa, Map<Eigen::Matrix<double, 12, Dynamic, Eigen::RowMajor>>(y_soa, 12, nc), nullptr, {},
+                            generic);
 
   // 3. LAMMPS: atom->x, atom->v, atom->omega are double** over one contiguous block (x[0]).
   double* lx[N] = {x[0], x[1], x[2], x[3]};
@@ -67,7 +71,7 @@ int main() {
   out.basis = basis;
   out.rolling_type3 = type3;
   out.tangential_deformation = sliding;
-  rollkin::batch::measures(lmp, out, status);
+  rollkin::batch::measures(lmp, out, status, generic);
 
   // Checks: the same bits from every layout and from the one-pass call, and the per-contact path.
   bool same = std::memcmp(modes.data(), y, sizeof y) == 0;

@@ -12,6 +12,11 @@
 /// (contact k's values contiguous), or SoA, `Eigen::Map<Matrix<S, W, Dynamic, RowMajor>>` (one
 /// array per value). On a failed status the values are the fallback of the per-contact path (0).
 ///
+/// Vector paths (`Execution::simd`, detail/batch_simd.hpp): by default the kernels run compiled
+/// for the CPU's widest vector unit (AVX2 + FMA, AVX-512), chosen at run time; they agree with the
+/// generic path to 16 ε times the contact's motion scale (docs/api.md) and are bitwise
+/// reproducible. The bitwise identity below is the generic path's (`SimdPath::generic`).
+///
 /// Bitwise identity: each contact runs the same inlined per-component arithmetic as the
 /// per-contact functions (detail/sphere_kernels.hpp), with every multiply-add written out as one
 /// `mul_add` (a fused multiply-add where the target has one: x86-64 with FMA, e.g. -march=native
