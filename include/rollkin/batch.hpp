@@ -12,6 +12,11 @@
 /// (contact k's values contiguous), or SoA, `Eigen::Map<Matrix<S, W, Dynamic, RowMajor>>` (one
 /// array per value). On a failed status the values are the fallback of the per-contact path (0).
 ///
+/// Vector paths (`Execution::simd`, detail/batch_simd.hpp): by default the kernels run compiled
+/// for the CPU's widest vector unit (AVX2 + FMA, AVX-512), chosen at run time; they agree with the
+/// generic path to 16 ε times the contact's motion scale (docs/api.md) and are bitwise
+/// reproducible. The bitwise identity below is the generic path's (`SimdPath::generic`).
+///
 /// Bitwise identity: each contact runs the same inlined per-component arithmetic as the
 /// per-contact functions (detail/sphere_kernels.hpp), with every multiply-add written out as one
 /// `mul_add` (a fused multiply-add where the target has one: x86-64 with FMA, e.g. -march=native
@@ -38,6 +43,7 @@
 #include "detail/batch_kernels.hpp"
 #include "batch_measures.hpp"
 #include "detail/batch_runner.hpp"
+#include "detail/batch_simd.hpp"
 #include "batch_views.hpp"
 #include "config.hpp"
 #include "modes.hpp"
@@ -49,6 +55,12 @@ ROLLKIN_BEGIN_NAMESPACE
 /// (an `Eigen::Map` W × count, AoS or SoA, or an `ArraySpan`) and, if `status` is not null, the
 /// per-contact status into status[0 .. count).
 namespace batch {
+
+/// The vector path a batched call with `ex` runs (never `automatic`): `ex.simd`, ROLLKIN_SIMD or
+/// the CPU's widest, lowered to one the CPU and compiler have (detail/batch_simd.hpp).
+inline SimdPath simd_path(const Execution& ex = {}) { return detail::resolve_simd_path(ex.simd); }
+/// Whether this CPU and build run path p (`generic` and `automatic` always do).
+inline bool simd_supported(SimdPath p) { return p == SimdPath::automatic || detail::resolve_simd_path(p) == p; }
 
 /// The 12-mode (6 in 2D) coordinates y of every contact (theory §6), on the robust basis
 /// `tangent_basis(n)`: W = 12 (3D) or 6 (2D).
