@@ -6,7 +6,9 @@
 ///
 /// The adapter: contact (i, j, image) of the state is p = particle i and q = the image of j
 /// that touches i, at x[j] + cell·image; q's image moves with the cell, du^q = du[j] +
-/// d_cell·image, and dθ^q = dtheta[j].
+/// d_cell·image, and dθ^q = dtheta[j]. Ellipses and ellipsoids (a state with semi-axes): the
+/// contact's normal, overlap, point and curvature tensors come from the contact solver
+/// (shapes/ellipsoid_contact.hpp, from the centre line) at the start of the increment.
 ///
 /// Files written per state into out_dir (label = s.label, sanitised to [A-Za-z0-9_-]):
 /// `contacts_<label>.csv`, `particles_<label>.csv`, `particles_<label>.vtp`,
@@ -18,6 +20,7 @@
 /// (columns id_p, id_q), the mode coordinates, Type 2 off, and its conventions in the JSON.
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <cctype>
 #include <cmath>
 #include <cstdint>
@@ -31,6 +34,7 @@
 
 #include "atomic_file.hpp"
 #include "measure.hpp"
+#include "shapes/ellipsoid_contact.hpp"
 #include "snapshot.hpp"
 #include "table.hpp"
 #include "vtk.hpp"
@@ -95,6 +99,8 @@ void check_state(const StateIncrement<Dim>& s, const AnalysisOptions& opt) {
   need(s.velocity.size(), "velocity", true);
   need(s.spin.size(), "spin", true);
   need(opt.ids.size(), "ids", true);
+  need(s.semi_axes.size(), "semi_axes", true);
+  need(s.orientation.size(), "orientation", s.semi_axes.empty());
   if (!(s.mean_diameter > 0) || !std::isfinite(s.mean_diameter))
     throw std::invalid_argument("analyse_state: mean_diameter must be > 0");
   if (!(std::abs(s.d_eps) > 0) || !std::isfinite(s.d_eps))
@@ -122,6 +128,23 @@ ContactInput<Dim> contact_input(const StateIncrement<Dim>& s, const ContactRecor
   in.du_q = s.du[j] + s.d_cell * image;
   in.dtheta_p = s.dtheta[i];
   in.dtheta_q = s.dtheta[j];
+  if (!s.semi_axes.empty()) {  // curved shapes: the solver's contact
+    shapes::Ellipsoid<Dim> p, q;
+    p.centre = in.x_p;
+    p.R = s.orientation[i];
+    p.semi_axes = s.semi_axes[i];
+    q.centre = in.x_q;
+    q.R = s.orientation[j];
+    q.semi_axes = s.semi_axes[j];
+    const shapes::EllipsoidContact<Dim> ec = shapes::ellipsoid_contact<Dim>(p, q);
+    in.curved = true;
+    in.n = ec.n;
+    in.x_c = ec.x_c;
+    in.overlap = ec.overlap;
+    in.K_p = ec.K_p;
+    in.K_q = ec.K_q;
+    if (!ec.touching()) in.failure = shapes::status_name(ec.status);
+  }
   return in;
 }
 
@@ -175,6 +198,8 @@ std::string contacts_csv(const StateIncrement<Dim>& s, const std::vector<Contact
   append_header(os, "type2", Dim);
   append_header(os, "type3", Dim);
   os << ",type2_rate,type3_rate";
+  const bool shaped = !s.semi_axes.empty();
+  if (shaped) os << ",r_eff";
   if (opt.measure.modes) {
     append_header(os, "t1", Dim);
     for (const std::string& name : mode_names<Dim>()) os << ",mode_" << name;
@@ -197,6 +222,7 @@ std::string contacts_csv(const StateIncrement<Dim>& s, const std::vector<Contact
     append_vec<Dim>(os, m.type3, d);
     os << "," << csv_value(m.type2_ok ? m.type2.norm() / len_scale : NAN, d) << ","
        << csv_value(m.type3_ok ? m.type3.norm() / len_scale : NAN, d);
+    if (shaped) os << "," << csv_value(m.r_eff, d);
     if (opt.measure.modes) {
       append_vec<Dim>(os, m.t1, d);
       for (int y = 0; y < mode_count<Dim>; ++y) os << "," << csv_value(m.modes(y), d);
@@ -204,6 +230,16 @@ std::string contacts_csv(const StateIncrement<Dim>& s, const std::vector<Contact
     os << "," << m.status << "\n";
   }
   return os.str();
+}
+
+/// The rotation body → global as a unit quaternion (w, x, y, z), w ≥ 0 (2D: about e3).
+template <int Dim>
+Eigen::Vector4d quaternion_wxyz(const Mat<Dim>& R) {
+  Eigen::Matrix3d R3 = Eigen::Matrix3d::Identity();
+  R3.topLeftCorner<Dim, Dim>() = R;
+  const Eigen::Quaterniond q(R3);
+  const double sign = q.w() < 0 ? -1.0 : 1.0;
+  return sign * Eigen::Vector4d(q.w(), q.x(), q.y(), q.z());
 }
 
 template <int Dim>
@@ -224,6 +260,11 @@ std::string particles_csv(const StateIncrement<Dim>& s, const AnalysisOptions& o
     os << ",dtheta";
   else
     append_header(os, "dtheta", 3);
+  const bool shaped = !s.semi_axes.empty();
+  if (shaped) {  // the semi-axes and the orientation (2D: the angle; 3D: the unit quaternion)
+    append_header(os, "semi_axis", Dim);
+    os << (Dim == 2 ? ",angle" : ",q_w,q_x,q_y,q_z");
+  }
   os << ",contacts\n";
   const std::vector<int> count = contact_counts(s.x.size(), s.contacts);
   for (std::size_t p = 0; p < s.x.size(); ++p) {
@@ -234,6 +275,15 @@ std::string particles_csv(const StateIncrement<Dim>& s, const AnalysisOptions& o
     for (int a = 0; a < nr; ++a) os << "," << csv_value(s.spin.empty() ? 0.0 : s.spin[p](a), d);
     append_vec<Dim>(os, s.du[p], d);
     for (int a = 0; a < nr; ++a) os << "," << csv_value(s.dtheta[p](a), d);
+    if (shaped) {
+      append_vec<Dim>(os, s.semi_axes[p], d);
+      if constexpr (Dim == 2) {
+        os << "," << csv_value(std::atan2(s.orientation[p](1, 0), s.orientation[p](0, 0)), d);
+      } else {
+        const Eigen::Vector4d qt = quaternion_wxyz<Dim>(s.orientation[p]);
+        for (int a = 0; a < 4; ++a) os << "," << csv_value(qt(a), d);
+      }
+    }
     os << "," << count[p] << "\n";
   }
   return os.str();
@@ -259,6 +309,28 @@ vtk::PolyData particles_vtp(const StateIncrement<Dim>& s, const AnalysisOptions&
     cnt.values.push_back(count[p]);
   }
   pd.point_data = {id, rad, vel, spin, du, dth, cnt};
+  if (!s.semi_axes.empty()) {
+    // ParaView: Tensor Glyph on shape_tensor = R diag(A) Rᵀ (a sphere source, scaled by its
+    // eigenvalues) draws each ellipse/ellipsoid; Glyph oriented by major_axis draws arrows.
+    vtk::DataArray axes{"semi_axes", 3, false, {}}, quat{"orientation", 4, false, {}},
+        tensor{"shape_tensor", 9, false, {}}, major{"major_axis", 3, false, {}};
+    for (std::size_t p = 0; p < s.x.size(); ++p) {
+      Eigen::Vector3d a = Eigen::Vector3d::Zero();
+      a.head<Dim>() = s.semi_axes[p];
+      Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
+      R.topLeftCorner<Dim, Dim>() = s.orientation[p];
+      push3(axes.values, a);
+      const Eigen::Vector4d qt = quaternion_wxyz<Dim>(s.orientation[p]);
+      for (int k = 0; k < 4; ++k) quat.values.push_back(qt(k));
+      const Eigen::Matrix3d T = R * a.asDiagonal() * R.transpose();
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) tensor.values.push_back(T(r, c));
+      Eigen::Index k = 0;
+      a.maxCoeff(&k);
+      push3(major.values, a(k) * R.col(k));
+    }
+    pd.point_data.insert(pd.point_data.end(), {axes, quat, tensor, major});
+  }
   return pd;
 }
 

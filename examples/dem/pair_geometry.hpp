@@ -45,4 +45,13 @@ DEM_INLINE PairGeometry<Dim> pair_geometry(const Vec<Dim>& n, double r, double r
   return g;
 }
 
+/// The effective radius of a curved contact from its curvature tensors (theory §1),
+/// `R_eff = −(D−1)/tr(K^p + K^q)`: for disks and spheres R* = ρ^p ρ^q/(ρ^p + ρ^q); in 2D it is
+/// `−(K^p + K^q)⁺` on the tangent exactly (theory §3.6), so there Type 3 = R_eff (Type 1 × n)
+/// plus the sliding coupling. The ellipse law's R_eff and the measures' (measure_contact.hpp).
+template <int Dim>
+double effective_radius(const Mat<Dim>& K_p, const Mat<Dim>& K_q) {
+  return -double(Dim - 1) / (K_p + K_q).trace();
+}
+
 }  // namespace dem

@@ -103,7 +103,7 @@ std::vector<ContactRecord<Dim>> contact_records(const System<Dim>& s) {
       c.j = e.j;
       c.image = e.image().template cast<int>();
       const Vec<Dim> l = s.x[static_cast<std::size_t>(e.j)] + s.H * e.image() - s.x[i];
-      const Vec<Dim> nn = l.normalized();
+      const Vec<Dim> nn = s.ellipses ? e.h.s.n : Vec<Dim>(l.normalized());  // the law's normal
       const Vec<Dim>& fj = s.list.jside[static_cast<std::size_t>(e.slot)].f;
       c.force_n = fj.dot(nn) * nn;
       c.force_t = fj - c.force_n;
@@ -448,6 +448,12 @@ class Run {
     for (std::size_t i = 0; i < sys.size(); ++i) s.velocity[i] = sys.v[i] + L * sys.x[i];
     s.spin = sys.w;
     s.contacts = contact_records(sys);
+    if (sys.ellipses)  // the shapes: the analysis takes each contact from the solver
+      for (std::size_t i = 0; i < sys.size(); ++i) {
+        const shapes::Ellipsoid<Dim> e = sys.body(i);
+        s.semi_axes.push_back(e.semi_axes);
+        s.orientation.push_back(e.R);
+      }
     return s;
   }
 };

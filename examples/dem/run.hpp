@@ -15,6 +15,7 @@
 #include <fstream>
 #include <iostream>
 #include <ostream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -125,7 +126,13 @@ void measure_states(Run<Dim>& run, std::ostream& table_os) {
     sf << states_csv_line(s, snaps[k]->step, fabric(s.x.size(), s.contacts), sq, sv) << '\n';
     rows.push_back(analyse_state<Dim>(s, run.dir));
   }
-  write_tables(rows, Dim, run.dir, table_os);
+  TableOptions topt;
+  if (run.sys.ellipses) {  // the paper's disk values beside, for comparison
+    std::ostringstream a;
+    a << P.aspect;
+    topt.title = "Table 1 layout (2D biaxial compression, ellipses of aspect " + a.str() + ")";
+  }
+  write_tables(rows, Dim, run.dir, table_os, topt);
 }
 
 }  // namespace detail
@@ -149,10 +156,7 @@ RunResult run_dimension(const Params& P, const std::string& dir, std::ostream& t
     if (run.phase != Run<Dim>::Done) return res;  // stopped early (max_loading_steps)
   }
   res.finished = true;
-  if (!P.no_analysis && run.sys.ellipses)  // measure.hpp is the disks' path yet (docs/shapes.md)
-    std::cerr << "[" << Dim << "D] the measured states are for disks only yet: skipped for "
-              << "--shape ellipse (history.csv has the run)\n";
-  else if (!P.no_analysis)
+  if (!P.no_analysis)
     detail::measure_states(run, table_os);
   return res;
 }

@@ -44,6 +44,11 @@ struct StateIncrement {
   std::vector<Vec<Dim>> du;                  ///< displacement of each centre over the increment
   std::vector<Rot<Dim>> dtheta;              ///< rotation of each particle over the increment
   std::vector<ContactRecord<Dim>> contacts;  ///< contacts at the start
+  /// Ellipses and ellipsoids (both empty for disks and spheres): each particle's semi-axes and
+  /// rotation body → global at the start; `radius` is then the bounding radius (the largest
+  /// semi-axis), and the contacts' geometry comes from the contact solver (analysis.hpp).
+  std::vector<Vec<Dim>> semi_axes;
+  std::vector<Mat<Dim>> orientation;
 };
 
 }  // namespace dem

@@ -97,6 +97,18 @@ class System {
   /// Distance below which the list keeps a pair: largest diameter + skin.
   double list_cutoff() const { return 2 * max_radius() + skin; }
 
+  /// Particle i as an ellipse, centred at c (default: its position). Ellipses only.
+  shapes::Ellipsoid<Dim> body(std::size_t i) const { return body(i, x[i]); }
+  shapes::Ellipsoid<Dim> body(std::size_t i, const V& c) const {
+    if constexpr (Dim == 2) {
+      return shapes::ellipse(c, rad[i], aspect, angle[i]);
+    } else {
+      (void)i;
+      (void)c;
+      throw std::logic_error("System::body: ellipsoids are not in the driver yet");
+    }
+  }
+
   /// Add a particle of radius r (ellipses: semi-major axis, at angle 0) and density rho at x0.
   void add(const V& x0, double r, double rho) {
     double m = Dim == 2 ? rho * M_PI * r * r : rho * 4.0 / 3.0 * M_PI * r * r * r;

@@ -5,6 +5,7 @@
 // rollkin::make_contact, and the library's general-path spring_update (rollkin/springs.hpp,
 // theory §13). The disk law is contact_law.hpp's; this file only adds the shape.
 #include "../contact_law.hpp"
+#include "../pair_geometry.hpp"
 #include "../types.hpp"
 #include "ellipsoid_contact.hpp"
 
@@ -65,7 +66,7 @@ inline EllipsePairStatus ellipse_contact_force(const Vec<2>& l, double ai, doubl
     return st;
   }
   if (!h.touching) h.s = rollkin::SpringHistory<double, 2>{};
-  const double r_eff = -1.0 / (ec.K_p + ec.K_q).trace();  // K = −κ t tᵀ in 2D (theory §1)
+  const double r_eff = effective_radius<2>(ec.K_p, ec.K_q);  // 1/(κ^p + κ^q)
   const rollkin::PairMotion<double, 2> step{Vec<2>::Zero(), dv * dt, wi * dt, wj * dt};
   const auto r = rollkin::spring_update<double, 2>(law, c.value(), ec.overlap, r_eff, step, dt,
                                                    meff, h.s);
