@@ -32,8 +32,9 @@ struct RowsPass {
   Candidates<Dim>& cand;
   rollkin::SpringLaw<double> law;  ///< copied: the loops read locals (a reference could alias the stores)
   double dt;
-  const double* angle = nullptr;  ///< ellipses (2D): the orientations; null for disks
-  double aspect = 1;
+  /// Ellipses or ellipsoids: each particle's shape (orientation, semi-axes; centred at 0); null
+  /// for disks and spheres.
+  const shapes::Ellipsoid<Dim>* bodies = nullptr;
 
   /// Sums of one block of rows.
   struct BlockSums {
@@ -41,16 +42,16 @@ struct RowsPass {
     double fc = 0;       ///< sum of |f| (diagnostic evaluations only)
     std::size_t nc = 0;  ///< touching pairs
     rollkin::Status status = rollkin::Status::ok;  ///< the first refusal of the law, if any
-    shapes::ContactStatus solver = shapes::ContactStatus::touching;  ///< ellipses: the first failure
+    shapes::ContactStatus solver = shapes::ContactStatus::touching;  ///< shapes: the first failure
     std::int64_t bad_i = -1, bad_j = -1;             ///< and its pair (of either)
   };
 
   /// Pass 1 over the rows [i0, i1), each touching pair evaluated when found and applied in
   /// entry order, so every sum is in the order of the entries. Walk: only the candidates of
   /// each row (Candidates::usable), or every entry, recording the candidates (candidates.hpp),
-  /// both in entry order. Ellipses (2D): each pair whose bounding circles overlap goes to the
-  /// contact solver (shapes/ellipse_law.hpp); a compile-time choice, so that the disks' loop is
-  /// the same code as without it.
+  /// both in entry order. Ellipses and ellipsoids: each pair whose bounding circles (spheres)
+  /// overlap goes to the contact solver (shapes/ellipse_law.hpp); a compile-time choice, so that
+  /// the disks' and spheres' loop is the same code as without it.
   template <bool Diag, bool OnlyCandidates, bool Ellipses = false>
   void run(std::size_t i0, std::size_t i1, const M& L, const V* shift, BlockSums& out) {
     M sig = M::Zero();
@@ -70,8 +71,7 @@ struct RowsPass {
     R* const ts = t.data();
     JSide<Dim>* const jsides = list.jside.data();
     const double cs = cand.skin;
-    const double* const ang = angle;
-    const double asp = aspect;
+    const shapes::Ellipsoid<Dim>* const shape = bodies;
     for (std::size_t i = i0; i < i1; ++i) {
       V fi = V::Zero();
       R ti = R::Zero();
@@ -89,9 +89,9 @@ struct RowsPass {
         } else {
           const V dv = vs[j] - vs[i] + L * l;
           ContactForce<Dim> c;
-          if constexpr (Ellipses && Dim == 2) {  // the bounding circles overlap: the solver decides
-            const shapes::EllipsePairStatus es = shapes::ellipse_contact_force(
-                l, ri, rad_[j], asp, ang[i], ang[j], dv, ws[i], ws[j], e.meff, lw, step, e.h, c);
+          if constexpr (Ellipses) {  // the bounding circles (spheres) overlap: the solver decides
+            const shapes::EllipsePairStatus es = shapes::ellipsoid_contact_force<Dim>(
+                shape[i], shape[j], l, dv, ws[i], ws[j], e.meff, lw, step, e.h, c);
             if (es.solver == shapes::ContactStatus::separated) {
               if (e.h.touching) release(e);
               return true;  // a candidate (its bounding circles overlap)

@@ -66,8 +66,11 @@ int main(int argc, char** argv) {
          "history transport over a step: exact (objective), classical (2nd order) or project (LAMMPS)");
   ov.add(app, "--twist-arm", &P::twist_arm, "arm a of the twisting limit: contact (contact radius) or reff (R*)");
   ov.add(app, "--density", &P::density, "particle density");
-  ov.add(app, "--shape", &P::shape, "2D particle shape: disk (default) or ellipse (docs/shapes.md)");
-  ov.add(app, "--aspect", &P::aspect, "ellipses: aspect ratio a/b in [1, 3] (the disk's area)");
+  ov.add(app, "--shape", &P::shape,
+         "particle shape: disk (default; spheres in 3D), ellipse (2D) or ellipsoid (3D, prolate "
+         "spheroids) (docs/shapes.md)");
+  ov.add(app, "--aspect", &P::aspect,
+         "ellipses, spheroids: aspect ratio a/b in [1, 3] (the disk's area, the sphere's volume)");
   ov.add(app, "--p0", &P::p0, "confining pressure");
   ov.add(app, "--d2-min", &P::d2_min, "smallest disk diameter / nominal mean");
   ov.add(app, "--d2-max", &P::d2_max, "largest disk diameter / nominal mean");

@@ -32,10 +32,11 @@ struct Params {
   double d2_min = 0.56, d2_max = 1.7;
   double d3_min = 0.49, d3_max = 1.35;
   double density = 1;
-  // particle shape (2D): disk (default) or ellipse of semi-axes a = D/2 sqrt(aspect),
-  // b = D/2 / sqrt(aspect) (the disk's area; docs/shapes.md)
+  // particle shape: disk/sphere (default), ellipse (2D) of semi-axes a = D/2 sqrt(aspect),
+  // b = D/2 / sqrt(aspect) (the disk's area), or ellipsoid (3D), a prolate spheroid of
+  // semi-axes a = D/2 aspect^(2/3), b = c = a / aspect (the sphere's volume; docs/shapes.md)
   std::string shape = "disk";
-  double aspect = 1;      ///< a / b of the ellipses, in [1, 3]
+  double aspect = 1;      ///< a / b of the ellipses or spheroids, in [1, 3]
   // contact law
   double kn = 1e5, kt = 1e5, mu = 0.5, gamma_n = 200, gamma_t = 100;
   // rolling and twisting resistance (off by default: mu_roll = mu_twist = 0), during loading
@@ -77,6 +78,11 @@ struct Params {
   bool measure_every_step = false;  ///< in-situ probe: every mode at every contact (insitu.hpp)
 
   /// Parameters that change the physics (compared on --resume).
+  /// True when dimension d runs ellipses (--shape ellipse, 2D) or ellipsoids (--shape ellipsoid,
+  /// 3D) instead of disks or spheres.
+  bool shaped(int d) const {
+    return (d == 2 && shape == "ellipse") || (d == 3 && shape == "ellipsoid");
+  }
   std::string physics_signature(int d) const {
     std::ostringstream s;
     s.precision(17);
@@ -90,7 +96,7 @@ struct Params {
       << peak_past << ' ' << history_points << ' ' << mu_roll << ' ' << k_roll << ' '
       << gamma_roll << ' ' << mu_twist << ' ' << k_twist << ' ' << gamma_twist << ' '
       << rolling_measure << ' ' << transport << ' ' << twist_arm;
-    if (d == 2 && shape != "disk") s << ' ' << shape << ' ' << aspect;  // disks: as before
+    if (shaped(d)) s << ' ' << shape << ' ' << aspect;  // disks, spheres: as before
     return s.str();
   }
 };
@@ -145,14 +151,14 @@ inline double size_exponent(double a, double b) {
   return 0.5 * (lo + hi);
 }
 
-/// True when dimension d runs ellipses (--shape ellipse, 2D only).
-inline bool ellipses(const Params& p, int d) { return d == 2 && p.shape == "ellipse"; }
+/// Params::shaped: ellipses (2D) or ellipsoids (3D) in dimension d.
+inline bool ellipses(const Params& p, int d) { return p.shaped(d); }
 
-/// The bounding diameter of a particle of (area-equivalent) diameter D: D sqrt(aspect) for
-/// ellipses (their major axis), D for disks and spheres.
+/// The bounding diameter of a particle of (area- or volume-equivalent) diameter D: D sqrt(aspect)
+/// for ellipses, D aspect^(2/3) for spheroids (their major axes), D for disks and spheres.
 inline std::vector<double> bounding_diameters(std::vector<double> diam, const Params& p, int d) {
   if (ellipses(p, d))
-    for (double& dd : diam) dd *= std::sqrt(p.aspect);
+    for (double& dd : diam) dd *= d == 2 ? std::sqrt(p.aspect) : std::cbrt(p.aspect * p.aspect);
   return diam;
 }
 
@@ -206,8 +212,8 @@ inline double stability_limit(const Params& p, int d) {
   const double dmin = d == 2 ? p.d2_min : p.d3_min;
   const double m = particle_mass(d, dmin, p.density);
   const double z = d == 2 ? 6 : 12;
-  const double rot = ellipses(p, d) ? 4 * p.aspect * p.aspect / (1 + p.aspect * p.aspect)
-                     : d == 2 ? 2.0 : 2.5;
+  const double A2 = p.aspect * p.aspect;
+  const double rot = ellipses(p, d) ? (d == 2 ? 4 : 5) * A2 / (1 + A2) : d == 2 ? 2.0 : 2.5;
   const double r = 0.5 * dmin;
   const double resist = p.k_roll * rot + (d == 3 ? p.k_twist * rot / (r * r) : 0.0);
   const double w2 = 2 * z * (p.kn + p.kt * rot + resist) / m;
@@ -280,24 +286,28 @@ inline void check_resistance(const Params& p) {
   one_of(p.twist_arm, "--twist-arm", {"contact", "reff"});
 }
 
-/// The shape options: disk or ellipse (2D only), the aspect ratio in [1, 3] and only with
-/// ellipses; the in-situ probe is the spheres' path (disks only yet).
+/// The shape options: disk, ellipse (2D only) or ellipsoid (3D only), the aspect ratio in [1, 3]
+/// and only with those; the in-situ probe is the spheres' path (disks and spheres only yet).
 inline void check_shape(const Params& p) {
   auto need = [](bool ok, const std::string& msg) {
     if (!ok) throw ParameterError(msg);
   };
-  need(p.shape == "disk" || p.shape == "ellipse",
-       "--shape must be one of disk, ellipse (got '" + p.shape + "')");
+  need(p.shape == "disk" || p.shape == "ellipse" || p.shape == "ellipsoid",
+       "--shape must be one of disk, ellipse, ellipsoid (got '" + p.shape + "')");
   std::ostringstream a;
   a << p.aspect;
   need(std::isfinite(p.aspect) && p.aspect >= 1 && p.aspect <= 3,
        "--aspect must be in [1, 3] (got " + a.str() + ")");
   if (p.shape == "disk") {
-    need(p.aspect == 1, "--aspect " + a.str() + " needs --shape ellipse");
+    need(p.aspect == 1, "--aspect " + a.str() + " needs --shape ellipse or ellipsoid");
     return;
   }
-  need(p.dim == 2, "--shape ellipse needs --dim 2 (ellipsoids in 3D are not in the driver yet)");
-  need(!p.measure_every_step, "--measure-every-step is for disks and spheres only (not --shape ellipse)");
+  if (p.shape == "ellipse")
+    need(p.dim == 2, "--shape ellipse needs --dim 2 (3D: --shape ellipsoid)");
+  else
+    need(p.dim == 3, "--shape ellipsoid needs --dim 3 (2D: --shape ellipse)");
+  need(!p.measure_every_step,
+       "--measure-every-step is for disks and spheres only (not --shape " + p.shape + ")");
 }
 
 /// Check everything before any work is done; throws ParameterError with a clear message.

@@ -22,7 +22,8 @@ void place_random(System<Dim>& s, const Params& p, std::uint64_t seed) {
   const bool ell = ellipses(p, Dim);
   s.ellipses = ell;
   s.aspect = p.aspect;
-  // ellipses: placed by their bounding circles (solid fraction phi0 / aspect)
+  // ellipses, ellipsoids: placed by their bounding circles/spheres (solid fraction phi0 / aspect,
+  // phi0 / aspect²)
   const std::vector<double> diam = bounding_diameters(
       draw_diameters(g, Dim == 2 ? p.n2 : p.n3, Dim == 2 ? p.d2_min : p.d3_min,
                      Dim == 2 ? p.d2_max : p.d3_max),
@@ -85,8 +86,16 @@ void place_random(System<Dim>& s, const Params& p, std::uint64_t seed) {
   }
   // ellipses: seeded orientations of the major axes, drawn after the positions (which are
   // then those of disks of the bounding radii)
-  if (ell)
-    for (double& th : s.angle) th = M_PI * uniform01(g);
+  if constexpr (Dim == 2) {
+    if (ell)
+      for (double& th : s.angle) th = M_PI * uniform01(g);
+  } else if (ell) {  // ellipsoids: uniform random rotations (Shoemake's subgroup algorithm)
+    for (auto& q : s.orient) {
+      const double u1 = uniform01(g), u2 = 2 * M_PI * uniform01(g), u3 = 2 * M_PI * uniform01(g);
+      const double a = std::sqrt(1 - u1), b = std::sqrt(u1);
+      q = Eigen::Quaterniond(b * std::cos(u3), a * std::sin(u2), a * std::cos(u2), b * std::sin(u3));
+    }
+  }
 }
 
 }  // namespace dem

@@ -73,7 +73,12 @@ void save_system(Writer& w, const System<Dim>& s) {
   law_fields(s.law, [&](const auto& v) { w.pod(v); });
   w.pod(s.dt); w.pod(s.skin); w.pod(s.drag);
   w.pod(s.stress); w.pod(s.n_contacts); w.pod(s.sum_fc); w.pod(s.sum_fi);
-  if (s.ellipses) w.vec(s.angle);  // disks: the file as before
+  if (s.ellipses && Dim == 2) w.vec(s.angle);  // disks, spheres: the file as before
+  if (s.ellipses && Dim == 3) {
+    w.vec(s.orient);
+    w.vec(s.Lmom);
+    w.vec(s.inertia);
+  }
 }
 /// Reads what save_system wrote.
 template <int Dim>
@@ -86,7 +91,12 @@ void load_system(Reader& r, System<Dim>& s) {
   law_fields(s.law, [&](auto& v) { r.pod(v); });
   r.pod(s.dt); r.pod(s.skin); r.pod(s.drag);
   r.pod(s.stress); r.pod(s.n_contacts); r.pod(s.sum_fc); r.pod(s.sum_fi);
-  if (s.ellipses) r.vec(s.angle);  // s.ellipses set from the parameters (Run's constructor)
+  if (s.ellipses && Dim == 2) r.vec(s.angle);  // s.ellipses set from the parameters (Run's constructor)
+  if (s.ellipses && Dim == 3) {
+    r.vec(s.orient);
+    r.vec(s.Lmom);
+    r.vec(s.inertia);
+  }
 }
 
 /// The touching pairs of a system as contact records (force on j split along the normal).
@@ -332,6 +342,7 @@ class Run {
     sys.drag = P.loading_drag / tc;
     for (auto& wv : sys.v) wv.setZero();
     for (auto& wv : sys.w) wv.setZero();
+    for (auto& lv : sys.Lmom) lv.setZero();  // ellipsoids: their spins are L's
     sys.prepare();
     phase = Loading;
     H0v = sys.H(vert, vert);

@@ -1,7 +1,7 @@
 #pragma once
 // The integrator of the driver: the particle system in its homogeneously deforming periodic
 // cell, its force loop and the velocity-Verlet step. One code for Dim = 2 (disks, or ellipses:
-// docs/shapes.md) and 3 (spheres).
+// docs/shapes.md) and 3 (spheres, or ellipsoids).
 //
 // Conventions (see docs/driver.md):
 // - Particle j's image touching i sits at x[j] + H * image (periodic_cell.hpp).
@@ -15,8 +15,10 @@
 #include "neighbour_list.hpp"
 #include "periodic_cell.hpp"
 #include "shapes/ellipsoid.hpp"
+#include "shapes/rigid_body.hpp"
 #include "types.hpp"
 
+#include <Eigen/Geometry>
 #include <Eigen/LU>
 
 #include <algorithm>
@@ -51,7 +53,14 @@ class System {
   /// Ellipses (2D, --shape ellipse): the angle of each major axis (saved with them); rad is then
   /// the semi-major axis a (the bounding radius: the list and candidates use it), b = a/aspect.
   std::vector<double> angle;
-  bool ellipses = false;  ///< set before add() and before a checkpoint is read
+  /// Ellipsoids (3D, --shape ellipsoid; prolate spheroids of semi-axes a = rad, b = c = a/aspect,
+  /// the long axis the body's first): the orientation body → global, the angular momentum L
+  /// about the centre (global axes) and the principal moments (body frame), all saved. The spin
+  /// w is then derived: the step's rotation / dt from the drift to the forces (what the law and
+  /// the accumulators take), R I⁻¹ Rᵀ L after the second half-kick; inv_I is 0 (not used).
+  std::vector<Eigen::Quaterniond> orient;
+  std::vector<Vec<3>> Lmom, inertia;
+  bool ellipses = false;  ///< ellipses (2D) or ellipsoids (3D); set before add() and before a checkpoint is read
   double aspect = 1;
   Candidates<Dim> cand;        ///< entries that may touch (derived from the state, not saved)
 
@@ -88,7 +97,7 @@ class System {
   double solid_volume() const {
     double s = 0;
     for (double r : rad) s += Dim == 2 ? M_PI * r * r : 4.0 / 3.0 * M_PI * r * r * r;
-    return ellipses ? s / aspect : s;
+    return ellipses ? (Dim == 2 ? s / aspect : s / (aspect * aspect)) : s;
   }
   double max_radius() const { return *std::max_element(rad.begin(), rad.end()); }
   double min_mass() const { return *std::min_element(mass.begin(), mass.end()); }
@@ -97,15 +106,17 @@ class System {
   /// Distance below which the list keeps a pair: largest diameter + skin.
   double list_cutoff() const { return 2 * max_radius() + skin; }
 
-  /// Particle i as an ellipse, centred at c (default: its position). Ellipses only.
+  /// Particle i as an ellipse or ellipsoid, centred at c (default: its position).
   shapes::Ellipsoid<Dim> body(std::size_t i) const { return body(i, x[i]); }
   shapes::Ellipsoid<Dim> body(std::size_t i, const V& c) const {
     if constexpr (Dim == 2) {
       return shapes::ellipse(c, rad[i], aspect, angle[i]);
     } else {
-      (void)i;
-      (void)c;
-      throw std::logic_error("System::body: ellipsoids are not in the driver yet");
+      shapes::Ellipsoid<3> e;
+      e.centre = c;
+      e.R = orient[i].toRotationMatrix();
+      e.semi_axes = Vec<3>(rad[i], rad[i] / aspect, rad[i] / aspect);
+      return e;
     }
   }
 
@@ -114,9 +125,17 @@ class System {
     double m = Dim == 2 ? rho * M_PI * r * r : rho * 4.0 / 3.0 * M_PI * r * r * r;
     double I = Dim == 2 ? 0.5 * m * r * r : 0.4 * m * r * r;
     if (ellipses) {
-      m = rho * M_PI * r * (r / aspect);
-      I = shapes::principal_inertia<2>(m, Vec<2>(r, r / aspect))(0);  // m (a² + b²)/4
-      angle.push_back(0);
+      if constexpr (Dim == 2) {
+        m = rho * M_PI * r * (r / aspect);
+        I = shapes::principal_inertia<2>(m, Vec<2>(r, r / aspect))(0);  // m (a² + b²)/4
+        angle.push_back(0);
+      } else {
+        const Vec<3> A(r, r / aspect, r / aspect);
+        m = rho * shapes::measure<3>(A);
+        inertia.push_back(shapes::principal_inertia<3>(m, A));
+        orient.push_back(Eigen::Quaterniond::Identity());
+        Lmom.push_back(Vec<3>::Zero());
+      }
     }
     x.push_back(x0);
     v.push_back(V::Zero());
@@ -126,19 +145,25 @@ class System {
     rad.push_back(r);
     mass.push_back(m);
     inv_m.push_back(1.0 / m);
-    inv_I.push_back(1.0 / I);
+    inv_I.push_back(Dim == 3 && ellipses ? 0.0 : 1.0 / I);
   }
 
   /// Reorder particles along bins (cache locality). Drops the neighbour list (history lost).
   void spatial_sort() {
     const std::vector<std::size_t> perm = spatial_order<Dim>(H, x);
     auto apply = [&](auto& vec) {
+      if (vec.empty()) return;  // the other shape's fields
       auto old = vec;
       for (std::size_t k = 0; k < perm.size(); ++k) vec[k] = old[perm[k]];
     };
     apply(x); apply(v); apply(f); apply(w); apply(t);
     apply(rad); apply(mass); apply(inv_m); apply(inv_I);
-    if (ellipses) apply(angle);
+    if (ellipses) {
+      apply(angle);
+      apply(orient);
+      apply(Lmom);
+      apply(inertia);
+    }
     list.clear();
   }
 
@@ -167,8 +192,12 @@ class System {
       cand.skin = candidate_skin();
       cand.prepare_full(n, ne);
     }
+    if (ellipses) {  // the shapes' orientations and semi-axes, once per particle
+      bodies_.resize(n);
+      for (std::size_t i = 0; i < n; ++i) bodies_[i] = body(i, V::Zero());
+    }
     RowsPass<Dim> pass{x, v, w, rad, f, t, list, cand, law.spring(), dt,
-                       ellipses ? angle.data() : nullptr, aspect};
+                       ellipses ? bodies_.data() : nullptr};
     std::vector<double> blk_fi(kBlocks, 0.0);
     // pass 1: rows (entries owned by i), accumulating i's side directly
 #pragma omp parallel for schedule(static) if (parallel())
@@ -199,7 +228,7 @@ class System {
                                  std::to_string(b.bad_j) + ")");
     for (const auto& b : blk)  // the ellipse contact solver failed: stop, naming the pair
       if (b.solver != shapes::ContactStatus::touching)
-        throw std::runtime_error("ellipse contact solver: " +
+        throw std::runtime_error(std::string(Dim == 2 ? "ellipse" : "ellipsoid") + " contact solver: " +
                                  std::string(shapes::status_name(b.solver)) + " at the pair (" +
                                  std::to_string(b.bad_i) + ", " + std::to_string(b.bad_j) + ")");
     if (only_cand) {
@@ -273,7 +302,7 @@ class System {
       const double* const iI = inv_I.data();
       const V* const xb = check ? list.x_build.data() : nullptr;
       V* const du = acc_du ? acc_du->data() : nullptr;
-      R* const rot = acc_rot ? acc_rot->data() : nullptr;
+      R* const rot = acc_rot && !(Dim == 3 && ellipses) ? acc_rot->data() : nullptr;  // ellipsoids: drift_bodies
       const double step = dt;
       const M A_ = A, F_ = F;
       double d2 = 0, v2 = 0;
@@ -305,6 +334,8 @@ class System {
     if constexpr (Dim == 2)  // ellipses: the angle by the mid-step spin (rotate_free in 2D, exact)
       if (ellipses)
         for (std::size_t i = 0; i < n; ++i) angle[i] += dt * w[i](0);
+    if constexpr (Dim == 3)
+      if (ellipses) drift_bodies(h, damp);
     cand.drifted(H, Hn, vmax2, dt);
     if (built) {  // ListDrift: bound, or the exact max (in the pass above or in one more)
       const double eps = (F - M::Identity()).norm();  // as in NeighbourList::stale_from
@@ -354,6 +385,22 @@ class System {
         ws[i] = damp * (ws[i] + (h * iI[i]) * ts[i]);
       }
     }
+    if constexpr (Dim == 3)  // ellipsoids: L kicked, the spin ω = R I⁻¹ Rᵀ L
+      if (ellipses)
+        for (std::size_t i = 0; i < n; ++i) {
+          Lmom[i] = damp * (Lmom[i] + h * t[i]);
+          w[i] = rigid_body(i).omega();
+        }
+  }
+
+  /// Particle i of an ellipsoid run as a rigid body (orientation, L, principal inertia).
+  shapes::RigidBody<3> rigid_body(std::size_t i) const {
+    shapes::RigidBody<3> b;
+    b.orientation = orient[i];
+    b.L = Lmom[i];
+    b.inertia = inertia[i];
+    b.mass = mass[i];
+    return b;
   }
 
   /// One time step: kick, drift + cell deformation (Hdot), list check, forces, kick.
@@ -386,6 +433,25 @@ class System {
     bool valid = false;
   };
   ListDrift ld_;
+  std::vector<shapes::Ellipsoid<Dim>> bodies_;  ///< compute_forces' shapes (derived, not saved)
+
+  /// Ellipsoids' part of the first half-kick and drift: L kicked by the torque (with the drag),
+  /// the orientation turned by the free rotor over dt (rigid_body.hpp's rotate_free: symmetric
+  /// splitting into exact principal-axis rotors), and the spin set to the step's rotation / dt
+  /// (its rotation vector, which the law takes as w dt and the accumulator adds).
+  void drift_bodies(double h, double damp) {
+    for (std::size_t i = 0; i < size(); ++i) {
+      shapes::RigidBody<3> b = rigid_body(i);
+      b.L = damp * b.L + h * t[i];
+      shapes::rotate_free(b, dt);
+      const Eigen::AngleAxisd turn(b.orientation * orient[i].conjugate());
+      const Vec<3> theta = turn.angle() * turn.axis();
+      w[i] = theta / dt;
+      if (acc_rot) (*acc_rot)[i] += theta;
+      orient[i] = b.orientation;
+      Lmom[i] = b.L;
+    }
+  }
 
   /// The exact max |x_i - F x_i,build|^2 (NeighbourList::stale's), in one more pass.
   double list_check_max(const M& F) const {

@@ -1,9 +1,10 @@
 #pragma once
-// The contact law of the driver for a pair of ellipses (--shape ellipse, docs/shapes.md): the
+// The contact law of the driver for a pair of ellipses or ellipsoids (--shape ellipse, ellipsoid;
+// docs/shapes.md): the
 // common normal, overlap, contact point and curvature tensors from the contact solver
 // (ellipsoid_contact.hpp, warm-started from the stored normal), the contact built by
 // rollkin::make_contact, and the library's general-path spring_update (rollkin/springs.hpp,
-// theory §13). The disk law is contact_law.hpp's; this file only adds the shape.
+// theory §13). The disk and sphere law is contact_law.hpp's; this file only adds the shape.
 #include "../contact_law.hpp"
 #include "../pair_geometry.hpp"
 #include "../types.hpp"
@@ -38,25 +39,25 @@ struct EllipsePairStatus {
   bool touching() const { return solver == ContactStatus::touching && law == rollkin::Status::ok; }
 };
 
-/// The force of one ellipse pair (i, j) = (p, q), updating the history in place as
-/// dem::contact_force does for disks (same step motion, same conventions: force on j, torques
-/// about the centres from the force at the contact point x^c and the law's couples). R_eff =
-/// 1/(κ^p + κ^q), the curvatures of the two surfaces at their solver points x^p, x^q (the
-/// disks' R* = ρ^p ρ^q/(ρ^p + ρ^q) at aspect 1). A pair that is not touching leaves `out` zero
-/// and `h` unchanged.
-/// @param l   branch x_j(image) − x_i (bounding circles overlap: the caller checks)
-/// @param ai, aj semi-major axes; theta_i, theta_j orientations
-inline EllipsePairStatus ellipse_contact_force(const Vec<2>& l, double ai, double aj,
-                                               double aspect, double theta_i, double theta_j,
-                                               const Vec<2>& dv, const Rot<2>& wi,
-                                               const Rot<2>& wj, double meff,
-                                               const rollkin::SpringLaw<double>& law, double dt,
-                                               History<2>& h, ContactForce<2>& out) {
-  out = ContactForce<2>{};
-  const Ellipsoid<2> p = ellipse(Vec<2>::Zero(), ai, aspect, theta_i);
-  const Ellipsoid<2> q = ellipse(l, aj, aspect, theta_j);
-  const Vec<2> warm = h.touching ? h.s.n : Vec<2>::Zero();  // the last step's normal
-  const EllipsoidContact<2> ec = ellipsoid_contact<2>(p, q, warm);
+/// The force of one ellipse or ellipsoid pair (i, j) = (p, q), updating the history in place as
+/// dem::contact_force does for disks and spheres (same step motion, same conventions: force on
+/// j, torques about the centres from the force at the contact point x^c and the law's couples).
+/// R_eff = effective_radius(K^p, K^q) at the solver's points (the disks' and spheres' R* at
+/// aspect 1). A pair that is not touching leaves `out` zero and `h` unchanged.
+/// @param p, q the shapes (orientation and semi-axes; their centres are not read): p centred
+///             at 0, q at l
+/// @param l    branch x_j(image) − x_i (bounding circles or spheres overlap: the caller checks)
+template <int Dim>
+EllipsePairStatus ellipsoid_contact_force(Ellipsoid<Dim> p, Ellipsoid<Dim> q, const Vec<Dim>& l,
+                                          const Vec<Dim>& dv, const Rot<Dim>& wi,
+                                          const Rot<Dim>& wj, double meff,
+                                          const rollkin::SpringLaw<double>& law, double dt,
+                                          History<Dim>& h, ContactForce<Dim>& out) {
+  out = ContactForce<Dim>{};
+  p.centre = Vec<Dim>::Zero();
+  q.centre = l;
+  const Vec<Dim> warm = h.touching ? h.s.n : Vec<Dim>::Zero();  // the last step's normal
+  const EllipsoidContact<Dim> ec = ellipsoid_contact<Dim>(p, q, warm);
   EllipsePairStatus st;
   st.solver = ec.status;
   if (!ec.touching()) return st;
@@ -65,16 +66,16 @@ inline EllipsePairStatus ellipse_contact_force(const Vec<2>& l, double ai, doubl
     st.law = c.status();
     return st;
   }
-  if (!h.touching) h.s = rollkin::SpringHistory<double, 2>{};
-  const double r_eff = effective_radius<2>(ec.K_p, ec.K_q);  // 1/(κ^p + κ^q)
-  const rollkin::PairMotion<double, 2> step{Vec<2>::Zero(), dv * dt, wi * dt, wj * dt};
-  const auto r = rollkin::spring_update<double, 2>(law, c.value(), ec.overlap, r_eff, step, dt,
-                                                   meff, h.s);
+  if (!h.touching) h.s = rollkin::SpringHistory<double, Dim>{};
+  const double r_eff = effective_radius<Dim>(ec.K_p, ec.K_q);
+  const rollkin::PairMotion<double, Dim> step{Vec<Dim>::Zero(), dv * dt, wi * dt, wj * dt};
+  const auto r = rollkin::spring_update<double, Dim>(law, c.value(), ec.overlap, r_eff, step, dt,
+                                                     meff, h.s);
   if (!r.ok()) {
     st.law = r.status();
     return st;
   }
-  take_response<2>(r.value_or_fallback(), h, out);
+  take_response<Dim>(r.value_or_fallback(), h, out);
   return st;
 }
 
