@@ -239,7 +239,7 @@ Eigen::Vector4d quaternion_wxyz(const Mat<Dim>& R) {
   R3.topLeftCorner<Dim, Dim>() = R;
   const Eigen::Quaterniond q(R3);
   const double sign = q.w() < 0 ? -1.0 : 1.0;
-  return sign * Eigen::Vector4d(q.w(), q.x(), q.y(), q.z());
+  return sign * Eigen::Vector4d(q.w(), q.x(), q.y(), q.z()) + Eigen::Vector4d::Zero();  // no −0
 }
 
 template <int Dim>

@@ -1,0 +1,320 @@
+// Tests of the driver on ellipsoids (--shape ellipsoid; system.hpp, force_pass.hpp,
+// shapes/ellipse_law.hpp, rigid_body.hpp's rotate_free): a frictionless undamped collision of
+// two spinning spheroids through the driver's step conserves energy to O(dt²) and momenta to
+// rounding; at aspect 1 the ellipsoid path is the sphere path to the solver's tolerance and the
+// rotor splitting's error; a small dense packing of spheroids runs without refusal; a solver
+// failure stops the run naming the pair; a checkpoint keeps the orientations and momenta.
+#include "analysis.hpp"
+#include "analysis_test_support.hpp"
+#include "params.hpp"
+#include "placement.hpp"
+#include "protocol.hpp"
+#include "support/catch.hpp"
+#include "system.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <random>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+using namespace dem;
+
+namespace {
+
+std::string spheroid_dir(const std::string& name) {
+  const auto d = std::filesystem::temp_directory_path() / ("rollkin_dem_spheroids_" + name);
+  std::filesystem::remove_all(d);
+  std::filesystem::create_directories(d);
+  return d.string();
+}
+
+/// Kinetic energy (translation, ½ L·ω) plus the normal springs' ½ k_n δ², δ from the solver.
+double spheroid_energy(const System<3>& s) {
+  double e = 0;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    shapes::RigidBody<3> b = s.rigid_body(i);
+    b.v = s.v[i];
+    e += b.kinetic_energy();
+  }
+  for (std::size_t i = 0; i < s.size(); ++i)
+    for (std::size_t j = i + 1; j < s.size(); ++j) {
+      const auto c = shapes::ellipsoid_contact<3>(s.body(i), s.body(j));
+      if (c.touching()) e += 0.5 * s.law.kn * c.overlap * c.overlap;
+    }
+  return e;
+}
+
+struct SpheroidCollision {
+  double energy_error = 0, max_overlap = 0, momentum_error = 0, angular_momentum_error = 0;
+  double turned = 0;  ///< rotation angle of p over the run
+};
+
+/// Two spinning spheroids of aspect 2 thrown at each other off-centre, frictionless and
+/// undamped, over the same time at time step dt.
+SpheroidCollision spheroid_collision(double dt) {
+  System<3> s;
+  s.ellipses = true;
+  s.aspect = 2;
+  s.H = Mat<3>::Identity() * 20;
+  s.add(Vec<3>(9.45, 10.0, 10.0), 0.5, 1.0);
+  s.add(Vec<3>(10.45, 10.25, 10.1), 0.6, 1.0);
+  s.orient[0] = Eigen::Quaterniond(Eigen::AngleAxisd(0.3, Vec<3>(0, 0.6, 0.8)));
+  s.orient[1] = Eigen::Quaterniond(Eigen::AngleAxisd(1.2, Vec<3>(0.8, 0, 0.6)));
+  s.v[0] = Vec<3>(1.0, 0.1, 0.0);
+  s.v[1] = Vec<3>(-1.0, 0.0, 0.05);
+  s.Lmom[0] = s.rigid_body(0).rotation() * s.inertia[0].cwiseProduct(Vec<3>(2, -1, 0.5));
+  s.Lmom[1] = s.rigid_body(1).rotation() * s.inertia[1].cwiseProduct(Vec<3>(-1, 0.5, 1.5));
+  for (std::size_t i = 0; i < 2; ++i) s.w[i] = s.rigid_body(i).omega();
+  s.law = ContactLaw{};
+  s.law.mu = 0;
+  s.law.gamma_n = 0;
+  s.law.gamma_t = 0;
+  s.dt = dt;
+  const auto momenta = [&](Vec<3>& p, Vec<3>& L) {
+    p.setZero();
+    L.setZero();
+    for (std::size_t i = 0; i < 2; ++i) {
+      shapes::RigidBody<3> b = s.rigid_body(i);
+      b.x = s.x[i];
+      b.v = s.v[i];
+      p += s.mass[i] * s.v[i];
+      L += b.angular_momentum();
+    }
+  };
+  Vec<3> p0, L0;
+  momenta(p0, L0);
+  s.prepare();
+  const double e0 = spheroid_energy(s);
+  REQUIRE(s.n_contacts == 0);
+  SpheroidCollision r;
+  const Eigen::Quaterniond q0 = s.orient[0];
+  const auto steps = static_cast<int>(std::lround(0.3 / dt));
+  bool touched = false;
+  for (int k = 0; k < steps; ++k) {
+    s.step();
+    touched = touched || s.n_contacts > 0;
+    r.energy_error = std::max(r.energy_error, std::abs(spheroid_energy(s) - e0));
+    const auto c = shapes::ellipsoid_contact<3>(s.body(0), s.body(1));
+    r.max_overlap = std::max(r.max_overlap, c.overlap);
+  }
+  REQUIRE(touched);
+  REQUIRE(s.n_contacts == 0);  // and end apart
+  Vec<3> p1, L1;
+  momenta(p1, L1);
+  r.momentum_error = (p1 - p0).norm();
+  r.angular_momentum_error = (L1 - L0).norm();
+  r.turned = s.orient[0].angularDistance(q0);
+  return r;
+}
+
+/// A random cloud of n spheres or spheroids (placed as the driver does), with seeded random
+/// velocities and spins, compressed at a constant rate to solid fraction phi in `steps` steps.
+Run<3> spheroid_cloud(const std::string& shape, double aspect, int n, double phi, int steps) {
+  Params p;
+  apply_preset("tiny", p);
+  p.dim = 3;
+  p.n3 = n;
+  p.shape = shape;
+  p.aspect = aspect;
+  p.phi0_3 = 0.3;
+  p.out = spheroid_dir("cloud");
+  validate(p);
+  Run<3> r(p, p.out);
+  r.quiet = true;
+  r.setup();
+  r.sys.law = contact_law(p, true);  // friction on
+  std::mt19937_64 g(5);
+  for (std::size_t i = 0; i < r.sys.size(); ++i) {
+    r.sys.v[i] = Vec<3>(uniform01(g) - 0.5, uniform01(g) - 0.5, uniform01(g) - 0.5);
+    const Vec<3> w(uniform01(g) - 0.5, uniform01(g) - 0.5, uniform01(g) - 0.5);
+    if (r.sys.ellipses)  // the same spin: L = I w (the inertia of a sphere at aspect 1)
+      r.sys.Lmom[i] = r.sys.rigid_body(i).rotation() *
+                      r.sys.inertia[i].cwiseProduct(r.sys.rigid_body(i).rotation().transpose() * w);
+    r.sys.w[i] = w;
+  }
+  const double shrink = 1 - std::cbrt(r.sys.solid_volume() / r.sys.volume() / phi);
+  r.sys.Hdot = -shrink / (steps * r.sys.dt) * r.sys.H;
+  return r;
+}
+
+}  // namespace
+
+TEST_CASE("ellipsoids in the driver: a frictionless undamped collision conserves energy, O(dt^2)",
+          "[dem][ellipsoid]") {
+  const double dts[3] = {4e-4, 1e-4, 2.5e-5};
+  double scaled[3];
+  for (int k = 0; k < 3; ++k) {
+    const SpheroidCollision c = spheroid_collision(dts[k]);
+    CAPTURE(dts[k], c.energy_error, c.max_overlap, c.momentum_error, c.angular_momentum_error);
+    CHECK(c.max_overlap > 1e-3);
+    CHECK(c.turned > 0.05);
+    CHECK(c.momentum_error < 1e-12);
+    CHECK(c.angular_momentum_error < 1e-11);
+    scaled[k] = c.energy_error / (dts[k] * dts[k]);
+    WARN("spheroid collision through System::step, dt " << dts[k] << ": max |E - E0| "
+         << c.energy_error << " (/dt^2: " << scaled[k] << "), peak overlap " << c.max_overlap
+         << ", momentum " << c.momentum_error << ", angular momentum "
+         << c.angular_momentum_error);
+  }
+  const double lo = std::min({scaled[0], scaled[1], scaled[2]});
+  const double hi = std::max({scaled[0], scaled[1], scaled[2]});
+  CHECK(hi < 2.5 * lo);
+}
+
+TEST_CASE("ellipsoids in the driver: at aspect 1 the ellipsoid path is the sphere path",
+          "[dem][ellipsoid]") {
+  Run<3> s = spheroid_cloud("disk", 1, 60, 0.6, 300);
+  Run<3> e = spheroid_cloud("ellipsoid", 1, 60, 0.6, 300);
+  REQUIRE(e.sys.ellipses);
+  REQUIRE(s.sys.x == e.sys.x);
+  double dx = 0, dw = 0, wmax = 0;
+  std::size_t contacts = 0;
+  for (int k = 0; k < 300; ++k) {
+    s.sys.step();
+    e.sys.step();
+    contacts = std::max(contacts, s.sys.n_contacts);
+    REQUIRE(s.sys.n_contacts == e.sys.n_contacts);
+    for (std::size_t i = 0; i < s.sys.size(); ++i) {
+      dx = std::max(dx, (s.sys.x[i] - e.sys.x[i]).norm());
+      dw = std::max(dw, (s.sys.w[i] - e.sys.w[i]).norm());
+      wmax = std::max(wmax, s.sys.w[i].norm());
+    }
+  }
+  // the rotor splitting (rigid_body.hpp) is exact in 2D, not in 3D: O((dt ω)³) per step, here
+  // with dt ω up to 0.012 (the sphere path turns by the exact rotation dt ω)
+  WARN("aspect 1 against spheres over 300 steps (60 particles, up to " << contacts
+       << " contacts, spins up to " << wmax << ", dt " << s.sys.dt << "): max |dx| " << dx
+       << ", max |dw| " << dw);
+  CHECK(contacts > 30);
+  CHECK(dx < 1e-6);
+  CHECK(dw < 1e-4 * wmax);
+}
+
+TEST_CASE("ellipsoids in the driver: a dense packing of spheroids runs without refusal",
+          "[dem][ellipsoid]") {
+  for (double aspect : {1.5, 3.0}) {
+    Run<3> r = spheroid_cloud("ellipsoid", aspect, 80, 0.5, 800);
+    const std::vector<Eigen::Quaterniond> q0 = r.sys.orient;
+    std::size_t contacts = 0;
+    for (int k = 0; k < 800; ++k) {
+      REQUIRE_NOTHROW(r.sys.step());
+      contacts = std::max(contacts, r.sys.n_contacts);
+    }
+    double turned = 0, unit = 0;
+    for (std::size_t i = 0; i < q0.size(); ++i) {
+      turned = std::max(turned, r.sys.orient[i].angularDistance(q0[i]));
+      unit = std::max(unit, std::abs(r.sys.orient[i].norm() - 1));
+    }
+    CAPTURE(aspect, contacts, turned, unit);
+    WARN("spheroids of aspect " << aspect << ": up to " << contacts << " contacts among 80 in 800 steps");
+    CHECK(contacts > 40);
+    CHECK(turned > 1e-3);
+    CHECK(unit < 1e-14);
+    for (std::size_t i = 0; i < r.sys.size(); ++i)
+      for (auto k = static_cast<std::size_t>(r.sys.list.row[i]);
+           k < static_cast<std::size_t>(r.sys.list.row[i + 1]); ++k) {
+        const Entry<3>& en = r.sys.list.entries[k];
+        const auto j = static_cast<std::size_t>(en.j);
+        const auto c = shapes::ellipsoid_contact<3>(
+            r.sys.body(i), r.sys.body(j, r.sys.x[j] + r.sys.H * en.image()));
+        if (std::abs(c.overlap) > 1e-3) CHECK((en.h.touching != 0) == (c.overlap > 0));
+      }
+  }
+}
+
+TEST_CASE("ellipsoids in the driver: the measured state through the general path and its files",
+          "[dem][ellipsoid][measures]") {
+  Run<3> r = spheroid_cloud("ellipsoid", 2, 80, 0.5, 800);
+  for (int k = 0; k < 800; ++k) r.sys.step();
+  r.sys.Hdot.setZero();
+  r.phase = Run<3>::Loading;
+  r.H0v = r.sys.H(2, 2);
+  const StateIncrement<3> st = r.measure("m", r.sys, r.step, r.servo_int);
+  REQUIRE(st.semi_axes.size() == st.x.size());
+  REQUIRE(st.contacts.size() > 40);
+  const std::string dir = spheroid_dir("measured");
+  const StateSummary sum = analyse_state<3>(st, dir);
+  WARN("spheroids of aspect 2, a measured increment: " << st.contacts.size() << " contacts, ratio "
+       << sum.t3_t1_ratio << ", angle T2 vs -T3 " << sum.t2t3_angle << " deg");
+  CHECK(sum.not_ok == 0);
+  CHECK(sum.t2t3_angle > 1.0);
+  int loaded = 0;
+  for (const ContactRecord<3>& c : st.contacts) {  // the solver's normal carries the force
+    const ContactMeasures<3> m = measure_contact(contact_input(st, c));
+    REQUIRE(m.ok());
+    if (c.force_n.norm() == 0) continue;  // a contact whose dashpot cancels its spring
+    CHECK(c.force_n.normalized().dot(m.n) > 1 - 1e-6);  // on q, out of p
+    ++loaded;
+  }
+  CHECK(loaded > 40);
+  const analysis_test::Csv pc = analysis_test::read_csv(dir + "/particles_m.csv");
+  for (std::size_t k = 0; k < st.x.size(); ++k) {
+    const Eigen::Quaterniond q(pc.num(k, "q_w"), pc.num(k, "q_x"), pc.num(k, "q_y"), pc.num(k, "q_z"));
+    CHECK(pc.num(k, "q_w") >= 0);
+    CHECK((q.toRotationMatrix() - st.orientation[k]).norm() < 1e-8);
+    CHECK(pc.num(k, "semi_axis_z") == Catch::Approx(st.semi_axes[k](2)));
+  }
+}
+
+TEST_CASE("ellipsoids in the driver: a solver failure stops the run naming the pair",
+          "[dem][ellipsoid]") {
+  System<3> s;
+  s.ellipses = true;
+  s.aspect = 1;
+  s.H = Mat<3>::Identity() * 20;
+  s.add(Vec<3>(10, 10, 10), 0.9, 1.0);
+  s.add(Vec<3>(10.05, 10, 10), 0.9, 1.0);  // nearly concentric: the normal is ill-conditioned
+  try {
+    s.prepare();
+    FAIL("no error");
+  } catch (const std::runtime_error& e) {
+    CAPTURE(e.what());
+    CHECK(std::string(e.what()).find("ellipsoid contact solver: too_deep at the pair (") !=
+          std::string::npos);
+  }
+}
+
+TEST_CASE("ellipsoids in the driver: a checkpoint keeps the orientations and momenta",
+          "[dem][ellipsoid]") {
+  Run<3> a = spheroid_cloud("ellipsoid", 2, 40, 0.5, 100);
+  for (int k = 0; k < 50; ++k) a.sys.step();
+  a.save_checkpoint();
+  Run<3> b(a.P, a.dir);
+  b.load_checkpoint();
+  CHECK(b.sys.ellipses);
+  CHECK(b.sys.Lmom == a.sys.Lmom);
+  CHECK(b.sys.inertia == a.sys.inertia);
+  for (std::size_t i = 0; i < a.sys.size(); ++i)
+    CHECK(b.sys.orient[i].coeffs() == a.sys.orient[i].coeffs());
+  for (int k = 0; k < 20; ++k) {  // and the continued runs agree bitwise
+    a.sys.step();
+    b.sys.step();
+  }
+  CHECK(b.sys.x == a.sys.x);
+  CHECK(b.sys.w == a.sys.w);
+}
+
+TEST_CASE("the ellipsoid options are checked before any work", "[dem][ellipsoid][params]") {
+  Params p;
+  apply_preset("tiny", p);
+  p.out = spheroid_dir("params");
+  p.shape = "ellipsoid";
+  p.aspect = 2;
+  p.dim = 2;
+  CHECK_THROWS_WITH(validate(p), Catch::Contains("--shape ellipsoid needs --dim 3"));
+  p.dim = 0;
+  CHECK_THROWS_WITH(validate(p), Catch::Contains("--shape ellipsoid needs --dim 3"));
+  p.dim = 3;
+  CHECK_NOTHROW(validate(p));
+  p.measure_every_step = true;
+  CHECK_THROWS_WITH(validate(p), Catch::Contains("--measure-every-step"));
+  // the stability limit counts the spheroid's smaller transverse inertia (5 A²/(1 + A²) > 2.5)
+  Params d, e;
+  e.shape = "ellipsoid";
+  e.aspect = 2;
+  CHECK(stability_limit(e, 3) < stability_limit(d, 3));
+  CHECK(e.physics_signature(3) != d.physics_signature(3));
+  CHECK(e.physics_signature(2) == d.physics_signature(2));
+}
