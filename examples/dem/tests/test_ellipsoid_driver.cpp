@@ -3,7 +3,9 @@
 // two spinning spheroids through the driver's step conserves energy to O(dt²) and momenta to
 // rounding; at aspect 1 the ellipsoid path is the sphere path to the solver's tolerance and the
 // rotor splitting's error; a small dense packing of spheroids runs without refusal; a solver
-// failure stops the run naming the pair; a checkpoint keeps the orientations and momenta.
+// failure stops the run naming the pair; a checkpoint keeps the orientations and momenta; a
+// measured state goes through the general path; spheres with the shape options given are
+// bitwise the default run.
 #include "analysis.hpp"
 #include "analysis_test_support.hpp"
 #include "params.hpp"
@@ -13,6 +15,7 @@
 #include "system.hpp"
 
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <random>
 #include <stdexcept>
@@ -317,4 +320,28 @@ TEST_CASE("the ellipsoid options are checked before any work", "[dem][ellipsoid]
   CHECK(stability_limit(e, 3) < stability_limit(d, 3));
   CHECK(e.physics_signature(3) != d.physics_signature(3));
   CHECK(e.physics_signature(2) == d.physics_signature(2));
+}
+
+TEST_CASE("spheres with the shape options given are bitwise the default run", "[dem][ellipsoid]") {
+  Run<3> a = spheroid_cloud("disk", 1, 60, 0.5, 200);
+  Params p = a.P;  // the same, with the shape options left at their defaults
+  p.shape = Params{}.shape;
+  p.aspect = Params{}.aspect;
+  Run<3> b(p, a.dir);
+  b.quiet = true;
+  b.setup();
+  b.sys.law = a.sys.law;
+  b.sys.v = a.sys.v;
+  b.sys.w = a.sys.w;
+  b.sys.Hdot = a.sys.Hdot;
+  CHECK(!a.sys.ellipses);
+  CHECK(a.sys.orient.empty());
+  CHECK(a.sys.Lmom.empty());
+  for (int k = 0; k < 200; ++k) {
+    a.sys.step();
+    b.sys.step();
+  }
+  CHECK(std::memcmp(a.sys.x.data(), b.sys.x.data(), a.sys.x.size() * sizeof(Vec<3>)) == 0);
+  CHECK(std::memcmp(a.sys.w.data(), b.sys.w.data(), a.sys.w.size() * sizeof(Rot<3>)) == 0);
+  CHECK(a.P.physics_signature(3) == b.P.physics_signature(3));
 }
