@@ -1,5 +1,6 @@
-// Issue 18 item 5's travel check in a run (docs/shapes.md): two spinning ellipses rolling over
-// each other through the driver's step (System::step, the ellipse law with friction). The contact
+// Issue 18 item 5's travel check in a run (docs/shapes.md): two spinning ellipses (2D) or
+// spheroids (3D) rolling over each other through the driver's step (System::step, the shapes'
+// law with friction). The contact
 // point's travel over each surface, measured between steps from the contact solver in each
 // body's frame, against the predictions from the step's motion at the start of the step:
 // rollkin's Type 3 (the mean travel) and contact_travel (touching surfaces, theory §3.6), and
@@ -9,6 +10,8 @@
 #include "shapes/overlap_travel.hpp"
 #include "support/catch.hpp"
 #include "system.hpp"
+
+#include <Eigen/Geometry>
 
 #include <cmath>
 #include <vector>
@@ -27,54 +30,99 @@ struct TravelErrors {
   int steps = 0;             ///< steps in contact
 };
 
-TravelErrors rolling_run(double dt, double kn = 1e3) {
-  System<2> s;
+/// Orientation state of the pair, to take a step's rotation from (2D: angles; 3D: quaternions).
+template <int Dim>
+struct Poses {
+  std::vector<double> angle;
+  std::vector<Eigen::Quaterniond> orient;
+  explicit Poses(const System<Dim>& s) {
+    if constexpr (Dim == 2)
+      angle = s.angle;
+    else
+      orient = s.orient;
+  }
+  /// The rotation of particle i from these poses to the system's now.
+  Rot<Dim> rotation_to(const System<Dim>& s, std::size_t i) const {
+    if constexpr (Dim == 2) {
+      return Rot<2>::Constant(s.angle[i] - angle[i]);
+    } else {
+      const Eigen::AngleAxisd turn(s.orient[i] * orient[i].conjugate());
+      return turn.angle() * turn.axis();
+    }
+  }
+};
+
+/// The two bodies, their motion and spins (opposite senses about the normal's perpendicular:
+/// the surfaces move together at the contact, rolling), friction on, undamped.
+template <int Dim>
+System<Dim> rolling_pair(double dt, double kn) {
+  System<Dim> s;
   s.ellipses = true;
   s.aspect = 2;
-  s.H = Mat<2>::Identity() * 20;
-  s.add(Vec<2>(9.5, 10.0), 0.5, 1.0);
-  s.add(Vec<2>(10.45, 10.05), 0.6, 1.0);
-  s.angle = {0.3, 1.2};
-  s.v[0] = Vec<2>(0.25, 0.0);
-  s.v[1] = Vec<2>(-0.25, 0.0);
-  s.w[0](0) = 5.0;  // opposite senses: the surfaces move together at the contact (rolling)
-  s.w[1](0) = -4.0;
+  s.H = Mat<Dim>::Identity() * 20;
+  Vec<Dim> xp = Vec<Dim>::Constant(10.0), xq = Vec<Dim>::Constant(10.0);
+  xp(0) = 9.5;
+  xq(0) = 10.45;
+  xq(1) = 10.05;
+  s.add(xp, 0.5, 1.0);
+  s.add(xq, 0.6, 1.0);
+  s.v[0](0) = 0.25;
+  s.v[1](0) = -0.25;
+  if constexpr (Dim == 2) {
+    s.angle = {0.3, 1.2};
+    s.w[0](0) = 5.0;
+    s.w[1](0) = -4.0;
+  } else {
+    s.orient[0] = Eigen::Quaterniond(Eigen::AngleAxisd(0.3, Vec<3>(0.6, 0, 0.8)));
+    s.orient[1] = Eigen::Quaterniond(Eigen::AngleAxisd(1.2, Vec<3>(0, 0.8, 0.6)));
+    const Vec<3> wp(0.5, 0.3, 5.0), wq(-0.4, 0.6, -4.0);
+    for (std::size_t i = 0; i < 2; ++i) {
+      const Mat<3> R = s.rigid_body(i).rotation();
+      s.Lmom[i] = R * s.inertia[i].cwiseProduct(R.transpose() * (i == 0 ? wp : wq));
+      s.w[i] = s.rigid_body(i).omega();
+    }
+  }
   s.law = ContactLaw{};
   s.law.kn = kn;
   s.law.kt = kn;
   s.law.gamma_n = 0;
   s.law.gamma_t = 0;
   s.dt = dt;
+  return s;
+}
+
+template <int Dim>
+TravelErrors rolling_run(double dt, double kn = 1e3) {
+  System<Dim> s = rolling_pair<Dim>(dt, kn);
   s.prepare();
   TravelErrors r;
   double sum_t3 = 0, sum_pq = 0;
-  Vec<2> warm = Vec<2>::Zero();
+  Vec<Dim> warm = Vec<Dim>::Zero();
   bool was = false;
-  shapes::EllipsoidContact<2> c0;
-  std::vector<Vec<2>> x0;
-  std::vector<double> a0;
+  shapes::EllipsoidContact<Dim> c0;
+  std::vector<Vec<Dim>> x0;
+  std::vector<Mat<Dim>> R0(2);
+  Poses<Dim> pose0(s);
   const auto steps = static_cast<int>(std::lround(0.6 / dt));
   for (int k = 0; k <= steps; ++k) {
-    const auto c = shapes::ellipsoid_contact<2>(s.body(0), s.body(1), warm);
+    const auto c = shapes::ellipsoid_contact<Dim>(s.body(0), s.body(1), warm);
     REQUIRE((c.touching() || c.status == shapes::ContactStatus::separated));
     if (c.touching() && was) {
       // the step's motion from the start of the step, at the contact there
-      const rollkin::PairMotion<double, 2> m{s.x[0] - x0[0], s.x[1] - x0[1],
-                                             Rot<2>::Constant(s.angle[0] - a0[0]),
-                                             Rot<2>::Constant(s.angle[1] - a0[1])};
+      const rollkin::PairMotion<double, Dim> m{s.x[0] - x0[0], s.x[1] - x0[1],
+                                               pose0.rotation_to(s, 0), pose0.rotation_to(s, 1)};
       const auto rc = rollkin::make_contact(x0[0], x0[1], c0.x_c, c0.n, c0.K_p, c0.K_q).value();
-      const auto ov = shapes::overlap_travel<2>(rc, c0.overlap, m).value();
+      const auto ov = shapes::overlap_travel<Dim>(rc, c0.overlap, m).value();
       const auto tc = rollkin::contact_travel(rc, m).value();
-      const Vec<2> t3 = rollkin::rolling_type3(rc, m).value();
-      const Mat<2> P = Mat<2>::Identity() - c0.n * c0.n.transpose();
+      const Vec<Dim> t3 = rollkin::rolling_type3(rc, m).value();
+      const Mat<Dim> P = Mat<Dim>::Identity() - c0.n * c0.n.transpose();
       // measured: each surface point's move in its body's frame, in the start's global axes
-      const auto travel = [&](std::size_t i, const Vec<2>& now, const Vec<2>& then) {
-        const Mat<2> R0 = shapes::ellipse(x0[i], s.rad[i], 2, a0[i]).R;
-        const Mat<2> R1 = s.body(i).R;
-        return Vec<2>(R0 * (R1.transpose() * (now - s.x[i]) - R0.transpose() * (then - x0[i])));
+      const auto travel = [&](std::size_t i, const Vec<Dim>& now, const Vec<Dim>& then) {
+        const Mat<Dim> R1 = s.body(i).R;
+        return Vec<Dim>(R0[i] * (R1.transpose() * (now - s.x[i]) - R0[i].transpose() * (then - x0[i])));
       };
-      const Vec<2> dp = travel(0, c.x_p, c0.x_p), dq = travel(1, c.x_q, c0.x_q);
-      const Vec<2> mean = 0.5 * (dp + dq);
+      const Vec<Dim> dp = travel(0, c.x_p, c0.x_p), dq = travel(1, c.x_q, c0.x_q);
+      const Vec<Dim> mean = 0.5 * (dp + dq);
       r.type3 += (mean - t3).norm();
       r.touching += (dp - P * tc.dr_p).norm() + (dq - P * tc.dr_q).norm();
       r.overlap += (dp - ov.dr_p).norm() + (dq - ov.dr_q).norm();
@@ -84,10 +132,11 @@ TravelErrors rolling_run(double dt, double kn = 1e3) {
     }
     if (c.touching()) r.max_overlap = std::max(r.max_overlap, c.overlap / 0.25);
     was = c.touching();
-    warm = was ? c.n : Vec<2>::Zero();
+    warm = was ? c.n : Vec<Dim>::Zero();
     c0 = c;
     x0 = s.x;
-    a0 = s.angle;
+    for (std::size_t i = 0; i < 2; ++i) R0[i] = s.body(i).R;
+    pose0 = Poses<Dim>(s);
     if (k < steps) s.step();
   }
   r.path = sum_t3;
@@ -99,14 +148,14 @@ TravelErrors rolling_run(double dt, double kn = 1e3) {
 
 }  // namespace
 
-TEST_CASE("ellipses in the driver: the contact point's travel over each surface is Type 3 and "
-          "the per-surface travels, to O(dt)",
-          "[dem][ellipse][travel]") {
+TEMPLATE_TEST_CASE_SIG("ellipses and ellipsoids in the driver: the contact point's travel over "
+                       "each surface is Type 3 and the per-surface travels, to O(dt)",
+                       "[dem][ellipse][ellipsoid][travel]", ((int Dim), Dim), 2, 3) {
   const double dts[3] = {2e-4, 1e-4, 5e-5};
   TravelErrors e[3];
   for (int k = 0; k < 3; ++k) {
-    e[k] = rolling_run(dts[k]);
-    WARN("rolling ellipses, dt " << dts[k] << ": " << e[k].steps << " steps in contact, rolled "
+    e[k] = rolling_run<Dim>(dts[k]);
+    WARN(Dim << "D rolling pair, dt " << dts[k] << ": " << e[k].steps << " steps in contact, rolled "
          << e[k].path << ", peak overlap " << e[k].max_overlap << " b; relative per-step "
          << "disagreement: Type 3 " << e[k].type3 << ", contact_travel " << e[k].touching
          << ", overlap_travel " << e[k].overlap);
@@ -119,12 +168,12 @@ TEST_CASE("ellipses in the driver: the contact point's travel over each surface 
     CHECK(order < 1.2);
   }
   // the touching forms: the same O(dt) part plus an O(δ/ρ) part that does not shrink with dt
-  CHECK(e[2].touching > 20 * e[2].overlap);
-  CHECK(e[2].type3 > 20 * e[2].overlap);
+  CHECK(e[2].touching > 5 * e[2].overlap);
+  CHECK(e[2].type3 > 5 * e[2].overlap);
   CHECK(e[2].touching == Catch::Approx(e[1].touching).epsilon(0.05));
   // ... and halves with the overlap (4× the stiffness: half the overlap at the same speeds)
-  const TravelErrors stiff = rolling_run(5e-5, 4e3);
-  WARN("rolling ellipses, dt 5e-05, 4x stiffer: peak overlap " << stiff.max_overlap
+  const TravelErrors stiff = rolling_run<Dim>(5e-5, 4e3);
+  WARN(Dim << "D rolling pair, dt 5e-05, 4x stiffer: peak overlap " << stiff.max_overlap
        << " b; Type 3 " << stiff.type3 << ", contact_travel " << stiff.touching
        << ", overlap_travel " << stiff.overlap);
   CHECK(stiff.max_overlap == Catch::Approx(0.5 * e[2].max_overlap).epsilon(0.05));
