@@ -32,7 +32,8 @@ void place_random(System<Dim>& s, const Params& p, std::uint64_t seed) {
   s.H = Mat<Dim>::Identity() * L;
   // hash grid for the overlap checks, bins at least one largest diameter wide
   const double dmax = Dim == 2 ? p.d2_max : p.d3_max;
-  const int nb = std::max(1, static_cast<int>(std::floor(L / (ell ? dmax * std::sqrt(p.aspect) : dmax))));
+  const double bmax = ell ? bounding_diameters({dmax}, p, Dim)[0] : dmax;  // the bounding one
+  const int nb = std::max(1, static_cast<int>(std::floor(L / bmax)));
   const double bw = L / nb;
   std::size_t nbins = 1;
   for (int d = 0; d < Dim; ++d) nbins *= static_cast<std::size_t>(nb);

@@ -345,3 +345,30 @@ TEST_CASE("spheres with the shape options given are bitwise the default run", "[
   CHECK(std::memcmp(a.sys.w.data(), b.sys.w.data(), a.sys.w.size() * sizeof(Rot<3>)) == 0);
   CHECK(a.P.physics_signature(3) == b.P.physics_signature(3));
 }
+
+TEST_CASE("ellipsoids in the driver: the placement keeps the bounding spheres apart",
+          "[dem][ellipsoid]") {
+  Params p;
+  apply_preset("tiny", p);
+  p.dim = 3;
+  p.shape = "ellipsoid";
+  p.aspect = 3;
+  p.n3 = 400;
+  p.d3_min = 0.99;  // nearly equal sizes: every close pair is as wide as the largest
+  p.d3_max = 1.05;
+  p.out = spheroid_dir("placement");
+  validate(p);
+  System<3> s;
+  place_random<3>(s, p, placement_seed(p.seed, 3));
+  REQUIRE(s.size() == static_cast<std::size_t>(p.n3));
+  const double L = s.H(0, 0);
+  double worst = 1e300;  // smallest |l| / (r_i + r_j) over the pairs (minimum image)
+  for (std::size_t i = 0; i < s.size(); ++i)
+    for (std::size_t j = i + 1; j < s.size(); ++j) {
+      Vec<3> l = s.x[j] - s.x[i];
+      for (int d = 0; d < 3; ++d) l(d) -= L * std::round(l(d) / L);
+      worst = std::min(worst, l.norm() / (s.rad[i] + s.rad[j]));
+    }
+  CAPTURE(worst);
+  CHECK(worst >= 1.0);
+}
