@@ -22,7 +22,8 @@ void place_random(System<Dim>& s, const Params& p, std::uint64_t seed) {
   const bool ell = ellipses(p, Dim);
   s.ellipses = ell;
   s.aspect = p.aspect;
-  // ellipses: placed by their bounding circles (solid fraction phi0 / aspect)
+  // ellipses, ellipsoids: placed by their bounding circles/spheres (solid fraction phi0 / aspect,
+  // phi0 / aspect²)
   const std::vector<double> diam = bounding_diameters(
       draw_diameters(g, Dim == 2 ? p.n2 : p.n3, Dim == 2 ? p.d2_min : p.d3_min,
                      Dim == 2 ? p.d2_max : p.d3_max),
@@ -31,7 +32,8 @@ void place_random(System<Dim>& s, const Params& p, std::uint64_t seed) {
   s.H = Mat<Dim>::Identity() * L;
   // hash grid for the overlap checks, bins at least one largest diameter wide
   const double dmax = Dim == 2 ? p.d2_max : p.d3_max;
-  const int nb = std::max(1, static_cast<int>(std::floor(L / (ell ? dmax * std::sqrt(p.aspect) : dmax))));
+  const double bmax = ell ? bounding_diameters({dmax}, p, Dim)[0] : dmax;  // the bounding one
+  const int nb = std::max(1, static_cast<int>(std::floor(L / bmax)));
   const double bw = L / nb;
   std::size_t nbins = 1;
   for (int d = 0; d < Dim; ++d) nbins *= static_cast<std::size_t>(nb);
@@ -85,8 +87,16 @@ void place_random(System<Dim>& s, const Params& p, std::uint64_t seed) {
   }
   // ellipses: seeded orientations of the major axes, drawn after the positions (which are
   // then those of disks of the bounding radii)
-  if (ell)
-    for (double& th : s.angle) th = M_PI * uniform01(g);
+  if constexpr (Dim == 2) {
+    if (ell)
+      for (double& th : s.angle) th = M_PI * uniform01(g);
+  } else if (ell) {  // ellipsoids: uniform random rotations (Shoemake's subgroup algorithm)
+    for (auto& q : s.orient) {
+      const double u1 = uniform01(g), u2 = 2 * M_PI * uniform01(g), u3 = 2 * M_PI * uniform01(g);
+      const double a = std::sqrt(1 - u1), b = std::sqrt(u1);
+      q = Eigen::Quaterniond(b * std::cos(u3), a * std::sin(u2), a * std::cos(u2), b * std::sin(u3));
+    }
+  }
 }
 
 }  // namespace dem
