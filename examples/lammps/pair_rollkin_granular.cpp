@@ -91,10 +91,10 @@ rollkin::SpringLaw<double> law_of(const GranularCoeffs &c, double meff, double r
 #else
 ROLLKIN_INLINE
 #endif
-rollkin::Checked<rollkin::SpringResponse<double, 3>> law_step(
-    const rollkin::SpringLaw<double> &law, const rollkin::SphereContact<double, 3> &c,
-    const rollkin::PairMotion<double, 3> &step, double dt, double meff, rollkin::SpringHistory<double, 3> &h) {
-  return rollkin::spring_update(law, c, step, dt, meff, h);
+rollkin::Status law_step(const rollkin::SpringLaw<double> &law, const rollkin::SphereContact<double, 3> &c,
+                         const rollkin::PairMotion<double, 3> &step, double dt, double meff,
+                         rollkin::SpringHistory<double, 3> &h, rollkin::SpringResponse<double, 3> &out) {
+  return rollkin::spring_update_unchecked(law, c, step, dt, meff, h, out);
 }
 }  // namespace
 
@@ -219,6 +219,16 @@ auto PairRollkinGranular::contact(int i, int j, double rsq, double *hist, bool u
   // the setup force (no step taken, history kept as pair granular does): the limit of a
   // vanishing step, dt 2^-64, the dashpots' rates unchanged
   const double dt = update_history ? update->dt : std::ldexp(update->dt, -64);
+  // The law without its input checks (spring_update_unchecked), which this style guarantees:
+  // the coefficients are finite and >= 0 (pair_coeff), and so is the law built from them for a
+  // finite m_eff > 0 (tested here; validate() catches a quotient that overflows); dt > 0
+  // (init_style checks the time step; tested here for its setup fraction); the history is zero
+  // (a new neighbour of fix NEIGH_HISTORY) or this law's (a unit normal), transferred with signs
+  // or read back from a restart file. A non-finite position fails the test above; a non-finite
+  // velocity or spin comes back as non_finite_result. On any failure the checked entry (h is
+  // unchanged) gives the message and the run stops naming the pair.
+  const bool inputs_ok = meff > 0 && meff <= std::numeric_limits<double>::max() && dt > 0 &&
+                         rollkin::validate(law) == rollkin::Status::ok;
   const rollkin::PairMotion<double, 3> step{Map3(v[j]) * dt, Map3(v[i]) * dt, Map3(omega[j]) * dt,
                                             Map3(omega[i]) * dt};
   rollkin::SpringHistory<double, 3> h;
@@ -226,8 +236,9 @@ auto PairRollkinGranular::contact(int i, int j, double rsq, double *hist, bool u
   h.rolling = Map3(hist + 3);
   h.twist = hist[6];
   h.n = Map3(hist + 7);
-  const auto r = law_step(law, sc, step, dt, meff, h);
-  if (!r) fail(r.message());
+  rollkin::SpringResponse<double, 3> r;
+  if (!inputs_ok || law_step(law, sc, step, dt, meff, h, r) != rollkin::Status::ok)
+    fail(rollkin::spring_update(law, sc, step, dt, meff, h).message());
   if (update_history) {
     for (int d = 0; d < 3; d++) {
       hist[d] = h.tangential[d];
@@ -268,8 +279,7 @@ void PairRollkinGranular::compute(int eflag, int vflag) {
         }
         continue;
       }
-      const auto response = contact(i, j, rsq, hist, update_history);
-      const auto &r = response.value_or_fallback();  // ok: contact() stopped the run otherwise
+      const auto r = contact(i, j, rsq, hist, update_history);  // stops the run unless ok
       touch[jj] = 1;
       for (int d = 0; d < 3; d++) {
         f[i][d] += r.force[d];
@@ -316,8 +326,7 @@ double PairRollkinGranular::single(int i, int j, int /*itype*/, int /*jtype*/, d
   }
   const double radsum = atom->radius[i] + atom->radius[j];
   if (rsq >= radsum * radsum) return 0.0;
-  const auto response = contact(i, j, rsq, hist, false);
-  const auto &r = response.value_or_fallback();  // ok: contact() stopped the run otherwise
+  const auto r = contact(i, j, rsq, hist, false);  // stops the run unless ok
   double **x = atom->x;
   const V3 del(x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]);
   const double dist = std::sqrt(rsq);

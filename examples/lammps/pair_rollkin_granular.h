@@ -1,6 +1,6 @@
 // pair_style rollkin/granular: rollkin's objective contact law (include/rollkin/springs.hpp,
 // theory §13) as a LAMMPS pair style for spheres (atom_style sphere), with pair_coeff modelled on
-// pair granular's (docs/pair-style.md). The physics is rollkin::spring_update; this class only
+// pair granular's (docs/pair-style.md). The physics is rollkin::spring_update_unchecked; this class only
 // maps the coefficients, keeps the history in LAMMPS's fix NEIGH_HISTORY and applies the result.
 //
 // p and q: LAMMPS's normal (x_i - x_j)/r points from j to i; rollkin's points out of p into q.
@@ -66,8 +66,8 @@ class PairRollkinGranular : public LAMMPS_NS::Pair {
   void error_all(const std::string &message);
   void add_placeholder();  // fix DUMMY where fix NEIGH_HISTORY will be
   /// One contact: the law's response for the overlapping pair (i, j) at squared distance rsq
-  /// with history `hist` (updated when `update`): rollkin::spring_update's Checked result
-  /// (stops the run with its message unless ok).
+  /// with history `hist` (updated when `update`): rollkin::spring_update_unchecked's response
+  /// (stops the run with the status's message unless ok).
   auto contact(int i, int j, double rsq, double *hist, bool update);
 
   std::vector<GranularCoeffs> coeffs_;  // (ntypes+1)^2, [i*(ntypes+1)+j]

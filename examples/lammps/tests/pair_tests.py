@@ -216,6 +216,8 @@ ERRORS = [
      "rolling_measure takes type3 or type1"),
     ("unknown keyword", {}, DEFAULT.replace("marshall", "marshall cohesion 1"), "unknown keyword 'cohesion'"),
     ("zero timestep", {}, DEFAULT + "timestep 0\n", "positive finite timestep"),
+    ("infinite velocity", {}, DEFAULT + "variable big equal 1e300*1e300\ngroup one id 1\n"
+     "velocity one set v_big 0 0\n", "atoms 1 and 26: an input is NaN or infinite"),
 ]
 
 
