@@ -83,6 +83,14 @@ rollkin::SpringLaw<double> law_of(const GranularCoeffs &c, double meff, double r
   return l;
 }
 
+/// law_of's coefficients are >= 0 by construction (pair_coeff's, m_eff > 0, a >= 0) and finite
+/// unless a product or quotient of them overflowed: one sum of those tells (validate() would
+/// test all of them, at ~240 Ir per particle-step in bench/lammps/pair_cost.sh).
+bool derived_finite(const rollkin::SpringLaw<double> &l) {
+  const double s = l.kn + l.gamma_n + l.gamma_t + l.gamma_r + l.ktw + l.gamma_tw + l.mu_tw;
+  return s - s == 0.0;
+}
+
 /// The law's call. Built with -DROLLKIN_LAMMPS_LAW_NOINLINE it stays a function of its own, so
 /// that callgrind tells the law's instructions from the pair style's (bench/lammps/pair_cost.sh
 /// --split).
@@ -221,14 +229,14 @@ auto PairRollkinGranular::contact(int i, int j, double rsq, double *hist, bool u
   const double dt = update_history ? update->dt : std::ldexp(update->dt, -64);
   // The law without its input checks (spring_update_unchecked), which this style guarantees:
   // the coefficients are finite and >= 0 (pair_coeff), and so is the law built from them for a
-  // finite m_eff > 0 (tested here; validate() catches a quotient that overflows); dt > 0
-  // (init_style checks the time step; tested here for its setup fraction); the history is zero
-  // (a new neighbour of fix NEIGH_HISTORY) or this law's (a unit normal), transferred with signs
-  // or read back from a restart file. A non-finite position fails the test above; a non-finite
-  // velocity or spin comes back as non_finite_result. On any failure the checked entry (h is
-  // unchanged) gives the message and the run stops naming the pair.
-  const bool inputs_ok = meff > 0 && meff <= std::numeric_limits<double>::max() && dt > 0 &&
-                         rollkin::validate(law) == rollkin::Status::ok;
+  // finite m_eff > 0 (tested here, derived_finite for an overflowing product or quotient);
+  // dt > 0 (init_style checks the time step; tested here for its setup fraction); the history
+  // is zero (a new neighbour of fix NEIGH_HISTORY) or this law's (a unit normal), transferred
+  // with signs or read back from a restart file. A non-finite position fails the test above; a
+  // non-finite velocity or spin comes back as non_finite_result. On any failure the checked
+  // entry (h is unchanged) gives the message and the run stops naming the pair.
+  const bool inputs_ok =
+      meff > 0 && meff <= std::numeric_limits<double>::max() && dt > 0 && derived_finite(law);
   const rollkin::PairMotion<double, 3> step{Map3(v[j]) * dt, Map3(v[i]) * dt, Map3(omega[j]) * dt,
                                             Map3(omega[i]) * dt};
   rollkin::SpringHistory<double, 3> h;

@@ -218,6 +218,9 @@ ERRORS = [
     ("zero timestep", {}, DEFAULT + "timestep 0\n", "positive finite timestep"),
     ("infinite velocity", {}, DEFAULT + "variable big equal 1e300*1e300\ngroup one id 1\n"
      "velocity one set v_big 0 0\n", "atoms 1 and 26: an input is NaN or infinite"),
+    ("overflowing damping", {}, "set group all density 1e-150\n" +
+     DEFAULT.replace("hooke 1000 5 damping mass_velocity", "hooke 1000 1e300 damping velocity"),
+     "a contact-law coefficient (stiffness, damping, friction) is negative or not finite"),
 ]
 
 
