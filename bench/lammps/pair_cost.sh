@@ -9,7 +9,7 @@
 #   bash bench/lammps/pair_cost.sh --np 2 [rollkin-lmp]   (the same on 2 ranks, newton on: Ir of
 #                                                   both ranks' compute() per particle-step)
 #   bash bench/lammps/pair_cost.sh --split rollkin-lmp
-#       the pair style's compute() split into the law (rollkin::spring_update) and the pair
+#       the pair style's compute() split into the law (rollkin::spring_update_unchecked) and the pair
 #       style's own walk, for a rollkin-lmp built with -DROLLKIN_LAMMPS_LAW_NOINLINE, e.g.
 #       cmake -S . -B build/split -G Ninja -DCMAKE_BUILD_TYPE=Release \
 #         "-DCMAKE_CXX_FLAGS_RELEASE=-O3 -DNDEBUG -DROLLKIN_LAMMPS_LAW_NOINLINE" -DROLLKIN_BUILD_TESTS=OFF
@@ -70,7 +70,7 @@ count() {  # Ir per particle-step inside the pair style's compute(), summed over
 }
 if ((split)); then
   echo "Ir per particle-step in compute() and in the law (callgrind; $atoms spheres, $steps steps, 1 rank)"
-  echo "| mode | compute() | the law (spring_update) | the pair style's own walk | law share |"
+  echo "| mode | compute() | the law (spring_update_unchecked) | the pair style's own walk | law share |"
   echo "|---|---:|---:|---:|---:|"
   for m in compatible default; do
     all=$(count $m)
