@@ -206,6 +206,14 @@ double PairRollkinGranular::init_one(int i, int j) {
     at(i, j) = m;
   }
   at(j, i) = at(i, j);
+  // the per-contact law relies on finite coefficients (pair rollkin/granular's contact()):
+  // pair_coeff checks its own, this the mixed ones (sqrt(x y) can overflow) and a restart's
+  const GranularCoeffs &c = at(i, j);
+  const double sum = c.kn + c.eta_n + c.kt + c.xt + c.mu + c.kr + c.gr + c.mur + c.ktw + c.gtw + c.mutw;
+  if (!(sum - sum == 0.0))
+    error_all("the coefficients of types " + std::to_string(i) + " and " + std::to_string(j) +
+              " are not finite (mixing overflowed?): set pair_coeff " + std::to_string(i) + " " +
+              std::to_string(j) + " explicitly");
   if (at(i, j).cutoff >= 0) return at(i, j).cutoff;
   double cut = maxrad_[static_cast<std::size_t>(i)] + maxrad_[static_cast<std::size_t>(j)];
   if (cut <= 0)  // no atoms of a type yet: the largest pair, so that binning stays sane

@@ -56,14 +56,14 @@ DUMP = ("write_dump all custom {out} id x y z vx vy vz omegax omegay omegaz fx f
         "modify sort id format float %.17g\n")
 
 
-def header(newton="on", atom_style="sphere", comm="comm_modify vel yes\n"):
+def header(newton="on", atom_style="sphere", comm="comm_modify vel yes\n", types=1):
     """125 polydisperse spheres on a jiggled cubic lattice, overlapping (a dense start), at rest."""
     return ("units lj\natom_style %s\nboundary p p p\n%snewton %s\nneighbor 0.05 bin\n"
             "atom_modify sort 200 1.0\nlattice sc 1.0\nregion box block 0 5 0 5 0 5\n"
-            "create_box 1 box\ncreate_atoms 1 box\n"
+            "create_box %d box\ncreate_atoms 1 box\n"
             "%s"
             "displace_atoms all random 0.08 0.08 0.08 4928459 units box\n" %
-            (atom_style, comm, newton, SIZES if atom_style == "sphere" else "mass 1 1.0\n"))
+            (atom_style, comm, newton, types, SIZES if atom_style == "sphere" else "mass 1 1.0\n"))
 
 
 SIZES = ("variable d atom 1.0+0.1*((id*7919)%101)/101\n"
@@ -221,6 +221,9 @@ ERRORS = [
     ("overflowing damping", {}, "set group all density 1e-150\n" +
      DEFAULT.replace("hooke 1000 5 damping mass_velocity", "hooke 1000 1e300 damping velocity"),
      "a contact-law coefficient (stiffness, damping, friction) is negative or not finite"),
+    ("overflowing mixing", dict(types=2), "pair_style rollkin/granular\n" + "".join(
+        "pair_coeff %d %d %s\n" % (t, t, ROLLKIN_COEFF.replace("hooke 1000", "hooke 1e200")) for t in (1, 2)),
+     "the coefficients of types 1 and 2 are not finite (mixing overflowed?)"),
 ]
 
 
