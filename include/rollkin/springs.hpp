@@ -118,6 +118,17 @@ ROLLKIN_INLINE Status spring_input_status(const SpringLaw<S>& law, const PairMot
   return unit_vector_status(h.n);  // zero_normal cannot occur (zero is a new contact)
 }
 
+/// What `spring_update_unchecked` requires of its caller (asserted in debug builds): a valid law,
+/// positive finite dt and m_eff, and a stored normal that is unit or zero. A non-finite step or
+/// history is not a precondition: it comes back as `non_finite_result`.
+template <class S, int D>
+bool spring_unchecked_precondition(const SpringLaw<S>& law, S dt, S m_eff, const SpringHistory<S, D>& h) {
+  const S nn = h.n.squaredNorm();
+  const S lo = S(1) - S(Tolerance<S>::unit()), hi = S(1) + S(Tolerance<S>::unit());
+  const bool n_ok = !is_finite(nn) || nn == S(0) || (nn >= lo * lo && nn <= hi * hi);
+  return law_ok(law) && dt > S(0) && is_finite(dt) && m_eff > S(0) && is_finite(m_eff) && n_ok;
+}
+
 /// The law's arithmetic (theory §13) on the end-of-step geometry: normal n, lever arms r_p, r_q,
 /// overlap δ, R_eff, and the rolling measure `roll` of the path. `a_p`, `a_q` are the arms of the
 /// `project` transport's rates (the spheres path: the radii ρp n, −ρq n, as LAMMPS's `vtr`).
@@ -229,15 +240,16 @@ ROLLKIN_INLINE Checked<SpringResponse<S, D>> spring_law(const SpringLaw<S>& law,
 
 /// @brief `spring_update` (below) for hot loops: the same arithmetic without the input checks, the
 /// response written to `out` (no `Checked`). For a law checked once by `validate`, a positive
-/// `dt` and `m_eff`, a finite step, and a history this law wrote (or a zero one); debug builds
-/// assert it. A non-finite step or history still comes back as `non_finite_result`.
+/// `dt` and `m_eff`, and a history this law wrote (or a zero one); debug builds assert them
+/// (`detail::spring_unchecked_precondition`). A non-finite step or history comes back as
+/// `non_finite_result`.
 /// @return ok; or `opposite_normals` / `non_finite_result` with `out` zero and `h` unchanged.
 template <class S, int D>
 ROLLKIN_INLINE Status spring_update_unchecked(const SpringLaw<S>& law, const SphereContact<S, D>& c,
                                               const PairMotion<S, D>& step, S dt, S m_eff,
                                               SpringHistory<S, D>& h, SpringResponse<S, D>& out) {
-  ROLLKIN_ASSERT(detail::spring_input_status(law, step, dt, m_eff, h) == Status::ok,
-                 "rollkin::spring_update_unchecked: invalid law, step, dt, m_eff or history");
+  ROLLKIN_ASSERT(detail::spring_unchecked_precondition(law, dt, m_eff, h),
+                 "rollkin::spring_update_unchecked: invalid law, dt, m_eff or stored normal");
   const detail::SphereRolling<S, D> roll{c.effective_radius(), c.sliding_coupling(), law.rolling};
   const Vec<S, D> n = c.n();
   return detail::spring_kernel<S, D>(law, n, c.r_p(), c.r_q(), c.overlap(), c.effective_radius(), roll, step,
