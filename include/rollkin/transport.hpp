@@ -57,16 +57,18 @@ template <class S, int D>
 ROLLKIN_INLINE bool opposite(const Vec<S, D>& n_old, const Vec<S, D>& n_new) {
   return S(1) + dot_of<S, D>(n_old, n_new) <= S(Tolerance<S>::unit());
 }
-/// The step-rotation frame (theory §10) as a quaternion: the geodesic mean `M = ΔR^p exp(φ/2)` of
-/// the two step rotations qp, qq (`quat_mean`), then the least rotation from `M n_old` onto `n_new`.
-/// @return ok, or `opposite_normals` when M n_old ≈ −n_new (q is then not set).
+/// The step-rotation frame (theory §10) as a matrix: the geodesic mean `M = ΔR^p exp(φ/2)` of the
+/// two step rotations qp, qq (`quat_mean_dir`), then the least rotation from `M n_old` onto
+/// `n_new` (`least_after`), normalised once, in the matrix (`quat_matrix`'s scale).
+/// @return ok, or `opposite_normals` when M n_old ≈ −n_new (R is then not set).
 template <class S>
-ROLLKIN_INLINE Status step_frame_quat(const Vec<S, 3>& n_old, const Vec<S, 3>& n_new, const Eigen::Matrix<S, 4, 1>& qp,
-                                      const Eigen::Matrix<S, 4, 1>& qq, Eigen::Matrix<S, 4, 1>& q) {
-  const Eigen::Matrix<S, 4, 1> qm = quat_mean<S>(qp, qq);
-  const Vec<S, 3> m_old = quat_rotate<S>(qm, n_old);
-  if (opposite<S, 3>(m_old, n_new)) return Status::opposite_normals;
-  q = quat_mul<S>(least_quat<S>(m_old, n_new), qm);
+ROLLKIN_INLINE Status step_frame_matrix(const Vec<S, 3>& n_old, const Vec<S, 3>& n_new, const Eigen::Matrix<S, 4, 1>& qp,
+                                        const Eigen::Matrix<S, 4, 1>& qq, Mat<S, 3>& R) {
+  const Eigen::Matrix<S, 4, 1> m = quat_mean_dir<S>(qp, qq);
+  const Eigen::Matrix<S, 4, 1> q = least_after<S>(m, n_old, n_new);
+  const S q2 = norm2<S, 4>(q);  // 2 ‖m‖² (1 + c): `opposite` of M n_old and n_new
+  if (q2 <= S(2) * S(Tolerance<S>::unit()) * norm2<S, 4>(m)) return Status::opposite_normals;
+  R = quat_matrix<S>(q, S(2) / q2);
   return Status::ok;
 }
 
@@ -91,14 +93,14 @@ ROLLKIN_INLINE Eigen::Matrix<S, 4, 1> spin_frame_quat(const Vec<S, 3>& n_old, co
   return quat_mul<S>(quat_of<S>(Vec<S, 3>(spin * n_new)), least_quat<S>(n_old, n_new));
 }
 
-/// `step_frame_quat` on the checked normals of f and the step quaternions qp, qq, as a matrix.
+/// `step_frame_matrix` on the checked normals of f and the step quaternions qp, qq.
 template <class S>
 ROLLKIN_INLINE Checked<FrameRotation<S, 3>> step_frame(FrameRotation<S, 3> f, const Eigen::Matrix<S, 4, 1>& qp,
                                                       const Eigen::Matrix<S, 4, 1>& qq) {
-  Eigen::Matrix<S, 4, 1> q;
-  const Status st = step_frame_quat<S>(f.n_old, f.n_new, qp, qq, q);
+  Mat<S, 3> R;
+  const Status st = step_frame_matrix<S>(f.n_old, f.n_new, qp, qq, R);
   if (st != Status::ok) return {f, st};
-  f.R = quat_matrix<S>(q);
+  f.R = R;
   return {f, Status::ok};
 }
 

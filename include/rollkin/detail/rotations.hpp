@@ -64,11 +64,12 @@ template <class S>
 ROLLKIN_INLINE Eigen::Matrix<S, 4, 1> quat_conj(const Eigen::Matrix<S, 4, 1>& q) {
   return Eigen::Matrix<S, 4, 1>(q(0), -q(1), -q(2), -q(3));
 }
-/// Rotation matrix of a unit quaternion.
+/// Rotation matrix of the quaternion q ≠ 0, that of q/‖q‖ when `s = 2/‖q‖²` (no square root; unit
+/// q: s = 2).
 template <class S>
-ROLLKIN_INLINE Mat<S, 3> quat_matrix(const Eigen::Matrix<S, 4, 1>& q) {
+ROLLKIN_INLINE Mat<S, 3> quat_matrix(const Eigen::Matrix<S, 4, 1>& q, S s = S(2)) {
   const S w = q(0), x = q(1), y = q(2), z = q(3);
-  const S tx = S(2) * x, ty = S(2) * y, tz = S(2) * z;  // the products once (as Eigen's toRotationMatrix)
+  const S tx = s * x, ty = s * y, tz = s * z;  // the products once (as Eigen's toRotationMatrix)
   const S twx = tx * w, twy = ty * w, twz = tz * w, txx = tx * x, txy = ty * x, txz = tz * x;
   const S tyy = ty * y, tyz = tz * y, tzz = tz * z;
   Mat<S, 3> R;
@@ -119,15 +120,30 @@ ROLLKIN_INLINE Eigen::Matrix<S, 4, 1> relative_quat(const Eigen::Matrix<S, 4, 1>
   if (qr(0) < S(0)) qr = -qr;
   return qr;
 }
-/// The geodesic mean of the two step rotations, `ΔR^p (ΔR^pᵀ ΔR^q)^½` (theory §10), as the slerp
-/// midpoint `(qp + s qq)/‖qp + s qq‖`, s = ±1 the sign that makes qp·(s qq) ≥ 0 (the same
-/// rotation as `qp ⊗ relative_quat(qp, qq)^½`, without the products). Symmetric in p ↔ q.
+/// The geodesic mean of the two step rotations, `ΔR^p (ΔR^pᵀ ΔR^q)^½` (theory §10), up to its
+/// length: the slerp midpoint's direction `qp + s qq`, s = ±1 the sign that makes qp·(s qq) ≥ 0
+/// (the same rotation as `qp ⊗ relative_quat(qp, qq)^½`, without the products; its squared
+/// length is 2 + 2|qp·qq| ≥ 2). Symmetric in p ↔ q.
 template <class S>
-ROLLKIN_INLINE Eigen::Matrix<S, 4, 1> quat_mean(const Eigen::Matrix<S, 4, 1>& qp, const Eigen::Matrix<S, 4, 1>& qq) {
-  using std::sqrt;
+ROLLKIN_INLINE Eigen::Matrix<S, 4, 1> quat_mean_dir(const Eigen::Matrix<S, 4, 1>& qp, const Eigen::Matrix<S, 4, 1>& qq) {
   const S d = qp(0) * qq(0) + qp(1) * qq(1) + (qp(2) * qq(2) + qp(3) * qq(3));
-  const Eigen::Matrix<S, 4, 1> m = d < S(0) ? Eigen::Matrix<S, 4, 1>(qp - qq) : Eigen::Matrix<S, 4, 1>(qp + qq);
-  return m * (S(1) / sqrt(norm2<S, 4>(m)));
+  return d < S(0) ? Eigen::Matrix<S, 4, 1>(qp - qq) : Eigen::Matrix<S, 4, 1>(qp + qq);
+}
+/// The least rotation from `M a` onto b composed with M, `L ⊗ M`, for any quaternion M ≠ 0 and
+/// unit a, b, up to the length: `M − b̂ ⊗ M ⊗ â` (â, b̂ the pure quaternions of a, b; from
+/// L ∝ 1 − b̂ ⊗ (M â M*)/‖M‖², and linear in M). Its squared length is `2 ‖M‖² (1 + c)`, c the
+/// cosine between M a and b, so it also tells an opposite pair. No square root, two products
+/// with pure quaternions (instead of turning a by M, the least rotation and a full product).
+template <class S>
+ROLLKIN_INLINE Eigen::Matrix<S, 4, 1> least_after(const Eigen::Matrix<S, 4, 1>& M, const Vec<S, 3>& a, const Vec<S, 3>& b) {
+  // t = b̂ ⊗ M = (−b·u, w b + b × u), M = (w, u)
+  const S w = M(0), x = M(1), y = M(2), z = M(3);
+  const S t0 = -(b(0) * x + b(1) * y + b(2) * z);
+  const S t1 = w * b(0) + (b(1) * z - b(2) * y), t2 = w * b(1) + (b(2) * x - b(0) * z),
+          t3 = w * b(2) + (b(0) * y - b(1) * x);
+  // M − t ⊗ â, t ⊗ â = (−t_v·a, t0 a + t_v × a)
+  return Eigen::Matrix<S, 4, 1>(w + (t1 * a(0) + t2 * a(1) + t3 * a(2)), x - (t0 * a(0) + (t2 * a(2) - t3 * a(1))),
+                                y - (t0 * a(1) + (t3 * a(0) - t1 * a(2))), z - (t0 * a(2) + (t1 * a(1) - t2 * a(0))));
 }
 /// 2D: sin a and the versine `1 − cos a` of a rotation angle (a DEM step's: series below
 /// |a| = 0.01, to a⁷, error below a⁸/40320; the versine without the cancellation of 1 − cos).

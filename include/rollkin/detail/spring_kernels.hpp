@@ -102,10 +102,8 @@ ROLLKIN_INLINE Status spring_carry(HistoryTransport transport, const Vec<S, D>& 
     const Eigen::Matrix<S, 4, 1> qp = quat_of<S>(m.dth_p), qq = quat_of<S>(m.dth_q);
     Mat<S, 3> R;
     if (transport == HistoryTransport::exact) {
-      Eigen::Matrix<S, 4, 1> q;
-      const Status st = step_frame_quat<S>(n_old, n, qp, qq, q);
+      const Status st = step_frame_matrix<S>(n_old, n, qp, qq, R);
       if (st != Status::ok) return st;
-      R = quat_matrix<S>(q);
     } else {
       R = quat_matrix<S>(spin_frame_quat<S>(n_old, n, frame_spin<S>(n_old, n, m)));
     }
