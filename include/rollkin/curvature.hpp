@@ -32,9 +32,10 @@ struct SurfacePoint {
 
 /// @brief Sphere or disk of radius ρ: `K = −P/ρ`, `P = I − N Nᵀ` (2D: `−(1/ρ) t tᵀ`).
 /// Independent of the sign of N. @pre ρ > 0 and finite; otherwise every entry is NaN, which
-/// `make_contact` reports as `non_finite_input`.
+/// `make_contact` reports as `non_finite_input`. Always inlined: it is called per contact
+/// beside `Contact::unchecked`, and out of line it cost ~49 instructions a call (double 3D).
 template <class Derived>
-Mat<typename Derived::Scalar, Derived::RowsAtCompileTime> sphere_curvature(
+ROLLKIN_INLINE Mat<typename Derived::Scalar, Derived::RowsAtCompileTime> sphere_curvature(
     const typename Derived::Scalar& radius, const Eigen::MatrixBase<Derived>& N) {
   using S = typename Derived::Scalar;
   constexpr int D = Derived::RowsAtCompileTime;
