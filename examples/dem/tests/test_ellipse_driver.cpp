@@ -8,6 +8,7 @@
 #include "placement.hpp"
 #include "protocol.hpp"
 #include "shapes/ellipse_law.hpp"
+#include "collision_check.hpp"
 #include "support/catch.hpp"
 #include "system.hpp"
 
@@ -44,16 +45,9 @@ double total_energy(const System<2>& s) {
   return e;
 }
 
-struct Collision {
-  double energy_error = 0;  ///< max |E − E0| over the run
-  double max_overlap = 0;
-  double momentum_error = 0, angular_momentum_error = 0;
-  double turned = 0;  ///< |Δ angle| of p over the run
-};
-
 /// Two ellipses of aspect 2 thrown at each other off-centre, with spin, frictionless and
 /// undamped, over the same time T at time step dt.
-Collision collide(double dt) {
+dem_test::Collision collide(double dt) {
   System<2> s;
   s.ellipses = true;
   s.aspect = 2;
@@ -85,7 +79,7 @@ Collision collide(double dt) {
   s.prepare();
   const double e0 = total_energy(s);
   REQUIRE(s.n_contacts == 0);  // they start apart
-  Collision r;
+  dem_test::Collision r;
   const double theta0 = s.angle[0];
   const auto steps = static_cast<int>(std::lround(0.3 / dt));
   for (int k = 0; k < steps; ++k) {
@@ -133,26 +127,7 @@ Run<2> dense_cloud(const std::string& shape, double aspect, int n, double phi = 
 
 TEST_CASE("ellipses in the driver: a frictionless undamped collision conserves energy, O(dt^2)",
           "[dem][ellipse]") {
-  const double dts[3] = {4e-4, 1e-4, 2.5e-5};
-  double scaled[3];
-  for (int k = 0; k < 3; ++k) {
-    const Collision c = collide(dts[k]);
-    CAPTURE(dts[k], c.energy_error, c.max_overlap, c.momentum_error, c.angular_momentum_error);
-    CHECK(c.max_overlap > 1e-3);  // they did collide
-    CHECK(c.turned > 0.05);       // and rotate
-    CHECK(c.momentum_error < 1e-12);
-    CHECK(c.angular_momentum_error < 1e-11);
-    scaled[k] = c.energy_error / (dts[k] * dts[k]);
-    WARN("ellipse collision through System::step, dt " << dts[k] << ": max |E - E0| "
-         << c.energy_error << " (/dt^2: " << scaled[k] << "), peak overlap " << c.max_overlap
-         << ", momentum " << c.momentum_error << ", angular momentum "
-         << c.angular_momentum_error);
-  }
-  // second order: error / dt² steady within a band (the stiffness jumps at δ = 0 inside a step,
-  // so not exactly 4× per halving)
-  const double lo = std::min({scaled[0], scaled[1], scaled[2]});
-  const double hi = std::max({scaled[0], scaled[1], scaled[2]});
-  CHECK(hi < 2.5 * lo);
+  dem_test::check_collision_second_order("ellipse", [](double dt) { return collide(dt); });
 }
 
 TEST_CASE("ellipses in the driver: at aspect 1 the ellipse path is the disk path",

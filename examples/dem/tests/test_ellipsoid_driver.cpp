@@ -11,6 +11,7 @@
 #include "params.hpp"
 #include "placement.hpp"
 #include "protocol.hpp"
+#include "collision_check.hpp"
 #include "support/catch.hpp"
 #include "system.hpp"
 
@@ -49,14 +50,9 @@ double spheroid_energy(const System<3>& s) {
   return e;
 }
 
-struct SpheroidCollision {
-  double energy_error = 0, max_overlap = 0, momentum_error = 0, angular_momentum_error = 0;
-  double turned = 0;  ///< rotation angle of p over the run
-};
-
 /// Two spinning spheroids of aspect 2 thrown at each other off-centre, frictionless and
 /// undamped, over the same time at time step dt.
-SpheroidCollision spheroid_collision(double dt) {
+dem_test::Collision spheroid_collision(double dt) {
   System<3> s;
   s.ellipses = true;
   s.aspect = 2;
@@ -91,7 +87,7 @@ SpheroidCollision spheroid_collision(double dt) {
   s.prepare();
   const double e0 = spheroid_energy(s);
   REQUIRE(s.n_contacts == 0);
-  SpheroidCollision r;
+  dem_test::Collision r;
   const Eigen::Quaterniond q0 = s.orient[0];
   const auto steps = static_cast<int>(std::lround(0.3 / dt));
   bool touched = false;
@@ -146,24 +142,7 @@ Run<3> spheroid_cloud(const std::string& shape, double aspect, int n, double phi
 
 TEST_CASE("ellipsoids in the driver: a frictionless undamped collision conserves energy, O(dt^2)",
           "[dem][ellipsoid]") {
-  const double dts[3] = {4e-4, 1e-4, 2.5e-5};
-  double scaled[3];
-  for (int k = 0; k < 3; ++k) {
-    const SpheroidCollision c = spheroid_collision(dts[k]);
-    CAPTURE(dts[k], c.energy_error, c.max_overlap, c.momentum_error, c.angular_momentum_error);
-    CHECK(c.max_overlap > 1e-3);
-    CHECK(c.turned > 0.05);
-    CHECK(c.momentum_error < 1e-12);
-    CHECK(c.angular_momentum_error < 1e-11);
-    scaled[k] = c.energy_error / (dts[k] * dts[k]);
-    WARN("spheroid collision through System::step, dt " << dts[k] << ": max |E - E0| "
-         << c.energy_error << " (/dt^2: " << scaled[k] << "), peak overlap " << c.max_overlap
-         << ", momentum " << c.momentum_error << ", angular momentum "
-         << c.angular_momentum_error);
-  }
-  const double lo = std::min({scaled[0], scaled[1], scaled[2]});
-  const double hi = std::max({scaled[0], scaled[1], scaled[2]});
-  CHECK(hi < 2.5 * lo);
+  dem_test::check_collision_second_order("spheroid", [](double dt) { return spheroid_collision(dt); });
 }
 
 TEST_CASE("ellipsoids in the driver: at aspect 1 the ellipsoid path is the sphere path",
