@@ -65,7 +65,7 @@ if(ROLLKIN_TEST_UNITY)
     unit/test_batch.cpp PROPERTIES UNITY_GROUP autodiff_bad_input)
   set_source_files_properties(unit/test_relabel.cpp unit/test_contact.cpp unit/test_rolling.cpp
     unit/test_closed_forms.cpp unit/test_embedding.cpp unit/test_spheres.cpp
-    unit/test_theory_overlap.cpp PROPERTIES UNITY_GROUP geometry)
+    unit/test_theory_overlap.cpp unit/test_overlap_travel.cpp PROPERTIES UNITY_GROUP geometry)
   set_source_files_properties(unit/test_decomposition.cpp unit/test_matrices.cpp
     unit/test_matrix_identities_double.cpp unit/test_matrix_identities_float.cpp
     PROPERTIES UNITY_GROUP decomposition)

@@ -1,11 +1,13 @@
 #pragma once
 /// @file rolling.hpp
 /// @brief Type 1 rolling and twist (eqs. 3–6, theory §3.3), Type 3 rolling (eq. 11) and the
-/// travel of the contact point over each surface (theory §3.6).
+/// travel of the contact point over each surface (theory §3.6), also for overlapping bodies
+/// (theory §3.6.1).
 
 #include "contact.hpp"
 #include "deformation.hpp"
 #include "motion.hpp"
+#include "tangent_basis.hpp"
 
 ROLLKIN_BEGIN_NAMESPACE
 
@@ -135,6 +137,67 @@ Checked<ContactTravel<S, D>> contact_travel(const Contact<S, D>& c, const PairMo
   if (!detail::all_finite(travel.dr_p) || !detail::all_finite(travel.dr_q))
     return {zero, detail::non_finite_status(m)};
   return {travel, c.type3_status()};
+}
+
+namespace detail {
+/// `(I + ½δk)⁻¹` of a symmetric tangent block k (1×1 or 2×2), and whether `I + ½δk` is positive
+/// definite (false when the offset ½δ reaches a centre of curvature: theory §3.6.1).
+template <class S, int N>
+std::pair<Eigen::Matrix<S, N, N>, bool> offset_inverse(const Eigen::Matrix<S, N, N>& k, S delta) {
+  using B = Eigen::Matrix<S, N, N>;
+  const B a = B::Identity() + (delta / S(2)) * k;
+  if constexpr (N == 1) {
+    if (!(a(0, 0) > S(0))) return {B::Zero(), false};
+    return {B::Constant(S(1) / a(0, 0)), true};
+  } else {
+    const S det = a(0, 0) * a(1, 1) - a(0, 1) * a(1, 0);
+    if (!(a(0, 0) > S(0) && det > S(0))) return {B::Zero(), false};
+    B inv;
+    inv << a(1, 1), -a(0, 1), -a(1, 0), a(0, 0);
+    return {inv / det, true};
+  }
+}
+}  // namespace detail
+
+/// @brief Travel of the two surface points of bodies that overlap by `overlap` = δ along n
+/// (theory §3.6.1): the points `x^p = x^c + ½δ n` on p and `x^q = x^c − ½δ n` on q (x^c the
+/// contact point, mid-way in the overlap), each relative to its body's material, in current
+/// spatial axes; tangent vectors. They solve
+/// `(I + ½δK^p) δr^p − (I + ½δK^q) δr^q = dū^def`, `K^p δr^p + K^q δr^q = −dθ^rel × n`:
+/// §3.6's travel on the surfaces offset through x^c (curvatures `K (I + ½δK)⁻¹`), mapped back
+/// by `(I + ½δK)⁻¹`. At δ = 0 the tangential parts of `contact_travel`; objective; under p ↔ q
+/// the two travels swap. Spheres: `δr^p = ρp (dū^def + (ρq − ½δ) w)/ℓ`,
+/// `δr^q = ρq ((ρp − ½δ) w − dū^def)/ℓ`, w = dθ^rel × n, ℓ = ρp + ρq − δ. A negative δ (a gap
+/// between bodies on a common normal) is allowed.
+/// @return `ok`; `non_finite_input` (value 0) for a NaN/Inf overlap or motion;
+/// `overlap_too_large` (value 0) when ½δ reaches a centre of curvature of either surface
+/// (`1 + ½δκ ≤ 0` for a principal curvature κ); otherwise the status and fallback of
+/// `contact_travel` on the offset surfaces (`singular_curvature_sum`: pseudo-inverse).
+template <class S, int D>
+Checked<ContactTravel<S, D>> overlap_travel(const Contact<S, D>& c, const PairMotion<S, D>& m,
+                                            S overlap) {
+  using Tan = Eigen::Matrix<S, D - 1, D - 1>;
+  const ContactTravel<S, D> zero{Vec<S, D>::Zero(), Vec<S, D>::Zero()};
+  if (!((overlap - overlap) == S(0))) return {zero, Status::non_finite_input};
+  const Eigen::Matrix<S, D, D - 1> T = tangent_basis(c.n()).matrix;
+  const Tan kp = T.transpose() * c.K_p() * T, kq = T.transpose() * c.K_q() * T;
+  const auto ip = detail::offset_inverse<S, D - 1>(kp, overlap);
+  const auto iq = detail::offset_inverse<S, D - 1>(kq, overlap);
+  if (!ip.second || !iq.second) return {zero, Status::overlap_too_large};
+  // the offset surfaces' curvatures k (I + ½δk)⁻¹: symmetric (the factors commute), made so exactly
+  const Tan op = kp * ip.first, oq = kq * iq.first;
+  const Mat<S, D> Kp = T * Tan((op + op.transpose()) / S(2)) * T.transpose();
+  const Mat<S, D> Kq = T * Tan((oq + oq.transpose()) / S(2)) * T.transpose();
+  const auto offset = Contact<S, D>::unchecked(c.x_p(), c.x_q(), c.x_c(), c.n(), Kp, Kq);
+  const auto t = contact_travel(offset, m);
+  if (t.status() == Status::non_finite_input || t.status() == Status::non_finite_result)
+    return {zero, t.status()};
+  const ContactTravel<S, D> travel{
+      T * (ip.first * (T.transpose() * t.value_or_fallback().dr_p)),
+      T * (iq.first * (T.transpose() * t.value_or_fallback().dr_q))};
+  if (!detail::all_finite(travel.dr_p) || !detail::all_finite(travel.dr_q))
+    return {zero, detail::non_finite_status(m)};
+  return {travel, t.status()};
 }
 
 ROLLKIN_END_NAMESPACE

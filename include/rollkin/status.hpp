@@ -52,7 +52,10 @@ ROLLKIN_BEGIN_NAMESPACE
   X(invalid_law_parameter,                                                                        \
     "a contact-law coefficient (stiffness, damping, friction) is negative or not finite")        \
   X(invalid_time_step, "the time step is zero, negative or not finite")                           \
-  X(invalid_mass, "the effective mass is zero, negative or not finite")
+  X(invalid_mass, "the effective mass is zero, negative or not finite")                           \
+  X(overlap_too_large,                                                                            \
+    "the overlap reaches a centre of curvature of a surface (1 + overlap/2 * kappa <= 0): no "   \
+    "offset surface passes through the contact point (value: 0 fallback)")
 
 /// @brief What went wrong with an input, or why a measure is undefined (descriptions: the list
 /// `ROLLKIN_STATUS_LIST` above; docs/api.md, "Every status and when it arises").

@@ -59,6 +59,12 @@ void for_each_measure(const rk::Vec<S, D>& t, const rk::Vec<S, D>& w, Visit&& vi
     v << tr.dr_p, tr.dr_q;
     return v;
   });
+  visit(Row<0, true, true>{"overlap_travel(0.03)"}, [](const auto& c, const auto& m) {  // relabel: swap
+    const auto tr = rk::overlap_travel(c, m, S(0.03)).value_or_fallback();
+    V2 v;
+    v << tr.dr_p, tr.dr_q;
+    return v;
+  });
   visit(Row<1, true, true>{"rolling_velocity_luding"}, [](const auto& c, const auto& m) {
     return rk::rolling_velocity_luding(c, m, S(0.75));
   });

@@ -7,7 +7,7 @@
 // overlap_travel (the overlap form). The predictions are first order in the step, so the per-step
 // disagreement, summed over the run, is O(dt) relative; the touching forms keep an O(δ/ρ) part.
 #include "shapes/ellipse_law.hpp"
-#include "shapes/overlap_travel.hpp"
+#include <rollkin/rolling.hpp>
 #include "support/catch.hpp"
 #include "system.hpp"
 
@@ -112,7 +112,7 @@ TravelErrors rolling_run(double dt, double kn = 1e3) {
       const rollkin::PairMotion<double, Dim> m{s.x[0] - x0[0], s.x[1] - x0[1],
                                                pose0.rotation_to(s, 0), pose0.rotation_to(s, 1)};
       const auto rc = rollkin::make_contact(x0[0], x0[1], c0.x_c, c0.n, c0.K_p, c0.K_q).value();
-      const auto ov = shapes::overlap_travel<Dim>(rc, c0.overlap, m).value();
+      const auto ov = rollkin::overlap_travel(rc, m, c0.overlap).value();
       const auto tc = rollkin::contact_travel(rc, m).value();
       const Vec<Dim> t3 = rollkin::rolling_type3(rc, m).value();
       const Mat<Dim> P = Mat<Dim>::Identity() - c0.n * c0.n.transpose();

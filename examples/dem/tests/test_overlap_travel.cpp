@@ -1,14 +1,14 @@
-// Tests of the contact-point travel of overlapping bodies (shapes/overlap_travel.hpp): at δ = 0
-// it is rollkin::contact_travel's tangential part; for overlapping ellipses/ellipsoids under
-// small finite rigid motions it matches the travel of the solver's surface points in each body's
-// frame to second order, where the touching-surface travel misses by a term of order δ/ρ.
+// Tests of the contact-point travel of overlapping bodies (rollkin::overlap_travel, theory
+// §3.6.1) against finite motions: at δ = 0 it is rollkin::contact_travel's tangential part; for
+// overlapping ellipses/ellipsoids under small finite rigid motions it matches the travel of the
+// solver's surface points in each body's frame to second order, where the touching-surface
+// travel misses by a term of order δ/ρ.
 #include <Eigen/Geometry>
 #include <cmath>
 #include <random>
 #include <rollkin/rolling.hpp>
 
 #include "shapes/ellipsoid_contact.hpp"
-#include "shapes/overlap_travel.hpp"
 #include "support/catch.hpp"
 
 using namespace dem;
@@ -75,7 +75,7 @@ TEMPLATE_TEST_CASE_SIG("overlap travel: at zero overlap it is rollkin's contact 
         Rot<Dim>(gaussian_vec<Dim>(rng).template head<Rot<Dim>::RowsAtCompileTime>()),
         Rot<Dim>(gaussian_vec<Dim>(rng).template head<Rot<Dim>::RowsAtCompileTime>())};
     const auto lib = rollkin::contact_travel(rc, m).value();
-    const auto mine = overlap_travel(rc, 0.0, m).value();
+    const auto mine = rollkin::overlap_travel(rc, m, 0.0).value();
     const Mat<Dim> P = Mat<Dim>::Identity() - c.n * c.n.transpose();
     CHECK((mine.dr_p - P * lib.dr_p).norm() < 1e-11 * (1 + lib.dr_p.norm()));
     CHECK((mine.dr_q - P * lib.dr_q).norm() < 1e-11 * (1 + lib.dr_q.norm()));
@@ -103,7 +103,7 @@ TEMPLATE_TEST_CASE_SIG(
       dth_q(i) = gaussian_vec<Dim>(rng)(0);
     }
     const rollkin::PairMotion<double, Dim> m{du_p, du_q, dth_p, dth_q};
-    const auto predicted = overlap_travel(rc, c.overlap, m).value();
+    const auto predicted = rollkin::overlap_travel(rc, m, c.overlap).value();
     const auto touching = rollkin::contact_travel(rc, m).value();
     const Mat<Dim> P = Mat<Dim>::Identity() - c.n * c.n.transpose();
     const double scale = predicted.dr_p.norm() + predicted.dr_q.norm();
@@ -153,10 +153,10 @@ TEST_CASE("overlap travel: bad input", "[shapes][travel]") {
                             rollkin::plane_curvature<double, 3>())
           .value();
   const rollkin::PairMotion<double, 3> m{z, Vec<3>::UnitX(), z, z};
-  CHECK(overlap_travel(rc, 0.01, m).status() == rollkin::Status::singular_curvature_sum);
+  CHECK(rollkin::overlap_travel(rc, m, 0.01).status() == rollkin::Status::singular_curvature_sum);
   const auto sc = rollkin::make_contact(z, Vec<3>(2 * n), n, n, rollkin::sphere_curvature(1.0, n),
                                         rollkin::sphere_curvature(1.0, n))
                       .value();
-  CHECK(overlap_travel(sc, std::nan(""), m).status() == rollkin::Status::non_finite_input);
-  CHECK(overlap_travel(sc, 0.01, m).status() == rollkin::Status::ok);
+  CHECK(rollkin::overlap_travel(sc, m, std::nan("")).status() == rollkin::Status::non_finite_input);
+  CHECK(rollkin::overlap_travel(sc, m, 0.01).status() == rollkin::Status::ok);
 }

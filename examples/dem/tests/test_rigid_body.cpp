@@ -11,7 +11,6 @@
 
 #include "shapes/ellipsoid.hpp"
 #include "shapes/ellipsoid_contact.hpp"
-#include "shapes/overlap_travel.hpp"
 #include "shapes/rigid_body.hpp"
 #include "support/catch.hpp"
 
@@ -251,7 +250,7 @@ void predicted_in_body(const RigidBody<Dim> (&b)[2], const EllipsoidContact<Dim>
   const auto rc = rollkin::make_contact(b[0].x, b[1].x, c.x_c, c.n, c.K_p, c.K_q).value();
   Vec<Dim> dr[2];
   if (overlap_form) {
-    const auto t = overlap_travel(rc, c.overlap, m).value();
+    const auto t = rollkin::overlap_travel(rc, m, c.overlap).value();
     dr[0] = t.dr_p;
     dr[1] = t.dr_q;
   } else {
