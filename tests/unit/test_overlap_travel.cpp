@@ -11,16 +11,6 @@
 namespace {
 namespace overlap_travel_test {
 
-/// w × r for a rotation w (3D vector, 2D scalar about e3).
-template <class S, int D>
-V<S, D> rot_cross_of(const Rt<S, D>& w, const V<S, D>& r) {
-  if constexpr (D == 2) {
-    return w(0) * V<S, D>(-r(1), r(0));
-  } else {
-    return w.cross(r);
-  }
-}
-
 /// The defining equations of theory §3.6.1 hold for (a, b) = overlap_travel(c, m, δ), and a, b
 /// are tangent: residuals against the sizes of the terms.
 template <class S, int D>
@@ -32,7 +22,7 @@ void check_equations(const rk::Contact<S, D>& c, const rk::PairMotion<S, D>& m, 
   const Mt<S, D> I = Mt<S, D>::Identity();
   const S h = S(delta / 2);
   const V<S, D> slide = c.projector() * rk::deformation(c, m);
-  const V<S, D> w = rot_cross_of<S, D>(rk::relative_rotation(c, m), c.n());
+  const V<S, D> w = rk::rolling_type1_cross_n(c, m);  // dθ^rel × n (eq. 5)
   const double size = static_cast<double>(a.norm() + b.norm() + slide.norm() + w.norm());
   const double tl = tol<S>();
   H4_CHECK_NEAR(V<S, D>((I + h * c.K_p()) * a - (I + h * c.K_q()) * b), slide, tl, tl * size);
