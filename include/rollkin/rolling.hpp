@@ -171,8 +171,9 @@ std::pair<Eigen::Matrix<S, N, N>, bool> offset_inverse(const Eigen::Matrix<S, N,
 /// between bodies on a common normal) is allowed.
 /// @return `ok`; `non_finite_input` (value 0) for a NaN/Inf overlap or motion;
 /// `overlap_too_large` (value 0) when ½δ reaches a centre of curvature of either surface
-/// (`1 + ½δκ ≤ 0` for a principal curvature κ); otherwise the status and fallback of
-/// `contact_travel` on the offset surfaces (`singular_curvature_sum`: pseudo-inverse).
+/// (`1 + ½δκ ≤ 0` for a principal curvature κ); `non_finite_result` (value 0) when the offset
+/// curvatures or the travels overflow; otherwise the status and fallback of `contact_travel` on
+/// the offset surfaces (`singular_curvature_sum`: pseudo-inverse).
 template <class S, int D>
 Checked<ContactTravel<S, D>> overlap_travel(const Contact<S, D>& c, const PairMotion<S, D>& m,
                                             S overlap) {
@@ -188,6 +189,7 @@ Checked<ContactTravel<S, D>> overlap_travel(const Contact<S, D>& c, const PairMo
   const Tan op = kp * ip.first, oq = kq * iq.first;
   const Mat<S, D> Kp = T * Tan((op + op.transpose()) / S(2)) * T.transpose();
   const Mat<S, D> Kq = T * Tan((oq + oq.transpose()) / S(2)) * T.transpose();
+  if (!detail::all_finite(Kp) || !detail::all_finite(Kq)) return {zero, Status::non_finite_result};
   const auto offset = Contact<S, D>::unchecked(c.x_p(), c.x_q(), c.x_c(), c.n(), Kp, Kq);
   const auto t = contact_travel(offset, m);
   if (t.status() == Status::non_finite_input || t.status() == Status::non_finite_result)
