@@ -128,10 +128,10 @@ TEXT = [
                 T(r, "seed-2d", "type3_mean_mag", "zero"), PAPER["2d"]["type3_mean_mag"][0]], "eq"),
     ("differences: 2D zero-strain rate at the slower rate", r"did not fall at the slower rate\s+\((\d\.\d\d)\)",
      lambda r: [T(r, "seed-2d_rate5e-4", "type3_mean_mag", "zero")], "eq"),
-    ("differences: peak strains", r"\(vertical strain (−\d\.\d+) / (−\d\.\d+) for disks, (−\d\.\d+) for spheres\)",
+    ("differences: peak strains", r"\(vertical strain (−\d\.\d+) / (−\d\.\d+) for disks, (−\d\.\d+) / −\d\.\d+ for spheres\)",
      lambda r: [T(r, "seed-2d", "strain", "peak"), T(r, "seed-2d_rate5e-4", "strain", "peak"),
                 T(r, "seed-3d", "strain", "peak")], "eq"),
-    ("differences: 3D rate-check peak strain", r"\(vertical strain −\d\.\d+ / −\d\.\d+ for disks, (−\d\.\d+) for spheres\)",
+    ("differences: 3D rate-check peak strain", r"\(vertical strain −\d\.\d+ / −\d\.\d+ for disks, −\d\.\d+ / (−\d\.\d+) for spheres\)",
      lambda r: [T(r, "seed-3d_rate1e-3", "strain", "peak")], "eq"),
     ("differences: peak rolling, disks", r"paper's \((\d\.\d\d) vs (\d\.\d\d); (\d\.\d\d) at the slower rate\)",
      lambda r: [T(r, "seed-2d", "type3_mean_mag", "peak"), PAPER["2d"]["type3_mean_mag"][1],
@@ -143,11 +143,11 @@ TEXT = [
     ("differences: 3D peak std vs mean", r"larger than its means in 3D \((\d\.\d\d) vs (\d\.\d\d)\) and ours are not \((\d\.\d\d) vs (\d\.\d\d)\)",
      lambda r: [PAPER["3d"]["type3_std_mag"][1], PAPER["3d"]["type3_mean_mag"][1],
                 T(r, "seed-3d", "type3_std_mag", "peak"), T(r, "seed-3d", "type3_mean_mag", "peak")], "eq"),
-    ("differences: rate check, disks", r"disks, mean (\d\.\d\d) → (\d\.\d\d),\s+fraction > 5 D̄dε (\d+\.\d) % → (\d+\.\d) %, fraction < 0\.5 D̄dε (\d+\.\d) % → (\d+\.\d) %",
+    ("differences: rate check, disks", r"disks' peak values closer to the paper's: mean (\d\.\d\d) → (\d\.\d\d),\s+fraction > 5 D̄dε (\d+\.\d) % → (\d+\.\d) %, fraction < 0\.5 D̄dε (\d+\.\d) % → (\d+\.\d) %",
      lambda r: [T(r, "seed-2d", "type3_mean_mag", "peak"), T(r, "seed-2d_rate5e-4", "type3_mean_mag", "peak"),
                 100 * T(r, "seed-2d", "fast_fraction", "peak"), 100 * T(r, "seed-2d_rate5e-4", "fast_fraction", "peak"),
                 100 * T(r, "seed-2d", "slow_fraction", "peak"), 100 * T(r, "seed-2d_rate5e-4", "slow_fraction", "peak")], "eq"),
-    ("differences: rate check, spheres", r"rolling (\d\.\d\d) → (\d\.\d\d), twist (\d\.\d\d) → (\d\.\d\d), Type 1 (\d+\.\d) → (\d+\.\d)",
+    ("differences: rate check, spheres", r"rolling\s+(\d\.\d\d) → (\d\.\d\d), twist (\d+\.\d\d) → (\d\.\d\d), Type 1 (\d+\.\d) → (\d+\.\d)",
      lambda r: [T(r, "seed-3d", "type3_mean_mag", "peak"), T(r, "seed-3d_rate1e-3", "type3_mean_mag", "peak"),
                 T(r, "seed-3d", "twist_mean_mag", "peak"), T(r, "seed-3d_rate1e-3", "twist_mean_mag", "peak"),
                 T(r, "seed-3d", "type1_mean_mag", "peak"), T(r, "seed-3d_rate1e-3", "type1_mean_mag", "peak")], "eq"),
@@ -160,6 +160,8 @@ TEXT = [
                 T(r, "seed-3d_rate1e-3", "type3_mean_mag", "steady"), T(r, "seed-3d_rate1e-3", "twist_mean_mag", "steady"),
                 T(r, "seed-3d_rate1e-3", "type1_mean_mag", "steady"), PAPER["3d"]["type3_mean_mag"][2],
                 PAPER["3d"]["twist_mean_mag"][2], PAPER["3d"]["type1_mean_mag"][2]], "eq"),
+    ("steady state: 3D standard deviations / paper's", r"steady-state standard deviations \(rows c, f, i\) are (\d\.\d)–(\d\.\d)× the paper's",
+     lambda r: [T(r, "seed-3d", k, "steady") / PAPER["3d"][k][2] for k in ("type3_std_mag", "twist_std_mag", "type1_std_mag")], "range"),
     ("steady state: slower-rate spheres / paper's", r"\(paper \d+\.\d, \d+\.\d, \d+\.\d: (\d\.\d\d)–(\d\.\d\d)×\)",
      lambda r: [T(r, "seed-3d_rate1e-3", k, "steady") / PAPER["3d"][k][2] for k in ("type3_mean_mag", "twist_mean_mag", "type1_mean_mag")], "range"),
     ("steady state: void ratios", r"less dilated \(e = (\d\.\d+) / (\d\.\d+) vs (\d\.\d+); (\d\.\d+) vs (\d\.\d+)\)",
@@ -206,7 +208,7 @@ TEXT = [
                 abs(rel(T(r, "seed-2d_rate5e-4", "void_ratio", "steady"), T(r, "seed-2d", "void_ratio", "steady"))),
                 abs(rel(T(r, "seed-2d_rate5e-4", "type3_mean_mag", "peak"), T(r, "seed-2d", "type3_mean_mag", "peak"))),
                 abs(rel(T(r, "seed-2d_rate5e-4", "type3_mean_mag", "steady"), T(r, "seed-2d", "type3_mean_mag", "steady")))], "le_first"),
-    ("rate effect, spheres", r"for the spheres \(2×\), the contact counts, effective particles and coordination numbers by ≤ (\d\.\d) %, the peak rates by (\d+) % and the steady-state rates by (\d+)–(\d+) %",
+    ("rate effect, spheres", r"for the spheres \(2×\), the contact counts, effective particles and coordination numbers by ≤ (\d\.\d) %, the peak rates by (\d+)–(\d+) % and the steady-state rates by (\d+)–(\d+) %",
      lambda r: [max(max(rate_change(r, FABRIC, st, "seed-3d", "seed-3d_rate1e-3")) for st in STATES)]
      + rate_change(r, ROLLING_3D, "peak", "seed-3d", "seed-3d_rate1e-3")
      + rate_change(r, ROLLING_3D, "steady", "seed-3d", "seed-3d_rate1e-3"), "spheres"),
@@ -265,8 +267,8 @@ def check_text(ck):
                 ck.eq("text, %s, high" % what, printed[1], max(vals))
             elif kind == "spheres":
                 ck.le("text, %s, contacts" % what, printed[0], vals[0])
-                for v in vals[1:4]:
-                    ck.eq("text, %s, peak" % what, printed[1], v)
-                ck.eq("text, %s, steady low" % what, printed[2], min(vals[4:]))
-                ck.eq("text, %s, steady high" % what, printed[3], max(vals[4:]))
+                ck.eq("text, %s, peak low" % what, printed[1], min(vals[1:4]))
+                ck.eq("text, %s, peak high" % what, printed[2], max(vals[1:4]))
+                ck.eq("text, %s, steady low" % what, printed[3], min(vals[4:]))
+                ck.eq("text, %s, steady high" % what, printed[4], max(vals[4:]))
         ck.guard("text, " + what, run)
