@@ -43,12 +43,12 @@ def main():
         # A table cell (Table 2, row c, ratio column, steady) and a sentence (the force
         # imbalance), each changed by one unit of the last printed digit.
         for label, old, named in [
-                ("table cell", "| 1.07 · 0.40 · 1.42 |", "row 'c) std"),
+                ("table cell", "| 1.11 · 0.51 · 2.13 |", "row 'c) std"),
                 ("sentence", "3D 0.0050 at", "force imbalance: 3D median")]:
             if old not in doc:
                 errors.append("%s: %r is no longer on the page; update this test" % (label, old))
                 continue
-            wrong = old.replace("1.42", "1.43").replace("0.0050", "0.0051")
+            wrong = old.replace("2.13", "2.14").replace("0.0050", "0.0051")
             expect(label, doc.replace(old, wrong, 1), named)
         expect("a file the text says is not committed", doc,
                "summary is not committed", extra_file="seed-3d_rate1e-3_history_summary.csv")
