@@ -34,27 +34,34 @@ def read_csv(path):
         return list(csv.DictReader(f))
 
 
+def read_history(folder):
+    """(−ε, q/p0, ε_v) lists of a run's history.csv (the loading)."""
+    hist = read_csv(os.path.join(folder, "history.csv"))
+    return ([-float(r["strain"]) for r in hist], [float(r["q_over_p0"]) for r in hist],
+            [float(r["vol_strain"]) for r in hist])
+
+
+def run_summary(folder, rows=ROWS):
+    """{key: value} of one run: the STRENGTH keys (peak: the largest q/p0 of the history;
+    steady: the mean q/p0 over the last quarter of the loading's strain) and, for each of rows
+    that table.csv has, key_zero, key_peak, key_steady."""
+    eps, q, vol = read_history(folder)
+    k = max(range(len(q)), key=lambda i: q[i])
+    tail = [q[i] for i in range(len(q)) if eps[i] >= 0.75 * eps[-1]]
+    s = {"peak_q": q[k], "peak_strain": eps[k], "steady_q": sum(tail) / len(tail),
+         "vol_peak": vol[k], "vol_end": vol[-1]}
+    table = {r["key"]: r for r in read_csv(os.path.join(folder, "table.csv"))}
+    for key, _ in rows:
+        if key in table:
+            for st in STATES:
+                s["%s_%s" % (key, st)] = float(table[key][st])
+    return s
+
+
 def summarise(runs):
     """{(dim, case): {key: value}} from the runs."""
-    out = {}
-    for case, _, _ in CASES:
-        for dim in DIMS:
-            d = os.path.join(runs, case, dim)
-            hist = read_csv(os.path.join(d, "history.csv"))
-            eps = [-float(r["strain"]) for r in hist]
-            q = [float(r["q_over_p0"]) for r in hist]
-            vol = [float(r["vol_strain"]) for r in hist]
-            k = max(range(len(q)), key=lambda i: q[i])
-            tail = [q[i] for i in range(len(q)) if eps[i] >= 0.75 * eps[-1]]
-            s = {"peak_q": q[k], "peak_strain": eps[k], "steady_q": sum(tail) / len(tail),
-                 "vol_peak": vol[k], "vol_end": vol[-1]}
-            table = {r["key"]: r for r in read_csv(os.path.join(d, "table.csv"))}
-            for key, _ in ROWS:
-                if key in table:
-                    for st in STATES:
-                        s["%s_%s" % (key, st)] = float(table[key][st])
-            out[(dim, case)] = s
-    return out
+    return {(dim, case): run_summary(os.path.join(runs, case, dim))
+            for case, _, _ in CASES for dim in DIMS}
 
 
 def write_summary(summary, path):
@@ -100,30 +107,39 @@ def tables(summary):
     return "\n".join(lines)
 
 
+def plot_q_vol(curves, title, path):
+    """q/p0 and ε_v against −ε, one line per (run folder, label, line style), into path."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, (a, b) = plt.subplots(1, 2, figsize=(10, 4))
+    for folder, label, style in curves:
+        eps, q, vol = read_history(folder)
+        a.plot(eps, q, style, lw=1, label=label)
+        b.plot(eps, vol, style, lw=1, label=label)
+    a.set_xlabel("axial strain −ε")
+    a.set_ylabel("q / p0")
+    b.set_xlabel("axial strain −ε")
+    b.set_ylabel("volumetric strain ε_v (dilation > 0)")
+    a.legend(fontsize=8)
+    fig.suptitle(title)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
 def figures(runs, summary, folder):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     os.makedirs(folder, exist_ok=True)
     for dim in DIMS:
-        fig, (a, b) = plt.subplots(1, 2, figsize=(10, 4))
-        for case, mu, meas in CASES:
-            hist = read_csv(os.path.join(runs, case, dim, "history.csv"))
-            eps = [-float(r["strain"]) for r in hist]
-            style = "--" if meas == "type1" else "-"
-            label = "μ_r = %s (%s)" % (mu, "Type 1" if meas == "type1" else "Type 3")
-            a.plot(eps, [float(r["q_over_p0"]) for r in hist], style, lw=1, label=label)
-            b.plot(eps, [float(r["vol_strain"]) for r in hist], style, lw=1, label=label)
-        a.set_xlabel("axial strain −ε")
-        a.set_ylabel("q / p0")
-        b.set_xlabel("axial strain −ε")
-        b.set_ylabel("volumetric strain ε_v (dilation > 0)")
-        a.legend(fontsize=8)
-        fig.suptitle("%s compression with rolling resistance (rollkin's law)" %
-                     ("Biaxial (2D)" if dim == "2d" else "Triaxial (3D)"))
-        fig.tight_layout()
-        fig.savefig(os.path.join(folder, "q_vol_%s.png" % dim), dpi=110)
-        plt.close(fig)
+        curves = [(os.path.join(runs, case, dim),
+                   "μ_r = %s (%s)" % (mu, "Type 1" if meas == "type1" else "Type 3"),
+                   "--" if meas == "type1" else "-") for case, mu, meas in CASES]
+        plot_q_vol(curves, "%s compression with rolling resistance (rollkin's law)" %
+                   ("Biaxial (2D)" if dim == "2d" else "Triaxial (3D)"),
+                   os.path.join(folder, "q_vol_%s.png" % dim))
     fig, ax = plt.subplots(figsize=(5.5, 4))
     for dim, mark in (("2d", "o"), ("3d", "s")):
         mus = [mu for case, mu, meas in CASES if meas == "type3"]
