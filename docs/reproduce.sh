@@ -15,9 +15,16 @@
 #   contact-law-seed  the same study at the seed sizes and protocol (seed-2d and seed-3d presets,
 #                  to 59 % strain: ten runs, ~0.5 to ~3 h each with the present law's cost);
 #                  its summary goes to docs/results/contact-law-seed/ (not committed)
+#   shapes         docs/shapes-study.md: aspect ratios 1.0 (disks), 1.25, 1.5 (ellipses) on the
+#                  quick preset's 1,200 particles (to 30 % axial strain) and 1.0 (spheres), 1.5
+#                  (prolate spheroids) on its 500 (to 15 %, at strain rate 0.02): five runs,
+#                  ~25 min of CPU on one core in all; `CL_JOBS=N` runs N side by side
+#   shapes-seed    the same study at the seed sizes and protocol (seed-2d and seed-3d presets,
+#                  to 59 % strain; hours per shaped run); its summary goes to
+#                  docs/results/shapes-seed/ (not committed)
 #   tiny           a self-check of this script in seconds (writes nothing under docs/)
 #
-# Each study: builds the example DEM driver (CMake preset `ci`, Release; incremental), runs
+# Each study: builds the example DEM driver (CMake preset `release`, -O3; incremental), runs
 # it with one thread into RUNS/STUDY (`--threads 1`; the results do not depend on the thread
 # count), runs examples/plot_figures.py on the run, copies the tables, summaries and figures to
 # the paths reproduction.md reads (docs/results/, docs/figures/seed/), saying for each file
@@ -64,7 +71,7 @@ case "$study" in
   seed-3d-rate) opts=(--preset seed-3d --strain-rate 1e-3); dims=(3d);    prefix=seed-3d_rate1e-3; withfigs=0 ;;
   tiny)         opts=(--preset tiny);                       dims=(2d 3d); prefix=tiny;             withfigs=1 ;;
   fig3)         opts=();                                    dims=();      prefix="";               withfigs=0 ;;
-  contact-law|contact-law-seed) opts=();                      dims=();      prefix="";               withfigs=0 ;;
+  contact-law|contact-law-seed|shapes|shapes-seed) opts=();     dims=();      prefix="";               withfigs=0 ;;
   *) echo "reproduce.sh: unknown study '$study'" >&2; usage >&2; exit 2 ;;
 esac
 
@@ -72,6 +79,39 @@ esac
 
 started=$SECONDS
 say() { printf '%s\n' "$*"; }
+
+# The driver every study runs: ROLLKIN_DEM as it is, or the `release` preset's (-O3) brought up
+# to date (configured once; an incremental build, nothing to do if the driver is up to date).
+build_driver() {
+  if [[ -n ${ROLLKIN_DEM:-} ]]; then
+    [[ -x $dem ]] || { echo "reproduce.sh: ROLLKIN_DEM=$dem is not an executable" >&2; exit 2; }
+    return
+  fi
+  [[ -f build/release/CMakeCache.txt ]] || { say "configuring: cmake --preset release"; cmake --preset release >/dev/null; }
+  say "building the driver: cmake --build build/release --target rollkin_dem_driver"
+  cmake --build build/release --target rollkin_dem_driver -j "${JOBS:-2}" >/dev/null
+}
+
+# Runs the driver command "$@" with its output in log $1 (under /usr/bin/time -v where it is,
+# which appends the CPU time to the log), in the background; the caller waits. One home for
+# the side-by-side studies (CL_JOBS).
+pids=()
+run_bg() {
+  local log="$1"
+  shift
+  say "running: $*   (log: $log)"
+  if [[ -x /usr/bin/time ]]; then /usr/bin/time -v "$@" >"$log" 2>&1 &
+  else "$@" >"$log" 2>&1 & fi
+  pids+=($!)
+  if ((${#pids[@]} >= ${CL_JOBS:-1})); then
+    wait "${pids[0]}" || { echo "a run failed (see its run log)" >&2; exit 1; }
+    pids=("${pids[@]:1}")
+  fi
+}
+wait_all() {
+  for p in "${pids[@]}"; do wait "$p" || { echo "a run failed (see its run log)" >&2; exit 1; }; done
+  pids=()
+}
 
 # Copies $1 to $2 and says whether $2 changed.
 put() {
@@ -117,30 +157,18 @@ if [[ $study == contact-law || $study == contact-law-seed ]]; then
   fi
   out="$runs/$study"
   if ((run)); then
-    if [[ -z ${ROLLKIN_DEM:-} ]]; then
-      [[ -f build/ci/CMakeCache.txt ]] || { say "configuring: cmake --preset ci"; cmake --preset ci >/dev/null; }
-      say "building the driver: cmake --build build/ci --target rollkin_dem_driver"
-      cmake --build build/ci --target rollkin_dem_driver -j "${JOBS:-2}" >/dev/null
-    fi
+    build_driver
     [[ ! -e $out ]] || { echo "reproduce.sh: $out exists; remove it, or pass --no-run to reuse its runs" >&2; exit 2; }
-    pids=()
     for c in "${cases[@]}"; do
       read -r name mu meas <<<"$c"
       for sz in "${sizes[@]}"; do
         read -r d szopts <<<"$sz"
         mkdir -p "$out/$name"
         # shellcheck disable=SC2206
-        cmd=("$dem" $szopts "${law[@]}" --mu-roll "$mu" --rolling-measure "${meas:-type3}" --threads 1 -o "$out/$name")
-        say "running: ${cmd[*]}   (log: $out/$name/run-$d.log)"
-        "${cmd[@]}" >"$out/$name/run-$d.log" 2>&1 &
-        pids+=($!)
-        if ((${#pids[@]} >= ${CL_JOBS:-1})); then
-          wait "${pids[0]}" || { echo "a run failed (see its run log)" >&2; exit 1; }
-          pids=("${pids[@]:1}")
-        fi
+        run_bg "$out/$name/run-$d.log" "$dem" $szopts "${law[@]}" --mu-roll "$mu" --rolling-measure "${meas:-type3}" --threads 1 -o "$out/$name"
       done
     done
-    for p in "${pids[@]}"; do wait "$p" || { echo "a run failed (see its run log)" >&2; exit 1; }; done
+    wait_all
     say "runs finished after $(( (SECONDS - started) / 60 )) min"
   fi
   if [[ $study == contact-law ]]; then
@@ -153,6 +181,42 @@ if [[ $study == contact-law || $study == contact-law-seed ]]; then
   exit
 fi
 
+# The aspect-ratio study (docs/shapes-study.md): one driver run per case of
+# docs/shapes_study.py --cases, then docs/shapes_study.py (summary.csv and figures) and its
+# numbers check.
+if [[ $study == shapes || $study == shapes-seed ]]; then
+  if [[ $study == shapes ]]; then  # the committed study: quick sizes, shorter loadings
+    size2="--preset quick --final-strain -0.3"
+    size3="--preset quick --final-strain -0.15 --strain-rate 0.02"
+    sres="$res/shapes"
+  else
+    size2="--preset seed-2d"
+    size3="--preset seed-3d"
+    sres="$res/shapes-seed"
+  fi
+  out="$runs/$study"
+  if ((run)); then
+    build_driver
+    [[ ! -e $out ]] || { echo "reproduce.sh: $out exists; remove it, or pass --no-run to reuse its runs" >&2; exit 2; }
+    while read -r name d copts; do
+      if [[ $d == 2d ]]; then szopts="$size2"; else szopts="$size3"; fi
+      mkdir -p "$out/$name"
+      # shellcheck disable=SC2086
+      run_bg "$out/$name/run-$d.log" "$dem" $szopts $copts --threads 1 -o "$out/$name"
+    done < <("$py" docs/shapes_study.py --cases)
+    wait_all
+    say "runs finished after $(( (SECONDS - started) / 60 )) min"
+  fi
+  if [[ $study == shapes ]]; then
+    "$py" docs/shapes_study.py "$out" --results "$sres" --figures docs/figures/shapes --tables
+    say "numbers check: $py docs/check_shapes.py"
+    "$py" docs/check_shapes.py || say "(the numbers quoted in docs/shapes-study.md no longer all match: see above)"
+  else  # not committed: the summary beside the committed one, the figures in the run folder
+    "$py" docs/shapes_study.py "$out" --results "$sres" --figures "$out/figures" --tables
+  fi
+  exit
+fi
+
 if [[ $study == tiny ]]; then
   runs="${ROLLKIN_RUNS:-$(mktemp -d)}"   # a throw-away folder unless ROLLKIN_RUNS is set
   res="$runs/collected/results"
@@ -161,13 +225,7 @@ fi
 out="$runs/$study"
 
 if ((run)); then
-  if [[ -n ${ROLLKIN_DEM:-} ]]; then
-    [[ -x $dem ]] || { echo "reproduce.sh: ROLLKIN_DEM=$dem is not an executable" >&2; exit 2; }
-  else  # configure once, then an incremental build (nothing to do if the driver is up to date)
-    [[ -f build/release/CMakeCache.txt ]] || { say "configuring: cmake --preset release"; cmake --preset release >/dev/null; }
-    say "building the driver: cmake --build build/release --target rollkin_dem_driver"
-    cmake --build build/release --target rollkin_dem_driver -j "${JOBS:-2}" >/dev/null
-  fi
+  build_driver
   if [[ -e $out ]]; then
     echo "reproduce.sh: $out exists; remove it, or pass --no-run to reuse that run" >&2
     exit 2

@@ -1,0 +1,157 @@
+#!/usr/bin/python3
+"""The aspect-ratio study of docs/shapes-study.md, from finished driver runs.
+
+Usage:  /usr/bin/python3 docs/shapes_study.py RUNS [--results DIR] [--figures DIR] [--tables]
+        /usr/bin/python3 docs/shapes_study.py --cases
+
+RUNS holds one driver run per case (CASES below: RUNS/<case>/2d or RUNS/<case>/3d, each with
+history.csv and table.csv, as `docs/reproduce.sh shapes` makes them). Writes DIR/summary.csv
+(dim, case, key, value: the strength and the measured states' rows that the page quotes) and
+the figures (q/p0 and volumetric strain against the axial strain per aspect ratio, one per
+dimension; the ratio |Type 3| / (R_eff |Type 1 × n|) and the Type 2–Type 3 angle at the zero,
+peak and steady states). --tables prints the page's tables from the summary. --cases prints
+one line per case, "case dim driver-options", for docs/reproduce.sh (the cases' one home).
+Needs numpy and matplotlib (Debian's python3-numpy, python3-matplotlib).
+"""
+import os
+import sys
+
+sys.dont_write_bytecode = True  # no __pycache__ in the source tree
+from contact_law_study import STATES, STRENGTH, fmt, plot_q_vol, read_csv, run_summary, write_summary  # noqa: E402,F401
+
+# (dim, case, aspect, driver options): aspect 1 runs the driver's disk / sphere path
+CASES = [("2d", "a1.0", 1.0, "--dim 2"),
+         ("2d", "a1.25", 1.25, "--dim 2 --shape ellipse --aspect 1.25"),
+         ("2d", "a1.5", 1.5, "--dim 2 --shape ellipse --aspect 1.5"),
+         ("3d", "a1.0", 1.0, "--dim 3"),
+         ("3d", "a1.5", 1.5, "--dim 3 --shape ellipsoid --aspect 1.5")]
+# rows of table.csv quoted at the three states (key -> page label, decimals)
+ROWS = [("q_over_p0", "q/p0", 2), ("coordination", "2M/N", 2), ("void_ratio", "e", 3),
+        ("type3_abs_mean", "\\|Mean(du^roll3)\\|/(D̄dε)", 3),
+        ("type3_mean_mag", "Mean(\\|du^roll3\\|)/(D̄dε)", 2),
+        ("type3_std_mag", "Std(\\|du^roll3\\|)/(D̄dε)", 2),
+        ("type2_abs_mean", "\\|Mean(du^roll2)\\|/(D̄dε)", 3),
+        ("type2_mean_mag", "Mean(\\|du^roll2\\|)/(D̄dε)", 2),
+        ("type2_std_mag", "Std(\\|du^roll2\\|)/(D̄dε)", 2),
+        ("type1_abs_mean", "\\|Mean(dθ^roll1×n)\\|/dε", 3),
+        ("type1_mean_mag", "Mean(\\|dθ^roll1×n\\|)/dε", 1),
+        ("type1_std_mag", "Std(\\|dθ^roll1×n\\|)/dε", 1),
+        ("twist_mean_mag", "Mean(\\|dθ^twist·n\\|)/dε", 1),
+        ("t3_t1_ratio", "Σ\\|T3\\| / Σ R_eff\\|T1×n\\|", 3),
+        ("t2t3_angle", "angle T2 vs −T3 (deg)", 2),
+        ("t2t3_rel", "Σ\\|T2+T3\\| / Σ\\|T3\\|", 4)]
+# strength columns: (key, page header, decimals)
+STRENGTH_DEC = {"peak_q": 2, "peak_strain": 4, "steady_q": 2, "vol_peak": 4, "vol_end": 3}
+TITLES = {"2d": "Biaxial compression (2D): disks and ellipses",
+          "3d": "Triaxial compression (3D): spheres and prolate spheroids"}
+
+
+def label(dim, aspect):
+    if aspect == 1:
+        return "disks" if dim == "2d" else "spheres"
+    return "%s, aspect %s" % ("ellipses" if dim == "2d" else "spheroids", aspect)
+
+
+def summarise(runs):
+    """{(dim, case): {key: value}} from the runs (the aspect ratio as key 'aspect')."""
+    out = {}
+    for dim, case, aspect, _ in CASES:
+        s = run_summary(os.path.join(runs, case, dim), [(k, h) for k, h, _ in ROWS])
+        s["aspect"] = aspect
+        out[(dim, case)] = s
+    return out
+
+
+def skip(dim, key):
+    """The driver's 2D table (the seed's Table 1) has no twist and no Type 1 rows."""
+    return dim == "2d" and (key == "twist_mean_mag" or key.startswith("type1_"))
+
+
+def tables(summary):
+    """The page's tables (markdown): the strength, then per dimension the rows at the three
+    states (zero · peak · steady), one column per case."""
+    lines = ["| dim | case | aspect | " + " | ".join(h for _, h in STRENGTH) + " |",
+             "|---|---|---|" + "---|" * len(STRENGTH)]
+    for dim, case, aspect, _ in CASES:
+        s = summary[(dim, case)]
+        cells = [fmt(s[k], STRENGTH_DEC[k]) for k, _ in STRENGTH]
+        lines.append("| %s | %s | %s | %s |" % (dim.upper(), case, aspect, " | ".join(cells)))
+    for d in ("2d", "3d"):
+        cases = [(case, aspect) for dim, case, aspect, _ in CASES if dim == d]
+        lines += ["", "| %s: zero · peak · steady | " % d.upper() +
+                  " | ".join(case for case, _ in cases) + " |",
+                  "|---|" + "---|" * len(cases)]
+        for key, head, dec in ROWS:
+            if skip(d, key):
+                continue
+            cells = [" · ".join(fmt(summary[(d, case)]["%s_%s" % (key, st)], dec) for st in STATES)
+                     for case, _ in cases]
+            lines.append("| %s | %s |" % (head, " | ".join(cells)))
+    return "\n".join(lines)
+
+
+def figures(runs, summary, folder):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    os.makedirs(folder, exist_ok=True)
+    for d in ("2d", "3d"):
+        curves = [(os.path.join(runs, case, dim), label(dim, aspect), "-")
+                  for dim, case, aspect, _ in CASES if dim == d]
+        plot_q_vol(curves, TITLES[d], os.path.join(folder, "q_vol_%s.png" % d))
+    fig, (a, b) = plt.subplots(1, 2, figsize=(10, 4))
+    x = range(len(STATES))
+    for dim, case, aspect, _ in CASES:
+        s = summary[(dim, case)]
+        style = "o-" if dim == "2d" else "s--"
+        lab = "%s %s" % (dim.upper(), label(dim, aspect))
+        a.plot(x, [s["t3_t1_ratio_%s" % st] for st in STATES], style, label=lab)
+        b.plot(x, [s["t2t3_angle_%s" % st] for st in STATES], style, label=lab)
+    for ax, what in ((a, "Σ|T3| / Σ R_eff |T1 × n|"), (b, "angle between T2 and −T3 (deg, |T3|-weighted)")):
+        ax.set_xticks(list(x))
+        ax.set_xticklabels(STATES)
+        ax.set_xlabel("measured state")
+        ax.set_ylabel(what)
+    a.axhline(1, color="k", lw=0.5)
+    b.axhline(0, color="k", lw=0.5)
+    a.legend(fontsize=8)
+    fig.suptitle("Where the three rolling types part ways (disks and spheres: about 1 and 0)")
+    fig.tight_layout()
+    fig.savefig(os.path.join(folder, "ratio_angle.png"), dpi=110)
+    plt.close(fig)
+
+
+def main(argv):
+    args = list(argv)
+    if args == ["--cases"]:
+        for dim, case, _, opts in CASES:
+            print(case, dim, opts)
+        return 0
+    results = figs = None
+    show = False
+    if "--tables" in args:
+        args.remove("--tables")
+        show = True
+    for opt in ("--results", "--figures"):
+        if opt in args:
+            i = args.index(opt)
+            if opt == "--results":
+                results = args[i + 1]
+            else:
+                figs = args[i + 1]
+            del args[i:i + 2]
+    if len(args) != 1:
+        print(__doc__, file=sys.stderr)
+        return 2
+    summary = summarise(args[0])
+    if results:
+        write_summary(summary, os.path.join(results, "summary.csv"))
+    if figs:
+        figures(args[0], summary, figs)
+    if show:
+        print(tables(summary))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
