@@ -25,6 +25,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 
 
 def load(path):
+    """A study's summary.csv (dim, case, key, value) as {(DIM, case): {key: value}}."""
     out = {}
     with open(path, newline="", encoding="utf-8") as f:
         for r in csv.DictReader(f):
@@ -32,22 +33,30 @@ def load(path):
     return out
 
 
-def main(argv):
-    doc_path = os.path.join(HERE, "contact-law.md")
-    res = os.path.join(HERE, "results", "contact-law")
+def page_and_results(argv, page, results, usage):
+    """A numbers check's command line, [--doc FILE] [--results DIR] (defaults: docs/PAGE,
+    docs/results/RESULTS): (doc path, page text, summary data), or None after printing usage."""
+    doc_path, res = os.path.join(HERE, page), os.path.join(HERE, "results", results)
     args = list(argv)
     while args:
         a = args.pop(0)
-        if a == "--doc":
+        if a == "--doc" and args:
             doc_path = args.pop(0)
-        elif a == "--results":
+        elif a == "--results" and args:
             res = args.pop(0)
         else:
-            print(__doc__, file=sys.stderr)
-            return 2
+            print(usage, file=sys.stderr)
+            return None
     with open(doc_path, encoding="utf-8") as f:
         doc = f.read()
-    data = load(os.path.join(res, "summary.csv"))
+    return doc_path, res, doc, load(os.path.join(res, "summary.csv"))
+
+
+def main(argv):
+    got = page_and_results(argv, "contact-law.md", "contact-law", __doc__)
+    if got is None:
+        return 2
+    doc_path, res, doc, data = got
     strength = {h: k for k, h in STRENGTH}
     rows = {h: k for k, h in ROWS}
     errors, seen = [], {"strength": set(), "rolling": set()}

@@ -158,7 +158,9 @@ def figures(runs, summary, folder):
     plt.close(fig)
 
 
-def main(argv):
+def study_main(argv, usage, summarise, tables, figures):
+    """The command line of a study script (this one's, shapes_study.py's): RUNS [--results DIR]
+    [--figures DIR] [--tables], with the study's own summarise, tables and figures."""
     args = list(argv)
     results = figs = None
     show = False
@@ -174,7 +176,7 @@ def main(argv):
                 figs = args[i + 1]
             del args[i:i + 2]
     if len(args) != 1:
-        print(__doc__, file=sys.stderr)
+        print(usage, file=sys.stderr)
         return 2
     summary = summarise(args[0])
     if results:
@@ -184,6 +186,10 @@ def main(argv):
     if show:
         print(tables(summary))
     return 0
+
+
+def main(argv):
+    return study_main(argv, __doc__, summarise, tables, figures)
 
 
 if __name__ == "__main__":

@@ -17,7 +17,7 @@
 #                  its summary goes to docs/results/contact-law-seed/ (not committed)
 #   shapes         docs/shapes-study.md: aspect ratios 1.0 (disks), 1.25, 1.5 (ellipses) on the
 #                  quick preset's 1,200 particles (to 30 % axial strain) and 1.0 (spheres), 1.5
-#                  (prolate spheroids) on its 500 (to 15 %, at strain rate 0.02): five runs,
+#                  (prolate spheroids) on its 500 (to 10 %, at strain rate 0.02): five runs,
 #                  ~25 min of CPU on one core in all; `CL_JOBS=N` runs N side by side
 #   shapes-seed    the same study at the seed sizes and protocol (seed-2d and seed-3d presets,
 #                  to 59 % strain; hours per shaped run); its summary goes to
@@ -187,7 +187,7 @@ fi
 if [[ $study == shapes || $study == shapes-seed ]]; then
   if [[ $study == shapes ]]; then  # the committed study: quick sizes, shorter loadings
     size2="--preset quick --final-strain -0.3"
-    size3="--preset quick --final-strain -0.15 --strain-rate 0.02"
+    size3="--preset quick --final-strain -0.1 --strain-rate 0.02"
     sres="$res/shapes"
   else
     size2="--preset seed-2d"

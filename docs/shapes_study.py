@@ -17,7 +17,7 @@ import os
 import sys
 
 sys.dont_write_bytecode = True  # no __pycache__ in the source tree
-from contact_law_study import STATES, STRENGTH, fmt, plot_q_vol, read_csv, run_summary, write_summary  # noqa: E402,F401
+from contact_law_study import STATES, STRENGTH, fmt, plot_q_vol, run_summary, study_main  # noqa: E402
 
 # (dim, case, aspect, driver options): aspect 1 runs the driver's disk / sphere path
 CASES = [("2d", "a1.0", 1.0, "--dim 2"),
@@ -122,35 +122,11 @@ def figures(runs, summary, folder):
 
 
 def main(argv):
-    args = list(argv)
-    if args == ["--cases"]:
+    if list(argv) == ["--cases"]:
         for dim, case, _, opts in CASES:
             print(case, dim, opts)
         return 0
-    results = figs = None
-    show = False
-    if "--tables" in args:
-        args.remove("--tables")
-        show = True
-    for opt in ("--results", "--figures"):
-        if opt in args:
-            i = args.index(opt)
-            if opt == "--results":
-                results = args[i + 1]
-            else:
-                figs = args[i + 1]
-            del args[i:i + 2]
-    if len(args) != 1:
-        print(__doc__, file=sys.stderr)
-        return 2
-    summary = summarise(args[0])
-    if results:
-        write_summary(summary, os.path.join(results, "summary.csv"))
-    if figs:
-        figures(args[0], summary, figs)
-    if show:
-        print(tables(summary))
-    return 0
+    return study_main(argv, __doc__, summarise, tables, figures)
 
 
 if __name__ == "__main__":

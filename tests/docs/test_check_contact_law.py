@@ -11,6 +11,19 @@ import sys
 import tempfile
 
 
+def expecter(script, path, errors):
+    """expect(label, text, named): runs the numbers check script on text (written to path);
+    named None: it must pass; else it must exit 1 and name `named`. Appends to errors."""
+    def expect(label, text, named):
+        with open(path, "w", encoding="utf-8") as f:
+            f.write(text)
+        p = subprocess.run([sys.executable, script, "--doc", path], stdout=subprocess.PIPE,
+                           stderr=subprocess.STDOUT, universal_newlines=True)
+        if p.returncode != (0 if named is None else 1) or (named and named not in p.stdout):
+            errors.append("%s: exit %d, expected %s\n%s" % (label, p.returncode, named or "a pass", p.stdout))
+    return expect
+
+
 def main():
     root = os.path.abspath(sys.argv[1] if len(sys.argv) > 1 else ".")
     script = os.path.join(root, "docs", "check_contact_law.py")
@@ -24,14 +37,7 @@ def main():
     with tempfile.TemporaryDirectory() as tmp:
         path = os.path.join(tmp, "contact-law.md")
 
-        def expect(label, text, named):
-            with open(path, "w", encoding="utf-8") as f:
-                f.write(text)
-            p = subprocess.run([sys.executable, script, "--doc", path], stdout=subprocess.PIPE,
-                               stderr=subprocess.STDOUT, universal_newlines=True)
-            if p.returncode != (0 if named is None else 1) or (named and named not in p.stdout):
-                errors.append("%s: exit %d, expected %s\n%s" % (label, p.returncode, named or "a pass", p.stdout))
-
+        expect = expecter(script, path, errors)
         expect("unchanged page", doc, None)
         for k, row in enumerate(rows):
             # the last digit of the row's last number, plus one
