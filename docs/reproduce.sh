@@ -16,9 +16,10 @@
 #                  to 59 % strain: ten runs, ~0.5 to ~3 h each with the present law's cost);
 #                  its summary goes to docs/results/contact-law-seed/ (not committed)
 #   shapes         docs/shapes-study.md: aspect ratios 1.0 (disks), 1.25, 1.5 (ellipses) on the
-#                  quick preset's 1,200 particles (to 30 % axial strain) and 1.0 (spheres), 1.5
-#                  (prolate spheroids) on its 500 (to 10 %, at strain rate 0.02): five runs,
-#                  ~25 min of CPU on one core in all; `CL_JOBS=N` runs N side by side
+#                  quick preset's 1,200 particles (to 30 % axial strain), spheres on its 500 (to
+#                  10 %, at strain rate 0.02), and spheres and prolate spheroids of aspect 1.5
+#                  on the tiny preset's 300 (to 5 %): six runs (docs/shapes_study.py --cases),
+#                  ~12 min of CPU on one core in all; `CL_JOBS=N` runs N side by side
 #   shapes-seed    the same study at the seed sizes and protocol (seed-2d and seed-3d presets,
 #                  to 59 % strain; hours per shaped run); its summary goes to
 #                  docs/results/shapes-seed/ (not committed)
@@ -100,8 +101,8 @@ run_bg() {
   local log="$1"
   shift
   say "running: $*   (log: $log)"
-  if [[ -x /usr/bin/time ]]; then /usr/bin/time -v "$@" >"$log" 2>&1 &
-  else "$@" >"$log" 2>&1 & fi
+  if [[ -x /usr/bin/time ]]; then /usr/bin/time -v "$@" </dev/null >"$log" 2>&1 &
+  else "$@" </dev/null >"$log" 2>&1 & fi
   pids+=($!)
   if ((${#pids[@]} >= ${CL_JOBS:-1})); then
     wait "${pids[0]}" || { echo "a run failed (see its run log)" >&2; exit 1; }
@@ -185,25 +186,17 @@ fi
 # docs/shapes_study.py --cases, then docs/shapes_study.py (summary.csv and figures) and its
 # numbers check.
 if [[ $study == shapes || $study == shapes-seed ]]; then
-  if [[ $study == shapes ]]; then  # the committed study: quick sizes, shorter loadings
-    size2="--preset quick --final-strain -0.3"
-    size3="--preset quick --final-strain -0.1 --strain-rate 0.02"
-    sres="$res/shapes"
-  else
-    size2="--preset seed-2d"
-    size3="--preset seed-3d"
-    sres="$res/shapes-seed"
-  fi
+  if [[ $study == shapes ]]; then sel=(); sres="$res/shapes"  # the committed study
+  else sel=(--seed); sres="$res/shapes-seed"; fi
   out="$runs/$study"
   if ((run)); then
     build_driver
     [[ ! -e $out ]] || { echo "reproduce.sh: $out exists; remove it, or pass --no-run to reuse its runs" >&2; exit 2; }
     while read -r name d copts; do
-      if [[ $d == 2d ]]; then szopts="$size2"; else szopts="$size3"; fi
       mkdir -p "$out/$name"
       # shellcheck disable=SC2086
-      run_bg "$out/$name/run-$d.log" "$dem" $szopts $copts --threads 1 -o "$out/$name"
-    done < <("$py" docs/shapes_study.py --cases)
+      run_bg "$out/$name/run-$d.log" "$dem" $copts --threads 1 -o "$out/$name"
+    done < <("$py" docs/shapes_study.py --cases "${sel[@]}")
     wait_all
     say "runs finished after $(( (SECONDS - started) / 60 )) min"
   fi
@@ -212,7 +205,7 @@ if [[ $study == shapes || $study == shapes-seed ]]; then
     say "numbers check: $py docs/check_shapes.py"
     "$py" docs/check_shapes.py || say "(the numbers quoted in docs/shapes-study.md no longer all match: see above)"
   else  # not committed: the summary beside the committed one, the figures in the run folder
-    "$py" docs/shapes_study.py "$out" --results "$sres" --figures "$out/figures" --tables
+    "$py" docs/shapes_study.py "$out" --results "$sres" --figures "$out/figures" --tables --seed
   fi
   exit
 fi

@@ -1,8 +1,8 @@
 #!/usr/bin/python3
 """The aspect-ratio study of docs/shapes-study.md, from finished driver runs.
 
-Usage:  /usr/bin/python3 docs/shapes_study.py RUNS [--results DIR] [--figures DIR] [--tables]
-        /usr/bin/python3 docs/shapes_study.py --cases
+Usage:  /usr/bin/python3 docs/shapes_study.py RUNS [--results DIR] [--figures DIR] [--tables] [--seed]
+        /usr/bin/python3 docs/shapes_study.py --cases [--seed]
 
 RUNS holds one driver run per case (CASES below: RUNS/<case>/2d or RUNS/<case>/3d, each with
 history.csv and table.csv, as `docs/reproduce.sh shapes` makes them). Writes DIR/summary.csv
@@ -11,6 +11,7 @@ the figures (q/p0 and volumetric strain against the axial strain per aspect rati
 dimension; the ratio |Type 3| / (R_eff |Type 1 × n|) and the Type 2–Type 3 angle at the zero,
 peak and steady states). --tables prints the page's tables from the summary. --cases prints
 one line per case, "case dim driver-options", for docs/reproduce.sh (the cases' one home).
+--seed: the cases at the seed sizes (SEED_CASES) instead of the committed study's.
 Needs numpy and matplotlib (Debian's python3-numpy, python3-matplotlib).
 """
 import os
@@ -19,12 +20,25 @@ import sys
 sys.dont_write_bytecode = True  # no __pycache__ in the source tree
 from contact_law_study import STATES, STRENGTH, fmt, plot_q_vol, run_summary, study_main  # noqa: E402
 
-# (dim, case, aspect, driver options): aspect 1 runs the driver's disk / sphere path
-CASES = [("2d", "a1.0", 1.0, "--dim 2"),
-         ("2d", "a1.25", 1.25, "--dim 2 --shape ellipse --aspect 1.25"),
-         ("2d", "a1.5", 1.5, "--dim 2 --shape ellipse --aspect 1.5"),
-         ("3d", "a1.0", 1.0, "--dim 3"),
-         ("3d", "a1.5", 1.5, "--dim 3 --shape ellipsoid --aspect 1.5")]
+# (dim, case, aspect, size, shape options): aspect 1 runs the driver's disk / sphere path. The
+# committed study's 3D spheroids are at the tiny preset's size, beside its spheres: at the
+# quick preset's 500 the frictionless compaction of the spheroids did not converge
+# (docs/shapes-study.md).
+CASES = [("2d", "a1.0", 1.0, "quick", ""),
+         ("2d", "a1.25", 1.25, "quick", "--shape ellipse --aspect 1.25"),
+         ("2d", "a1.5", 1.5, "quick", "--shape ellipse --aspect 1.5"),
+         ("3d", "a1.0", 1.0, "quick", ""),
+         ("3d", "tiny-a1.0", 1.0, "tiny", ""),
+         ("3d", "tiny-a1.5", 1.5, "tiny", "--shape ellipsoid --aspect 1.5")]
+# the same study at the seed sizes (docs/reproduce.sh shapes-seed; not committed)
+SEED_CASES = [(d, c, a, "seed", o) for d, c, a, size, o in CASES if size == "quick"] + \
+    [("3d", "a1.5", 1.5, "seed", "--shape ellipsoid --aspect 1.5")]
+# the driver's options of each size and dimension
+SIZES = {("quick", "2d"): "--preset quick --dim 2 --final-strain -0.3",
+         ("quick", "3d"): "--preset quick --dim 3 --final-strain -0.1 --strain-rate 0.02",
+         ("tiny", "3d"): "--preset tiny --dim 3",
+         ("seed", "2d"): "--preset seed-2d",
+         ("seed", "3d"): "--preset seed-3d"}
 # rows of table.csv quoted at the three states (key -> page label, decimals)
 ROWS = [("q_over_p0", "q/p0", 2), ("coordination", "2M/N", 2), ("void_ratio", "e", 3),
         ("type3_abs_mean", "\\|Mean(du^roll3)\\|/(D̄dε)", 3),
@@ -52,14 +66,29 @@ def label(dim, aspect):
     return "%s, aspect %s" % ("ellipses" if dim == "2d" else "spheroids", aspect)
 
 
-def summarise(runs):
-    """{(dim, case): {key: value}} from the runs (the aspect ratio as key 'aspect')."""
+def summarise(runs, cases=CASES):
+    """{(dim, case): {key: value}} from the runs (the aspect ratio as key 'aspect'; 'finished'
+    0 for a case whose run has no table.csv: said on stderr, left out of tables and figures)."""
     out = {}
-    for dim, case, aspect, _ in CASES:
-        s = run_summary(os.path.join(runs, case, dim), [(k, h) for k, h, _ in ROWS])
+    for dim, case, aspect, _, _ in cases:
+        folder = os.path.join(runs, case, dim)
+        if os.path.isfile(os.path.join(folder, "table.csv")):
+            s = run_summary(folder, [(k, h) for k, h, _ in ROWS])
+            s["finished"] = 1
+        else:
+            print("shapes_study: %s %s: no finished run in %s (left out of the tables and "
+                  "figures)" % (dim, case, folder), file=sys.stderr)
+            s = {"finished": 0}
         s["aspect"] = aspect
         out[(dim, case)] = s
     return out
+
+
+def finished(summary, d=None):
+    """(dim, case, aspect) of the cases of summary whose runs finished (of dimension d, if
+    given), in the summary's order."""
+    return [(dim, case, s["aspect"]) for (dim, case), s in summary.items()
+            if s["finished"] and d in (None, dim)]
 
 
 def skip(dim, key):
@@ -72,12 +101,12 @@ def tables(summary):
     states (zero · peak · steady), one column per case."""
     lines = ["| dim | case | aspect | " + " | ".join(h for _, h in STRENGTH) + " |",
              "|---|---|---|" + "---|" * len(STRENGTH)]
-    for dim, case, aspect, _ in CASES:
+    for dim, case, aspect in finished(summary):
         s = summary[(dim, case)]
         cells = [fmt(s[k], STRENGTH_DEC[k]) for k, _ in STRENGTH]
         lines.append("| %s | %s | %s | %s |" % (dim.upper(), case, aspect, " | ".join(cells)))
     for d in ("2d", "3d"):
-        cases = [(case, aspect) for dim, case, aspect, _ in CASES if dim == d]
+        cases = [(case, aspect) for _, case, aspect in finished(summary, d)]
         lines += ["", "| %s: zero · peak · steady | " % d.upper() +
                   " | ".join(case for case, _ in cases) + " |",
                   "|---|" + "---|" * len(cases)]
@@ -97,11 +126,11 @@ def figures(runs, summary, folder):
     os.makedirs(folder, exist_ok=True)
     for d in ("2d", "3d"):
         curves = [(os.path.join(runs, case, dim), label(dim, aspect), "-")
-                  for dim, case, aspect, _ in CASES if dim == d]
+                  for dim, case, aspect in finished(summary, d)]
         plot_q_vol(curves, TITLES[d], os.path.join(folder, "q_vol_%s.png" % d))
     fig, (a, b) = plt.subplots(1, 2, figsize=(10, 4))
     x = range(len(STATES))
-    for dim, case, aspect, _ in CASES:
+    for dim, case, aspect in finished(summary):
         s = summary[(dim, case)]
         style = "o-" if dim == "2d" else "s--"
         lab = "%s %s" % (dim.upper(), label(dim, aspect))
@@ -122,11 +151,16 @@ def figures(runs, summary, folder):
 
 
 def main(argv):
-    if list(argv) == ["--cases"]:
-        for dim, case, _, opts in CASES:
-            print(case, dim, opts)
+    args = list(argv)
+    seed = "--seed" in args
+    if seed:
+        args.remove("--seed")
+    cases = SEED_CASES if seed else CASES
+    if args == ["--cases"]:
+        for dim, case, _, size, opts in cases:
+            print(case, dim, SIZES[(size, dim)], opts)
         return 0
-    return study_main(argv, __doc__, summarise, tables, figures)
+    return study_main(args, __doc__, lambda runs: summarise(runs, cases), tables, figures)
 
 
 if __name__ == "__main__":

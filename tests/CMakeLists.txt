@@ -311,6 +311,12 @@ add_test(NAME docs.contact_law
 add_test(NAME docs.contact_law_check_detects_slips
   COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/docs/test_check_contact_law.py"
           "${PROJECT_SOURCE_DIR}")
+# ... and every number of docs/shapes-study.md's tables (docs/check_shapes.py).
+add_test(NAME docs.shapes_study
+  COMMAND Python3::Interpreter "${PROJECT_SOURCE_DIR}/docs/check_shapes.py")
+add_test(NAME docs.shapes_study_check_detects_slips
+  COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/docs/test_check_shapes.py"
+          "${PROJECT_SOURCE_DIR}")
 
 # ---- Packaging: install, find_package, add_subdirectory and pkg-config consumers.
 if(ROLLKIN_BUILD_PACKAGE_TESTS)
