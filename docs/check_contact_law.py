@@ -52,6 +52,17 @@ def page_and_results(argv, page, results, usage):
     return doc_path, res, doc, load(os.path.join(res, "summary.csv"))
 
 
+def report(name, errors, checked, doc_path, res):
+    """Prints a numbers check's mismatches (or its count of matches): the exit code."""
+    for e in errors:
+        print("%s: %s" % (name, e))
+    if errors:
+        print("%s: %d mismatch(es) in %s" % (name, len(errors), doc_path))
+        return 1
+    print("%s: %d numbers of %s match %s" % (name, checked, os.path.basename(doc_path), res))
+    return 0
+
+
 def main(argv):
     got = page_and_results(argv, "contact-law.md", "contact-law", __doc__)
     if got is None:
@@ -96,13 +107,7 @@ def main(argv):
     for kind in ("strength", "rolling"):
         for d, c in sorted(want - seen[kind]):
             errors.append("the %s table has no row for %s %s" % (kind, d, c))
-    for e in errors:
-        print("check_contact_law: " + e)
-    if errors:
-        print("check_contact_law: %d mismatch(es) in %s" % (len(errors), doc_path))
-        return 1
-    print("check_contact_law: %d numbers of %s match %s" % (checked, os.path.basename(doc_path), res))
-    return 0
+    return report("check_contact_law", errors, checked, doc_path, res)
 
 
 if __name__ == "__main__":

@@ -15,11 +15,10 @@ Usage:  /usr/bin/python3 docs/check_shapes.py [--doc FILE] [--results DIR]
 Standard library only. Not checked: the CPU times (measurements of one session) and the
 prose's rounded restatements of the tables.
 """
-import os
 import sys
 
 sys.dont_write_bytecode = True  # no __pycache__ in the source tree
-from check_contact_law import page_and_results  # noqa: E402
+from check_contact_law import page_and_results, report  # noqa: E402
 from check_reproduction import numbers, tables  # noqa: E402
 from reproduction_data import same, show  # noqa: E402
 from shapes_study import CASES, ROWS, STATES, STRENGTH, skip  # noqa: E402
@@ -96,13 +95,7 @@ def main(argv):
         missing = [k for k, _, _ in ROWS if not skip(d, k) and k not in seen_rows.get(key, set())]
         if missing:
             errors.append("the %s table has no %s for %s %s" % (key[0], ", ".join(missing), key[0], c))
-    for e in errors:
-        print("check_shapes: " + e)
-    if errors:
-        print("check_shapes: %d mismatch(es) in %s" % (len(errors), doc_path))
-        return 1
-    print("check_shapes: %d numbers of %s match %s" % (checked, os.path.basename(doc_path), res))
-    return 0
+    return report("check_shapes", errors, checked, doc_path, res)
 
 
 if __name__ == "__main__":
