@@ -3,8 +3,8 @@
 #
 #   bash docs/reproduce.sh STUDY [--no-run]
 #
-#   seed-2d        10,816 disks, strain rate 2e-3        (~15 min on one idle core)
-#   seed-3d        4,096 spheres, strain rate 2e-3       (~31 min)
+#   seed-2d        10,816 disks, strain rate 2e-3        (~16 min on one core)
+#   seed-3d        4,096 spheres, strain rate 2e-3       (~45 min, measured on a shared machine)
 #   seed-2d-rate   the 2D rate check, strain rate 5e-4   (~43 min)
 #   seed-3d-rate   the 3D rate check, strain rate 1e-3   (~68 min)
 #   fig3           only the combined 2D + 3D Fig. 3, from existing seed-2d and seed-3d runs
