@@ -2,6 +2,7 @@
 // force loop and single(); the coefficients are in pair_rollkin_granular_coeffs.cpp.
 #include "pair_rollkin_granular.h"
 
+#include <rollkin/detail/batch_simd.hpp>
 #include <rollkin/springs.hpp>
 
 #include "atom.h"
@@ -201,7 +202,7 @@ void PairRollkinGranular::init_style() {
 }
 
 
-auto PairRollkinGranular::contact(int i, int j, double rsq, double *hist, bool update_history) {
+ROLLKIN_INLINE auto PairRollkinGranular::contact(int i, int j, double rsq, double *hist, bool update_history) {
   double **x = atom->x, **v = atom->v, **omega = atom->omega;
   const double *radius = atom->radius, *rmass = atom->rmass;
   const double radi = radius[i], radj = radius[j], radsum = radi + radj;
@@ -261,6 +262,18 @@ auto PairRollkinGranular::contact(int i, int j, double rsq, double *hist, bool u
 void PairRollkinGranular::compute(int eflag, int vflag) {
   ev_init(eflag, vflag);
   const bool update_history = !update->setupflag;
+#if ROLLKIN_SIMD_DISPATCH
+  if (rollkin::detail::vex_encoding()) {
+    pairs_vex(update_history);
+    return;
+  }
+#endif
+  pairs(update_history);
+}
+
+ROLLKIN_TARGET_VEX void PairRollkinGranular::pairs_vex(bool update_history) { pairs(update_history); }
+
+ROLLKIN_INLINE void PairRollkinGranular::pairs(bool update_history) {
   double **x = atom->x, **f = atom->f, **torque = atom->torque;
   const double *radius = atom->radius;
   const int nlocal = atom->nlocal, newton_pair = force->newton_pair;

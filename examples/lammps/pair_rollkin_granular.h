@@ -69,6 +69,10 @@ class PairRollkinGranular : public LAMMPS_NS::Pair {
   /// with history `hist` (updated when `update`): rollkin::spring_update_unchecked's response
   /// (stops the run with the status's message unless ok).
   auto contact(int i, int j, double rsq, double *hist, bool update);
+  /// compute()'s loop over the neighbour list, and its VEX clone (bitwise the same results:
+  /// rollkin::detail::vex_encoding), which compute() runs where the CPU has AVX.
+  void pairs(bool update_history);
+  void pairs_vex(bool update_history);
 
   std::vector<GranularCoeffs> coeffs_;  // (ntypes+1)^2, [i*(ntypes+1)+j]
   std::vector<double> maxrad_;          // largest radius per type

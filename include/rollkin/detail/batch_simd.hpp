@@ -25,8 +25,11 @@
 #define ROLLKIN_SIMD_DISPATCH 1
 #define ROLLKIN_TARGET_AVX2 __attribute__((target("avx2,fma")))
 #define ROLLKIN_TARGET_AVX512 __attribute__((target("avx512f,avx512dq,avx512vl,avx512bw,avx2,fma")))
+/// A hot loop's clone in the VEX (AVX) encoding of the same SSE2 arithmetic (`vex_encoding()`).
+#define ROLLKIN_TARGET_VEX __attribute__((target("avx")))
 #else
 #define ROLLKIN_SIMD_DISPATCH 0
+#define ROLLKIN_TARGET_VEX
 #endif
 #if defined(__SSE2__) || ROLLKIN_SIMD_DISPATCH
 #include <immintrin.h>
@@ -54,12 +57,13 @@ inline SimdPath simd_path_from_env() {
 
 /// The CPU's paths and ROLLKIN_SIMD, found once per program.
 struct SimdPaths {
-  bool avx2 = false, avx512 = false;
+  bool avx = false, avx2 = false, avx512 = false;
   SimdPath env = SimdPath::automatic;
   static SimdPaths detect() {
     SimdPaths s;
 #if ROLLKIN_SIMD_DISPATCH
     __builtin_cpu_init();
+    s.avx = __builtin_cpu_supports("avx");
     s.avx2 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
     s.avx512 = s.avx2 && __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
                __builtin_cpu_supports("avx512vl") && __builtin_cpu_supports("avx512bw");
@@ -72,6 +76,17 @@ struct SimdPaths {
     return s;
   }
 };
+
+/// Whether a hot loop that has a `ROLLKIN_TARGET_VEX` clone runs it: the CPU has AVX and
+/// ROLLKIN_SIMD is not `generic`. The clone runs the same operations in the same order, so its
+/// results are bitwise those of the SSE2 code: no FMA (target "avx" only: nothing to contract
+/// into), and Eigen's packets stay SSE2 (the TU's __AVX__ is unset), only encoded with three
+/// operands, which saves the register copies of the two-operand form (a quarter of the contact
+/// law's instructions). Used by the LAMMPS pair style's compute() (docs/pair-style.md, "Cost").
+inline bool vex_encoding() {
+  const SimdPaths& s = SimdPaths::get();
+  return s.avx && s.env != SimdPath::generic;
+}
 
 /// The path a request runs: automatic is ROLLKIN_SIMD, else the widest the CPU has; a path the
 /// CPU lacks falls to the widest one below it.
