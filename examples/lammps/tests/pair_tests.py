@@ -348,7 +348,8 @@ def case_slip():
 
 def case_with_compute():
     """The trajectory is bitwise the same with and without compute rollkin/contacts (evaluated
-    and dumped every step), 1 and 2 ranks."""
+    and dumped every step), 1 and 2 ranks; and with compute()'s plain loop (ROLLKIN_SIMD=generic)
+    instead of its VEX clone (the default where the CPU has AVX)."""
     d = workdir("pair_with_compute")
     extra = ("compute rk all rollkin/contacts\nthermo_style custom step c_rk[1] c_rk[4]\nthermo 1\n"
              "dump dl all local 1 pairs.dump c_rk[*]\n")
@@ -363,6 +364,13 @@ def case_with_compute():
         check(a == b, "np %d: the trajectory changes with compute rollkin/contacts" % np)
         check(os.path.getsize(os.path.join(d, "pairs.dump")) > 0, "no dump local written")
         print("pair_with_compute np %d: 200 steps, bitwise the same with the compute every step" % np)
+    env = dict(os.environ, ROLLKIN_SIMD="generic")
+    with open(os.path.join(d, "in.plain"), "w") as f:
+        f.write(header() + DEFAULT + MOTION + "run 200\n" + DUMP.format(out="plain.dump"))
+    lammps("in.plain", d, env=env)
+    check(open(os.path.join(d, "plain.dump")).read() == open(os.path.join(d, "without_np1.dump")).read(),
+          "the VEX clone of compute() changes the trajectory")
+    print("pair_with_compute: bitwise the same with the plain loop (ROLLKIN_SIMD=generic)")
 
 
 def cross(a, b):
