@@ -311,6 +311,12 @@ add_test(NAME docs.contact_law
 add_test(NAME docs.contact_law_check_detects_slips
   COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/docs/test_check_contact_law.py"
           "${PROJECT_SOURCE_DIR}")
+# ... and every number of docs/pair-style.md's triaxial-study tables (docs/check_pair_study.py).
+add_test(NAME docs.pair_study
+  COMMAND Python3::Interpreter "${PROJECT_SOURCE_DIR}/docs/check_pair_study.py")
+add_test(NAME docs.pair_study_check_detects_slips
+  COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/docs/test_check_pair_study.py"
+          "${PROJECT_SOURCE_DIR}")
 
 # ---- Packaging: install, find_package, add_subdirectory and pkg-config consumers.
 if(ROLLKIN_BUILD_PACKAGE_TESTS)

@@ -16,71 +16,30 @@
 # per velocity: GR = 100 x the mean m_eff (printed). Writes OUT/<case>_mu<mu_r>.csv (step,
 # strain, q/p0, lateral stress/p0, contacts, 2M/N, mean |Type 3|/(D e'), mean |Type 1 x n|/e',
 # mean |twist|/e', every 200 steps; the driver's, to the same strain: step, strain, q/p0,
-# lateral stress/p0 = p/p0 - q/(3 p0), contacts) and prints the tables.
+# lateral stress/p0 = p/p0 - q/(3 p0), contacts) and prints the tables (pair_study_report.py,
+# whose definitions docs/check_pair_study.py compares the page with).
 #
-#   bash bench/lammps/pair_study.sh RMP OUT RUN0 RUN1 [--strain S] [--erate E] [--dt DT]
+#   bash bench/lammps/pair_study.sh RMP OUT RUN0 RUN1 [--strain S] [--erate E] [--dt DT] [--jobs J]
 #        RMP: build/release/examples/lammps/rollkin-lmp; S: the LAMMPS runs' final strain
 #        (default -0.041); E: the driver's strain rate (default 0.02); DT: its time step (default:
-#        from RUN1/../run-3d.log or run.log)
+#        from RUN1/../run-3d.log or run.log); J: LAMMPS runs at a time, 1 or 2 (default 2)
 #   bash bench/lammps/pair_study.sh --report OUT          (the tables again)
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
-report() {  # OUT
-  /usr/bin/python3 - "$1" <<'EOF'
-import csv, os, sys
-out = sys.argv[1]
-
-def rows(name):
-    p = os.path.join(out, name)
-    return [{k: float(v) for k, v in r.items()} for r in csv.DictReader(open(p))] if os.path.exists(p) else []
-
-def at(rs, s, key):
-    """key at strain s, linear in the record (strain decreasing)."""
-    for a, b in zip(rs, rs[1:]):
-        if (a["strain"] - s) * (b["strain"] - s) <= 0 and a["strain"] != b["strain"]:
-            return a[key] + (b[key] - a[key]) * (s - a["strain"]) / (b["strain"] - a["strain"])
-    return float("nan")
-
-print("q/p0 at matched strain")
-print("| mu_r | strain | pair granular | rollkin (default) | rollkin / granular "
-      "| rollkin, no twisting | driver | no twisting / driver | σ_lat/p0 no twisting | σ_lat/p0 driver |")
-print("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|")
-for mu in ("0", "0.1"):
-    g, r, n, d = (rows("%s_mu%s.csv" % (c, mu)) for c in ("granular", "rollkin", "rollkin_nt", "driver"))
-    end = max(x[-1]["strain"] for x in (g, r, n))
-    for s in (-1.7e-3, -3.4e-3, -0.01, -0.02, -0.04):
-        if s < end - 1e-9:
-            continue
-        qg, qr, qn, qd = (at(x, s, "q_over_p0") for x in (g, r, n, d))
-        ln, ld = (at(x, s, "lateral_over_p0") for x in (n, d))
-        print("| %s | %.3g | %.3f | %.3f | %.4f | %.3f | %.3f | %.3f | %.3f | %.3f |"
-              % (mu, s, qg, qr, qr / qg, qn, qd, qn / qd, ln, ld))
-print()
-print("compute rollkin/contacts, means over the records of the last quarter of the strain (rates; e' the strain rate)")
-print("| mu_r | run | strain | contacts | 2M/N | mean \\|Type 3\\|/(D e') | mean \\|Type 1 x n\\|/e' "
-      "| mean \\|twist\\|/e' |")
-print("|---|---|---|---:|---:|---:|---:|---:|")
-keys = ("contacts", "coordination", "type3_mean", "type1_mean", "twist_mean")
-for mu in ("0", "0.1"):
-    for c in ("granular", "rollkin", "rollkin_nt"):
-        x = rows("%s_mu%s.csv" % (c, mu))
-        if x:
-            late = [r for r in x if r["strain"] <= 0.75 * x[-1]["strain"]]
-            m = [sum(r[k] for r in late) / len(late) for k in keys]
-            print("| %s | %s | %.3g to %.3g | %.0f | %.3f | %.3f | %.3f | %.3f |"
-                  % ((mu, c, late[0]["strain"], late[-1]["strain"]) + tuple(m)))
-EOF
+report() {  # OUT: the tables (bench/lammps/pair_study_report.py)
+  /usr/bin/python3 "$here/pair_study_report.py" "$1"
 }
 if [[ "${1:-}" == "--report" ]]; then report "$2"; exit 0; fi
-(($# >= 4)) || { sed -n '2,24p' "$0" >&2; exit 2; }
+(($# >= 4)) || { sed -n '2,25p' "$0" >&2; exit 2; }
 lmp="$(realpath "$1")" out="$(realpath -m "$2")" run0="$(realpath "$3")" run1="$(realpath "$4")"
 shift 4
-strain=-0.041 erate=0.02 dt=""
+strain=-0.041 erate=0.02 dt="" jobs=2
 while (($#)); do
   case "$1" in
     --strain) strain="$2"; shift 2 ;;
     --erate) erate="$2"; shift 2 ;;
     --dt) dt="$2"; shift 2 ;;
+    --jobs) jobs="$2"; shift 2 ;;
     *) echo "unknown option $1" >&2; exit 2 ;;
   esac
 done
@@ -138,11 +97,17 @@ lammps_case() {  # case mu
   [[ $(wc -l < "$out/${c}_mu$mu.csv") -gt 10 ]] || { echo "LAMMPS $c mu_r $mu printed no q/p0" >&2; exit 1; }
   echo "$c mu_r $mu: $(grep -m1 '^Loop time' "$work/log.${c}_mu$mu") ($((SECONDS - start)) s)" >&2
 }
+[[ $jobs == 1 || $jobs == 2 ]] || { echo "--jobs is 1 or 2" >&2; exit 2; }
 for mu in 0 0.1; do
-  lammps_case rollkin $mu &
-  p=$!
-  lammps_case granular $mu
-  wait $p
+  if [[ $jobs == 2 ]]; then
+    lammps_case rollkin $mu &
+    p=$!
+    lammps_case granular $mu
+    wait $p
+  else
+    lammps_case rollkin $mu
+    lammps_case granular $mu
+  fi
   lammps_case rollkin_nt $mu
 done
 report "$out"
