@@ -10,8 +10,9 @@
 #   rollkin_nt  the same without twisting: the driver's law
 #   driver      the driver's own run of that law (its history.csv)
 # RUN0 and RUN1 are the 3d/ folders of driver runs with --k-roll 1e5 --gamma-roll 100 and
-# --mu-roll 0 and 0.1, twisting off (the contact-law study's: `docs/reproduce.sh contact-law`,
-# quick preset, 500 spheres, strain rate 0.02). LAMMPS starts from each run's state at the start
+# --mu-roll 0 and 0.1, twisting off: the contact-law study's (`docs/reproduce.sh contact-law`,
+# quick preset, 500 spheres, strain rate 0.02), or seed-3d runs (4,096 spheres, --erate 0.002;
+# docs/pair-style.md has both commands). LAMMPS starts from each run's state at the start
 # of loading (packing_to_lammps.py). The driver's rolling dashpot is gamma_r m_eff v, LAMMPS's
 # per velocity: GR = 100 x the mean m_eff (printed). Writes OUT/<case>_mu<mu_r>.csv (step,
 # strain, q/p0, lateral stress/p0, contacts, 2M/N, mean |Type 3|/(D e'), mean |Type 1 x n|/e',
@@ -20,26 +21,29 @@
 # whose definitions docs/check_pair_study.py compares the page with).
 #
 #   bash bench/lammps/pair_study.sh RMP OUT RUN0 RUN1 [--strain S] [--erate E] [--dt DT] [--jobs J]
+#        [--strains LIST]
 #        RMP: build/release/examples/lammps/rollkin-lmp; S: the LAMMPS runs' final strain
 #        (default -0.041); E: the driver's strain rate (default 0.02); DT: its time step (default:
-#        from RUN1/../run-3d.log or run.log); J: LAMMPS runs at a time, 1 or 2 (default 2)
-#   bash bench/lammps/pair_study.sh --report OUT          (the tables again)
+#        from RUN1/../run-3d.log or run.log); J: LAMMPS runs at a time, 1 or 2 (default 2);
+#        LIST: the strains of the q/p0 table (default -1.7e-3,-3.4e-3,-0.01,-0.02,-0.04)
+#   bash bench/lammps/pair_study.sh --report OUT [--strains LIST]      (the tables again)
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
-report() {  # OUT: the tables (bench/lammps/pair_study_report.py)
-  /usr/bin/python3 "$here/pair_study_report.py" "$1"
+report() {  # OUT [--strains LIST]: the tables (bench/lammps/pair_study_report.py)
+  /usr/bin/python3 "$here/pair_study_report.py" "$@"
 }
-if [[ "${1:-}" == "--report" ]]; then report "$2"; exit 0; fi
-(($# >= 4)) || { sed -n '2,25p' "$0" >&2; exit 2; }
+if [[ "${1:-}" == "--report" ]]; then shift; report "$@"; exit 0; fi
+(($# >= 4)) || { sed -n '2,29p' "$0" >&2; exit 2; }
 lmp="$(realpath "$1")" out="$(realpath -m "$2")" run0="$(realpath "$3")" run1="$(realpath "$4")"
 shift 4
-strain=-0.041 erate=0.02 dt="" jobs=2
+strain=-0.041 erate=0.02 dt="" jobs=2 strains=()
 while (($#)); do
   case "$1" in
     --strain) strain="$2"; shift 2 ;;
     --erate) erate="$2"; shift 2 ;;
     --dt) dt="$2"; shift 2 ;;
     --jobs) jobs="$2"; shift 2 ;;
+    --strains) strains=(--strains "$2"); shift 2 ;;
     *) echo "unknown option $1" >&2; exit 2 ;;
   esac
 done
@@ -110,5 +114,5 @@ for mu in 0 0.1; do
   fi
   lammps_case rollkin_nt $mu
 done
-report "$out"
+report "$out" "${strains[@]}"
 echo "wall time: $((SECONDS - start)) s" >&2
