@@ -21,11 +21,12 @@
 # whose definitions docs/check_pair_study.py compares the page with).
 #
 #   bash bench/lammps/pair_study.sh RMP OUT RUN0 RUN1 [--strain S] [--erate E] [--dt DT] [--jobs J]
-#        [--strains LIST]
+#        [--strains LIST] [--mus MUS]
 #        RMP: build/release/examples/lammps/rollkin-lmp; S: the LAMMPS runs' final strain
 #        (default -0.041); E: the driver's strain rate (default 0.02); DT: its time step (default:
 #        from RUN1/../run-3d.log or run.log); J: LAMMPS runs at a time, 1 or 2 (default 2);
-#        LIST: the strains of the q/p0 table (default -1.7e-3,-3.4e-3,-0.01,-0.02,-0.04)
+#        LIST: the strains of the q/p0 table (default -1.7e-3,-3.4e-3,-0.01,-0.02,-0.04);
+#        MUS: "0", "0.1" or "0 0.1" (default), the cases to run now (into the same OUT)
 #   bash bench/lammps/pair_study.sh --report OUT [--strains LIST]      (the tables again)
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
@@ -33,10 +34,10 @@ report() {  # OUT [--strains LIST]: the tables (bench/lammps/pair_study_report.p
   /usr/bin/python3 "$here/pair_study_report.py" "$@"
 }
 if [[ "${1:-}" == "--report" ]]; then shift; report "$@"; exit 0; fi
-(($# >= 4)) || { sed -n '2,29p' "$0" >&2; exit 2; }
-lmp="$(realpath "$1")" out="$(realpath -m "$2")" run0="$(realpath "$3")" run1="$(realpath "$4")"
+(($# >= 4)) || { sed -n '2,30p' "$0" >&2; exit 2; }
+lmp="$(realpath "$1")" out="$(realpath -m "$2")" run0="$(realpath -m "$3")" run1="$(realpath -m "$4")"
 shift 4
-strain=-0.041 erate=0.02 dt="" jobs=2 strains=()
+strain=-0.041 erate=0.02 dt="" jobs=2 strains=() mus="0 0.1"
 while (($#)); do
   case "$1" in
     --strain) strain="$2"; shift 2 ;;
@@ -44,17 +45,22 @@ while (($#)); do
     --dt) dt="$2"; shift 2 ;;
     --jobs) jobs="$2"; shift 2 ;;
     --strains) strains=(--strains "$2"); shift 2 ;;
+    --mus) mus="$2"; shift 2 ;;
     *) echo "unknown option $1" >&2; exit 2 ;;
   esac
 done
 [[ -x "$lmp" ]] || { echo "not an executable: $lmp" >&2; exit 2; }
-for r in "$run0" "$run1"; do
+runs=()
+for mu in $mus; do
+  case $mu in 0) runs+=("$run0") ;; 0.1) runs+=("$run1") ;; *) echo "--mus: 0 and/or 0.1" >&2; exit 2 ;; esac
+done
+for r in "${runs[@]}"; do
   [[ -f "$r/state_zero.json" && -f "$r/particles_zero.csv" && -f "$r/history.csv" ]] ||
     { echo "$r is not a finished driver run's 3d/ folder" >&2; exit 2; }
 done
 if [[ -z "$dt" ]]; then
-  log="$run1/../run-3d.log"  # docs/reproduce.sh's name; run.log otherwise
-  [[ -f "$log" ]] || log="$run1/../run.log"
+  log="${runs[-1]}/../run-3d.log"  # docs/reproduce.sh's name; run.log otherwise
+  [[ -f "$log" ]] || log="${runs[-1]}/../run.log"
   dt=$(sed -n 's/^\[3D\].*, dt \([0-9.e+-]*\) (stability.*/\1/p' "$log" 2> /dev/null | head -1 || true)
   [[ -n "$dt" ]] || { echo "no time step in $log: give --dt" >&2; exit 2; }
 fi
@@ -65,7 +71,7 @@ start=$SECONDS
 steps=$(/usr/bin/python3 -c "import sys; print(round(-float(sys.argv[1]) / (float(sys.argv[2]) * float(sys.argv[3]))))" \
   "$strain" "$erate" "$dt")
 gr=""
-for mu in 0 0.1; do
+for mu in $mus; do
   run="$run0"; [[ $mu == 0.1 ]] && run="$run1"
   /usr/bin/python3 "$here/packing_to_lammps.py" "$run" zero "$work/mu$mu.data" > /dev/null
   # the rolling dashpot: 100 m_eff for two spheres of the mean mass (density 1)
@@ -102,7 +108,7 @@ lammps_case() {  # case mu
   echo "$c mu_r $mu: $(grep -m1 '^Loop time' "$work/log.${c}_mu$mu") ($((SECONDS - start)) s)" >&2
 }
 [[ $jobs == 1 || $jobs == 2 ]] || { echo "--jobs is 1 or 2" >&2; exit 2; }
-for mu in 0 0.1; do
+for mu in $mus; do
   if [[ $jobs == 2 ]]; then
     lammps_case rollkin $mu &
     p=$!

@@ -66,6 +66,11 @@ class Study:
                 self._rows[name] = [{k: float(v) for k, v in r.items()} for r in csv.DictReader(f)]
         return self._rows[name]
 
+    def has(self, mu):
+        """Are all runs of mu_r there?"""
+        return all(os.path.exists(os.path.join(self.folder, "%s_mu%s.csv" % (c, mu)))
+                   for c in LAMMPS + ("driver",))
+
     def end(self, mu):
         """The least final strain of the LAMMPS runs (strain < 0)."""
         return max(self.rows(c, mu)[-1]["strain"] for c in LAMMPS)
@@ -98,10 +103,11 @@ def strain_text(s):
 
 def report(folder, strains=STRAINS):
     st = Study(folder)
+    mus = [mu for mu in MUS if st.has(mu)]  # a study run one mu_r at a time (--mus)
     lines = ["q/p0 at matched strain", "",
              "| μ_r | strain | " + " | ".join(h for h, _, _ in Q_COLUMNS) + " |",
              "|---|---|" + "---:|" * len(Q_COLUMNS)]
-    for mu in MUS:
+    for mu in mus:
         for s in strains:
             if s < st.end(mu) - 1e-9:
                 continue
@@ -112,7 +118,7 @@ def report(folder, strains=STRAINS):
               "strain (rates; ε̇ the strain rate)", "",
               "| μ_r | run | strain | " + " | ".join(h.replace("|", "\\|") for h, _, _ in STAT_COLUMNS) + " |",
               "|---|---|---|" + "---:|" * len(STAT_COLUMNS)]
-    for mu in MUS:
+    for mu in mus:
         for c, name in RUNS:
             late = st.late(c, mu)
             lines.append(("| %s | %s | %.3g to %.3g | " % (mu, name, late[0]["strain"], late[-1]["strain"])).replace("-", "−") +
