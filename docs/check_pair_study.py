@@ -5,8 +5,8 @@ Reads the two tables of each study section (q/p0 at matched strain; the compute'
 the last quarter of the strain) and compares every number, at its printed precision, with the
 value that bench/lammps/pair_study_report.py computes from the section's committed CSVs
 (docs/results/pair-study*/, written by bench/lammps/pair_study.sh). Each section must have both
-tables, each μ_r its rows at strains −1.7e-3 and −3.4e-3 and its pair granular and rollkin
-default rows. Exits with 1 and names the line, the row, the column, the printed value and the
+tables, each μ_r whose CSVs are committed its rows at strains −1.7e-3 and −3.4e-3 and its pair
+granular and rollkin default rows. Exits with 1 and names the line, the row, the column, the printed value and the
 data value of every mismatch.
 
 Usage:  /usr/bin/python3 docs/check_pair_study.py [--doc FILE] [--results DIR]
@@ -26,9 +26,14 @@ from pair_study_report import MUS, Q_COLUMNS, RUNS, STAT_COLUMNS, Study  # noqa:
 from reproduction_data import same, show  # noqa: E402
 
 # section heading -> results folder
-SECTIONS = {"Triaxial study": "pair-study"}
+SECTIONS = {"Triaxial study": "pair-study", "Triaxial study, 4,096 spheres": "pair-study-4096"}
 REQUIRED_STRAINS = ("−1.7e-3", "−3.4e-3")
 REQUIRED_RUNS = ("pair granular", "rollkin default")
+
+
+def committed(st):
+    """The μ_r whose CSVs are all committed (a study may be run one μ_r at a time)."""
+    return [mu for mu in MUS if st.has(mu)]
 
 
 def strain_of(cell):
@@ -66,7 +71,7 @@ class Check:
                     continue
                 self.number(at, "μ_r %s, strain %s, %s" % (mu, s, col), printed[0], cols[col](v))
         return ["no row for μ_r %s at strain %s" % (mu, s)
-                for mu in MUS for s in REQUIRED_STRAINS if (mu, s) not in seen]
+                for mu in committed(st) for s in REQUIRED_STRAINS if (mu, s) not in seen]
 
     def stat_table(self, st, header, body):
         cols = {h: k for h, _, k in STAT_COLUMNS}
@@ -98,7 +103,7 @@ class Check:
                     self.errors.append("line %d: %s: not one number" % (at, where))
                 else:
                     self.number(at, where, printed[0], st.stat(cases[run], mu, cols[col]))
-        return ["no row for μ_r %s, %s" % (mu, r) for mu in MUS for r in REQUIRED_RUNS
+        return ["no row for μ_r %s, %s" % (mu, r) for mu in committed(st) for r in REQUIRED_RUNS
                 if (mu, r) not in seen]
 
 
@@ -125,6 +130,9 @@ def main(argv):
         if heading not in SECTIONS or not header or header[0] != "μ_r":
             continue
         st = Study(os.path.join(res, SECTIONS[heading]))
+        if not committed(st):
+            ck.errors.append("line %d: no complete μ_r in %s" % (line, st.folder))
+            continue
         if header[1] == "strain":
             kind, missing = "q/p0", ck.q_table(st, header, body)
         elif header[1] == "run":

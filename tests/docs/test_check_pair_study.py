@@ -11,9 +11,9 @@ import subprocess
 import sys
 import tempfile
 
-SECTIONS = 1  # "Triaxial study"
-ROWS = (("| 0.1 | −3.4e-3 |", "μ_r 0.1, strain −3.4e-3", "no row for μ_r 0.1 at strain −3.4e-3"),
-        ("| 0.1 | rollkin default |", "μ_r 0.1, rollkin default", "no row for μ_r 0.1, rollkin default"))
+SECTIONS = 2  # "Triaxial study" and "Triaxial study, 4,096 spheres"
+ROWS = (("| 0 | −3.4e-3 |", "μ_r 0, strain −3.4e-3", "no row for μ_r 0 at strain −3.4e-3"),
+        ("| 0 | rollkin default |", "μ_r 0, rollkin default", "no row for μ_r 0, rollkin default"))
 
 
 def main():
