@@ -17,7 +17,7 @@ import os
 import sys
 
 sys.dont_write_bytecode = True  # no __pycache__ in the source tree
-from check_reproduction import cells, numbers, tables  # noqa: E402
+from check_reproduction import cells, doc_options, numbers, tables  # noqa: E402
 from contact_law_study import CASES, ROWS, STATES, STRENGTH  # noqa: E402
 from reproduction_data import same, show  # noqa: E402
 
@@ -33,20 +33,10 @@ def load(path):
 
 
 def main(argv):
-    doc_path = os.path.join(HERE, "contact-law.md")
-    res = os.path.join(HERE, "results", "contact-law")
-    args = list(argv)
-    while args:
-        a = args.pop(0)
-        if a == "--doc":
-            doc_path = args.pop(0)
-        elif a == "--results":
-            res = args.pop(0)
-        else:
-            print(__doc__, file=sys.stderr)
-            return 2
-    with open(doc_path, encoding="utf-8") as f:
-        doc = f.read()
+    opts = doc_options(argv, os.path.join(HERE, "contact-law.md"), os.path.join(HERE, "results", "contact-law"), __doc__)
+    if opts is None:
+        return 2
+    doc_path, doc, res = opts
     data = load(os.path.join(res, "summary.csv"))
     strength = {h: k for k, h in STRENGTH}
     rows = {h: k for k, h in ROWS}

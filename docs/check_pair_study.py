@@ -21,7 +21,7 @@ import sys
 sys.dont_write_bytecode = True  # no __pycache__ in the source tree
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "bench", "lammps"))
-from check_reproduction import numbers, tables  # noqa: E402
+from check_reproduction import doc_options, numbers, tables  # noqa: E402
 from pair_study_report import MUS, Q_COLUMNS, RUNS, STAT_COLUMNS, Study  # noqa: E402
 from reproduction_data import same, show  # noqa: E402
 
@@ -108,20 +108,10 @@ class Check:
 
 
 def main(argv):
-    doc_path = os.path.join(HERE, "pair-style.md")
-    res = os.path.join(HERE, "results")
-    args = list(argv)
-    while args:
-        a = args.pop(0)
-        if a == "--doc" and args:
-            doc_path = args.pop(0)
-        elif a == "--results" and args:
-            res = args.pop(0)
-        else:
-            print(__doc__, file=sys.stderr)
-            return 2
-    with open(doc_path, encoding="utf-8") as f:
-        doc = f.read()
+    opts = doc_options(argv, os.path.join(HERE, "pair-style.md"), os.path.join(HERE, "results"), __doc__)
+    if opts is None:
+        return 2
+    doc_path, doc, res = opts
     # tables() knows separator rows without alignment colons; line numbers stay
     doc = re.sub(r"^\|[-|: ]+\|$", lambda m: m.group(0).replace(":", ""), doc, flags=re.M)
     ck = Check()

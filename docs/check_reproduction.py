@@ -55,6 +55,23 @@ def tables(doc):
     return out
 
 
+def doc_options(argv, doc_path, results, usage):
+    """A numbers check's options --doc FILE and --results DIR over their defaults: (doc_path,
+    the page's text, results); None (after printing usage) for any other argument."""
+    args = list(argv)
+    while args:
+        a = args.pop(0)
+        if a == "--doc" and args:
+            doc_path = args.pop(0)
+        elif a == "--results" and args:
+            results = args.pop(0)
+        else:
+            print(usage, file=sys.stderr)
+            return None
+    with open(doc_path, encoding="utf-8") as f:
+        return doc_path, f.read(), results
+
+
 def cells(line):
     """The cells of a table row; an escaped pipe (\\|) stays in its cell."""
     return [c.strip().replace("\\|", "|") for c in re.split(r"(?<!\\)\|", line.strip()[1:-1])]
