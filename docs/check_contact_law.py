@@ -17,7 +17,7 @@ import os
 import sys
 
 sys.dont_write_bytecode = True  # no __pycache__ in the source tree
-from check_reproduction import cells, numbers, tables  # noqa: E402
+from check_reproduction import cells, doc_options, numbers, tables  # noqa: E402
 from contact_law_study import CASES, ROWS, STATES, STRENGTH  # noqa: E402
 from reproduction_data import same, show  # noqa: E402
 
@@ -36,19 +36,10 @@ def load(path):
 def page_and_results(argv, page, results, usage):
     """A numbers check's command line, [--doc FILE] [--results DIR] (defaults: docs/PAGE,
     docs/results/RESULTS): (doc path, page text, summary data), or None after printing usage."""
-    doc_path, res = os.path.join(HERE, page), os.path.join(HERE, "results", results)
-    args = list(argv)
-    while args:
-        a = args.pop(0)
-        if a == "--doc" and args:
-            doc_path = args.pop(0)
-        elif a == "--results" and args:
-            res = args.pop(0)
-        else:
-            print(usage, file=sys.stderr)
-            return None
-    with open(doc_path, encoding="utf-8") as f:
-        doc = f.read()
+    opts = doc_options(argv, os.path.join(HERE, page), os.path.join(HERE, "results", results), usage)
+    if opts is None:
+        return None
+    doc_path, doc, res = opts
     return doc_path, res, doc, load(os.path.join(res, "summary.csv"))
 
 
