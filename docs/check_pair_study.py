@@ -15,7 +15,6 @@ Standard library only. Not checked: the prose's rounded restatements of the tabl
 rolling dashpot coefficient and the run times in the text.
 """
 import os
-import re
 import sys
 
 sys.dont_write_bytecode = True  # no __pycache__ in the source tree
@@ -112,8 +111,6 @@ def main(argv):
     if opts is None:
         return 2
     doc_path, doc, res = opts
-    # tables() knows separator rows without alignment colons; line numbers stay
-    doc = re.sub(r"^\|[-|: ]+\|$", lambda m: m.group(0).replace(":", ""), doc, flags=re.M)
     ck = Check()
     found = {h: set() for h in SECTIONS}
     for heading, header, body, line in tables(doc):

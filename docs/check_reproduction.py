@@ -42,7 +42,7 @@ def tables(doc):
             heading = line.lstrip("#").strip()
         elif line.startswith("**") and not line.startswith("|"):
             heading = line  # a bold paragraph opener names the next table (Fig. 5)
-        if line.startswith("|") and i + 1 < len(lines) and re.match(r"^\|[-| ]+\|$", lines[i + 1]):
+        if line.startswith("|") and i + 1 < len(lines) and re.match(r"^\|[-|: ]+\|$", lines[i + 1]):
             header = cells(line)
             rows, j = [], i + 2
             while j < len(lines) and lines[j].startswith("|"):
