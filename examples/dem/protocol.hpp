@@ -9,6 +9,7 @@
 #include "params.hpp"
 #include "placement.hpp"
 #include "report.hpp"
+#include "servo.hpp"
 #include "snapshot.hpp"
 #include "system.hpp"
 
@@ -113,7 +114,7 @@ std::vector<ContactRecord<Dim>> contact_records(const System<Dim>& s) {
       c.j = e.j;
       c.image = e.image().template cast<int>();
       const Vec<Dim> l = s.x[static_cast<std::size_t>(e.j)] + s.H * e.image() - s.x[i];
-      const Vec<Dim> nn = s.ellipses ? e.h.s.n : Vec<Dim>(l.normalized());  // the law's normal
+      const Vec<Dim> nn = law_normal(s, e, l);
       const Vec<Dim>& fj = s.list.jside[static_cast<std::size_t>(e.slot)].f;
       c.force_n = fj.dot(nn) * nn;
       c.force_t = fj - c.force_n;
@@ -149,6 +150,9 @@ class Run {
   std::int64_t step = 0, load_step0 = 0, load_steps = 0, sample_every = 100;
   double H0v = 1, V0 = 1, V_place = 1;
   double servo_int[3] = {0, 0, 0};
+  /// servo_feedthrough at the last check of the compaction (derived from the state: not
+  /// saved, recomputed when a checkpoint is read, which is written at a check)
+  Vec<Dim> servo_feed = Vec<Dim>::Zero();
   Snap<Dim> zero, peak;
   bool peak_frozen = false;
   std::vector<HistoryRow> history, compaction;
@@ -214,6 +218,9 @@ class Run {
   }
 
   // ---- servo ----
+  /// Largest gain x servo_feed of the compaction servo (the loop factor of the period-2 mode
+  /// without the particles' own response).
+  static constexpr double kServoLoop = 0.5;
   /// Cell rate for the next step from the current stress.
   void set_rates() {
     Vec<Dim> rate = Vec<Dim>::Zero();
@@ -224,7 +231,13 @@ class Run {
       const double rmax = P.compaction_rate / tc;
       for (int d = 0; d < Dim; ++d) {
         const double e = sys.stress(d, d) / P.p0 - 1.0;
-        rate(d) = std::clamp(4 * k * e, -rmax, rmax);  // elastic, frictionless: faster
+        // elastic, frictionless: faster (4 k), capped where the rate of one step, through
+        // the dashpots (servo_feed), would move the stress the next step reads by more than
+        // kServoLoop of the error: the loop then rings with period 2 steps (the 300 spheroids
+        // of docs/shapes-study.md did from 4 k x feed = 0.65; spheres and disks stay below
+        // 0.26, where the cap does not act)
+        const double g = std::min(4 * k, kServoLoop / std::max(servo_feed(d), 1e-300));
+        rate(d) = std::clamp(g * e, -rmax, rmax);
       }
     } else {
       rate(vert) = -P.strain_rate * H0v / sys.H(vert, vert);
@@ -280,6 +293,7 @@ class Run {
     r.vec(history);
     r.vec(compaction);
     load_system(r, sys);
+    if (phase == Compaction) servo_feed = servo_feedthrough(sys, P.p0);
   }
 
   // ---- status line ----
@@ -315,6 +329,7 @@ class Run {
       sys.step();
       ++step;
       if (step % check == 0) {
+        servo_feed = servo_feedthrough(sys, P.p0);
         double err = 0;
         for (int d = 0; d < Dim; ++d) err = std::max(err, std::abs(sys.stress(d, d) / P.p0 - 1));
         compaction.push_back(row_now(V_place));

@@ -335,3 +335,48 @@ TEST_CASE("size distribution has mean 1 inside the paper's range", "[dem][sizes]
   }
 }
 
+TEST_CASE("the compaction servo's feedthrough is the stress's response to the cell rate in a step",
+          "[dem][compaction][servo]") {
+  const Params p = tiny_2d("feedthrough");  // disks: cheap (ellipses of aspect 1.5: 0.6 %, 10 s)
+  Run<2> r(p, p.out);
+  r.quiet = true;
+  r.setup();
+  r.compact();
+  System<2> s = r.zero.sys;  // compacted, at rest
+  s.law = contact_law(p, false);  // the compaction's frictionless law
+  const Vec<2> feed = servo_feedthrough(s, p.p0);
+  for (int d = 0; d < 2; ++d) {
+    // one step at the cell rate 0 and at rate 0.01 along axis d: sigma_dd moves by feed(d) x 0.01
+    System<2> a = s, b = s;
+    a.Hdot.setZero();
+    const double rate = 0.01;
+    b.Hdot = rate * Vec<2>::Unit(d).asDiagonal() * s.H;
+    a.step();
+    b.step();
+    const double response = (b.stress(d, d) - a.stress(d, d)) / p.p0 / rate;
+    CAPTURE(d, feed(d), response);
+    CHECK(feed(d) > 0.1);
+    // expanding lowers it; to 1 %: a pair at F_n = 0 (no tension) does not follow the rate
+    CHECK(-response == Catch::Approx(feed(d)).epsilon(0.01));
+  }
+}
+
+TEST_CASE("a compaction servo whose gain would make it ring reaches p0",
+          "[dem][compaction][servo]") {
+  // servo gain 10x the default: 4 k x feed (the servo's loop factor at step frequency) passes 1
+  // in the dense packing, as for the spheroids of docs/shapes-study.md. Without the cap of
+  // Run::set_rates the compaction does not end: at 60,000 steps sigma_xx, sigma_yy = 1.07,
+  // 0.90 p0, imbalance 0.19
+  Params p = tiny_2d("servo_ring");
+  p.servo_gain = 0.1;
+  p.compaction_max_steps = 60000;
+  validate(p);
+  Run<2> r(p, p.out);
+  r.quiet = true;
+  r.setup();
+  r.compact();
+  REQUIRE(r.phase == Run<2>::Loading);
+  CHECK(r.step < p.compaction_max_steps);
+  CHECK(r.compaction.back().force_imbalance < p.compaction_tol_imb);
+  for (int d = 0; d < 2; ++d) CHECK(r.zero.sys.stress(d, d) / p.p0 == Catch::Approx(1).epsilon(0.02));
+}
