@@ -17,10 +17,9 @@
 #                  its summary goes to docs/results/contact-law-seed/ (not committed)
 #   shapes         docs/shapes-study.md: aspect ratios 1.0 (disks), 1.25, 1.5 (ellipses) on the
 #                  quick preset's 1,200 particles (to 30 % axial strain), spheres on its 500 (to
-#                  10 %, at strain rate 0.02) and on the tiny preset's 300 (to 5 %): five runs
-#                  (docs/shapes_study.py --cases), ~7 min of CPU on one core; the spheroids
-#                  are not run yet: their compaction does not converge with the present driver
-#                  (docs/shapes-study.md); `CL_JOBS=N` runs N side by side
+#                  10 %, at strain rate 0.02), spheres and prolate spheroids of aspect 1.5 on
+#                  the tiny preset's 300 (to 5 %): six runs (docs/shapes_study.py --cases),
+#                  ~10 min of CPU on one core; `CL_JOBS=N` runs N side by side
 #   shapes-seed    the same study at the seed sizes and protocol (seed-2d and seed-3d presets,
 #                  to 59 % strain; hours per shaped run); its summary goes to
 #                  docs/results/shapes-seed/ (not committed)

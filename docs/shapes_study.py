@@ -25,14 +25,11 @@ CASES = [("2d", "a1.0", 1.0, "quick", ""),
          ("2d", "a1.25", 1.25, "quick", "--shape ellipse --aspect 1.25"),
          ("2d", "a1.5", 1.5, "quick", "--shape ellipse --aspect 1.5"),
          ("3d", "a1.0", 1.0, "quick", ""),
-         ("3d", "tiny-a1.0", 1.0, "tiny", "")]
-# Not run: the frictionless compaction of spheroids of aspect 1.5 does not converge with the
-# present driver, at the quick and the tiny preset's sizes (docs/shapes-study.md): it would run
-# on to --compaction-max-steps. Back into CASES (and SEED_CASES) once it does.
-STALLED = [("3d", "tiny-a1.5", 1.5, "tiny", "--shape ellipsoid --aspect 1.5"),
-           ("3d", "a1.5", 1.5, "seed", "--shape ellipsoid --aspect 1.5")]
+         ("3d", "tiny-a1.0", 1.0, "tiny", ""),
+         ("3d", "tiny-a1.5", 1.5, "tiny", "--shape ellipsoid --aspect 1.5")]
 # the same study at the seed sizes (docs/reproduce.sh shapes-seed; not committed)
-SEED_CASES = [(d, c, a, "seed", o) for d, c, a, size, o in CASES if size == "quick"]
+SEED_CASES = [(d, c, a, "seed", o) for d, c, a, size, o in CASES if size == "quick"] + \
+    [("3d", "a1.5", 1.5, "seed", "--shape ellipsoid --aspect 1.5")]
 # the driver's options of each size and dimension
 SIZES = {("quick", "2d"): "--preset quick --dim 2 --final-strain -0.3",
          ("quick", "3d"): "--preset quick --dim 3 --final-strain -0.1 --strain-rate 0.02",
