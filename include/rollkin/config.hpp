@@ -25,7 +25,7 @@
 #endif
 
 /// Forces inlining of the small per-contact helpers (GCC otherwise declines them on its
-/// size heuristics; measured in docs/performance.md).
+/// size heuristics; measured in docs/performance-history.md).
 #define ROLLKIN_INLINE EIGEN_ALWAYS_INLINE
 
 ROLLKIN_BEGIN_NAMESPACE

@@ -51,7 +51,7 @@ struct PairMotion {
   }
   /// True when no component is NaN or infinite: x − x is 0 for finite x and NaN otherwise, so one
   /// sum over the four parts decides, without a branch per part (the check of every checked
-  /// measure; docs/performance.md).
+  /// measure; docs/performance-history.md).
   ROLLKIN_INLINE bool finite() const {
     return (du_p - du_p).sum() + (du_q - du_q).sum() + (dth_p - dth_p).sum() +
                (dth_q - dth_q).sum() ==

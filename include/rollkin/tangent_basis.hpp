@@ -44,7 +44,7 @@ ROLLKIN_INLINE TangentBasis<typename Derived::Scalar, Derived::RowsAtCompileTime
     using std::abs;
     using std::sqrt;
     // Axis e_k of smallest |n_k| (ties: lowest k), selected without run-time indexing, which
-    // would force the vectors through memory (docs/performance.md).
+    // would force the vectors through memory.
     const Scalar a0 = abs(n(0)), a1 = abs(n(1)), a2 = abs(n(2));
     const bool k0 = a0 <= a1 && a0 <= a2, k1 = !k0 && a1 <= a2, k2 = !k0 && !k1;
     const Vec<Scalar, 3> e(k0 ? Scalar(1) : Scalar(0), k1 ? Scalar(1) : Scalar(0),

@@ -56,7 +56,7 @@ ROLLKIN_INLINE Vec<Scalar, 2> perp(const Vec<Scalar, 2>& a) {
 /// a × b in 3D, per component. This helper and the three below do the arithmetic of Eigen's
 /// `cross`, `dot`, `squaredNorm` and `R * v` on fixed sizes, which a compiler does not always
 /// inline into a large loop body (there the calls cost more than the products;
-/// docs/performance.md), and sum in the order of Eigen's SSE2 code, so that their results are
+/// docs/contact-law.md, Speed), and sum in the order of Eigen's SSE2 code, so that their results are
 /// bitwise those of the Eigen expressions on x86-64: the entries that one packet holds (two
 /// doubles; a float 3-vector is not packed) left to right, other sums as a + (b + c).
 template <class Scalar>
