@@ -49,7 +49,7 @@ def random_level(res, study, state):
     return math.sqrt(m * m + sd * sd) * math.sqrt(math.pi / 2) / math.sqrt(2 * T(res, study, "contacts", state))
 
 
-BINS_RUNS = ("seed-2d", "seed-3d", "seed-2d_rate5e-4")  # those with committed orientation bins
+BINS_RUNS = ("seed-2d", "seed-3d", "seed-2d_rate5e-4", "seed-3d_rate1e-3")  # the four runs
 
 
 def all_bins(res, studies):
@@ -99,11 +99,9 @@ TEXT = [
      lambda r: [100 * T(r, "seed-2d", "fast_fraction", "peak"), 100 * T(r, "seed-2d", "slow_fraction", "peak")], "eq"),
     ("Fig. 4: 2D peak fractions at 5e-4", r"\*\*(\d+\.\d) % and (\d+\.\d) %\*\* at the 4× slower rate",
      lambda r: [100 * T(r, "seed-2d_rate5e-4", "fast_fraction", "peak"), 100 * T(r, "seed-2d_rate5e-4", "slow_fraction", "peak")], "eq"),
-    ("Fig. 4b: orientation-bin means / overall mean, all states of three runs",
-     r"stays within (\d\.\d\d)–(\d\.\d\d) × the overall mean, at every state of the seed-2d, seed-3d and 2D rate-check runs",
+    ("Fig. 4b: orientation-bin means / overall mean, all states of the four runs",
+     r"stays within (\d\.\d\d)–(\d\.\d\d) × the overall\s+mean, at every state of the four runs",
      lambda r: all_bins(r, BINS_RUNS), "range"),
-    ("Fig. 4b: the 3D rate check's bins are not committed", r"the 3D rate check's bins are not committed",
-     lambda r: not_committed(r, ["seed-3d_rate1e-3"], "_orientation_bins.csv"), "none"),
     ("differences: 2D M and N̄ at zero strain (%)", r"2D: M within (\d\.\d) %, N̄ (\d\.\d) %",
      lambda r: [abs(rel(T(r, "seed-2d", "contacts", "zero"), PAPER["2d"]["contacts"][0])),
                 abs(rel(T(r, "seed-2d", "effective_particles", "zero"), PAPER["2d"]["effective_particles"][0]))], "le"),
@@ -147,7 +145,7 @@ TEXT = [
      lambda r: [T(r, "seed-2d", "type3_mean_mag", "peak"), T(r, "seed-2d_rate5e-4", "type3_mean_mag", "peak"),
                 100 * T(r, "seed-2d", "fast_fraction", "peak"), 100 * T(r, "seed-2d_rate5e-4", "fast_fraction", "peak"),
                 100 * T(r, "seed-2d", "slow_fraction", "peak"), 100 * T(r, "seed-2d_rate5e-4", "slow_fraction", "peak")], "eq"),
-    ("differences: rate check, spheres", r"rolling\s+(\d\.\d\d) → (\d\.\d\d), twist (\d+\.\d\d) → (\d\.\d\d), Type 1 (\d+\.\d) → (\d+\.\d)",
+    ("differences: rate check, spheres", r"rolling\s+(\d\.\d\d) → (\d\.\d\d), twist (\d+\.\d\d) → (\d+\.\d\d), Type 1 (\d+\.\d) → (\d+\.\d)",
      lambda r: [T(r, "seed-3d", "type3_mean_mag", "peak"), T(r, "seed-3d_rate1e-3", "type3_mean_mag", "peak"),
                 T(r, "seed-3d", "twist_mean_mag", "peak"), T(r, "seed-3d_rate1e-3", "twist_mean_mag", "peak"),
                 T(r, "seed-3d", "type1_mean_mag", "peak"), T(r, "seed-3d_rate1e-3", "type1_mean_mag", "peak")], "eq"),
@@ -197,9 +195,12 @@ TEXT = [
     ("force imbalance: ratio of the 2D medians", r"Slowing the 2D loading ×4 lowered the median ×(\d\.\d)",
      lambda r: [r.history("seed-2d", "imbalance_median") / r.history("seed-2d_rate5e-4", "imbalance_median")], "eq"),
     ("force imbalance: exponent", r"as rate\^k with k = (\d\.\d\d)", lambda r: [exponent_2d(r)], "eq"),
-    ("force imbalance: the 3D rate check's summary is not committed",
-     r"The 3D rate check's history summary is not committed",
-     lambda r: not_committed(r, ["seed-3d_rate1e-3"], "_history_summary.csv"), "none"),
+    ("force imbalance: 3D median, start and end at 1e-3", r"and (\d\.\d+) at 1×10⁻³ \((\d\.\d+) → (\d\.\d+)\)",
+     lambda r: [r.history("seed-3d_rate1e-3", k) for k in ("imbalance_median", "imbalance_first_tenth", "imbalance_last_tenth")], "eq"),
+    ("force imbalance: ratio of the 3D medians", r"slowing the 3D loading ×2 lowered it ×(\d\.\d)",
+     lambda r: [r.history("seed-3d", "imbalance_median") / r.history("seed-3d_rate1e-3", "imbalance_median")], "eq"),
+    ("force imbalance: 3D exponent", r"k = (\d\.\d\d) in 3D",
+     lambda r: [math.log(r.history("seed-3d", "imbalance_median") / r.history("seed-3d_rate1e-3", "imbalance_median")) / math.log(2.0)], "eq"),
     ("force imbalance: slower loading needed", r"another ~(\d+)× slower loading", lambda r: [slower_needed(r)], "eq"),
     ("force imbalance: steps needed (×10⁷)", r"≈ (\d+\.\d)×10⁷ steps for the disks", lambda r: [steps_needed(r) / 1e7], "eq"),
     ("force imbalance: hours needed at the 2D rate check's speed", r"about (\d+) h at the 2D rate check's speed", None, "hours"),
@@ -208,7 +209,7 @@ TEXT = [
                 abs(rel(T(r, "seed-2d_rate5e-4", "void_ratio", "steady"), T(r, "seed-2d", "void_ratio", "steady"))),
                 abs(rel(T(r, "seed-2d_rate5e-4", "type3_mean_mag", "peak"), T(r, "seed-2d", "type3_mean_mag", "peak"))),
                 abs(rel(T(r, "seed-2d_rate5e-4", "type3_mean_mag", "steady"), T(r, "seed-2d", "type3_mean_mag", "steady")))], "le_first"),
-    ("rate effect, spheres", r"for the spheres \(2×\), the contact counts, effective particles and coordination numbers by ≤ (\d\.\d) %, the peak rates by (\d+)–(\d+) % and the steady-state rates by (\d+)–(\d+) %",
+    ("rate effect, spheres", r"for the spheres \(2×\), the contact counts, effective particles and coordination numbers by ≤ (\d\.\d) %, the peak rates by (\d+)–(\d+) % and the steady-state rates by (\d+)(?:–(\d+))? %",
      lambda r: [max(max(rate_change(r, FABRIC, st, "seed-3d", "seed-3d_rate1e-3")) for st in STATES)]
      + rate_change(r, ROLLING_3D, "peak", "seed-3d", "seed-3d_rate1e-3")
      + rate_change(r, ROLLING_3D, "steady", "seed-3d", "seed-3d_rate1e-3"), "spheres"),
@@ -270,5 +271,5 @@ def check_text(ck):
                 ck.eq("text, %s, peak low" % what, printed[1], min(vals[1:4]))
                 ck.eq("text, %s, peak high" % what, printed[2], max(vals[1:4]))
                 ck.eq("text, %s, steady low" % what, printed[3], min(vals[4:]))
-                ck.eq("text, %s, steady high" % what, printed[4], max(vals[4:]))
+                ck.eq("text, %s, steady high" % what, printed[4] or printed[3], max(vals[4:]))
         ck.guard("text, " + what, run)

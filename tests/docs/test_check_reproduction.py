@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """docs/check_reproduction.py can fail: one changed number in a table row, in a sentence, or a
-data file that the text says is not committed must each make it exit 1 and name the place.
+missing data file that the text quotes must each make it exit 1 and name the place.
 
 Usage: test_check_reproduction.py SOURCE_DIR. Works on copies in a temporary folder.
 """
@@ -28,14 +28,14 @@ def main():
         shutil.copytree(os.path.join(root, "docs", "results"), results)
         path = os.path.join(tmp, "reproduction.md")
 
-        def expect(label, text, named, extra_file=None):
+        def expect(label, text, named, missing_file=None):
             with open(path, "w", encoding="utf-8") as f:
                 f.write(text)
-            if extra_file:
-                open(os.path.join(results, extra_file), "w").close()
+            if missing_file:
+                os.rename(os.path.join(results, missing_file), os.path.join(tmp, missing_file))
             rc, out = run_check(root, path, results)
-            if extra_file:
-                os.remove(os.path.join(results, extra_file))
+            if missing_file:
+                os.rename(os.path.join(tmp, missing_file), os.path.join(results, missing_file))
             if rc != (0 if named is None else 1) or (named is not None and named not in out):
                 errors.append("%s: exit %d, expected %s\n%s" % (label, rc, named or "a pass", out))
 
@@ -50,8 +50,8 @@ def main():
                 continue
             wrong = old.replace("2.13", "2.14").replace("0.0050", "0.0051")
             expect(label, doc.replace(old, wrong, 1), named)
-        expect("a file the text says is not committed", doc,
-               "summary is not committed", extra_file="seed-3d_rate1e-3_history_summary.csv")
+        expect("a missing data file", doc, "force imbalance: 3D median, start and end at 1e-3",
+               missing_file="seed-3d_rate1e-3_history_summary.csv")
     for e in errors:
         print("test_check_reproduction: " + e)
     print("test_check_reproduction: %d problem(s)" % len(errors))
