@@ -54,7 +54,7 @@ for ((k = 1; k < ${#args[@]}; ++k)); do
     --max-loading-steps "$steps" --status-every 1000 $extra > "$work/log.$k" 2>&1 ||
     { echo "$bin failed:"; tail -5 "$work/log.$k"; exit 1; }
   ir=$(sed -n 's/^summary: *\([0-9]*\).*/\1/p' "$out")
-  np=$(sed -n 's/.*\] \([0-9]*\) \(disks\|spheres\|ellipses\|ellipsoids\),.*/\1/p' "$work/log.$k" | head -1)
+  np=$(sed -n 's/.*\] \([0-9]*\) \(disks\|spheres\|ellipses\|ovals\|ellipsoids\),.*/\1/p' "$work/log.$k" | head -1)
   [[ -n "$ir" && -n "$np" && "$ir" != 0 ]] || { echo "no count for $bin (see $work/log.$k)"; cat "$work/log.$k"; exit 1; }
   python3 -c "import sys; ir, n, s = map(int, sys.argv[1:4]); print('%s: %d Ir in %d steps x %d particles = %.1f Ir/particle-step' % (sys.argv[4], ir, s, n, ir / s / n))" \
     "$ir" "$np" "$steps" "$bin"
