@@ -3,7 +3,9 @@
 # one run (docs/shapes.md): ns per particle-step of the loading (CPU time, one thread, median of R
 # interleaved repetitions), callgrind Ir per particle-step (repeatable), and the fraction of the
 # loading's Ir inside the contact solver (callgrind's inclusive cost of ellipsoid_contact, or of
-# oval_contact for ovals) and inside the pair's whole force (solver, make_contact, spring_update).
+# oval_contact for ovals) and, where the compiler left them out of line, inside the pair's force
+# (ellipsoid_contact_force: the solver, make_contact, spring_update; solved_contact_force: the last
+# two).
 #
 #   bash bench/shapes_step.sh [--dim 3|2] [--shape ellipse|oval|ellipsoid] [--n N] [--aspect A]
 #       [--axes a:b:c] [--preset P] [--steps S] [--reps R] [--cg-steps C] BIN
@@ -29,7 +31,7 @@ while (($#)); do
     --steps) steps="$2"; shift 2 ;;
     --reps) reps="$2"; shift 2 ;;
     --cg-steps) cg="$2"; shift 2 ;;
-    -h|--help) sed -n '2,17p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,19p' "$0"; exit 0 ;;
     *) bin="$1"; shift ;;
   esac
 done
@@ -86,5 +88,5 @@ awk -v a="${all[ir.$round]}" -v b="${all[ir.$shaped]}" 'BEGIN { printf "  Ir rat
 out="$work/cg.$shaped/callgrind.out.1"
 total=$(sed -n 's/^summary: *\([0-9]*\).*/\1/p' "$out")
 callgrind_annotate --inclusive=yes --threshold=100 "$out" 2> /dev/null |
-  grep -E "$solver|ellipsoid_contact_force<|oval_contact_force\\(" | sed 's/,//g' |
+  grep -E "$solver|ellipsoid_contact_force<|oval_contact_force\\(|solved_contact_force<" | sed 's/,//g' |
   awk -v t="$total" '{ f = $1; $1 = ""; sub(/ \([0-9.]*%\)/, ""); printf "  %5.1f %% inclusive:%s\n", 100 * f / t, substr($0, 1, 110) }'
