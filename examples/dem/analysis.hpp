@@ -35,7 +35,7 @@
 
 #include "atomic_file.hpp"
 #include "measure.hpp"
-#include "shapes/ellipsoid_contact.hpp"
+#include "shaped_contact.hpp"
 #include "snapshot.hpp"
 #include "table.hpp"
 #include "vtk.hpp"
@@ -132,35 +132,11 @@ ContactInput<Dim> contact_input(const StateIncrement<Dim>& s, const ContactRecor
   in.du_q = s.du[j] + s.d_cell * image;
   in.dtheta_p = s.dtheta[i];
   in.dtheta_q = s.dtheta[j];
-  if (!s.semi_axes.empty()) {  // curved shapes: the solver's contact
-    shapes::Ellipsoid<Dim> p, q;
-    p.centre = in.x_p;
-    p.R = s.orientation[i];
-    p.semi_axes = s.semi_axes[i];
-    q.centre = in.x_q;
-    q.R = s.orientation[j];
-    q.semi_axes = s.semi_axes[j];
-    shapes::EllipsoidContact<Dim> ec;
-    if constexpr (Dim == 2) {
-      if (!s.ovals.empty()) {  // ovals: the closed-form contact of their arcs
-        const auto pose = [&](std::size_t k, const Vec<2>& at) {
-          shapes::OvalBody o;
-          o.centre = at;
-          o.angle = std::atan2(s.orientation[k](1, 0), s.orientation[k](0, 0));
-          o.shape = s.ovals[k];
-          return o;
-        };
-        ec = shapes::oval_contact(pose(i, in.x_p), pose(j, in.x_q));
-      }
-    }
-    if (s.ovals.empty()) ec = shapes::ellipsoid_contact<Dim>(p, q);
-    in.curved = true;
-    in.n = ec.n;
-    in.x_c = ec.x_c;
-    in.overlap = ec.overlap;
-    in.K_p = ec.K_p;
-    in.K_q = ec.K_q;
-    if (!ec.touching()) in.failure = shapes::status_name(ec.status);
+  if (!s.semi_axes.empty()) {  // curved shapes: the solver's contact (shaped_contact.hpp)
+    const shapes::Oval* op = s.ovals.empty() ? nullptr : &s.ovals[i];
+    const shapes::Oval* oq = s.ovals.empty() ? nullptr : &s.ovals[j];
+    set_shaped_contact<Dim>(in, {s.semi_axes[i], s.orientation[i], op},
+                            {s.semi_axes[j], s.orientation[j], oq});
   }
   return in;
 }

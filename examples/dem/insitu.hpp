@@ -6,11 +6,17 @@
 // computes (so that nothing is optimised away) and says how long it took, so that its cost can
 // be read against the step in the same run.
 //
-// Per pair: rollkin's batched spheres/disks path (`batch::decompose` over the block's touching
-// pairs, gathered from the particle arrays; bitwise `make_sphere_contact` + `decompose` per pair),
-// whose contact rule is the one of pair_geometry.hpp: branch
-// l = x_j(image) - x_i, n = l / |l|, x^c at mid-overlap (K = −P/R in closed form); motion = the total velocities (fluctuation + affine field L x) and spins, so the modes are
-// rates (every mode is linear in the motion).
+// Per pair, disks and spheres: rollkin's batched spheres/disks path (`batch::decompose` over the
+// block's touching pairs, gathered from the particle arrays; bitwise `make_sphere_contact` +
+// `decompose` per pair), whose contact rule is the one of pair_geometry.hpp: branch
+// l = x_j(image) - x_i, n = l / |l|, x^c at mid-overlap (K = −P/R in closed form). Ellipses,
+// ellipsoids and ovals: the measured states' contact (shaped_contact.hpp: the solver, started
+// from the normal the step's force loop stored, or the ovals' closed form; curved_contact's
+// make_contact with the shapes' K^p, K^q) and the general path's `decompose`. Motion = the total
+// velocities (fluctuation + affine field L x) and spins, so the modes are rates (every mode is
+// linear in the motion).
+#include "measure_contact.hpp"
+#include "shaped_contact.hpp"
 #include "system.hpp"
 #include "types.hpp"
 
@@ -23,6 +29,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <type_traits>
 #include <vector>
 
@@ -45,9 +52,62 @@ struct InSituSums {
   }
 };
 
-/// Decomposes the relative motion of every touching pair of s (see the file comment) with
-/// `rollkin::batch::decompose`, one batch per block of rows; blocks summed in a fixed order, so the
-/// sums do not depend on the thread count.
+namespace detail {
+
+/// The shapes' probe over the rows [i0, i1) of s: each touching pair's contact as the measured
+/// states build it (set_shaped_contact, warm-started from the stored normal; curved_contact),
+/// then the general path's decompose. `u` are the total velocities, `shift`, `shift_v` each image
+/// code's offset and streaming velocity.
+template <int Dim>
+InSituSums measure_shaped_rows(const System<Dim>& s, std::size_t i0, std::size_t i1,
+                               const std::vector<Vec<Dim>>& u, const Vec<Dim>* shift,
+                               const Vec<Dim>* shift_v,
+                               const std::vector<shapes::Ellipsoid<Dim>>& bodies,
+                               const std::vector<shapes::Oval>& ovals) {
+  InSituSums sums;
+  std::string why;
+  for (std::size_t i = i0; i < i1; ++i) {
+    const auto kend = static_cast<std::size_t>(s.list.row[i + 1]);
+    for (auto k = static_cast<std::size_t>(s.list.row[i]); k < kend; ++k) {
+      const Entry<Dim>& e = s.list.entries[k];
+      if (!e.h.touching) continue;
+      const auto j = static_cast<std::size_t>(e.j);
+      ContactInput<Dim> in;
+      in.x_p = s.x[i];
+      in.x_q = s.x[j] + shift[e.code];
+      in.r_p = s.rad[i];
+      in.r_q = s.rad[j];
+      in.du_p = u[i];
+      in.du_q = u[j] + shift_v[e.code];
+      in.dtheta_p = s.w[i];
+      in.dtheta_q = s.w[j];
+      const shapes::Oval* op = ovals.empty() ? nullptr : &ovals[i];
+      const shapes::Oval* oq = ovals.empty() ? nullptr : &ovals[j];
+      set_shaped_contact<Dim>(in, {bodies[i].semi_axes, bodies[i].R, op},
+                              {bodies[j].semi_axes, bodies[j].R, oq}, e.h.s.n);
+      const auto c = curved_contact<Dim>(in, why);
+      if (!c) {
+        ++sums.failed;
+        continue;
+      }
+      const rollkin::PairMotion<double, Dim> m{in.du_p, in.du_q, in.dtheta_p, in.dtheta_q};
+      const auto y = rollkin::decompose(*c, m);
+      if (!y.ok()) {
+        ++sums.failed;
+        continue;
+      }
+      ++sums.measured;
+      sums.sum_abs += y.value().y.cwiseAbs().sum();
+    }
+  }
+  return sums;
+}
+
+}  // namespace detail
+
+/// Decomposes the relative motion of every touching pair of s (see the file comment): disks and
+/// spheres with `rollkin::batch::decompose`, one batch per block of rows, shapes pair by pair;
+/// blocks summed in a fixed order, so the sums do not depend on the thread count.
 template <int Dim>
 InSituSums measure_every_contact(const System<Dim>& s) {
   using V = Vec<Dim>;
@@ -62,10 +122,28 @@ InSituSums measure_every_contact(const System<Dim>& s) {
   }
   std::vector<V> u(n);  // total velocities v + L x (their rates out: the modes are rates)
   std::vector<InSituSums> blk(kBlocks);
+  std::vector<shapes::Ellipsoid<Dim>> bodies(s.ellipses ? n : 0);  // the shapes, once per particle
+  std::vector<shapes::Oval> ovals(s.ovals ? n : 0);
 #pragma omp parallel for schedule(static) if (s.parallel())
   for (std::int64_t bb = 0; bb < static_cast<std::int64_t>(kBlocks); ++bb) {
     const auto b = static_cast<std::size_t>(bb);
-    for (std::size_t i = n * b / kBlocks; i < n * (b + 1) / kBlocks; ++i) u[i] = s.v[i] + L * s.x[i];
+    for (std::size_t i = n * b / kBlocks; i < n * (b + 1) / kBlocks; ++i) {
+      u[i] = s.v[i] + L * s.x[i];
+      if (s.ellipses) bodies[i] = s.body(i);
+      if (s.ovals) ovals[i] = s.oval_body(i, s.x[i]).shape;
+    }
+  }
+  if (s.ellipses) {
+#pragma omp parallel for schedule(static) if (s.parallel())
+    for (std::int64_t bb = 0; bb < static_cast<std::int64_t>(kBlocks); ++bb) {
+      const auto b = static_cast<std::size_t>(bb);
+      blk[b] = detail::measure_shaped_rows<Dim>(s, n * b / kBlocks, n * (b + 1) / kBlocks, u, shift,
+                                                shift_v, bodies, ovals);
+    }
+    InSituSums out;
+    for (const InSituSums& b : blk) out.add(b);
+    out.steps = 1;
+    return out;
   }
   const auto cols = [](const auto& vec) {  // a vector of fixed-size Eigen vectors as one matrix
     using T = typename std::decay_t<decltype(vec)>::value_type;

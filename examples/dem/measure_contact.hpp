@@ -40,6 +40,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -122,6 +123,29 @@ struct ContactMeasures {
   }
 };
 
+/// The library's general contact of a curved input (`ContactInput::curved`: rollkin::make_contact
+/// on the solver's x^c, n, K^p, K^q), or none with the reason in `why`: "solver:<status>",
+/// "geometry:separated" (kSeparatedTolerance) or "contact:<status>". measure_contact's curved
+/// path and the in-situ probe (insitu.hpp) both build their contacts here.
+template <int Dim>
+std::optional<rollkin::Contact<double, Dim>> curved_contact(const ContactInput<Dim>& in,
+                                                            std::string& why) {
+  if (!in.failure.empty()) {
+    why = "solver:" + in.failure;
+    return std::nullopt;
+  }
+  if (in.overlap < -kSeparatedTolerance * (in.r_p + in.r_q)) {
+    why = "geometry:separated";
+    return std::nullopt;
+  }
+  const auto contact = rollkin::make_contact(in.x_p, in.x_q, in.x_c, in.n, in.K_p, in.K_q);
+  if (!contact.ok()) {
+    why = std::string("contact:") + rollkin::status_name(contact.status());
+    return std::nullopt;
+  }
+  return contact.value();
+}
+
 namespace detail {
 
 /// Every measure of one contact `geo` (a SphereContact or a general Contact) into `out`.
@@ -165,23 +189,12 @@ ContactMeasures<Dim> measure_curved(const ContactInput<Dim>& in, const MeasureOp
   out.n = in.n;
   out.x_c = in.x_c;
   out.overlap = in.overlap;
-  if (!in.failure.empty()) {
-    out.status = "solver:" + in.failure;
-    return out;
-  }
-  if (out.overlap < -kSeparatedTolerance * (in.r_p + in.r_q)) {
-    out.status = "geometry:separated";
-    return out;
-  }
-  const auto contact = rollkin::make_contact(out.x_p, out.x_q, out.x_c, out.n, in.K_p, in.K_q);
-  if (!contact.ok()) {
-    out.status = std::string("contact:") + rollkin::status_name(contact.status());
-    return out;
-  }
+  const auto contact = curved_contact<Dim>(in, out.status);
+  if (!contact) return out;
   out.geometry_ok = true;
   out.r_eff = effective_radius<Dim>(in.K_p, in.K_q);
   const rollkin::PairMotion<double, Dim> m{in.du_p, in.du_q, in.dtheta_p, in.dtheta_q};
-  fill_measures<Dim>(contact.value(), m, opt, out);
+  fill_measures<Dim>(*contact, m, opt, out);
   return out;
 }
 

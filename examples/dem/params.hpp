@@ -361,7 +361,7 @@ inline void check_resistance(const Params& p) {
 
 /// The shape options: disk, ellipse or oval (2D only) or ellipsoid (3D only), the aspect ratio in
 /// [1, 3] and only with those, the triaxial axes (parse_axes) only for ellipsoids and not with the
-/// aspect ratio; the in-situ probe is the spheres' path (disks and spheres only yet).
+/// aspect ratio.
 inline void check_shape(const Params& p) {
   auto need = [](bool ok, const std::string& msg) {
     if (!ok) throw ParameterError(msg);
@@ -384,8 +384,6 @@ inline void check_shape(const Params& p) {
     need(p.dim == 2, "--shape " + p.shape + " needs --dim 2 (3D: --shape ellipsoid)");
   else
     need(p.dim == 3, "--shape ellipsoid needs --dim 3 (2D: --shape ellipse)");
-  need(!p.measure_every_step,
-       "--measure-every-step is for disks and spheres only (not --shape " + p.shape + ")");
 }
 
 /// Check everything before any work is done; throws ParameterError with a clear message.

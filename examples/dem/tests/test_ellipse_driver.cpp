@@ -104,8 +104,8 @@ TEST_CASE("the shape options are checked before any work", "[dem][ellipse][param
   CHECK(refused([](Params& p) { p.aspect = 2; }, "needs --shape ellipse"));
   CHECK(refused([](Params& p) { p.shape = "ellipse"; p.dim = 0; }, "needs --dim 2"));
   CHECK(refused([](Params& p) { p.shape = "ellipse"; p.dim = 3; }, "needs --dim 2"));
-  CHECK(refused([](Params& p) { p.shape = "ellipse"; p.measure_every_step = true; },
-                "--measure-every-step"));
+  // the in-situ probe takes ellipses (test_step_paths.cpp)
+  CHECK_FALSE(refused([](Params& p) { p.shape = "ellipse"; p.measure_every_step = true; }, ""));
   // the stability limit counts the ellipse's smaller inertia (R² m / I = 4 A²/(1 + A²) > 2)
   Params d, e;
   e.shape = "ellipse";

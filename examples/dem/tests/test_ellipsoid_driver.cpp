@@ -193,8 +193,8 @@ TEST_CASE("the ellipsoid options are checked before any work", "[dem][ellipsoid]
   CHECK_THROWS_WITH(validate(p), Catch::Contains("--shape ellipsoid needs --dim 3"));
   p.dim = 3;
   CHECK_NOTHROW(validate(p));
-  p.measure_every_step = true;
-  CHECK_THROWS_WITH(validate(p), Catch::Contains("--measure-every-step"));
+  p.measure_every_step = true;  // the in-situ probe takes ellipsoids (test_step_paths.cpp)
+  CHECK_NOTHROW(validate(p));
   // the stability limit counts the spheroid's smaller transverse inertia (5 A²/(1 + A²) > 2.5)
   Params d, e;
   e.shape = "ellipsoid";

@@ -106,8 +106,8 @@ TEST_CASE("ovals in the driver: options, sizes, mass and inertia", "[dem][oval][
   CHECK(refused([](Params& p) { p.shape = "oval"; p.dim = 3; }, "--shape oval needs --dim 2"));
   CHECK(refused([](Params& p) { p.shape = "oval"; p.dim = 0; }, "--shape oval needs --dim 2"));
   CHECK(refused([](Params& p) { p.shape = "oval"; p.aspect = 3.5; }, "--aspect must be in [1, 3]"));
-  CHECK(refused([](Params& p) { p.shape = "oval"; p.measure_every_step = true; },
-                "--measure-every-step"));
+  // the in-situ probe takes ovals (test_step_paths.cpp)
+  CHECK_FALSE(refused([](Params& p) { p.shape = "oval"; p.measure_every_step = true; }, ""));
   Params o, e, d;
   o.shape = "oval";
   o.aspect = e.aspect = 1.5;

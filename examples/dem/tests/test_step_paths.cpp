@@ -1,7 +1,9 @@
 // Tests of the driver's fast paths and probes: the thread-count independence of the 3D step
 // (with rolling and twisting resistance on), the walk over the
 // touching candidates only (candidates.hpp) against every entry, the --measure-every-step
-// probe (insitu.hpp), and checkpoints that are the same bytes for the same run.
+// probe (insitu.hpp) on disks, spheres, ellipses, ovals and ellipsoids, and checkpoints that are
+// the same bytes for the same run.
+#include "analysis.hpp"
 #include "insitu.hpp"
 #include "params.hpp"
 #include "protocol.hpp"
@@ -80,6 +82,115 @@ std::vector<char> checkpoint_bytes(const std::string& path) {
   return {std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>()};
 }
 
+
+/// A shaped run of parameters p placed as the driver does, friction on, seeded random velocities,
+/// the cell compressed to solid fraction phi in 300 steps, then the loading begun
+/// (Run::start_loading) and `steps` loading steps run by Run::load, with the probe or without.
+template <int Dim>
+std::unique_ptr<Run<Dim>> shaped_loading(Params p, bool probe, double phi, int steps) {
+  p.out = (std::filesystem::temp_directory_path() /
+           ("rollkin_dem_test_insitu_" + p.shape + (probe ? "_on" : "_off"))).string();
+  std::filesystem::remove_all(p.out);
+  std::filesystem::create_directories(p.out);
+  p.measure_every_step = probe;
+  validate(p);
+  auto r = std::make_unique<Run<Dim>>(p, p.out);
+  r->quiet = true;
+  r->setup();
+  r->sys.law = contact_law(p, true);
+  std::mt19937_64 g(7);
+  for (auto& v : r->sys.v)
+    for (int d = 0; d < Dim; ++d) v(d) = uniform(g, -0.5, 0.5);
+  const double ratio = r->sys.solid_volume() / r->sys.volume() / phi;
+  const double shrink = 1 - (Dim == 2 ? std::sqrt(ratio) : std::cbrt(ratio));
+  r->sys.Hdot = -shrink / (300 * r->sys.dt) * r->sys.H;
+  for (int k = 0; k < 300; ++k) r->sys.step();
+  r->start_loading();
+  r->P.max_loading_steps = steps;
+  r->load();
+  return r;
+}
+
+/// The sum of |y_k| over the modes of every touching pair of s, each pair measured as a measured
+/// state measures it (contact_input: the solver from the centre line, or the ovals' closed form;
+/// measure_contact with the modes), the motion being the total velocities and the spins.
+/// `curved` false: the disks' and spheres' rule on the bounding radii instead (a control).
+template <int Dim>
+double measured_state_checksum(const System<Dim>& s, std::int64_t& pairs, bool curved = true) {
+  const Mat<Dim> L = s.Hdot * s.H.inverse();
+  StateIncrement<Dim> st;
+  st.cell = s.H;
+  st.d_cell = L * s.H;  // an image's velocity: u_j + (L H) image
+  st.x = s.x;
+  st.radius = s.rad;
+  st.dtheta = s.w;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    st.du.push_back(s.v[i] + L * s.x[i]);
+    const shapes::Ellipsoid<Dim> e = s.body(i);
+    st.semi_axes.push_back(e.semi_axes);
+    st.orientation.push_back(e.R);
+    if (s.ovals) st.ovals.push_back(s.oval_body(i, s.x[i]).shape);
+  }
+  st.contacts = contact_records(s);
+  double sum = 0;
+  pairs = 0;
+  MeasureOptions opt;
+  opt.type2 = false;
+  opt.modes = true;
+  for (const ContactRecord<Dim>& c : st.contacts) {
+    ContactInput<Dim> in = contact_input(st, c);
+    in.curved = in.curved && curved;
+    const ContactMeasures<Dim> m = measure_contact(in, opt);
+    CAPTURE(m.status);
+    REQUIRE(m.ok());
+    sum += m.modes.cwiseAbs().sum();
+    ++pairs;
+  }
+  return sum;
+}
+
+/// The probe on a shaped run (see the test below); `tol`: the relative tolerance of its checksum
+/// against the measured states' (the solver's warm start against its cold start).
+template <int Dim>
+void check_shaped_probe(const Params& p, double phi, double tol) {
+  const int steps = 40;
+  const auto pa = shaped_loading<Dim>(p, false, phi, steps);
+  const auto pb = shaped_loading<Dim>(p, true, phi, steps);
+  const Run<Dim>& a = *pa;
+  const Run<Dim>& b = *pb;
+  REQUIRE(b.sys.ellipses);
+  // the probe changes nothing: the same trajectory, bitwise
+  CHECK(a.sys.x == b.sys.x);
+  CHECK(a.sys.v == b.sys.v);
+  CHECK(a.sys.w == b.sys.w);
+  CHECK(a.sys.angle == b.sys.angle);
+  CHECK(a.sys.Lmom == b.sys.Lmom);
+  CHECK(a.sys.orient.size() == b.sys.orient.size());
+  for (std::size_t i = 0; i < a.sys.orient.size(); ++i)
+    CHECK(a.sys.orient[i].coeffs() == b.sys.orient[i].coeffs());
+  CHECK(a.sys.stress == b.sys.stress);
+  CHECK(a.insitu.steps == 0);
+  REQUIRE(b.insitu.steps == steps);
+  CHECK(b.insitu.failed == 0);
+  CHECK(b.insitu.measured > steps * static_cast<std::int64_t>(b.sys.n_contacts) / 2);
+  // the last step's sums are the measured states' decomposition of the same pairs
+  InSituSums last;
+  probe_every_contact(b.sys, last);
+  REQUIRE(b.sys.n_contacts > 40);
+  CHECK(last.measured == static_cast<std::int64_t>(b.sys.n_contacts));
+  CHECK(last.failed == 0);
+  std::int64_t pairs = 0, round_pairs = 0;
+  const double ref = measured_state_checksum(b.sys, pairs);
+  const double round = measured_state_checksum(b.sys, round_pairs, false);
+  CHECK(pairs == last.measured);
+  WARN(p.shape << " " << (p.axes.empty() ? std::to_string(p.aspect) : p.axes) << ": "
+               << last.measured << " pairs, probe checksum " << last.sum_abs
+               << ", relative gap to the measured states' " << std::abs(last.sum_abs - ref) / ref
+               << " (tolerance " << tol << "); the disks'/spheres' rule: "
+               << std::abs(round - ref) / ref);
+  CHECK(last.sum_abs == Catch::Approx(ref).epsilon(tol));
+  CHECK(std::abs(round - ref) > 1e3 * tol * ref);  // the control: the shapes' geometry matters
+}
 }  // namespace
 
 #ifdef _OPENMP
@@ -202,6 +313,28 @@ TEMPLATE_TEST_CASE_SIG("the in-situ probe decomposes every touching pair and cha
     }
   CHECK(pairs == last.measured);
   CHECK(last.sum_abs == Catch::Approx(ref).epsilon(1e-12));
+}
+
+TEST_CASE("the in-situ probe on ellipses, ovals, ellipsoids: the measured states' modes",
+          "[dem][insitu][ellipse][oval][ellipsoid]") {
+  Params p;
+  apply_preset("tiny", p);
+  p.dim = 2;
+  p.n2 = 80;
+  p.phi0_2 = 0.45;
+  p.aspect = 1.5;
+  p.shape = "ellipse";
+  check_shaped_probe<2>(p, 0.72, 1e-11);  // the solver warm against cold
+  p.shape = "oval";
+  check_shaped_probe<2>(p, 0.72, 1e-13);  // the same closed form: rounding only
+  Params q;
+  apply_preset("tiny", q);
+  q.dim = 3;
+  q.n3 = 80;
+  q.phi0_3 = 0.3;
+  q.shape = "ellipsoid";
+  q.axes = "2:1.5:1";
+  check_shaped_probe<3>(q, 0.5, 1e-11);
 }
 
 TEST_CASE("the same run writes the same checkpoint bytes", "[dem][checkpoint]") {
