@@ -258,6 +258,8 @@ std::string particles_csv(const StateIncrement<Dim>& s, const AnalysisOptions& o
     append_header(os, "semi_axis", Dim);
     os << (Dim == 2 ? ",angle" : ",q_w,q_x,q_y,q_z");
   }
+  const bool ovals = !s.ovals.empty();
+  if (ovals) os << ",r1,r2";  // the ovals' end and side arc radii (shapes/oval.hpp)
   os << ",contacts\n";
   const std::vector<int> count = contact_counts(s.x.size(), s.contacts);
   for (std::size_t p = 0; p < s.x.size(); ++p) {
@@ -277,6 +279,7 @@ std::string particles_csv(const StateIncrement<Dim>& s, const AnalysisOptions& o
         for (int a = 0; a < 4; ++a) os << "," << csv_value(qt(a), d);
       }
     }
+    if (ovals) os << "," << csv_value(s.ovals[p].r1, d) << "," << csv_value(s.ovals[p].r2, d);
     os << "," << count[p] << "\n";
   }
   return os.str();
@@ -323,6 +326,14 @@ vtk::PolyData particles_vtp(const StateIncrement<Dim>& s, const AnalysisOptions&
       push3(major.values, a(k) * R.col(k));
     }
     pd.point_data.insert(pd.point_data.end(), {axes, quat, tensor, major});
+  }
+  if (!s.ovals.empty()) {  // the ovals' end and side arc radii: with semi_axes, the whole outline
+    vtk::DataArray r1{"r1", 1, false, {}}, r2{"r2", 1, false, {}};
+    for (const shapes::Oval& o : s.ovals) {
+      r1.values.push_back(o.r1);
+      r2.values.push_back(o.r2);
+    }
+    pd.point_data.insert(pd.point_data.end(), {r1, r2});
   }
   return pd;
 }

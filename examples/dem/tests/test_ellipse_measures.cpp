@@ -178,6 +178,9 @@ TEST_CASE("ellipse measured states: the files carry the shapes, disks' files do 
     CHECK(std::abs(pv.at("orientation").at(4 * k + 3)) == Catch::Approx(std::abs(std::sin(angle / 2))).margin(1e-8));
   }
   for (std::size_t k = 0; k < cc.rows.size(); ++k) CHECK(cc.num(k, "r_eff") > 0);
+  // the ovals' arc radii are the ovals' only (test_oval_driver.cpp)
+  CHECK(std::find(pc.header.begin(), pc.header.end(), "r1") == pc.header.end());
+  CHECK(pv.count("r1") == 0);
   // a disk state writes none of them
   const StateIncrement<2> d = sheared_state("disk", 1);
   const std::string dd = measures_dir("files_disk");

@@ -3,7 +3,8 @@
 // energy to O(dt²) and momenta to rounding; at aspect 1 the oval path is the disk path to
 // rounding; a dense packing runs without refusal and its touching pairs are the closed form's;
 // a checkpoint keeps the angles; the options, mass, inertia and sizes; a measured state's Type 3
-// is eq. (11) with the curvatures of the arcs at the contact (found here from the surface points).
+// is eq. (11) with the curvatures of the arcs at the contact (found here from the surface points),
+// and its CSV and VTK files carry the arc radii r1, r2.
 #include "analysis.hpp"
 #include "analysis_test_support.hpp"
 #include "cloud_check.hpp"
@@ -173,11 +174,27 @@ TEST_CASE("oval measured states: Type 3 is eq. (11) with the curvatures of the a
   const StateSummary sum = analyse_state<2>(s, dir);
   CHECK(sum.not_ok == 0);
   const analysis_test::Csv pc = analysis_test::read_csv(dir + "/particles_m.csv");
+  std::size_t np = 0, nc = 0;
+  const auto pv = analysis_test::read_vtp(dir + "/particles_m.vtp", np, nc);
+  REQUIRE(pv.count("r1") == 1);
+  REQUIRE(pv.count("r2") == 1);
   for (std::size_t k = 0; k < s.x.size(); ++k) {
     CHECK(pc.num(k, "semi_axis_x") == Catch::Approx(s.ovals[k].a()).epsilon(1e-9));
     CHECK(pc.num(k, "semi_axis_y") == Catch::Approx(s.ovals[k].b()).epsilon(1e-9));
     const double angle = std::atan2(s.orientation[k](1, 0), s.orientation[k](0, 0));
     CHECK(std::remainder(pc.num(k, "angle") - angle, 2 * M_PI) == Catch::Approx(0).margin(1e-8));
+    // the arc radii, read back: the driver's r1 = b²/a, r2 = a (1 + A)/2 (A = a/b), and the
+    // outline they give with a and b is tangent-continuous: |(a − r1, r2 − b)| = r2 − r1 (the
+    // end and side arcs' centres (a − r1, 0), (0, b − r2) and their junction on one line)
+    const double a = pc.num(k, "semi_axis_x"), b = pc.num(k, "semi_axis_y");
+    const double r1 = pc.num(k, "r1"), r2 = pc.num(k, "r2");
+    CHECK(r1 == Catch::Approx(b * b / a).epsilon(1e-9));
+    CHECK(r2 == Catch::Approx(a * (1 + a / b) / 2).epsilon(1e-9));
+    CHECK(std::hypot(a - r1, r2 - b) == Catch::Approx(r2 - r1).epsilon(1e-8));
+    CHECK(r1 < b);
+    CHECK(r2 > a);
+    CHECK(pv.at("r1").at(k) == Catch::Approx(r1).epsilon(1e-9));
+    CHECK(pv.at("r2").at(k) == Catch::Approx(r2).epsilon(1e-9));
   }
 }
 
