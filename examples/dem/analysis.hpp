@@ -35,7 +35,7 @@
 
 #include "atomic_file.hpp"
 #include "measure.hpp"
-#include "shapes/ellipsoid_contact.hpp"
+#include "shaped_contact.hpp"
 #include "snapshot.hpp"
 #include "table.hpp"
 #include "vtk.hpp"
@@ -132,35 +132,11 @@ ContactInput<Dim> contact_input(const StateIncrement<Dim>& s, const ContactRecor
   in.du_q = s.du[j] + s.d_cell * image;
   in.dtheta_p = s.dtheta[i];
   in.dtheta_q = s.dtheta[j];
-  if (!s.semi_axes.empty()) {  // curved shapes: the solver's contact
-    shapes::Ellipsoid<Dim> p, q;
-    p.centre = in.x_p;
-    p.R = s.orientation[i];
-    p.semi_axes = s.semi_axes[i];
-    q.centre = in.x_q;
-    q.R = s.orientation[j];
-    q.semi_axes = s.semi_axes[j];
-    shapes::EllipsoidContact<Dim> ec;
-    if constexpr (Dim == 2) {
-      if (!s.ovals.empty()) {  // ovals: the closed-form contact of their arcs
-        const auto pose = [&](std::size_t k, const Vec<2>& at) {
-          shapes::OvalBody o;
-          o.centre = at;
-          o.angle = std::atan2(s.orientation[k](1, 0), s.orientation[k](0, 0));
-          o.shape = s.ovals[k];
-          return o;
-        };
-        ec = shapes::oval_contact(pose(i, in.x_p), pose(j, in.x_q));
-      }
-    }
-    if (s.ovals.empty()) ec = shapes::ellipsoid_contact<Dim>(p, q);
-    in.curved = true;
-    in.n = ec.n;
-    in.x_c = ec.x_c;
-    in.overlap = ec.overlap;
-    in.K_p = ec.K_p;
-    in.K_q = ec.K_q;
-    if (!ec.touching()) in.failure = shapes::status_name(ec.status);
+  if (!s.semi_axes.empty()) {  // curved shapes: the solver's contact (shaped_contact.hpp)
+    const shapes::Oval* op = s.ovals.empty() ? nullptr : &s.ovals[i];
+    const shapes::Oval* oq = s.ovals.empty() ? nullptr : &s.ovals[j];
+    set_shaped_contact<Dim>(in, {s.semi_axes[i], s.orientation[i], op},
+                            {s.semi_axes[j], s.orientation[j], oq});
   }
   return in;
 }
@@ -282,6 +258,8 @@ std::string particles_csv(const StateIncrement<Dim>& s, const AnalysisOptions& o
     append_header(os, "semi_axis", Dim);
     os << (Dim == 2 ? ",angle" : ",q_w,q_x,q_y,q_z");
   }
+  const bool ovals = !s.ovals.empty();
+  if (ovals) os << ",r1,r2";  // the ovals' end and side arc radii (shapes/oval.hpp)
   os << ",contacts\n";
   const std::vector<int> count = contact_counts(s.x.size(), s.contacts);
   for (std::size_t p = 0; p < s.x.size(); ++p) {
@@ -301,6 +279,7 @@ std::string particles_csv(const StateIncrement<Dim>& s, const AnalysisOptions& o
         for (int a = 0; a < 4; ++a) os << "," << csv_value(qt(a), d);
       }
     }
+    if (ovals) os << "," << csv_value(s.ovals[p].r1, d) << "," << csv_value(s.ovals[p].r2, d);
     os << "," << count[p] << "\n";
   }
   return os.str();
@@ -347,6 +326,14 @@ vtk::PolyData particles_vtp(const StateIncrement<Dim>& s, const AnalysisOptions&
       push3(major.values, a(k) * R.col(k));
     }
     pd.point_data.insert(pd.point_data.end(), {axes, quat, tensor, major});
+  }
+  if (!s.ovals.empty()) {  // the ovals' end and side arc radii: with semi_axes, the whole outline
+    vtk::DataArray r1{"r1", 1, false, {}}, r2{"r2", 1, false, {}};
+    for (const shapes::Oval& o : s.ovals) {
+      r1.values.push_back(o.r1);
+      r2.values.push_back(o.r2);
+    }
+    pd.point_data.insert(pd.point_data.end(), {r1, r2});
   }
   return pd;
 }
