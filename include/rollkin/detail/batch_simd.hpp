@@ -31,8 +31,14 @@
 #define ROLLKIN_SIMD_DISPATCH 0
 #define ROLLKIN_TARGET_VEX
 #endif
-#if defined(__SSE2__) || ROLLKIN_SIMD_DISPATCH
-#include <immintrin.h>
+// The vector square roots call the compilers' x86 builtins, not <immintrin.h>: that header
+// declares every x86 extension's intrinsics and doubled the umbrella header's parse (+0.6 s of
+// +1.1 s at -O2, docs/api.md "A cheap include"). GCC and Clang spell these builtins alike (they
+// are what their _mm_sqrt_pd, _mm256_sqrt_pd, ... return).
+#if (defined(__GNUC__) || defined(__clang__)) && (defined(__x86_64__) || defined(__i386__))
+#define ROLLKIN_X86_BUILTINS 1
+#else
+#define ROLLKIN_X86_BUILTINS 0
 #endif
 
 ROLLKIN_BEGIN_NAMESPACE
@@ -117,63 +123,73 @@ void on_simd_path(const Execution& ex, F&& f) {
   }
 }
 
+#if ROLLKIN_X86_BUILTINS
+/// The builtins' vector types (<immintrin.h>'s __v2df, __v4sf, __v4df, __v8sf).
+typedef double SqrtPd2 __attribute__((__vector_size__(16)));
+typedef float SqrtPs4 __attribute__((__vector_size__(16)));
+typedef double SqrtPd4 __attribute__((__vector_size__(32)));
+typedef float SqrtPs8 __attribute__((__vector_size__(32)));
+
+// One vector square root of the lanes a[b .. b + N) in place; memcpy: unaligned, no aliasing.
+#define ROLLKIN_SQRT_LANES(V, builtin)        \
+  for (; b + std::ptrdiff_t(sizeof(V) / sizeof(S)) <= nb; b += std::ptrdiff_t(sizeof(V) / sizeof(S))) { \
+    V v;                                       \
+    __builtin_memcpy(&v, a + b, sizeof v);     \
+    v = builtin(v);                            \
+    __builtin_memcpy(a + b, &v, sizeof v);     \
+  }
+#endif
+
 /// Square roots of a block at once, bitwise std::sqrt (IEEE 754 correctly rounded, as the
 /// per-contact path's): the vector square-root instruction of the path (sqrtps/pd, vsqrtps/pd:
 /// correctly rounded, as std::sqrt's sqrtss/sd). Not Eigen's packet sqrt: with AVX-512 and
 /// Eigen's default EIGEN_FAST_MATH it is an rsqrt14 approximation and two Newton steps, a few
-/// ulp off. A plain loop of std::sqrt does not vectorise (errno). `generic`: the widest ISA the
-/// TU enables; other types and targets: std::sqrt per lane. AVX-512: the zero-masked form with
-/// every lane set (the same instruction; GCC 12 warns -Wmaybe-uninitialized on the plain one's
-/// undefined pass-through operand).
+/// ulp off. A plain loop of std::sqrt does not vectorise (errno). `generic`: 256 bits where the
+/// TU enables AVX, else 128 (SSE2); other types and targets: std::sqrt per lane. The AVX-512
+/// path also takes 256 bits at a time (the same roots; the 512-bit builtins differ between GCC
+/// and Clang), two square roots per contact among its hundreds of operations.
 template <class S>
 ROLLKIN_INLINE void sqrt_lanes(S* a, std::ptrdiff_t nb, SimdTag<SimdPath::generic>) {
   std::ptrdiff_t b = 0;
+#if ROLLKIN_X86_BUILTINS && defined(__AVX__)
   if constexpr (std::is_same_v<S, double>) {
-#if defined(__AVX512F__)
-    for (; b + 8 <= nb; b += 8) _mm512_storeu_pd(a + b, _mm512_maskz_sqrt_pd(__mmask8(0xFF), _mm512_loadu_pd(a + b)));
-#elif defined(__AVX__)
-    for (; b + 4 <= nb; b += 4) _mm256_storeu_pd(a + b, _mm256_sqrt_pd(_mm256_loadu_pd(a + b)));
-#elif defined(__SSE2__)
-    for (; b + 2 <= nb; b += 2) _mm_storeu_pd(a + b, _mm_sqrt_pd(_mm_loadu_pd(a + b)));
-#endif
+    ROLLKIN_SQRT_LANES(SqrtPd4, __builtin_ia32_sqrtpd256)
   } else if constexpr (std::is_same_v<S, float>) {
-#if defined(__AVX512F__)
-    for (; b + 16 <= nb; b += 16) _mm512_storeu_ps(a + b, _mm512_maskz_sqrt_ps(__mmask16(0xFFFF), _mm512_loadu_ps(a + b)));
-#elif defined(__AVX__)
-    for (; b + 8 <= nb; b += 8) _mm256_storeu_ps(a + b, _mm256_sqrt_ps(_mm256_loadu_ps(a + b)));
-#elif defined(__SSE2__)
-    for (; b + 4 <= nb; b += 4) _mm_storeu_ps(a + b, _mm_sqrt_ps(_mm_loadu_ps(a + b)));
-#endif
+    ROLLKIN_SQRT_LANES(SqrtPs8, __builtin_ia32_sqrtps256)
   }
+#elif ROLLKIN_X86_BUILTINS && defined(__SSE2__)
+  if constexpr (std::is_same_v<S, double>) {
+    ROLLKIN_SQRT_LANES(SqrtPd2, __builtin_ia32_sqrtpd)
+  } else if constexpr (std::is_same_v<S, float>) {
+    ROLLKIN_SQRT_LANES(SqrtPs4, __builtin_ia32_sqrtps)
+  }
+#endif
   using std::sqrt;
   for (; b < nb; ++b) a[b] = sqrt(a[b]);
 }
 
 #if ROLLKIN_SIMD_DISPATCH
+/// The AVX2 and AVX-512 paths (256-bit roots, see above).
 // Not ROLLKIN_INLINE: Clang rejects an always-inline function with target features called from
 // one without (the block function's inlined body); a call per block, inlined where it can be.
 template <class S>
 ROLLKIN_TARGET_AVX2 inline void sqrt_lanes(S* a, std::ptrdiff_t nb, SimdTag<SimdPath::avx2>) {
   std::ptrdiff_t b = 0;
   if constexpr (std::is_same_v<S, double>) {
-    for (; b + 4 <= nb; b += 4) _mm256_storeu_pd(a + b, _mm256_sqrt_pd(_mm256_loadu_pd(a + b)));
+    ROLLKIN_SQRT_LANES(SqrtPd4, __builtin_ia32_sqrtpd256)
   } else if constexpr (std::is_same_v<S, float>) {
-    for (; b + 8 <= nb; b += 8) _mm256_storeu_ps(a + b, _mm256_sqrt_ps(_mm256_loadu_ps(a + b)));
+    ROLLKIN_SQRT_LANES(SqrtPs8, __builtin_ia32_sqrtps256)
   }
   using std::sqrt;
   for (; b < nb; ++b) a[b] = sqrt(a[b]);
 }
 template <class S>
 ROLLKIN_TARGET_AVX512 inline void sqrt_lanes(S* a, std::ptrdiff_t nb, SimdTag<SimdPath::avx512>) {
-  std::ptrdiff_t b = 0;
-  if constexpr (std::is_same_v<S, double>) {
-    for (; b + 8 <= nb; b += 8) _mm512_storeu_pd(a + b, _mm512_maskz_sqrt_pd(__mmask8(0xFF), _mm512_loadu_pd(a + b)));
-  } else if constexpr (std::is_same_v<S, float>) {
-    for (; b + 16 <= nb; b += 16) _mm512_storeu_ps(a + b, _mm512_maskz_sqrt_ps(__mmask16(0xFFFF), _mm512_loadu_ps(a + b)));
-  }
-  using std::sqrt;
-  for (; b < nb; ++b) a[b] = sqrt(a[b]);
+  sqrt_lanes(a, nb, SimdTag<SimdPath::avx2>{});
 }
+#endif
+#if ROLLKIN_X86_BUILTINS
+#undef ROLLKIN_SQRT_LANES
 #endif
 
 }  // namespace detail
