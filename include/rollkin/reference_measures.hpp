@@ -43,7 +43,7 @@ Vec<S, D> iwashita_oda_rolling(const Contact<S, D>& c, const PairMotion<S, D>& m
 /// @param R_eff effective radius, usually ρpρq/(ρp+ρq)
 template <class S, int D>
 Vec<S, D> rolling_velocity_luding(const Contact<S, D>& c, const PairMotion<S, D>& m,
-                                  const typename Contact<S, D>::Scalar& R_eff) {
+                                  const detail::NonDeduced<S>& R_eff) {
   return R_eff * detail::rot_cross<S, D>(relative_rotation(c, m), c.n());
 }
 

@@ -34,6 +34,17 @@ constexpr void check_dim() {
   static_assert(Dim == 2 || Dim == 3, "rollkin: Dim must be 2 (disks, planar curves) or 3");
 }
 
+/// T, as a parameter type that takes no part in deduction (C++20's std::type_identity_t): the
+/// scalar comes from the other arguments and a literal converts to it. Not
+/// `typename Contact<S, D>::Scalar`, which instantiates the class to read its member (in every
+/// TU that declares the function `extern template`, for each of the four configurations).
+template <class T>
+struct NonDeducedType {
+  using type = T;
+};
+template <class T>
+using NonDeduced = typename NonDeducedType<T>::type;
+
 /// `x` is neither NaN nor infinite; works for autodiff scalars (compares values only).
 template <class Scalar>
 ROLLKIN_INLINE bool is_finite(const Scalar& x) {
