@@ -199,7 +199,8 @@ add_test(NAME odr_two_translation_units COMMAND rollkin_odr_test)
 
 # ---- The opt-in instantiations (include/rollkin/extern.hpp): extern/extern_results.cpp built
 # header-only and linked with rollkin::instantiations gives the same output to the bit, and the
-# linked object leaves the listed functions undefined (the plain one defines them: the control).
+# linked object leaves the listed functions undefined (the plain one defines them: the control);
+# likewise extern/lean_results.cpp, the lean include general.hpp alone.
 # Not in the sanitized build (its unit tests do not use the library's float instantiations).
 if(NOT ROLLKIN_TEST_SANITIZED)
 add_library(rollkin_extern_plain_object OBJECT extern/extern_results.cpp)
@@ -210,7 +211,13 @@ add_library(rollkin_extern_linked_object OBJECT extern/extern_results.cpp)
 target_link_libraries(rollkin_extern_linked_object PRIVATE rollkin::instantiations)
 add_executable(rollkin_extern_linked $<TARGET_OBJECTS:rollkin_extern_linked_object>)
 target_link_libraries(rollkin_extern_linked PRIVATE rollkin::instantiations)
-foreach(_t rollkin_extern_plain_object rollkin_extern_linked_object)
+# The lean include (<rollkin/general.hpp> alone) linked with rollkin::instantiations: its output
+# is the first part of the header-only program's (the general path in every configuration).
+add_library(rollkin_extern_lean_object OBJECT extern/lean_results.cpp)
+target_link_libraries(rollkin_extern_lean_object PRIVATE rollkin::instantiations)
+add_executable(rollkin_extern_lean $<TARGET_OBJECTS:rollkin_extern_lean_object>)
+target_link_libraries(rollkin_extern_lean PRIVATE rollkin::instantiations)
+foreach(_t rollkin_extern_plain_object rollkin_extern_linked_object rollkin_extern_lean_object)
   target_compile_options(${_t} PRIVATE ${ROLLKIN_TEST_OPTIMIZATION})
 endforeach()
 add_test(NAME extern_templates.same_results
@@ -220,6 +227,16 @@ add_test(NAME extern_templates.same_results
 add_test(NAME extern_templates.not_instantiated
   COMMAND "${CMAKE_COMMAND}" -DNM=${CMAKE_NM} "-DLINKED=$<TARGET_OBJECTS:rollkin_extern_linked_object>"
           "-DPLAIN=$<TARGET_OBJECTS:rollkin_extern_plain_object>" -DMODE=symbols
+          "-DWANTED=rollkin::v0::decompose<double, 3>|rollkin::v0::batch::measures<double, 3, int>"
+          -P "${CMAKE_CURRENT_SOURCE_DIR}/extern/check_extern.cmake")
+add_test(NAME extern_templates.lean_same_results
+  COMMAND "${CMAKE_COMMAND}" -DPLAIN=$<TARGET_FILE:rollkin_extern_plain>
+          -DLINKED=$<TARGET_FILE:rollkin_extern_lean> -DMODE=prefix
+          -P "${CMAKE_CURRENT_SOURCE_DIR}/extern/check_extern.cmake")
+add_test(NAME extern_templates.lean_not_instantiated
+  COMMAND "${CMAKE_COMMAND}" -DNM=${CMAKE_NM} "-DLINKED=$<TARGET_OBJECTS:rollkin_extern_lean_object>"
+          "-DPLAIN=$<TARGET_OBJECTS:rollkin_extern_plain_object>" -DMODE=symbols
+          "-DWANTED=rollkin::v0::decompose<double, 3>|rollkin::v0::decompose<float, 2>|rollkin::v0::reconstruct<float, 3>|rollkin::v0::reconstruct<double, 2>"
           -P "${CMAKE_CURRENT_SOURCE_DIR}/extern/check_extern.cmake")
 endif()
 

@@ -20,7 +20,8 @@
 /// other argument types (Eigen expressions and `Map`s, autodiff scalars) and the inline spheres
 /// path (`SphereContact` and its measures) are still compiled where they are used.
 #include "rollkin.hpp"  // (under ROLLKIN_EXTERN_TEMPLATES it includes this header: skipped)
+#include "detail/extern_general.hpp"
 #include "detail/instantiation_list.hpp"
 
-ROLLKIN_INSTANTIATIONS_ALL(extern, float)
-ROLLKIN_INSTANTIATIONS_ALL(extern, double)
+ROLLKIN_INSTANTIATIONS_BATCHES(extern, float)
+ROLLKIN_INSTANTIATIONS_BATCHES(extern, double)

@@ -7,25 +7,7 @@
 /// See README.md and docs/. Configuration macros: `ROLLKIN_NO_ASSERT` (or `NDEBUG`) compiles
 /// away the debug assertions of the unchecked fast paths.
 
-#include "version.hpp"
-#include "config.hpp"
-#include "status.hpp"
-#include "types.hpp"
-#include "detail/checks.hpp"
-#include "contact.hpp"
-#include "tangent_basis.hpp"
-#include "motion.hpp"
-#include "curvature.hpp"
-#include "deformation.hpp"
-#include "rolling.hpp"
-#include "rolling_type2.hpp"
-#include "reference_measures.hpp"
-#include "rigid.hpp"
-#include "rolling_coordinates.hpp"
-#include "modes.hpp"
-#include "decomposition.hpp"
-#include "matrices.hpp"
-#include "embedding.hpp"
+#include "general.hpp"  // the general path (alone: the lean include)
 #include "increments.hpp"
 #include "transport.hpp"
 #include "spheres.hpp"

@@ -1,8 +1,9 @@
 # ctest extern_templates.*: MODE=results runs PLAIN (header-only) and LINKED (with
-# rollkin::instantiations) and requires the same output, byte for byte; MODE=symbols requires
-# that the LINKED object leaves decompose<double, 3> and batch::measures<double, 3, int>
-# undefined (declared extern: neither defined nor inlined there) while the PLAIN object does not
-# (it defines or inlines them: the control, so that the check can fail).
+# rollkin::instantiations) and requires the same output, byte for byte; MODE=prefix requires
+# LINKED's output (the lean include's) to be the beginning of PLAIN's, byte for byte;
+# MODE=symbols requires that the LINKED object leaves each function of WANTED (|-separated) undefined
+# (declared extern: neither defined nor inlined there) while the PLAIN object does not (it
+# defines or inlines them: the control, so that the check can fail).
 if(MODE STREQUAL "results")
   execute_process(COMMAND "${PLAIN}" OUTPUT_VARIABLE plain RESULT_VARIABLE rc_plain)
   execute_process(COMMAND "${LINKED}" OUTPUT_VARIABLE linked RESULT_VARIABLE rc_linked)
@@ -19,8 +20,29 @@ if(MODE STREQUAL "results")
   string(REGEX MATCHALL "\n" lines "${plain}")
   list(LENGTH lines nl)
   message(STATUS "extern templates: the ${nl} lines of results are identical (hexfloat)")
+elseif(MODE STREQUAL "prefix")
+  execute_process(COMMAND "${PLAIN}" OUTPUT_VARIABLE plain RESULT_VARIABLE rc_plain)
+  execute_process(COMMAND "${LINKED}" OUTPUT_VARIABLE linked RESULT_VARIABLE rc_linked)
+  if(NOT rc_plain EQUAL 0 OR NOT rc_linked EQUAL 0)
+    message(FATAL_ERROR "exit status: header-only ${rc_plain}, lean with rollkin::instantiations ${rc_linked}")
+  endif()
+  string(LENGTH "${linked}" n)
+  if(n LESS 1000)
+    message(FATAL_ERROR "the lean program printed ${n} characters only")
+  endif()
+  string(SUBSTRING "${plain}" 0 ${n} head)
+  if(NOT head STREQUAL linked)
+    message(FATAL_ERROR "the lean include's results differ from header-only:\n${head}\n---\n${linked}")
+  endif()
+  string(REGEX MATCHALL "\n" lines "${linked}")
+  list(LENGTH lines nl)
+  message(STATUS "extern templates: the lean include's ${nl} lines of results are the header-only ones (hexfloat)")
 elseif(MODE STREQUAL "symbols")
-  set(wanted "rollkin::v0::decompose<double, 3>" "rollkin::v0::batch::measures<double, 3, int>")
+  string(REPLACE "|" ";" wanted "${WANTED}")  # |-separated (a ; would split the ctest command)
+  list(LENGTH wanted nw)
+  if(nw EQUAL 0)
+    message(FATAL_ERROR "WANTED (the functions to check) is empty")
+  endif()
   execute_process(COMMAND "${NM}" -C ${LINKED} OUTPUT_VARIABLE linked RESULT_VARIABLE rc1)
   execute_process(COMMAND "${NM}" -C ${PLAIN} OUTPUT_VARIABLE plain RESULT_VARIABLE rc2)
   if(NOT rc1 EQUAL 0 OR NOT rc2 EQUAL 0)
@@ -39,5 +61,5 @@ elseif(MODE STREQUAL "symbols")
   endforeach()
   message(STATUS "extern templates: ${wanted} undefined in the linked object, compiled in the header-only one")
 else()
-  message(FATAL_ERROR "MODE must be results or symbols")
+  message(FATAL_ERROR "MODE must be results, prefix or symbols")
 endif()

@@ -1,13 +1,14 @@
 #pragma once
 /// @file detail/instantiation_list.hpp
 /// @brief Internal (`detail`): the list of the explicit instantiations of <rollkin/extern.hpp>
-/// (declared there, defined by <rollkin/instantiate.hpp>), as macros of X (`extern` or empty)
-/// and the scalar S. The unit tests reuse ROLLKIN_INSTANTIATIONS (tests/support/instantiations.hpp).
-// The headers of the listed functions (not the umbrella: rollkin.hpp includes extern.hpp, which
-// includes this list, under ROLLKIN_EXTERN_TEMPLATES).
+/// (declared there and, the general path's, in <rollkin/general.hpp>; defined by
+/// <rollkin/instantiate.hpp>), as macros of X (`extern` or empty) and the scalar S. The unit
+/// tests reuse ROLLKIN_INSTANTIATIONS (tests/support/instantiations.hpp).
+// The headers of the general path's functions (not general.hpp nor the umbrella, which include
+// this list under ROLLKIN_EXTERN_TEMPLATES). Not batch_measures.hpp: where the batch's lines
+// are expanded (extern.hpp, instantiate.hpp) it is included; the lean general.hpp parses none of it.
 #include <cstdint>
 
-#include "../batch_measures.hpp"
 #include "../contact.hpp"
 #include "../curvature.hpp"
 #include "../decomposition.hpp"
@@ -131,11 +132,15 @@
                                                     const rollkin::batch::Outputs<S, D>&,       \
                                                     rollkin::Status*, const rollkin::Execution&);
 
-/// What rollkin::instantiations compiles for one scalar type: the general path and the batch.
-#define ROLLKIN_INSTANTIATIONS_ALL(X, S)                     \
-  ROLLKIN_INSTANTIATIONS(X, S)                               \
+/// The batch for one scalar type: both dimensions, int and int64 contact lists.
+#define ROLLKIN_INSTANTIATIONS_BATCHES(X, S)                 \
   ROLLKIN_INSTANTIATIONS_BATCH(X, S, 2, int)                 \
   ROLLKIN_INSTANTIATIONS_BATCH(X, S, 3, int)                 \
   ROLLKIN_INSTANTIATIONS_BATCH(X, S, 2, std::int64_t)        \
   ROLLKIN_INSTANTIATIONS_BATCH(X, S, 3, std::int64_t)
+
+/// What rollkin::instantiations compiles for one scalar type: the general path and the batch.
+#define ROLLKIN_INSTANTIATIONS_ALL(X, S) \
+  ROLLKIN_INSTANTIATIONS(X, S)           \
+  ROLLKIN_INSTANTIATIONS_BATCHES(X, S)
 
