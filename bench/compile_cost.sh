@@ -3,13 +3,15 @@
 # each, a TU that includes only <Eigen/Core> and TUs that include <rollkin/rollkin.hpp> (alone,
 # with decompose<double, 3> on a general Contact instantiated, and with decompose on a
 # SphereContact), the general decompose TU again with the opt-in instantiations declared extern
-# (-DROLLKIN_EXTERN_TEMPLATES: what a TU linked with rollkin::instantiations compiles), and the
+# (-DROLLKIN_EXTERN_TEMPLATES: what a TU linked with rollkin::instantiations compiles), the same
+# TU through the lean include <rollkin/general.hpp> instead of the umbrella, and the
 # one TU that compiles those instantiations (<rollkin/instantiate.hpp>, once per program), and
 # prints the smallest CPU time (user + sys) and the largest peak memory (/usr/bin/time -v
 # "Maximum resident set size") of each, per optimisation level.
 #
 # usage: bench/compile_cost.sh [OPT ...]     default: -O0 -O2
-# env:   CXX (default g++), EIGEN_INCLUDE (default /usr/include/eigen3)
+# env:   CXX (default g++), EIGEN_INCLUDE (default /usr/include/eigen3), SKIP_INSTANTIATIONS=1
+#        leaves out the instantiations' TU (a minute per compilation)
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cxx="${CXX:-g++}"
@@ -41,14 +43,18 @@ rollkin::Checked<rollkin::Modes<double, 3>> run(const rollkin::SphereContact<dou
 }
 CPP
 cp "$dir/rollkin_decompose.cpp" "$dir/rollkin_decompose_extern.cpp"
+sed 's|rollkin/rollkin.hpp|rollkin/general.hpp|' "$dir/rollkin_decompose.cpp" >"$dir/general_decompose_extern.cpp"
 echo '#include <rollkin/instantiate.hpp>' >"$dir/rollkin_instantiations.cpp"
-declare -A extra=([rollkin_decompose_extern]=-DROLLKIN_EXTERN_TEMPLATES)
+declare -A extra=([rollkin_decompose_extern]=-DROLLKIN_EXTERN_TEMPLATES
+                  [general_decompose_extern]=-DROLLKIN_EXTERN_TEMPLATES)
+tus=(eigen_only rollkin_include rollkin_decompose rollkin_spheres_decompose rollkin_decompose_extern
+     general_decompose_extern)
+[[ -n ${SKIP_INSTANTIATIONS:-} ]] || tus+=(rollkin_instantiations)
 echo "| TU | flags | CPU s | peak MB | extra CPU s | extra MB |"
 echo "|---|---|---:|---:|---:|---:|"
 for opt in "${opts[@]}"; do
   base_t="" base_m=""
-  for tu in eigen_only rollkin_include rollkin_decompose rollkin_spheres_decompose \
-            rollkin_decompose_extern rollkin_instantiations; do
+  for tu in "${tus[@]}"; do
     best="" rss=0
     for _ in 1 2 3; do
       /usr/bin/time -v -o "$dir/time.txt" "$cxx" -std=c++17 $opt ${extra[$tu]:-} -I"$root/include" \
