@@ -37,12 +37,12 @@ struct Params {
   double density = 1;
   // particle shape: disk/sphere (default), ellipse (2D) of semi-axes a = D/2 sqrt(aspect),
   // b = D/2 / sqrt(aspect) (the disk's area), or ellipsoid (3D), a prolate spheroid of
-  // semi-axes a = D/2 aspect^(2/3), b = c = a / aspect (the sphere's volume; docs/shapes.md),
+  // semi-axes a = D/2 aspect^(2/3), b = c = a / aspect (the sphere's volume; docs/ellipsoids.md),
   // or oval (2D), the four-arc oval of half-lengths a, a / aspect of the disk's area
   std::string shape = "disk";
   double aspect = 1;      ///< a / b of the ellipses or spheroids, in [1, 3]
   /// Triaxial ellipsoids (3D): "a:b:c", the semi-axes along the body's axes in proportion, of
-  /// the sphere's volume (empty: the spheroids of `aspect`, its preset A:1:1; docs/shapes.md)
+  /// the sphere's volume (empty: the spheroids of `aspect`, its preset A:1:1; docs/ellipsoids.md)
   std::string axes;
   // contact law
   double kn = 1e5, kt = 1e5, mu = 0.5, gamma_n = 200, gamma_t = 100;

@@ -1,5 +1,5 @@
 #pragma once
-// Kuhn's four-arc ovals (2D; docs/shapes.md, "Four-arc ovals"): a convex, tangent-continuous
+// Kuhn's four-arc ovals (2D; docs/ovals.md): a convex, tangent-continuous
 // outline of two end arcs of radius r1 and two side arcs of radius r2 ≥ r1, symmetric about both
 // body axes, with a piecewise-constant curvature (1/r1, 1/r2). The outline in body coordinates
 // (arc centres, radii, the ranges of their outward normals), the support point and curvature at
@@ -112,7 +112,7 @@ inline Oval oval_from_axes(double a, double b, double r1) {
 
 /// The driver's oval of half-length a and aspect ratio A = a/b ≥ 1: the end arcs of the
 /// ellipse of the same half-lengths (its radius of curvature there, r1 = b²/a = a/A²), so
-/// `r2 = a (1 + A)/2` and `tan φ0 = f/e = A (A + 2) / (2 (A + 1))` (docs/shapes.md says why this
+/// `r2 = a (1 + A)/2` and `tan φ0 = f/e = A (A + 2) / (2 (A + 1))` (docs/ovals.md says why this
 /// choice); in this form, well-conditioned as A → 1, the disk of radius a.
 inline Oval oval_of_aspect(double a, double aspect) {
   if (!(a > 0 && aspect >= 1 && std::isfinite(a) && std::isfinite(aspect)))
@@ -191,7 +191,7 @@ inline bool holds(const PosedArcs& a, int k, const Vec<2>& n, double tol) {
 }
 }  // namespace detail
 
-/// The contact of ovals p and q in closed form (docs/shapes.md). For arcs i of p and j of q, of
+/// The contact of ovals p and q in closed form (docs/ovals.md). For arcs i of p and j of q, of
 /// global centres C_i, C_j, the common normal is n = (C_j − C_i)/|C_j − C_i|, valid when n is in
 /// arc i's normal range and −n in arc j's; the overlap is δ = r_i + r_j − |C_j − C_i|. The
 /// support-function overlap `o(n) = h^p(n) + h^q(−n) − n·(x_q − x_p)` is C¹ for G1 outlines and

@@ -1,5 +1,5 @@
 #pragma once
-// The contact law of the driver for a pair of four-arc ovals (--shape oval, 2D; docs/shapes.md):
+// The contact law of the driver for a pair of four-arc ovals (--shape oval, 2D; docs/ovals.md):
 // the closed-form contact (oval.hpp: normal, overlap, contact point, K^p = −P/r_i, K^q = −P/r_j
 // of the arcs that carry it), then the ellipses' path (ellipse_law.hpp: rollkin::make_contact
 // and the general-path spring_update).
