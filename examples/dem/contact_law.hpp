@@ -89,7 +89,7 @@ DEM_INLINE rollkin::Status contact_force(const Vec<Dim>& l, double ri, double rj
   if (!h.touching) h.s = rollkin::SpringHistory<double, Dim>{};
   const auto c = rollkin::SphereContact<double, Dim>::unchecked(Vec<Dim>::Zero(), l, ri, rj);
   const rollkin::PairMotion<double, Dim> step{Vec<Dim>::Zero(), dv * dt, wi * dt, wj * dt};
-  // unchecked: the law is validated before any work (params.hpp), dt and meff are positive, and
+  // unchecked: the law is validated before any work (params_validate.hpp), dt and meff are positive, and
   // a non-finite step or history comes back as non_finite_result
   rollkin::SpringResponse<double, Dim> r;
   const rollkin::Status st = rollkin::spring_update_unchecked<double, Dim>(law, c, step, dt, meff, h.s, r);

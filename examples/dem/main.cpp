@@ -1,6 +1,6 @@
 // rollkin example DEM driver: biaxial (disks) and triaxial (spheres) compression of periodic
 // packings, reproducing Kuhn & Bagi's rolling study (seed paper section 3). See docs/driver.md.
-#include "params.hpp"
+#include "params_validate.hpp"
 #include "run.hpp"
 
 #include <CLI/CLI.hpp>

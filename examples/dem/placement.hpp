@@ -1,7 +1,7 @@
 #pragma once
 // Random sequential placement of the driver's particles (no overlaps) in a square or cubic cell,
 // largest first, seeded.
-#include "params.hpp"
+#include "params_derived.hpp"
 #include "system.hpp"
 #include "types.hpp"
 

@@ -6,7 +6,7 @@
 // increment to get du and dtheta. All of the progress is checkpointed.
 #include "checkpoint.hpp"
 #include "insitu.hpp"
-#include "params.hpp"
+#include "params_derived.hpp"
 #include "placement.hpp"
 #include "report.hpp"
 #include "servo.hpp"

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "params.hpp"
+#include "params_validate.hpp"
 #include "protocol.hpp"
 #include "support/catch.hpp"
 

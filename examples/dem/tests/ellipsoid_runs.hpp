@@ -4,7 +4,7 @@
 /// random cloud compressed at a constant rate.
 
 #include "collision_check.hpp"
-#include "params.hpp"
+#include "params_validate.hpp"
 #include "protocol.hpp"
 #include "system.hpp"
 

@@ -4,7 +4,7 @@
 // path is the disk path to the solver's tolerance; a small dense packing of elongated ellipses
 // runs without any refusal; the shape options are validated; the disk path with the shape
 // options given is bitwise the default one.
-#include "params.hpp"
+#include "params_validate.hpp"
 #include "placement.hpp"
 #include "protocol.hpp"
 #include "shapes/ellipse_law.hpp"

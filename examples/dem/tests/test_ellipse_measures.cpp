@@ -5,7 +5,7 @@
 // and the per-state files carry the shapes (CSV columns, VTK tensors for ParaView's glyphs).
 #include "analysis.hpp"
 #include "analysis_test_support.hpp"
-#include "params.hpp"
+#include "params_validate.hpp"
 #include "placement.hpp"
 #include "protocol.hpp"
 #include "support/catch.hpp"

@@ -8,7 +8,7 @@
 // bitwise the default run.
 #include "analysis.hpp"
 #include "analysis_test_support.hpp"
-#include "params.hpp"
+#include "params_validate.hpp"
 #include "placement.hpp"
 #include "protocol.hpp"
 #include "ellipsoid_runs.hpp"

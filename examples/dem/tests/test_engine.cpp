@@ -1,7 +1,7 @@
 // Tests of the DEM driver's engine: the contact law (contact_law.hpp), the periodic cell and
 // the neighbour list (periodic_cell.hpp, neighbour_list.hpp) and the integrator (system.hpp).
 // Fast: the whole file runs in seconds in Release.
-#include "params.hpp"
+#include "params_derived.hpp"
 #include "support/catch.hpp"
 #include "system.hpp"
 

@@ -9,7 +9,7 @@
 #include "analysis_test_support.hpp"
 #include "cloud_check.hpp"
 #include "collision_check.hpp"
-#include "params.hpp"
+#include "params_validate.hpp"
 #include "placement.hpp"
 #include "protocol.hpp"
 #include "shapes/oval_law.hpp"

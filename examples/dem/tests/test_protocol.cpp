@@ -1,7 +1,7 @@
 // Tests of the DEM driver's protocol and its parameters (protocol.hpp, params.hpp,
 // checkpoint.hpp): compaction, checkpoints and their integrity, measured states, parameter
 // checks. Fast: the whole file runs in seconds in Release.
-#include "params.hpp"
+#include "params_validate.hpp"
 #include "protocol.hpp"
 #include "run.hpp"
 #include "support/catch.hpp"

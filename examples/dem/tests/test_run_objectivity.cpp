@@ -7,7 +7,7 @@
 #include "analysis_test_support.hpp"
 #include "cloud_check.hpp"
 #include "ellipsoid_runs.hpp"
-#include "params.hpp"
+#include "params_derived.hpp"
 #include "protocol.hpp"
 #include "support/catch.hpp"
 #include "system.hpp"

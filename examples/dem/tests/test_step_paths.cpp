@@ -5,7 +5,7 @@
 // the same bytes for the same run.
 #include "analysis.hpp"
 #include "insitu.hpp"
-#include "params.hpp"
+#include "params_validate.hpp"
 #include "protocol.hpp"
 #include "support/catch.hpp"
 #include "system.hpp"

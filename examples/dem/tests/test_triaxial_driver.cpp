@@ -6,7 +6,7 @@
 // written with other axes is refused.
 #include "analysis_test_support.hpp"
 #include "ellipsoid_runs.hpp"
-#include "params.hpp"
+#include "params_validate.hpp"
 #include "placement.hpp"
 #include "protocol.hpp"
 #include "support/catch.hpp"
