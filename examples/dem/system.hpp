@@ -1,7 +1,8 @@
 #pragma once
 // The integrator of the driver: the particle system in its homogeneously deforming periodic
-// cell, its force loop and the velocity-Verlet step. One code for Dim = 2 (disks, or ellipses and ovals:
-// docs/shapes.md) and 3 (spheres, or ellipsoids).
+// cell (its state, the shapes' state, the list's upkeep). One code for Dim = 2 (disks, or
+// ellipses and ovals: docs/shapes.md) and 3 (spheres, or ellipsoids). Its force loop is in
+// system_forces.hpp, its velocity-Verlet step in system_verlet.hpp (both included at the end).
 //
 // Conventions (see docs/driver.md):
 // - Particle j's image touching i sits at x[j] + H * image (periodic_cell.hpp).
@@ -214,96 +215,7 @@ class System {
   /// Pass 1 goes through the rows: each touching pair's force is computed once, i's side
   /// summed directly, j's side written to its slot; pass 2 gathers the slots of each particle
   /// in a fixed order.
-  void compute_forces() {
-    const std::size_t n = size();
-    const M L = Hdot * H.inverse();
-    const bool want_diag = diag;
-    V shift[kImages<Dim>];  // H * image for every image code
-    for (int c = 0; c < kImages<Dim>; ++c) shift[c] = H * image_of_code<Dim>(c);
-    std::vector<typename RowsPass<Dim>::BlockSums> blk(kBlocks);
-    const std::size_t ne = list.entries.size();
-    const bool only_cand = !ellipses && cand.usable(H, list.builds, n, ne);  // ellipses: every entry
-    if (!only_cand) {
-      cand.skin = candidate_skin();
-      cand.prepare_full(n, ne);
-    }
-    if (ovals) {  // the ovals' angles and shapes, once per particle
-      ovals_.resize(n);
-      for (std::size_t i = 0; i < n; ++i) ovals_[i] = oval_body(i, V::Zero());
-    } else if (ellipses) {  // the shapes' orientations and semi-axes, once per particle
-      bodies_.resize(n);
-      for (std::size_t i = 0; i < n; ++i) bodies_[i] = body(i, V::Zero());
-    }
-    RowsPass<Dim> pass{x, v, w, rad, f, t, list, cand, law.spring(), dt,
-                       ellipses && !ovals ? bodies_.data() : nullptr,
-                       ovals ? ovals_.data() : nullptr};
-    std::vector<double> blk_fi(kBlocks, 0.0);
-    // pass 1: rows (entries owned by i), accumulating i's side directly
-#pragma omp parallel for schedule(static) if (parallel())
-    for (std::int64_t bb = 0; bb < static_cast<std::int64_t>(kBlocks); ++bb) {
-      const auto b = static_cast<std::size_t>(bb);
-      const std::size_t i0 = n * b / kBlocks, i1 = n * (b + 1) / kBlocks;
-      if (ellipses) {
-        if (want_diag)
-          pass.template run<true, false, true>(i0, i1, L, shift, blk[b]);
-        else
-          pass.template run<false, false, true>(i0, i1, L, shift, blk[b]);
-      } else if (only_cand) {
-        if (want_diag)
-          pass.template run<true, true>(i0, i1, L, shift, blk[b]);
-        else
-          pass.template run<false, true>(i0, i1, L, shift, blk[b]);
-      } else {
-        if (want_diag)
-          pass.template run<true, false>(i0, i1, L, shift, blk[b]);
-        else
-          pass.template run<false, false>(i0, i1, L, shift, blk[b]);
-      }
-    }
-    for (const auto& b : blk)  // the law refused a pair (bad input): stop, naming it
-      if (b.status != rollkin::Status::ok)
-        throw std::runtime_error("contact law: " + std::string(rollkin::describe(b.status)) +
-                                 " at the pair (" + std::to_string(b.bad_i) + ", " +
-                                 std::to_string(b.bad_j) + ")");
-    for (const auto& b : blk)  // the ellipse contact solver failed: stop, naming the pair
-      if (b.solver != shapes::ContactStatus::touching)
-        throw std::runtime_error(std::string(ovals ? "oval" : Dim == 2 ? "ellipse" : "ellipsoid") +
-                                 " contact solver: " +
-                                 std::string(shapes::status_name(b.solver)) + " at the pair (" +
-                                 std::to_string(b.bad_i) + ", " + std::to_string(b.bad_j) + ")");
-    if (only_cand) {
-      ++cand.walks;
-    } else {
-      cand.recorded_at(H, max_radius(), list.builds, ne);
-#pragma omp parallel for schedule(static) if (parallel())
-      for (std::int64_t bb = 0; bb < static_cast<std::int64_t>(kBlocks); ++bb) {
-        const auto b = static_cast<std::size_t>(bb);
-        cand.collect_j_sides(list.inc_row.data(), n * b / kBlocks, n * (b + 1) / kBlocks);
-      }
-    }
-    cand.evaluated_at(H);
-    // pass 2: j sides, gathered in a fixed order
-#pragma omp parallel for schedule(static) if (parallel())
-    for (std::int64_t bb = 0; bb < static_cast<std::int64_t>(kBlocks); ++bb) {
-      const auto b = static_cast<std::size_t>(bb);
-      blk_fi[b] = gather_j_sides(n * b / kBlocks, n * (b + 1) / kBlocks, want_diag);
-    }
-    M sig = M::Zero();
-    if (want_diag) {
-      sum_fc = 0;
-      sum_fi = 0;
-    }
-    n_contacts = 0;
-    for (std::size_t b = 0; b < kBlocks; ++b) {
-      sig += blk[b].sig;
-      if (want_diag) {
-        sum_fc += blk[b].fc;
-        sum_fi += blk_fi[b];
-      }
-      n_contacts += blk[b].nc;
-    }
-    stress = 0.5 * (sig + sig.transpose()) / volume();
-  }
+  void compute_forces();
 
   /// Mean |net force| per particle relative to the mean contact force.
   double force_imbalance() const {
@@ -317,121 +229,9 @@ class System {
   /// a bound on it that the check finds well below the skin, so that the check decides as with
   /// the exact value (ListDrift). Advances the candidates' movement bound with max |v_i|
   /// (Candidates::drifted).
-  double first_half() {
-    const std::size_t n = size();
-    const double h = 0.5 * dt;
-    const double damp = 1.0 - h * drag;
-    const M Hn = H + dt * Hdot;
-    const M A = Hn * H.inverse();
-    const bool built = list.built_for(n);
-    const M F = built ? M(Hn * list.H_build.inverse()) : M::Identity();
-    const bool known = built && bound_list_check && ld_.valid && ld_.builds == list.builds && ld_.cell == H;
-    // the exact max in this pass unless the bound sufficed at the last step with room left
-    const bool check = built && !(known && ld_.ratio < 0.8);
-    double blk_d2[kBlocks] = {}, blk_v2[kBlocks] = {};
-#pragma omp parallel for schedule(static) if (parallel())
-    for (std::int64_t bb = 0; bb < static_cast<std::int64_t>(kBlocks); ++bb) {
-      const auto b = static_cast<std::size_t>(bb);
-      // locals: the packet stores below may alias anything reached through `this`
-      V* const xs = x.data();
-      V* const vs = v.data();
-      R* const ws = w.data();
-      const V* const fs = f.data();
-      const R* const ts = t.data();
-      const double* const im = inv_m.data();
-      const double* const iI = inv_I.data();
-      const V* const xb = check ? list.x_build.data() : nullptr;
-      V* const du = acc_du ? acc_du->data() : nullptr;
-      R* const rot = acc_rot && !(Dim == 3 && ellipses) ? acc_rot->data() : nullptr;  // ellipsoids: drift_bodies
-      const double step = dt;
-      const M A_ = A, F_ = F;
-      double d2 = 0, v2 = 0;
-      const std::size_t i1 = n * (b + 1) / kBlocks;
-      for (std::size_t i = n * b / kBlocks; i < i1; ++i) {
-        const V vi = damp * vs[i] + (h * im[i]) * fs[i];
-        vs[i] = vi;
-        v2 = std::max(v2, vi.squaredNorm());
-        const R wi = damp * ws[i] + (h * iI[i]) * ts[i];
-        ws[i] = wi;
-        const V xi = xs[i];
-        const V xn = A_ * (xi + step * vi);
-        if (du) du[i] += xn - xi;
-        if (rot) rot[i] += step * wi;
-        xs[i] = xn;
-        if (xb) {
-          const V d = xn - F_ * xb[i];  // as in NeighbourList::stale()
-          d2 = std::max(d2, d.squaredNorm());
-        }
-      }
-      blk_d2[b] = d2;
-      blk_v2[b] = v2;
-    }
-    double dmax2 = 0, vmax2 = 0;  // maxima: the same for any blocking (as in stale())
-    for (std::size_t b = 0; b < kBlocks; ++b) {
-      dmax2 = std::max(dmax2, blk_d2[b]);
-      vmax2 = std::max(vmax2, blk_v2[b]);
-    }
-    if constexpr (Dim == 2)  // ellipses: the angle by the mid-step spin (rotate_free in 2D, exact)
-      if (ellipses)
-        for (std::size_t i = 0; i < n; ++i) angle[i] += dt * w[i](0);
-    if constexpr (Dim == 3)
-      if (ellipses) drift_bodies(h, damp);
-    cand.drifted(H, Hn, vmax2, dt);
-    if (built) {  // ListDrift: bound, or the exact max (in the pass above or in one more)
-      const double eps = (F - M::Identity()).norm();  // as in NeighbourList::stale_from
-      const double cut = ld_.diameter + skin;
-      bool bounded = false;
-      if (!check) {
-        const double d = (1 + (A - M::Identity()).norm()) * (ld_.d + dt * std::sqrt(vmax2));
-        ld_.ratio = (2 * d + eps * cut) / skin;
-        if (ld_.ratio < 0.9) {
-          dmax2 = d * d;
-          ld_.d = d;
-          bounded = true;
-          ++bounded_list_checks;
-        } else {
-          dmax2 = list_check_max(F);
-        }
-      }
-      if (!bounded) {
-        ld_.d = std::sqrt(dmax2);
-        ld_.diameter = 2 * max_radius();
-        ld_.ratio = (2 * ld_.d + eps * (ld_.diameter + skin)) / skin;
-      }
-      ld_.valid = true;
-      ld_.builds = list.builds;
-      ld_.cell = Hn;
-    }
-    H = Hn;
-    return dmax2;
-  }
+  double first_half();
   /// Second half-kick.
-  void second_half() {
-    const std::size_t n = size();
-    const double h = 0.5 * dt;
-    const double damp = 1.0 / (1.0 + h * drag);
-#pragma omp parallel for schedule(static) if (parallel())
-    for (std::int64_t bb = 0; bb < static_cast<std::int64_t>(kBlocks); ++bb) {
-      const auto b = static_cast<std::size_t>(bb);
-      V* const vs = v.data();  // locals, as in first_half()
-      R* const ws = w.data();
-      const V* const fs = f.data();
-      const R* const ts = t.data();
-      const double* const im = inv_m.data();
-      const double* const iI = inv_I.data();
-      const std::size_t i1 = n * (b + 1) / kBlocks;
-      for (std::size_t i = n * b / kBlocks; i < i1; ++i) {
-        vs[i] = damp * (vs[i] + (h * im[i]) * fs[i]);
-        ws[i] = damp * (ws[i] + (h * iI[i]) * ts[i]);
-      }
-    }
-    if constexpr (Dim == 3)  // ellipsoids: L kicked, the spin ω = R I⁻¹ Rᵀ L
-      if (ellipses)
-        for (std::size_t i = 0; i < n; ++i) {
-          Lmom[i] = damp * (Lmom[i] + h * t[i]);
-          w[i] = rigid_body(i).omega();
-        }
-  }
+  void second_half();
 
   /// Particle i of an ellipsoid run as a rigid body (orientation, L, principal inertia).
   shapes::RigidBody<3> rigid_body(std::size_t i) const {
@@ -480,69 +280,18 @@ class System {
   /// the orientation turned by the free rotor over dt (rigid_body.hpp's rotate_free: symmetric
   /// splitting into exact principal-axis rotors), and the spin set to the step's rotation / dt
   /// (its rotation vector, which the law takes as w dt and the accumulator adds).
-  void drift_bodies(double h, double damp) {
-    for (std::size_t i = 0; i < size(); ++i) {
-      shapes::RigidBody<3> b = rigid_body(i);
-      b.L = damp * b.L + h * t[i];
-      shapes::rotate_free(b, dt);
-      const Eigen::AngleAxisd turn(b.orientation * orient[i].conjugate());
-      const Vec<3> theta = turn.angle() * turn.axis();
-      w[i] = theta / dt;
-      if (acc_rot) (*acc_rot)[i] += theta;
-      orient[i] = b.orientation;
-      Lmom[i] = b.L;
-    }
-  }
+  void drift_bodies(double h, double damp);
 
   /// The exact max |x_i - F x_i,build|^2 (NeighbourList::stale's), in one more pass.
-  double list_check_max(const M& F) const {
-    const std::size_t n = size();
-    double blk[kBlocks] = {};
-#pragma omp parallel for schedule(static) if (parallel())
-    for (std::int64_t bb = 0; bb < static_cast<std::int64_t>(kBlocks); ++bb) {
-      const auto b = static_cast<std::size_t>(bb);
-      const V* const xs = x.data();
-      const V* const xb = list.x_build.data();
-      const M F_ = F;
-      double d2 = 0;
-      const std::size_t i1 = n * (b + 1) / kBlocks;
-      for (std::size_t i = n * b / kBlocks; i < i1; ++i) {
-        const V d = xs[i] - F_ * xb[i];  // as in NeighbourList::stale()
-        d2 = std::max(d2, d.squaredNorm());
-      }
-      blk[b] = d2;
-    }
-    double dmax2 = 0;
-    for (double d2 : blk) dmax2 = std::max(dmax2, d2);
-    return dmax2;
-  }
+  double list_check_max(const M& F) const;
 
   /// Adds the j sides of particles [p0, p1) to their force and torque (those of the
   /// candidates: the others are zero, Candidates::jk); returns the sum of their |net force| if
   /// `want_diag` (else 0).
-  DEM_INLINE double gather_j_sides(std::size_t p0, std::size_t p1, bool want_diag) {
-    double fi_sum = 0;
-    V* const fs = f.data();  // locals, as in first_half()
-    R* const ts = t.data();
-    const std::int32_t* const inc = list.inc_row.data();
-    const std::int32_t* const jend = cand.jend.data();
-    const std::int32_t* const jk = cand.jk.data();
-    const JSide<Dim>* const js = list.jside.data();
-    for (std::size_t p = p0; p < p1; ++p) {
-      V fp = fs[p];
-      R tp = ts[p];
-      const auto send = static_cast<std::size_t>(jend[p]);
-      for (auto s = static_cast<std::size_t>(inc[p]); s < send; ++s) {  // the candidates'
-        const JSide<Dim>& q = js[static_cast<std::size_t>(jk[s])];
-        fp += q.f;  // zero for pairs not in contact
-        tp += q.t;
-      }
-      fs[p] = fp;
-      ts[p] = tp;
-      if (want_diag) fi_sum += fp.norm();
-    }
-    return fi_sum;
-  }
+  DEM_INLINE double gather_j_sides(std::size_t p0, std::size_t p1, bool want_diag);
 };
 
 }  // namespace dem
+
+#include "system_forces.hpp"
+#include "system_verlet.hpp"
