@@ -21,7 +21,7 @@ namespace dem {
 /// Contact law parameters: the library's law itself (rollkin::SpringLaw holds every field, one
 /// home) with the driver's defaults, LAMMPS gran/hooke/history-like normal and tangential
 /// springs; rolling and twisting resistance off (kr = ktw = 0, mu_r = mu_tw = 0). Checkpoints
-/// store its fields one by one (protocol.hpp's law_fields).
+/// store its fields one by one (system_checkpoint.hpp's law_fields).
 struct ContactLaw : rollkin::SpringLaw<double> {
   ContactLaw() : ContactLaw(1e5, 1e5, 0.5, 200, 100) {}
   /// Normal and tangential stiffness, Coulomb friction, normal and tangential viscous damping

@@ -19,7 +19,7 @@ namespace dem {
 /// small (the force loop streams through all entries every step); the force on j and the
 /// torque on j live in NeighbourList::jside at position `slot` (the incidence order of j).
 template <int Dim>
-struct Entry {  // every field is listed in save_system (protocol.hpp)
+struct Entry {  // every field is listed in save_system (system_checkpoint.hpp)
   std::int32_t j = 0;
   std::int32_t slot = 0;  ///< index of this pair's j side in NeighbourList::jside
   double meff = 0;        ///< m_i m_j / (m_i + m_j)

@@ -3,15 +3,18 @@
 // isotropic compaction to p0 -> friction on -> vertical compression at constant strain rate
 // with servo-controlled lateral stress p0. The zero and peak states are snapshotted as the run
 // goes (the steady state is its end); each measured state is re-run over a small strain
-// increment to get du and dtheta. All of the progress is checkpointed.
+// increment to get du and dtheta. All of the progress is checkpointed (the system's records:
+// system_checkpoint.hpp; what a measured state takes from the system: measured_state.hpp).
 #include "checkpoint.hpp"
 #include "insitu.hpp"
+#include "measured_state.hpp"
 #include "params_derived.hpp"
 #include "placement.hpp"
 #include "report.hpp"
 #include "servo.hpp"
 #include "snapshot.hpp"
 #include "system.hpp"
+#include "system_checkpoint.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -48,91 +51,6 @@ inline ContactLaw contact_law(const Params& P, bool loading) {
                                         : rollkin::TwistArm::contact_radius;
   return law;
 }
-
-/// Every field of a contact law, in the checkpoints' order (one by one: no padding on disk).
-template <class Law, class F>
-void law_fields(Law& law, F f) {
-  f(law.kn); f(law.kt); f(law.mu); f(law.gamma_n); f(law.gamma_t);
-  f(law.kr); f(law.gamma_r); f(law.mu_r); f(law.ktw); f(law.gamma_tw); f(law.mu_tw);
-  f(law.transport); f(law.rolling); f(law.twist_arm);
-}
-
-/// Writes the whole system (state, list with history, parameters, diagnostics).
-template <int Dim>
-void save_system(Writer& w, const System<Dim>& s) {
-  w.pod(s.H); w.pod(s.Hdot);
-  w.vec(s.x); w.vec(s.v); w.vec(s.f); w.vec(s.w); w.vec(s.t);
-  w.vec(s.rad); w.vec(s.mass); w.vec(s.inv_m); w.vec(s.inv_I);
-  w.vec_fields(s.list.entries, [](auto& put, const Entry<Dim>& e) {
-    put(e.j); put(e.slot); put(e.meff); put(e.code);
-    put(e.h.s.tangential); put(e.h.s.rolling); put(e.h.s.twist); put(e.h.s.n);
-    put(e.h.touching); put(e.h.sliding);
-  });
-  w.vec(s.list.row);
-  w.vec_fields(s.list.jside, [](auto& put, const JSide<Dim>& e) { put(e.f); put(e.t); });
-  w.vec(s.list.inc_row); w.vec(s.list.x_build); w.pod(s.list.H_build); w.pod(s.list.builds);
-  law_fields(s.law, [&](const auto& v) { w.pod(v); });
-  w.pod(s.dt); w.pod(s.skin); w.pod(s.drag);
-  w.pod(s.stress); w.pod(s.n_contacts); w.pod(s.sum_fc); w.pod(s.sum_fi);
-  if (s.ellipses && Dim == 2) w.vec(s.angle);  // disks, spheres: the file as before
-  if (s.ellipses && Dim == 3) {
-    w.vec(s.orient);
-    w.vec(s.Lmom);
-    w.vec(s.inertia);
-  }
-}
-/// Reads what save_system wrote.
-template <int Dim>
-void load_system(Reader& r, System<Dim>& s) {
-  r.pod(s.H); r.pod(s.Hdot);
-  r.vec(s.x); r.vec(s.v); r.vec(s.f); r.vec(s.w); r.vec(s.t);
-  r.vec(s.rad); r.vec(s.mass); r.vec(s.inv_m); r.vec(s.inv_I);
-  r.vec(s.list.entries); r.vec(s.list.row); r.vec(s.list.jside); r.vec(s.list.inc_row);
-  r.vec(s.list.x_build); r.pod(s.list.H_build); r.pod(s.list.builds);
-  law_fields(s.law, [&](auto& v) { r.pod(v); });
-  r.pod(s.dt); r.pod(s.skin); r.pod(s.drag);
-  r.pod(s.stress); r.pod(s.n_contacts); r.pod(s.sum_fc); r.pod(s.sum_fi);
-  if (s.ellipses && Dim == 2) r.vec(s.angle);  // s.ellipses set from the parameters (Run's constructor)
-  if (s.ellipses && Dim == 3) {
-    r.vec(s.orient);
-    r.vec(s.Lmom);
-    r.vec(s.inertia);
-  }
-}
-
-/// The touching pairs of a system as contact records (force on j split along the normal).
-template <int Dim>
-std::vector<ContactRecord<Dim>> contact_records(const System<Dim>& s) {
-  std::vector<ContactRecord<Dim>> out;
-  for (std::size_t i = 0; i < s.size(); ++i)
-    for (auto k = static_cast<std::size_t>(s.list.row[i]);
-         k < static_cast<std::size_t>(s.list.row[i + 1]); ++k) {
-      const Entry<Dim>& e = s.list.entries[k];
-      if (!e.h.touching) continue;
-      ContactRecord<Dim> c;
-      c.i = static_cast<std::int32_t>(i);
-      c.j = e.j;
-      c.image = e.image().template cast<int>();
-      const Vec<Dim> l = s.x[static_cast<std::size_t>(e.j)] + s.H * e.image() - s.x[i];
-      const Vec<Dim> nn = law_normal(s, e, l);
-      const Vec<Dim>& fj = s.list.jside[static_cast<std::size_t>(e.slot)].f;
-      c.force_n = fj.dot(nn) * nn;
-      c.force_t = fj - c.force_n;
-      c.sliding = e.h.sliding != 0;
-      out.push_back(c);
-    }
-  return out;
-}
-
-/// Snapshot of the system at a candidate measured state.
-template <int Dim>
-struct Snap {
-  bool valid = false;
-  std::int64_t step = 0;
-  double strain = 0, q = 0;
-  double servo_int[3] = {0, 0, 0};
-  System<Dim> sys;
-};
 
 /// The protocol in one dimension: its system, its progress, and the phases.
 template <int Dim>
@@ -463,21 +381,11 @@ class Run {
     s.p0 = P.p0;
     s.q_over_p0 = deviator() / P.p0;
     s.void_ratio = void_ratio();
-    s.cell = sys.H;
+    set_state_geometry(s, sys);
     const Mat<Dim> L = sys.Hdot * sys.H.inverse();
-    s.x = sys.x;
-    s.radius = sys.rad;
     s.velocity.resize(sys.size());
     for (std::size_t i = 0; i < sys.size(); ++i) s.velocity[i] = sys.v[i] + L * sys.x[i];
     s.spin = sys.w;
-    s.contacts = contact_records(sys);
-    if (sys.ellipses)  // the shapes: the analysis takes each contact from the solver
-      for (std::size_t i = 0; i < sys.size(); ++i) {
-        const shapes::Ellipsoid<Dim> e = sys.body(i);
-        s.semi_axes.push_back(e.semi_axes);
-        s.orientation.push_back(e.R);
-        if (sys.ovals) s.ovals.push_back(sys.oval_body(i, sys.x[i]).shape);
-      }
     return s;
   }
 };
