@@ -4,7 +4,9 @@
 // probe (insitu.hpp) on disks, spheres, ellipses, ovals and ellipsoids, and checkpoints that are
 // the same bytes for the same run.
 #include "analysis.hpp"
+#include "driver_test_support.hpp"
 #include "insitu.hpp"
+#include "measured_state.hpp"
 #include "params_validate.hpp"
 #include "protocol.hpp"
 #include "support/catch.hpp"
@@ -16,7 +18,6 @@
 
 #include <cmath>
 #include <cstring>
-#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <memory>
@@ -88,10 +89,7 @@ std::vector<char> checkpoint_bytes(const std::string& path) {
 /// (Run::start_loading) and `steps` loading steps run by Run::load, with the probe or without.
 template <int Dim>
 std::unique_ptr<Run<Dim>> shaped_loading(Params p, bool probe, double phi, int steps) {
-  p.out = (std::filesystem::temp_directory_path() /
-           ("rollkin_dem_test_insitu_" + p.shape + (probe ? "_on" : "_off"))).string();
-  std::filesystem::remove_all(p.out);
-  std::filesystem::create_directories(p.out);
+  p.out = dem_test::fresh_temp_dir("rollkin_dem_test_insitu_" + p.shape + (probe ? "_on" : "_off"));
   p.measure_every_step = probe;
   validate(p);
   auto r = std::make_unique<Run<Dim>>(p, p.out);
@@ -119,19 +117,11 @@ template <int Dim>
 double measured_state_checksum(const System<Dim>& s, std::int64_t& pairs, bool curved = true) {
   const Mat<Dim> L = s.Hdot * s.H.inverse();
   StateIncrement<Dim> st;
-  st.cell = s.H;
+  set_state_geometry(st, s);  // as the measured states (Run::state_now)
+  REQUIRE(st.semi_axes.size() == s.size());
   st.d_cell = L * s.H;  // an image's velocity: u_j + (L H) image
-  st.x = s.x;
-  st.radius = s.rad;
   st.dtheta = s.w;
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    st.du.push_back(s.v[i] + L * s.x[i]);
-    const shapes::Ellipsoid<Dim> e = s.body(i);
-    st.semi_axes.push_back(e.semi_axes);
-    st.orientation.push_back(e.R);
-    if (s.ovals) st.ovals.push_back(s.oval_body(i, s.x[i]).shape);
-  }
-  st.contacts = contact_records(s);
+  for (std::size_t i = 0; i < s.size(); ++i) st.du.push_back(s.v[i] + L * s.x[i]);
   double sum = 0;
   pairs = 0;
   MeasureOptions opt;
@@ -259,9 +249,7 @@ TEMPLATE_TEST_CASE_SIG("the in-situ probe decomposes every touching pair and cha
     Params p;
     apply_preset("tiny", p);
     p.dim = Dim;
-    p.out = (std::filesystem::temp_directory_path() / ("rollkin_dem_test_" + name)).string();
-    std::filesystem::remove_all(p.out);
-    std::filesystem::create_directories(p.out);
+    p.out = dem_test::fresh_temp_dir("rollkin_dem_test_" + name);
     validate(p);
     auto r = std::make_unique<Run<Dim>>(p, p.out);
     r->quiet = true;
@@ -343,9 +331,7 @@ TEST_CASE("the same run writes the same checkpoint bytes", "[dem][checkpoint]") 
     apply_preset("tiny", p);
     p.dim = 2;
     p.n2 = 250;
-    p.out = (std::filesystem::temp_directory_path() / ("rollkin_dem_test_" + name)).string();
-    std::filesystem::remove_all(p.out);
-    std::filesystem::create_directories(p.out);
+    p.out = dem_test::fresh_temp_dir("rollkin_dem_test_" + name);
     validate(p);
     Run<2> r(p, p.out);
     r.quiet = true;
