@@ -3,7 +3,7 @@
 // then measure the zero, peak and steady states and write their analysis and the tables.
 #include "analysis.hpp"
 #include "measure.hpp"
-#include "params.hpp"
+#include "params_derived.hpp"
 #include "protocol.hpp"
 #include "report.hpp"
 #include "snapshot.hpp"
@@ -60,7 +60,9 @@ void start_or_resume(Run<Dim>& run) {
                 : run.sys.ellipses ? (Dim == 2 ? " ellipses" : " ellipsoids")
                 : Dim == 2       ? " disks"
                                  : " spheres")
-            << ", D-bar (sample mean diameter) " << run.dbar << ", dt " << run.dt
+            << (run.sys.ellipses ? ", mean bounding diameter (2 x the largest semi-axis) "
+                                 : ", D-bar (sample mean diameter) ")
+            << run.dbar << ", dt " << run.dt
             << " (stability limit " << stability_limit(P, Dim) << "), loading steps "
             << run.load_steps << ", threads " << threads << "\n";
 }
