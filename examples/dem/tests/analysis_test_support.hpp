@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "analysis.hpp"
+#include "driver_test_support.hpp"
 #include "support/catch.hpp"
 
 namespace analysis_test {
@@ -25,10 +26,7 @@ using dem::StateIncrement;
 
 /// A fresh, empty output directory under the system temp dir.
 inline std::string fresh_dir(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("rollkin_test_analysis_" + name);
-  fs::remove_all(p);
-  fs::create_directories(p);
-  return p.string();
+  return dem_test::fresh_temp_dir("rollkin_test_analysis_" + name);
 }
 
 inline std::string slurp(const std::string& path) {

@@ -6,11 +6,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 #include <random>
 #include <string>
 #include <vector>
 
+#include "driver_test_support.hpp"
 #include "params_validate.hpp"
 #include "protocol.hpp"
 #include "support/catch.hpp"
@@ -35,10 +35,7 @@ inline dem::Run<2> cloud_2d(const std::string& shape, double aspect, int n, doub
   p.phi0_2 = 0.45;
   p.mu_roll = mu_roll;
   p.k_roll = k_roll;
-  const auto d = std::filesystem::temp_directory_path() / ("rollkin_dem_test_" + name);
-  std::filesystem::remove_all(d);
-  std::filesystem::create_directories(d);
-  p.out = d.string();
+  p.out = fresh_temp_dir("rollkin_dem_test_" + name);
   validate(p);
   Run<2> r(p, p.out);
   r.quiet = true;

@@ -10,12 +10,12 @@
 #include "shapes/ellipse_law.hpp"
 #include "cloud_check.hpp"
 #include "collision_check.hpp"
+#include "driver_test_support.hpp"
 #include "support/catch.hpp"
 #include "system.hpp"
 
 #include <cmath>
 #include <cstring>
-#include <filesystem>
 #include <random>
 #include <string>
 #include <vector>
@@ -23,13 +23,6 @@
 using namespace dem;
 
 namespace {
-
-std::string scratch_dir(const std::string& name) {
-  const auto d = std::filesystem::temp_directory_path() / ("rollkin_dem_test_" + name);
-  std::filesystem::remove_all(d);
-  std::filesystem::create_directories(d);
-  return d.string();
-}
 
 /// A random cloud of n particles of the run's shape, compressed to the solid fraction `phi` in
 /// `steps` steps (cloud_check.hpp).
@@ -84,18 +77,7 @@ TEST_CASE("ellipses in the driver: a checkpoint keeps the orientations", "[dem][
 
 TEST_CASE("the shape options are checked before any work", "[dem][ellipse][params]") {
   const auto refused = [](void (*set)(Params&), const std::string& what) {
-    Params p;
-    apply_preset("tiny", p);
-    p.dim = 2;
-    p.out = scratch_dir("ellipse_params");
-    set(p);
-    try {
-      validate(p);
-    } catch (const ParameterError& e) {
-      CAPTURE(e.what(), what);
-      return std::string(e.what()).find(what) != std::string::npos;
-    }
-    return false;
+    return dem_test::refused_2d(set, what, dem_test::fresh_temp_dir("rollkin_dem_test_ellipse_params"));
   };
   CHECK(refused([](Params& p) { p.shape = "square"; }, "--shape must be one of"));
   CHECK(refused([](Params& p) { p.shape = "ellipse"; p.aspect = 0.9; }, "--aspect must be in [1, 3]"));

@@ -5,6 +5,7 @@
 // and the per-state files carry the shapes (CSV columns, VTK tensors for ParaView's glyphs).
 #include "analysis.hpp"
 #include "analysis_test_support.hpp"
+#include "driver_test_support.hpp"
 #include "params_validate.hpp"
 #include "placement.hpp"
 #include "protocol.hpp"
@@ -12,7 +13,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 #include <random>
 #include <string>
 #include <vector>
@@ -22,10 +22,7 @@ using namespace dem;
 namespace {
 
 std::string measures_dir(const std::string& name) {
-  const auto d = std::filesystem::temp_directory_path() / ("rollkin_dem_measures_" + name);
-  std::filesystem::remove_all(d);
-  std::filesystem::create_directories(d);
-  return d.string();
+  return dem_test::fresh_temp_dir("rollkin_dem_measures_" + name);
 }
 
 /// A measured state of a small frictional packing: 80 particles of the shape placed as the

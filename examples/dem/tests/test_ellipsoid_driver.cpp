@@ -8,6 +8,7 @@
 // bitwise the default run.
 #include "analysis.hpp"
 #include "analysis_test_support.hpp"
+#include "driver_test_support.hpp"
 #include "params_validate.hpp"
 #include "placement.hpp"
 #include "protocol.hpp"
@@ -17,7 +18,6 @@
 
 #include <cmath>
 #include <cstring>
-#include <filesystem>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -28,10 +28,7 @@ using namespace dem;
 namespace {
 
 std::string spheroid_dir(const std::string& name) {
-  const auto d = std::filesystem::temp_directory_path() / ("rollkin_dem_spheroids_" + name);
-  std::filesystem::remove_all(d);
-  std::filesystem::create_directories(d);
-  return d.string();
+  return dem_test::fresh_temp_dir("rollkin_dem_spheroids_" + name);
 }
 
 /// A random cloud of n spheres or spheroids (placed as the driver does), with seeded random

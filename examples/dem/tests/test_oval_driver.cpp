@@ -9,6 +9,7 @@
 #include "analysis_test_support.hpp"
 #include "cloud_check.hpp"
 #include "collision_check.hpp"
+#include "driver_test_support.hpp"
 #include "params_validate.hpp"
 #include "placement.hpp"
 #include "protocol.hpp"
@@ -17,7 +18,6 @@
 #include "system.hpp"
 
 #include <cmath>
-#include <filesystem>
 #include <random>
 #include <string>
 #include <vector>
@@ -28,10 +28,7 @@ namespace {
 namespace oval_driver {
 
 std::string out_dir(const std::string& name) {
-  const auto d = std::filesystem::temp_directory_path() / ("rollkin_dem_oval_" + name);
-  std::filesystem::remove_all(d);
-  std::filesystem::create_directories(d);
-  return d.string();
+  return dem_test::fresh_temp_dir("rollkin_dem_oval_" + name);
 }
 
 /// The curvature 1/r of the arc of oval o (body frame) that holds the body-frame point X: the arc
@@ -91,18 +88,7 @@ TEST_CASE("ovals in the driver: a dense packing runs without refusal, checkpoint
 
 TEST_CASE("ovals in the driver: options, sizes, mass and inertia", "[dem][oval][params]") {
   const auto refused = [](void (*set)(Params&), const std::string& what) {
-    Params p;
-    apply_preset("tiny", p);
-    p.dim = 2;
-    p.out = oval_driver::out_dir("params");
-    set(p);
-    try {
-      validate(p);
-    } catch (const ParameterError& e) {
-      CAPTURE(e.what(), what);
-      return std::string(e.what()).find(what) != std::string::npos;
-    }
-    return false;
+    return dem_test::refused_2d(set, what, oval_driver::out_dir("params"));
   };
   CHECK(refused([](Params& p) { p.shape = "oval"; p.dim = 3; }, "--shape oval needs --dim 2"));
   CHECK(refused([](Params& p) { p.shape = "oval"; p.dim = 0; }, "--shape oval needs --dim 2"));

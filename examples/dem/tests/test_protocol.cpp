@@ -1,6 +1,7 @@
 // Tests of the DEM driver's protocol and its parameters (protocol.hpp, params.hpp,
 // checkpoint.hpp): compaction, checkpoints and their integrity, measured states, parameter
 // checks. Fast: the whole file runs in seconds in Release.
+#include "driver_test_support.hpp"
 #include "params_validate.hpp"
 #include "protocol.hpp"
 #include "run.hpp"
@@ -20,10 +21,7 @@ using namespace dem;
 namespace {
 
 std::string temp_dir(const std::string& name) {
-  const auto d = std::filesystem::temp_directory_path() / ("rollkin_dem_test_" + name);
-  std::filesystem::remove_all(d);
-  std::filesystem::create_directories(d);
-  return d.string();
+  return dem_test::fresh_temp_dir("rollkin_dem_test_" + name);
 }
 
 std::vector<char> file_bytes(const std::string& path) {
