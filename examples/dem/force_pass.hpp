@@ -1,5 +1,5 @@
 #pragma once
-// Pass 1 of the driver's force loop (System::compute_forces, system.hpp): the rows of the
+// Pass 1 of the driver's force loop (System::compute_forces, system_forces.hpp): the rows of the
 // neighbour list, each touching pair's force computed once by the row owner (contact_law.hpp:
 // rollkin's spring_update_unchecked, one pair at a time), i's side summed directly, j's side
 // written to its slot.
