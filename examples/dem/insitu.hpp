@@ -7,9 +7,10 @@
 // be read against the step in the same run.
 //
 // Per pair, disks and spheres: rollkin's batched spheres/disks path (`batch::decompose` over the
-// block's touching pairs, gathered from the particle arrays; bitwise `make_sphere_contact` +
-// `decompose` per pair), whose contact rule is the one of pair_geometry.hpp: branch
-// l = x_j(image) - x_i, n = l / |l|, x^c at mid-overlap (K = −P/R in closed form). Ellipses,
+// touching pairs, straight on the driver's particle arrays, on the CPU's vector path; bitwise
+// `make_sphere_contact` + `decompose` per pair on the generic path, to the batch's bound on the
+// others), whose contact rule is the one of pair_geometry.hpp: branch l = x_j(image) - x_i,
+// n = l / |l|, x^c at mid-overlap (K = −P/R in closed form). Ellipses,
 // ellipsoids and ovals: the measured states' contact (shaped_contact.hpp: the solver, started
 // from the normal the step's force loop stored, or the ovals' closed form; curved_contact's
 // make_contact with the shapes' K^p, K^q) and the general path's `decompose`. Motion = the total
@@ -30,10 +31,20 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
-#include <type_traits>
 #include <vector>
 
 namespace dem {
+
+/// The probe's buffers, kept between evaluations so that nothing is allocated once they have
+/// grown to the particle and contact counts (raw doubles: the same buffers serve 2D and 3D).
+struct InSituWork {
+  std::vector<double> u;                   ///< total velocities v + L x, D per particle
+  std::vector<std::int32_t> p, q;          ///< the contact list: home pairs, then image pairs
+  std::vector<double> shift_x, shift_v;    ///< the image pairs' shifts of q, D per pair
+  std::vector<double> y;                   ///< the modes, W per contact (AoS)
+  std::vector<rollkin::Status> status;     ///< the batched kernels' statuses
+  std::vector<std::size_t> home, image;    ///< per block of rows: its pairs' first index
+};
 
 /// What the probe computed over the touching pairs of one or more steps.
 struct InSituSums {
@@ -42,6 +53,7 @@ struct InSituSums {
   double sum_abs = 0;         ///< sum over pairs of sum |y_k| over the modes (a checksum)
   double seconds = 0;         ///< wall time spent in the probe
   std::int64_t steps = 0;     ///< probed steps
+  InSituWork work;            ///< the buffers of the evaluations summed here (not summed)
 
   void add(const InSituSums& o) {
     measured += o.measured;
@@ -56,11 +68,11 @@ namespace detail {
 
 /// The shapes' probe over the rows [i0, i1) of s: each touching pair's contact as the measured
 /// states build it (set_shaped_contact, warm-started from the stored normal; curved_contact),
-/// then the general path's decompose. `u` are the total velocities, `shift`, `shift_v` each image
+/// then the general path's decompose. `u` are the total velocities (D per particle), `shift`, `shift_v` each image
 /// code's offset and streaming velocity.
 template <int Dim>
 InSituSums measure_shaped_rows(const System<Dim>& s, std::size_t i0, std::size_t i1,
-                               const std::vector<Vec<Dim>>& u, const Vec<Dim>* shift,
+                               const double* u, const Vec<Dim>* shift,
                                const Vec<Dim>* shift_v,
                                const std::vector<shapes::Ellipsoid<Dim>>& bodies,
                                const std::vector<shapes::Oval>& ovals) {
@@ -77,8 +89,8 @@ InSituSums measure_shaped_rows(const System<Dim>& s, std::size_t i0, std::size_t
       in.x_q = s.x[j] + shift[e.code];
       in.r_p = s.rad[i];
       in.r_q = s.rad[j];
-      in.du_p = u[i];
-      in.du_q = u[j] + shift_v[e.code];
+      in.du_p = Eigen::Map<const Vec<Dim>>(u + Dim * i);
+      in.du_q = Eigen::Map<const Vec<Dim>>(u + Dim * j) + shift_v[e.code];
       in.dtheta_p = s.w[i];
       in.dtheta_q = s.w[j];
       const shapes::Oval* op = ovals.empty() ? nullptr : &ovals[i];
@@ -105,14 +117,18 @@ InSituSums measure_shaped_rows(const System<Dim>& s, std::size_t i0, std::size_t
 
 }  // namespace detail
 
-/// Decomposes the relative motion of every touching pair of s (see the file comment): disks and
-/// spheres with `rollkin::batch::decompose`, one batch per block of rows, shapes pair by pair;
-/// blocks summed in a fixed order, so the sums do not depend on the thread count.
+/// Decomposes the relative motion of every touching pair of s (see the file comment), with the
+/// buffers w. Disks and spheres: the pairs are gathered block by block of rows (in parallel,
+/// each block at its place in one contact list: the home pairs first, then those with an image
+/// shift), then decomposed by one `rollkin::batch::decompose` over the home pairs, straight on the
+/// driver's arrays, and one over the image pairs with their shifts, on the CPU's vector path;
+/// then one reduction of the modes in a fixed order of fixed column ranges, so the sums do not
+/// depend on the thread count. Shapes pair by pair, blocks summed in a fixed order.
 template <int Dim>
-InSituSums measure_every_contact(const System<Dim>& s) {
+InSituSums measure_every_contact(const System<Dim>& s, InSituWork& w) {
   using V = Vec<Dim>;
   using M = Mat<Dim>;
-  using Y = Eigen::Matrix<double, rollkin::Modes<double, Dim>::size, Eigen::Dynamic>;
+  constexpr int W = rollkin::Modes<double, Dim>::size;
   const std::size_t n = s.size();
   const M L = s.Hdot * s.H.inverse();
   V shift[kImages<Dim>], shift_v[kImages<Dim>];
@@ -120,92 +136,149 @@ InSituSums measure_every_contact(const System<Dim>& s) {
     shift[c] = s.H * image_of_code<Dim>(c);
     shift_v[c] = L * shift[c];  // the image's streaming velocity
   }
-  std::vector<V> u(n);  // total velocities v + L x (their rates out: the modes are rates)
-  std::vector<InSituSums> blk(kBlocks);
-  std::vector<shapes::Ellipsoid<Dim>> bodies(s.ellipses ? n : 0);  // the shapes, once per particle
-  std::vector<shapes::Oval> ovals(s.ovals ? n : 0);
+  const int home = code_of_image<Dim>(V::Zero());
+  w.u.resize(Dim * n);  // total velocities v + L x (their rates out: the modes are rates)
+  double* const u = w.u.data();
+  w.home.resize(kBlocks + 1);
+  w.image.resize(kBlocks + 1);
+  const auto first_row = [n](std::size_t b) { return n * b / kBlocks; };
+  // the total velocities and each block's count of touching pairs, home and image
 #pragma omp parallel for schedule(static) if (s.parallel())
   for (std::int64_t bb = 0; bb < static_cast<std::int64_t>(kBlocks); ++bb) {
     const auto b = static_cast<std::size_t>(bb);
-    for (std::size_t i = n * b / kBlocks; i < n * (b + 1) / kBlocks; ++i) {
-      u[i] = s.v[i] + L * s.x[i];
-      if (s.ellipses) bodies[i] = s.body(i);
-      if (s.ovals) ovals[i] = s.oval_body(i, s.x[i]).shape;
+    std::size_t nh = 0, ni = 0;
+    for (std::size_t i = first_row(b); i < first_row(b + 1); ++i) {
+      Eigen::Map<V>(u + Dim * i) = s.v[i] + L * s.x[i];
+      const auto kend = static_cast<std::size_t>(s.list.row[i + 1]);
+      for (auto k = static_cast<std::size_t>(s.list.row[i]); k < kend; ++k) {
+        const Entry<Dim>& e = s.list.entries[k];
+        if (!e.h.touching) continue;
+        ++(e.code == home ? nh : ni);
+      }
     }
+    w.home[b + 1] = nh;
+    w.image[b + 1] = ni;
   }
   if (s.ellipses) {
+    std::vector<shapes::Ellipsoid<Dim>> bodies(n);  // the shapes, once per particle
+    std::vector<shapes::Oval> ovals(s.ovals ? n : 0);
+    std::vector<InSituSums> blk(kBlocks);
 #pragma omp parallel for schedule(static) if (s.parallel())
     for (std::int64_t bb = 0; bb < static_cast<std::int64_t>(kBlocks); ++bb) {
       const auto b = static_cast<std::size_t>(bb);
-      blk[b] = detail::measure_shaped_rows<Dim>(s, n * b / kBlocks, n * (b + 1) / kBlocks, u, shift,
-                                                shift_v, bodies, ovals);
+      for (std::size_t i = first_row(b); i < first_row(b + 1); ++i) {
+        bodies[i] = s.body(i);
+        if (s.ovals) ovals[i] = s.oval_body(i, s.x[i]).shape;
+      }
+    }
+#pragma omp parallel for schedule(static) if (s.parallel())
+    for (std::int64_t bb = 0; bb < static_cast<std::int64_t>(kBlocks); ++bb) {
+      const auto b = static_cast<std::size_t>(bb);
+      blk[b] = detail::measure_shaped_rows<Dim>(s, first_row(b), first_row(b + 1), u, shift, shift_v,
+                                                bodies, ovals);
     }
     InSituSums out;
     for (const InSituSums& b : blk) out.add(b);
     out.steps = 1;
     return out;
   }
-  const auto cols = [](const auto& vec) {  // a vector of fixed-size Eigen vectors as one matrix
-    using T = typename std::decay_t<decltype(vec)>::value_type;
-    return Eigen::Map<const Eigen::Matrix<double, T::RowsAtCompileTime, Eigen::Dynamic>>(
-        vec.data()->data(), T::RowsAtCompileTime, static_cast<Eigen::Index>(vec.size()));
-  };
+  // each block's place in the contact list: home pairs at [home[b], home[b + 1]), image pairs
+  // at mh + [image[b], image[b + 1])
+  w.home[0] = w.image[0] = 0;
+  for (std::size_t b = 0; b < kBlocks; ++b) {
+    w.home[b + 1] += w.home[b];
+    w.image[b + 1] += w.image[b];
+  }
+  const std::size_t mh = w.home[kBlocks], m = mh + w.image[kBlocks];
+  w.p.resize(m);
+  w.q.resize(m);
+  w.shift_x.resize(Dim * (m - mh));
+  w.shift_v.resize(Dim * (m - mh));
+  w.y.resize(W * m);
+  w.status.resize(m);
+  double *const dx = w.shift_x.data(), *const dv = w.shift_v.data();
 #pragma omp parallel for schedule(static) if (s.parallel())
   for (std::int64_t bb = 0; bb < static_cast<std::int64_t>(kBlocks); ++bb) {
     const auto b = static_cast<std::size_t>(bb);
-    // this block's touching pairs: p = i, q = j's image (per-thread buffers, reused every step)
-    thread_local std::vector<std::int32_t> p, q;
-    thread_local std::vector<V> dx, dv;
-    thread_local Y y;
-    thread_local std::vector<rollkin::Status> status;
-    p.clear();
-    q.clear();
-    dx.clear();
-    dv.clear();
-    for (std::size_t i = n * b / kBlocks; i < n * (b + 1) / kBlocks; ++i) {
+    std::size_t kh = w.home[b], ki = w.image[b];
+    for (std::size_t i = first_row(b); i < first_row(b + 1); ++i) {
       const auto kend = static_cast<std::size_t>(s.list.row[i + 1]);
       for (auto k = static_cast<std::size_t>(s.list.row[i]); k < kend; ++k) {
         const Entry<Dim>& e = s.list.entries[k];
         if (!e.h.touching) continue;
-        p.push_back(static_cast<std::int32_t>(i));
-        q.push_back(e.j);
-        dx.push_back(shift[e.code]);
-        dv.push_back(shift_v[e.code]);
-      }
-    }
-    InSituSums sums;
-    if (!p.empty()) {
-      const auto m = static_cast<Eigen::Index>(p.size());
-      const auto in = rollkin::sphere_batch(cols(s.x), cols(u), cols(s.w),
-                                            Eigen::Map<const Eigen::VectorXd>(s.rad.data(), static_cast<Eigen::Index>(n)),
-                                            Eigen::Map<const Eigen::VectorXi>(p.data(), m),
-                                            Eigen::Map<const Eigen::VectorXi>(q.data(), m))
-                          .with_shifts(cols(dx), cols(dv));
-      y.resize(Y::RowsAtCompileTime, m);
-      status.resize(p.size());
-      rollkin::batch::decompose(in, y, status.data());
-      for (Eigen::Index c = 0; c < m; ++c) {
-        if (status[static_cast<std::size_t>(c)] == rollkin::Status::ok) {
-          ++sums.measured;
-          sums.sum_abs += y.col(c).cwiseAbs().sum();
+        if (e.code == home) {
+          w.p[kh] = static_cast<std::int32_t>(i);
+          w.q[kh++] = e.j;
         } else {
-          ++sums.failed;
+          w.p[mh + ki] = static_cast<std::int32_t>(i);
+          w.q[mh + ki] = e.j;
+          Eigen::Map<V>(dx + Dim * ki) = shift[e.code];
+          Eigen::Map<V>(dv + Dim * ki++) = shift_v[e.code];
         }
       }
     }
-    blk[b] = sums;
   }
   InSituSums out;
-  for (const InSituSums& b : blk) out.add(b);
   out.steps = 1;
+  if (m == 0) return out;
+  using Y = Eigen::Matrix<double, W, Eigen::Dynamic>;
+  constexpr int R = rollkin::rot_dim(Dim);
+  rollkin::Execution ex;
+  ex.threads = s.parallel() ? 0 : 1;
+  // the driver's arrays as they are (AoS: a particle's values contiguous), no copy
+  rollkin::SphereBatch<double, Dim, std::int32_t> home_pairs;
+  home_pairs.x = rollkin::aos<Dim>(s.x.data()->data());
+  home_pairs.v = rollkin::aos<Dim>(static_cast<const double*>(u));
+  home_pairs.omega = rollkin::aos<R>(s.w.data()->data());
+  home_pairs.radius = rollkin::aos<1>(s.rad.data());
+  home_pairs.p = rollkin::aos<1>(static_cast<const std::int32_t*>(w.p.data()));
+  home_pairs.q = rollkin::aos<1>(static_cast<const std::int32_t*>(w.q.data()));
+  home_pairs.count = static_cast<std::ptrdiff_t>(mh);
+  if (mh > 0)
+    rollkin::batch::decompose(home_pairs, Eigen::Map<Y>(w.y.data(), W, static_cast<Eigen::Index>(mh)),
+                              w.status.data(), {}, ex);
+  if (m > mh) {
+    auto image_pairs = home_pairs.with_shifts(rollkin::aos<Dim>(static_cast<const double*>(dx)),
+                                              rollkin::aos<Dim>(static_cast<const double*>(dv)));
+    image_pairs.p.data += mh;
+    image_pairs.q.data += mh;
+    image_pairs.count = static_cast<std::ptrdiff_t>(m - mh);
+    rollkin::batch::decompose(image_pairs,
+                              Eigen::Map<Y>(w.y.data() + W * mh, W, static_cast<Eigen::Index>(m - mh)),
+                              w.status.data() + mh, {}, ex);
+  }
+  // the reduction: kBlocks fixed column ranges (a failed contact's modes are 0: it adds nothing)
+  double part[kBlocks];
+  std::int64_t bad[kBlocks];
+#pragma omp parallel for schedule(static) if (s.parallel())
+  for (std::int64_t bb = 0; bb < static_cast<std::int64_t>(kBlocks); ++bb) {
+    const auto b = static_cast<std::size_t>(bb);
+    const std::size_t c0 = m * b / kBlocks, c1 = m * (b + 1) / kBlocks;
+    part[b] = Eigen::Map<const Y>(w.y.data() + W * c0, W, static_cast<Eigen::Index>(c1 - c0)).cwiseAbs().sum();
+    std::int64_t f = 0;
+    for (std::size_t c = c0; c < c1; ++c) f += w.status[c] != rollkin::Status::ok;
+    bad[b] = f;
+  }
+  for (std::size_t b = 0; b < kBlocks; ++b) {
+    out.sum_abs += part[b];
+    out.failed += bad[b];
+  }
+  out.measured = static_cast<std::int64_t>(m) - out.failed;
   return out;
+}
+
+/// The probe with buffers of its own (allocated for this one evaluation).
+template <int Dim>
+InSituSums measure_every_contact(const System<Dim>& s) {
+  InSituWork w;
+  return measure_every_contact(s, w);
 }
 
 /// Runs the probe on s, timed, and adds its sums to acc.
 template <int Dim>
 void probe_every_contact(const System<Dim>& s, InSituSums& acc) {
   const auto t0 = std::chrono::steady_clock::now();
-  InSituSums one = measure_every_contact(s);
+  InSituSums one = measure_every_contact(s, acc.work);
   one.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   acc.add(one);
 }
