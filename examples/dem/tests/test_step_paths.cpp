@@ -286,10 +286,21 @@ TEMPLATE_TEST_CASE_SIG("the in-situ probe decomposes every touching pair and cha
   CHECK(b.insitu.measured > 300 * static_cast<std::int64_t>(b.sys.n_contacts) / 2);
   CHECK(std::isfinite(b.insitu.sum_abs));
   CHECK(b.insitu.sum_abs > 0);
-  // the last step's count is exactly the touching pairs
+  // the last step's count is exactly the touching pairs, both kinds of them (home, image)
   InSituSums last;
   probe_every_contact(b.sys, last);
   CHECK(last.measured == static_cast<std::int64_t>(b.sys.n_contacts));
+  CHECK(last.work.home.back() > 0);
+  CHECK(last.work.image.back() > 0);
+  // the buffers are kept: a second evaluation with them allocates nothing, the same sums bitwise
+  InSituSums twice = last;  // the sums and a copy of the buffers
+  const double* const y0 = twice.work.y.data();
+  const std::int32_t* const p0 = twice.work.p.data();
+  probe_every_contact(b.sys, twice);
+  CHECK(twice.work.y.data() == y0);
+  CHECK(twice.work.p.data() == p0);
+  CHECK(twice.measured == 2 * last.measured);
+  CHECK(twice.sum_abs == 2 * last.sum_abs);
   // and its checksum is that of the per-pair spheres path on the same pairs, with the image's
   // total velocity formed as v_j + L (x_j + shift) (the probe: (v_j + L x_j) + L shift)
   const System<Dim>& s = b.sys;
