@@ -53,29 +53,36 @@ using Map3 = Eigen::Map<const Eigen::Vector3d>;
 /// `mass_velocity`, 1 for `velocity`, a m_eff for `viscoelastic`) becomes γ_n = η_n d / m_eff;
 /// `hertz` scales the normal spring by a = √(R_eff δ) (F_n = kn a δ). The dashpots of `rolling
 /// sds` and `twisting sds` are per velocity (no m_eff), `twisting sds`'s limit has no arm, and
-/// `twisting marshall` takes kt a²/2, γ_t a²/2, 2μ/3.
-rollkin::SpringLaw<double> law_of(const GranularCoeffs &c, double meff, double reff, double delta) {
-  rollkin::SpringLaw<double> l;
+/// `twisting marshall` takes kt a²/2, γ_t a²/2, 2μ/3. `l` holds the coefficients that do not
+/// depend on the contact (base_law, once per type pair); this overwrites the others in place.
+ROLLKIN_INLINE void law_of(rollkin::SpringLaw<double> &l, const GranularCoeffs &c, double meff, double reff,
+                           double delta) {
   const double a2 = reff * delta, a = c.needs_arm() ? std::sqrt(a2) : 0.0;
-  l.kn = c.normal == 1 ? c.kn * a : c.kn;
+  if (c.normal == 1) l.kn = c.kn * a;
   l.gamma_n = c.damping == 0 ? c.eta_n : c.damping == 1 ? c.eta_n / meff : c.eta_n * a;
-  l.kt = c.kt;
   l.gamma_t = c.xt * l.gamma_n;
-  l.mu = c.mu;
-  if (c.rolling) {
-    l.kr = c.kr;
-    l.gamma_r = c.gr / meff;
-    l.mu_r = c.mur;
-  }
+  if (c.rolling) l.gamma_r = c.gr / meff;
   if (c.twisting == 1) {
-    l.ktw = c.ktw;
     l.gamma_tw = c.gtw / meff;
     l.mu_tw = a > 0 ? c.mutw / a : 0.0;
   } else if (c.twisting == 2) {
     l.ktw = 0.5 * c.kt * a2;
     l.gamma_tw = 0.5 * l.gamma_t * a2;
-    l.mu_tw = 2.0 / 3.0 * c.mu;
   }
+}
+
+/// law_of's coefficients that are the same for every contact of a type pair.
+rollkin::SpringLaw<double> base_law(const GranularCoeffs &c) {
+  rollkin::SpringLaw<double> l;
+  l.kn = c.kn;  // hooke; hertz's kn a is per contact
+  l.kt = c.kt;
+  l.mu = c.mu;
+  if (c.rolling) {
+    l.kr = c.kr;
+    l.mu_r = c.mur;
+  }
+  if (c.twisting == 1) l.ktw = c.ktw;
+  if (c.twisting == 2) l.mu_tw = 2.0 / 3.0 * c.mu;
   l.twist_arm = rollkin::TwistArm::contact_radius;
   l.rolling = c.measure == 1 ? rollkin::RollingSpringMeasure::type1 : rollkin::RollingSpringMeasure::type3;
   l.transport = static_cast<rollkin::HistoryTransport>(c.transport);
@@ -87,7 +94,7 @@ rollkin::SpringLaw<double> law_of(const GranularCoeffs &c, double meff, double r
 /// law_of's coefficients are >= 0 by construction (pair_coeff's, m_eff > 0, a >= 0) and finite
 /// unless a product or quotient of them overflowed: one sum of those tells (validate() would
 /// test all of them, at ~240 Ir per particle-step in bench/lammps/pair_cost.sh).
-bool derived_finite(const rollkin::SpringLaw<double> &l) {
+ROLLKIN_INLINE bool derived_finite(const rollkin::SpringLaw<double> &l) {
   const double s = l.kn + l.gamma_n + l.gamma_t + l.gamma_r + l.ktw + l.gamma_tw + l.mu_tw;
   return s - s == 0.0;
 }
@@ -106,6 +113,31 @@ rollkin::Status law_step(const rollkin::SpringLaw<double> &law, const rollkin::S
   return rollkin::spring_update_unchecked(law, c, step, dt, meff, h, out);
 }
 }  // namespace
+
+struct PairRollkinGranular::Law {
+  rollkin::SpringLaw<double> law;  // base_law(c), its per-contact coefficients set by law_of
+  GranularCoeffs c;
+};
+
+struct PairRollkinGranular::Atoms {
+  double **x, **v, **omega;
+  const double *radius, *rmass;
+  const int *mask, *type;
+  int freeze_bit;
+  tagint *tag;
+  explicit Atoms(const Atom *atom, int freeze)
+      : x(atom->x), v(atom->v), omega(atom->omega), radius(atom->radius), rmass(atom->rmass), mask(atom->mask),
+        type(atom->type), freeze_bit(freeze), tag(atom->tag) {}
+  double meff(int i, int j) const;
+  rollkin::PairMotion<double, 3> step(int i, int j, double dt) const;
+};
+
+void PairRollkinGranular::set_law(int i, int j) {
+  laws_.resize(coeffs_.size());
+  const Law l{base_law(at(i, j)), at(i, j)};
+  laws_[static_cast<std::size_t>(i * (ntypes_ + 1) + j)] = l;
+  laws_[static_cast<std::size_t>(j * (ntypes_ + 1) + i)] = l;
+}
 
 PairRollkinGranular::PairRollkinGranular(LAMMPS *instance) : Pair(instance) {
   single_enable = 1;
@@ -202,52 +234,58 @@ void PairRollkinGranular::init_style() {
 }
 
 
-ROLLKIN_INLINE auto PairRollkinGranular::contact(int i, int j, double rsq, double *hist, bool update_history) {
-  double **x = atom->x, **v = atom->v, **omega = atom->omega;
-  const double *radius = atom->radius, *rmass = atom->rmass;
-  const double radi = radius[i], radj = radius[j], radsum = radi + radj;
-  auto fail = [&](const char *why) {
-    error->one(FLERR, std::string("pair rollkin/granular: atoms ") + std::to_string(atom->tag[i]) + " and " +
-                          std::to_string(atom->tag[j]) + ": " + why);
-  };
-  // p = j, q = i (LAMMPS's normal points from j to i). The checks of make_sphere_contact in
-  // three comparisons (positive radii; centres apart, which a NaN fails); the checked factory
-  // only for the message when one fails.
-  const double tol = rollkin::Tolerance<double>::coincident() * radsum;
-  if (!(radi > 0 && radj > 0 && rsq > tol * tol)) {
-    const auto c = rollkin::make_sphere_contact(Map3(x[j]), Map3(x[i]), radj, radi);
-    fail(c ? "coincident centres" : c.message());
+/// m_eff of the pair (i, j); a frozen atom's partner's mass.
+ROLLKIN_INLINE double PairRollkinGranular::Atoms::meff(int i, int j) const {
+  double m = rmass[i] * rmass[j] / (rmass[i] + rmass[j]);
+  if (freeze_bit) {
+    if (mask[i] & freeze_bit) m = rmass[j];
+    if (mask[j] & freeze_bit) m = rmass[i];
   }
-  const auto sc = rollkin::SphereContact<double, 3>::unchecked(Map3(x[j]), Map3(x[i]), radj, radi);
-  double mi = rmass[i], mj = rmass[j];
-  double meff = mi * mj / (mi + mj);
-  if (atom->mask[i] & freeze_group_bit_) meff = mj;
-  if (atom->mask[j] & freeze_group_bit_) meff = mi;
-  const GranularCoeffs &cf = at(atom->type[i], atom->type[j]);
-  const auto law = law_of(cf, meff, sc.effective_radius(), sc.overlap());
-  // the setup force (no step taken, history kept as pair granular does): the limit of a
-  // vanishing step, dt 2^-64, the dashpots' rates unchanged
-  const double dt = update_history ? update->dt : std::ldexp(update->dt, -64);
-  // The law without its input checks (spring_update_unchecked), which this style guarantees:
-  // the coefficients are finite and >= 0 (pair_coeff), and so is the law built from them for a
-  // finite m_eff > 0 (tested here, derived_finite for an overflowing product or quotient);
-  // dt > 0 (init_style checks the time step; tested here for its setup fraction); the history
-  // is zero (a new neighbour of fix NEIGH_HISTORY) or this law's (a unit normal), transferred
-  // with signs or read back from a restart file. A non-finite position fails the test above; a
-  // non-finite velocity or spin comes back as non_finite_result. On any failure the checked
-  // entry (h is unchanged) gives the message and the run stops naming the pair.
-  const bool inputs_ok =
-      meff > 0 && meff <= std::numeric_limits<double>::max() && dt > 0 && derived_finite(law);
-  const rollkin::PairMotion<double, 3> step{Map3(v[j]) * dt, Map3(v[i]) * dt, Map3(omega[j]) * dt,
-                                            Map3(omega[i]) * dt};
-  rollkin::SpringHistory<double, 3> h;
+  return m;
+}
+
+/// The step's motion of p = j and q = i.
+ROLLKIN_INLINE rollkin::PairMotion<double, 3> PairRollkinGranular::Atoms::step(int i, int j, double dt) const {
+  return {Map3(v[j]) * dt, Map3(v[i]) * dt, Map3(omega[j]) * dt, Map3(omega[i]) * dt};
+}
+
+/// The stored springs, read in full (every member of h is overwritten).
+ROLLKIN_INLINE void read_history(const double *hist, rollkin::SpringHistory<double, 3> &h) {
   h.tangential = Map3(hist);
   h.rolling = Map3(hist + 3);
   h.twist = hist[6];
   h.n = Map3(hist + 7);
+}
+
+/// Every member of h and r is written for each contact (contact; or the run stops).
+struct PairRollkinGranular::Work {
+  rollkin::SpringHistory<double, 3> h;
   rollkin::SpringResponse<double, 3> r;
-  if (!inputs_ok || law_step(law, sc, step, dt, meff, h, r) != rollkin::Status::ok)
-    fail(rollkin::spring_update(law, sc, step, dt, meff, h).message());
+};
+
+ROLLKIN_INLINE void PairRollkinGranular::contact(const Atoms &a, int i, int j, double rsq, Law &law, double dt,
+                                                double *hist, bool update_history, Work &w) {
+  rollkin::SpringHistory<double, 3> &h = w.h;
+  // The checks of make_sphere_contact in three comparisons (positive radii; centres apart, which
+  // a NaN fails); contact_failed tells which failed.
+  const double radi = a.radius[i], radj = a.radius[j];
+  const double tol = rollkin::Tolerance<double>::coincident() * (radi + radj);
+  if (!(radi > 0 && radj > 0 && rsq > tol * tol)) contact_failed(a, i, j, law, dt, hist, true);
+  const auto sc = rollkin::SphereContact<double, 3>::unchecked(Map3(a.x[j]), Map3(a.x[i]), radj, radi);
+  const double meff = a.meff(i, j);
+  law_of(law.law, law.c, meff, sc.effective_radius(), sc.overlap());
+  // The law without its input checks (spring_update_unchecked), which this style guarantees:
+  // the coefficients are finite and >= 0 (pair_coeff, init_one), and so is the law built from
+  // them for a finite m_eff > 0 (tested here, derived_finite for an overflowing product or
+  // quotient); dt > 0 (init_style checks the time step; tested here for its setup fraction); the
+  // history is zero (a new neighbour of fix NEIGH_HISTORY) or this law's (a unit normal),
+  // transferred with signs or read back from a restart file. A non-finite position fails the
+  // test above; a non-finite velocity or spin comes back as non_finite_result. On any failure
+  // (h is unchanged) contact_failed stops the run naming the pair.
+  const bool inputs_ok = meff > 0 && meff <= std::numeric_limits<double>::max() && dt > 0 && derived_finite(law.law);
+  read_history(hist, h);
+  if (!inputs_ok || law_step(law.law, sc, a.step(i, j, dt), dt, meff, h, w.r) != rollkin::Status::ok)
+    contact_failed(a, i, j, law, dt, hist, false);
   if (update_history) {
     for (int d = 0; d < 3; d++) {
       hist[d] = h.tangential[d];
@@ -256,7 +294,25 @@ ROLLKIN_INLINE auto PairRollkinGranular::contact(int i, int j, double rsq, doubl
     }
     hist[6] = h.twist;
   }
-  return r;
+}
+
+void PairRollkinGranular::contact_failed(const Atoms &a, int i, int j, Law &law, double dt, const double *hist,
+                                         bool geometry) {
+  // the checked entries on the same inputs, for the status's message
+  auto message = [&]() -> std::string {
+    if (geometry) {
+      const auto c = rollkin::make_sphere_contact(Map3(a.x[j]), Map3(a.x[i]), a.radius[j], a.radius[i]);
+      return c ? "coincident centres" : c.message();
+    }
+    const auto sc = rollkin::SphereContact<double, 3>::unchecked(Map3(a.x[j]), Map3(a.x[i]), a.radius[j], a.radius[i]);
+    const double meff = a.meff(i, j);
+    law_of(law.law, law.c, meff, sc.effective_radius(), sc.overlap());
+    rollkin::SpringHistory<double, 3> h;
+    read_history(hist, h);
+    return rollkin::spring_update(law.law, sc, a.step(i, j, dt), dt, meff, h).message();
+  };
+  error->one(FLERR, std::string("pair rollkin/granular: atoms ") + std::to_string(a.tag[i]) + " and " +
+                        std::to_string(a.tag[j]) + ": " + message());
 }
 
 void PairRollkinGranular::compute(int eflag, int vflag) {
@@ -274,19 +330,27 @@ void PairRollkinGranular::compute(int eflag, int vflag) {
 ROLLKIN_TARGET_VEX void PairRollkinGranular::pairs_vex(bool update_history) { pairs(update_history); }
 
 ROLLKIN_INLINE void PairRollkinGranular::pairs(bool update_history) {
+  const Atoms a(atom, freeze_group_bit_);
   double **x = atom->x, **f = atom->f, **torque = atom->torque;
   const double *radius = atom->radius;
-  const int nlocal = atom->nlocal, newton_pair = force->newton_pair;
+  const int nlocal = atom->nlocal, newton_pair = force->newton_pair, stride = ntypes_ + 1;
   const int inum = list->inum;
   int *ilist = list->ilist, *numneigh = list->numneigh, **firstneigh = list->firstneigh;
   int **firsttouch = view(fix_history_)->firstflag;
   double **firsthistory = view(fix_history_)->firstvalue;
+  // the setup force (no step taken, history kept as pair granular does): the limit of a
+  // vanishing step, dt 2^-64, the dashpots' rates unchanged
+  const double dt = update_history ? update->dt : std::ldexp(update->dt, -64);
+  Work w;
+  const rollkin::SpringResponse<double, 3> &r = w.r;
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
     int *touch = firsttouch[i], *jlist = firstneigh[i];
     double *allhistory = firsthistory[i];
+    Law *laws = &laws_[static_cast<std::size_t>(a.type[i] * stride)];
     const double xi = x[i][0], yi = x[i][1], zi = x[i][2], radi = radius[i];
-    for (int jj = 0; jj < numneigh[i]; jj++) {
+    const int jnum = numneigh[i];
+    for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
       double *hist = &allhistory[kHistory * jj];
       const double dx = xi - x[j][0], dy = yi - x[j][1], dz = zi - x[j][2], radsum = radi + radius[j];
@@ -300,7 +364,7 @@ ROLLKIN_INLINE void PairRollkinGranular::pairs(bool update_history) {
         }
         continue;
       }
-      const auto r = contact(i, j, rsq, hist, update_history);  // stops the run unless ok
+      contact(a, i, j, rsq, laws[a.type[j]], dt, hist, update_history, w);  // stops the run unless ok
       touch[jj] = 1;
       for (int d = 0; d < 3; d++) {
         f[i][d] += r.force[d];
@@ -311,9 +375,7 @@ ROLLKIN_INLINE void PairRollkinGranular::pairs(bool update_history) {
           f[j][d] -= r.force[d];
           torque[j][d] += r.torque_p[d];
         }
-      if (evflag)
-        ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, r.force[0], r.force[1], r.force[2], x[i][0] - x[j][0],
-                     x[i][1] - x[j][1], x[i][2] - x[j][2]);
+      if (evflag) ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, r.force[0], r.force[1], r.force[2], dx, dy, dz);
     }
   }
 }
@@ -347,7 +409,11 @@ double PairRollkinGranular::single(int i, int j, int /*itype*/, int /*jtype*/, d
   }
   const double radsum = atom->radius[i] + atom->radius[j];
   if (rsq >= radsum * radsum) return 0.0;
-  const auto r = contact(i, j, rsq, hist, false);  // stops the run unless ok
+  const Atoms atoms(atom, freeze_group_bit_);
+  Work w;
+  const rollkin::SpringResponse<double, 3> &r = w.r;
+  contact(atoms, i, j, rsq, laws_[static_cast<std::size_t>(atom->type[i] * (ntypes_ + 1) + atom->type[j])],
+          std::ldexp(update->dt, -64), hist, false, w);  // stops the run unless ok
   double **x = atom->x;
   const V3 del(x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]);
   const double dist = std::sqrt(rsq);

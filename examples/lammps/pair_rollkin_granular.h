@@ -65,16 +65,26 @@ class PairRollkinGranular : public LAMMPS_NS::Pair {
   void allocate();
   void error_all(const std::string &message);
   void add_placeholder();  // fix DUMMY where fix NEIGH_HISTORY will be
-  /// One contact: the law's response for the overlapping pair (i, j) at squared distance rsq
-  /// with history `hist` (updated when `update`): rollkin::spring_update_unchecked's response
-  /// (stops the run with the status's message unless ok).
-  auto contact(int i, int j, double rsq, double *hist, bool update);
+  struct Law;    // a type pair's law; its per-contact coefficients set for each contact
+  struct Atoms;  // the per-atom arrays a contact reads, fetched once per compute()
+  struct Work;   // one contact's history and response, reused from contact to contact
+  /// One contact: the law's response w.r for the overlapping pair (i, j) at squared distance
+  /// rsq with history `hist` (updated when `update`; w.h its working copy), time step dt:
+  /// rollkin::spring_update_unchecked's response (contact_failed stops the run unless ok).
+  void contact(const Atoms &a, int i, int j, double rsq, Law &law, double dt, double *hist, bool update, Work &w);
+  /// The run stopped naming atoms i and j, with the checked law's message (the cold path);
+  /// `geometry`: the radii or the centres failed, else the law's inputs or result.
+  [[noreturn]] void contact_failed(const Atoms &a, int i, int j, Law &law, double dt, const double *hist,
+                                   bool geometry);
+  /// laws_ of the type pairs (i, j) and (j, i) from their coefficients (init_one, after mixing).
+  void set_law(int i, int j);
   /// compute()'s loop over the neighbour list, and its VEX clone (bitwise the same results:
   /// rollkin::detail::vex_encoding), which compute() runs where the CPU has AVX.
   void pairs(bool update_history);
   void pairs_vex(bool update_history);
 
   std::vector<GranularCoeffs> coeffs_;  // (ntypes+1)^2, [i*(ntypes+1)+j]
+  std::vector<Law> laws_;               // the same indexing (set_law)
   std::vector<double> maxrad_;          // largest radius per type
   LAMMPS_NS::Fix *fix_history_ = nullptr;
   int freeze_group_bit_ = 0;

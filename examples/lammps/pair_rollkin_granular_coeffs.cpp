@@ -214,6 +214,7 @@ double PairRollkinGranular::init_one(int i, int j) {
     error_all("the coefficients of types " + std::to_string(i) + " and " + std::to_string(j) +
               " are not finite (mixing overflowed?): set pair_coeff " + std::to_string(i) + " " +
               std::to_string(j) + " explicitly");
+  set_law(i, j);
   if (at(i, j).cutoff >= 0) return at(i, j).cutoff;
   double cut = maxrad_[static_cast<std::size_t>(i)] + maxrad_[static_cast<std::size_t>(j)];
   if (cut <= 0)  // no atoms of a type yet: the largest pair, so that binning stays sane
