@@ -3,7 +3,8 @@
 #include "pair_rollkin_granular.h"
 
 #include <rollkin/detail/batch_simd.hpp>
-#include <rollkin/springs.hpp>
+
+#include "pair_rollkin_granular_law.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -46,72 +47,13 @@ struct NeighHistoryView : public Fix {
 NeighHistoryView *view(Fix *f) { return static_cast<NeighHistoryView *>(f); }
 
 using V3 = Eigen::Vector3d;
-using Map3 = Eigen::Map<const Eigen::Vector3d>;
+using pair_law::Map3;
+using pair_law::law_of;
+using pair_law::base_law;
+using pair_law::derived_finite;
+using pair_law::law_step;
+using pair_law::read_history;
 
-/// The law's parameters for one contact from pair granular's coefficients (docs/pair-style.md).
-/// The law's dashpots are γ m_eff v, so pair granular's damping prefactor η_n d (d = m_eff for
-/// `mass_velocity`, 1 for `velocity`, a m_eff for `viscoelastic`) becomes γ_n = η_n d / m_eff;
-/// `hertz` scales the normal spring by a = √(R_eff δ) (F_n = kn a δ). The dashpots of `rolling
-/// sds` and `twisting sds` are per velocity (no m_eff), `twisting sds`'s limit has no arm, and
-/// `twisting marshall` takes kt a²/2, γ_t a²/2, 2μ/3. `l` holds the coefficients that do not
-/// depend on the contact (base_law, once per type pair); this overwrites the others in place.
-ROLLKIN_INLINE void law_of(rollkin::SpringLaw<double> &l, const GranularCoeffs &c, double meff, double reff,
-                           double delta) {
-  const double a2 = reff * delta, a = c.needs_arm() ? std::sqrt(a2) : 0.0;
-  if (c.normal == 1) l.kn = c.kn * a;
-  l.gamma_n = c.damping == 0 ? c.eta_n : c.damping == 1 ? c.eta_n / meff : c.eta_n * a;
-  l.gamma_t = c.xt * l.gamma_n;
-  if (c.rolling) l.gamma_r = c.gr / meff;
-  if (c.twisting == 1) {
-    l.gamma_tw = c.gtw / meff;
-    l.mu_tw = a > 0 ? c.mutw / a : 0.0;
-  } else if (c.twisting == 2) {
-    l.ktw = 0.5 * c.kt * a2;
-    l.gamma_tw = 0.5 * l.gamma_t * a2;
-  }
-}
-
-/// law_of's coefficients that are the same for every contact of a type pair.
-rollkin::SpringLaw<double> base_law(const GranularCoeffs &c) {
-  rollkin::SpringLaw<double> l;
-  l.kn = c.kn;  // hooke; hertz's kn a is per contact
-  l.kt = c.kt;
-  l.mu = c.mu;
-  if (c.rolling) {
-    l.kr = c.kr;
-    l.mu_r = c.mur;
-  }
-  if (c.twisting == 1) l.ktw = c.ktw;
-  if (c.twisting == 2) l.mu_tw = 2.0 / 3.0 * c.mu;
-  l.twist_arm = rollkin::TwistArm::contact_radius;
-  l.rolling = c.measure == 1 ? rollkin::RollingSpringMeasure::type1 : rollkin::RollingSpringMeasure::type3;
-  l.transport = static_cast<rollkin::HistoryTransport>(c.transport);
-  // the compatible mode caps the twist as pair granular does (the moment takes -sign(rate))
-  if (l.transport == rollkin::HistoryTransport::project) l.twist_cap = rollkin::TwistCap::rate_sign;
-  return l;
-}
-
-/// law_of's coefficients are >= 0 by construction (pair_coeff's, m_eff > 0, a >= 0) and finite
-/// unless a product or quotient of them overflowed: one sum of those tells (validate() would
-/// test all of them, at ~240 Ir per particle-step in bench/lammps/pair_cost.sh).
-ROLLKIN_INLINE bool derived_finite(const rollkin::SpringLaw<double> &l) {
-  const double s = l.kn + l.gamma_n + l.gamma_t + l.gamma_r + l.ktw + l.gamma_tw + l.mu_tw;
-  return s - s == 0.0;
-}
-
-/// The law's call. Built with -DROLLKIN_LAMMPS_LAW_NOINLINE it stays a function of its own, so
-/// that callgrind tells the law's instructions from the pair style's (bench/lammps/pair_cost.sh
-/// --split).
-#ifdef ROLLKIN_LAMMPS_LAW_NOINLINE
-[[gnu::noinline]]
-#else
-ROLLKIN_INLINE
-#endif
-rollkin::Status law_step(const rollkin::SpringLaw<double> &law, const rollkin::SphereContact<double, 3> &c,
-                         const rollkin::PairMotion<double, 3> &step, double dt, double meff,
-                         rollkin::SpringHistory<double, 3> &h, rollkin::SpringResponse<double, 3> &out) {
-  return rollkin::spring_update_unchecked(law, c, step, dt, meff, h, out);
-}
 }  // namespace
 
 struct PairRollkinGranular::Law {
@@ -247,14 +189,6 @@ ROLLKIN_INLINE double PairRollkinGranular::Atoms::meff(int i, int j) const {
 /// The step's motion of p = j and q = i.
 ROLLKIN_INLINE rollkin::PairMotion<double, 3> PairRollkinGranular::Atoms::step(int i, int j, double dt) const {
   return {Map3(v[j]) * dt, Map3(v[i]) * dt, Map3(omega[j]) * dt, Map3(omega[i]) * dt};
-}
-
-/// The stored springs, read in full (every member of h is overwritten).
-ROLLKIN_INLINE void read_history(const double *hist, rollkin::SpringHistory<double, 3> &h) {
-  h.tangential = Map3(hist);
-  h.rolling = Map3(hist + 3);
-  h.twist = hist[6];
-  h.n = Map3(hist + 7);
 }
 
 /// Every member of h and r is written for each contact (contact; or the run stops).
