@@ -70,6 +70,7 @@ void check_state(const StateIncrement<Dim>& s, const AnalysisOptions& opt) {
   need(s.semi_axes.size(), "semi_axes", true);
   need(s.orientation.size(), "orientation", s.semi_axes.empty());
   need(s.ovals.size(), "ovals", true);
+  need(s.oval_angle.size(), "oval_angle", s.ovals.empty());
   if (!s.ovals.empty() && (Dim != 2 || s.semi_axes.empty()))
     throw std::invalid_argument("analyse_state: 'ovals' needs Dim = 2 and 'semi_axes'");
   if (!(s.mean_diameter > 0) || !std::isfinite(s.mean_diameter))
@@ -102,8 +103,9 @@ ContactInput<Dim> contact_input(const StateIncrement<Dim>& s, const ContactRecor
   if (!s.semi_axes.empty()) {  // curved shapes: the solver's contact (shaped_contact.hpp)
     const shapes::Oval* op = s.ovals.empty() ? nullptr : &s.ovals[i];
     const shapes::Oval* oq = s.ovals.empty() ? nullptr : &s.ovals[j];
-    set_shaped_contact<Dim>(in, {s.semi_axes[i], s.orientation[i], op},
-                            {s.semi_axes[j], s.orientation[j], oq});
+    const double ap = op ? s.oval_angle[i] : 0, aq = oq ? s.oval_angle[j] : 0;
+    set_shaped_contact<Dim>(in, {s.semi_axes[i], s.orientation[i], op, ap},
+                            {s.semi_axes[j], s.orientation[j], oq, aq});
   }
   return in;
 }

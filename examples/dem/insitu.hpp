@@ -95,8 +95,9 @@ InSituSums measure_shaped_rows(const System<Dim>& s, std::size_t i0, std::size_t
       in.dtheta_q = s.w[j];
       const shapes::Oval* op = ovals.empty() ? nullptr : &ovals[i];
       const shapes::Oval* oq = ovals.empty() ? nullptr : &ovals[j];
-      set_shaped_contact<Dim>(in, {bodies[i].semi_axes, bodies[i].R, op},
-                              {bodies[j].semi_axes, bodies[j].R, oq}, e.h.s.n);
+      const double ap = op ? s.angle[i] : 0, aq = oq ? s.angle[j] : 0;  // the force loop's poses
+      set_shaped_contact<Dim>(in, {bodies[i].semi_axes, bodies[i].R, op, ap},
+                              {bodies[j].semi_axes, bodies[j].R, oq, aq}, e.h.s.n);
       const auto c = curved_contact<Dim>(in, why);
       if (!c) {
         ++sums.failed;

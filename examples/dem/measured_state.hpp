@@ -36,7 +36,7 @@ std::vector<ContactRecord<Dim>> contact_records(const System<Dim>& s) {
 }
 
 /// The geometry of a measured state from the system: cell, positions, radii, the touching pairs
-/// (contact_records) and, for shapes, each particle's semi-axes and orientation (and oval).
+/// (contact_records) and, for shapes, each particle's semi-axes and orientation (and oval and its angle).
 template <int Dim>
 void set_state_geometry(StateIncrement<Dim>& s, const System<Dim>& sys) {
   s.cell = sys.H;
@@ -48,7 +48,11 @@ void set_state_geometry(StateIncrement<Dim>& s, const System<Dim>& sys) {
       const shapes::Ellipsoid<Dim> e = sys.body(i);
       s.semi_axes.push_back(e.semi_axes);
       s.orientation.push_back(e.R);
-      if (sys.ovals) s.ovals.push_back(sys.oval_body(i, sys.x[i]).shape);
+      if (sys.ovals) {
+        const shapes::OvalBody o = sys.oval_body(i, sys.x[i]);
+        s.ovals.push_back(o.shape);
+        s.oval_angle.push_back(o.angle);
+      }
     }
 }
 

@@ -15,12 +15,15 @@
 namespace dem {
 
 /// One shaped particle as the measures see it: semi-axes (ovals: half-lengths) and rotation
-/// body → global; `oval` for a four-arc oval (2D), null for an ellipse or ellipsoid.
+/// body → global; `oval` for a four-arc oval (2D), null for an ellipse or ellipsoid, with
+/// `angle` its major axis' angle (System::angle, the state R is built from: the force loop's
+/// pose, not one rebuilt from R).
 template <int Dim>
 struct ShapeOf {
   const Vec<Dim>& semi_axes;
   const Mat<Dim>& R;
   const shapes::Oval* oval = nullptr;
+  double angle = 0;
 };
 
 /// Fills the curved part of `in` (n, x^c, δ, K^p, K^q, or `failure`) for p centred at in.x_p and
@@ -36,7 +39,7 @@ void set_shaped_contact(ContactInput<Dim>& in, const ShapeOf<Dim>& p, const Shap
       const auto pose = [](const ShapeOf<2>& s, const Vec<2>& at) {
         shapes::OvalBody o;
         o.centre = at;
-        o.angle = std::atan2(s.R(1, 0), s.R(0, 0));
+        o.angle = s.angle;
         o.shape = *s.oval;
         return o;
       };

@@ -53,6 +53,9 @@ struct StateIncrement {
   /// Ovals (2D; empty otherwise): each particle's oval, with `semi_axes` its half-lengths and
   /// `orientation` its rotation; the contacts then come from `shapes::oval_contact`.
   std::vector<shapes::Oval> ovals;
+  /// Ovals: each one's major-axis angle (System::angle; `orientation` is its rotation), the
+  /// pose of the closed-form contact as the force loop takes it.
+  std::vector<double> oval_angle;
 };
 
 }  // namespace dem

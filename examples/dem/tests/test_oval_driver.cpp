@@ -133,10 +133,17 @@ TEST_CASE("oval measured states: Type 3 is eq. (11) with the curvatures of the a
   REQUIRE(s.contacts.size() > 40);
   double worst = 0, worst_r = 0;
   int end_arcs = 0, side_arcs = 0;
+  std::size_t as_force_loop = 0;
   for (const auto& c : s.contacts) {
-    const ContactMeasures<2> m = measure_contact(contact_input(s, c));
+    const ContactInput<2> in = contact_input(s, c);
+    const ContactMeasures<2> m = measure_contact(in);
     REQUIRE(m.ok());
     const auto i = static_cast<std::size_t>(c.i), j = static_cast<std::size_t>(c.j);
+    // the force loop's poses (System::angle), not ones rebuilt from the rotation: its contact
+    const shapes::EllipsoidContact<2> f = shapes::oval_contact(
+        r.sys.oval_body(i, r.sys.x[i]),
+        r.sys.oval_body(j, r.sys.x[j] + r.sys.H * c.image.cast<double>()));
+    as_force_loop += f.n == in.n && f.x_c == in.x_c && f.overlap == in.overlap;
     const Vec<2> xp = m.x_c + 0.5 * m.overlap * m.n, xq = m.x_c - 0.5 * m.overlap * m.n;
     const double kp = oval_driver::arc_curvature(s.ovals[i], s.orientation[i].transpose() * (xp - m.x_p));
     const double kq = oval_driver::arc_curvature(s.ovals[j], s.orientation[j].transpose() * (xq - m.x_q));
@@ -151,6 +158,7 @@ TEST_CASE("oval measured states: Type 3 is eq. (11) with the curvatures of the a
   WARN("oval measured state (aspect 2, " << s.contacts.size() << " contacts, " << end_arcs
        << " on end arcs, " << side_arcs << " on side arcs of p): Type 3 against eq. (11) with "
        "the arcs' curvatures to " << worst << ", R_eff to " << worst_r);
+  CHECK(as_force_loop == s.contacts.size());  // bitwise
   CHECK(worst < 1e-12);
   CHECK(worst_r < 1e-13);
   CHECK(end_arcs > 5);
