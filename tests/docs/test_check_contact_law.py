@@ -30,37 +30,40 @@ def main():
     script = os.path.join(root, "docs", "check_contact_law.py")
     with open(os.path.join(root, "docs", "contact-law.md"), encoding="utf-8") as f:
         doc = f.read()
-    rows = [l for l in doc.split("\n") if l.startswith("| 3D | mu0.1 |")]
     errors = []
-    if len(rows) != 2:
-        errors.append("expected the 3D mu0.1 row in both tables, found %d" % len(rows))
-        rows = []
-    # the seed-size section's 2D mu0.1 rows (the last two of the page), checked against its own results
-    seed = [l for l in doc.split("\n") if l.startswith("| 2D | mu0.1 |")][2:]
-    if len(seed) != 2:
-        errors.append("expected the seed sizes' 2D mu0.1 row in both of its tables, found %d" % len(seed))
-        seed = []
+    # each mu0.1 row of each dimension occurs four times: the two quick-size tables, then the
+    # seed-size section's two (the last of the page), each checked against its own results
+    quick, seed = [], []
+    for dim in ("2D", "3D"):
+        rows = [l for l in doc.split("\n") if l.startswith("| %s | mu0.1 |" % dim)]
+        if len(rows) != 4:
+            errors.append("expected the %s mu0.1 row in the quick and the seed sizes' two tables, found %d"
+                          % (dim, len(rows)))
+            continue
+        quick += [(dim, r) for r in rows[:2]]
+        seed += [(dim, r) for r in rows[2:]]
+
+    def bumped(row):  # the last digit of the row's last number, plus one
+        m = list(re.finditer(r"(\d)(?=\D*$)", row))[-1]
+        return row[:m.start()] + str((int(m.group(1)) + 1) % 10) + row[m.end():]
+
     with tempfile.TemporaryDirectory() as tmp:
         path = os.path.join(tmp, "contact-law.md")
 
         expect = expecter(script, path, errors)
         expect("unchanged page", doc, None)
-        for k, row in enumerate(rows):
-            # the last digit of the row's last number, plus one
-            m = list(re.finditer(r"(\d)(?=\D*$)", row))[-1]
-            d = str((int(m.group(1)) + 1) % 10)
-            wrong = row[:m.start()] + d + row[m.end():]
-            expect("table %d, last cell" % (k + 1), doc.replace(row, wrong, 1), "3D mu0.1")
-            expect("table %d, row removed" % (k + 1), doc.replace(row + "\n", "", 1),
-                   "no row for 3D mu0.1")
-        for k, row in enumerate(seed):
-            m = list(re.finditer(r"(\d)(?=\D*$)", row))[-1]
-            wrong = row[:m.start()] + str((int(m.group(1)) + 1) % 10) + row[m.end():]
+        for k, (dim, row) in enumerate(quick):
+            at = doc.index(row)  # the quick section's copy, before the seed one
+            expect("quick table %d, last cell" % (k + 1), doc[:at] + bumped(row) + doc[at + len(row):],
+                   "%s mu0.1, " % dim)
+            expect("quick table %d, row removed" % (k + 1), doc[:at] + doc[at + len(row) + 1:],
+                   "table has no row for %s mu0.1" % dim)
+        for k, (dim, row) in enumerate(seed):
             at = doc.rindex(row)  # the seed section's copy, after the quick one
-            expect("seed table %d, last cell" % (k + 1), doc[:at] + wrong + doc[at + len(row):],
-                   "2D mu0.1 (seed sizes)")
+            expect("seed table %d, last cell" % (k + 1), doc[:at] + bumped(row) + doc[at + len(row):],
+                   "%s mu0.1 (seed sizes)" % dim)
             expect("seed table %d, row removed" % (k + 1), doc[:at] + doc[at + len(row) + 1:],
-                   "(seed sizes) has no row for 2D mu0.1")
+                   "(seed sizes) has no row for %s mu0.1" % dim)
     for e in errors:
         print("test_check_contact_law: " + e)
     print("test_check_contact_law: %d problem(s)" % len(errors))
