@@ -17,11 +17,12 @@
 #                  summary to docs/results/contact-law-seed/, its figures to
 #                  docs/figures/contact-law-seed/, then the numbers check (a dimension none of
 #                  whose runs has finished is left out: --no-run on the 2D runs alone works)
-#   shapes         docs/shapes-study.md: aspect ratios 1.0 (disks), 1.25, 1.5 (ellipses) on the
-#                  quick preset's 1,200 particles (to 30 % axial strain), spheres on its 500 (to
-#                  10 %, at strain rate 0.02), spheres and prolate spheroids of aspect 1.5 on
-#                  the tiny preset's 300 (to 5 %): six runs (docs/shapes_study.py --cases),
-#                  ~10 min of CPU on one core; `CL_JOBS=N` runs N side by side
+#   shapes         docs/shapes-study.md: aspect ratios 1.0 (disks; and the ovals' path at
+#                  aspect 1), 1.25, 1.5 (ellipses and four-arc ovals) on the quick preset's
+#                  1,200 particles (to 30 % axial strain), spheres and prolate spheroids of
+#                  aspect 1.5 on its 500 (to 10 %, at strain rate 0.02) and on the tiny preset's
+#                  300 (to 5 %): ten runs (docs/shapes_study.py --cases), ~20 min of CPU on one
+#                  core (the 500 spheroids ~6 min of it); `CL_JOBS=N` runs N side by side
 #   shapes-seed    the same study at the seed sizes and protocol (seed-2d and seed-3d presets,
 #                  to 59 % strain; hours per shaped run); its summary goes to
 #                  docs/results/shapes-seed/ (not committed)

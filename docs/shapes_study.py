@@ -20,16 +20,23 @@ import sys
 sys.dont_write_bytecode = True  # no __pycache__ in the source tree
 from contact_law_study import STATES, STRENGTH, fmt, plot_q_vol, run_summary, study_main  # noqa: E402
 
-# (dim, case, aspect, size, shape options): aspect 1 runs the driver's disk / sphere path.
+# (dim, case, aspect, size, shape options): aspect 1 runs the driver's disk / sphere path; an
+# oval of aspect 1 is a circle, run through the ovals' path (oval-a1.0: the disks to rounding,
+# so a second realisation of them). Each oval beside the ellipse of its aspect ratio.
 CASES = [("2d", "a1.0", 1.0, "quick", ""),
+         ("2d", "oval-a1.0", 1.0, "quick", "--shape oval --aspect 1"),
          ("2d", "a1.25", 1.25, "quick", "--shape ellipse --aspect 1.25"),
+         ("2d", "oval-a1.25", 1.25, "quick", "--shape oval --aspect 1.25"),
          ("2d", "a1.5", 1.5, "quick", "--shape ellipse --aspect 1.5"),
+         ("2d", "oval-a1.5", 1.5, "quick", "--shape oval --aspect 1.5"),
          ("3d", "a1.0", 1.0, "quick", ""),
+         ("3d", "a1.5", 1.5, "quick", "--shape ellipsoid --aspect 1.5"),
          ("3d", "tiny-a1.0", 1.0, "tiny", ""),
          ("3d", "tiny-a1.5", 1.5, "tiny", "--shape ellipsoid --aspect 1.5")]
 # the same study at the seed sizes (docs/reproduce.sh shapes-seed; not committed)
-SEED_CASES = [(d, c, a, "seed", o) for d, c, a, size, o in CASES if size == "quick"] + \
-    [("3d", "a1.5", 1.5, "seed", "--shape ellipsoid --aspect 1.5")]
+# (without oval-a1.0, the disks' rounding check)
+SEED_CASES = [(d, c, a, "seed", o) for d, c, a, size, o in CASES
+              if size == "quick" and c != "oval-a1.0"]
 # the driver's options of each size and dimension
 SIZES = {("quick", "2d"): "--preset quick --dim 2 --final-strain -0.3",
          ("quick", "3d"): "--preset quick --dim 3 --final-strain -0.1 --strain-rate 0.02",
@@ -53,15 +60,34 @@ ROWS = [("q_over_p0", "q/p0", 2), ("coordination", "2M/N", 2), ("void_ratio", "e
         ("t2t3_rel", "Σ\\|T2+T3\\| / Σ\\|T3\\|", 4)]
 # strength columns: (key, page header, decimals)
 STRENGTH_DEC = {"peak_q": 2, "peak_strain": 4, "steady_q": 2, "vol_peak": 4, "vol_end": 3}
-TITLES = {"2d": "Biaxial compression (2D): disks and ellipses",
+TITLES = {"2d": "Biaxial compression (2D): disks, ellipses and four-arc ovals",
           "3d": "Triaxial compression (3D): spheres and prolate spheroids"}
 
 
-def label(dim, aspect, size=None):
+def shape(case_opts):
+    """The shape's name of a case from its driver options: 'oval', 'ellipse', 'ellipsoid' or
+    '' (disks, spheres)."""
+    words = case_opts.split()
+    return words[words.index("--shape") + 1] if "--shape" in words else ""
+
+
+SHAPES = {(d, c): shape(o) for d, c, _, _, o in CASES + SEED_CASES}
+NAMES = {"oval": "ovals", "ellipse": "ellipses", "ellipsoid": "spheroids"}
+
+
+def label(dim, case, aspect, size=None):
     """The legend's name of a case; with its preset (size) where a dimension has cases of two."""
-    name = ("disks" if dim == "2d" else "spheres") if aspect == 1 else \
-        "%s, aspect %s" % ("ellipses" if dim == "2d" else "spheroids", aspect)
+    sh = SHAPES[(dim, case)]
+    name = "%s, aspect %s" % (NAMES[sh], aspect) if sh else "disks" if dim == "2d" else "spheres"
     return name if size is None else "%s (%s preset)" % (name, size)
+
+
+def style(dim, case, aspect, size, marker=""):
+    """A case's matplotlib format: the colour by aspect ratio, dashed for ovals, dotted for the
+    3D tiny preset (beside the quick one)."""
+    colour = {1.0: "C0", 1.25: "C1", 1.5: "C2"}.get(aspect, "C3")
+    line = "--" if SHAPES[(dim, case)] == "oval" else ":" if size == "tiny" else "-"
+    return colour + marker + line
 
 
 def sizes(cases, dim):
@@ -129,17 +155,20 @@ def figures(runs, summary, folder, cases=CASES):
     import matplotlib.pyplot as plt
     os.makedirs(folder, exist_ok=True)
     for d in ("2d", "3d"):
-        curves = [(os.path.join(runs, case, dim), label(dim, aspect, sizes(cases, d).get(case)), "-")
+        of = sizes(cases, d)
+        curves = [(os.path.join(runs, case, dim), label(dim, case, aspect, of.get(case)),
+                   style(dim, case, aspect, of.get(case)))
                   for dim, case, aspect in finished(summary, d)]
         plot_q_vol(curves, TITLES[d], os.path.join(folder, "q_vol_%s.png" % d))
     fig, (a, b) = plt.subplots(1, 2, figsize=(10, 4))
     x = range(len(STATES))
     for dim, case, aspect in finished(summary):
         s = summary[(dim, case)]
-        style = "o-" if dim == "2d" else "s--"
-        lab = "%s %s" % (dim.upper(), label(dim, aspect, sizes(cases, dim).get(case)))
-        a.plot(x, [s["t3_t1_ratio_%s" % st] for st in STATES], style, label=lab)
-        b.plot(x, [s["t2t3_angle_%s" % st] for st in STATES], style, label=lab)
+        size = sizes(cases, dim).get(case)
+        fmt_ = style(dim, case, aspect, size, "o" if dim == "2d" else "s")
+        lab = "%s %s" % (dim.upper(), label(dim, case, aspect, size))
+        a.plot(x, [s["t3_t1_ratio_%s" % st] for st in STATES], fmt_, label=lab)
+        b.plot(x, [s["t2t3_angle_%s" % st] for st in STATES], fmt_, label=lab)
     for ax, what in ((a, "Σ|T3| / Σ R_eff |T1 × n|"), (b, "angle between T2 and −T3 (deg, |T3|-weighted)")):
         ax.set_xticks(list(x))
         ax.set_xticklabels(STATES)

@@ -40,9 +40,9 @@ def main():
             expect("strength, last cell", doc.replace(row, bump_last_digit(row), 1),
                    "2D a1.5, vol_end")
             expect("strength, row removed", doc.replace(row + "\n", "", 1), "no row for 2D a1.5")
-        for row in angle[:1]:  # the 2D table's angle row: its last cell is 2D a1.5 at steady
+        for row in angle[:1]:  # the 2D table's angle row: its last cell is 2D oval-a1.5 at steady
             expect("angle, last cell", doc.replace(row, bump_last_digit(row), 1),
-                   "2D a1.5, t2t3_angle_steady")
+                   "2D oval-a1.5, t2t3_angle_steady")
             expect("angle, row removed", doc.replace(row + "\n", "", 1),
                    "no t2t3_angle for 2D a1.5")
     for e in errors:
