@@ -14,11 +14,13 @@ one line per case, "case dim driver-options", for docs/reproduce.sh (the cases' 
 --seed: the cases at the seed sizes (SEED_CASES) instead of the committed study's.
 Needs numpy and matplotlib (Debian's python3-numpy, python3-matplotlib).
 """
+import math
 import os
 import sys
 
 sys.dont_write_bytecode = True  # no __pycache__ in the source tree
-from contact_law_study import STATES, STRENGTH, fmt, plot_q_vol, run_summary, study_main  # noqa: E402
+from contact_law_study import (STATES, STRENGTH, fmt, plot_q_vol, read_csv,  # noqa: E402
+                               run_summary, study_main)
 
 # (dim, case, aspect, size, shape options): aspect 1 runs the driver's disk / sphere path; an
 # oval of aspect 1 is a circle, run through the ovals' path (oval-a1.0: the disks to rounding,
@@ -58,6 +60,13 @@ ROWS = [("q_over_p0", "q/p0", 2), ("coordination", "2M/N", 2), ("void_ratio", "e
         ("t3_t1_ratio", "Σ\\|T3\\| / Σ R_eff\\|T1×n\\|", 3),
         ("t2t3_angle", "angle T2 vs −T3 (deg)", 2),
         ("t2t3_rel", "Σ\\|T2+T3\\| / Σ\\|T3\\|", 4)]
+# the 2D shaped cases' contacts by the arcs under their two surface points (arc_split): key ->
+# page label, decimals. An ellipse is split where the oval of its a, b has its junctions.
+ARCS = ("ss", "es", "ee")
+ARC_NAMES = {"ss": "side–side", "es": "end–side", "ee": "end–end"}
+ARC_ROWS = [("arcs_%s" % k, "share of contacts, %s" % ARC_NAMES[k], 2) for k in ARCS] + \
+    [("t2t3_rel_%s" % k, "Σ\\|T2+T3\\| / Σ\\|T3\\|, %s" % ARC_NAMES[k], 3) for k in ARCS]
+ARC_TABLE = "2D arcs: zero · peak · steady"
 # strength columns: (key, page header, decimals)
 STRENGTH_DEC = {"peak_q": 2, "peak_strain": 4, "steady_q": 2, "vol_peak": 4, "vol_end": 3}
 TITLES = {"2d": "Biaxial compression (2D): disks, ellipses and four-arc ovals",
@@ -96,6 +105,57 @@ def sizes(cases, dim):
     return of if len(set(of.values())) > 1 else {}
 
 
+def on_end_arc(p, nx, ny):
+    """True when the outward normal (nx, ny) of particle p (a row of particles_<state>.csv) lies
+    on an end arc: within the junction angle φ0 of the major axis, tan φ0 = (r2 − b)/(a − r1).
+    Ovals carry r1, r2; for an ellipse they are those of the driver's oval of its a, b
+    (r1 = b²/a, r2 = a (1 + a/b)/2: docs/ovals.md)."""
+    a, b = float(p["semi_axis_x"]), float(p["semi_axis_y"])
+    r1, r2 = (float(p["r1"]), float(p["r2"])) if p.get("r1") else (b * b / a, (a + a * a / b) / 2)
+    psi = math.atan2(ny, nx) - float(p["angle"])
+    return abs(math.cos(psi)) > math.cos(math.atan2(r2 - b, a - r1))
+
+
+def arc_split(folder, whole):
+    """{arcs_<k>_<state>, t2t3_rel_<k>_<state>}: per class k of ARCS (how many of a contact's two
+    surface points lie on end arcs), its share of the contacts and its Σ|T2 + T3| / Σ|T3|, from
+    the state's contacts and particles files (the normal n points from i into j). Self-checks
+    (exit with a message): the classes recombine to whole's t2t3_rel_<state> (table.csv), and
+    an oval contact's r_eff is 1/(1/r_i + 1/r_j) with the radii of the arcs found."""
+    out = {}
+    for st in STATES:
+        parts = {int(r["id"]): r for r in read_csv(os.path.join(folder, "particles_%s.csv" % st))}
+        contacts = read_csv(os.path.join(folder, "contacts_%s.csv" % st))
+        n, t3, gap = {k: 0 for k in ARCS}, {k: 0.0 for k in ARCS}, {k: 0.0 for k in ARCS}
+        for c in contacts:
+            nx, ny = float(c["n_x"]), float(c["n_y"])
+            pi, pj = parts[int(c["i"])], parts[int(c["j"])]
+            ei, ej = on_end_arc(pi, nx, ny), on_end_arc(pj, -nx, -ny)
+            k = ARCS[ei + ej]
+            if pi.get("r1"):  # an oval pair: the arcs found must give the contact's r_eff
+                ri, rj = (float(p["r1" if e else "r2"]) for p, e in ((pi, ei), (pj, ej)))
+                if abs(float(c["r_eff"]) * (1 / ri + 1 / rj) - 1) > 1e-6:
+                    sys.exit("shapes_study: %s %s: contact %s-%s: r_eff %s is not that of the "
+                             "arcs found" % (folder, st, c["i"], c["j"], c["r_eff"]))
+            x2, y2, x3, y3 = (float(c[f]) for f in ("type2_x", "type2_y", "type3_x", "type3_y"))
+            n[k] += 1
+            t3[k] += math.hypot(x3, y3)
+            gap[k] += math.hypot(x2 + x3, y2 + y3)
+        total = sum(gap.values()) / sum(t3.values())
+        if abs(total / whole["t2t3_rel_%s" % st] - 1) > 1e-6:
+            sys.exit("shapes_study: %s %s: the arcs' Σ|T2+T3| / Σ|T3| %r is not table.csv's %r" %
+                     (folder, st, total, whole["t2t3_rel_%s" % st]))
+        for k in ARCS:
+            out["arcs_%s_%s" % (k, st)] = n[k] / len(contacts)
+            out["t2t3_rel_%s_%s" % (k, st)] = gap[k] / t3[k] if t3[k] > 0 else float("nan")
+    return out
+
+
+def has_arcs(dim, case):
+    """The cases of the arcs table: the 2D ellipses and ovals of aspect above 1."""
+    return dim == "2d" and SHAPES.get((dim, case)) in ("ellipse", "oval") and case != "oval-a1.0"
+
+
 def summarise(runs, cases=CASES):
     """{(dim, case): {key: value}} from the runs (the aspect ratio as key 'aspect'; 'finished'
     0 for a case whose run has no table.csv: said on stderr, left out of tables and figures)."""
@@ -105,6 +165,8 @@ def summarise(runs, cases=CASES):
         if os.path.isfile(os.path.join(folder, "table.csv")):
             s = run_summary(folder, [(k, h) for k, h, _ in ROWS])
             s["finished"] = 1
+            if has_arcs(dim, case):
+                s.update(arc_split(folder, s))
         else:
             print("shapes_study: %s %s: no finished run in %s (left out of the tables and "
                   "figures)" % (dim, case, folder), file=sys.stderr)
@@ -146,6 +208,12 @@ def tables(summary):
             cells = [" · ".join(fmt(summary[(d, case)]["%s_%s" % (key, st)], dec) for st in STATES)
                      for case, _ in cases]
             lines.append("| %s | %s |" % (head, " | ".join(cells)))
+    arcs = [case for _, case, _ in finished(summary, "2d") if has_arcs("2d", case)]
+    lines += ["", "| %s | " % ARC_TABLE + " | ".join(arcs) + " |", "|---|" + "---|" * len(arcs)]
+    for key, head, dec in ARC_ROWS:
+        cells = [" · ".join(fmt(summary[("2d", case)]["%s_%s" % (key, st)], dec) for st in STATES)
+                 for case in arcs]
+        lines.append("| %s | %s |" % (head, " | ".join(cells)))
     return "\n".join(lines)
 
 

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
-"""docs/check_shapes.py can fail: one number of the strength table or of a states table changed
-by one unit of its last printed digit, or a case's row removed, must each make it exit 1 and
-name the place.
+"""docs/check_shapes.py can fail: one number of the strength table, of a states table or of the
+arcs table changed by one unit of its last printed digit, or a case's row removed, must each
+make it exit 1 and name the place.
 
 Usage: test_check_shapes.py SOURCE_DIR. Works on a copy of the page in a temporary folder.
 """
@@ -45,6 +45,14 @@ def main():
                    "2D oval-a1.5, t2t3_angle_steady")
             expect("angle, row removed", doc.replace(row + "\n", "", 1),
                    "no t2t3_angle for 2D a1.5")
+        arcs = [l for l in lines if l.startswith("| Σ\\|T2+T3\\| / Σ\\|T3\\|, end–end |")]
+        if len(arcs) != 1:
+            errors.append("expected one end–end row of the arcs table, found %d" % len(arcs))
+        for row in arcs:  # its last cell is 2D oval-a1.5 at steady
+            expect("arcs, last cell", doc.replace(row, bump_last_digit(row), 1),
+                   "2D oval-a1.5, t2t3_rel_ee_steady")
+            expect("arcs, row removed", doc.replace(row + "\n", "", 1),
+                   "the arcs table has no t2t3_rel_ee for 2D oval-a1.5")
     for e in errors:
         print("test_check_shapes: " + e)
     print("test_check_shapes: %d problem(s)" % len(errors))
