@@ -2,7 +2,6 @@
 // What a measured state takes from the system: its touching pairs as contact records, its
 // geometry (cell, positions, radii, contacts, the shapes) as the start of a StateIncrement
 // (snapshot.hpp), and the snapshot of a candidate measured state (Snap).
-#include "servo.hpp"
 #include "snapshot.hpp"
 #include "system.hpp"
 

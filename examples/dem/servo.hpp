@@ -8,12 +8,6 @@
 
 namespace dem {
 
-/// The normal the law used at touching entry e of particle i with branch l (out of i).
-template <int Dim>
-Vec<Dim> law_normal(const System<Dim>& s, const Entry<Dim>& e, const Vec<Dim>& l) {
-  return s.ellipses ? e.h.s.n : Vec<Dim>(l.normalized());
-}
-
 /// Per axis d, how much of sigma_dd / p0 follows the cell rate L_dd within the same step, per
 /// unit rate: the touching pairs' normal dashpots (gamma_n m_eff) and springs (k_n dt) on the
 /// affine approach (L l) . n, sum of (gamma_n m_eff + k_n dt) (l_d n_d)^2 / (V p0). The

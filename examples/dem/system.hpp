@@ -291,6 +291,13 @@ class System {
   DEM_INLINE double gather_j_sides(std::size_t p0, std::size_t p1, bool want_diag);
 };
 
+/// The normal the law used at touching entry e of particle i with branch l (out of i): the
+/// solver's normal stored by the force loop for shaped particles, the centre line otherwise.
+template <int Dim>
+Vec<Dim> law_normal(const System<Dim>& s, const Entry<Dim>& e, const Vec<Dim>& l) {
+  return s.ellipses ? e.h.s.n : Vec<Dim>(l.normalized());
+}
+
 }  // namespace dem
 
 #include "system_forces.hpp"
