@@ -74,7 +74,7 @@ if(ROLLKIN_TEST_UNITY)
   set_source_files_properties(unit/test_trajectory.cpp unit/test_trajectory_remap.cpp
     unit/test_trajectory_example.cpp unit/test_trajectory_peers.cpp unit/test_transport.cpp
     unit/test_rolling_definitions.cpp unit/test_trajectory_springs.cpp unit/test_springs.cpp
-    unit/test_springs_properties.cpp PROPERTIES UNITY_GROUP trajectory)
+    unit/test_springs_properties.cpp unit/test_springs_rotations.cpp PROPERTIES UNITY_GROUP trajectory)
 endif()
 target_compile_definitions(rollkin_unit_tests PRIVATE ROLLKIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            ROLLKIN_TEST_FLOAT=$<BOOL:${ROLLKIN_TEST_FLOAT}>

@@ -28,6 +28,7 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "config.hpp"
 #include "contact.hpp"
@@ -132,14 +133,15 @@ bool spring_unchecked_precondition(const SpringLaw<S>& law, S dt, S m_eff, const
 /// The law's arithmetic (theory §13) on the end-of-step geometry: normal n, lever arms r_p, r_q,
 /// overlap δ, R_eff, and the rolling measure `roll` of the path. `a_p`, `a_q` are the arms of the
 /// `project` transport's rates (the spheres path: the radii ρp n, −ρq n, as LAMMPS's `vtr`).
-/// No input checks (`spring_input_status`: the checked entries make them first). @return ok
-/// (`out` and `h` updated), or `opposite_normals` / `non_finite_result` (`out` the zero
-/// response, `h` unchanged).
-template <class S, int D, class Rolling>
+/// `rotations` gives the step quaternions (`spring_carry`). No input checks
+/// (`spring_input_status`: the checked entries make them first). @return ok (`out` and `h`
+/// updated), or `opposite_normals` / `non_finite_result` (`out` the zero response, `h` unchanged).
+template <class S, int D, class Rolling, class Rotations>
 ROLLKIN_INLINE Status spring_kernel(const SpringLaw<S>& law, const Vec<S, D>& n, const Vec<S, D>& r_p,
                                     const Vec<S, D>& r_q, S delta, S r_eff, const Rolling& roll,
-                                    const PairMotion<S, D>& m, S dt, S m_eff, SpringHistory<S, D>& h,
-                                    const Vec<S, D>& a_p, const Vec<S, D>& a_q, SpringResponse<S, D>& out) {
+                                    const PairMotion<S, D>& m, const Rotations& rotations, S dt, S m_eff,
+                                    SpringHistory<S, D>& h, const Vec<S, D>& a_p, const Vec<S, D>& a_q,
+                                    SpringResponse<S, D>& out) {
   using V = Vec<S, D>;
   using std::abs;
   using std::max;
@@ -147,8 +149,8 @@ ROLLKIN_INLINE Status spring_kernel(const SpringLaw<S>& law, const Vec<S, D>& n,
   const bool rolling_on = law.kr > S(0), twisting_on = D == 3 && law.ktw > S(0);
   SpringFrame<S, D> fr;
   const bool project = law.transport == HistoryTransport::project;
-  const Status s = spring_carry<S, D>(law.transport, n, project ? a_p : r_p, project ? a_q : r_q, m, h,
-                                      rolling_on, rolling_on || twisting_on, fr);
+  const Status s = spring_carry<S, D>(law.transport, n, project ? a_p : r_p, project ? a_q : r_q, m, rotations,
+                                      h, rolling_on, rolling_on || twisting_on, fr);
   if (s != Status::ok) {
     out = SpringResponse<S, D>{};
     return s;
@@ -230,10 +232,54 @@ ROLLKIN_INLINE Checked<SpringResponse<S, D>> spring_law(const SpringLaw<S>& law,
   Checked<SpringResponse<S, D>> r = CheckedAccess::make<SpringResponse<S, D>>();
   Status s = spring_input_status(law, m, dt, m_eff, h);
   if (s == Status::ok)
-    s = spring_kernel<S, D>(law, n, r_p, r_q, delta, r_eff, roll, m, dt, m_eff, h, a_p, a_q,
+    s = spring_kernel<S, D>(law, n, r_p, r_q, delta, r_eff, roll, m, RotationsOfMotion{}, dt, m_eff, h, a_p, a_q,
                             CheckedAccess::value(r));
   CheckedAccess::set_status(r, s);
   return r;
+}
+
+/// The spheres path of `spring_update_unchecked`, the step quaternions from `rotations`.
+template <class S, int D, class Rotations>
+ROLLKIN_INLINE Status sphere_spring_kernel(const SpringLaw<S>& law, const SphereContact<S, D>& c,
+                                           const PairMotion<S, D>& step, const Rotations& rotations, S dt,
+                                           S m_eff, SpringHistory<S, D>& h, SpringResponse<S, D>& out) {
+  ROLLKIN_ASSERT(spring_unchecked_precondition(law, dt, m_eff, h),
+                 "rollkin::spring_update_unchecked: invalid law, dt, m_eff or stored normal");
+  const SphereRolling<S, D> roll{c.effective_radius(), c.sliding_coupling(), law.rolling};
+  const Vec<S, D> n = c.n();
+  return spring_kernel<S, D>(law, n, c.r_p(), c.r_q(), c.overlap(), c.effective_radius(), roll, step, rotations,
+                             dt, m_eff, h, Vec<S, D>(c.rho_p() * n), Vec<S, D>(-c.rho_q() * n), out);
+}
+
+/// The checked spheres path: `spring_input_status`, then `sphere_spring_kernel`.
+template <class S, int D, class Rotations>
+ROLLKIN_INLINE Checked<SpringResponse<S, D>> sphere_spring_law(const SpringLaw<S>& law, const SphereContact<S, D>& c,
+                                                               const PairMotion<S, D>& step,
+                                                               const Rotations& rotations, S dt, S m_eff,
+                                                               SpringHistory<S, D>& h) {
+  Checked<SpringResponse<S, D>> r = CheckedAccess::make<SpringResponse<S, D>>();
+  Status s = spring_input_status(law, step, dt, m_eff, h);
+  if (s == Status::ok) s = sphere_spring_kernel<S, D>(law, c, step, rotations, dt, m_eff, h, CheckedAccess::value(r));
+  CheckedAccess::set_status(r, s);
+  return r;
+}
+
+/// Whether rot_p, rot_q are the step rotations of the step's dθ^p, dθ^q to a few ulps, or unused
+/// (project, 2D): the debug assertion of the overloads that take them (another TU may have
+/// computed them with other contractions; a non-finite one is not tested).
+template <class S, int D>
+bool given_rotations_match(const SpringLaw<S>& law, const PairMotion<S, D>& step, const StepRotation<S, D>& rot_p,
+                           const StepRotation<S, D>& rot_q) {
+  if constexpr (D == 2) {
+    (void)law, (void)step, (void)rot_p, (void)rot_q;
+    return true;
+  } else {
+    const S tol = S(64) * std::numeric_limits<S>::epsilon() * std::numeric_limits<S>::epsilon();
+    const auto near = [&](const StepRotation<S, 3>& r, const Vec<S, 3>& dth) {
+      return !(norm2<S, 4>(Eigen::Matrix<S, 4, 1>(r.q - quat_of<S>(dth))) > tol);  // NaN: not tested
+    };
+    return law.transport == HistoryTransport::project || (near(rot_p, step.dth_p) && near(rot_q, step.dth_q));
+  }
 }
 
 }  // namespace detail
@@ -248,12 +294,24 @@ template <class S, int D>
 ROLLKIN_INLINE Status spring_update_unchecked(const SpringLaw<S>& law, const SphereContact<S, D>& c,
                                               const PairMotion<S, D>& step, S dt, S m_eff,
                                               SpringHistory<S, D>& h, SpringResponse<S, D>& out) {
-  ROLLKIN_ASSERT(detail::spring_unchecked_precondition(law, dt, m_eff, h),
-                 "rollkin::spring_update_unchecked: invalid law, dt, m_eff or stored normal");
-  const detail::SphereRolling<S, D> roll{c.effective_radius(), c.sliding_coupling(), law.rolling};
-  const Vec<S, D> n = c.n();
-  return detail::spring_kernel<S, D>(law, n, c.r_p(), c.r_q(), c.overlap(), c.effective_radius(), roll, step,
-                                     dt, m_eff, h, Vec<S, D>(c.rho_p() * n), Vec<S, D>(-c.rho_q() * n), out);
+  return detail::sphere_spring_kernel<S, D>(law, c, step, detail::RotationsOfMotion{}, dt, m_eff, h, out);
+}
+
+/// @brief `spring_update_unchecked` with the two bodies' step rotations given: `rot_p =
+/// step_rotation(step.dth_p)`, `rot_q = step_rotation(step.dth_q)`, computed once per body and
+/// step for all of its contacts (the exact and classical transports turn by them, theory §10;
+/// `project` and 2D do not use them). The results are bitwise those of the call without them
+/// when they were computed with the same floating-point contractions (debug builds assert that
+/// they match dθ to a few ulps).
+template <class S, int D>
+ROLLKIN_INLINE Status spring_update_unchecked(const SpringLaw<S>& law, const SphereContact<S, D>& c,
+                                              const PairMotion<S, D>& step, const StepRotation<S, D>& rot_p,
+                                              const StepRotation<S, D>& rot_q, S dt, S m_eff,
+                                              SpringHistory<S, D>& h, SpringResponse<S, D>& out) {
+  ROLLKIN_ASSERT((detail::given_rotations_match<S, D>(law, step, rot_p, rot_q)),
+                 "rollkin::spring_update_unchecked: rot_p, rot_q are not the step rotations of step.dth_p, dth_q");
+  return detail::sphere_spring_kernel<S, D>(law, c, step, detail::GivenRotations<S, D>{rot_p, rot_q}, dt, m_eff, h,
+                                            out);
 }
 
 /// @brief One step of the law for two spheres (3D) or disks (2D) (theory §13).
@@ -274,12 +332,21 @@ template <class S, int D>
 ROLLKIN_INLINE Checked<SpringResponse<S, D>> spring_update(const SpringLaw<S>& law, const SphereContact<S, D>& c,
                                                            const PairMotion<S, D>& step, S dt, S m_eff,
                                                            SpringHistory<S, D>& h) {
-  using A = detail::CheckedAccess;
-  Checked<SpringResponse<S, D>> r = A::make<SpringResponse<S, D>>();
-  Status s = detail::spring_input_status(law, step, dt, m_eff, h);
-  if (s == Status::ok) s = spring_update_unchecked(law, c, step, dt, m_eff, h, A::value(r));
-  A::set_status(r, s);
-  return r;
+  return detail::sphere_spring_law<S, D>(law, c, step, detail::RotationsOfMotion{}, dt, m_eff, h);
+}
+
+/// @brief `spring_update` with the two bodies' step rotations given (`step_rotation`, once per
+/// body and step; as `spring_update_unchecked` with them): the same checks, statuses and
+/// results.
+template <class S, int D>
+ROLLKIN_INLINE Checked<SpringResponse<S, D>> spring_update(const SpringLaw<S>& law, const SphereContact<S, D>& c,
+                                                           const PairMotion<S, D>& step,
+                                                           const StepRotation<S, D>& rot_p,
+                                                           const StepRotation<S, D>& rot_q, S dt, S m_eff,
+                                                           SpringHistory<S, D>& h) {
+  ROLLKIN_ASSERT((detail::given_rotations_match<S, D>(law, step, rot_p, rot_q)),
+                 "rollkin::spring_update: rot_p, rot_q are not the step rotations of step.dth_p, dth_q");
+  return detail::sphere_spring_law<S, D>(law, c, step, detail::GivenRotations<S, D>{rot_p, rot_q}, dt, m_eff, h);
 }
 
 /// @brief One step of the law for any curved bodies (theory §13): as the spheres overload, with

@@ -46,7 +46,56 @@ struct SpringHistory {
   Vec<Scalar, Dim> n = Vec<Scalar, Dim>::Zero();           ///< normal at the last update (0: new contact)
 };
 
+/// @brief A body's step rotation ΔR = exp(dθ) as the law's exact and classical transports use it
+/// (theory §10): in 3D its unit quaternion `q` = (w, x, y, z), in 2D nothing (the law turns by
+/// the angle dθ itself). A body's dθ = ω dt is the same for all of its contacts, so a DEM loop
+/// computes it once per body and step (`step_rotation`) and passes the two bodies' to every
+/// contact's `spring_update_unchecked(law, c, step, rot_p, rot_q, ...)`.
+template <class Scalar, int Dim>
+struct StepRotation {
+  Eigen::Matrix<Scalar, 4, 1> q = Eigen::Matrix<Scalar, 4, 1>(Scalar(1), Scalar(0), Scalar(0), Scalar(0));
+};
+template <class Scalar>
+struct StepRotation<Scalar, 2> {};
+
+/// @brief The step rotation of a body turned by the rotation vector dθ (theory §10): 3D the
+/// quaternion of `quat_of(dθ)` (the law's own, so the law's results are bitwise those of the
+/// call without it); 2D (dθ a 1-vector) the empty `StepRotation`. Raw arrays: `dθ` may be an
+/// expression on an `Eigen::Map` (`Map3(omega[i]) * dt`), and `.q` is 4 scalars to store.
+template <class Derived>
+ROLLKIN_INLINE StepRotation<typename Derived::Scalar, Derived::RowsAtCompileTime == 1 ? 2 : 3> step_rotation(
+    const Eigen::MatrixBase<Derived>& dth) {
+  using S = typename Derived::Scalar;
+  static_assert(Derived::RowsAtCompileTime == 1 || Derived::RowsAtCompileTime == 3,
+                "rollkin::step_rotation: dθ is a 1-vector (2D) or a 3-vector (3D)");
+  if constexpr (Derived::RowsAtCompileTime == 1) {
+    return StepRotation<S, 2>{};
+  } else {
+    return StepRotation<S, 3>{detail::quat_of<S>(Vec<S, 3>(dth))};
+  }
+}
+
 namespace detail {
+
+/// The step quaternions of `spring_carry` from the motion itself: `quat_of(dθ^p)`, `quat_of(dθ^q)`.
+struct RotationsOfMotion {
+  template <class S>
+  ROLLKIN_INLINE void operator()(const PairMotion<S, 3>& m, Eigen::Matrix<S, 4, 1>& qp,
+                                 Eigen::Matrix<S, 4, 1>& qq) const {
+    qp = quat_of<S>(m.dth_p);
+    qq = quat_of<S>(m.dth_q);
+  }
+};
+/// The same given: the two bodies' `step_rotation`s of the step's dθ^p, dθ^q.
+template <class S, int D>
+struct GivenRotations {
+  const StepRotation<S, D>& p;
+  const StepRotation<S, D>& q;
+  ROLLKIN_INLINE void operator()(const PairMotion<S, 3>&, Eigen::Matrix<S, 4, 1>& qp, Eigen::Matrix<S, 4, 1>& qq) const {
+    qp = p.q;
+    qq = q.q;
+  }
+};
 
 /// The stored springs carried into the end-of-step frame and the step's increments of eq. (1)
 /// and eq. (2), in end-of-step axes.
@@ -76,10 +125,12 @@ ROLLKIN_INLINE Vec<S, D> project_rescale(const Vec<S, D>& h, const Vec<S, D>& n)
 /// - project: the rates `du^q + dθ^q × r^q − du^p − dθ^p × r^p` and `dθ^q − dθ^p` (LAMMPS's
 ///   `vtr dt`, `relrot dt`), with the arms the caller gives: the spheres path passes the radii
 ///   ρp n and −ρq n, as LAMMPS's `vtr` does, the general path the lever arms.
-/// @pre h.n is zero or unit (checked by the caller). @return ok, or `opposite_normals`.
-template <class S, int D>
+/// The step quaternions come from `rotations` (`RotationsOfMotion` or `GivenRotations`; 3D
+/// exact and classical only). @pre h.n is zero or unit (checked by the caller). @return ok, or
+/// `opposite_normals`.
+template <class S, int D, class Rotations>
 ROLLKIN_INLINE Status spring_carry(HistoryTransport transport, const Vec<S, D>& n, const Vec<S, D>& r_p,
-                                   const Vec<S, D>& r_q, const PairMotion<S, D>& m,
+                                   const Vec<S, D>& r_q, const PairMotion<S, D>& m, const Rotations& rotations,
                                    const SpringHistory<S, D>& h, bool rolling, bool rotation,
                                    SpringFrame<S, D>& out) {
   if (transport == HistoryTransport::project) {
@@ -93,13 +144,15 @@ ROLLKIN_INLINE Status spring_carry(HistoryTransport transport, const Vec<S, D>& 
   if (opposite<S, D>(n_old, n)) return Status::opposite_normals;
   if constexpr (D == 2) {
     (void)rotation;
+    (void)rotations;
     const Mat<S, 2> R = least_rotation<S>(n_old, n);  // every rotation n_old -> n is this one in 2D
     out.d = mat_apply<S, 2>(R, end_deformation<S>(m, r_p, r_q));
     out.w = m.dth_q - m.dth_p;
     out.xi = mat_apply<S, 2>(R, h.tangential);
     out.rho = mat_apply<S, 2>(R, h.rolling);
   } else {
-    const Eigen::Matrix<S, 4, 1> qp = quat_of<S>(m.dth_p), qq = quat_of<S>(m.dth_q);
+    Eigen::Matrix<S, 4, 1> qp, qq;
+    rotations(m, qp, qq);
     Mat<S, 3> R;
     if (transport == HistoryTransport::exact) {
       const Status st = step_frame_matrix<S>(n_old, n, qp, qq, R);
