@@ -158,11 +158,13 @@ void PairRollkinGranular::init_style() {
 
   // the history transfer of pair granular (every value negated) where every type pair uses it
   lammps_transfer_ = true;
+  turns_ = false;
   double knmax = 0;
   for (int i = 1; i <= ntypes_; i++)
     for (int j = i; j <= ntypes_; j++)
       if (setflag[i][j]) {
         lammps_transfer_ = lammps_transfer_ && at(i, j).transport == 2;
+        turns_ = turns_ || at(i, j).transport != 2;
         // hertz's normal stiffness kn a depends on the overlap: only its kt counts here
         knmax = std::max({knmax, at(i, j).normal == 0 ? at(i, j).kn : 0.0, at(i, j).kt});
       }
@@ -198,7 +200,7 @@ struct PairRollkinGranular::Work {
 };
 
 ROLLKIN_INLINE void PairRollkinGranular::contact(const Atoms &a, int i, int j, double rsq, Law &law, double dt,
-                                                double *hist, bool update_history, Work &w) {
+                                                double *hist, bool update_history, Work &w, const double *rot) {
   rollkin::SpringHistory<double, 3> &h = w.h;
   // The checks of make_sphere_contact in three comparisons (positive radii; centres apart, which
   // a NaN fails); contact_failed tells which failed.
@@ -218,7 +220,8 @@ ROLLKIN_INLINE void PairRollkinGranular::contact(const Atoms &a, int i, int j, d
   // (h is unchanged) contact_failed stops the run naming the pair.
   const bool inputs_ok = meff > 0 && meff <= std::numeric_limits<double>::max() && dt > 0 && derived_finite(law.law);
   read_history(hist, h);
-  if (!inputs_ok || law_step(law.law, sc, a.step(i, j, dt), dt, meff, h, w.r) != rollkin::Status::ok)
+  const double *rot_p = rot ? rot + 4 * j : nullptr, *rot_q = rot ? rot + 4 * i : nullptr;  // p = j, q = i
+  if (!inputs_ok || law_step(law.law, sc, a.step(i, j, dt), rot_p, rot_q, dt, meff, h, w.r) != rollkin::Status::ok)
     contact_failed(a, i, j, law, dt, hist, false);
   if (update_history) {
     for (int d = 0; d < 3; d++) {
@@ -263,6 +266,15 @@ void PairRollkinGranular::compute(int eflag, int vflag) {
 
 ROLLKIN_TARGET_VEX void PairRollkinGranular::pairs_vex(bool update_history) { pairs(update_history); }
 
+ROLLKIN_INLINE void PairRollkinGranular::step_rotations(const Atoms &a, double dt) {
+  const auto nall = static_cast<std::size_t>(atom->nlocal + atom->nghost);
+  if (rot_.size() < 4 * static_cast<std::size_t>(atom->nmax)) rot_.resize(4 * static_cast<std::size_t>(atom->nmax));
+  double *rot = rot_.data();
+  // the same product omega dt as Atoms::step, the same quat_of as the law's own
+  for (std::size_t k = 0; k < nall; k++)
+    Eigen::Map<Eigen::Vector4d>(rot + 4 * k) = rollkin::step_rotation(Map3(a.omega[k]) * dt).q;
+}
+
 ROLLKIN_INLINE void PairRollkinGranular::pairs(bool update_history) {
   const Atoms a(atom, freeze_group_bit_);
   double **x = atom->x, **f = atom->f, **torque = atom->torque;
@@ -275,6 +287,8 @@ ROLLKIN_INLINE void PairRollkinGranular::pairs(bool update_history) {
   // the setup force (no step taken, history kept as pair granular does): the limit of a
   // vanishing step, dt 2^-64, the dashpots' rates unchanged
   const double dt = update_history ? update->dt : std::ldexp(update->dt, -64);
+  if (turns_) step_rotations(a, dt);
+  const double *rot = turns_ ? rot_.data() : nullptr;
   Work w;
   const rollkin::SpringResponse<double, 3> &r = w.r;
   for (int ii = 0; ii < inum; ii++) {
@@ -298,7 +312,7 @@ ROLLKIN_INLINE void PairRollkinGranular::pairs(bool update_history) {
         }
         continue;
       }
-      contact(a, i, j, rsq, laws[a.type[j]], dt, hist, update_history, w);  // stops the run unless ok
+      contact(a, i, j, rsq, laws[a.type[j]], dt, hist, update_history, w, rot);  // stops the run unless ok
       touch[jj] = 1;
       for (int d = 0; d < 3; d++) {
         f[i][d] += r.force[d];
@@ -347,7 +361,7 @@ double PairRollkinGranular::single(int i, int j, int /*itype*/, int /*jtype*/, d
   Work w;
   const rollkin::SpringResponse<double, 3> &r = w.r;
   contact(atoms, i, j, rsq, laws_[static_cast<std::size_t>(atom->type[i] * (ntypes_ + 1) + atom->type[j])],
-          std::ldexp(update->dt, -64), hist, false, w);  // stops the run unless ok
+          std::ldexp(update->dt, -64), hist, false, w, nullptr);  // stops the run unless ok
   double **x = atom->x;
   const V3 del(x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]);
   const double dist = std::sqrt(rsq);
@@ -372,7 +386,7 @@ double PairRollkinGranular::single(int i, int j, int /*itype*/, int /*jtype*/, d
 }
 
 double PairRollkinGranular::memory_usage() {
-  return static_cast<double>(coeffs_.capacity() * sizeof(GranularCoeffs));
+  return static_cast<double>(coeffs_.capacity() * sizeof(GranularCoeffs) + rot_.capacity() * sizeof(double));
 }
 
 namespace {

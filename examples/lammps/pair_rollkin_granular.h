@@ -70,8 +70,10 @@ class PairRollkinGranular : public LAMMPS_NS::Pair {
   struct Work;   // one contact's history and response, reused from contact to contact
   /// One contact: the law's response w.r for the overlapping pair (i, j) at squared distance
   /// rsq with history `hist` (updated when `update`; w.h its working copy), time step dt:
-  /// rollkin::spring_update_unchecked's response (contact_failed stops the run unless ok).
-  void contact(const Atoms &a, int i, int j, double rsq, Law &law, double dt, double *hist, bool update, Work &w);
+  /// rollkin::spring_update_unchecked's response (contact_failed stops the run unless ok), with
+  /// the atoms' step rotations from `rot` (4 doubles per atom, step_rotations) or, null, its own.
+  void contact(const Atoms &a, int i, int j, double rsq, Law &law, double dt, double *hist, bool update, Work &w,
+               const double *rot);
   /// The run stopped naming atoms i and j, with the checked law's message (the cold path);
   /// `geometry`: the radii or the centres failed, else the law's inputs or result.
   [[noreturn]] void contact_failed(const Atoms &a, int i, int j, Law &law, double dt, const double *hist,
@@ -82,6 +84,9 @@ class PairRollkinGranular : public LAMMPS_NS::Pair {
   /// rollkin::detail::vex_encoding), which compute() runs where the CPU has AVX.
   void pairs(bool update_history);
   void pairs_vex(bool update_history);
+  /// rot_: every atom's (owned and ghost) step rotation rollkin::step_rotation(omega dt), once per
+  /// compute() instead of twice per contact (in pairs(), so in the same clone as the law's).
+  void step_rotations(const Atoms &a, double dt);
 
   std::vector<GranularCoeffs> coeffs_;  // (ntypes+1)^2, [i*(ntypes+1)+j]
   std::vector<Law> laws_;               // the same indexing (set_law)
@@ -89,6 +94,8 @@ class PairRollkinGranular : public LAMMPS_NS::Pair {
   LAMMPS_NS::Fix *fix_history_ = nullptr;
   int freeze_group_bit_ = 0;
   bool lammps_transfer_ = false;  // every type pair uses transport project: pair granular's transfer
+  bool turns_ = false;            // a type pair uses transport exact or classical: step_rotations
+  std::vector<double> rot_;       // step_rotations: 4 per atom, grown with atom->nmax
   GranularCoeffs &at(int i, int j) { return coeffs_[static_cast<std::size_t>(i * (ntypes_ + 1) + j)]; }
   int ntypes_ = 0;
 };

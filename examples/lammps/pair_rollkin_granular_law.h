@@ -66,7 +66,8 @@ ROLLKIN_INLINE bool derived_finite(const rollkin::SpringLaw<double> &l) {
   return s - s == 0.0;
 }
 
-/// The law's call. Built with -DROLLKIN_LAMMPS_LAW_NOINLINE it stays a function of its own, so
+/// The law's call, with the two atoms' step rotations (4 doubles each) or, null, without.
+/// Built with -DROLLKIN_LAMMPS_LAW_NOINLINE it stays a function of its own, so
 /// that callgrind tells the law's instructions from the pair style's (bench/lammps/pair_cost.sh
 /// --split).
 #ifdef ROLLKIN_LAMMPS_LAW_NOINLINE
@@ -75,8 +76,13 @@ ROLLKIN_INLINE bool derived_finite(const rollkin::SpringLaw<double> &l) {
 ROLLKIN_INLINE
 #endif
 rollkin::Status law_step(const rollkin::SpringLaw<double> &law, const rollkin::SphereContact<double, 3> &c,
-                         const rollkin::PairMotion<double, 3> &step, double dt, double meff,
-                         rollkin::SpringHistory<double, 3> &h, rollkin::SpringResponse<double, 3> &out) {
+                         const rollkin::PairMotion<double, 3> &step, const double *rot_p, const double *rot_q,
+                         double dt, double meff, rollkin::SpringHistory<double, 3> &h,
+                         rollkin::SpringResponse<double, 3> &out) {
+  using Map4 = Eigen::Map<const Eigen::Vector4d>;
+  if (rot_p)  // the two atoms' step rotations (PairRollkinGranular::step_rotations)
+    return rollkin::spring_update_unchecked(law, c, step, rollkin::StepRotation<double, 3>{Map4(rot_p)},
+                                            rollkin::StepRotation<double, 3>{Map4(rot_q)}, dt, meff, h, out);
   return rollkin::spring_update_unchecked(law, c, step, dt, meff, h, out);
 }
 
