@@ -199,6 +199,7 @@ struct PairRollkinGranular::Work {
   rollkin::SpringResponse<double, 3> r;
 };
 
+template <bool Turns>
 ROLLKIN_INLINE void PairRollkinGranular::contact(const Atoms &a, int i, int j, double rsq, Law &law, double dt,
                                                 double *hist, bool update_history, Work &w, const double *rot) {
   rollkin::SpringHistory<double, 3> &h = w.h;
@@ -220,8 +221,9 @@ ROLLKIN_INLINE void PairRollkinGranular::contact(const Atoms &a, int i, int j, d
   // (h is unchanged) contact_failed stops the run naming the pair.
   const bool inputs_ok = meff > 0 && meff <= std::numeric_limits<double>::max() && dt > 0 && derived_finite(law.law);
   read_history(hist, h);
-  const double *rot_p = rot ? rot + 4 * j : nullptr, *rot_q = rot ? rot + 4 * i : nullptr;  // p = j, q = i
-  if (!inputs_ok || law_step(law.law, sc, a.step(i, j, dt), rot_p, rot_q, dt, meff, h, w.r) != rollkin::Status::ok)
+  // Turns: the atoms' step rotations (p = j, q = i)
+  if (!inputs_ok || (Turns ? law_step(law.law, sc, a.step(i, j, dt), rot + 4 * j, rot + 4 * i, dt, meff, h, w.r)
+                           : law_step(law.law, sc, a.step(i, j, dt), dt, meff, h, w.r)) != rollkin::Status::ok)
     contact_failed(a, i, j, law, dt, hist, false);
   if (update_history) {
     for (int d = 0; d < 3; d++) {
@@ -252,29 +254,7 @@ void PairRollkinGranular::contact_failed(const Atoms &a, int i, int j, Law &law,
                         std::to_string(a.tag[j]) + ": " + message());
 }
 
-void PairRollkinGranular::compute(int eflag, int vflag) {
-  ev_init(eflag, vflag);
-  const bool update_history = !update->setupflag;
-#if ROLLKIN_SIMD_DISPATCH
-  if (rollkin::detail::vex_encoding()) {
-    pairs_vex(update_history);
-    return;
-  }
-#endif
-  pairs(update_history);
-}
-
-ROLLKIN_TARGET_VEX void PairRollkinGranular::pairs_vex(bool update_history) { pairs(update_history); }
-
-ROLLKIN_INLINE void PairRollkinGranular::step_rotations(const Atoms &a, double dt) {
-  const auto nall = static_cast<std::size_t>(atom->nlocal + atom->nghost);
-  if (rot_.size() < 4 * static_cast<std::size_t>(atom->nmax)) rot_.resize(4 * static_cast<std::size_t>(atom->nmax));
-  double *rot = rot_.data();
-  // the same product omega dt as Atoms::step, the same quat_of as the law's own
-  for (std::size_t k = 0; k < nall; k++)
-    Eigen::Map<Eigen::Vector4d>(rot + 4 * k) = rollkin::step_rotation(Map3(a.omega[k]) * dt).q;
-}
-
+template <bool Turns>
 ROLLKIN_INLINE void PairRollkinGranular::pairs(bool update_history) {
   const Atoms a(atom, freeze_group_bit_);
   double **x = atom->x, **f = atom->f, **torque = atom->torque;
@@ -287,8 +267,9 @@ ROLLKIN_INLINE void PairRollkinGranular::pairs(bool update_history) {
   // the setup force (no step taken, history kept as pair granular does): the limit of a
   // vanishing step, dt 2^-64, the dashpots' rates unchanged
   const double dt = update_history ? update->dt : std::ldexp(update->dt, -64);
-  if (turns_) step_rotations(a, dt);
-  const double *rot = turns_ ? rot_.data() : nullptr;
+  // every atom's step rotation, as the law would compute it (Turns: transport exact or classical)
+  const double *rot =
+      Turns ? pair_law::step_rotations(rot_, atom->nmax, a.omega, atom->nlocal + atom->nghost, dt) : nullptr;
   Work w;
   const rollkin::SpringResponse<double, 3> &r = w.r;
   for (int ii = 0; ii < inum; ii++) {
@@ -312,7 +293,7 @@ ROLLKIN_INLINE void PairRollkinGranular::pairs(bool update_history) {
         }
         continue;
       }
-      contact(a, i, j, rsq, laws[a.type[j]], dt, hist, update_history, w, rot);  // stops the run unless ok
+      contact<Turns>(a, i, j, rsq, laws[a.type[j]], dt, hist, update_history, w, rot);  // stops the run unless ok
       touch[jj] = 1;
       for (int d = 0; d < 3; d++) {
         f[i][d] += r.force[d];
@@ -327,6 +308,21 @@ ROLLKIN_INLINE void PairRollkinGranular::pairs(bool update_history) {
     }
   }
 }
+
+void PairRollkinGranular::compute(int eflag, int vflag) {
+  ev_init(eflag, vflag);
+  const bool update_history = !update->setupflag;
+#if ROLLKIN_SIMD_DISPATCH
+  if (rollkin::detail::vex_encoding()) {
+    turns_ ? pairs_vex_turns(update_history) : pairs_vex(update_history);
+    return;
+  }
+#endif
+  turns_ ? pairs<true>(update_history) : pairs<false>(update_history);
+}
+
+ROLLKIN_TARGET_VEX void PairRollkinGranular::pairs_vex(bool update_history) { pairs<false>(update_history); }
+ROLLKIN_TARGET_VEX void PairRollkinGranular::pairs_vex_turns(bool update_history) { pairs<true>(update_history); }
 
 void PairRollkinGranular::transfer_history(double *source, double *target) {
   // j's copy of pair (i, j), read when the list has (j, i): the sliding spring and the normal
@@ -360,7 +356,7 @@ double PairRollkinGranular::single(int i, int j, int /*itype*/, int /*jtype*/, d
   const Atoms atoms(atom, freeze_group_bit_);
   Work w;
   const rollkin::SpringResponse<double, 3> &r = w.r;
-  contact(atoms, i, j, rsq, laws_[static_cast<std::size_t>(atom->type[i] * (ntypes_ + 1) + atom->type[j])],
+  contact<false>(atoms, i, j, rsq, laws_[static_cast<std::size_t>(atom->type[i] * (ntypes_ + 1) + atom->type[j])],
           std::ldexp(update->dt, -64), hist, false, w, nullptr);  // stops the run unless ok
   double **x = atom->x;
   const V3 del(x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]);

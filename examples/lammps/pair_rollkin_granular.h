@@ -71,7 +71,8 @@ class PairRollkinGranular : public LAMMPS_NS::Pair {
   /// One contact: the law's response w.r for the overlapping pair (i, j) at squared distance
   /// rsq with history `hist` (updated when `update`; w.h its working copy), time step dt:
   /// rollkin::spring_update_unchecked's response (contact_failed stops the run unless ok), with
-  /// the atoms' step rotations from `rot` (4 doubles per atom, step_rotations) or, null, its own.
+  /// the atoms' step rotations from `rot` (4 doubles per atom, pair_law::step_rotations) when `Turns`.
+  template <bool Turns>
   void contact(const Atoms &a, int i, int j, double rsq, Law &law, double dt, double *hist, bool update, Work &w,
                const double *rot);
   /// The run stopped naming atoms i and j, with the checked law's message (the cold path);
@@ -80,13 +81,15 @@ class PairRollkinGranular : public LAMMPS_NS::Pair {
                                    bool geometry);
   /// laws_ of the type pairs (i, j) and (j, i) from their coefficients (init_one, after mixing).
   void set_law(int i, int j);
-  /// compute()'s loop over the neighbour list, and its VEX clone (bitwise the same results:
-  /// rollkin::detail::vex_encoding), which compute() runs where the CPU has AVX.
+  /// compute()'s loop over the neighbour list, and its VEX clones (bitwise the same results:
+  /// rollkin::detail::vex_encoding), which compute() runs where the CPU has AVX. `Turns`
+  /// (turns_): with every atom's step rotation computed once (pair_law::step_rotations); each
+  /// loop in a function of its own, so that each has one instance of the law (docs/pair-style.md
+  /// "Cost").
+  template <bool Turns>
   void pairs(bool update_history);
-  void pairs_vex(bool update_history);
-  /// rot_: every atom's (owned and ghost) step rotation rollkin::step_rotation(omega dt), once per
-  /// compute() instead of twice per contact (in pairs(), so in the same clone as the law's).
-  void step_rotations(const Atoms &a, double dt);
+  void pairs_vex(bool update_history);        // pairs<false>
+  void pairs_vex_turns(bool update_history);  // pairs<true>
 
   std::vector<GranularCoeffs> coeffs_;  // (ntypes+1)^2, [i*(ntypes+1)+j]
   std::vector<Law> laws_;               // the same indexing (set_law)
@@ -95,7 +98,7 @@ class PairRollkinGranular : public LAMMPS_NS::Pair {
   int freeze_group_bit_ = 0;
   bool lammps_transfer_ = false;  // every type pair uses transport project: pair granular's transfer
   bool turns_ = false;            // a type pair uses transport exact or classical: step_rotations
-  std::vector<double> rot_;       // step_rotations: 4 per atom, grown with atom->nmax
+  std::vector<double> rot_;       // pair_law::step_rotations: 4 per atom, grown with atom->nmax
   GranularCoeffs &at(int i, int j) { return coeffs_[static_cast<std::size_t>(i * (ntypes_ + 1) + j)]; }
   int ntypes_ = 0;
 };

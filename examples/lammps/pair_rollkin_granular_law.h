@@ -7,6 +7,8 @@
 #include <Eigen/Core>
 
 #include <cmath>
+#include <cstddef>
+#include <vector>
 
 #include "pair_rollkin_granular.h"
 
@@ -66,7 +68,7 @@ ROLLKIN_INLINE bool derived_finite(const rollkin::SpringLaw<double> &l) {
   return s - s == 0.0;
 }
 
-/// The law's call, with the two atoms' step rotations (4 doubles each) or, null, without.
+/// The law's call, with the two atoms' step rotations (4 doubles each) or without.
 /// Built with -DROLLKIN_LAMMPS_LAW_NOINLINE it stays a function of its own, so
 /// that callgrind tells the law's instructions from the pair style's (bench/lammps/pair_cost.sh
 /// --split).
@@ -76,14 +78,35 @@ ROLLKIN_INLINE bool derived_finite(const rollkin::SpringLaw<double> &l) {
 ROLLKIN_INLINE
 #endif
 rollkin::Status law_step(const rollkin::SpringLaw<double> &law, const rollkin::SphereContact<double, 3> &c,
+                         const rollkin::PairMotion<double, 3> &step, double dt, double meff,
+                         rollkin::SpringHistory<double, 3> &h, rollkin::SpringResponse<double, 3> &out) {
+  return rollkin::spring_update_unchecked(law, c, step, dt, meff, h, out);
+}
+#ifdef ROLLKIN_LAMMPS_LAW_NOINLINE
+[[gnu::noinline]] inline
+#else
+ROLLKIN_INLINE
+#endif
+rollkin::Status law_step(const rollkin::SpringLaw<double> &law, const rollkin::SphereContact<double, 3> &c,
                          const rollkin::PairMotion<double, 3> &step, const double *rot_p, const double *rot_q,
                          double dt, double meff, rollkin::SpringHistory<double, 3> &h,
                          rollkin::SpringResponse<double, 3> &out) {
-  using Map4 = Eigen::Map<const Eigen::Vector4d>;
-  if (rot_p)  // the two atoms' step rotations (PairRollkinGranular::step_rotations)
-    return rollkin::spring_update_unchecked(law, c, step, rollkin::StepRotation<double, 3>{Map4(rot_p)},
-                                            rollkin::StepRotation<double, 3>{Map4(rot_q)}, dt, meff, h, out);
-  return rollkin::spring_update_unchecked(law, c, step, dt, meff, h, out);
+  using Map4 = Eigen::Map<const Eigen::Vector4d>;  // 4 doubles per atom: step_rotations below
+  return rollkin::spring_update_unchecked(law, c, step, rollkin::StepRotation<double, 3>{Map4(rot_p)},
+                                          rollkin::StepRotation<double, 3>{Map4(rot_q)}, dt, meff, h, out);
+}
+
+/// The step rotation rollkin::step_rotation(omega dt) of each of the atoms 0 .. nall - 1 (owned
+/// and ghost) into rot, 4 doubles each (grown to nmax atoms, so not reallocated once grown), once
+/// per compute() instead of twice per contact; returns rot's data. Inlined into pairs(), so into
+/// the same clone as the law's own (no other contraction; the same product omega dt as
+/// Atoms::step): the law's results bitwise.
+ROLLKIN_INLINE const double *step_rotations(std::vector<double> &rot, int nmax, double *const *omega, int nall,
+                                            double dt) {
+  if (rot.size() < 4 * static_cast<std::size_t>(nmax)) rot.resize(4 * static_cast<std::size_t>(nmax));
+  for (int k = 0; k < nall; k++)
+    Eigen::Map<Eigen::Vector4d>(rot.data() + 4 * k) = rollkin::step_rotation(Map3(omega[k]) * dt).q;
+  return rot.data();
 }
 
 /// The stored springs, read in full (every member of h is overwritten).
