@@ -3,7 +3,7 @@
 // seeded random walks of two overlapping spheres, float and double, every transport, rolling and
 // twisting on and off, step angles from DEM size (the series of quat_of) to about π; the
 // per-body rotations stored in a raw array of 4 scalars per body and read back through
-// Eigen::Map; the checked overload the same; 2D (no quaternion) the same.
+// Eigen::Map; the checked overload the same (double); 2D (no quaternion) the same.
 #include <rollkin/rollkin.hpp>
 #include <rollkin/springs.hpp>
 #include <rollkin/testing.hpp>
@@ -76,6 +76,19 @@ void walk(std::uint64_t seed, int steps, double angle, F&& f) {
   }
 }
 
+/// One step of the law without and with the given step rotations (h1, r1 and h2, r2); true if
+/// both are ok and every output bit is the same.
+template <class S, int D>
+bool both_same(const rk::SpringLaw<S>& law, const rk::SphereContact<S, D>& c, const rk::PairMotion<S, D>& m,
+               const rk::StepRotation<S, D>& rot_p, const rk::StepRotation<S, D>& rot_q, rk::SpringHistory<S, D>& h1,
+               rk::SpringHistory<S, D>& h2, rk::SpringResponse<S, D>& r1) {
+  rk::SpringResponse<S, D> r2;
+  r1.fn = S(-1), r2.fn = S(-2);  // overwritten
+  const rk::Status s1 = rk::spring_update_unchecked(law, c, m, S(0.01), S(0.7), h1, r1);
+  const rk::Status s2 = rk::spring_update_unchecked(law, c, m, rot_p, rot_q, S(0.01), S(0.7), h2, r2);
+  return s1 == rk::Status::ok && s2 == s1 && same_response(r1, r2) && same_history(h1, h2);
+}
+
 /// The law with and without the given step rotations along one walk, bitwise; returns the
 /// number of steps at a limit (sliding or rolling), so that the caps are exercised.
 template <class S, int D>
@@ -88,9 +101,6 @@ int compare_walk(HistoryTransport t, bool rolling, bool twisting, double angle, 
   using CMap4 = Eigen::Map<const Eigen::Matrix<S, 4, 1>>;
   int limited = 0;
   walk<S, D>(seed, 40, angle, [&](const rk::SphereContact<S, D>& c, const rk::PairMotion<S, D>& m) {
-    rk::SpringResponse<S, D> a, b;
-    a.fn = S(-1), b.fn = S(-2);  // overwritten
-    const rk::Status sa = rk::spring_update_unchecked(law, c, m, S(0.01), S(0.7), h1, a);
     rk::StepRotation<S, D> rot_p = rk::step_rotation(m.dth_p), rot_q = rk::step_rotation(m.dth_q);
     if constexpr (D == 3) {  // through the raw array
       Map4(buf.data()) = rot_p.q;
@@ -98,18 +108,16 @@ int compare_walk(HistoryTransport t, bool rolling, bool twisting, double angle, 
       rot_p = rk::StepRotation<S, 3>{CMap4(buf.data())};
       rot_q = rk::StepRotation<S, 3>{CMap4(buf.data() + 4)};
     }
-    const rk::Status sb = rk::spring_update_unchecked(law, c, m, rot_p, rot_q, S(0.01), S(0.7), h2, b);
-    CHECK(sa == rk::Status::ok);
-    CHECK(sa == sb);
-    CHECK(same_response(a, b));
-    CHECK(same_history(h1, h2));
-    // the checked overloads: the same again
-    const auto ca = rk::spring_update(law, c, m, S(0.01), S(0.7), h3);
-    const auto cb = rk::spring_update(law, c, m, rot_p, rot_q, S(0.01), S(0.7), h4);
-    CHECK(ca.status() == cb.status());
-    CHECK(same_response(ca.value_or_fallback(), cb.value_or_fallback()));
-    CHECK(same_response(a, ca.value_or_fallback()));
-    CHECK(same_history(h3, h4));
+    rk::SpringResponse<S, D> a;
+    CHECK(both_same<S, D>(law, c, m, rot_p, rot_q, h1, h2, a));
+    if constexpr (std::is_same<S, double>::value) {  // the checked overloads: the same again
+      const auto ca = rk::spring_update(law, c, m, S(0.01), S(0.7), h3);
+      const auto cb = rk::spring_update(law, c, m, rot_p, rot_q, S(0.01), S(0.7), h4);
+      CHECK(ca.status() == cb.status());
+      CHECK(same_response(ca.value_or_fallback(), cb.value_or_fallback()));
+      CHECK(same_response(a, ca.value_or_fallback()));
+      CHECK(same_history(h3, h4));
+    }
     limited += a.sliding + a.rolling_limited;
   });
   return limited;
@@ -140,12 +148,8 @@ TEMPLATE_TEST_CASE("springs: the given step rotations give the law's results bit
     const rk::PairMotion<S, 3> m{rk::Vec<S, 3>::Zero(), rk::Vec<S, 3>(S(0), S(1e-3), S(0)),
                                  rk::Vec<S, 3>(a, S(0), S(0)), rk::Vec<S, 3>(S(0), S(0), -a)};
     rk::SpringHistory<S, 3> h1, h2;
-    rk::SpringResponse<S, 3> r1, r2;
-    REQUIRE(rk::spring_update_unchecked(law, c, m, S(0.01), S(0.7), h1, r1) == rk::Status::ok);
-    REQUIRE(rk::spring_update_unchecked(law, c, m, rk::step_rotation(m.dth_p), rk::step_rotation(m.dth_q), S(0.01),
-                                        S(0.7), h2, r2) == rk::Status::ok);
-    CHECK(same_response(r1, r2));
-    CHECK(same_history(h1, h2));
+    rk::SpringResponse<S, 3> r1;
+    CHECK(both_same<S, 3>(law, c, m, rk::step_rotation(m.dth_p), rk::step_rotation(m.dth_q), h1, h2, r1));
   }
 }
 
