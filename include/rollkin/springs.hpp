@@ -23,6 +23,9 @@
 /// // or, in a hot loop with the law validated once, the same arithmetic without the input checks:
 /// rollkin::SpringResponse<double, 3> out;
 /// const rollkin::Status s = rollkin::spring_update_unchecked(law, c, step, dt, m_eff, h, out);
+/// // and with each body's step rotation computed once per step for all of its contacts (the
+/// // same results bitwise; theory §10): rot_p = rollkin::step_rotation(w_p * dt), rot_q likewise
+/// rollkin::spring_update_unchecked(law, c, step, rot_p, rot_q, dt, m_eff, h, out);
 /// ```
 
 #include <Eigen/Core>
