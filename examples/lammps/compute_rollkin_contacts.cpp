@@ -218,7 +218,7 @@ void ComputeRollkinContacts::evaluate() {
   grow(w.p, w.walk.size());
   grow(w.q, w.walk.size());
   std::fill(count_.begin(), count_.begin() + nall, 0);
-  const std::size_t m = w.walk.touching(x0, radius, count_.data(), w.p.data(), w.q.data());
+  const std::size_t m = w.walk.touching(x0, radius, nall, count_.data(), w.p.data(), w.q.data());
   w.m = m;
 
   // The measures of the statistics in one batched pass, SoA (one row of m values per
@@ -251,7 +251,9 @@ void ComputeRollkinContacts::evaluate() {
   double sums[kSums] = {};
   double *t3 = sums + kType3, *t1 = sums + kType1, *tw = sums + kTwist;
   double not_ok = 0;
-  for (std::size_t k = 0; k < m; ++k) {
+  int failed = 0;  // one vectorised pass; the loop below only if some contact failed
+  for (std::size_t k = 0; k < m; ++k) failed |= static_cast<int>(w.status[k]) ^ static_cast<int>(rollkin::Status::ok);
+  for (std::size_t k = 0; failed && k < m; ++k) {
     if (w.status[k] == rollkin::Status::ok) continue;
     for (int r = 0; r < W; ++r) v[static_cast<std::size_t>(r) * m + k] = 0.0;
     t3[0] -= 1, t1[0] -= 1, tw[0] -= Dim == 3;

@@ -104,36 +104,40 @@ struct MeasuresRunner {
   using Out = batch::Outputs<S, D>;
   static constexpr std::size_t uD = D, uB = kBatchBlock;
 
-  /// The geometry and basis of a block's lanes, one array per member (`SphereGeometry`, `SphereBasis`).
+  /// The geometry and basis of a block's lanes, one array per member (`SphereGeometry`,
+  /// `SphereBasis`) that the input block does not hold already (x_p, x_q, the radii, ℓ), and
+  /// whether the lane's contact passes the cheap checks (`BlockOps::lane_geometry_ok`).
   struct alignas(64) GeometryBlock {
-    alignas(64) S x_p[uD][uB];
-    alignas(64) S x_q[uD][uB];
     alignas(64) S n[uD][uB];
     alignas(64) S r_p[uD][uB];
     alignas(64) S r_q[uD][uB];
     alignas(64) S t1[uD][uB];
     alignas(64) S t2[uD][uB];
-    alignas(64) S rho_p[uB];
-    alignas(64) S rho_q[uB];
-    alignas(64) S ell[uB];
     alignas(64) S reff[uB];
     alignas(64) S coupling[uB];
+    alignas(64) unsigned char ok[uB];
   };
+  template <bool Basis>
   static ROLLKIN_INLINE void store(GeometryBlock& gb, std::ptrdiff_t b, const SphereGeometry<S, D>& g,
                                    const SphereBasis<S, D>& t) {
     for (std::size_t i = 0; i < uD; ++i) {
-      gb.x_p[i][b] = g.x_p[i], gb.x_q[i][b] = g.x_q[i], gb.n[i][b] = g.n[i];
-      gb.r_p[i][b] = g.r_p[i], gb.r_q[i][b] = g.r_q[i], gb.t1[i][b] = t.t1[i], gb.t2[i][b] = t.t2[i];
+      gb.n[i][b] = g.n[i], gb.r_p[i][b] = g.r_p[i], gb.r_q[i][b] = g.r_q[i];
+      if constexpr (Basis) gb.t1[i][b] = t.t1[i], gb.t2[i][b] = t.t2[i];
     }
-    gb.rho_p[b] = g.rho_p, gb.rho_q[b] = g.rho_q, gb.ell[b] = g.ell, gb.reff[b] = g.reff, gb.coupling[b] = g.coupling;
+    gb.reff[b] = g.reff, gb.coupling[b] = g.coupling;
+    gb.ok[b] = static_cast<unsigned char>(Ops::lane_geometry_ok(g));
   }
-  static ROLLKIN_INLINE void load(const GeometryBlock& gb, std::ptrdiff_t b, SphereGeometry<S, D>& g,
+  /// Lane b's geometry (`sphere_geometry`'s members) and, with Basis, its basis, from both blocks.
+  template <bool Basis>
+  static ROLLKIN_INLINE void load(const InputBlock<S, D>& bl, const GeometryBlock& gb, std::ptrdiff_t b,
+                                  const Arr<S, D>& xp, const Arr<S, D>& xq, SphereGeometry<S, D>& g,
                                   SphereBasis<S, D>& t) {
+    g.x_p = xp, g.x_q = xq;
     for (std::size_t i = 0; i < uD; ++i) {
-      g.x_p[i] = gb.x_p[i][b], g.x_q[i] = gb.x_q[i][b], g.n[i] = gb.n[i][b];
-      g.r_p[i] = gb.r_p[i][b], g.r_q[i] = gb.r_q[i][b], t.t1[i] = gb.t1[i][b], t.t2[i] = gb.t2[i][b];
+      g.n[i] = gb.n[i][b], g.r_p[i] = gb.r_p[i][b], g.r_q[i] = gb.r_q[i][b];
+      if constexpr (Basis) t.t1[i] = gb.t1[i][b], t.t2[i] = gb.t2[i][b];
     }
-    g.rho_p = gb.rho_p[b], g.rho_q = gb.rho_q[b], g.ell = gb.ell[b], g.reff = gb.reff[b], g.coupling = gb.coupling[b];
+    g.rho_p = bl.rp[b], g.rho_q = bl.rq[b], g.ell = bl.ell[b], g.reff = gb.reff[b], g.coupling = gb.coupling[b];
   }
 
   template <class Kernel>
@@ -144,25 +148,29 @@ struct MeasuresRunner {
     if (!out) return;
     alignas(64) typename Ops::template Values<W> v;
     unsigned char bad[uB];
+    unsigned char any_bad = 0;
     for (std::ptrdiff_t b = 0; b < nb; ++b) {  // BatchRunner::compute on the stored geometry
       SphereGeometry<S, D> g;
-      SphereBasis<S, D> t;
+      SphereBasis<S, D> t{};
       MotionArrays<S, D> m;
       Arr<S, D> xp, xq;
-      load(gb, b, g, t);
       Ops::lane_inputs(bl, b, xp, xq, m);
+      load<Kernel::needs_basis>(bl, gb, b, xp, xq, g, t);
       S y[static_cast<std::size_t>(W)];
       Kernel::compute(g, m, t, y);
-      const bool ok = Ops::lane_ok(g, y, W);
+      const bool ok = bool(gb.ok[b]) & sum_finite(y, W);  // Ops::lane_ok, its geometry part stored
       for (int w = 0; w < W; ++w) v[w][b] = y[w];
       bad[b] = static_cast<unsigned char>(!ok);
+      any_bad |= bad[b];
     }
-    for (std::ptrdiff_t b = 0; b < nb; ++b) {
-      if (!bad[b]) continue;
-      S y[static_cast<std::size_t>(W)];
-      const Status s = Ops::template reference<Kernel>(bl, b, y);
-      for (int w = 0; w < W; ++w) v[w][b] = y[w];
-      if (st[b] == Status::ok) st[b] = s;
+    if (any_bad) {
+      for (std::ptrdiff_t b = 0; b < nb; ++b) {
+        if (!bad[b]) continue;
+        S y[static_cast<std::size_t>(W)];
+        const Status s = Ops::template reference<Kernel>(bl, b, y);
+        for (int w = 0; w < W; ++w) v[w][b] = y[w];
+        if (st[b] == Status::ok) st[b] = s;
+      }
     }
     Ops::template scatter<W>(v, out, k0, nb);
   }
@@ -189,16 +197,26 @@ struct MeasuresRunner {
   static ROLLKIN_INLINE void block_on(const SphereBatch<S, D, I>& in, const Out& o, Status* status, std::ptrdiff_t k0,
                                       std::ptrdiff_t nb, SimdTag<P> path) {
     InputBlock<S, D> bl;
-    Ops::gather(in, k0, nb, bl);
+    Ops::gather(in, k0, nb, bl, path);
     const bool basis = bool(o.basis) || bool(o.modes);
     Ops::block_roots(nb, bl, basis, path);
     GeometryBlock gb;
-    for (std::ptrdiff_t b = 0; b < nb; ++b) {
-      SphereGeometry<S, D> g;
-      MotionArrays<S, D> m;
-      SphereBasis<S, D> t;
-      Ops::lane(bl, b, basis, g, m, t);
-      store(gb, b, g, t);
+    if (basis) {
+      for (std::ptrdiff_t b = 0; b < nb; ++b) {
+        SphereGeometry<S, D> g;
+        MotionArrays<S, D> m;
+        SphereBasis<S, D> t;
+        Ops::lane(bl, b, true, g, m, t);
+        store<true>(gb, b, g, t);
+      }
+    } else {
+      for (std::ptrdiff_t b = 0; b < nb; ++b) {
+        SphereGeometry<S, D> g;
+        MotionArrays<S, D> m;
+        SphereBasis<S, D> t;
+        Ops::lane(bl, b, false, g, m, t);
+        store<false>(gb, b, g, t);
+      }
     }
     Status st[static_cast<std::size_t>(kBatchBlock)];
     for (std::ptrdiff_t b = 0; b < nb; ++b) st[b] = Status::ok;

@@ -593,13 +593,20 @@ TEMPLATE_TEST_CASE_SIG("batch: every vector path is the generic one to 16 ulp, b
                                    Eigen::Map<const Eigen::Matrix<S, Eigen::Dynamic, 1>>(s.radius.data(), np),
                                    MI(s.p.data(), nc), MI(s.q.data(), nc))
                       .with_shifts(MX(s.shift_x.data(), D, nc), MX(s.shift_v.data(), D, nc));
+  // The same contact list with a stride: the vector paths gather it one value at a time (the
+  // contiguous one with vector gathers), the same values.
+  std::vector<int> pairs(std::size_t(2 * nc));
+  for (std::size_t k = 0; k < std::size_t(nc); ++k) pairs[2 * k] = s.p[k], pairs[2 * k + 1] = s.q[k];
+  auto in_strided = in;
+  in_strided.p = rk::aos<1>(pairs.data(), 2);
+  in_strided.q = rk::aos<1>(pairs.data() + 1, 2);
   const rk::DecompositionOptions o{rk::RollingCoordinates::type3, rk::RigidCoordinates::branch};
-  const auto run = [&](const rk::Execution& ex, std::vector<rk::Status>& status) {
+  const auto run = [&](const rk::Execution& ex, std::vector<rk::Status>& status, bool strided = false) {
     AllOutputs<S, D> all(nc);
     auto out = all.outputs();
     out.options = o;
     status.assign(std::size_t(nc), rk::Status::not_tangent);
-    rk::batch::measures(in, out, status.data(), ex);
+    rk::batch::measures(strided ? in_strided : in, out, status.data(), ex);
     return all;
   };
   const auto outputs = [](AllOutputs<S, D>& a) {
@@ -619,10 +626,15 @@ TEMPLATE_TEST_CASE_SIG("batch: every vector path is the generic one to 16 ulp, b
       continue;
     }
     CHECK(rk::batch::simd_path(rk::Execution{1, path}) == path);
-    std::vector<rk::Status> st1, st2;
+    std::vector<rk::Status> st1, st2, st3;
     AllOutputs<S, D> one = run(rk::Execution{1, path}, st1), two = run(rk::Execution{2, path}, st2);
+    const AllOutputs<S, D> one_strided = run(rk::Execution{1, path}, st3, true);
     CHECK(st1 == st_generic);
     CHECK(st2 == st_generic);
+    CHECK(st3 == st_generic);
+    CHECK(same_bits(one.modes, one_strided.modes));
+    CHECK(same_bits(one.type3, one_strided.type3));
+    CHECK(same_bits(one.twist, one_strided.twist));
     int differing = 0, output = 0;
     std::apply([&](auto*... g) {
       std::apply([&](auto*... a) {
