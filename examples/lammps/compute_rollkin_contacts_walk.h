@@ -48,6 +48,7 @@ class ContactWalk {
     p_.clear();
     q_.clear();
     flags_.clear();
+    all_own_ = true;
     for (int ii = 0; ii < list->inum; ++ii) {
       const int i = list->ilist[ii];
       if (!(mask[i] & groupbit)) continue;
@@ -66,6 +67,7 @@ class ContactWalk {
         p_.push_back(j);
         q_.push_back(i);
         flags_.push_back(f);
+        all_own_ &= f == (kCountP | kKeep);
       }
     }
     list_ = list;
@@ -141,8 +143,18 @@ class ContactWalk {
       const V4 d2 = dx * dx + dy * dy + dz * dz;
       const unsigned apart = static_cast<unsigned>(__builtin_ia32_movmskpd256(V4(d2 >= radsum * radsum)));
       unsigned bits = ~apart & 0xFu;
-      for (; bits; bits &= bits - 1)
-        add(x, k + static_cast<std::size_t>(__builtin_ctz(bits)), count, p, q, m);
+      if (all_own_) {  // newton_pair on: every contact counted for both atoms and kept
+        for (; bits; bits &= bits - 1, ++m) {
+          const auto l = __builtin_ctz(bits);
+          count[static_cast<std::size_t>(i[l])] += 1;
+          count[static_cast<std::size_t>(j[l])] += 1;
+          p[m] = j[l];
+          q[m] = i[l];
+        }
+      } else {
+        for (; bits; bits &= bits - 1)
+          add(x, k + static_cast<std::size_t>(__builtin_ctz(bits)), count, p, q, m);
+      }
     }
     for (; k < n; ++k)
       if (touches(x, radius, k)) add(x, k, count, p, q, m);
@@ -152,6 +164,7 @@ class ContactWalk {
 
   std::vector<int> p_, q_;
   std::vector<unsigned char> flags_;
+  bool all_own_ = true;  // every candidate's flags are kCountP | kKeep (newton_pair on)
   const LAMMPS_NS::NeighList *list_ = nullptr;
   LAMMPS_NS::bigint build_ = -1;
 };

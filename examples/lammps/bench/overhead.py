@@ -14,7 +14,7 @@ the rest of the step (compute / (loop - compute), same run) and the loop time ov
 same-rank-count "none" loop time (same invocation of this script).
 
   python3 overhead.py --lmp build/release/examples/lammps/rollkin-lmp [--steps 1000] [--repeat 3]
-                      [--work DIR]
+                      [--work DIR] [--ranks 1,2]
 """
 import argparse
 import os
@@ -49,6 +49,7 @@ def main():
     ap.add_argument("--steps", type=int, default=1000)
     ap.add_argument("--repeat", type=int, default=3)
     ap.add_argument("--work", default="overhead_work")
+    ap.add_argument("--ranks", default="1,2", help="rank counts to run, comma-separated")
     args = ap.parse_args()
     args.lmp = os.path.abspath(args.lmp)  # the runs start in --work
     if args.steps <= 0 or args.steps % 100:
@@ -63,7 +64,7 @@ def main():
                 "thermo 1000\nrun 3000\nwrite_data packed.data\n")
     lammps(args, "in.pack", args.work, 1)
     rows = []
-    for np in (1, 2):
+    for np in [int(r) for r in args.ranks.split(",")]:
         for label, every in (("none", 0), ("every 1", 1), ("every 100", 100)):
             inp = "in.%s" % label.replace(" ", "")
             s = (HEADER + "read_data packed.data\n" + PAIR + "neighbor 0.2 bin\n"
