@@ -236,7 +236,7 @@ struct BlockOps {
     return (g.rho_p > S(0)) & (g.rho_q > S(0)) & (g.ell > tol * (g.rho_p + g.rho_q)) & ((gs - gs) == S(0));
   }
   static ROLLKIN_INLINE bool lane_ok(const SphereGeometry<S, D>& g, const S* y, int count) {
-    return lane_geometry_ok(g) & sum_finite(y, count);
+    return (int(lane_geometry_ok(g)) & int(sum_finite(y, count))) != 0;  // no branch
   }
 
   /// The per-contact checked path (make_sphere_contact, then Kernel's measure) for lane b.

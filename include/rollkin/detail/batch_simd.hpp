@@ -230,9 +230,6 @@ ROLLKIN_TARGET_GATHER inline void gather_lanes(const S* base, GatherIdx<S> idx, 
   __builtin_memcpy(out, &v, sizeof v);
 }
 #endif
-  __builtin_memcpy(out, &v, sizeof v);
-}
-#endif
 
 }  // namespace detail
 
