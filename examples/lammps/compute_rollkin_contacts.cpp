@@ -218,7 +218,7 @@ void ComputeRollkinContacts::evaluate() {
   grow(w.p, w.walk.size());
   grow(w.q, w.walk.size());
   std::fill(count_.begin(), count_.begin() + nall, 0);
-  const std::size_t m = w.walk.touching(x0, radius, nall, count_.data(), w.p.data(), w.q.data());
+  const std::size_t m = w.walk.touching(x0, radius, count_.data(), w.p.data(), w.q.data());
   w.m = m;
 
   // The measures of the statistics in one batched pass, SoA (one row of m values per

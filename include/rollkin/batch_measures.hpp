@@ -197,7 +197,7 @@ struct MeasuresRunner {
   static ROLLKIN_INLINE void block_on(const SphereBatch<S, D, I>& in, const Out& o, Status* status, std::ptrdiff_t k0,
                                       std::ptrdiff_t nb, SimdTag<P> path) {
     InputBlock<S, D> bl;
-    Ops::gather(in, k0, nb, bl, path);
+    Ops::gather(in, k0, nb, bl);
     const bool basis = bool(o.basis) || bool(o.modes);
     Ops::block_roots(nb, bl, basis, path);
     GeometryBlock gb;

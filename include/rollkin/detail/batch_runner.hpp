@@ -1,8 +1,7 @@
 #pragma once
 /// @file detail/batch_runner.hpp
 /// @brief Internal (`detail`): the block runner of the batched kernels (batch.hpp): gather a block
-/// of 64 contacts from the particle arrays (a fast path for AoS arrays, with AVX2 vector gathers
-/// on the AVX2 and AVX-512 paths), compute it in
+/// of 64 contacts from the particle arrays (a fast path for AoS arrays), compute it in
 /// vectorisable branch-free loops, redo failed lanes with the per-contact checked path, scatter
 /// (a fast path for AoS output); OpenMP over blocks; the block function once per vector path
 /// (batch_simd.hpp). The kernels it runs are in batch_kernels.hpp.
@@ -62,14 +61,9 @@ struct BlockOps {
   template <int W>
   using Values = S[static_cast<std::size_t>(W)][static_cast<std::size_t>(kBatchBlock)];
 
-  /// The block's inputs from the particle arrays. On the AVX2 and AVX-512 paths, AoS arrays and
-  /// a contiguous contact list of float or double take vector gathers (`gather_aos_vector`).
-  template <SimdPath P>
-  static ROLLKIN_INLINE void gather(const SphereBatch<S, D, I>& in, std::ptrdiff_t k0, std::ptrdiff_t nb, Block& bl,
-                                    SimdTag<P> path) {
+  static ROLLKIN_INLINE void gather(const SphereBatch<S, D, I>& in, std::ptrdiff_t k0, std::ptrdiff_t nb, Block& bl) {
     if (in.x.component_stride == 1 && in.v.component_stride == 1 && in.omega.component_stride == 1) {
-      // AoS particle arrays: a particle's values contiguous
-      if (!gather_aos_vector(in, k0, nb, bl, path)) gather_aos(in, k0, 0, nb, bl);
+      gather_aos(in, k0, nb, bl);  // AoS particle arrays: a particle's values contiguous
     } else {
       gather_strided(in, k0, nb, bl);
     }
@@ -80,10 +74,9 @@ struct BlockOps {
       for (std::ptrdiff_t b = 0; b < nb; ++b)
         for (int c = 0; c < D; ++c) bl.vq[c][b] += in.shift_v(c, k0 + b);
   }
-  /// Lanes [b0, nb) of the block from AoS arrays, one value at a time.
-  static ROLLKIN_INLINE void gather_aos(const SphereBatch<S, D, I>& in, std::ptrdiff_t k0, std::ptrdiff_t b0,
-                                        std::ptrdiff_t nb, Block& bl) {
-    for (std::ptrdiff_t b = b0; b < nb; ++b) {
+  static ROLLKIN_INLINE void gather_aos(const SphereBatch<S, D, I>& in, std::ptrdiff_t k0, std::ptrdiff_t nb,
+                                        Block& bl) {
+    for (std::ptrdiff_t b = 0; b < nb; ++b) {
       const std::ptrdiff_t k = k0 + b;
       const auto p = static_cast<std::ptrdiff_t>(in.p(0, k)), q = static_cast<std::ptrdiff_t>(in.q(0, k));
       const S *xp = in.x.data + p * in.x.item_stride, *xq = in.x.data + q * in.x.item_stride;
@@ -103,62 +96,6 @@ struct BlockOps {
       bl.rq[b] = in.radius(0, q);
     }
   }
-  /// The generic path gathers one value at a time.
-  static ROLLKIN_INLINE bool gather_aos_vector(const SphereBatch<S, D, I>&, std::ptrdiff_t, std::ptrdiff_t, Block&,
-                                               SimdTag<SimdPath::generic>) {
-    return false;
-  }
-#if ROLLKIN_SIMD_DISPATCH
-  /// The AVX2 and AVX-512 paths: 256-bit gathers (4 doubles, 8 floats: `gather_lanes`) of every
-  /// component of the full groups of lanes, the rest one value at a time; the same values as
-  /// `gather_aos`. Returns false (nothing gathered) unless S is float or double, the contact
-  /// list is contiguous and every index times every item stride of the block fits an int.
-  template <SimdPath P>
-  ROLLKIN_TARGET_AVX2 static bool gather_aos_vector(const SphereBatch<S, D, I>& in, std::ptrdiff_t k0,
-                                                    std::ptrdiff_t nb, Block& bl, SimdTag<P>) {
-    if constexpr (!std::is_same_v<S, double> && !std::is_same_v<S, float>) {
-      return false;
-    } else {
-      using Idx = GatherIdx<S>;
-      constexpr std::ptrdiff_t L = sizeof(Idx) / sizeof(int);
-      if (in.p.item_stride != 1 || in.q.item_stride != 1) return false;
-      const I *pp = in.p.data + k0, *qq = in.q.data + k0;
-      const std::ptrdiff_t smax = std::max({in.x.item_stride, in.v.item_stride, in.omega.item_stride,
-                                            in.radius.item_stride});
-      const std::ptrdiff_t smin = std::min({in.x.item_stride, in.v.item_stride, in.omega.item_stride,
-                                            in.radius.item_stride});
-      if (smin < 0 || smax > std::ptrdiff_t(0x7fffffff)) return false;
-      // The block's largest index, as unsigned (a negative one is larger than the bound).
-      using U = std::make_unsigned_t<I>;
-      U hi = 0;
-      for (std::ptrdiff_t b = 0; b < nb; ++b) hi = std::max(hi, std::max(U(pp[b]), U(qq[b])));
-      if (smax > 0 && static_cast<unsigned long long>(hi) > static_cast<unsigned long long>(0x7fffffff / smax))
-        return false;
-      const int sx = int(in.x.item_stride), sv = int(in.v.item_stride), sw = int(in.omega.item_stride),
-                sr = int(in.radius.item_stride);
-      std::ptrdiff_t b = 0;
-      for (; b + L <= nb; b += L) {
-        Idx ip, iq;
-        for (std::ptrdiff_t l = 0; l < L; ++l) ip[l] = int(pp[b + l]), iq[l] = int(qq[b + l]);
-        const Idx ipx = ip * sx, iqx = iq * sx, ipv = ip * sv, iqv = iq * sv, ipw = ip * sw, iqw = iq * sw;
-        for (std::size_t c = 0; c < uD; ++c) {
-          gather_lanes(in.x.data + c, ipx, &bl.xp[c][b]);
-          gather_lanes(in.x.data + c, iqx, &bl.xq[c][b]);
-          gather_lanes(in.v.data + c, ipv, &bl.vp[c][b]);
-          gather_lanes(in.v.data + c, iqv, &bl.vq[c][b]);
-        }
-        for (std::size_t c = 0; c < uR; ++c) {
-          gather_lanes(in.omega.data + c, ipw, &bl.wp[c][b]);
-          gather_lanes(in.omega.data + c, iqw, &bl.wq[c][b]);
-        }
-        gather_lanes(in.radius.data, Idx(ip * sr), &bl.rp[b]);
-        gather_lanes(in.radius.data, Idx(iq * sr), &bl.rq[b]);
-      }
-      gather_aos(in, k0, b, nb, bl);
-      return true;
-    }
-  }
-#endif
   static ROLLKIN_INLINE void gather_strided(const SphereBatch<S, D, I>& in, std::ptrdiff_t k0, std::ptrdiff_t nb,
                                             Block& bl) {
     for (std::ptrdiff_t b = 0; b < nb; ++b) {
@@ -327,7 +264,7 @@ struct BatchRunner {
     InputBlock<S, D> bl;
     alignas(64) typename Ops::template Values<W> v;
     unsigned char bad[uB];
-    Ops::gather(in, k0, nb, bl, path);
+    Ops::gather(in, k0, nb, bl);
     Ops::block_roots(nb, bl, Kernel::needs_basis, path);
     compute(nb, bl, v, bad);
     for (std::ptrdiff_t b = 0; b < nb; ++b) {

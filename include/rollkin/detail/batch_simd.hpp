@@ -192,45 +192,6 @@ ROLLKIN_TARGET_AVX512 inline void sqrt_lanes(S* a, std::ptrdiff_t nb, SimdTag<Si
 #undef ROLLKIN_SQRT_LANES
 #endif
 
-#if ROLLKIN_SIMD_DISPATCH
-/// The gathers' index vectors: 4 (double) or 8 (float) 32-bit indices, one 256-bit gather each.
-typedef int GatherIdx4 __attribute__((__vector_size__(16)));
-typedef int GatherIdx8 __attribute__((__vector_size__(32)));
-template <class S>
-using GatherIdx = std::conditional_t<std::is_same_v<S, double>, GatherIdx4, GatherIdx8>;
-typedef long long GatherMask4 __attribute__((__vector_size__(32)));
-
-/// AVX2 without FMA: a gather alone, inlined both into the paths' code and into code that must
-/// not contract a·b + c (the LAMMPS compute's touching test, compute_rollkin_contacts_walk.h).
-#define ROLLKIN_TARGET_GATHER __attribute__((target("avx2")))
-
-/// base[idx[l]] for the 32 bytes of lanes (4 doubles, 8 floats): one AVX2 gather (vgatherdpd,
-/// vgatherdps), for the AVX2 and AVX-512 paths' block gathers (batch_runner.hpp). A load, so
-/// bitwise the values; GCC and Clang name the builtin differently.
-ROLLKIN_TARGET_GATHER inline SqrtPd4 gather_vector(const double* base, GatherIdx4 idx) {
-  const SqrtPd4 all = (SqrtPd4)(GatherMask4{-1, -1, -1, -1});
-#if defined(__clang__)
-  return __builtin_ia32_gatherd_pd256(SqrtPd4{}, base, idx, all, 8);
-#else
-  return __builtin_ia32_gathersiv4df(SqrtPd4{}, base, idx, all, 8);
-#endif
-}
-ROLLKIN_TARGET_GATHER inline SqrtPs8 gather_vector(const float* base, GatherIdx8 idx) {
-  const SqrtPs8 all = (SqrtPs8)(GatherIdx8{-1, -1, -1, -1, -1, -1, -1, -1});
-#if defined(__clang__)
-  return __builtin_ia32_gatherd_ps256(SqrtPs8{}, base, idx, all, 4);
-#else
-  return __builtin_ia32_gathersiv8sf(SqrtPs8{}, base, idx, all, 4);
-#endif
-}
-/// The same lanes stored at out (unaligned).
-template <class S>
-ROLLKIN_TARGET_GATHER inline void gather_lanes(const S* base, GatherIdx<S> idx, S* out) {
-  const auto v = gather_vector(base, idx);
-  __builtin_memcpy(out, &v, sizeof v);
-}
-#endif
-
 }  // namespace detail
 
 ROLLKIN_END_NAMESPACE
