@@ -593,7 +593,7 @@ TEMPLATE_TEST_CASE_SIG("batch: every vector path is the generic one to 16 ulp, b
                                    Eigen::Map<const Eigen::Matrix<S, Eigen::Dynamic, 1>>(s.radius.data(), np),
                                    MI(s.p.data(), nc), MI(s.q.data(), nc))
                       .with_shifts(MX(s.shift_x.data(), D, nc), MX(s.shift_v.data(), D, nc));
-  // The same contact list with a stride (another gather): the same bits on each vector path.
+  // The same contact list laid out with a stride: the same bits on each vector path.
   std::vector<int> pairs(std::size_t(2 * nc));
   for (std::size_t k = 0; k < std::size_t(nc); ++k) pairs[2 * k] = s.p[k], pairs[2 * k + 1] = s.q[k];
   auto in_strided = in;
