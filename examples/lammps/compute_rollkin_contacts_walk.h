@@ -83,14 +83,15 @@ class ContactWalk {
       const double *xi = x + 3 * static_cast<std::size_t>(i), *xj = x + 3 * static_cast<std::size_t>(j);
       const double dx = xi[0] - xj[0], dy = xi[1] - xj[1], dz = xi[2] - xj[2];
       const double radsum = radius[i] + radius[j];
-      if (dx * dx + dy * dy + dz * dz >= radsum * radsum) continue;
+      // no branch on the test (about half the candidates touch): the others add nothing
+      const bool touch = !(dx * dx + dy * dy + dz * dz >= radsum * radsum);
       bool keep = (f & kKeep) != 0;
       if (f & kByPosition) keep = kept_by_position(xi, xj);  // rare: a contact with its own image
-      count[static_cast<std::size_t>(i)] += 1;
-      count[static_cast<std::size_t>(j)] += f & kCountP;
+      count[static_cast<std::size_t>(i)] += touch;
+      count[static_cast<std::size_t>(j)] += touch & ((f & kCountP) != 0);
       p[m] = j;
       q[m] = i;
-      m += keep;
+      m += touch & keep;
     }
     return m;
   }
