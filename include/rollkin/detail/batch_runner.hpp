@@ -167,11 +167,13 @@ struct BlockOps {
   }
 
   /// The cheap checks of a lane: the contact's (radii, ℓ, finite geometry) and a finite result.
-  static ROLLKIN_INLINE bool lane_ok(const SphereGeometry<S, D>& g, const S* y, int count) {
+  static ROLLKIN_INLINE bool lane_geometry_ok(const SphereGeometry<S, D>& g) {
     const S tol = S(Tolerance<S>::coincident());
     const S gs = g.reff + g.coupling;
-    return (g.rho_p > S(0)) & (g.rho_q > S(0)) & (g.ell > tol * (g.rho_p + g.rho_q)) & ((gs - gs) == S(0)) &
-           sum_finite(y, count);
+    return (g.rho_p > S(0)) & (g.rho_q > S(0)) & (g.ell > tol * (g.rho_p + g.rho_q)) & ((gs - gs) == S(0));
+  }
+  static ROLLKIN_INLINE bool lane_ok(const SphereGeometry<S, D>& g, const S* y, int count) {
+    return (int(lane_geometry_ok(g)) & int(sum_finite(y, count))) != 0;  // no branch
   }
 
   /// The per-contact checked path (make_sphere_contact, then Kernel's measure) for lane b.
@@ -202,6 +204,11 @@ struct BlockOps {
       for (std::ptrdiff_t b = 0; b < nb; ++b) {
         S* o = out.data + (k0 + b) * out.item_stride;
         for (int w = 0; w < W; ++w) o[w] = v[w][b];
+      }
+    } else if (out.item_stride == 1) {  // SoA (one array per value): contiguous copies
+      for (int w = 0; w < W; ++w) {
+        S* o = out.data + k0 + w * out.component_stride;
+        for (std::ptrdiff_t b = 0; b < nb; ++b) o[b] = v[w][b];
       }
     } else {
       for (std::ptrdiff_t b = 0; b < nb; ++b)
