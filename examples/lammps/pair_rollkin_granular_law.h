@@ -73,20 +73,17 @@ ROLLKIN_INLINE bool derived_finite(const rollkin::SpringLaw<double> &l) {
 /// that callgrind tells the law's instructions from the pair style's (bench/lammps/pair_cost.sh
 /// --split).
 #ifdef ROLLKIN_LAMMPS_LAW_NOINLINE
-[[gnu::noinline]] inline
+#define ROLLKIN_LAMMPS_LAW_INLINE [[gnu::noinline]] inline
 #else
-ROLLKIN_INLINE
+#define ROLLKIN_LAMMPS_LAW_INLINE ROLLKIN_INLINE
 #endif
+ROLLKIN_LAMMPS_LAW_INLINE
 rollkin::Status law_step(const rollkin::SpringLaw<double> &law, const rollkin::SphereContact<double, 3> &c,
                          const rollkin::PairMotion<double, 3> &step, double dt, double meff,
                          rollkin::SpringHistory<double, 3> &h, rollkin::SpringResponse<double, 3> &out) {
   return rollkin::spring_update_unchecked(law, c, step, dt, meff, h, out);
 }
-#ifdef ROLLKIN_LAMMPS_LAW_NOINLINE
-[[gnu::noinline]] inline
-#else
-ROLLKIN_INLINE
-#endif
+ROLLKIN_LAMMPS_LAW_INLINE
 rollkin::Status law_step(const rollkin::SpringLaw<double> &law, const rollkin::SphereContact<double, 3> &c,
                          const rollkin::PairMotion<double, 3> &step, const double *rot_p, const double *rot_q,
                          double dt, double meff, rollkin::SpringHistory<double, 3> &h,

@@ -127,6 +127,17 @@ struct MeasuresRunner {
     gb.reff[b] = g.reff, gb.coupling[b] = g.coupling;
     gb.ok[b] = static_cast<unsigned char>(Ops::lane_geometry_ok(g));
   }
+  /// Every lane's geometry (and, with Basis, its basis) from the input block into gb.
+  template <bool Basis>
+  static ROLLKIN_INLINE void store_lanes(const InputBlock<S, D>& bl, std::ptrdiff_t nb, GeometryBlock& gb) {
+    for (std::ptrdiff_t b = 0; b < nb; ++b) {
+      SphereGeometry<S, D> g;
+      MotionArrays<S, D> m;
+      SphereBasis<S, D> t;
+      Ops::lane(bl, b, Basis, g, m, t);
+      store<Basis>(gb, b, g, t);
+    }
+  }
   /// Lane b's geometry (`sphere_geometry`'s members) and, with Basis, its basis, from both blocks.
   template <bool Basis>
   static ROLLKIN_INLINE void load(const InputBlock<S, D>& bl, const GeometryBlock& gb, std::ptrdiff_t b,
@@ -201,23 +212,10 @@ struct MeasuresRunner {
     const bool basis = bool(o.basis) || bool(o.modes);
     Ops::block_roots(nb, bl, basis, path);
     GeometryBlock gb;
-    if (basis) {
-      for (std::ptrdiff_t b = 0; b < nb; ++b) {
-        SphereGeometry<S, D> g;
-        MotionArrays<S, D> m;
-        SphereBasis<S, D> t;
-        Ops::lane(bl, b, true, g, m, t);
-        store<true>(gb, b, g, t);
-      }
-    } else {
-      for (std::ptrdiff_t b = 0; b < nb; ++b) {
-        SphereGeometry<S, D> g;
-        MotionArrays<S, D> m;
-        SphereBasis<S, D> t;
-        Ops::lane(bl, b, false, g, m, t);
-        store<false>(gb, b, g, t);
-      }
-    }
+    if (basis)
+      store_lanes<true>(bl, nb, gb);
+    else
+      store_lanes<false>(bl, nb, gb);
     Status st[static_cast<std::size_t>(kBatchBlock)];
     for (std::ptrdiff_t b = 0; b < nb; ++b) st[b] = Status::ok;
     output<NormalKernel>(bl, gb, o.normal, st, k0, nb);

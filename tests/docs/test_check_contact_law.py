@@ -52,18 +52,17 @@ def main():
 
         expect = expecter(script, path, errors)
         expect("unchanged page", doc, None)
-        for k, (dim, row) in enumerate(quick):
-            at = doc.index(row)  # the quick section's copy, before the seed one
-            expect("quick table %d, last cell" % (k + 1), doc[:at] + bumped(row) + doc[at + len(row):],
-                   "%s mu0.1, " % dim)
-            expect("quick table %d, row removed" % (k + 1), doc[:at] + doc[at + len(row) + 1:],
-                   "table has no row for %s mu0.1" % dim)
-        for k, (dim, row) in enumerate(seed):
-            at = doc.rindex(row)  # the seed section's copy, after the quick one
-            expect("seed table %d, last cell" % (k + 1), doc[:at] + bumped(row) + doc[at + len(row):],
-                   "%s mu0.1 (seed sizes)" % dim)
-            expect("seed table %d, row removed" % (k + 1), doc[:at] + doc[at + len(row) + 1:],
-                   "(seed sizes) has no row for %s mu0.1" % dim)
+        # the quick section's copy of a row comes before the seed one (doc.index / doc.rindex);
+        # a wrong number names the row (the seed one with its suffix), a removed row its table
+        for study, rows, find, cell, table in (
+                ("quick", quick, doc.index, "%s mu0.1, ", "table has no row for %s mu0.1"),
+                ("seed", seed, doc.rindex, "%s mu0.1 (seed sizes)", "(seed sizes) has no row for %s mu0.1")):
+            for k, (dim, row) in enumerate(rows):
+                at = find(row)
+                expect("%s table %d, last cell" % (study, k + 1), doc[:at] + bumped(row) + doc[at + len(row):],
+                       cell % dim)
+                expect("%s table %d, row removed" % (study, k + 1), doc[:at] + doc[at + len(row) + 1:],
+                       table % dim)
     for e in errors:
         print("test_check_contact_law: " + e)
     print("test_check_contact_law: %d problem(s)" % len(errors))
