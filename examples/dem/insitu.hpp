@@ -44,7 +44,29 @@ struct InSituWork {
   std::vector<double> y;                   ///< the modes, W per contact (AoS)
   std::vector<rollkin::Status> status;     ///< the batched kernels' statuses
   std::vector<std::size_t> home, image;    ///< per block of rows: its pairs' first index
+  std::vector<shapes::Ellipsoid<2>> ellipses;  ///< shapes (2D): each particle's pose, once per evaluation
+  std::vector<shapes::Ellipsoid<3>> ellipsoids;  ///< shapes (3D): the same
+  std::vector<shapes::Oval> ovals;         ///< ovals: each particle's outline
+
+  /// The shapes' buffer of dimension Dim.
+  template <int Dim>
+  std::vector<shapes::Ellipsoid<Dim>>& bodies() {
+    if constexpr (Dim == 2)
+      return ellipses;
+    else
+      return ellipsoids;
+  }
 };
+
+namespace detail {
+
+/// One block of rows' share of the shapes' probe (summed in a fixed order).
+struct ShapedRowSums {
+  std::int64_t measured = 0, failed = 0;
+  double sum_abs = 0;
+};
+
+}  // namespace detail
 
 /// What the probe computed over the touching pairs of one or more steps.
 struct InSituSums {
@@ -71,12 +93,12 @@ namespace detail {
 /// then the general path's decompose. `u` are the total velocities (D per particle), `shift`, `shift_v` each image
 /// code's offset and streaming velocity.
 template <int Dim>
-InSituSums measure_shaped_rows(const System<Dim>& s, std::size_t i0, std::size_t i1,
+ShapedRowSums measure_shaped_rows(const System<Dim>& s, std::size_t i0, std::size_t i1,
                                const double* u, const Vec<Dim>* shift,
                                const Vec<Dim>* shift_v,
                                const std::vector<shapes::Ellipsoid<Dim>>& bodies,
                                const std::vector<shapes::Oval>& ovals) {
-  InSituSums sums;
+  ShapedRowSums sums;
   std::string why;
   for (std::size_t i = i0; i < i1; ++i) {
     const auto kend = static_cast<std::size_t>(s.list.row[i + 1]);
@@ -161,9 +183,11 @@ InSituSums measure_every_contact(const System<Dim>& s, InSituWork& w) {
     w.image[b + 1] = ni;
   }
   if (s.ellipses) {
-    std::vector<shapes::Ellipsoid<Dim>> bodies(n);  // the shapes, once per particle
-    std::vector<shapes::Oval> ovals(s.ovals ? n : 0);
-    std::vector<InSituSums> blk(kBlocks);
+    std::vector<shapes::Ellipsoid<Dim>>& bodies = w.bodies<Dim>();  // the shapes, once per particle
+    bodies.resize(n);
+    std::vector<shapes::Oval>& ovals = w.ovals;
+    ovals.resize(s.ovals ? n : 0);
+    detail::ShapedRowSums blk[kBlocks];
 #pragma omp parallel for schedule(static) if (s.parallel())
     for (std::int64_t bb = 0; bb < static_cast<std::int64_t>(kBlocks); ++bb) {
       const auto b = static_cast<std::size_t>(bb);
@@ -179,7 +203,11 @@ InSituSums measure_every_contact(const System<Dim>& s, InSituWork& w) {
                                                 bodies, ovals);
     }
     InSituSums out;
-    for (const InSituSums& b : blk) out.add(b);
+    for (const detail::ShapedRowSums& b : blk) {
+      out.measured += b.measured;
+      out.failed += b.failed;
+      out.sum_abs += b.sum_abs;
+    }
     out.steps = 1;
     return out;
   }

@@ -169,6 +169,17 @@ void check_shaped_probe(const Params& p, double phi, double tol) {
   REQUIRE(b.sys.n_contacts > 40);
   CHECK(last.measured == static_cast<std::int64_t>(b.sys.n_contacts));
   CHECK(last.failed == 0);
+  // the shapes' buffers are kept: a second evaluation allocates nothing, the same sums bitwise
+  InSituSums twice = last;
+  const auto* const bodies0 = twice.work.bodies<Dim>().data();
+  const shapes::Oval* const ovals0 = twice.work.ovals.data();
+  REQUIRE(bodies0 != nullptr);
+  CHECK((ovals0 != nullptr) == b.sys.ovals);
+  probe_every_contact(b.sys, twice);
+  CHECK(twice.work.bodies<Dim>().data() == bodies0);
+  CHECK(twice.work.ovals.data() == ovals0);
+  CHECK(twice.measured == 2 * last.measured);
+  CHECK(twice.sum_abs == 2 * last.sum_abs);
   std::int64_t pairs = 0, round_pairs = 0;
   const double ref = measured_state_checksum(b.sys, pairs);
   const double round = measured_state_checksum(b.sys, round_pairs, false);
