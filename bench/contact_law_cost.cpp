@@ -11,6 +11,7 @@
 #include "contact_law.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -142,6 +143,25 @@ int run(bool on, const char* transport) {
     turn<Dim>(ps, dt);
   }
   std::printf("evaluations %zu\n", ps.size() * 40);  // what callgrind counts in run_law
+#if !defined(OLD_LAW) && !defined(OLD_LANES)
+  // FNV-1a of every final history and of the last step's sum of outputs: two builds of the law
+  // with this digest computed the same bits (contact_law_cost.sh --vex compares them)
+  std::uint64_t hash = 1469598103934665603ull;
+  const auto mix = [&](const void* data, std::size_t bytes) {
+    const unsigned char* b = static_cast<const unsigned char*>(data);
+    for (std::size_t i = 0; i < bytes; ++i) hash = (hash ^ b[i]) * 1099511628211ull;
+  };
+  for (const Pair<Dim>& p : ps) {
+    mix(p.h.s.tangential.data(), sizeof(double) * Dim);
+    mix(p.h.s.rolling.data(), sizeof(double) * Dim);
+    mix(&p.h.s.twist, sizeof(double));
+    mix(p.h.s.n.data(), sizeof(double) * Dim);
+    mix(&p.h.sliding, sizeof(p.h.sliding));
+  }
+  const double last = sink;
+  mix(&last, sizeof(last));
+  std::printf("digest %016llx\n", static_cast<unsigned long long>(hash));
+#endif
   return 0;
 }
 

@@ -11,7 +11,10 @@
 # 2D and 3D, the current law with rolling and twisting off and on (and off with the classical
 # and project transports), the old law one pair at a time and (3D) two pairs side by side as
 # its force loop ran it. Prints Ir per evaluation and
-# the ratios to the old law. Needs g++, Eigen and valgrind.
+# the ratios to the old law. Then the current law once more from a build with -mavx (the VEX
+# encoding, three-operand SSE, no FMA: the same floating-point operations, fewer register
+# copies), with each run's digest of the final histories compared to the plain build's (equal:
+# the same bits). Needs g++, Eigen and valgrind.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 old="${1:-b3aecdb}"
@@ -24,13 +27,16 @@ for f in contact_law.hpp lanes.hpp pair_geometry.hpp types.hpp; do
 done
 cxx=(g++ -std=c++17 -O3 -DNDEBUG -fno-math-errno -isystem /usr/include/eigen3 -I "$root/include")
 "${cxx[@]}" -I "$root/examples/dem" "$root/bench/contact_law_cost.cpp" -o "$work/new"
+"${cxx[@]}" -mavx -mno-fma -I "$root/examples/dem" "$root/bench/contact_law_cost.cpp" -o "$work/vex"
 "${cxx[@]}" -I "$work/old" -DOLD_LAW "$root/bench/contact_law_cost.cpp" -o "$work/old1"
 "${cxx[@]}" -I "$work/old" -DOLD_LANES "$root/bench/contact_law_cost.cpp" -o "$work/old2"
 count() {  # binary, args...: Ir per evaluation
   local out="$work/cg.$RANDOM"
   local n
-  n=$(valgrind --tool=callgrind --callgrind-out-file="$out" --collect-atstart=no \
-        "--toggle-collect=*run_law*" "$@" 2>/dev/null | sed -n 's/^evaluations //p')
+  valgrind --tool=callgrind --callgrind-out-file="$out" --collect-atstart=no \
+    "--toggle-collect=*run_law*" "$@" 2>/dev/null > "$out.txt"
+  n=$(sed -n 's/^evaluations //p' "$out.txt")
+  sed -n 's/^digest //p' "$out.txt" > "$work/digest.$(basename "$1").${*:2}"
   local ir
   ir=$(sed -n 's/^summary: *\([0-9]*\).*/\1/p' "$out")
   /usr/bin/python3 -c "import sys; print('%.1f' % (int(sys.argv[1]) / int(sys.argv[2])))" "$ir" "$n"
@@ -51,4 +57,14 @@ for dim in 2 3; do
   line+="; off with the classical transport $(count "$work/new" $dim off classical), project $(count "$work/new" $dim off project)"
   echo "$line"
   /usr/bin/python3 -c "import sys; r, a, b, c = map(float, sys.argv[1:5]); print('   ratios to the old law as the driver ran it: off %.2f, on %.2f (one pair at a time: off %.2f)' % (a / r, b / r, a / c))" "$ref" "$n0" "$n1" "$o1"
+done
+echo "The current law built with -mavx (VEX encoding, no FMA):"
+for dim in 2 3; do
+  line="${dim}D:"
+  for mode in off on; do
+    line+=" $mode $(count "$work/vex" $dim $mode)"
+    if cmp -s "$work/digest.new.$dim $mode" "$work/digest.vex.$dim $mode"; then line+=" (same bits),"
+    else line+=" (DIGESTS DIFFER),"; fi
+  done
+  echo "${line%,}"
 done
