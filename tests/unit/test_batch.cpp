@@ -654,6 +654,28 @@ TEMPLATE_TEST_CASE_SIG("batch: every vector path is the generic one to 16 ulp, b
     Eigen::Matrix<S, M, Eigen::Dynamic> y(M, nc);
     rk::batch::decompose(in, y, nullptr, o, rk::Execution{1, path});
     CHECK(same_bits(y, one.modes));
+    // The vector paths' gather and scatter (4 × 4 transposes) with strides: each particle a record
+    // {x, v, ω, radius, pad}, the output padded to M + 1 values per contact; the same bits.
+    constexpr int st = 2 * D + R + 2;
+    std::vector<S> parts(std::size_t(st * np));
+    for (Eigen::Index i = 0; i < np; ++i) {
+      S* r = parts.data() + st * i;
+      for (int c = 0; c < D; ++c) r[c] = s.x[std::size_t(D * i + c)], r[D + c] = s.v[std::size_t(D * i + c)];
+      for (int c = 0; c < R; ++c) r[2 * D + c] = s.w[std::size_t(R * i + c)];
+      r[2 * D + R] = s.radius[std::size_t(i)];
+      r[2 * D + R + 1] = std::numeric_limits<S>::quiet_NaN();  // read by no path
+    }
+    auto in_records = in;
+    in_records.x = rk::aos<D>(parts.data(), st);
+    in_records.v = rk::aos<D>(parts.data() + D, st);
+    in_records.omega = rk::aos<R>(parts.data() + 2 * D, st);
+    in_records.radius = rk::aos<1>(parts.data() + 2 * D + R, st);
+    Eigen::Matrix<S, M + 1, Eigen::Dynamic> padded = Eigen::Matrix<S, M + 1, Eigen::Dynamic>::Constant(M + 1, nc, S(-7));
+    using Padded = Eigen::Map<Eigen::Matrix<S, M, Eigen::Dynamic>, 0, Eigen::OuterStride<>>;
+    rk::batch::decompose(in_records, Padded(padded.data(), M, nc, Eigen::OuterStride<>(M + 1)), nullptr, o,
+                         rk::Execution{1, path});
+    CHECK(same_bits(Eigen::Matrix<S, M, Eigen::Dynamic>(padded.topRows(M)), y));
+    CHECK((padded.row(M).array() == S(-7)).all());
     // How many outputs differ from generic's in some bit (FMA contraction: at -O2 and above; the
     // ci preset's -O1 forms no FMA, so there the paths may round alike).
     INFO(differing << " outputs differ from the generic path's in some bit");

@@ -61,9 +61,12 @@ struct BlockOps {
   template <int W>
   using Values = S[static_cast<std::size_t>(W)][static_cast<std::size_t>(kBatchBlock)];
 
-  static ROLLKIN_INLINE void gather(const SphereBatch<S, D, I>& in, std::ptrdiff_t k0, std::ptrdiff_t nb, Block& bl) {
+  /// P: the vector path (`gather_columns`: the AoS particle arrays transposed in registers).
+  template <SimdPath P = SimdPath::generic>
+  static ROLLKIN_INLINE void gather(const SphereBatch<S, D, I>& in, std::ptrdiff_t k0, std::ptrdiff_t nb, Block& bl,
+                                    SimdTag<P> path = {}) {
     if (in.x.component_stride == 1 && in.v.component_stride == 1 && in.omega.component_stride == 1) {
-      gather_aos(in, k0, nb, bl);  // AoS particle arrays: a particle's values contiguous
+      gather_aos(in, k0, nb, bl, path);  // AoS particle arrays: a particle's values contiguous
     } else {
       gather_strided(in, k0, nb, bl);
     }
@@ -74,27 +77,22 @@ struct BlockOps {
       for (std::ptrdiff_t b = 0; b < nb; ++b)
         for (int c = 0; c < D; ++c) bl.vq[c][b] += in.shift_v(c, k0 + b);
   }
+  template <SimdPath P>
   static ROLLKIN_INLINE void gather_aos(const SphereBatch<S, D, I>& in, std::ptrdiff_t k0, std::ptrdiff_t nb,
-                                        Block& bl) {
+                                        Block& bl, SimdTag<P> path) {
+    std::ptrdiff_t ip[kBatchBlock], iq[kBatchBlock];
     for (std::ptrdiff_t b = 0; b < nb; ++b) {
-      const std::ptrdiff_t k = k0 + b;
-      const auto p = static_cast<std::ptrdiff_t>(in.p(0, k)), q = static_cast<std::ptrdiff_t>(in.q(0, k));
-      const S *xp = in.x.data + p * in.x.item_stride, *xq = in.x.data + q * in.x.item_stride;
-      const S *vp = in.v.data + p * in.v.item_stride, *vq = in.v.data + q * in.v.item_stride;
-      const S *wp = in.omega.data + p * in.omega.item_stride, *wq = in.omega.data + q * in.omega.item_stride;
-      for (std::size_t c = 0; c < uD; ++c) {
-        bl.xp[c][b] = xp[c];
-        bl.xq[c][b] = xq[c];
-        bl.vp[c][b] = vp[c];
-        bl.vq[c][b] = vq[c];
-      }
-      for (std::size_t c = 0; c < uR; ++c) {
-        bl.wp[c][b] = wp[c];
-        bl.wq[c][b] = wq[c];
-      }
-      bl.rp[b] = in.radius(0, p);
-      bl.rq[b] = in.radius(0, q);
+      ip[b] = static_cast<std::ptrdiff_t>(in.p(0, k0 + b));
+      iq[b] = static_cast<std::ptrdiff_t>(in.q(0, k0 + b));
+      bl.rp[b] = in.radius(0, ip[b]);
+      bl.rq[b] = in.radius(0, iq[b]);
     }
+    gather_columns<S, D>(in.x.data, in.x.item_stride, ip, nb, bl.xp, path);
+    gather_columns<S, D>(in.x.data, in.x.item_stride, iq, nb, bl.xq, path);
+    gather_columns<S, D>(in.v.data, in.v.item_stride, ip, nb, bl.vp, path);
+    gather_columns<S, D>(in.v.data, in.v.item_stride, iq, nb, bl.vq, path);
+    gather_columns<S, R>(in.omega.data, in.omega.item_stride, ip, nb, bl.wp, path);
+    gather_columns<S, R>(in.omega.data, in.omega.item_stride, iq, nb, bl.wq, path);
   }
   static ROLLKIN_INLINE void gather_strided(const SphereBatch<S, D, I>& in, std::ptrdiff_t k0, std::ptrdiff_t nb,
                                             Block& bl) {
@@ -197,14 +195,22 @@ struct BlockOps {
   }
 
   /// Writes a block's W × nb values (one array per value) to out at contacts k0 ...
+  /// Asks for the cache lines of a block's AoS output for writing (`__builtin_prefetch`), so
+  /// that their reads for ownership overlap the gather and compute instead of stalling the
+  /// scatter's stores (the output of a large batch is not in cache).
   template <int W>
+  static ROLLKIN_INLINE void prefetch_output(const ArraySpan<S, W>& out, std::ptrdiff_t k0, std::ptrdiff_t nb) {
+    if (out.component_stride != 1 || out.item_stride != W) return;
+    const char* first = reinterpret_cast<const char*>(out.data + k0 * W);
+    const char* end = reinterpret_cast<const char*>(out.data + (k0 + nb) * W);
+    for (const char* c = first; c < end; c += 64) __builtin_prefetch(c, 1, 3);
+  }
+  /// P: the vector path (`scatter_rows`: AoS output transposed in registers).
+  template <int W, SimdPath P = SimdPath::generic>
   static ROLLKIN_INLINE void scatter(const Values<W>& v, const ArraySpan<S, W>& out, std::ptrdiff_t k0,
-                                     std::ptrdiff_t nb) {
+                                     std::ptrdiff_t nb, SimdTag<P> path = {}) {
     if (out.component_stride == 1) {  // AoS (a contact's W values contiguous): no stride product
-      for (std::ptrdiff_t b = 0; b < nb; ++b) {
-        S* o = out.data + (k0 + b) * out.item_stride;
-        for (int w = 0; w < W; ++w) o[w] = v[w][b];
-      }
+      scatter_rows<S, W>(v, out.data + k0 * out.item_stride, out.item_stride, nb, path);
     } else if (out.item_stride == 1) {  // SoA (one array per value): contiguous copies
       for (int w = 0; w < W; ++w) {
         S* o = out.data + k0 + w * out.component_stride;
@@ -264,7 +270,8 @@ struct BatchRunner {
     InputBlock<S, D> bl;
     alignas(64) typename Ops::template Values<W> v;
     unsigned char bad[uB];
-    Ops::gather(in, k0, nb, bl);
+    Ops::template prefetch_output<W>(out, k0, nb);
+    Ops::gather(in, k0, nb, bl, path);
     Ops::block_roots(nb, bl, Kernel::needs_basis, path);
     compute(nb, bl, v, bad);
     for (std::ptrdiff_t b = 0; b < nb; ++b) {
@@ -276,7 +283,7 @@ struct BatchRunner {
       }
       if (status) status[k0 + b] = s;
     }
-    Ops::template scatter<W>(v, out, k0, nb);
+    Ops::template scatter<W>(v, out, k0, nb, path);
   }
   /// One block on each vector path: block_on compiled for that path's unit (batch_simd.hpp).
   static void block(const SphereBatch<S, D, I>& in, const ArraySpan<S, W>& out, Status* status, std::ptrdiff_t k0,
