@@ -75,7 +75,7 @@ struct Batch {
     p.resize(unc);
     q.resize(unc);
     for (std::ptrdiff_t k = 0; k < nc; ++k) {
-      p[std::size_t(k)] = int(k / 3);
+      p[std::size_t(k)] = int(k / 3 % np);  // 2^20 is not a multiple of 3: the last contact wraps
       q[std::size_t(k)] = int((k / 3 + 1 + std::ptrdiff_t(g.next() % 64)) % np);
     }
     y.assign(W * unc, S(0));

@@ -192,22 +192,23 @@ ROLLKIN_TARGET_AVX512 inline void sqrt_lanes(S* a, std::ptrdiff_t nb, SimdTag<Si
 #undef ROLLKIN_SQRT_LANES
 #endif
 
-/// The gather of a block (batch_runner.hpp): cols[c][b] = rows[b][c], c < N, b < nb, where row b
-/// is data + idx[b]·stride (N contiguous values of particle idx[b]). `generic`: one value at a
-/// time. Data movement only: every path gives the same bits.
+/// The gather of a block (batch_runner.hpp): cols[c][b] = rows[b][c], c < N, b0 ≤ b < nb, where
+/// row b is data + idx[b]·stride (N contiguous values of particle idx[b]). `generic`: one value
+/// at a time (and the vector paths' last few). Data movement only: every path gives the same bits.
 template <class S, int N>
 ROLLKIN_INLINE void gather_columns(const S* data, std::ptrdiff_t stride, const std::ptrdiff_t* idx,
-                                   std::ptrdiff_t nb, S (*cols)[kBatchBlock], SimdTag<SimdPath::generic>) {
-  for (std::ptrdiff_t b = 0; b < nb; ++b) {
+                                   std::ptrdiff_t nb, S (*cols)[kBatchBlock], SimdTag<SimdPath::generic>,
+                                   std::ptrdiff_t b0 = 0) {
+  for (std::ptrdiff_t b = b0; b < nb; ++b) {
     const S* row = data + idx[b] * stride;
     for (std::size_t c = 0; c < std::size_t(N); ++c) cols[c][b] = row[c];
   }
 }
-/// The scatter of a block: rows[b][w] = cols[w][b], w < W, b < nb, row b at out + b·stride.
+/// The scatter of a block: rows[b][w] = cols[w][b], w < W, b0 ≤ b < nb, row b at out + b·stride.
 template <class S, int W>
 ROLLKIN_INLINE void scatter_rows(const S (*cols)[kBatchBlock], S* out, std::ptrdiff_t stride, std::ptrdiff_t nb,
-                                 SimdTag<SimdPath::generic>) {
-  for (std::ptrdiff_t b = 0; b < nb; ++b) {
+                                 SimdTag<SimdPath::generic>, std::ptrdiff_t b0 = 0) {
+  for (std::ptrdiff_t b = b0; b < nb; ++b) {
     S* o = out + b * stride;
     for (std::size_t w = 0; w < std::size_t(W); ++w) o[w] = cols[w][b];
   }
@@ -286,10 +287,7 @@ ROLLKIN_TARGET_AVX2 inline void gather_columns(const S* data, std::ptrdiff_t str
       for (std::size_t c = 0; c < std::size_t(N); ++c) store4(&cols[c][b], r[c]);
     }
   }
-  for (; b < nb; ++b) {
-    const S* row = data + idx[b] * stride;
-    for (std::size_t c = 0; c < std::size_t(N); ++c) cols[c][b] = row[c];
-  }
+  gather_columns<S, N>(data, stride, idx, nb, cols, SimdTag<SimdPath::generic>{}, b);
 }
 /// Eight lanes of S for the AVX-512 path (64 bytes of double, 32 of float): two 4 × 4 tiles side
 /// by side, lanes 0–3 the first, 4–7 the second.
@@ -351,8 +349,7 @@ ROLLKIN_TARGET_AVX512 inline void gather_columns(const S* data, std::ptrdiff_t s
 /// as vectors, transposed in registers and stored as each contact's four contiguous values.
 template <class S, int W>
 ROLLKIN_TARGET_AVX2 inline void scatter_rows(const S (*cols)[kBatchBlock], S* out, std::ptrdiff_t stride,
-                                             std::ptrdiff_t nb, SimdTag<SimdPath::avx2>) {
-  std::ptrdiff_t b = 0;
+                                             std::ptrdiff_t nb, SimdTag<SimdPath::avx2>, std::ptrdiff_t b = 0) {
   constexpr std::size_t W4 = std::size_t(W) / 4 * 4;
   if constexpr (kLanes4<S> && W4 > 0) {
     for (; b + 4 <= nb; b += 4) {
@@ -366,10 +363,7 @@ ROLLKIN_TARGET_AVX2 inline void scatter_rows(const S (*cols)[kBatchBlock], S* ou
         for (std::size_t w = W4; w < std::size_t(W); ++w) out[(b + i) * stride + std::ptrdiff_t(w)] = cols[w][b + i];
     }
   }
-  for (; b < nb; ++b) {
-    S* o = out + b * stride;
-    for (std::size_t w = 0; w < std::size_t(W); ++w) o[w] = cols[w][b];
-  }
+  scatter_rows<S, W>(cols, out, stride, nb, SimdTag<SimdPath::generic>{}, b);
 }
 /// The AVX-512 scatter: eight contacts × four values at a time (transpose4x2), then the AVX2 one.
 template <class S, int W>
@@ -392,10 +386,7 @@ ROLLKIN_TARGET_AVX512 inline void scatter_rows(const S (*cols)[kBatchBlock], S* 
         for (std::size_t w = W4; w < std::size_t(W); ++w) out[(b + i) * stride + std::ptrdiff_t(w)] = cols[w][b + i];
     }
   }
-  for (; b < nb; ++b) {
-    S* o = out + b * stride;
-    for (std::size_t w = 0; w < std::size_t(W); ++w) o[w] = cols[w][b];
-  }
+  scatter_rows<S, W>(cols, out, stride, nb, SimdTag<SimdPath::avx2>{}, b);
 }
 #endif
 
