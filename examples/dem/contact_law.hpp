@@ -69,6 +69,28 @@ DEM_INLINE void take_response(const rollkin::SpringResponse<double, Dim>& o, His
   h.touching = 1;
 }
 
+namespace detail {
+/// The body of both `contact_force`s: the pair as the library's contact and step, the law's
+/// call `update(c, step, r)`, its response taken into the driver's force and history.
+template <int Dim, class Update>
+DEM_INLINE rollkin::Status contact_force_by(const Vec<Dim>& l, double ri, double rj,
+                                            const Vec<Dim>& dv, const Rot<Dim>& wi,
+                                            const Rot<Dim>& wj, double dt, History<Dim>& h,
+                                            ContactForce<Dim>& out, const Update& update) {
+  if (!h.touching) h.s = rollkin::SpringHistory<double, Dim>{};
+  const auto c = rollkin::SphereContact<double, Dim>::unchecked(Vec<Dim>::Zero(), l, ri, rj);
+  const rollkin::PairMotion<double, Dim> step{Vec<Dim>::Zero(), dv * dt, wi * dt, wj * dt};
+  rollkin::SpringResponse<double, Dim> r;
+  const rollkin::Status st = update(c, step, r);
+  if (st != rollkin::Status::ok) {
+    out = ContactForce<Dim>{};
+    return st;
+  }
+  take_response<Dim>(r, h, out);
+  return rollkin::Status::ok;
+}
+}  // namespace detail
+
 /// One contact evaluation (rollkin::spring_update_unchecked), updating the history in place. The
 /// law takes the step's finite motion and the contact at the end of the step (the current
 /// positions): i's centre fixed (only relative motion enters), j's moved by dv dt, the
@@ -86,19 +108,30 @@ DEM_INLINE rollkin::Status contact_force(const Vec<Dim>& l, double ri, double rj
                                          const Rot<Dim>& wj, double meff,
                                          const rollkin::SpringLaw<double>& law, double dt,
                                          History<Dim>& h, ContactForce<Dim>& out) {
-  if (!h.touching) h.s = rollkin::SpringHistory<double, Dim>{};
-  const auto c = rollkin::SphereContact<double, Dim>::unchecked(Vec<Dim>::Zero(), l, ri, rj);
-  const rollkin::PairMotion<double, Dim> step{Vec<Dim>::Zero(), dv * dt, wi * dt, wj * dt};
   // unchecked: the law is validated before any work (params_validate.hpp), dt and meff are positive, and
   // a non-finite step or history comes back as non_finite_result
-  rollkin::SpringResponse<double, Dim> r;
-  const rollkin::Status st = rollkin::spring_update_unchecked<double, Dim>(law, c, step, dt, meff, h.s, r);
-  if (st != rollkin::Status::ok) {
-    out = ContactForce<Dim>{};
-    return st;
-  }
-  take_response<Dim>(r, h, out);
-  return rollkin::Status::ok;
+  return detail::contact_force_by<Dim>(
+      l, ri, rj, dv, wi, wj, dt, h, out, [&](const auto& c, const auto& step, auto& r) DEM_LAMBDA_INLINE {
+        return rollkin::spring_update_unchecked<double, Dim>(law, c, step, dt, meff, h.s, r);
+      });
+}
+
+/// `contact_force` with the two bodies' step rotations given: `qi = rollkin::step_rotation(wi *
+/// dt)`, `qj` likewise, computed once per particle and step for all of its contacts
+/// (System::compute_forces) instead of both per contact; the same results bitwise (the
+/// library's overload of spring_update_unchecked, theory §10).
+template <int Dim>
+DEM_INLINE rollkin::Status contact_force(const Vec<Dim>& l, double ri, double rj,
+                                         const Vec<Dim>& dv, const Rot<Dim>& wi,
+                                         const Rot<Dim>& wj,
+                                         const rollkin::StepRotation<double, Dim>& qi,
+                                         const rollkin::StepRotation<double, Dim>& qj, double meff,
+                                         const rollkin::SpringLaw<double>& law, double dt,
+                                         History<Dim>& h, ContactForce<Dim>& out) {
+  return detail::contact_force_by<Dim>(
+      l, ri, rj, dv, wi, wj, dt, h, out, [&](const auto& c, const auto& step, auto& r) DEM_LAMBDA_INLINE {
+        return rollkin::spring_update_unchecked<double, Dim>(law, c, step, qi, qj, dt, meff, h.s, r);
+      });
 }
 
 }  // namespace dem

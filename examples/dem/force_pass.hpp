@@ -1,8 +1,8 @@
 #pragma once
 // Pass 1 of the driver's force loop (System::compute_forces, system_forces.hpp): the rows of the
 // neighbour list, each touching pair's force computed once by the row owner (contact_law.hpp:
-// rollkin's spring_update_unchecked, one pair at a time), i's side summed directly, j's side
-// written to its slot.
+// rollkin's spring_update_unchecked, one pair at a time; 3D spheres with the two bodies' step
+// rotations of System's buffer), i's side summed directly, j's side written to its slot.
 #include "candidates.hpp"
 #include "contact_law.hpp"
 #include "neighbour_list.hpp"
@@ -39,6 +39,10 @@ struct RowsPass {
   /// Ovals (2D): each particle's oval (angle and shape; centred at 0), used instead of `bodies`;
   /// null otherwise.
   const shapes::OvalBody* ovals = nullptr;
+  /// Spheres (3D): each particle's step rotation, rollkin::step_rotation(w dt) (System's buffer,
+  /// filled once per evaluation), passed to the law for both bodies of each pair; null in 2D and
+  /// for shapes.
+  const rollkin::StepRotation<double, Dim>* rots = nullptr;
 
   /// Sums of one block of rows.
   struct BlockSums {
@@ -78,6 +82,7 @@ struct RowsPass {
     const double cs = cand.skin;
     const shapes::Ellipsoid<Dim>* const shape = bodies;
     const shapes::OvalBody* const oval = ovals;
+    const rollkin::StepRotation<double, Dim>* const rot = rots;
     for (std::size_t i = i0; i < i1; ++i) {
       V fi = V::Zero();
       R ti = R::Zero();
@@ -116,8 +121,12 @@ struct RowsPass {
               out.bad_j = static_cast<std::int64_t>(j);
             }
           } else {
-            const rollkin::Status st = contact_force<Dim>(l, ri, rad_[j], dv, ws[i], ws[j], e.meff,
-                                                          lw, step, e.h, c);
+            rollkin::Status st;
+            if constexpr (Dim == 3)  // the two bodies' step rotations, once per particle
+              st = contact_force<3>(l, ri, rad_[j], dv, ws[i], ws[j], rot[i], rot[j], e.meff, lw,
+                                    step, e.h, c);
+            else
+              st = contact_force<2>(l, ri, rad_[j], dv, ws[i], ws[j], e.meff, lw, step, e.h, c);
             if (st != rollkin::Status::ok && out.status == rollkin::Status::ok) {
               out.status = st;
               out.bad_i = static_cast<std::int64_t>(i);

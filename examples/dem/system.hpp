@@ -275,6 +275,13 @@ class System {
   ListDrift ld_;
   std::vector<shapes::Ellipsoid<Dim>> bodies_;  ///< compute_forces' shapes (derived, not saved)
   std::vector<shapes::OvalBody> ovals_;         ///< the same for ovals
+  /// Spheres: each particle's step rotation rollkin::step_rotation(w dt) at the current spin,
+  /// which the law takes for both bodies of each of its contacts (derived, not saved).
+  std::vector<rollkin::StepRotation<double, Dim>> rot_;
+
+  /// Fills rot_ for compute_forces (identities for the project transport, which does not read
+  /// them; 3D spheres only).
+  void fill_step_rotations();
 
   /// Ellipsoids' part of the first half-kick and drift: L kicked by the torque (with the drag),
   /// the orientation turned by the free rotor over dt (rigid_body.hpp's rotate_free: symmetric

@@ -1,7 +1,8 @@
 #pragma once
-// The driver's force loop (System<Dim>::compute_forces, declared in system.hpp): pass 1 over
-// the list's rows (force_pass.hpp) in a fixed block partition, the contact law's and the shape
-// solvers' refusals named, pass 2 gathering each particle's j sides; the stress and diagnostics.
+// The driver's force loop (System<Dim>::compute_forces, declared in system.hpp): each sphere's
+// step rotation computed once (fill_step_rotations), pass 1 over the list's rows
+// (force_pass.hpp) in a fixed block partition, the contact law's and the shape solvers'
+// refusals named, pass 2 gathering each particle's j sides; the stress and diagnostics.
 #include "force_pass.hpp"
 #include "system.hpp"
 
@@ -33,9 +34,15 @@ inline void System<Dim>::compute_forces() {
     bodies_.resize(n);
     for (std::size_t i = 0; i < n; ++i) bodies_[i] = body(i, V::Zero());
   }
+  const rollkin::StepRotation<double, Dim>* rots = nullptr;
+  if constexpr (Dim == 3)
+    if (!ellipses) {
+      fill_step_rotations();
+      rots = rot_.data();
+    }
   RowsPass<Dim> pass{x, v, w, rad, f, t, list, cand, law.spring(), dt,
                      ellipses && !ovals ? bodies_.data() : nullptr,
-                     ovals ? ovals_.data() : nullptr};
+                     ovals ? ovals_.data() : nullptr, rots};
   std::vector<double> blk_fi(kBlocks, 0.0);
   // pass 1: rows (entries owned by i), accumulating i's side directly
 #pragma omp parallel for schedule(static) if (parallel())
@@ -102,6 +109,25 @@ inline void System<Dim>::compute_forces() {
     n_contacts += blk[b].nc;
   }
   stress = 0.5 * (sig + sig.transpose()) / volume();
+}
+
+template <int Dim>
+inline void System<Dim>::fill_step_rotations() {
+  const std::size_t n = size();
+  if (law.transport == rollkin::HistoryTransport::project) {  // the law does not turn by them
+    rot_.assign(n, rollkin::StepRotation<double, Dim>{});
+    return;
+  }
+  rot_.resize(n);  // no allocation once sized
+#pragma omp parallel for schedule(static) if (parallel())
+  for (std::int64_t bb = 0; bb < static_cast<std::int64_t>(kBlocks); ++bb) {
+    const auto b = static_cast<std::size_t>(bb);
+    const R* const ws = w.data();  // locals, as in first_half()
+    rollkin::StepRotation<double, Dim>* const rs = rot_.data();
+    const double step = dt;
+    const std::size_t i1 = n * (b + 1) / kBlocks;
+    for (std::size_t i = n * b / kBlocks; i < i1; ++i) rs[i] = rollkin::step_rotation(ws[i] * step);
+  }
 }
 
 template <int Dim>

@@ -1,5 +1,6 @@
 // Tests of the driver's fast paths and probes: the thread-count independence of the 3D step
-// (with rolling and twisting resistance on), the walk over the
+// (with rolling and twisting resistance on), the spheres' step rotations computed once per
+// particle (the law's per-pair results), the walk over the
 // touching candidates only (candidates.hpp) against every entry, the --measure-every-step
 // probe (insitu.hpp) on disks, spheres, ellipses, ovals and ellipsoids, and checkpoints that are
 // the same bytes for the same run.
@@ -217,6 +218,59 @@ TEST_CASE("3D results do not depend on the number of threads (bitwise)", "[dem][
   CHECK(a.cand.records == b.cand.records);
 }
 #endif
+
+TEST_CASE("3D: the force loop's step rotations, once per sphere, give the law's per-pair results (bitwise)",
+          "[dem][rotations]") {
+  // each touching pair's history and j side after System::compute_forces (the bodies' step
+  // rotations from its buffer) against the plain contact_force (the law computes both per pair),
+  // pair by pair from the same state; spins up to 2,000 (|w| dt up to 0.035: both branches of
+  // the rotation's series), across the periodic images, with every transport
+  using rollkin::HistoryTransport;
+  for (const HistoryTransport tr :
+       {HistoryTransport::exact, HistoryTransport::classical, HistoryTransport::project}) {
+    System<3> s = loaded_cloud<3>(400, 7.0, 13);
+    s.law.kr = 1e5;  // rolling and twisting resistance on
+    s.law.gamma_r = 50;
+    s.law.mu_r = 0.1;
+    s.law.ktw = 500;
+    s.law.mu_tw = 0.1;
+    s.law.transport = tr;
+    s.prepare();
+    for (int k = 0; k < 40; ++k) s.step();  // histories loaded
+    std::mt19937_64 g(17);
+    for (auto& w : s.w)
+      for (int d = 0; d < 3; ++d) w(d) = uniform(g, -2000, 2000) / std::sqrt(3.0);
+    System<3> ref = s;
+    s.compute_forces();
+    const Mat<3> L = ref.Hdot * ref.H.inverse();
+    std::size_t touching = 0, images = 0, mismatched = 0;
+    for (std::size_t i = 0; i < ref.size(); ++i)
+      for (auto k = static_cast<std::size_t>(ref.list.row[i]);
+           k < static_cast<std::size_t>(ref.list.row[i + 1]); ++k) {
+        Entry<3>& e = ref.list.entries[k];
+        const auto j = static_cast<std::size_t>(e.j);
+        const Vec<3> l = ref.x[j] + ref.H * e.image() - ref.x[i];
+        if (!(l.norm() < ref.rad[i] + ref.rad[j])) continue;
+        ContactForce<3> c;
+        REQUIRE(contact_force<3>(l, ref.rad[i], ref.rad[j], ref.v[j] - ref.v[i] + L * l, ref.w[i],
+                                 ref.w[j], e.meff, ref.law.spring(), ref.dt, e.h, c) ==
+                rollkin::Status::ok);
+        const History<3>& h = s.list.entries[k].h;
+        const JSide<3>& js = s.list.jside[static_cast<std::size_t>(e.slot)];
+        if (!(h.s.tangential == e.h.s.tangential && h.s.rolling == e.h.s.rolling &&
+              h.s.twist == e.h.s.twist && h.s.n == e.h.s.n && h.touching == 1 &&
+              h.sliding == e.h.sliding && js.f == c.f && js.t == c.tj))
+          ++mismatched;
+        ++touching;
+        if (e.code != code_of_image<3>(Vec<3>::Zero())) ++images;
+      }
+    CAPTURE(static_cast<int>(tr));
+    CHECK(touching == s.n_contacts);
+    CHECK(touching > 300);
+    CHECK(images > 20);
+    CHECK(mismatched == 0);
+  }
+}
 
 TEMPLATE_TEST_CASE_SIG("the candidates' walk and the list check's bound change nothing (bitwise)",
                        "[dem][candidates]", ((int Dim), Dim), 2, 3) {
