@@ -57,6 +57,15 @@ System<Dim> loaded_cloud(int n, double side, std::uint64_t seed) {
   return s;
 }
 
+/// Rolling and twisting resistance on (springs, a rolling dashpot, both limits).
+void rolling_and_twisting_on(System<3>& s) {
+  s.law.kr = 1e5;
+  s.law.gamma_r = 50;
+  s.law.mu_r = 0.1;
+  s.law.ktw = 500;
+  s.law.mu_tw = 0.1;
+}
+
 /// True if a and b have bitwise the same state, forces and contact histories.
 template <int Dim>
 bool same_state(const System<Dim>& a, const System<Dim>& b) {
@@ -189,11 +198,7 @@ TEST_CASE("3D results do not depend on the number of threads (bitwise)", "[dem][
   auto run = [](int threads) {
     omp_set_num_threads(threads);
     System<3> s = loaded_cloud<3>(1200, 10.0, 5);
-    s.law.kr = 1e5;  // rolling and twisting resistance on
-    s.law.gamma_r = 50;
-    s.law.mu_r = 0.1;
-    s.law.ktw = 500;
-    s.law.mu_tw = 0.1;
+    rolling_and_twisting_on(s);
     s.prepare();
     REQUIRE(s.parallel());
     InSituSums probe;
@@ -229,11 +234,7 @@ TEST_CASE("3D: the force loop's step rotations, once per sphere, give the law's 
   for (const HistoryTransport tr :
        {HistoryTransport::exact, HistoryTransport::classical, HistoryTransport::project}) {
     System<3> s = loaded_cloud<3>(400, 7.0, 13);
-    s.law.kr = 1e5;  // rolling and twisting resistance on
-    s.law.gamma_r = 50;
-    s.law.mu_r = 0.1;
-    s.law.ktw = 500;
-    s.law.mu_tw = 0.1;
+    rolling_and_twisting_on(s);
     s.law.transport = tr;
     s.prepare();
     for (int k = 0; k < 40; ++k) s.step();  // histories loaded
