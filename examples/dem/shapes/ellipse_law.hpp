@@ -75,7 +75,8 @@ EllipsePairStatus solved_contact_force(const EllipsoidContact<Dim>& ec, const Ve
 }
 
 /// The force of one ellipse or ellipsoid pair (i, j) = (p, q): the solver warm-started from the
-/// stored normal, then `solved_contact_force`.
+/// stored normal (stopping at the first normal that proves the pair apart), then
+/// `solved_contact_force`.
 /// @param p, q the shapes (orientation and semi-axes; their centres are not read): p centred
 ///             at 0, q at l
 template <int Dim>
@@ -87,8 +88,10 @@ EllipsePairStatus ellipsoid_contact_force(Ellipsoid<Dim> p, Ellipsoid<Dim> q, co
   p.centre = Vec<Dim>::Zero();
   q.centre = l;
   const Vec<Dim> warm = h.touching ? h.s.n : Vec<Dim>::Zero();  // the last step's normal
-  return solved_contact_force<Dim>(ellipsoid_contact<Dim>(p, q, warm), l, dv, wi, wj, meff, law,
-                                   dt, h, out);
+  ContactSolverOptions opt;
+  opt.stop_when_separated = true;  // a pair proved apart is released: its gap is not needed
+  return solved_contact_force<Dim>(ellipsoid_contact<Dim>(p, q, warm, opt), l, dv, wi, wj, meff,
+                                   law, dt, h, out);
 }
 
 }  // namespace dem::shapes

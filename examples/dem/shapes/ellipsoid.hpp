@@ -4,8 +4,9 @@
 // principal radii of curvature there (docs/shapes.md). Mass and body-frame inertia for the
 // rigid-body integrator (rigid_body.hpp).
 #include <Eigen/Core>
-#include <Eigen/LU>
+#include <Eigen/Geometry>
 #include <cmath>
+#include <rollkin/curvature.hpp>
 
 #include "../types.hpp"
 
@@ -28,14 +29,32 @@ struct Ellipsoid {
   }
 };
 
-/// Semi-axes finite and positive, centre finite, R a proper rotation to 1e-9.
+/// Semi-axes finite and positive, centre finite, R a proper rotation to 1e-9 (every entry of
+/// RᵀR − I within 1e-9, det R > 0). Written out entry by entry: the solver checks both bodies of
+/// every pair, and Eigen's `RᵀR` and `determinant()` cost several times as much.
 template <int Dim>
 bool valid(const Ellipsoid<Dim>& e) {
-  const auto finite = [](const auto& m) { return ((m - m).array() == 0.0).all(); };
-  if (!finite(e.centre) || !finite(e.R) || !finite(e.semi_axes)) return false;
-  if (!(e.semi_axes.array() > 0.0).all()) return false;
-  const double orth = (e.R.transpose() * e.R - Mat<Dim>::Identity()).cwiseAbs().maxCoeff();
-  return orth <= 1e-9 && e.R.determinant() > 0.0;
+  double nonfinite = 0;  // x − x is 0 for a finite x and NaN for ±Inf or NaN
+  for (int i = 0; i < Dim; ++i) {
+    nonfinite += (e.centre(i) - e.centre(i)) + (e.semi_axes(i) - e.semi_axes(i));
+    for (int j = 0; j < Dim; ++j) nonfinite += e.R(i, j) - e.R(i, j);
+  }
+  if (!(nonfinite == 0)) return false;
+  for (int i = 0; i < Dim; ++i)
+    if (!(e.semi_axes(i) > 0.0)) return false;
+  for (int i = 0; i < Dim; ++i)
+    for (int j = i; j < Dim; ++j) {
+      double d = i == j ? -1.0 : 0.0;
+      for (int k = 0; k < Dim; ++k) d += e.R(k, i) * e.R(k, j);
+      if (!(std::abs(d) <= 1e-9)) return false;
+    }
+  double det;
+  if constexpr (Dim == 2) {
+    det = e.R(0, 0) * e.R(1, 1) - e.R(0, 1) * e.R(1, 0);
+  } else {
+    det = e.R.col(0).cross(e.R.col(1)).dot(e.R.col(2));
+  }
+  return det > 0.0;
 }
 
 /// The support of a body in the unit direction n: `h = √(nᵀ B n)`, the surface point whose
@@ -55,6 +74,18 @@ Support<Dim> support(const Mat<Dim>& B, const Vec<Dim>& n) {
   const double h = std::sqrt(n.dot(Bn));
   const Vec<Dim> s = Bn / h;
   return {h, s, (B - s * s.transpose()) / h};
+}
+
+/// The curvature tensor K (theory §1) at the point of `e` whose outward unit normal is `n`:
+/// `rollkin::ellipsoid_at_normal(e.semi_axes, e.R, n).value().K` bitwise (the same arithmetic,
+/// a test), without its input checks, which `valid(e)` and a unit n already passed. A finite
+/// input can still overflow: the caller checks that K is finite.
+template <int Dim>
+Mat<Dim> curvature_at_normal(const Ellipsoid<Dim>& e, const Vec<Dim>& n) {
+  const Vec<Dim> m = e.R.transpose() * n;
+  const Vec<Dim> A2 = e.semi_axes.cwiseProduct(e.semi_axes);
+  const Vec<Dim> X = A2.cwiseProduct(m) / std::sqrt(A2.dot(m.cwiseProduct(m)));
+  return rollkin::detail::ellipsoid_body_point<double, Dim>(e.semi_axes, e.R, X).K;
 }
 
 /// Area (2D) or volume (3D) of the body: π a b, 4/3 π a b c.

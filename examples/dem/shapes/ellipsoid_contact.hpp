@@ -5,10 +5,10 @@
 // caveats). The result gives what rollkin::make_contact takes: normal n out of p into q,
 // contact point, and K^p, K^q from the library's curvature helper (theory §1).
 #include <Eigen/Core>
+#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <rollkin/curvature.hpp>
 
 #include "../types.hpp"
 #include "ellipsoid.hpp"
@@ -19,7 +19,8 @@ namespace dem::shapes {
 /// contact to use (the fields are the last iterate, for diagnostics).
 enum class ContactStatus {
   touching,   ///< converged, overlap δ ≥ 0 within the depth limit: a contact
-  separated,  ///< the bodies do not touch (overlap < 0 is minus their gap)
+  separated,  ///< the bodies do not touch (overlap < 0 is minus their gap, or minus a lower bound
+              ///< of it: bounding spheres apart, `stop_when_separated`)
   too_deep,   ///< converged, but δ > depth_limit · (smallest principal radius of Ρ^p + Ρ^q):
               ///< the common normal is ill-conditioned or not unique
   not_converged,  ///< the iteration limit was reached before the tolerance
@@ -54,6 +55,11 @@ struct ContactSolverOptions {
   /// `too_deep` when δ > depth_limit · λ_min(Ρ^p + Ρ^q) (principal radii of curvature summed):
   /// there the gap's Hessian on the sphere, −(Ρ^p + Ρ^q − δ P), loses definiteness.
   double depth_limit = 0.5;
+  /// Stop with `separated` at the first normal n where g(n) exceeds its rounding bound: any
+  /// such n proves the bodies apart (separating-axis theorem), so a pair is never rejected that
+  /// touches. `overlap` is then minus a lower bound of the gap, −g(n), not the exact gap. The
+  /// driver's force law sets it (it only needs to know that the pair is apart).
+  bool stop_when_separated = false;
 };
 
 /// The contact of two bodies p and q.
@@ -165,6 +171,7 @@ EllipsoidContact<Dim> ellipsoid_contact(
   const double slack = 64 * std::numeric_limits<double>::epsilon() * (dist + 2 * L);
   int it = 0;
   for (; it < opt.max_iterations && e.grad.norm() > opt.tolerance * L; ++it) {
+    if (opt.stop_when_separated && e.g > slack) break;  // proved apart: separated below
     const auto T = detail::tangent_basis<Dim>(n);
     const TangentMat radii = T.transpose() * e.radii * T;  // positive definite for ellipsoids
     const TangentMat hessian = radii + e.g * TangentMat::Identity();  // −Hess g
@@ -192,6 +199,10 @@ EllipsoidContact<Dim> ellipsoid_contact(
   c.x_c = 0.5 * (e.x_p + e.x_q);
   c.iterations = it;
   c.residual = e.grad.norm() / L;
+  if (opt.stop_when_separated && e.g > slack) {
+    c.status = ContactStatus::separated;
+    return c;
+  }
   if (!(c.residual <= opt.tolerance)) {
     c.status = ContactStatus::not_converged;
     return c;
@@ -206,11 +217,10 @@ EllipsoidContact<Dim> ellipsoid_contact(
     c.status = ContactStatus::too_deep;
     return c;
   }
-  const auto kp = rollkin::ellipsoid_at_normal(p.semi_axes, p.R, n);
-  const auto kq = rollkin::ellipsoid_at_normal(q.semi_axes, q.R, Vec<Dim>(-n));
-  if (!kp || !kq) return c;  // invalid_shape (not reached for valid shapes)
-  c.K_p = kp.value().K;
-  c.K_q = kq.value().K;
+  c.K_p = curvature_at_normal(p, n);
+  c.K_q = curvature_at_normal(q, Vec<Dim>(-n));
+  if (!((c.K_p - c.K_p).array() == 0.0).all() || !((c.K_q - c.K_q).array() == 0.0).all())
+    return c;  // invalid_shape: finite semi-axes whose curvature overflows
   c.status = ContactStatus::touching;
   return c;
 }

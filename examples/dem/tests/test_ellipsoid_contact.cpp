@@ -1,7 +1,8 @@
 // Tests of the ellipse/ellipsoid contact solver (shapes/ellipsoid_contact.hpp): spheres and
 // axis-aligned pairs against closed forms, constructed random contacts with a known normal and
 // overlap, the normal normal to both surfaces, p <-> q relabelling, rigid-motion invariance,
-// 2D = 3D embedding, and the statuses of separated, too deep, unconverged and invalid input.
+// 2D = 3D embedding, the statuses of separated, too deep, unconverged and invalid input, the
+// early stop for pairs apart (stop_when_separated) and curvature_at_normal = the library's K.
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <Eigen/LU>
@@ -217,6 +218,75 @@ TEMPLATE_TEST_CASE_SIG("ellipsoid contact: the solver's radii are the pseudo-inv
   }
 }
 
+TEMPLATE_TEST_CASE_SIG("ellipsoid contact: curvature_at_normal is ellipsoid_at_normal's K bitwise",
+                       "[shapes][contact]", ((int Dim), Dim), 2, 3) {
+  std::mt19937 rng(18008);
+  for (int k = 0; k < 50; ++k) {
+    const auto s = constructed_pair<Dim>(rng, 3.0, 0.0);
+    const Mat<Dim> lib = rollkin::ellipsoid_at_normal(s.p.semi_axes, s.p.R, s.n).value().K;
+    const Mat<Dim> own = curvature_at_normal(s.p, s.n);
+    CHECK((own.array() == lib.array()).all());
+  }
+}
+
+TEMPLATE_TEST_CASE_SIG("ellipsoid contact: stop_when_separated rejects only pairs apart",
+                       "[shapes][contact]", ((int Dim), Dim), 2, 3) {
+  // Seeded random poses with overlaps from -0.05 (apart by 5 % of the semi-axis) to +0.01, from
+  // the centre line and from a warm normal off by ~0.05 rad. Every pair the early stop rejects
+  // is apart: the gap along its normal, computed here from the surface points, is positive and
+  // at most the exact gap. Every other pair comes out bitwise as without the early stop.
+  std::mt19937 rng(18009);
+  std::uniform_real_distribution<double> u(0, 1);
+  ContactSolverOptions stop;
+  stop.stop_when_separated = true;
+  int rejected = 0, touching = 0, apart_not_rejected = 0;
+  for (int k = 0; k < 200; ++k) {
+    CAPTURE(k);
+    auto s = constructed_pair<Dim>(rng, 2.0, 0.0);
+    const double delta = -0.05 + 0.06 * u(rng);
+    s.q.centre -= delta * s.n;  // the constructed pair has δ = 0 along s.n
+    const Vec<Dim> warm = k % 2 ? Vec<Dim>((s.n + 0.05 * random_unit<Dim>(rng)).normalized())
+                                : Vec<Dim>::Zero();
+    const auto exact = ellipsoid_contact(s.p, s.q, warm);
+    const auto early = ellipsoid_contact(s.p, s.q, warm, stop);
+    REQUIRE((exact.status == ContactStatus::touching || exact.status == ContactStatus::separated));
+    CHECK(exact.status == (delta >= 0 ? ContactStatus::touching : ContactStatus::separated));
+    if (early.status == ContactStatus::separated && early.iterations < exact.iterations) {
+      ++rejected;
+      REQUIRE(exact.status == ContactStatus::separated);
+      const Vec<Dim> x_p = point_with_normal(s.p, early.n);
+      const Vec<Dim> x_q = point_with_normal(s.q, Vec<Dim>(-early.n));
+      const double gap = early.n.dot(x_q - x_p);  // the gap along the early normal
+      CHECK(gap > 0);
+      CHECK(gap == Catch::Approx(-early.overlap).margin(1e-13));
+      CHECK(-early.overlap <= -exact.overlap + 1e-13);  // a lower bound of the exact gap
+    } else {
+      apart_not_rejected += exact.status == ContactStatus::separated;
+      touching += exact.touching();
+      CHECK(early.status == exact.status);
+      CHECK(early.iterations == exact.iterations);
+      CHECK((early.n.array() == exact.n.array()).all());
+      CHECK(early.overlap == exact.overlap);
+      CHECK((early.K_p.array() == exact.K_p.array()).all());
+      CHECK((early.K_q.array() == exact.K_q.array()).all());
+    }
+  }
+  CHECK(rejected > 40);  // the early stop saves iterations on most pairs apart
+  CHECK(touching > 20);
+  WARN(rejected << " pairs rejected early, " << apart_not_rejected
+                << " apart at the same iteration count, " << touching << " touching");
+  // touching at one point (δ = 0) is a contact, a gap of 1e-12 is not
+  Vec<Dim> A = Vec<Dim>::Constant(0.5);
+  A(0) = 3;
+  const Mat<Dim> I = Mat<Dim>::Identity();
+  const auto p = make_body<Dim>(Vec<Dim>::Zero(), I, A);
+  CHECK(ellipsoid_contact(p, make_body<Dim>(Vec<Dim>::Unit(1), I, A), Vec<Dim>::Zero(), stop)
+            .status == ContactStatus::touching);
+  CHECK(ellipsoid_contact(p, make_body<Dim>(Vec<Dim>::Unit(1) * (1 + 1e-12), I, A),
+                          Vec<Dim>::Zero(), stop)
+            .status == ContactStatus::separated);
+}
+
 TEMPLATE_TEST_CASE_SIG("ellipsoid contact: p <-> q flips n, a rigid motion of both moves it",
                        "[shapes][contact]", ((int Dim), Dim), 2, 3) {
   std::mt19937 rng(18004);
@@ -356,6 +426,20 @@ TEMPLATE_TEST_CASE_SIG("ellipsoid contact: separated, too deep, not converged, i
     bad = p;
     bad.R *= 1.01;  // not a rotation
     CHECK(ellipsoid_contact(p, bad).status == ContactStatus::invalid_shape);
+    const double inf = std::numeric_limits<double>::infinity();
+    for (const double v : {nan, inf, -inf}) {
+      bad = p;
+      bad.R(Dim - 1, 0) = v;
+      CHECK(ellipsoid_contact(p, bad).status == ContactStatus::invalid_shape);
+      bad = p;
+      bad.semi_axes(Dim - 1) = v;
+      CHECK(ellipsoid_contact(bad, p).status == ContactStatus::invalid_shape);
+    }
+    bad = p;
+    bad.R(Dim - 1, 0) = 2e-9;  // RᵀR − I off by 2e-9 (tolerance 1e-9); 5e-10 passes
+    CHECK(ellipsoid_contact(p, bad).status == ContactStatus::invalid_shape);
+    bad.R(Dim - 1, 0) = 5e-10;
+    CHECK(ellipsoid_contact(p, bad).status != ContactStatus::invalid_shape);
     bad = p;
     bad.R(0, 0) = -1;  // a reflection
     if constexpr (Dim == 3) bad.R(1, 1) = 1;
