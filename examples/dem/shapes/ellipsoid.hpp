@@ -30,15 +30,14 @@ struct Ellipsoid {
 };
 
 /// Semi-axes finite and positive, centre finite, R a proper rotation to 1e-9 (every entry of
-/// RᵀR − I within 1e-9, det R > 0). Written out entry by entry: the solver checks both bodies of
-/// every pair, and Eigen's `RᵀR` and `determinant()` cost several times as much.
+/// RᵀR − I within 1e-9, det R > 0; a NaN or Inf in R fails that test). Written out entry by
+/// entry: the solver checks both bodies of every pair, and Eigen's `RᵀR` and `determinant()`
+/// cost several times as much.
 template <int Dim>
 bool valid(const Ellipsoid<Dim>& e) {
   double nonfinite = 0;  // x − x is 0 for a finite x and NaN for ±Inf or NaN
-  for (int i = 0; i < Dim; ++i) {
+  for (int i = 0; i < Dim; ++i)
     nonfinite += (e.centre(i) - e.centre(i)) + (e.semi_axes(i) - e.semi_axes(i));
-    for (int j = 0; j < Dim; ++j) nonfinite += e.R(i, j) - e.R(i, j);
-  }
   if (!(nonfinite == 0)) return false;
   for (int i = 0; i < Dim; ++i)
     if (!(e.semi_axes(i) > 0.0)) return false;
