@@ -192,6 +192,15 @@ void check_shaped_probe(const Params& p, double phi, double tol) {
   CHECK(last.sum_abs == Catch::Approx(ref).epsilon(tol));
   CHECK(std::abs(round - ref) > 1e3 * tol * ref);  // the control: the shapes' geometry matters
 }
+/// Rolling and twisting resistance on.
+template <int Dim>
+void rolling_on(System<Dim>& s) {
+  s.law.kr = 1e5;
+  s.law.gamma_r = 50;
+  s.law.mu_r = 0.1;
+  s.law.ktw = 500;
+  s.law.mu_tw = 0.1;
+}
 }  // namespace
 
 #ifdef _OPENMP
@@ -199,11 +208,7 @@ TEST_CASE("3D results do not depend on the number of threads (bitwise)", "[dem][
   auto run = [](int threads) {
     omp_set_num_threads(threads);
     System<3> s = loaded_cloud<3>(1200, 10.0, 5);
-    s.law.kr = 1e5;  // rolling and twisting resistance on
-    s.law.gamma_r = 50;
-    s.law.mu_r = 0.1;
-    s.law.ktw = 500;
-    s.law.mu_tw = 0.1;
+    rolling_on(s);
     s.prepare();
     REQUIRE(s.parallel());
     InSituSums probe;
@@ -226,6 +231,45 @@ TEST_CASE("3D results do not depend on the number of threads (bitwise)", "[dem][
   CHECK(a.cand.walks > 0);  // the candidates' walk (candidates.hpp) was threaded too
   CHECK(a.cand.walks == b.cand.walks);
   CHECK(a.cand.records == b.cand.records);
+}
+#endif
+
+#if ROLLKIN_SIMD_DISPATCH
+TEMPLATE_TEST_CASE_SIG("pass 1's VEX clone gives the generic code's bits", "[dem][vex]",
+                       ((int Dim), Dim), 2, 3) {
+  if (!rollkin::detail::SimdPaths::get().avx) return;  // the clone needs AVX (force_pass_vex.hpp)
+  System<Dim> s = loaded_cloud<Dim>(500, Dim == 3 ? 7.5 : 24.0, 11);
+  rolling_on(s);
+  s.prepare();
+  for (int k = 0; k < 40; ++k) s.step();
+  const Mat<Dim> L = s.Hdot * s.H.inverse();
+  Vec<Dim> shift[kImages<Dim>];
+  for (int c = 0; c < kImages<Dim>; ++c) shift[c] = s.H * image_of_code<Dim>(c);
+  auto pass1 = [&](System<Dim>& q, bool vex) {
+    q.cand.prepare_full(q.size(), q.list.entries.size());
+    RowsPass<Dim> pass{q.x, q.v, q.w, q.rad, q.f, q.t, q.list, q.cand, q.law.spring(), q.dt};
+    typename RowsPass<Dim>::BlockSums out;
+    run_rows<true, false>(pass, vex, 0, q.size(), L, shift, out);
+    return out;
+  };
+  System<Dim> a = s, b = s;
+  const auto oa = pass1(a, false), ob = pass1(b, true);
+  REQUIRE(oa.nc > 200);
+  CHECK(oa.nc == ob.nc);
+  CHECK(oa.sig == ob.sig);
+  CHECK(oa.fc == ob.fc);
+  CHECK(a.f == b.f);
+  CHECK(a.t == b.t);
+  bool same_j = a.list.jside.size() == b.list.jside.size();
+  for (std::size_t k = 0; same_j && k < a.list.jside.size(); ++k)
+    same_j = a.list.jside[k].f == b.list.jside[k].f && a.list.jside[k].t == b.list.jside[k].t;
+  CHECK(same_j);
+  for (int k = 0; k < 20; ++k) {  // the histories too: the clone's run continues bitwise
+    pass1(a, false);
+    pass1(b, true);
+  }
+  CHECK(a.f == b.f);
+  CHECK(a.t == b.t);
 }
 #endif
 
