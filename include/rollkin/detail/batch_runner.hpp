@@ -80,6 +80,28 @@ struct BlockOps {
   template <SimdPath P>
   static ROLLKIN_INLINE void gather_aos(const SphereBatch<S, D, I>& in, std::ptrdiff_t k0, std::ptrdiff_t nb,
                                         Block& bl, SimdTag<P> path) {
+    if constexpr (P == SimdPath::generic) {  // one contact at a time: fewer instructions in scalar code
+      for (std::ptrdiff_t b = 0; b < nb; ++b) {
+        const std::ptrdiff_t k = k0 + b;
+        const auto p = static_cast<std::ptrdiff_t>(in.p(0, k)), q = static_cast<std::ptrdiff_t>(in.q(0, k));
+        const S *xp = in.x.data + p * in.x.item_stride, *xq = in.x.data + q * in.x.item_stride;
+        const S *vp = in.v.data + p * in.v.item_stride, *vq = in.v.data + q * in.v.item_stride;
+        const S *wp = in.omega.data + p * in.omega.item_stride, *wq = in.omega.data + q * in.omega.item_stride;
+        for (std::size_t c = 0; c < uD; ++c) {
+          bl.xp[c][b] = xp[c];
+          bl.xq[c][b] = xq[c];
+          bl.vp[c][b] = vp[c];
+          bl.vq[c][b] = vq[c];
+        }
+        for (std::size_t c = 0; c < uR; ++c) {
+          bl.wp[c][b] = wp[c];
+          bl.wq[c][b] = wq[c];
+        }
+        bl.rp[b] = in.radius(0, p);
+        bl.rq[b] = in.radius(0, q);
+      }
+      return;
+    }
     std::ptrdiff_t ip[kBatchBlock], iq[kBatchBlock];
     for (std::ptrdiff_t b = 0; b < nb; ++b) {
       ip[b] = static_cast<std::ptrdiff_t>(in.p(0, k0 + b));
