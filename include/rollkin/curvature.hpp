@@ -108,6 +108,17 @@ SurfacePoint<S, D> ellipsoid_body_point(const Vec<S, D>& A, const Mat<S, D>& R,
   const Mat<S, D> Kb = -P * Minv_diag.cwiseInverse().asDiagonal() * P / g;
   return SurfacePoint<S, D>{R * X, R * N, R * Kb * R.transpose()};
 }
+/// `ellipsoid_body_point` at the body point whose outward unit normal is `normal` (global
+/// axes): `X = (A² ∘ m)/√(Σ A_i² m_i²)`, `m = Rᵀ normal` (theory §1), without input checks.
+template <class S, int D>
+SurfacePoint<S, D> ellipsoid_point_at_normal(const Vec<S, D>& A, const Mat<S, D>& R,
+                                             const Vec<S, D>& normal) {
+  using std::sqrt;
+  const Vec<S, D> m = R.transpose() * normal;
+  const Vec<S, D> A2 = A.cwiseProduct(A);
+  const Vec<S, D> X = A2.cwiseProduct(m) / sqrt(A2.dot(m.cwiseProduct(m)));
+  return ellipsoid_body_point<S, D>(A, R, X);
+}
 /// Every member finite.
 template <class S, int D>
 bool all_finite(const SurfacePoint<S, D>& sp) {
@@ -155,7 +166,6 @@ Checked<SurfacePoint<typename E1::Scalar, E1::RowsAtCompileTime>> ellipsoid_at_n
   using S = typename E1::Scalar;
   constexpr int D = E1::RowsAtCompileTime;
   detail::check_dim<D>();
-  using std::sqrt;
   using SP = SurfacePoint<S, D>;
   const SP zero{Vec<S, D>::Zero(), Vec<S, D>::Unit(0), Mat<S, D>::Zero()};
   const Vec<S, D> A = semi_axes, nrm = normal;
@@ -165,10 +175,7 @@ Checked<SurfacePoint<typename E1::Scalar, E1::RowsAtCompileTime>> ellipsoid_at_n
   if (!detail::all_finite(Rm)) return {zero, Status::non_finite_input};
   const Status unit = detail::unit_vector_status(nrm);
   if (unit != Status::ok) return {zero, unit};
-  const Vec<S, D> m = Rm.transpose() * nrm;
-  const Vec<S, D> A2 = A.cwiseProduct(A);
-  const Vec<S, D> X = A2.cwiseProduct(m) / sqrt(A2.dot(m.cwiseProduct(m)));
-  const SP sp = detail::ellipsoid_body_point<S, D>(A, Rm, X);
+  const SP sp = detail::ellipsoid_point_at_normal<S, D>(A, Rm, nrm);
   if (!detail::all_finite(sp)) return {zero, Status::non_finite_result};
   return {sp, Status::ok};
 }

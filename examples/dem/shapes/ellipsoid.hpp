@@ -76,15 +76,12 @@ Support<Dim> support(const Mat<Dim>& B, const Vec<Dim>& n) {
 }
 
 /// The curvature tensor K (theory §1) at the point of `e` whose outward unit normal is `n`:
-/// `rollkin::ellipsoid_at_normal(e.semi_axes, e.R, n).value().K` bitwise (the same arithmetic,
-/// a test), without its input checks, which `valid(e)` and a unit n already passed. A finite
+/// `rollkin::ellipsoid_at_normal(e.semi_axes, e.R, n).value().K` bitwise (its arithmetic,
+/// `detail::ellipsoid_point_at_normal`; a test), without its input checks, which `valid(e)` and a unit n already passed. A finite
 /// input can still overflow: the caller checks that K is finite.
 template <int Dim>
 Mat<Dim> curvature_at_normal(const Ellipsoid<Dim>& e, const Vec<Dim>& n) {
-  const Vec<Dim> m = e.R.transpose() * n;
-  const Vec<Dim> A2 = e.semi_axes.cwiseProduct(e.semi_axes);
-  const Vec<Dim> X = A2.cwiseProduct(m) / std::sqrt(A2.dot(m.cwiseProduct(m)));
-  return rollkin::detail::ellipsoid_body_point<double, Dim>(e.semi_axes, e.R, X).K;
+  return rollkin::detail::ellipsoid_point_at_normal<double, Dim>(e.semi_axes, e.R, n).K;
 }
 
 /// Area (2D) or volume (3D) of the body: π a b, 4/3 π a b c.

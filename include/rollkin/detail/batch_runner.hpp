@@ -16,6 +16,7 @@
 #include "../batch_views.hpp"
 #include "../config.hpp"
 #include "batch_simd.hpp"
+#include "batch_transpose.hpp"
 #include "../modes.hpp"
 #include "../motion.hpp"
 #include "sphere_checks.hpp"
