@@ -16,6 +16,7 @@
 #include <string>
 
 #include "support/catch.hpp"
+#include "support/contact_pairs.hpp"
 #include "support/independent_helpers.hpp"
 #include "support/measures.hpp"
 
@@ -40,40 +41,6 @@ rk::PairMotion<S, D> superpose(const rk::Contact<S, D>& c, const rk::PairMotion<
   return rk::PairMotion<S, D>{V<S, D>(m.du_p + dw + rot_x<S, D>(dO, c.x_p())),
                               V<S, D>(m.du_q + dw + rot_x<S, D>(dO, c.x_q())),
                               Rv<S, D>(m.dth_p + dO), Rv<S, D>(m.dth_q + dO)};
-}
-
-/// Sphere/disk pair (theory §1): p of radius rp centred at x0, q of radius rq on the far side
-/// of n; the reference points are the centres moved by ecc_p, ecc_q (material points).
-template <class S, int D>
-rk::Contact<S, D> sphere_pair(const V<S, D>& x0, const V<S, D>& n, S rp, S rq,
-                              const V<S, D>& ecc_p = V<S, D>::Zero(),
-                              const V<S, D>& ecc_q = V<S, D>::Zero()) {
-  const Mt<S, D> P = Mt<S, D>::Identity() - n * n.transpose();
-  const V<S, D> xc = x0 + rp * n;
-  const V<S, D> xq = xc + rq * n;
-  const auto c = rk::make_contact(V<S, D>(x0 + ecc_p), V<S, D>(xq + ecc_q), xc, n,
-                                  Mt<S, D>(-P / rp), Mt<S, D>(-P / rq));
-  REQUIRE(c.ok());
-  return c.value();
-}
-
-/// Two ellipsoids (ellipses in 2D) touching at x_c with normal n (theory §1 recipe through
-/// rollkin::ellipsoid_at_normal); reference points at the centroids.
-template <class S, int D>
-rk::Contact<S, D> ellipsoid_pair(rt::Random& rng) {
-  const V<S, D> n = random_unit<S, D>(rng);
-  const V<S, D> Ap = (V<S, D>::Constant(S(1.25)) + S(0.75) * rng.template vector<V<S, D>>()).eval();
-  const V<S, D> Aq = (V<S, D>::Constant(S(1.25)) + S(0.75) * rng.template vector<V<S, D>>()).eval();
-  const Mt<S, D> Rp = random_rotation<S, D>(rng), Rq = random_rotation<S, D>(rng);
-  const auto sp = rk::ellipsoid_at_normal(Ap, Rp, n);
-  const auto sq = rk::ellipsoid_at_normal(Aq, Rq, V<S, D>(-n));
-  REQUIRE(sp.ok());
-  REQUIRE(sq.ok());
-  const V<S, D> xc = rng.template vector<V<S, D>>();
-  const auto c = rk::make_contact(V<S, D>(xc - sp.value().point), V<S, D>(xc - sq.value().point),
-                                  xc, n, sp.value().K, sq.value().K);
-  REQUIRE(c.ok());
-  return c.value();
 }
 
 template <class S>

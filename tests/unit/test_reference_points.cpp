@@ -13,6 +13,7 @@
 #include <string>
 
 #include "support/catch.hpp"
+#include "support/contact_pairs.hpp"
 #include "support/independent_helpers.hpp"
 #include "support/measures.hpp"
 
@@ -31,35 +32,6 @@ using Rv = rk::Rot<S, D>;
 template <class S>
 double tol() {
   return rt::default_tolerance<S>();
-}
-
-template <class S, int D>
-rk::Contact<S, D> sphere_pair(const V<S, D>& x0, const V<S, D>& n, S rp, S rq,
-                              const V<S, D>& ecc_p = V<S, D>::Zero(),
-                              const V<S, D>& ecc_q = V<S, D>::Zero()) {
-  const Mt<S, D> P = Mt<S, D>::Identity() - n * n.transpose();
-  const V<S, D> xc = x0 + rp * n;
-  const V<S, D> xq = xc + rq * n;
-  const auto c = rk::make_contact(V<S, D>(x0 + ecc_p), V<S, D>(xq + ecc_q), xc, n,
-                                  Mt<S, D>(-P / rp), Mt<S, D>(-P / rq));
-  REQUIRE(c.ok());
-  return c.value();
-}
-
-template <class S, int D>
-rk::Contact<S, D> ellipsoid_pair(rt::Random& rng) {
-  const V<S, D> n = random_unit<S, D>(rng);
-  const V<S, D> Ap = (V<S, D>::Constant(S(1.25)) + S(0.75) * rng.template vector<V<S, D>>()).eval();
-  const V<S, D> Aq = (V<S, D>::Constant(S(1.25)) + S(0.75) * rng.template vector<V<S, D>>()).eval();
-  const auto sp = rk::ellipsoid_at_normal(Ap, random_rotation<S, D>(rng), n);
-  const auto sq = rk::ellipsoid_at_normal(Aq, random_rotation<S, D>(rng), V<S, D>(-n));
-  REQUIRE(sp.ok());
-  REQUIRE(sq.ok());
-  const V<S, D> xc = rng.template vector<V<S, D>>();
-  const auto c = rk::make_contact(V<S, D>(xc - sp.value().point), V<S, D>(xc - sq.value().point),
-                                  xc, n, sp.value().K, sq.value().K);
-  REQUIRE(c.ok());
-  return c.value();
 }
 
 /// Three kinds of geometry: spheres/disks 1:3 with centre references, the same with off-centre

@@ -10,6 +10,7 @@
 #include <cmath>
 
 #include "support/catch.hpp"
+#include "support/contact_pairs.hpp"
 #include "support/independent_helpers.hpp"
 
 namespace {
@@ -50,37 +51,6 @@ V<S, D> random_tangent(const V<S, D>& n, rt::Random& rng) {
 template <class S, int D>
 Mt<S, D> sphere_K(S rho, const V<S, D>& n) {  // own: K = −P/ρ (theory §1; ρ < 0: a cup)
   return (-(Mt<S, D>::Identity() - n * n.transpose()) / rho).eval();
-}
-
-/// Spheres/disks touching: p radius rp centred at x0, q radius rq, normal n; reference points
-/// at the centres moved by ecc_p, ecc_q.
-template <class S, int D>
-rk::Contact<S, D> sphere_pair(const V<S, D>& x0, const V<S, D>& n, S rp, S rq,
-                              const V<S, D>& ecc_p = V<S, D>::Zero(),
-                              const V<S, D>& ecc_q = V<S, D>::Zero()) {
-  const V<S, D> xc = x0 + rp * n;
-  const V<S, D> xq = xc + rq * n;
-  const auto c = rk::make_contact(V<S, D>(x0 + ecc_p), V<S, D>(xq + ecc_q), xc, n,
-                                  sphere_K<S, D>(rp, n), sphere_K<S, D>(rq, n));
-  REQUIRE(c.ok());
-  return c.value();
-}
-
-/// Two ellipsoids (ellipses) touching at x_c, centroids as reference points.
-template <class S, int D>
-rk::Contact<S, D> ellipsoid_pair(rt::Random& rng, S spread = S(0.75)) {
-  const V<S, D> n = random_unit<S, D>(rng);
-  const V<S, D> Ap = (V<S, D>::Constant(S(0.5) + spread) + spread * rng.template vector<V<S, D>>()).eval();
-  const V<S, D> Aq = (V<S, D>::Constant(S(0.5) + spread) + spread * rng.template vector<V<S, D>>()).eval();
-  const auto sp = rk::ellipsoid_at_normal(Ap, random_rotation<S, D>(rng), n);
-  const auto sq = rk::ellipsoid_at_normal(Aq, random_rotation<S, D>(rng), V<S, D>(-n));
-  REQUIRE(sp.ok());
-  REQUIRE(sq.ok());
-  const V<S, D> xc = rng.template vector<V<S, D>>();
-  const auto c = rk::make_contact(V<S, D>(xc - sp.value().point), V<S, D>(xc - sq.value().point),
-                                  xc, n, sp.value().K, sq.value().K);
-  REQUIRE(c.ok());
-  return c.value();
 }
 
 // ---- independent reference implementation of the raw eq. (8) ---------------------------
