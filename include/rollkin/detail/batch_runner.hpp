@@ -103,12 +103,16 @@ struct BlockOps {
       }
       return;
     }
+    // The indices and radii, and the next block's q rows asked for (prefetch_q_rows), which also
+    // keeps this loop scalar (GCC vectorised it into lane extracts and inserts).
     std::ptrdiff_t ip[kBatchBlock], iq[kBatchBlock];
+    const std::ptrdiff_t k_next = k0 + nb, n_next = std::min(nb, in.count - k_next);
     for (std::ptrdiff_t b = 0; b < nb; ++b) {
       ip[b] = static_cast<std::ptrdiff_t>(in.p(0, k0 + b));
       iq[b] = static_cast<std::ptrdiff_t>(in.q(0, k0 + b));
       bl.rp[b] = in.radius(0, ip[b]);
       bl.rq[b] = in.radius(0, iq[b]);
+      if (b < n_next) prefetch_q_rows(in, k_next + b);
     }
     gather_columns<S, D>(in.x.data, in.x.item_stride, ip, nb, bl.xp, path);
     gather_columns<S, D>(in.x.data, in.x.item_stride, iq, nb, bl.xq, path);
@@ -116,6 +120,17 @@ struct BlockOps {
     gather_columns<S, D>(in.v.data, in.v.item_stride, iq, nb, bl.vq, path);
     gather_columns<S, R>(in.omega.data, in.omega.item_stride, ip, nb, bl.wp, path);
     gather_columns<S, R>(in.omega.data, in.omega.item_stride, iq, nb, bl.wq, path);
+  }
+  /// Asks for contact k's rows of x, v and ω at q (AoS arrays) for reading, into L2
+  /// (`__builtin_prefetch`), during the block before k's, so that their misses overlap that
+  /// block's compute rather than stall k's gather. At q only: a contact list from a neighbour
+  /// list runs over p in order, which the hardware prefetcher follows, while q jumps (asking for
+  /// p's rows too was slower in an interleaved run: float 8.0 → 8.9 ms per 2^20 contacts).
+  static ROLLKIN_INLINE void prefetch_q_rows(const SphereBatch<S, D, I>& in, std::ptrdiff_t k) {
+    const auto q = static_cast<std::ptrdiff_t>(in.q(0, k));
+    __builtin_prefetch(in.x.data + q * in.x.item_stride, 0, 1);
+    __builtin_prefetch(in.v.data + q * in.v.item_stride, 0, 1);
+    __builtin_prefetch(in.omega.data + q * in.omega.item_stride, 0, 1);
   }
   static ROLLKIN_INLINE void gather_strided(const SphereBatch<S, D, I>& in, std::ptrdiff_t k0, std::ptrdiff_t nb,
                                             Block& bl) {
@@ -297,14 +312,20 @@ struct BatchRunner {
     Ops::gather(in, k0, nb, bl, path);
     Ops::block_roots(nb, bl, Kernel::needs_basis, path);
     compute(nb, bl, v, bad);
-    for (std::ptrdiff_t b = 0; b < nb; ++b) {
-      Status s = Status::ok;
-      if (bad[b]) {
-        S y[uW];
-        s = Ops::template reference<Kernel>(bl, b, y);
-        for (int w = 0; w < W; ++w) v[w][b] = y[w];
+    unsigned any_bad = 0;  // a block with no failed lane (the usual case) writes its statuses at once
+    for (std::ptrdiff_t b = 0; b < nb; ++b) any_bad |= bad[b];
+    if (any_bad == 0) {
+      if (status) std::fill(status + k0, status + k0 + nb, Status::ok);
+    } else {
+      for (std::ptrdiff_t b = 0; b < nb; ++b) {
+        Status s = Status::ok;
+        if (bad[b]) {
+          S y[uW];
+          s = Ops::template reference<Kernel>(bl, b, y);
+          for (int w = 0; w < W; ++w) v[w][b] = y[w];
+        }
+        if (status) status[k0 + b] = s;
       }
-      if (status) status[k0 + b] = s;
     }
     Ops::template scatter<W>(v, out, k0, nb, path);
   }

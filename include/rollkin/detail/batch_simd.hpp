@@ -145,9 +145,8 @@ typedef float SqrtPs8 __attribute__((__vector_size__(32)));
 /// correctly rounded, as std::sqrt's sqrtss/sd). Not Eigen's packet sqrt: with AVX-512 and
 /// Eigen's default EIGEN_FAST_MATH it is an rsqrt14 approximation and two Newton steps, a few
 /// ulp off. A plain loop of std::sqrt does not vectorise (errno). `generic`: 256 bits where the
-/// TU enables AVX, else 128 (SSE2); other types and targets: std::sqrt per lane. The AVX-512
-/// path also takes 256 bits at a time (the same roots; the 512-bit builtins differ between GCC
-/// and Clang), two square roots per contact among its hundreds of operations.
+/// TU enables AVX, else 128 (SSE2); other types and targets: std::sqrt per lane. `avx2`: 256
+/// bits; `avx512`: 512 bits, then 256 for the last lanes.
 template <class S>
 ROLLKIN_INLINE void sqrt_lanes(S* a, std::ptrdiff_t nb, SimdTag<SimdPath::generic>) {
   std::ptrdiff_t b = 0;
@@ -169,7 +168,7 @@ ROLLKIN_INLINE void sqrt_lanes(S* a, std::ptrdiff_t nb, SimdTag<SimdPath::generi
 }
 
 #if ROLLKIN_SIMD_DISPATCH
-/// The AVX2 and AVX-512 paths (256-bit roots, see above).
+/// The AVX2 path (256-bit roots, see above).
 // Not ROLLKIN_INLINE: Clang rejects an always-inline function with target features called from
 // one without (the block function's inlined body); a call per block, inlined where it can be.
 template <class S>
@@ -183,10 +182,30 @@ ROLLKIN_TARGET_AVX2 inline void sqrt_lanes(S* a, std::ptrdiff_t nb, SimdTag<Simd
   using std::sqrt;
   for (; b < nb; ++b) a[b] = sqrt(a[b]);
 }
+/// The builtins' 512-bit vector types (<immintrin.h>'s __v8df, __v16sf) and their square roots,
+/// spelt differently by GCC (a masked form: every lane kept) and Clang; 4: the current rounding
+/// mode (_MM_FROUND_CUR_DIRECTION), so the same correctly rounded roots as sqrtpd/sqrtps.
+typedef double SqrtPd8 __attribute__((__vector_size__(64)));
+typedef float SqrtPs16 __attribute__((__vector_size__(64)));
+#if defined(__clang__)
+#define ROLLKIN_SQRTPD512(v) __builtin_ia32_sqrtpd512(v, 4)
+#define ROLLKIN_SQRTPS512(v) __builtin_ia32_sqrtps512(v, 4)
+#else
+#define ROLLKIN_SQRTPD512(v) __builtin_ia32_sqrtpd512_mask(v, v, static_cast<char>(-1), 4)
+#define ROLLKIN_SQRTPS512(v) __builtin_ia32_sqrtps512_mask(v, v, static_cast<short>(-1), 4)
+#endif
 template <class S>
 ROLLKIN_TARGET_AVX512 inline void sqrt_lanes(S* a, std::ptrdiff_t nb, SimdTag<SimdPath::avx512>) {
-  sqrt_lanes(a, nb, SimdTag<SimdPath::avx2>{});
+  std::ptrdiff_t b = 0;
+  if constexpr (std::is_same_v<S, double>) {
+    ROLLKIN_SQRT_LANES(SqrtPd8, ROLLKIN_SQRTPD512)
+  } else if constexpr (std::is_same_v<S, float>) {
+    ROLLKIN_SQRT_LANES(SqrtPs16, ROLLKIN_SQRTPS512)
+  }
+  sqrt_lanes(a + b, nb - b, SimdTag<SimdPath::avx2>{});  // the last < 8 (16) lanes
 }
+#undef ROLLKIN_SQRTPD512
+#undef ROLLKIN_SQRTPS512
 #endif
 #if ROLLKIN_X86_BUILTINS
 #undef ROLLKIN_SQRT_LANES
