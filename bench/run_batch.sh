@@ -11,7 +11,8 @@
 #
 # usage: bench/run_batch.sh [extra Google Benchmark flags]
 # env:   BUILD_DIR (default <repo>/build-bench-batch), CXX (default g++), REPS (default 5),
-#        BASELINE (a git revision; unset: this tree alone)
+#        BASELINE (a git revision; unset: this tree alone), NO_BUILD=1 (run the binaries an
+#        earlier run built in BUILD_DIR, e.g. to time them at another priority than the build)
 # Build: -std=c++17 -O3 -DNDEBUG -fopenmp, no -march (generic x86-64, as Debian's LAMMPS).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -20,6 +21,10 @@ cxx="${CXX:-g++}"
 reps="${REPS:-5}"
 mkdir -p "$build"
 compile() {  # compile <source tree> <exe>
+  if [[ -n "${NO_BUILD:-}" ]]; then
+    [[ -x "$2" ]] || { echo "run_batch.sh: NO_BUILD: $2 is missing" >&2; exit 1; }
+    return
+  fi
   echo "# building $2" >&2
   "$cxx" -std=c++17 -O3 -DNDEBUG -fopenmp -Wall -Wextra -Wpedantic -Wconversion -Wsign-conversion \
     -Wshadow -Werror -I"$1/include" -isystem /usr/include/eigen3 "$1/bench/bench_batch.cpp" \
@@ -30,8 +35,10 @@ names=(current)
 exes=("$build/rollkin_bench_batch")
 if [[ -n "${BASELINE:-}" ]]; then
   src="$build/baseline-src"
-  rm -rf "$src" && mkdir -p "$src"
-  git -C "$root" archive "$BASELINE" include bench | tar -x -C "$src"
+  if [[ -z "${NO_BUILD:-}" ]]; then
+    rm -rf "$src" && mkdir -p "$src"
+    git -C "$root" archive "$BASELINE" include bench | tar -x -C "$src"
+  fi
   compile "$src" "$build/rollkin_bench_batch_baseline"
   names+=(baseline)
   exes+=("$build/rollkin_bench_batch_baseline")
