@@ -17,9 +17,10 @@
 #       cmake --build build/split --target rollkin_lmp
 #       (the law's own call costs a few Ir more there than inlined)
 #
-# Time: the "Pair" row of LAMMPS's "MPI task timing breakdown" (wall seconds; on 2 ranks the
-# largest and the mean over the ranks) in ns per particle-step, 8,000 spheres, 1,000 steps,
-# every style once per repetition, the repetitions interleaved:
+# Time: the "Pair" row of LAMMPS's "MPI task timing breakdown" (timer full) in ns per
+# particle-step: its wall time (on 2 ranks the slowest rank's) and its CPU time summed over the
+# ranks (wall x %CPU, which other processes on the same vCPU do not lengthen); 8,000 spheres,
+# 1,000 steps, every style once per repetition, the repetitions interleaved, medians:
 #   bash bench/lammps/pair_cost.sh --time [--np 2] [--reps R] rollkin-lmp [rollkin-lmp-2 ...]
 #       1 rank pinned to vCPU 1 (taskset -c 1); 2 ranks bound to one vCPU each (mpirun --bind-to
 #       core). Several binaries (a before and an after) run the rollkin styles in the same
@@ -73,6 +74,7 @@ fix 1 all nve/sphere
 fix 2 all deform 1 x erate -0.03 y erate -0.03 z erate -0.03 remap x
 timestep 0.0005
 thermo 100
+$( ((time)) && echo "timer full" )
 run $steps
 EOF2
 t="tangential linear_history 800 0.5 0.5"
@@ -94,7 +96,10 @@ if ((time)); then
     local log="$work/log.$1.$2.$3"
     (cd "$work" && "${launch[@]}" "${bins[$2]}" -in in.pack -var pair "$1" -log "$log" -screen none > /dev/null 2>&1) ||
       { echo "the run of $1 with ${bins[$2]} failed: see $log" >&2; exit 1; }
-    awk -v n=$((atoms * steps)) '$1 == "Pair" && $2 == "|" { printf "%.1f %.1f\n", 1e9 * $7 / n, 1e9 * $5 / n; exit }' "$log"
+    # timer full: Pair | min | avg | max | %varavg | %CPU | %total; the CPU time of the ranks'
+    # Pair sections is np x avg x %CPU (%CPU printed to 0.1: exact to 0.05 / %CPU)
+    awk -v n=$((atoms * steps)) -v np="$np" '$1 == "Pair" && $2 == "|" {
+      printf "%.1f %.1f\n", 1e9 * $7 / n, 1e9 * np * $5 * $11 / 100 / n; exit }' "$log"
   }
   refs=(granular hooke_history) ours=(compatible default default_off)
   for ((rep = 0; rep < reps; rep++)); do
@@ -104,12 +109,12 @@ if ((time)); then
     done
   done
   med() { sort -g | awk '{ a[NR] = $1 } END { printf "%.1f", NR % 2 ? a[(NR + 1) / 2] : (a[NR / 2] + a[NR / 2 + 1]) / 2 }'; }
-  col=1 what="wall"
-  ((np > 1)) && what="the slowest rank's"
-  echo "Pair time ($what), ns per particle-step, median of $reps interleaved runs ($atoms spheres, $steps steps, $np rank(s)); load: $(cut -d' ' -f1-3 /proc/loadavg)"
+  what="wall"
+  ((np > 1)) && what="wall, the slowest rank's"
+  echo "Pair time, ns per particle-step (of all $atoms spheres), median of $reps interleaved runs ($steps steps, $np rank(s)); load: $(cut -d' ' -f1-3 /proc/loadavg)"
   for c in 1 2; do
-    ((c == 2 && np == 1)) && break
-    ((c == 2)) && echo && echo "the mean over the ranks:"
+    ((c == 1)) && echo "$what:"
+    ((c == 2)) && echo && echo "CPU (the ranks' Pair CPU time summed; unlike the wall time, not lengthened by other processes on the vCPU):"
     gm=$(awk -v c=$c '{ print $c }' "$work/t.granular.0" | med)
     hm=$(awk -v c=$c '{ print $c }' "$work/t.hooke_history.0" | med)
     echo "| binary | pair granular | compatible | default | gran/hooke/history | rolling and twisting off |"
@@ -122,8 +127,8 @@ if ((time)); then
     done
   done
   echo
-  echo "every run (ns per particle-step, $what):"
-  for f in "$work"/t.*; do echo "${f##*/t.}: $(awk '{ printf "%s ", $1 }' "$f")"; done
+  echo "every run (ns per particle-step, $what / CPU; the binaries numbered from 0):"
+  for f in "$work"/t.*; do echo "${f##*/t.}: $(awk '{ printf "%s/%s ", $1, $2 }' "$f")"; done
   exit 0
 fi
 
