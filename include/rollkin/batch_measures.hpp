@@ -151,10 +151,10 @@ struct MeasuresRunner {
     g.rho_p = bl.rp[b], g.rho_q = bl.rq[b], g.ell = bl.ell[b], g.reff = gb.reff[b], g.coupling = gb.coupling[b];
   }
 
-  template <class Kernel>
+  template <class Kernel, SimdPath P>
   static ROLLKIN_INLINE void output(const InputBlock<S, D>& bl, const GeometryBlock& gb,
                      const ArraySpan<S, Kernel::template width<D>>& out, Status* st, std::ptrdiff_t k0,
-                     std::ptrdiff_t nb) {
+                     std::ptrdiff_t nb, SimdTag<P> path) {
     constexpr int W = Kernel::template width<D>;
     if (!out) return;
     alignas(64) typename Ops::template Values<W> v;
@@ -183,32 +183,50 @@ struct MeasuresRunner {
         if (st[b] == Status::ok) st[b] = s;
       }
     }
-    Ops::template scatter<W>(v, out, k0, nb);
+    Ops::template scatter<W>(v, out, k0, nb, path);
   }
 
   /// The modes output for run-time options (no lambda: GCC would keep it out of line, compiled
   /// for the generic target).
+  template <SimdPath P>
   static ROLLKIN_INLINE void modes(const InputBlock<S, D>& bl, const GeometryBlock& gb, const Out& o, Status* st,
-                                   std::ptrdiff_t k0, std::ptrdiff_t nb) {
+                                   std::ptrdiff_t k0, std::ptrdiff_t nb, SimdTag<P> path) {
     using RC = RollingCoordinates;
     using GC = RigidCoordinates;
     if (o.options.rolling == RC::type1) {
       if (o.options.rigid == GC::branch)
-        output<DecomposeKernel<RC::type1, GC::branch>>(bl, gb, o.modes, st, k0, nb);
+        output<DecomposeKernel<RC::type1, GC::branch>>(bl, gb, o.modes, st, k0, nb, path);
       else
-        output<DecomposeKernel<RC::type1, GC::contact_mean>>(bl, gb, o.modes, st, k0, nb);
+        output<DecomposeKernel<RC::type1, GC::contact_mean>>(bl, gb, o.modes, st, k0, nb, path);
     } else if (o.options.rigid == GC::branch) {
-      output<DecomposeKernel<RC::type3, GC::branch>>(bl, gb, o.modes, st, k0, nb);
+      output<DecomposeKernel<RC::type3, GC::branch>>(bl, gb, o.modes, st, k0, nb, path);
     } else {
-      output<DecomposeKernel<RC::type3, GC::contact_mean>>(bl, gb, o.modes, st, k0, nb);
+      output<DecomposeKernel<RC::type3, GC::contact_mean>>(bl, gb, o.modes, st, k0, nb, path);
     }
+  }
+
+  /// `BlockOps::prefetch_output` of every requested output (it acts on packed AoS ones only), as
+  /// batch.hpp's kernels do (no lambda, as in `modes`).
+  template <int W>
+  static ROLLKIN_INLINE void prefetch(const ArraySpan<S, W>& out, std::ptrdiff_t k0, std::ptrdiff_t nb) {
+    if (out) Ops::template prefetch_output<W>(out, k0, nb);
+  }
+  static ROLLKIN_INLINE void prefetch_outputs(const Out& o, std::ptrdiff_t k0, std::ptrdiff_t nb) {
+    prefetch(o.normal, k0, nb), prefetch(o.basis, k0, nb), prefetch(o.modes, k0, nb);
+    prefetch(o.deformation, k0, nb), prefetch(o.normal_deformation, k0, nb);
+    prefetch(o.tangential_deformation, k0, nb), prefetch(o.relative_rotation, k0, nb);
+    prefetch(o.rolling_type1_cross_n, k0, nb);
+    if constexpr (D == 3) prefetch(o.twist, k0, nb);
+    prefetch(o.rolling_type3, k0, nb), prefetch(o.rolling_type2_vector, k0, nb);
+    prefetch(o.contact_travel, k0, nb), prefetch(o.rigid_coordinates, k0, nb);
   }
 
   template <SimdPath P>
   static ROLLKIN_INLINE void block_on(const SphereBatch<S, D, I>& in, const Out& o, Status* status, std::ptrdiff_t k0,
                                       std::ptrdiff_t nb, SimdTag<P> path) {
     InputBlock<S, D> bl;
-    Ops::gather(in, k0, nb, bl);
+    prefetch_outputs(o, k0, nb);
+    Ops::gather(in, k0, nb, bl, path);
     const bool basis = bool(o.basis) || bool(o.modes);
     Ops::block_roots(nb, bl, basis, path);
     GeometryBlock gb;
@@ -218,19 +236,19 @@ struct MeasuresRunner {
       store_lanes<false>(bl, nb, gb);
     Status st[static_cast<std::size_t>(kBatchBlock)];
     for (std::ptrdiff_t b = 0; b < nb; ++b) st[b] = Status::ok;
-    output<NormalKernel>(bl, gb, o.normal, st, k0, nb);
-    output<BasisKernel>(bl, gb, o.basis, st, k0, nb);
-    if (o.modes) modes(bl, gb, o, st, k0, nb);
-    output<DeformationKernel>(bl, gb, o.deformation, st, k0, nb);
-    output<NormalDeformationKernel>(bl, gb, o.normal_deformation, st, k0, nb);
-    output<TangentialDeformationKernel>(bl, gb, o.tangential_deformation, st, k0, nb);
-    output<RelativeRotationKernel>(bl, gb, o.relative_rotation, st, k0, nb);
-    output<Type1CrossNKernel>(bl, gb, o.rolling_type1_cross_n, st, k0, nb);
-    if constexpr (D == 3) output<TwistKernel>(bl, gb, o.twist, st, k0, nb);
-    output<Type3Kernel>(bl, gb, o.rolling_type3, st, k0, nb);
-    output<Type2Kernel>(bl, gb, o.rolling_type2_vector, st, k0, nb);
-    output<TravelKernel>(bl, gb, o.contact_travel, st, k0, nb);
-    output<RigidKernel>(bl, gb, o.rigid_coordinates, st, k0, nb);
+    output<NormalKernel>(bl, gb, o.normal, st, k0, nb, path);
+    output<BasisKernel>(bl, gb, o.basis, st, k0, nb, path);
+    if (o.modes) modes(bl, gb, o, st, k0, nb, path);
+    output<DeformationKernel>(bl, gb, o.deformation, st, k0, nb, path);
+    output<NormalDeformationKernel>(bl, gb, o.normal_deformation, st, k0, nb, path);
+    output<TangentialDeformationKernel>(bl, gb, o.tangential_deformation, st, k0, nb, path);
+    output<RelativeRotationKernel>(bl, gb, o.relative_rotation, st, k0, nb, path);
+    output<Type1CrossNKernel>(bl, gb, o.rolling_type1_cross_n, st, k0, nb, path);
+    if constexpr (D == 3) output<TwistKernel>(bl, gb, o.twist, st, k0, nb, path);
+    output<Type3Kernel>(bl, gb, o.rolling_type3, st, k0, nb, path);
+    output<Type2Kernel>(bl, gb, o.rolling_type2_vector, st, k0, nb, path);
+    output<TravelKernel>(bl, gb, o.contact_travel, st, k0, nb, path);
+    output<RigidKernel>(bl, gb, o.rigid_coordinates, st, k0, nb, path);
     if (status)
       for (std::ptrdiff_t b = 0; b < nb; ++b) status[k0 + b] = st[b];
   }

@@ -676,6 +676,21 @@ TEMPLATE_TEST_CASE_SIG("batch: every vector path is the generic one to 16 ulp, b
                          rk::Execution{1, path});
     CHECK(same_bits(Eigen::Matrix<S, M, Eigen::Dynamic>(padded.topRows(M)), y));
     CHECK((padded.row(M).array() == S(-7)).all());
+    // batch::measures from the same records (its gather is decompose's, on each path): every
+    // output and status bitwise those of the packed arrays.
+    {
+      AllOutputs<S, D> rec(nc);
+      auto out = rec.outputs();
+      out.options = o;
+      std::vector<rk::Status> st4(std::size_t(nc), rk::Status::not_tangent);
+      rk::batch::measures(in_records, out, st4.data(), rk::Execution{1, path});
+      CHECK(st4 == st_generic);
+      int same = 0, count = 0;
+      std::apply([&](auto*... a) {
+        std::apply([&](auto*... r) { ((same += same_bits(*a, *r), ++count), ...); }, outputs(rec));
+      }, outputs(one));
+      CHECK(same == count);
+    }
     // How many outputs differ from generic's in some bit (FMA contraction: at -O2 and above; the
     // ci preset's -O1 forms no FMA, so there the paths may round alike).
     INFO(differing << " outputs differ from the generic path's in some bit");
