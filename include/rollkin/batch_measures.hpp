@@ -226,7 +226,7 @@ struct MeasuresRunner {
                                       std::ptrdiff_t nb, SimdTag<P> path) {
     InputBlock<S, D> bl;
     prefetch_outputs(o, k0, nb);
-    Ops::gather(in, k0, nb, bl, path);
+    Ops::gather_rows(in, k0, nb, bl, path);
     const bool basis = bool(o.basis) || bool(o.modes);
     Ops::block_roots(nb, bl, basis, path);
     GeometryBlock gb;

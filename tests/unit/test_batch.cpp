@@ -691,6 +691,36 @@ TEMPLATE_TEST_CASE_SIG("batch: every vector path is the generic one to 16 ulp, b
       }, outputs(one));
       CHECK(same == count);
     }
+    // Without image shifts, x, v and ω of one stride are gathered together (LAMMPS's arrays;
+    // BlockOps::gather_rows): measures' modes are decompose's bits (its own gather), from the
+    // packed arrays and from the records, and the records give the packed arrays' every output.
+    {
+      auto plain = in, records = in_records;
+      plain.shift_x = records.shift_x = {};
+      plain.shift_v = records.shift_v = {};
+      std::vector<rk::Status> st5, st6;
+      AllOutputs<S, D> a(nc), r(nc);
+      auto out_a = a.outputs(), out_r = r.outputs();
+      out_a.options = out_r.options = o;
+      st5.assign(std::size_t(nc), rk::Status::not_tangent);
+      st6 = st5;
+      rk::batch::measures(plain, out_a, st5.data(), rk::Execution{1, path});
+      rk::batch::measures(records, out_r, st6.data(), rk::Execution{1, path});
+      Eigen::Matrix<S, M, Eigen::Dynamic> y_plain(M, nc), y_records(M, nc);
+      std::vector<rk::Status> st7(static_cast<std::size_t>(nc)), st8 = st7;
+      rk::batch::decompose(plain, y_plain, st7.data(), o, rk::Execution{1, path});
+      rk::batch::decompose(records, y_records, st8.data(), o, rk::Execution{1, path});
+      CHECK(same_bits(a.modes, y_plain));
+      CHECK(same_bits(r.modes, y_records));
+      CHECK(same_bits(y_plain, y_records));
+      CHECK(st5 == st6);
+      CHECK(!same_bits(a.modes, one.modes));  // the shifts mattered: a different input
+      int same = 0, count = 0;
+      std::apply([&](auto*... x) {
+        std::apply([&](auto*... z) { ((same += same_bits(*x, *z), ++count), ...); }, outputs(r));
+      }, outputs(a));
+      CHECK(same == count);
+    }
     // How many outputs differ from generic's in some bit (FMA contraction: at -O2 and above; the
     // ci preset's -O1 forms no FMA, so there the paths may round alike).
     INFO(differing << " outputs differ from the generic path's in some bit");

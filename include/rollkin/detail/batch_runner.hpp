@@ -262,6 +262,37 @@ struct BlockOps {
 #endif
     for (std::ptrdiff_t i = 0; i < nblocks; ++i) block(i * B, std::min(B, n - i * B));
   }
+
+  // ---- The gather of batch::measures (batch_measures.hpp) ----
+
+  /// `gather`, with x, v and ω read together (gather_columns_shared) on the vector paths when
+  /// the three are AoS with one stride and there are no image shifts (LAMMPS's x, v and omega, 3
+  /// values per atom): each row's offset computed once for the three. The same bits as `gather`.
+  template <SimdPath P>
+  static ROLLKIN_INLINE void gather_rows(const SphereBatch<S, D, I>& in, std::ptrdiff_t k0, std::ptrdiff_t nb,
+                                         Block& bl, SimdTag<P> path) {
+    const std::ptrdiff_t stride = in.x.item_stride;
+    const bool shared = P != SimdPath::generic && in.x.component_stride == 1 && in.v.component_stride == 1 &&
+                        in.omega.component_stride == 1 && in.v.item_stride == stride &&
+                        in.omega.item_stride == stride && !in.shift_x && !in.shift_v;
+    if (!shared) {
+      gather(in, k0, nb, bl, path);
+      return;
+    }
+    std::ptrdiff_t ip[kBatchBlock], iq[kBatchBlock];
+    for (std::ptrdiff_t b = 0; b < nb; ++b) {
+      ip[b] = static_cast<std::ptrdiff_t>(in.p(0, k0 + b));
+      iq[b] = static_cast<std::ptrdiff_t>(in.q(0, k0 + b));
+      bl.rp[b] = in.radius(0, ip[b]);
+      bl.rq[b] = in.radius(0, iq[b]);
+    }
+    gather_columns_shared<S, D, R>(in.x.data, in.v.data, in.omega.data, stride, ip, nb, bl.xp, bl.vp, bl.wp, path);
+    gather_columns_shared<S, D, R>(in.x.data, in.v.data, in.omega.data, stride, iq, nb, bl.xq, bl.vq, bl.wq, path);
+    if constexpr (R < 2) {  // 2D: ω_z alone
+      gather_columns<S, R>(in.omega.data, stride, ip, nb, bl.wp, path);
+      gather_columns<S, R>(in.omega.data, stride, iq, nb, bl.wq, path);
+    }
+  }
 };
 
 /// Runs Kernel over the batch: per block, gather (scalar), compute (vectorisable, no branch),

@@ -214,6 +214,80 @@ ROLLKIN_TARGET_AVX512 inline void scatter_rows(const S (*cols)[kBatchBlock], S* 
 }
 #endif
 
+// ---- The gather of a particle's three arrays at once (batch::measures, batch_measures.hpp) ----
+
+/// gather_columns of two or three arrays read at the same rows (one stride, one index list: the
+/// x, v and ω of LAMMPS, 3 values per atom each): ca[c][b] = a[idx[b]·stride + c], and the same
+/// for v into cv and (N_W ≥ 2) w into cw; each row's offset and the loop counted once for all of
+/// them. With N_W < 2 (2D's ω) w is not read: gather it with gather_columns. Data movement
+/// only: the bits of one gather_columns per array.
+template <class S, int N, int NW>
+ROLLKIN_INLINE void gather_columns_shared(const S* a, const S* v, const S* w, std::ptrdiff_t stride,
+                                          const std::ptrdiff_t* idx, std::ptrdiff_t nb, S (*ca)[kBatchBlock],
+                                          S (*cv)[kBatchBlock], S (*cw)[kBatchBlock], SimdTag<SimdPath::generic> g,
+                                          std::ptrdiff_t b0 = 0) {
+  gather_columns<S, N>(a, stride, idx, nb, ca, g, b0);
+  gather_columns<S, N>(v, stride, idx, nb, cv, g, b0);
+  if constexpr (NW >= 2) gather_columns<S, NW>(w, stride, idx, nb, cw, g, b0);
+}
+#if ROLLKIN_SIMD_DISPATCH
+/// The AVX2 form: four rows at a time, each array's four rows transposed as gather_columns does.
+template <class S, int N, int NW>
+ROLLKIN_TARGET_AVX2 inline void gather_columns_shared(const S* a, const S* v, const S* w, std::ptrdiff_t stride,
+                                                      const std::ptrdiff_t* idx, std::ptrdiff_t nb,
+                                                      S (*ca)[kBatchBlock], S (*cv)[kBatchBlock],
+                                                      S (*cw)[kBatchBlock], SimdTag<SimdPath::avx2>,
+                                                      std::ptrdiff_t b = 0) {
+  if constexpr (kLanes4<S> && N >= 2 && N <= 4 && NW <= 4) {
+    for (; b + 4 <= nb; b += 4) {
+      std::ptrdiff_t o[4];
+      for (int i = 0; i < 4; ++i) o[i] = idx[b + i] * stride;
+      Lanes4<S> r[4];
+      for (int i = 0; i < 4; ++i) r[i] = load_lanes<S, N>(a + o[i]);
+      transpose4<S>(r);
+      for (std::size_t c = 0; c < std::size_t(N); ++c) store4(&ca[c][b], r[c]);
+      for (int i = 0; i < 4; ++i) r[i] = load_lanes<S, N>(v + o[i]);
+      transpose4<S>(r);
+      for (std::size_t c = 0; c < std::size_t(N); ++c) store4(&cv[c][b], r[c]);
+      if constexpr (NW >= 2) {
+        for (int i = 0; i < 4; ++i) r[i] = load_lanes<S, NW>(w + o[i]);
+        transpose4<S>(r);
+        for (std::size_t c = 0; c < std::size_t(NW); ++c) store4(&cw[c][b], r[c]);
+      }
+    }
+  }
+  gather_columns_shared<S, N, NW>(a, v, w, stride, idx, nb, ca, cv, cw, SimdTag<SimdPath::generic>{}, b);
+}
+/// Rows o[0 .. 8) of d, M values each, into the columns of contacts b .. b + 8 (transpose4x2).
+template <class S, int M>
+ROLLKIN_TARGET_AVX512 ROLLKIN_INLINE void gather_tile8(const S* d, const std::ptrdiff_t* o, S (*cols)[kBatchBlock],
+                                                       std::ptrdiff_t b) {
+  Lanes8<S> r[4];
+  for (int i = 0; i < 4; ++i)
+    r[i] = __builtin_shufflevector(load_lanes<S, M>(d + o[i]), load_lanes<S, M>(d + o[4 + i]), 0, 1, 2, 3, 4, 5, 6, 7);
+  transpose4x2<S>(r);
+  for (std::size_t c = 0; c < std::size_t(M); ++c) store8(&cols[c][b], r[c]);
+}
+/// The AVX-512 form: eight rows at a time (gather_tile8), then the AVX2 form.
+template <class S, int N, int NW>
+ROLLKIN_TARGET_AVX512 inline void gather_columns_shared(const S* a, const S* v, const S* w, std::ptrdiff_t stride,
+                                                        const std::ptrdiff_t* idx, std::ptrdiff_t nb,
+                                                        S (*ca)[kBatchBlock], S (*cv)[kBatchBlock],
+                                                        S (*cw)[kBatchBlock], SimdTag<SimdPath::avx512>) {
+  std::ptrdiff_t b = 0;
+  if constexpr (kLanes4<S> && N >= 2 && N <= 4 && NW <= 4) {
+    for (; b + 8 <= nb; b += 8) {
+      std::ptrdiff_t o[8];
+      for (int i = 0; i < 8; ++i) o[i] = idx[b + i] * stride;
+      gather_tile8<S, N>(a, o, ca, b);
+      gather_tile8<S, N>(v, o, cv, b);
+      if constexpr (NW >= 2) gather_tile8<S, NW>(w, o, cw, b);
+    }
+  }
+  gather_columns_shared<S, N, NW>(a, v, w, stride, idx, nb, ca, cv, cw, SimdTag<SimdPath::avx2>{}, b);
+}
+#endif
+
 }  // namespace detail
 
 ROLLKIN_END_NAMESPACE
