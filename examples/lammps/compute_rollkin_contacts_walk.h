@@ -42,9 +42,9 @@ class ContactWalk {
   /// candidates, for build `build`.
   void read(const LAMMPS_NS::NeighList *list, LAMMPS_NS::bigint build, const int *mask,
             int groupbit, const LAMMPS_NS::tagint *tag, int nlocal, bool newton_pair) {
-    p_.clear();
-    q_.clear();
+    pairs_.clear();
     flags_.clear();
+    all_counted_kept_ = true;
     for (int ii = 0; ii < list->inum; ++ii) {
       const int i = list->ilist[ii];
       if (!(mask[i] & groupbit)) continue;
@@ -60,31 +60,30 @@ class ContactWalk {
           f |= kByPosition;
         else if (shared && kept_by_tags(tag[i], tag[j]))
           f |= kKeep;
-        p_.push_back(j);
-        q_.push_back(i);
+        pairs_.push_back({j, i});
         flags_.push_back(f);
+        all_counted_kept_ &= f == (kCountP | kKeep);
       }
     }
     list_ = list;
     build_ = build;
   }
 
-  std::size_t size() const { return p_.size(); }
+  std::size_t size() const { return pairs_.size(); }
 
   /// The touching candidates at positions x (3 per atom; |x_i - x_j| < r_i + r_j, LAMMPS's
   /// test): this rank's contacts into p, q (size() elements of room each), the contacts of each
   /// atom added to count. Returns the number of contacts.
   std::size_t touching(const double *x, const double *radius, int *count, int *p, int *q) const {
+    if (all_counted_kept_) return touching_kept(x, radius, count, p, q);
     std::size_t m = 0;
-    const std::size_t n = p_.size();
+    const std::size_t n = pairs_.size();
     for (std::size_t k = 0; k < n; ++k) {
-      const int j = p_[k], i = q_[k];
+      const int j = pairs_[k].j, i = pairs_[k].i;
       const unsigned char f = flags_[k];
       const double *xi = x + 3 * static_cast<std::size_t>(i), *xj = x + 3 * static_cast<std::size_t>(j);
-      const double dx = xi[0] - xj[0], dy = xi[1] - xj[1], dz = xi[2] - xj[2];
-      const double radsum = radius[i] + radius[j];
       // no branch on the test (about half the candidates touch): the others add nothing
-      const bool touch = !(dx * dx + dy * dy + dz * dz >= radsum * radsum);
+      const bool touch = touches(xi, xj, radius[i] + radius[j]);
       bool keep = (f & kKeep) != 0;
       if (f & kByPosition) keep = kept_by_position(xi, xj);  // rare: a contact with its own image
       count[static_cast<std::size_t>(i)] += touch;
@@ -96,12 +95,39 @@ class ContactWalk {
     return m;
   }
 
-  std::size_t memory() const { return (p_.capacity() + q_.capacity()) * sizeof(int) + flags_.capacity(); }
+  std::size_t memory() const { return pairs_.capacity() * sizeof(Pair) + flags_.capacity(); }
 
  private:
   static constexpr unsigned char kCountP = 1, kKeep = 2, kByPosition = 4;
-  std::vector<int> p_, q_;
+  struct Pair {
+    int j, i;  // p, q
+  };
+  /// LAMMPS's test |x_i - x_j| < r_i + r_j, in its arithmetic.
+  static bool touches(const double *xi, const double *xj, double radsum) {
+    const double dx = xi[0] - xj[0], dy = xi[1] - xj[1], dz = xi[2] - xj[2];
+    return !(dx * dx + dy * dy + dz * dz >= radsum * radsum);
+  }
+  /// touching() when every candidate is counted for both atoms and kept (newton_pair on, or no
+  /// pair shared with another rank): the same contacts and counts without the flags.
+  std::size_t touching_kept(const double *x, const double *radius, int *count, int *p, int *q) const {
+    std::size_t m = 0;
+    const Pair *pair = pairs_.data();
+    const std::size_t n = pairs_.size();
+    for (std::size_t k = 0; k < n; ++k) {
+      const int j = pair[k].j, i = pair[k].i;
+      const bool touch = touches(x + 3 * static_cast<std::size_t>(i), x + 3 * static_cast<std::size_t>(j),
+                                 radius[i] + radius[j]);
+      count[static_cast<std::size_t>(i)] += touch;
+      count[static_cast<std::size_t>(j)] += touch;
+      p[m] = j;
+      q[m] = i;
+      m += touch;
+    }
+    return m;
+  }
+  std::vector<Pair> pairs_;
   std::vector<unsigned char> flags_;
+  bool all_counted_kept_ = true;  // every flag kCountP | kKeep
   const LAMMPS_NS::NeighList *list_ = nullptr;
   LAMMPS_NS::bigint build_ = -1;
 };
