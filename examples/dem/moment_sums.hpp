@@ -22,7 +22,9 @@ namespace dem {
 template <int N>
 inline constexpr int moment_size = N + 3;
 
-/// Adds the N-vector v (N values) to the sums s (moment_size<N> doubles).
+/// Adds the N-vector v (N values) to the sums s (moment_size<N> doubles). The magnitude of a
+/// 1-vector is |v|: √(v²) bitwise wherever v² is a normal number (IEEE square root
+/// and product, correctly rounded), without its square root.
 template <int N>
 inline void moment_add(double* s, const double* v) {
   double mag2 = 0;
@@ -31,7 +33,7 @@ inline void moment_add(double* s, const double* v) {
     mag2 += v[k] * v[k];
   }
   s[0] += 1;
-  s[N + 1] += std::sqrt(mag2);
+  s[N + 1] += N == 1 ? std::abs(v[0]) : std::sqrt(mag2);
   s[N + 2] += mag2;
 }
 
@@ -47,13 +49,17 @@ inline void moment_add_rows(double* s, const double* a, std::ptrdiff_t stride, s
   for (std::size_t c = 0; c < uN; ++c) sum[c].setZero();
   std::ptrdiff_t k = 0;
   for (; k + 4 <= n; k += 4) {
-    P m2 = P::Zero();
+    P m2 = P::Zero(), x1 = P::Zero();
     for (std::size_t c = 0; c < uN; ++c) {
       const P x = P::Map(a + static_cast<std::ptrdiff_t>(c) * stride + k);
       sum[c] += x;
       m2 += x * x;
+      x1 = x;
     }
-    mag += m2.sqrt();
+    if constexpr (N == 1)
+      mag += x1.abs();  // as moment_add: |v|, not √(v²)
+    else
+      mag += m2.sqrt();
     mag2 += m2;
   }
   for (std::size_t c = 0; c < uN; ++c) s[1 + c] += sum[c].sum();
