@@ -37,38 +37,99 @@ inline void moment_add(double* s, const double* v) {
   s[N + 2] += mag2;
 }
 
-/// Adds n N-vectors given as N rows (SoA: component c of vector k at a[c * stride + k]) to the
-/// sums s, as n calls of moment_add would: the same terms (|v|² as moment_add's, in the same
-/// order), in one pass, four vectors at a time in Eigen packets (vectorised, square roots
-/// included), so summed in another order: equal to rounding.
+#if defined(__GNUC__) && defined(__x86_64__) && !defined(__AVX__)
+#define DEM_MOMENT_AVX 1
+/// Four doubles in one AVX register (GCC/Clang vector extension).
+typedef double MomentLanes4 __attribute__((__vector_size__(32)));
+typedef long long MomentMask4 __attribute__((__vector_size__(32)));
+
+/// moment_add_rows' loop in AVX (256-bit: its square roots four at a time, vsqrtpd, where the
+/// SSE2 code takes two): the same operations on the same four lanes in the same order, and the
+/// lanes' totals added as Eigen adds an Array4d's (l0 + l2) + (l1 + l3); no FMA (target "avx"),
+/// so the same bits. Returns the vectors done (a multiple of 4).
 template <int N>
-inline void moment_add_rows(double* s, const double* a, std::ptrdiff_t stride, std::ptrdiff_t n) {
-  using P = Eigen::Array4d;  // four vectors' values: two SSE2 packets, one AVX packet
+__attribute__((target("avx"))) std::ptrdiff_t moment_add_rows_avx(double* s, const double* a, std::ptrdiff_t stride,
+                                                                  std::ptrdiff_t n) {
+  using V = MomentLanes4;
   constexpr std::size_t uN = N;
-  P sum[uN], mag = P::Zero(), mag2 = P::Zero();
-  for (std::size_t c = 0; c < uN; ++c) sum[c].setZero();
+  V sum[uN], mag = {0, 0, 0, 0}, mag2 = {0, 0, 0, 0};
+  for (std::size_t c = 0; c < uN; ++c) sum[c] = V{0, 0, 0, 0};
   std::ptrdiff_t k = 0;
   for (; k + 4 <= n; k += 4) {
-    P m2 = P::Zero(), x1 = P::Zero();
+    V m2 = {0, 0, 0, 0}, x1 = m2;
     for (std::size_t c = 0; c < uN; ++c) {
-      const P x = P::Map(a + static_cast<std::ptrdiff_t>(c) * stride + k);
+      V x;
+      __builtin_memcpy(&x, a + static_cast<std::ptrdiff_t>(c) * stride + k, sizeof x);
       sum[c] += x;
       m2 += x * x;
       x1 = x;
     }
-    if constexpr (N == 1)
-      mag += x1.abs();  // as moment_add: |v|, not √(v²)
-    else
-      mag += m2.sqrt();
+    if constexpr (N == 1) {
+      const MomentMask4 no_sign = {0x7fffffffffffffffLL, 0x7fffffffffffffffLL, 0x7fffffffffffffffLL,
+                                   0x7fffffffffffffffLL};
+      mag += reinterpret_cast<V>(reinterpret_cast<MomentMask4>(x1) & no_sign);  // |v|
+    } else {
+      mag += __builtin_ia32_sqrtpd256(m2);
+    }
     mag2 += m2;
   }
-  for (std::size_t c = 0; c < uN; ++c) s[1 + c] += sum[c].sum();
-  s[N + 1] += mag.sum();
-  s[N + 2] += mag2.sum();
+  for (std::size_t c = 0; c < uN; ++c) s[1 + c] += (sum[c][0] + sum[c][2]) + (sum[c][1] + sum[c][3]);
+  s[N + 1] += (mag[0] + mag[2]) + (mag[1] + mag[3]);
+  s[N + 2] += (mag2[0] + mag2[2]) + (mag2[1] + mag2[3]);
   s[0] += static_cast<double>(k);
-  double v[uN];
+  return k;
+}
+/// Whether the CPU has AVX (checked once).
+inline bool moment_avx() {
+  static const bool avx = [] {
+    __builtin_cpu_init();
+    return __builtin_cpu_supports("avx") != 0;
+  }();
+  return avx;
+}
+#endif
+
+/// Adds n N-vectors given as N rows (SoA: component c of vector k at a[c * stride + k]) to the
+/// sums s, as n calls of moment_add would: the same terms (|v|² as moment_add's, in the same
+/// order), in one pass, four vectors at a time in Eigen packets (vectorised, square roots
+/// included), so summed in another order: equal to rounding. On a CPU with AVX (x86-64 builds
+/// without -mavx), moment_add_rows_avx: the same bits (`avx = false`: the SSE2 code alone).
+template <int N>
+inline void moment_add_rows(double* s, const double* a, std::ptrdiff_t stride, std::ptrdiff_t n, bool avx = true) {
+  std::ptrdiff_t k = 0;
+  bool done = false;
+#if DEM_MOMENT_AVX
+  if (avx && moment_avx()) k = moment_add_rows_avx<N>(s, a, stride, n), done = true;
+#else
+  (void)avx;
+#endif
+  if (!done) {
+    using P = Eigen::Array4d;  // four vectors' values: two SSE2 packets, one AVX packet
+    constexpr std::size_t uN = N;
+    P sum[uN], mag = P::Zero(), mag2 = P::Zero();
+    for (std::size_t c = 0; c < uN; ++c) sum[c].setZero();
+    for (; k + 4 <= n; k += 4) {
+      P m2 = P::Zero(), x1 = P::Zero();
+      for (std::size_t c = 0; c < uN; ++c) {
+        const P x = P::Map(a + static_cast<std::ptrdiff_t>(c) * stride + k);
+        sum[c] += x;
+        m2 += x * x;
+        x1 = x;
+      }
+      if constexpr (N == 1)
+        mag += x1.abs();  // as moment_add: |v|, not √(v²)
+      else
+        mag += m2.sqrt();
+      mag2 += m2;
+    }
+    for (std::size_t c = 0; c < uN; ++c) s[1 + c] += sum[c].sum();
+    s[N + 1] += mag.sum();
+    s[N + 2] += mag2.sum();
+    s[0] += static_cast<double>(k);
+  }
+  double v[static_cast<std::size_t>(N)];
   for (; k < n; ++k) {  // the last n mod 4
-    for (std::size_t c = 0; c < uN; ++c) v[c] = a[static_cast<std::ptrdiff_t>(c) * stride + k];
+    for (std::size_t c = 0; c < static_cast<std::size_t>(N); ++c) v[c] = a[static_cast<std::ptrdiff_t>(c) * stride + k];
     moment_add<N>(s, v);
   }
 }

@@ -5,6 +5,7 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <cstddef>
+#include <cstring>
 #include <random>
 #include <string>
 #include <vector>
@@ -386,4 +387,28 @@ TEMPLATE_TEST_CASE_SIG("moment sums: moment_add_rows (SoA, vectorised) equals mo
   double none[dem::moment_size<N>] = {};
   dem::moment_add_rows<N>(none, nullptr, 0, 0);  // no vectors: nothing added
   for (int e = 0; e < dem::moment_size<N>; ++e) CHECK(none[e] == 0.0);
+}
+
+TEMPLATE_TEST_CASE_SIG("moment sums: moment_add_rows on the CPU's AVX gives the SSE2 code's bits",
+                       "[analysis][dem][moments]", ((int N), N), 1, 2, 3) {
+#if DEM_MOMENT_AVX
+  if (!dem::moment_avx()) {
+    WARN("this CPU has no AVX: the AVX loop is not exercised");
+    return;
+  }
+  std::mt19937 rng(20261224);
+  std::uniform_real_distribution<double> u(-2.0, 3.0), e(-30.0, 30.0);
+  for (const std::ptrdiff_t n : {std::ptrdiff_t(3), std::ptrdiff_t(4), std::ptrdiff_t(1001)}) {
+    const std::ptrdiff_t stride = n + 5;
+    std::vector<double> rows(static_cast<std::size_t>(N * stride));
+    for (double& x : rows) x = u(rng) * std::exp2(e(rng));  // magnitudes over 18 decades
+    double sse2[dem::moment_size<N>] = {}, avx[dem::moment_size<N>] = {};
+    dem::moment_add_rows<N>(sse2, rows.data(), stride, n, false);
+    dem::moment_add_rows<N>(avx, rows.data(), stride, n);
+    CAPTURE(n);
+    CHECK(std::memcmp(sse2, avx, sizeof sse2) == 0);
+  }
+#else
+  SUCCEED("not an x86-64 build without -mavx: one loop only");
+#endif
 }
