@@ -103,9 +103,20 @@ struct BlockOps {
       }
       return;
     }
-    // The indices and radii, and the next block's q rows asked for (prefetch_q_rows), which also
-    // keeps this loop scalar (GCC vectorised it into lane extracts and inserts).
     std::ptrdiff_t ip[kBatchBlock], iq[kBatchBlock];
+    indices_and_radii(in, k0, nb, ip, iq, bl);
+    gather_columns<S, D>(in.x.data, in.x.item_stride, ip, nb, bl.xp, path);
+    gather_columns<S, D>(in.x.data, in.x.item_stride, iq, nb, bl.xq, path);
+    gather_columns<S, D>(in.v.data, in.v.item_stride, ip, nb, bl.vp, path);
+    gather_columns<S, D>(in.v.data, in.v.item_stride, iq, nb, bl.vq, path);
+    gather_columns<S, R>(in.omega.data, in.omega.item_stride, ip, nb, bl.wp, path);
+    gather_columns<S, R>(in.omega.data, in.omega.item_stride, iq, nb, bl.wq, path);
+  }
+  /// The block's particle indices and radii (the vector paths' gathers), and the next block's q
+  /// rows asked for (`prefetch_q_rows`), which also keeps this loop scalar (GCC vectorised it
+  /// into lane extracts and inserts).
+  static ROLLKIN_INLINE void indices_and_radii(const SphereBatch<S, D, I>& in, std::ptrdiff_t k0, std::ptrdiff_t nb,
+                                               std::ptrdiff_t* ip, std::ptrdiff_t* iq, Block& bl) {
     const std::ptrdiff_t k_next = k0 + nb, n_next = std::min(nb, in.count - k_next);
     for (std::ptrdiff_t b = 0; b < nb; ++b) {
       ip[b] = static_cast<std::ptrdiff_t>(in.p(0, k0 + b));
@@ -114,12 +125,6 @@ struct BlockOps {
       bl.rq[b] = in.radius(0, iq[b]);
       if (b < n_next) prefetch_q_rows(in, k_next + b);
     }
-    gather_columns<S, D>(in.x.data, in.x.item_stride, ip, nb, bl.xp, path);
-    gather_columns<S, D>(in.x.data, in.x.item_stride, iq, nb, bl.xq, path);
-    gather_columns<S, D>(in.v.data, in.v.item_stride, ip, nb, bl.vp, path);
-    gather_columns<S, D>(in.v.data, in.v.item_stride, iq, nb, bl.vq, path);
-    gather_columns<S, R>(in.omega.data, in.omega.item_stride, ip, nb, bl.wp, path);
-    gather_columns<S, R>(in.omega.data, in.omega.item_stride, iq, nb, bl.wq, path);
   }
   /// Asks for contact k's rows of x, v and ω at q (AoS arrays) for reading, into L2
   /// (`__builtin_prefetch`), during the block before k's, so that their misses overlap that
@@ -295,12 +300,7 @@ struct BlockOps {
       return;
     }
     std::ptrdiff_t ip[kBatchBlock], iq[kBatchBlock];
-    for (std::ptrdiff_t b = 0; b < nb; ++b) {
-      ip[b] = static_cast<std::ptrdiff_t>(in.p(0, k0 + b));
-      iq[b] = static_cast<std::ptrdiff_t>(in.q(0, k0 + b));
-      bl.rp[b] = in.radius(0, ip[b]);
-      bl.rq[b] = in.radius(0, iq[b]);
-    }
+    indices_and_radii(in, k0, nb, ip, iq, bl);
     gather_columns_shared<S, D, R>(in.x.data, in.v.data, in.omega.data, stride, ip, nb, bl.xp, bl.vp, bl.wp, path);
     gather_columns_shared<S, D, R>(in.x.data, in.v.data, in.omega.data, stride, iq, nb, bl.xq, bl.vq, bl.wq, path);
     if constexpr (R < 2) {  // 2D: ω_z alone
