@@ -7,15 +7,23 @@
 //
 // Options (environment-free): argv[1] = 2 or 3 (dimension), argv[2] = "on" to turn rolling and
 // twisting resistance on ("off" otherwise), argv[3] = the history transport, exact (default),
-// classical or project (current law only).
+// classical or project (current law only); argv[4] = "given" to pass each pair's two step
+// rotations, computed once before the steps (3D; the driver's force loop computes them once per
+// sphere and step: the same bits), "self" (default) for the law to compute them per contact;
+// argv[5] = R > 0 (current law only): after the digest, time R rounds of 20 steps of `run_law`
+// on a copy of the pairs (the thread's CPU time around each step, the motion between steps
+// untimed) and print the median, lowest and highest ns per contact evaluation of the rounds
+// (bench/contact_law_time.sh runs two builds interleaved).
 #include "contact_law.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <random>
+#include <time.h>
 #include <vector>
 
 using namespace dem;
@@ -32,6 +40,9 @@ struct Pair {
   Rot<Dim> wi, wj;
   double ri, rj, meff;
   History<Dim> h;
+#if !defined(OLD_LAW) && !defined(OLD_LANES)
+  rollkin::StepRotation<double, Dim> qi, qj;  ///< step rotations of wi dt, wj dt ("given")
+#endif
 };
 
 /// Touching pairs (overlap 0.1 % to 5 % of R_i + R_j) moving slowly: some stick, some slide.
@@ -60,7 +71,8 @@ volatile double sink;  // keeps the results alive
 /// The law on every pair, `steps` times (callgrind counts this function only).
 template <int Dim, class Law>
 __attribute__((noinline)) void run_law(std::vector<Pair<Dim>>& ps, const Law& law, double dt,
-                                       int steps) {
+                                       int steps, bool given) {
+  (void)given;
   double acc = 0;
   for (int s = 0; s < steps; ++s) {
 #if defined(OLD_LANES)
@@ -98,7 +110,14 @@ __attribute__((noinline)) void run_law(std::vector<Pair<Dim>>& ps, const Law& la
 #if defined(OLD_LAW) || defined(OLD_LANES)
       contact_force<Dim>(p.l, p.l.norm(), p.ri, p.rj, p.dv, p.wi, p.wj, p.meff, law, dt, p.h, c);
 #else
-      contact_force<Dim>(p.l, p.ri, p.rj, p.dv, p.wi, p.wj, p.meff, law, dt, p.h, c);
+      if constexpr (Dim == 3) {
+        if (given)
+          contact_force<3>(p.l, p.ri, p.rj, p.dv, p.wi, p.wj, p.qi, p.qj, p.meff, law, dt, p.h, c);
+        else
+          contact_force<3>(p.l, p.ri, p.rj, p.dv, p.wi, p.wj, p.meff, law, dt, p.h, c);
+      } else {
+        contact_force<Dim>(p.l, p.ri, p.rj, p.dv, p.wi, p.wj, p.meff, law, dt, p.h, c);
+      }
 #endif
       acc += c.f(0) + c.ti(0) + c.tj(Dim == 3 ? 2 : 0);
     }
@@ -112,8 +131,35 @@ void turn(std::vector<Pair<Dim>>& ps, double dt) {
   for (Pair<Dim>& p : ps) p.l += p.dv * dt;
 }
 
+/// The thread's CPU time in ns (a run preempted by other work on a shared machine is not charged
+/// for the time it waits).
+double cpu_ns() {
+  timespec t;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return double(t.tv_sec) * 1e9 + double(t.tv_nsec);
+}
+
+/// CPU ns per contact evaluation of `rounds` rounds of 20 timed steps: median, lowest, highest.
+template <int Dim, class Law>
+void time_law(std::vector<Pair<Dim>> ps, const Law& law, double dt, bool given, int rounds) {
+  std::vector<double> ns;
+  for (int r = 0; r < rounds; ++r) {
+    double t = 0;
+    for (int s = 0; s < 20; ++s) {
+      const double t0 = cpu_ns();
+      run_law<Dim>(ps, law, dt, 1, given);
+      t += cpu_ns() - t0;
+      turn<Dim>(ps, dt);
+    }
+    ns.push_back(t / double(ps.size() * 20));
+  }
+  std::sort(ns.begin(), ns.end());
+  std::printf("ns per evaluation: median %.2f, lowest %.2f, highest %.2f (%d rounds)\n",
+              ns[ns.size() / 2], ns.front(), ns.back(), rounds);
+}
+
 template <int Dim>
-int run(bool on, const char* transport) {
+int run(bool on, const char* transport, bool given, int rounds) {
   std::vector<Pair<Dim>> ps = pairs<Dim>(4096);
   ContactLaw law{1e5, 1e5, 0.5, 200, 100};
 #if !defined(OLD_LAW) && !defined(OLD_LANES)
@@ -138,8 +184,19 @@ int run(bool on, const char* transport) {
   const ContactLaw lw = law;
 #endif
   const double dt = 1e-4;
+#if !defined(OLD_LAW) && !defined(OLD_LANES)
+  for (Pair<Dim>& p : ps) {  // the step rotations (w is constant here)
+    p.qi = rollkin::step_rotation(p.wi * dt);
+    p.qj = rollkin::step_rotation(p.wj * dt);
+  }
+#else
+  if (given || rounds > 0) {
+    std::fprintf(stderr, "the old law takes no step rotations and is not timed\n");
+    return 2;
+  }
+#endif
   for (int s = 0; s < 40; ++s) {  // histories of every kind build up (sticking, sliding)
-    run_law<Dim>(ps, lw, dt, 1);
+    run_law<Dim>(ps, lw, dt, 1, given);
     turn<Dim>(ps, dt);
   }
   std::printf("evaluations %zu\n", ps.size() * 40);  // what callgrind counts in run_law
@@ -161,6 +218,7 @@ int run(bool on, const char* transport) {
   const double last = sink;
   mix(&last, sizeof(last));
   std::printf("digest %016llx\n", static_cast<unsigned long long>(hash));
+  if (rounds > 0) time_law<Dim>(ps, lw, dt, given, rounds);
 #endif
   return 0;
 }
@@ -171,5 +229,8 @@ int main(int argc, char** argv) {
   const int dim = argc > 1 ? std::atoi(argv[1]) : 3;
   const bool on = argc > 2 && std::strcmp(argv[2], "on") == 0;
   const char* transport = argc > 3 ? argv[3] : "exact";
-  return dim == 2 ? run<2>(on, transport) : run<3>(on, transport);
+  const bool given = argc > 4 && std::strcmp(argv[4], "given") == 0;
+  if (argc > 4 && !given && std::strcmp(argv[4], "self") != 0) return 2;
+  const int rounds = argc > 5 ? std::atoi(argv[5]) : 0;
+  return dim == 2 ? run<2>(on, transport, given, rounds) : run<3>(on, transport, given, rounds);
 }
