@@ -165,26 +165,40 @@ ROLLKIN_INLINE Status spring_kernel(const SpringLaw<S>& law, const Vec<S, D>& n,
   // normal: Hooke spring and dashpot on the normal increment, no cohesion
   const S dn = dot_of<S, D>(n, fr.d);
   const S fn = max(S(0), law.kn * delta - law.gamma_n * rate * dn);
+  // 3D: every mode's spring and force first, then their caps. Whether a mode is at its limit is
+  // known only at the end of the contact's arithmetic and changes unpredictably from contact to
+  // contact, so no mode's arithmetic waits behind another's cap (3D on: 0.87 x the time; 2D, whose
+  // modes are short, is faster with each cap after its mode; docs/contact-law.md, Speed)
+  constexpr bool caps_last = D == 3;
   // sliding: the tangential part of eq. (1), added to the carried spring
   const V slide = fr.d - dn * n;
-  V ft;
-  const bool sliding = tangent_spring<S, D>(n, fr.xi, slide, law.kt, law.gamma_t * rate, law.mu * fn,
-                                            tangential, ft);
-  bool rolling_limited = false, twisting_limited = false;
+  V ft, damp_t;
+  tangent_spring<S, D>(n, fr.xi, slide, law.kt, law.gamma_t * rate, tangential, damp_t, ft);
+  bool sliding = false, rolling_limited = false, twisting_limited = false;
+  if constexpr (!caps_last) sliding = coulomb_cap(ft, tangential, law.kt, damp_t, law.mu * fn);
+  V f_r = V::Zero(), damp_r = V::Zero();
+  if (rolling_on) {
+    tangent_spring<S, D>(n, fr.rho, roll.increment(n, fr.d, dn, fr.w), law.kr, law.gamma_r * rate, rolling,
+                         damp_r, f_r);
+    if constexpr (!caps_last) rolling_limited = coulomb_cap(f_r, rolling, law.kr, damp_r, law.mu_r * fn);
+  }
+  [[maybe_unused]] S dtw = S(0), tw = S(0), damp_w = S(0), mt = S(0);
+  if constexpr (D == 3) {
+    if (twisting_on) {
+      dtw = dot_of<S, 3>(fr.w, n);  // eq. (6)
+      tw = h.twist + dtw;
+      damp_w = law.gamma_tw * rate * dtw;
+      mt = -law.ktw * tw - damp_w;
+    }
+  }
+  if constexpr (caps_last) sliding = coulomb_cap(ft, tangential, law.kt, damp_t, law.mu * fn);
   Rot<S, D> couple = Rot<S, D>::Zero();  // on q (−couple on p)
   if (rolling_on) {
-    const V drho = roll.increment(n, fr.d, dn, fr.w);
-    V f_r;
-    rolling_limited = tangent_spring<S, D>(n, fr.rho, drho, law.kr, law.gamma_r * rate, law.mu_r * fn,
-                                           rolling, f_r);
+    if constexpr (caps_last) rolling_limited = coulomb_cap(f_r, rolling, law.kr, damp_r, law.mu_r * fn);
     couple += vec_cross<S, D>(n, roll.arm(f_r));
   }
   if constexpr (D == 3) {
     if (twisting_on) {
-      const S dtw = dot_of<S, 3>(fr.w, n);  // eq. (6)
-      S tw = h.twist + dtw;
-      const S damp_w = law.gamma_tw * rate * dtw;
-      S mt = -law.ktw * tw - damp_w;
       const S a = law.twist_arm == TwistArm::effective_radius ? r_eff : sqrt(max(S(0), r_eff * delta));
       const S mt_max = law.mu_tw * fn * a;
       if (law.twist_cap == TwistCap::rate_sign) {

@@ -153,6 +153,11 @@ ROLLKIN_INLINE Status spring_carry(HistoryTransport transport, const Vec<S, D>& 
   } else {
     Eigen::Matrix<S, 4, 1> qp, qq;
     rotations(m, qp, qq);
+    // the increments in start-of-step axes first: they do not need the frame, and their chains
+    // (φ's two divisions) then overlap the frame's (n's root and division, then the frame's)
+    const Vec<S, 3> d0 = end_deformation<S>(m, r_p, r_q, qp, qq);
+    Vec<S, 3> phi = Vec<S, 3>::Zero();
+    if (rotation) phi = rotvec_of<S>(relative_quat<S>(qp, qq));  // φ = log(ΔR^pᵀ ΔR^q), w ≥ 0
     Mat<S, 3> R;
     if (transport == HistoryTransport::exact) {
       const Status st = step_frame_matrix<S>(n_old, n, qp, qq, R);
@@ -160,9 +165,9 @@ ROLLKIN_INLINE Status spring_carry(HistoryTransport transport, const Vec<S, D>& 
     } else {
       R = quat_matrix<S>(spin_frame_quat<S>(n_old, n, frame_spin<S>(n_old, n, m)));
     }
-    out.d = mat_apply<S, 3>(R, end_deformation<S>(m, r_p, r_q, qp, qq));
-    if (rotation) {  // φ = log(ΔR^pᵀ ΔR^q), w ≥ 0
-      out.w = mat_apply<S, 3>(R, rotvec_of<S>(relative_quat<S>(qp, qq)));
+    out.d = mat_apply<S, 3>(R, d0);
+    if (rotation) {
+      out.w = mat_apply<S, 3>(R, phi);
     } else {
       out.w = Vec<S, 3>::Zero();
     }
@@ -189,17 +194,17 @@ ROLLKIN_INLINE bool coulomb_cap(T& f, T& spring, S k, const T& damp, S fmax) {
   return true;
 }
 
-/// One tangent-plane spring mode of the law (theory §13, steps 1–3): the carried spring plus the
-/// step's increment, put in the tangent plane of n, then spring + dashpot `f = −k s − γ (m_eff/dt)
-/// Δs` capped at `fmax` (`coulomb_cap`). Sliding and rolling both use it. @return true when capped.
+/// One tangent-plane spring mode of the law before its cap (theory §13, steps 1–2): the carried
+/// spring plus the step's increment, put in the tangent plane of n, then spring + dashpot
+/// `f = −k s − damp`, `damp = γ (m_eff/dt) Δs`; the caller caps it (`coulomb_cap(f, spring, k,
+/// damp, fmax)`). Sliding and rolling both use it.
 template <class S, int D>
-ROLLKIN_INLINE bool tangent_spring(const Vec<S, D>& n, const Vec<S, D>& carried, const Vec<S, D>& inc,
-                                   S k, S damping_rate, S fmax, Vec<S, D>& spring, Vec<S, D>& f) {
+ROLLKIN_INLINE void tangent_spring(const Vec<S, D>& n, const Vec<S, D>& carried, const Vec<S, D>& inc, S k,
+                                   S damping_rate, Vec<S, D>& spring, Vec<S, D>& damp, Vec<S, D>& f) {
   spring = carried + inc;
   spring -= dot_of<S, D>(spring, n) * n;
-  const Vec<S, D> damp = damping_rate * inc;
+  damp = damping_rate * inc;
   f = -k * spring - damp;
-  return coulomb_cap(f, spring, k, damp, fmax);
 }
 
 /// The rolling measure and its moment arm on a sphere/disk contact: Type 3 =
