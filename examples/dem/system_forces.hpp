@@ -1,9 +1,10 @@
 #pragma once
 // The driver's force loop (System<Dim>::compute_forces, declared in system.hpp): each sphere's
 // step rotation computed once (fill_step_rotations), pass 1 over the list's rows
-// (force_pass.hpp) in a fixed block partition, the contact law's and the shape solvers'
-// refusals named, pass 2 gathering each particle's j sides; the stress and diagnostics.
-#include "force_pass.hpp"
+// (force_pass.hpp; its VEX clone, force_pass_vex.hpp) in a fixed block partition, the contact
+// law's and the shape solvers' refusals named, pass 2 gathering each particle's j sides; the
+// stress and diagnostics.
+#include "force_pass_vex.hpp"
 #include "system.hpp"
 
 #include <cstdint>
@@ -44,6 +45,7 @@ inline void System<Dim>::compute_forces() {
                      ellipses && !ovals ? bodies_.data() : nullptr,
                      ovals ? ovals_.data() : nullptr, rots};
   std::vector<double> blk_fi(kBlocks, 0.0);
+  const bool vex = rollkin::detail::vex_encoding();  // the VEX clone? (force_pass_vex.hpp)
   // pass 1: rows (entries owned by i), accumulating i's side directly
 #pragma omp parallel for schedule(static) if (parallel())
   for (std::int64_t bb = 0; bb < static_cast<std::int64_t>(kBlocks); ++bb) {
@@ -51,19 +53,19 @@ inline void System<Dim>::compute_forces() {
     const std::size_t i0 = n * b / kBlocks, i1 = n * (b + 1) / kBlocks;
     if (ellipses) {
       if (want_diag)
-        pass.template run<true, false, true>(i0, i1, L, shift, blk[b]);
+        run_rows<true, false, true>(pass, vex, i0, i1, L, shift, blk[b]);
       else
-        pass.template run<false, false, true>(i0, i1, L, shift, blk[b]);
+        run_rows<false, false, true>(pass, vex, i0, i1, L, shift, blk[b]);
     } else if (only_cand) {
       if (want_diag)
-        pass.template run<true, true>(i0, i1, L, shift, blk[b]);
+        run_rows<true, true>(pass, vex, i0, i1, L, shift, blk[b]);
       else
-        pass.template run<false, true>(i0, i1, L, shift, blk[b]);
+        run_rows<false, true>(pass, vex, i0, i1, L, shift, blk[b]);
     } else {
       if (want_diag)
-        pass.template run<true, false>(i0, i1, L, shift, blk[b]);
+        run_rows<true, false>(pass, vex, i0, i1, L, shift, blk[b]);
       else
-        pass.template run<false, false>(i0, i1, L, shift, blk[b]);
+        run_rows<false, false>(pass, vex, i0, i1, L, shift, blk[b]);
     }
   }
   for (const auto& b : blk)  // the law refused a pair (bad input): stop, naming it

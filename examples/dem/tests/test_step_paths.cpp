@@ -58,7 +58,8 @@ System<Dim> loaded_cloud(int n, double side, std::uint64_t seed) {
 }
 
 /// Rolling and twisting resistance on (springs, a rolling dashpot, both limits).
-void rolling_and_twisting_on(System<3>& s) {
+template <int Dim>
+void rolling_and_twisting_on(System<Dim>& s) {
   s.law.kr = 1e5;
   s.law.gamma_r = 50;
   s.law.mu_r = 0.1;
@@ -283,6 +284,49 @@ TEST_CASE("3D: the force loop's step rotations, once per sphere, give the law's 
     CHECK(mismatched == 0);
   }
 }
+
+#if ROLLKIN_SIMD_DISPATCH
+TEMPLATE_TEST_CASE_SIG("pass 1's VEX clone gives the generic code's bits", "[dem][vex]",
+                       ((int Dim), Dim), 2, 3) {
+  if (!rollkin::detail::SimdPaths::get().avx) return;  // the clone needs AVX (force_pass_vex.hpp)
+  System<Dim> s = loaded_cloud<Dim>(500, Dim == 3 ? 7.5 : 24.0, 11);
+  rolling_and_twisting_on(s);
+  s.prepare();
+  for (int k = 0; k < 40; ++k) s.step();
+  const Mat<Dim> L = s.Hdot * s.H.inverse();
+  Vec<Dim> shift[kImages<Dim>];
+  for (int c = 0; c < kImages<Dim>; ++c) shift[c] = s.H * image_of_code<Dim>(c);
+  auto pass1 = [&](System<Dim>& q, bool vex) {
+    q.cand.prepare_full(q.size(), q.list.entries.size());
+    std::vector<rollkin::StepRotation<double, Dim>> rots(q.size());  // as compute_forces fills them
+    if constexpr (Dim == 3)
+      for (std::size_t i = 0; i < q.size(); ++i) rots[i] = rollkin::step_rotation(q.w[i] * q.dt);
+    RowsPass<Dim> pass{q.x, q.v, q.w, q.rad, q.f, q.t, q.list, q.cand, q.law.spring(), q.dt,
+                       nullptr, nullptr, rots.data()};
+    typename RowsPass<Dim>::BlockSums out;
+    run_rows<true, false>(pass, vex, 0, q.size(), L, shift, out);
+    return out;
+  };
+  System<Dim> a = s, b = s;
+  const auto oa = pass1(a, false), ob = pass1(b, true);
+  REQUIRE(oa.nc > 200);
+  CHECK(oa.nc == ob.nc);
+  CHECK(oa.sig == ob.sig);
+  CHECK(oa.fc == ob.fc);
+  CHECK(a.f == b.f);
+  CHECK(a.t == b.t);
+  bool same_j = a.list.jside.size() == b.list.jside.size();
+  for (std::size_t k = 0; same_j && k < a.list.jside.size(); ++k)
+    same_j = a.list.jside[k].f == b.list.jside[k].f && a.list.jside[k].t == b.list.jside[k].t;
+  CHECK(same_j);
+  for (int k = 0; k < 20; ++k) {  // the histories too: the clone's run continues bitwise
+    pass1(a, false);
+    pass1(b, true);
+  }
+  CHECK(a.f == b.f);
+  CHECK(a.t == b.t);
+}
+#endif
 
 TEMPLATE_TEST_CASE_SIG("the candidates' walk and the list check's bound change nothing (bitwise)",
                        "[dem][candidates]", ((int Dim), Dim), 2, 3) {
