@@ -310,7 +310,7 @@ struct BlockOps {
   }
 };
 
-/// Runs Kernel over the batch: per block, gather (scalar), compute (vectorisable, no branch),
+/// Runs Kernel over the batch: per block, gather, compute (vectorisable, no branch),
 /// scatter; contacts whose cheap checks fail are redone by the per-contact checked path.
 template <class Kernel, class S, int D, class I>
 struct BatchRunner {
@@ -343,21 +343,18 @@ struct BatchRunner {
     Ops::gather(in, k0, nb, bl, path);
     Ops::block_roots(nb, bl, Kernel::needs_basis, path);
     compute(nb, bl, v, bad);
-    unsigned any_bad = 0;  // a block with no failed lane (the usual case) writes its statuses at once
+    // every status ok at once, then the failed lanes (rare) redone by the per-contact path
+    if (status) std::fill(status + k0, status + k0 + nb, Status::ok);
+    unsigned any_bad = 0;
     for (std::ptrdiff_t b = 0; b < nb; ++b) any_bad |= bad[b];
-    if (any_bad == 0) {
-      if (status) std::fill(status + k0, status + k0 + nb, Status::ok);
-    } else {
+    if (any_bad)
       for (std::ptrdiff_t b = 0; b < nb; ++b) {
-        Status s = Status::ok;
-        if (bad[b]) {
-          S y[uW];
-          s = Ops::template reference<Kernel>(bl, b, y);
-          for (int w = 0; w < W; ++w) v[w][b] = y[w];
-        }
+        if (!bad[b]) continue;
+        S y[uW];
+        const Status s = Ops::template reference<Kernel>(bl, b, y);
+        for (int w = 0; w < W; ++w) v[w][b] = y[w];
         if (status) status[k0 + b] = s;
       }
-    }
     Ops::template scatter<W>(v, out, k0, nb, path);
   }
   /// One block on each vector path: block_on compiled for that path's unit (batch_simd.hpp).

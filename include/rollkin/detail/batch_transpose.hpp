@@ -96,19 +96,28 @@ ROLLKIN_TARGET_AVX2 ROLLKIN_INLINE void transpose4(Lanes4<S>* r) {
   }
 }
 
-/// The AVX2 gather: four contacts at a time, each particle's N values (2 ≤ N ≤ 4) in one masked
-/// load, transposed in registers and stored as whole vectors of the block's columns; the rest
-/// one value at a time. From contact b on.
+/// Rows o[0 .. 4) of d, M values each (2 ≤ M ≤ 4, one masked load per row), into the columns of
+/// contacts b .. b + 4: transposed in registers, stored as whole vectors.
+template <class S, int M>
+ROLLKIN_TARGET_AVX2 ROLLKIN_INLINE void gather_tile4(const S* d, const std::ptrdiff_t* o, S (*cols)[kBatchBlock],
+                                                     std::ptrdiff_t b) {
+  Lanes4<S> r[4];
+  for (int i = 0; i < 4; ++i) r[i] = load_lanes<S, M>(d + o[i]);
+  transpose4<S>(r);
+  for (std::size_t c = 0; c < std::size_t(M); ++c) store4(&cols[c][b], r[c]);
+}
+/// The AVX2 gather: four contacts at a time (gather_tile4), each particle's N values (2 ≤ N ≤ 4)
+/// in one masked load, transposed in registers and stored as whole vectors of the block's
+/// columns; the rest one value at a time. From contact b on.
 template <class S, int N>
 ROLLKIN_TARGET_AVX2 inline void gather_columns(const S* data, std::ptrdiff_t stride, const std::ptrdiff_t* idx,
                                                std::ptrdiff_t nb, S (*cols)[kBatchBlock], SimdTag<SimdPath::avx2>,
                                                std::ptrdiff_t b = 0) {
   if constexpr (kLanes4<S> && N >= 2 && N <= 4) {
     for (; b + 4 <= nb; b += 4) {
-      Lanes4<S> r[4];
-      for (int i = 0; i < 4; ++i) r[i] = load_lanes<S, N>(data + idx[b + i] * stride);
-      transpose4<S>(r);
-      for (std::size_t c = 0; c < std::size_t(N); ++c) store4(&cols[c][b], r[c]);
+      std::ptrdiff_t o[4];
+      for (int i = 0; i < 4; ++i) o[i] = idx[b + i] * stride;
+      gather_tile4<S, N>(data, o, cols, b);
     }
   }
   gather_columns<S, N>(data, stride, idx, nb, cols, SimdTag<SimdPath::generic>{}, b);
@@ -151,19 +160,26 @@ ROLLKIN_TARGET_AVX512 ROLLKIN_INLINE void transpose4x2(Lanes8<S>* r) {
   }
 }
 
-/// The AVX-512 gather: eight contacts at a time (transpose4x2), then the AVX2 gather.
+/// Rows o[0 .. 8) of d, M values each, into the columns of contacts b .. b + 8 (transpose4x2).
+template <class S, int M>
+ROLLKIN_TARGET_AVX512 ROLLKIN_INLINE void gather_tile8(const S* d, const std::ptrdiff_t* o, S (*cols)[kBatchBlock],
+                                                       std::ptrdiff_t b) {
+  Lanes8<S> r[4];
+  for (int i = 0; i < 4; ++i)
+    r[i] = __builtin_shufflevector(load_lanes<S, M>(d + o[i]), load_lanes<S, M>(d + o[4 + i]), 0, 1, 2, 3, 4, 5, 6, 7);
+  transpose4x2<S>(r);
+  for (std::size_t c = 0; c < std::size_t(M); ++c) store8(&cols[c][b], r[c]);
+}
+/// The AVX-512 gather: eight contacts at a time (gather_tile8), then the AVX2 gather.
 template <class S, int N>
 ROLLKIN_TARGET_AVX512 inline void gather_columns(const S* data, std::ptrdiff_t stride, const std::ptrdiff_t* idx,
                                                  std::ptrdiff_t nb, S (*cols)[kBatchBlock], SimdTag<SimdPath::avx512>) {
   std::ptrdiff_t b = 0;
   if constexpr (kLanes4<S> && N >= 2 && N <= 4) {
     for (; b + 8 <= nb; b += 8) {
-      Lanes8<S> r[4];
-      for (int i = 0; i < 4; ++i)
-        r[i] = __builtin_shufflevector(load_lanes<S, N>(data + idx[b + i] * stride),
-                                       load_lanes<S, N>(data + idx[b + 4 + i] * stride), 0, 1, 2, 3, 4, 5, 6, 7);
-      transpose4x2<S>(r);
-      for (std::size_t c = 0; c < std::size_t(N); ++c) store8(&cols[c][b], r[c]);
+      std::ptrdiff_t o[8];
+      for (int i = 0; i < 8; ++i) o[i] = idx[b + i] * stride;
+      gather_tile8<S, N>(data, o, cols, b);
     }
   }
   gather_columns<S, N>(data, stride, idx, nb, cols, SimdTag<SimdPath::avx2>{}, b);
@@ -231,7 +247,7 @@ ROLLKIN_INLINE void gather_columns_shared(const S* a, const S* v, const S* w, st
   if constexpr (NW >= 2) gather_columns<S, NW>(w, stride, idx, nb, cw, g, b0);
 }
 #if ROLLKIN_SIMD_DISPATCH
-/// The AVX2 form: four rows at a time, each array's four rows transposed as gather_columns does.
+/// The AVX2 form: four rows at a time (gather_tile4 per array).
 template <class S, int N, int NW>
 ROLLKIN_TARGET_AVX2 inline void gather_columns_shared(const S* a, const S* v, const S* w, std::ptrdiff_t stride,
                                                       const std::ptrdiff_t* idx, std::ptrdiff_t nb,
@@ -242,31 +258,12 @@ ROLLKIN_TARGET_AVX2 inline void gather_columns_shared(const S* a, const S* v, co
     for (; b + 4 <= nb; b += 4) {
       std::ptrdiff_t o[4];
       for (int i = 0; i < 4; ++i) o[i] = idx[b + i] * stride;
-      Lanes4<S> r[4];
-      for (int i = 0; i < 4; ++i) r[i] = load_lanes<S, N>(a + o[i]);
-      transpose4<S>(r);
-      for (std::size_t c = 0; c < std::size_t(N); ++c) store4(&ca[c][b], r[c]);
-      for (int i = 0; i < 4; ++i) r[i] = load_lanes<S, N>(v + o[i]);
-      transpose4<S>(r);
-      for (std::size_t c = 0; c < std::size_t(N); ++c) store4(&cv[c][b], r[c]);
-      if constexpr (NW >= 2) {
-        for (int i = 0; i < 4; ++i) r[i] = load_lanes<S, NW>(w + o[i]);
-        transpose4<S>(r);
-        for (std::size_t c = 0; c < std::size_t(NW); ++c) store4(&cw[c][b], r[c]);
-      }
+      gather_tile4<S, N>(a, o, ca, b);
+      gather_tile4<S, N>(v, o, cv, b);
+      if constexpr (NW >= 2) gather_tile4<S, NW>(w, o, cw, b);
     }
   }
   gather_columns_shared<S, N, NW>(a, v, w, stride, idx, nb, ca, cv, cw, SimdTag<SimdPath::generic>{}, b);
-}
-/// Rows o[0 .. 8) of d, M values each, into the columns of contacts b .. b + 8 (transpose4x2).
-template <class S, int M>
-ROLLKIN_TARGET_AVX512 ROLLKIN_INLINE void gather_tile8(const S* d, const std::ptrdiff_t* o, S (*cols)[kBatchBlock],
-                                                       std::ptrdiff_t b) {
-  Lanes8<S> r[4];
-  for (int i = 0; i < 4; ++i)
-    r[i] = __builtin_shufflevector(load_lanes<S, M>(d + o[i]), load_lanes<S, M>(d + o[4 + i]), 0, 1, 2, 3, 4, 5, 6, 7);
-  transpose4x2<S>(r);
-  for (std::size_t c = 0; c < std::size_t(M); ++c) store8(&cols[c][b], r[c]);
 }
 /// The AVX-512 form: eight rows at a time (gather_tile8), then the AVX2 form.
 template <class S, int N, int NW>
