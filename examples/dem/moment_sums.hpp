@@ -11,6 +11,7 @@
 #include "measure.hpp"
 
 #include <Eigen/Core>
+#include <rollkin/detail/batch_simd.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -79,14 +80,9 @@ __attribute__((target("avx"))) std::ptrdiff_t moment_add_rows_avx(double* s, con
   s[0] += static_cast<double>(k);
   return k;
 }
-/// Whether the CPU has AVX (checked once).
-inline bool moment_avx() {
-  static const bool avx = [] {
-    __builtin_cpu_init();
-    return __builtin_cpu_supports("avx") != 0;
-  }();
-  return avx;
-}
+/// Whether to take moment_add_rows_avx: the CPU has AVX and ROLLKIN_SIMD is not `generic`, as
+/// for the force loop's VEX clone (rollkin::detail::vex_encoding, checked once).
+inline bool moment_avx() { return rollkin::detail::vex_encoding(); }
 #endif
 
 /// Adds n N-vectors given as N rows (SoA: component c of vector k at a[c * stride + k]) to the
