@@ -151,6 +151,10 @@ struct MeasuresRunner {
     g.rho_p = bl.rp[b], g.rho_q = bl.rq[b], g.ell = bl.ell[b], g.reff = gb.reff[b], g.coupling = gb.coupling[b];
   }
 
+  /// One output of a block: Kernel's compute on every lane (BatchRunner::compute on the stored
+  /// geometry), its failed lanes redone by the per-contact path, into the block's value arrays
+  /// and then scattered; an SoA output (one row per value, `item_stride` 1) is written in place
+  /// instead, at its rows' k0 ... k0 + nb, with no copy through the block's arrays.
   template <class Kernel, SimdPath P>
   static ROLLKIN_INLINE void output(const InputBlock<S, D>& bl, const GeometryBlock& gb,
                      const ArraySpan<S, Kernel::template width<D>>& out, Status* st, std::ptrdiff_t k0,
@@ -158,9 +162,12 @@ struct MeasuresRunner {
     constexpr int W = Kernel::template width<D>;
     if (!out) return;
     alignas(64) typename Ops::template Values<W> v;
+    const bool in_place = out.item_stride == 1;
+    S* rows[static_cast<std::size_t>(W)];
+    for (int w = 0; w < W; ++w) rows[w] = in_place ? out.data + k0 + w * out.component_stride : v[w];
     unsigned char bad[uB];
     unsigned char any_bad = 0;
-    for (std::ptrdiff_t b = 0; b < nb; ++b) {  // BatchRunner::compute on the stored geometry
+    for (std::ptrdiff_t b = 0; b < nb; ++b) {
       SphereGeometry<S, D> g;
       SphereBasis<S, D> t{};
       MotionArrays<S, D> m;
@@ -170,7 +177,7 @@ struct MeasuresRunner {
       S y[static_cast<std::size_t>(W)];
       Kernel::compute(g, m, t, y);
       const bool ok = bool(gb.ok[b]) & sum_finite(y, W);  // Ops::lane_ok, its geometry part stored
-      for (int w = 0; w < W; ++w) v[w][b] = y[w];
+      for (int w = 0; w < W; ++w) rows[w][b] = y[w];
       bad[b] = static_cast<unsigned char>(!ok);
       any_bad |= bad[b];
     }
@@ -179,11 +186,11 @@ struct MeasuresRunner {
         if (!bad[b]) continue;
         S y[static_cast<std::size_t>(W)];
         const Status s = Ops::template reference<Kernel>(bl, b, y);
-        for (int w = 0; w < W; ++w) v[w][b] = y[w];
+        for (int w = 0; w < W; ++w) rows[w][b] = y[w];
         if (st[b] == Status::ok) st[b] = s;
       }
     }
-    Ops::template scatter<W>(v, out, k0, nb, path);
+    if (!in_place) Ops::template scatter<W>(v, out, k0, nb, path);
   }
 
   /// The modes output for run-time options (no lambda: GCC would keep it out of line, compiled

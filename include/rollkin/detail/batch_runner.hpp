@@ -113,11 +113,12 @@ struct BlockOps {
     gather_columns<S, R>(in.omega.data, in.omega.item_stride, iq, nb, bl.wq, path);
   }
   /// The block's particle indices and radii (the vector paths' gathers), and the next block's q
-  /// rows asked for (`prefetch_q_rows`), which also keeps this loop scalar (GCC vectorised it
-  /// into lane extracts and inserts).
+  /// rows asked for (`prefetch_q_rows`; with `prefetch`), which also keeps this loop scalar (GCC
+  /// vectorised it into lane extracts and inserts).
   static ROLLKIN_INLINE void indices_and_radii(const SphereBatch<S, D, I>& in, std::ptrdiff_t k0, std::ptrdiff_t nb,
-                                               std::ptrdiff_t* ip, std::ptrdiff_t* iq, Block& bl) {
-    const std::ptrdiff_t k_next = k0 + nb, n_next = std::min(nb, in.count - k_next);
+                                               std::ptrdiff_t* ip, std::ptrdiff_t* iq, Block& bl,
+                                               bool prefetch = true) {
+    const std::ptrdiff_t k_next = k0 + nb, n_next = prefetch ? std::min(nb, in.count - k_next) : 0;
     for (std::ptrdiff_t b = 0; b < nb; ++b) {
       ip[b] = static_cast<std::ptrdiff_t>(in.p(0, k0 + b));
       iq[b] = static_cast<std::ptrdiff_t>(in.q(0, k0 + b));
@@ -285,6 +286,16 @@ struct BlockOps {
 
   // ---- The gather of batch::measures (batch_measures.hpp) ----
 
+  /// Whether the q rows of contacts k ... k + n − 1 lie more than 4 n rows apart (first to last):
+  /// only then are they worth asking for ahead (`prefetch_q_rows`). A contact list whose q runs in
+  /// order, as a half neighbour list's i (the LAMMPS compute's q), reads rows that the previous
+  /// block brought in or that the hardware prefetcher follows.
+  static ROLLKIN_INLINE bool q_rows_apart(const SphereBatch<S, D, I>& in, std::ptrdiff_t k, std::ptrdiff_t n) {
+    if (n <= 0) return false;
+    const auto a = static_cast<std::ptrdiff_t>(in.q(0, k)), b = static_cast<std::ptrdiff_t>(in.q(0, k + n - 1));
+    return (a > b ? a - b : b - a) > 4 * n;
+  }
+
   /// `gather`, with x, v and ω read together (gather_columns_shared) on the vector paths when
   /// the three are AoS with one stride and there are no image shifts (LAMMPS's x, v and omega, 3
   /// values per atom): each row's offset computed once for the three. The same bits as `gather`.
@@ -300,7 +311,7 @@ struct BlockOps {
       return;
     }
     std::ptrdiff_t ip[kBatchBlock], iq[kBatchBlock];
-    indices_and_radii(in, k0, nb, ip, iq, bl);
+    indices_and_radii(in, k0, nb, ip, iq, bl, q_rows_apart(in, k0 + nb, std::min(nb, in.count - k0 - nb)));
     gather_columns_shared<S, D, R>(in.x.data, in.v.data, in.omega.data, stride, ip, nb, bl.xp, bl.vp, bl.wp, path);
     gather_columns_shared<S, D, R>(in.x.data, in.v.data, in.omega.data, stride, iq, nb, bl.xq, bl.vq, bl.wq, path);
     if constexpr (R < 2) {  // 2D: ω_z alone
