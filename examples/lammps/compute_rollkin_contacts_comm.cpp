@@ -36,11 +36,12 @@ int ComputeRollkinContacts::pack_forward_comm(int n, int *list, double *buf, int
   for (int k = 0; k < n; ++k) {
     const int j = list[k];
     const auto s = 3 * static_cast<std::size_t>(j);
-    const bool moved = shift && (mask[j] & domain->deform_groupbit);
     if (forward_x_)
       for (int a = 0; a < 3; ++a) buf[m++] = pos_[s + static_cast<std::size_t>(a)] + dx[a];
-    for (int a = 0; a < 3; ++a)
-      buf[m++] = vel_[s + static_cast<std::size_t>(a)] + (moved ? dv[a] : 0.0);
+    if (shift && (mask[j] & domain->deform_groupbit))
+      for (int a = 0; a < 3; ++a) buf[m++] = vel_[s + static_cast<std::size_t>(a)] + dv[a];
+    else  // as LAMMPS's own pack_comm_vel: the velocity as it is
+      for (int a = 0; a < 3; ++a) buf[m++] = vel_[s + static_cast<std::size_t>(a)];
     for (int a = 0; a < 3; ++a) buf[m++] = spin_[s + static_cast<std::size_t>(a)];
   }
   return m;
