@@ -1,25 +1,19 @@
 // compute rollkin/contacts: the walk over the pair style's neighbour list (see
 // compute_rollkin_contacts.h). LAMMPS's list changes only when it is rebuilt (the local indices of
 // owned and ghost atoms too), so the pairs of the compute's group are read out of it once per
-// build into a flat candidate list (p = j, q = i; LAMMPS's normal points from j to i), with what
-// each pair needs decided once: which of its atoms this rank counts and whether this rank keeps
-// it. Every evaluation then tests the candidates for touching in one branch-free loop over
-// contiguous arrays; on a CPU with AVX2 (and ROLLKIN_SIMD not generic) four candidates at a time
-// when every candidate is counted and kept (touching_kept_avx2: the same contacts, in order).
+// build into rows of candidates, one row per i with its j's (p = j, q = i; LAMMPS's normal points
+// from j to i), with what each pair needs decided once: which of its atoms this rank counts and
+// whether this rank keeps it. Every evaluation then tests the candidates for touching in one
+// branch-free loop over contiguous arrays, i's position, radius and count in registers along its
+// row. (A test four candidates at a time with AVX2 gathers halved the walk's instructions but
+// took more time on this machine's Zen 5: not kept, docs/performance.md.)
 #pragma once
 
 #include "lmptype.h"
 #include "neigh_list.h"
 
-#include <rollkin/detail/batch_simd.hpp>  // rollkin::detail::resolve_simd_path: the CPU's AVX2
-
 #include <cstddef>
 #include <vector>
-
-#if defined(__GNUC__) && defined(__x86_64__) && !defined(__AVX2__)
-#include <immintrin.h>
-#define ROLLKIN_LAMMPS_WALK_AVX2 1
-#endif
 
 namespace rollkin_lammps {
 
@@ -37,24 +31,6 @@ inline bool kept_by_position(const double *xi, const double *xj) {
   return xj[0] > xi[0];
 }
 
-#if ROLLKIN_LAMMPS_WALK_AVX2
-/// The bytes of _mm_shuffle_epi8 that pack the 32-bit lanes set in a 4-bit mask to the front, in
-/// order (the rest zero): ContactWalk::touching_kept_avx2's contact list.
-struct WalkPackTable {
-  alignas(16) unsigned char bytes[16][16] = {};
-  constexpr WalkPackTable() {
-    for (int b = 0; b < 16; ++b) {
-      int o = 0;
-      for (int l = 0; l < 4; ++l)
-        if (b >> l & 1)
-          for (int c = 0; c < 4; ++c) bytes[b][o++] = static_cast<unsigned char>(4 * l + c);
-      while (o < 16) bytes[b][o++] = 0x80;
-    }
-  }
-};
-inline constexpr WalkPackTable kWalkPack{};
-#endif
-
 /// The candidate pairs of one neighbour-list build and their touching test.
 class ContactWalk {
  public:
@@ -69,13 +45,14 @@ class ContactWalk {
   void read(const LAMMPS_NS::NeighList *list, LAMMPS_NS::bigint build, const int *mask,
             int groupbit, const LAMMPS_NS::tagint *tag, int nlocal, bool newton_pair) {
     js_.clear();
-    is_.clear();
+    rows_.clear();
     flags_.clear();
     all_counted_kept_ = true;
     for (int ii = 0; ii < list->inum; ++ii) {
       const int i = list->ilist[ii];
       if (!(mask[i] & groupbit)) continue;
       const int *jlist = list->firstneigh[i];
+      const std::size_t first = js_.size();
       for (int jj = 0; jj < list->numneigh[i]; ++jj) {
         const int j = jlist[jj] & NEIGHMASK;
         if (!(mask[j] & groupbit)) continue;
@@ -88,10 +65,10 @@ class ContactWalk {
         else if (shared && kept_by_tags(tag[i], tag[j]))
           f |= kKeep;
         js_.push_back(j);
-        is_.push_back(i);
         flags_.push_back(f);
         all_counted_kept_ &= f == (kCountP | kKeep);
       }
+      if (js_.size() > first) rows_.push_back({i, js_.size()});
     }
     list_ = list;
     build_ = build;
@@ -103,104 +80,72 @@ class ContactWalk {
   /// test): this rank's contacts into p, q (size() elements of room each), the contacts of each
   /// atom added to count. Returns the number of contacts.
   std::size_t touching(const double *x, const double *radius, int *count, int *p, int *q) const {
-    if (all_counted_kept_) {
-#if ROLLKIN_LAMMPS_WALK_AVX2
-      if (avx2()) return touching_kept_avx2(x, radius, count, p, q);
-#endif
-      return touching_kept(x, radius, count, p, q, 0, 0);
-    }
-    std::size_t m = 0;
-    const std::size_t n = js_.size();
-    for (std::size_t k = 0; k < n; ++k) {
-      const int j = js_[k], i = is_[k];
-      const unsigned char f = flags_[k];
-      const double *xi = x + 3 * static_cast<std::size_t>(i), *xj = x + 3 * static_cast<std::size_t>(j);
-      // no branch on the test (about half the candidates touch): the others add nothing
-      const bool touch = touches(xi, xj, radius[i] + radius[j]);
-      bool keep = (f & kKeep) != 0;
-      if (f & kByPosition) keep = kept_by_position(xi, xj);  // rare: a contact with its own image
-      count[static_cast<std::size_t>(i)] += touch;
-      count[static_cast<std::size_t>(j)] += touch & ((f & kCountP) != 0);
-      p[m] = j;
-      q[m] = i;
-      m += touch & keep;
+    if (all_counted_kept_) return touching_kept(x, radius, count, p, q);
+    std::size_t m = 0, k = 0;
+    for (const Row &r : rows_) {
+      const int i = r.i;
+      const double *xi = x + 3 * static_cast<std::size_t>(i);
+      for (; k < r.end; ++k) {
+        const int j = js_[k];
+        const unsigned char f = flags_[k];
+        const double *xj = x + 3 * static_cast<std::size_t>(j);
+        // no branch on the test (about half the candidates touch): the others add nothing
+        const bool touch = touches(xi, xj, radius[i] + radius[j]);
+        bool keep = (f & kKeep) != 0;
+        if (f & kByPosition) keep = kept_by_position(xi, xj);  // rare: a contact with its own image
+        count[static_cast<std::size_t>(i)] += touch;
+        count[static_cast<std::size_t>(j)] += touch & ((f & kCountP) != 0);
+        p[m] = j;
+        q[m] = i;
+        m += touch & keep;
+      }
     }
     return m;
   }
 
-  std::size_t memory() const { return (js_.capacity() + is_.capacity()) * sizeof(int) + flags_.capacity(); }
+  std::size_t memory() const {
+    return js_.capacity() * sizeof(int) + rows_.capacity() * sizeof(Row) + flags_.capacity();
+  }
 
  private:
   static constexpr unsigned char kCountP = 1, kKeep = 2, kByPosition = 4;
+  struct Row {  // the candidates (i, js_[k]) for k from the previous row's end up to end
+    int i;          // q
+    std::size_t end;
+  };
   /// LAMMPS's test |x_i - x_j| < r_i + r_j, in its arithmetic.
   static bool touches(const double *xi, const double *xj, double radsum) {
     const double dx = xi[0] - xj[0], dy = xi[1] - xj[1], dz = xi[2] - xj[2];
     return !(dx * dx + dy * dy + dz * dz >= radsum * radsum);
   }
   /// touching() when every candidate is counted for both atoms and kept (newton_pair on, or no
-  /// pair shared with another rank): the same contacts and counts without the flags, from
-  /// candidate k0 on, the first m0 contacts found already.
-  std::size_t touching_kept(const double *x, const double *radius, int *count, int *p, int *q,
-                            std::size_t k0, std::size_t m0) const {
-    std::size_t m = m0;
-    const int *js = js_.data(), *is = is_.data();
-    const std::size_t n = js_.size();
-    for (std::size_t k = k0; k < n; ++k) {
-      const int j = js[k], i = is[k];
-      const bool touch = touches(x + 3 * static_cast<std::size_t>(i), x + 3 * static_cast<std::size_t>(j),
-                                 radius[i] + radius[j]);
-      count[static_cast<std::size_t>(i)] += touch;
-      count[static_cast<std::size_t>(j)] += touch;
-      p[m] = j;
-      q[m] = i;
-      m += touch;
+  /// pair shared with another rank): the same contacts and counts without the flags.
+  std::size_t touching_kept(const double *x, const double *radius, int *count, int *p, int *q) const {
+    std::size_t m = 0, k = 0;
+    const int *js = js_.data();
+    for (const Row &r : rows_) {
+      const int i = r.i;
+      const double *xi = x + 3 * static_cast<std::size_t>(i);
+      const double xi0 = xi[0], xi1 = xi[1], xi2 = xi[2], ri = radius[i];
+      int ci = 0;  // i's contacts in this row, in a register (no store-to-load chain on count[i])
+      for (; k < r.end; ++k) {
+        const int j = js[k];
+        const double *xj = x + 3 * static_cast<std::size_t>(j);
+        const double dx = xi0 - xj[0], dy = xi1 - xj[1], dz = xi2 - xj[2], radsum = ri + radius[j];
+        const bool touch = !(dx * dx + dy * dy + dz * dz >= radsum * radsum);  // as touches()
+        ci += touch;
+        count[static_cast<std::size_t>(j)] += touch;
+        p[m] = j;
+        q[m] = i;
+        m += touch;
+      }
+      count[static_cast<std::size_t>(i)] += ci;
     }
     return m;
   }
-#if ROLLKIN_LAMMPS_WALK_AVX2
-  /// Whether touching_kept_avx2 runs: the CPU has AVX2 and ROLLKIN_SIMD is not generic (the
-  /// batch's vector paths' condition; found once).
-  static bool avx2() {
-    static const bool on =
-        rollkin::detail::resolve_simd_path(rollkin::SimdPath::automatic) != rollkin::SimdPath::generic;
-    return on;
-  }
-  /// touching_kept with the test four candidates at a time in AVX2 registers (the positions and
-  /// radii gathered): touches()'s operations in its order, no FMA (target "avx2" alone), so the
-  /// same decisions; the touching lanes' j and i packed into p and q in order (a shuffle by the
-  /// lanes' mask, written four at a time: p and q have room), then the counts from the contacts.
-  __attribute__((target("avx2"))) std::size_t touching_kept_avx2(const double *x, const double *radius,
-                                                                 int *count, int *p, int *q) const {
-    std::size_t m = 0, k = 0;
-    const int *js = js_.data(), *is = is_.data();
-    const std::size_t n = js_.size();
-    const __m128i three = _mm_set1_epi32(3);
-    for (; k + 4 <= n; k += 4) {
-      const __m128i j4 = _mm_loadu_si128(reinterpret_cast<const __m128i *>(js + k));
-      const __m128i i4 = _mm_loadu_si128(reinterpret_cast<const __m128i *>(is + k));
-      const __m128i j3 = _mm_mullo_epi32(j4, three), i3 = _mm_mullo_epi32(i4, three);
-      const __m256d dx = _mm256_sub_pd(_mm256_i32gather_pd(x, i3, 8), _mm256_i32gather_pd(x, j3, 8));
-      const __m256d dy = _mm256_sub_pd(_mm256_i32gather_pd(x + 1, i3, 8), _mm256_i32gather_pd(x + 1, j3, 8));
-      const __m256d dz = _mm256_sub_pd(_mm256_i32gather_pd(x + 2, i3, 8), _mm256_i32gather_pd(x + 2, j3, 8));
-      const __m256d rs = _mm256_add_pd(_mm256_i32gather_pd(radius, i4, 8), _mm256_i32gather_pd(radius, j4, 8));
-      const __m256d d2 =
-          _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy)), _mm256_mul_pd(dz, dz));
-      // !(d2 >= rs²): not greater or equal, true where unordered (a NaN), as touches()
-      const int bits = _mm256_movemask_pd(_mm256_cmp_pd(d2, _mm256_mul_pd(rs, rs), _CMP_NGE_UQ));
-      const __m128i pack = _mm_load_si128(reinterpret_cast<const __m128i *>(kWalkPack.bytes[bits]));
-      _mm_storeu_si128(reinterpret_cast<__m128i *>(p + m), _mm_shuffle_epi8(j4, pack));
-      _mm_storeu_si128(reinterpret_cast<__m128i *>(q + m), _mm_shuffle_epi8(i4, pack));
-      m += static_cast<std::size_t>(__builtin_popcount(static_cast<unsigned>(bits)));
-    }
-    for (std::size_t c = 0; c < m; ++c) {  // the counts of the contacts found so far
-      count[static_cast<std::size_t>(p[c])] += 1;
-      count[static_cast<std::size_t>(q[c])] += 1;
-    }
-    return touching_kept(x, radius, count, p, q, k, m);  // the last n mod 4
-  }
-#endif
-  std::vector<int> js_, is_;  // the candidates (j, i) = (p, q)
-  std::vector<unsigned char> flags_;
+  std::vector<int> js_;               // the candidates' j (p), row by row
+  std::vector<Row> rows_;             // one per i (q) with candidates, in the list's order
+  std::vector<unsigned char> flags_;  // per candidate
   bool all_counted_kept_ = true;  // every flag kCountP | kKeep
   const LAMMPS_NS::NeighList *list_ = nullptr;
   LAMMPS_NS::bigint build_ = -1;

@@ -4,10 +4,8 @@ communicated them when no fix changed the box since, and communicates its own co
 (fix deform, here of rate 0, so that both see the same state): at step 0 of the fixture's final
 state the local array and the vector are bitwise the same both ways, 1 and 2 ranks. With fix
 deform every 3 steps the ghosts are stale at the end of every third step only: at every step the
-branch vectors equal those of the atoms' current positions. The walk's two touching loops (four
-candidates at a time with AVX2, the scalar loop under ROLLKIN_SIMD=generic) find the same
-contacts in the same order and the same counts. Standard library only; the helpers and the
-fixture (setup3d) are lammps_fixture.py's.
+branch vectors equal those of the atoms' current positions. Standard library only; the helpers
+and the fixture (setup3d) are lammps_fixture.py's.
 
   ghosts_test.py --work DIR --lmp rollkin-lmp [--mpirun mpirun]
 """
@@ -101,43 +99,6 @@ def case_ghosts_every_third_step():
               "current positions' to %.2g" % (np, count, worst))
 
 
-def case_walk_paths():
-    """The touching test four candidates at a time (AVX2, the default on a CPU that has it) and
-    the scalar loop (ROLLKIN_SIMD=generic): the same contacts in the same order (the ids of the
-    local array) and the same counts and coordination numbers (vector entries 1-5), at every
-    step of a compression, 1 and 2 ranks, newton_pair on and off."""
-    d = workdir("walk_paths")
-    s = ("newton ${newton}\n" + header(3) + "read_data ../setup3d/final.data\n" + CASES[3]["pair"] +
-         "neighbor 0.2 bin\ntimestep 0.001\nfix nve all nve/sphere\n"
-         "fix def all deform 1 x erate -0.05 y erate -0.05 z erate -0.05 remap x\n"
-         "compute r all rollkin/contacts rate 0.1\n" + vector_fix("r", "vec.${tag}.txt") +
-         "dump r all local 1 insitu.${tag}.dump c_r[1] c_r[2]\nrun 5\n")
-    with open(os.path.join(d, "in.walk"), "w") as f:
-        f.write(s)
-    avx2 = "avx2" in open("/proc/cpuinfo").read() if os.path.exists("/proc/cpuinfo") else False
-    for np in (1, 2):
-        for newton in ("on", "off"):
-            got = {}
-            for simd in ("default", "generic"):
-                tag = "%s_np%d_%s" % (simd, np, newton)
-                env = dict(os.environ)
-                env.pop("ROLLKIN_SIMD", None)
-                if simd == "generic":
-                    env["ROLLKIN_SIMD"] = "generic"
-                lammps("in.walk", d, np=np, env=env, extra=["-var", "tag", tag, "-var", "newton", newton])
-                steps = [read_dump(os.path.join(d, "insitu.%s.dump" % tag), k)[1] for k in range(6)]
-                counts = [read_vector(os.path.join(d, "vec.%s.txt" % tag), k)[:5] for k in range(6)]
-                got[simd] = (steps, counts)
-            check(got["default"][0] == got["generic"][0],
-                  "np %d newton %s: the contact lists differ" % (np, newton))
-            check(got["default"][1] == got["generic"][1],
-                  "np %d newton %s: the counts differ" % (np, newton))
-            n = sum(len(r) for r in got["default"][0])
-            check(n > 600, "np %d newton %s: %d contacts" % (np, newton, n))
-            print("walk paths np %d newton %s: %d contacts over 6 steps, the same with the %s loop "
-                  "and the scalar one" % (np, newton, n, "AVX2" if avx2 else "(no AVX2: scalar)"))
-
-
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--work", required=True)
@@ -147,7 +108,6 @@ def main():
     os.environ.setdefault("OMPI_MCA_mpi_yield_when_idle", "1")  # as lammps_tests.py
     case_ghosts()
     case_ghosts_every_third_step()
-    case_walk_paths()
     print("ok")
 
 
