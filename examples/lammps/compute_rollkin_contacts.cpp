@@ -270,12 +270,18 @@ void ComputeRollkinContacts::evaluate() {
   if constexpr (Dim == 3) dem::moment_add_rows<1>(tw, v + 2 * Dim * m, sm, sm);
   sums[kContacts] = static_cast<double>(m);
   sums[kNotOk] = not_ok;
+  // the per-atom sums in registers (sums[] is in memory, as MPI's buffer: adding to it in the
+  // loop would chain every atom's additions through a store and a load), in the same order
+  double particles = 0, effective = 0, diameters = 0;
   for (int i = 0; i < nlocal; ++i)
     if (mask[i] & groupbit) {
-      sums[kParticles] += 1;
-      sums[kEffective] += count_[static_cast<std::size_t>(i)] >= 2;
-      sums[kDiameters] += 2.0 * radius[i];
+      particles += 1;
+      effective += count_[static_cast<std::size_t>(i)] >= 2;
+      diameters += 2.0 * radius[i];
     }
+  sums[kParticles] = particles;
+  sums[kEffective] = effective;
+  sums[kDiameters] = diameters;
   MPI_Allreduce(MPI_IN_PLACE, sums, kSums, MPI_DOUBLE, MPI_SUM, world);
 
   const dem::Fabric f = dem::fabric_from_totals(sums);
