@@ -721,6 +721,30 @@ TEMPLATE_TEST_CASE_SIG("batch: every vector path is the generic one to 16 ulp, b
       }, outputs(a));
       CHECK(same == count);
     }
+    // SoA outputs (one row per value, item stride 1) are written in place, not through the
+    // block's arrays and the scatter: the AoS outputs' bits, the failed lanes' fallbacks included.
+    {
+      using Soa = Eigen::Matrix<S, D, Eigen::Dynamic, Eigen::RowMajor>;
+      using Row = Eigen::Matrix<S, 1, Eigen::Dynamic>;
+      Soa t3(D, nc), t1(D, nc);
+      Row nd(1, nc), tw(1, nc);
+      t3.setConstant(S(-7));
+      t1.setConstant(S(-7));
+      nd.setConstant(S(-7));
+      tw.setConstant(S(-7));
+      rk::batch::Outputs<S, D> out;
+      out.rolling_type3 = Eigen::Map<Soa>(t3.data(), D, nc);
+      out.rolling_type1_cross_n = Eigen::Map<Soa>(t1.data(), D, nc);
+      out.normal_deformation = Eigen::Map<Row>(nd.data(), 1, nc);
+      if constexpr (D == 3) out.twist = Eigen::Map<Row>(tw.data(), 1, nc);
+      std::vector<rk::Status> st9(std::size_t(nc), rk::Status::not_tangent);
+      rk::batch::measures(in, out, st9.data(), rk::Execution{1, path});
+      CHECK(same_bits(Eigen::Matrix<S, D, Eigen::Dynamic>(t3), one.type3));
+      CHECK(same_bits(Eigen::Matrix<S, D, Eigen::Dynamic>(t1), one.type1));
+      CHECK(same_bits(nd, one.normal));
+      if constexpr (D == 3) CHECK(same_bits(tw, one.twist));
+      CHECK(std::count(st9.begin(), st9.end(), rk::Status::ok) < std::ptrdiff_t(nc));  // failed lanes occurred
+    }
     // How many outputs differ from generic's in some bit (FMA contraction: at -O2 and above; the
     // ci preset's -O1 forms no FMA, so there the paths may round alike).
     INFO(differing << " outputs differ from the generic path's in some bit");
