@@ -126,13 +126,11 @@ class ContactWalk {
     for (const Row &r : rows_) {
       const int i = r.i;
       const double *xi = x + 3 * static_cast<std::size_t>(i);
-      const double xi0 = xi[0], xi1 = xi[1], xi2 = xi[2], ri = radius[i];
+      const double ri = radius[i];  // xi's values stay in registers too (the stores are ints)
       int ci = 0;  // i's contacts in this row, in a register (no store-to-load chain on count[i])
       for (; k < r.end; ++k) {
         const int j = js[k];
-        const double *xj = x + 3 * static_cast<std::size_t>(j);
-        const double dx = xi0 - xj[0], dy = xi1 - xj[1], dz = xi2 - xj[2], radsum = ri + radius[j];
-        const bool touch = !(dx * dx + dy * dy + dz * dz >= radsum * radsum);  // as touches()
+        const bool touch = touches(xi, x + 3 * static_cast<std::size_t>(j), ri + radius[j]);
         ci += touch;
         count[static_cast<std::size_t>(j)] += touch;
         p[m] = j;
