@@ -2,10 +2,11 @@
 # Time (ns) per contact evaluation of the library's contact law, two revisions side by side
 # (docs/contact-law.md, "Speed"):
 #
-#   bash bench/contact_law_time.sh [BEFORE_REV] [REPS]     (defaults: HEAD, 5)
+#   [CXX=clang++] bash bench/contact_law_time.sh [BEFORE_REV] [REPS]     (defaults: HEAD, 5)
 #
-# Builds bench/contact_law_cost.cpp of the work tree (-O3, no -march, as contact_law_cost.sh)
-# twice: against the work tree's include/ and examples/dem, and against BEFORE_REV's (git
+# Builds bench/contact_law_cost.cpp of the work tree (-O3, no -march, as contact_law_cost.sh;
+# with the compiler $CXX, g++ by default) twice: against the work tree's include/ and
+# examples/dem, and against BEFORE_REV's (git
 # archive). Then runs the two binaries in turn, REPS times each, in every case (3D exact with the
 # step rotations given, as the driver's force loop passes them, rolling and twisting on and off;
 # 3D on with the law computing them; 2D on and off), each run timing 15 rounds of 20 steps over
@@ -22,12 +23,12 @@ work="$(mktemp -d /tmp/contact_law_time.XXXXXX)"
 trap 'rm -rf "$work"' EXIT
 mkdir -p "$work/src"
 git -C "$root" archive "$rev" include examples/dem | tar -x -C "$work/src"
-cxx="g++ -std=c++17 -O3 -DNDEBUG -fno-math-errno -isystem /usr/include/eigen3"
+cxx="${CXX:-g++} -std=c++17 -O3 -DNDEBUG -fno-math-errno -isystem /usr/include/eigen3"
 # the builds at the lowest priority, in a session of their own (the runs keep the caller's)
 setsid -w bash -c "echo 19 > /proc/self/autogroup
   $cxx -I '$root/include' -I '$root/examples/dem' '$root/bench/contact_law_cost.cpp' -o '$work/after' &&
   $cxx -I '$work/src/include' -I '$work/src/examples/dem' '$root/bench/contact_law_cost.cpp' -o '$work/before'"
-echo "ns per contact evaluation, before = $rev, after = the work tree; medians of $reps runs in turn ($(uptime))"
+echo "ns per contact evaluation (${CXX:-g++}), before = $rev, after = the work tree; medians of $reps runs in turn ($(uptime))"
 for args in "3 on exact given" "3 off exact given" "3 on exact self" "2 on exact self" "2 off exact self"; do
   for k in $(seq "$reps"); do
     for b in before after; do
