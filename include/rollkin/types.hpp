@@ -58,10 +58,78 @@ ROLLKIN_INLINE bool all_finite(const Eigen::MatrixBase<Derived>& m) {
   return (m - m).sum() == S(0);
 }
 
+/// vec_of's packets: g++ with Eigen's SSE2 code. Clang keeps such vectors in registers by itself
+/// (with the packets its pair style was 4 % slower; docs/contact-law.md, Speed).
+#if defined(EIGEN_VECTORIZE_SSE2) && !defined(__clang__)
+#define ROLLKIN_VEC_PACKETS 1
+#endif
+/// The vector (x, y[, z[, w]]), stored the way Eigen's SSE2 code reads it: in double its entries
+/// two by two as packets built in registers (and a float 4-vector as one). g++ writes a vector
+/// built entry by entry with one 8-byte store per entry, and the 16-byte packet load of Eigen's
+/// next expression on it cannot be forwarded from two stores: the load waits until the stores
+/// reach the cache (a store-to-load forwarding stall, docs/contact-law.md, Speed). Only how the
+/// entries are stored differs: the values are the same bits on every path; without
+/// `ROLLKIN_VEC_PACKETS` (or for other scalars) the entries are stored one by one.
+template <class S>
+ROLLKIN_INLINE Eigen::Matrix<S, 2, 1> vec_of(S x, S y) {
+  Eigen::Matrix<S, 2, 1> v;
+#if defined(ROLLKIN_VEC_PACKETS)
+  if constexpr (std::is_same_v<S, double>) {
+    _mm_storeu_pd(v.data(), _mm_set_pd(y, x));
+    return v;
+  }
+#endif
+  v(0) = x;
+  v(1) = y;
+  return v;
+}
+template <class S>
+ROLLKIN_INLINE Eigen::Matrix<S, 3, 1> vec_of(S x, S y, S z) {
+  Eigen::Matrix<S, 3, 1> v;
+#if defined(ROLLKIN_VEC_PACKETS)
+  if constexpr (std::is_same_v<S, double>) {
+    _mm_storeu_pd(v.data(), _mm_set_pd(y, x));
+    v(2) = z;
+    return v;
+  }
+#endif
+  v(0) = x;
+  v(1) = y;
+  v(2) = z;
+  return v;
+}
+template <class S>
+ROLLKIN_INLINE Eigen::Matrix<S, 4, 1> vec_of(S x, S y, S z, S w) {
+  Eigen::Matrix<S, 4, 1> v;
+#if defined(ROLLKIN_VEC_PACKETS) && defined(EIGEN_VECTORIZE_AVX)
+  if constexpr (std::is_same_v<S, double>) {
+    _mm256_storeu_pd(v.data(), _mm256_set_pd(w, z, y, x));
+    return v;
+  }
+#elif defined(ROLLKIN_VEC_PACKETS)
+  if constexpr (std::is_same_v<S, double>) {
+    _mm_storeu_pd(v.data(), _mm_set_pd(y, x));
+    _mm_storeu_pd(v.data() + 2, _mm_set_pd(w, z));
+    return v;
+  }
+#endif
+#if defined(ROLLKIN_VEC_PACKETS)
+  if constexpr (std::is_same_v<S, float>) {
+    _mm_storeu_ps(v.data(), _mm_set_ps(w, z, y, x));
+    return v;
+  }
+#endif
+  v(0) = x;
+  v(1) = y;
+  v(2) = z;
+  v(3) = w;
+  return v;
+}
+
 /// e3 × a in 2D.
 template <class Scalar>
 ROLLKIN_INLINE Vec<Scalar, 2> perp(const Vec<Scalar, 2>& a) {
-  return Vec<Scalar, 2>(-a(1), a(0));
+  return vec_of<Scalar>(-a(1), a(0));
 }
 
 /// a × b in 3D, per component. This helper and the three below do the arithmetic of Eigen's
@@ -72,7 +140,7 @@ ROLLKIN_INLINE Vec<Scalar, 2> perp(const Vec<Scalar, 2>& a) {
 /// doubles; a float 3-vector is not packed) left to right, other sums as a + (b + c).
 template <class Scalar>
 ROLLKIN_INLINE Vec<Scalar, 3> cross3(const Vec<Scalar, 3>& a, const Vec<Scalar, 3>& b) {
-  return Vec<Scalar, 3>(a(1) * b(2) - a(2) * b(1), a(2) * b(0) - a(0) * b(2), a(0) * b(1) - a(1) * b(0));
+  return vec_of<Scalar>(a(1) * b(2) - a(2) * b(1), a(2) * b(0) - a(0) * b(2), a(0) * b(1) - a(1) * b(0));
 }
 /// a · b (N ≤ 3).
 template <class Scalar, int N>
@@ -106,17 +174,17 @@ template <class Scalar, int N>
 ROLLKIN_INLINE Eigen::Matrix<Scalar, N, 1> mat_apply(const Eigen::Matrix<Scalar, N, N>& R,
                                                      const Eigen::Matrix<Scalar, N, 1>& v) {
   static_assert(N == 2 || N == 3, "rollkin: mat_apply is for 2x2 and 3x3");
-  Eigen::Matrix<Scalar, N, 1> out;
   if constexpr (N == 2) {
-    out(0) = R(0, 0) * v(0) + R(0, 1) * v(1);
-    out(1) = R(1, 0) * v(0) + R(1, 1) * v(1);
+    return vec_of<Scalar>(R(0, 0) * v(0) + R(0, 1) * v(1), R(1, 0) * v(0) + R(1, 1) * v(1));
+  } else if constexpr (std::is_same_v<Scalar, double>) {
+    return vec_of<Scalar>((R(0, 0) * v(0) + R(0, 1) * v(1)) + R(0, 2) * v(2),
+                          (R(1, 0) * v(0) + R(1, 1) * v(1)) + R(1, 2) * v(2),
+                          R(2, 0) * v(0) + (R(2, 1) * v(1) + R(2, 2) * v(2)));
   } else {
-    constexpr int packed = std::is_same_v<Scalar, double> ? 2 : 0;
-    for (int i = 0; i < 3; ++i)
-      out(i) = i < packed ? (R(i, 0) * v(0) + R(i, 1) * v(1)) + R(i, 2) * v(2)
-                          : R(i, 0) * v(0) + (R(i, 1) * v(1) + R(i, 2) * v(2));
+    return vec_of<Scalar>(R(0, 0) * v(0) + (R(0, 1) * v(1) + R(0, 2) * v(2)),
+                          R(1, 0) * v(0) + (R(1, 1) * v(1) + R(1, 2) * v(2)),
+                          R(2, 0) * v(0) + (R(2, 1) * v(1) + R(2, 2) * v(2)));
   }
-  return out;
 }
 
 /// Rotation × vector: w × r (3D), w e3 × r = w perp(r) (2D).

@@ -5,6 +5,7 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <unsupported/Eigen/AutoDiff>
 
@@ -279,5 +280,27 @@ TEMPLATE_TEST_CASE("the per-component products of the step arithmetic are Eigen'
     CHECK(std::abs(d::norm2<S, 4>(q) - q.squaredNorm()) <= tol);
     CHECK((d::mat_apply<S, 3>(R, a) - R * a).cwiseAbs().maxCoeff() <= tol);
     CHECK((d::mat_apply<S, 2>(R2, a2) - R2 * a2).cwiseAbs().maxCoeff() <= tol);
+  }
+}
+
+TEMPLATE_TEST_CASE("vec_of and quat_vec store their entries in order, bitwise, on every path", "[transport]",
+                   float, double) {
+  // detail::vec_of (types.hpp) and quat_vec (detail/rotations.hpp) build the step arithmetic's
+  // vectors as packets in registers where Eigen's code loads them as packets (SSE2 double, a
+  // float 4-vector): the entries must land in their places unchanged (signed zeros, a NaN among
+  // them), as Eigen's constructor puts them
+  using S = TestType;
+  namespace d = rk::detail;
+  const S nan = std::numeric_limits<S>::quiet_NaN();
+  const S x[4] = {S(1.5), S(-0.0), nan, S(-3e-7)};
+  const auto same_bits = [](const auto& u, const auto& v) {
+    return std::memcmp(u.data(), v.data(), sizeof(S) * std::size_t(u.size())) == 0;
+  };
+  for (int r = 0; r < 4; ++r) {  // each entry in each place
+    const S a = x[r], b = x[(r + 1) % 4], c = x[(r + 2) % 4], e = x[(r + 3) % 4];
+    CHECK(same_bits(d::vec_of<S>(a, b), Eigen::Matrix<S, 2, 1>(a, b)));
+    CHECK(same_bits(d::vec_of<S>(a, b, c), Eigen::Matrix<S, 3, 1>(a, b, c)));
+    CHECK(same_bits(d::vec_of<S>(a, b, c, e), Eigen::Matrix<S, 4, 1>(a, b, c, e)));
+    CHECK(same_bits(d::quat_vec<S>(Eigen::Matrix<S, 4, 1>(a, b, c, e)), Eigen::Matrix<S, 3, 1>(b, c, e)));
   }
 }

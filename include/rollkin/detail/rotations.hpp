@@ -32,7 +32,22 @@ ROLLKIN_INLINE Eigen::Matrix<S, 4, 1> quat_of(const Vec<S, 3>& phi) {
     w = cos(a / S(2));
     k = sin(a / S(2)) / a;
   }
-  return Eigen::Matrix<S, 4, 1>(w, k * phi(0), k * phi(1), k * phi(2));
+  return vec_of<S>(w, k * phi(0), k * phi(1), k * phi(2));
+}
+/// The vector part (x, y, z) of a quaternion (w, x, y, z) as a 3-vector. In double with
+/// `ROLLKIN_VEC_PACKETS` (types.hpp), (x, y) is shuffled from q's two packets, which g++ otherwise
+/// loads at once across them (one load from two packet stores: the stall that `vec_of` avoids).
+template <class S>
+ROLLKIN_INLINE Vec<S, 3> quat_vec(const Eigen::Matrix<S, 4, 1>& q) {
+#if defined(ROLLKIN_VEC_PACKETS)
+  if constexpr (std::is_same_v<S, double>) {
+    Vec<double, 3> v;
+    _mm_storeu_pd(v.data(), _mm_shuffle_pd(_mm_loadu_pd(q.data()), _mm_loadu_pd(q.data() + 2), 1));
+    v(2) = q(3);
+    return v;
+  }
+#endif
+  return vec_of<S>(q(1), q(2), q(3));
 }
 /// Rotation vector of a unit quaternion, angle in [0, π] (q and −q give the same).
 template <class S>
@@ -40,7 +55,7 @@ ROLLKIN_INLINE Vec<S, 3> rotvec_of(Eigen::Matrix<S, 4, 1> q) {
   using std::atan2;
   using std::sqrt;
   if (q(0) < S(0)) q = -q;
-  const Vec<S, 3> v(q(1), q(2), q(3));
+  const Vec<S, 3> v = quat_vec<S>(q);
   const S s2 = norm2<S, 3>(v);
   if (s2 < S(1e-4)) {  // 2 atan(x)/x v/w, x = s/w: the series to x⁶ (relative error below x⁸/9 < 1.2e-17)
     const S w = q(0), x2 = s2 / (w * w);
@@ -53,16 +68,14 @@ ROLLKIN_INLINE Vec<S, 3> rotvec_of(Eigen::Matrix<S, 4, 1> q) {
 template <class S>
 ROLLKIN_INLINE Eigen::Matrix<S, 4, 1> quat_mul(const Eigen::Matrix<S, 4, 1>& a, const Eigen::Matrix<S, 4, 1>& b) {
   // per component (Eigen's 3-vector packets cost shuffles here; docs/contact-law.md, Speed)
-  Eigen::Matrix<S, 4, 1> r;
-  r(0) = a(0) * b(0) - (a(1) * b(1) + a(2) * b(2) + a(3) * b(3));
-  r(1) = a(0) * b(1) + b(0) * a(1) + (a(2) * b(3) - a(3) * b(2));
-  r(2) = a(0) * b(2) + b(0) * a(2) + (a(3) * b(1) - a(1) * b(3));
-  r(3) = a(0) * b(3) + b(0) * a(3) + (a(1) * b(2) - a(2) * b(1));
-  return r;
+  return vec_of<S>(a(0) * b(0) - (a(1) * b(1) + a(2) * b(2) + a(3) * b(3)),
+                   a(0) * b(1) + b(0) * a(1) + (a(2) * b(3) - a(3) * b(2)),
+                   a(0) * b(2) + b(0) * a(2) + (a(3) * b(1) - a(1) * b(3)),
+                   a(0) * b(3) + b(0) * a(3) + (a(1) * b(2) - a(2) * b(1)));
 }
 template <class S>
 ROLLKIN_INLINE Eigen::Matrix<S, 4, 1> quat_conj(const Eigen::Matrix<S, 4, 1>& q) {
-  return Eigen::Matrix<S, 4, 1>(q(0), -q(1), -q(2), -q(3));
+  return vec_of<S>(q(0), -q(1), -q(2), -q(3));
 }
 /// Rotation matrix of the quaternion q ≠ 0, that of q/‖q‖ when `s = 2/‖q‖²` (no square root; unit
 /// q: s = 2).
@@ -106,7 +119,7 @@ template <class S>
 ROLLKIN_INLINE Vec<S, 3> quat_rotate(const Eigen::Matrix<S, 4, 1>& q, const Vec<S, 3>& v) {
   const S w = q(0), x = q(1), y = q(2), z = q(3);
   const S a = y * v(2) - z * v(1), b = z * v(0) - x * v(2), c = x * v(1) - y * v(0);  // u × v
-  return Vec<S, 3>(v(0) + S(2) * (w * a + (y * c - z * b)), v(1) + S(2) * (w * b + (z * a - x * c)),
+  return vec_of<S>(v(0) + S(2) * (w * a + (y * c - z * b)), v(1) + S(2) * (w * b + (z * a - x * c)),
                    v(2) + S(2) * (w * c + (x * b - y * a)));
 }
 
@@ -142,8 +155,8 @@ ROLLKIN_INLINE Eigen::Matrix<S, 4, 1> least_after(const Eigen::Matrix<S, 4, 1>& 
   const S t1 = w * b(0) + (b(1) * z - b(2) * y), t2 = w * b(1) + (b(2) * x - b(0) * z),
           t3 = w * b(2) + (b(0) * y - b(1) * x);
   // M − t ⊗ â, t ⊗ â = (−t_v·a, t0 a + t_v × a)
-  return Eigen::Matrix<S, 4, 1>(w + (t1 * a(0) + t2 * a(1) + t3 * a(2)), x - (t0 * a(0) + (t2 * a(2) - t3 * a(1))),
-                                y - (t0 * a(1) + (t3 * a(0) - t1 * a(2))), z - (t0 * a(2) + (t1 * a(1) - t2 * a(0))));
+  return vec_of<S>(w + (t1 * a(0) + t2 * a(1) + t3 * a(2)), x - (t0 * a(0) + (t2 * a(2) - t3 * a(1))),
+                   y - (t0 * a(1) + (t3 * a(0) - t1 * a(2))), z - (t0 * a(2) + (t1 * a(1) - t2 * a(0))));
 }
 /// 2D: sin a and the versine `1 − cos a` of a rotation angle (a DEM step's: series below
 /// |a| = 0.01, to a⁷, error below a⁸/40320; the versine without the cancellation of 1 − cos).
@@ -173,7 +186,7 @@ template <class S>
 ROLLKIN_INLINE Vec<S, 2> turned_back_displacement(S a, const Vec<S, 2>& r) {
   S s, v;
   angle_sin_versine<S>(a, s, v);
-  return Vec<S, 2>(v * r(0) - s * r(1), v * r(1) + s * r(0));
+  return vec_of<S>(v * r(0) - s * r(1), v * r(1) + s * r(0));
 }
 /// 3D: `(I − ΔRᵀ) r` for the unit quaternion q = (w, u) of ΔR, `2 (w (u × r) − u × (u × r))`:
 /// the finite-step displacement of the material point at r of a body turned by ΔR, seen from the
@@ -182,7 +195,7 @@ template <class S>
 ROLLKIN_INLINE Vec<S, 3> turned_back_displacement(const Eigen::Matrix<S, 4, 1>& q, const Vec<S, 3>& r) {
   const S w = q(0), x = q(1), y = q(2), z = q(3);
   const S a = y * r(2) - z * r(1), b = z * r(0) - x * r(2), c = x * r(1) - y * r(0);  // u × r
-  return Vec<S, 3>(S(2) * (w * a - (y * c - z * b)), S(2) * (w * b - (z * a - x * c)),
+  return vec_of<S>(S(2) * (w * a - (y * c - z * b)), S(2) * (w * b - (z * a - x * c)),
                    S(2) * (w * c - (x * b - y * a)));
 }
 /// The quaternion of the least rotation taking unit a to unit b, `(1 + a·b, a × b)` normalised.
@@ -191,7 +204,7 @@ template <class S>
 ROLLKIN_INLINE Eigen::Matrix<S, 4, 1> least_quat(const Vec<S, 3>& a, const Vec<S, 3>& b) {
   using std::sqrt;
   const Vec<S, 3> v = cross3<S>(a, b);
-  const Eigen::Matrix<S, 4, 1> q(S(1) + (a(0) * b(0) + a(1) * b(1) + a(2) * b(2)), v(0), v(1), v(2));
+  const Eigen::Matrix<S, 4, 1> q = vec_of<S>(S(1) + (a(0) * b(0) + a(1) * b(1) + a(2) * b(2)), v(0), v(1), v(2));
   return q * (S(1) / sqrt(norm2<S, 4>(q)));
 }
 }  // namespace detail

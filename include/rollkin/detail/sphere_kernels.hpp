@@ -66,9 +66,14 @@ ROLLKIN_INLINE MotionArrays<S, D> motion_arrays(const PairMotion<S, D>& m) {
 
 template <class S, int N>
 ROLLKIN_INLINE Eigen::Matrix<S, N, 1> to_vec(const Arr<S, N>& a) {
-  Eigen::Matrix<S, N, 1> v;
-  for (int i = 0; i < N; ++i) v(i) = a[static_cast<std::size_t>(i)];
-  return v;
+  if constexpr (N == 1) {
+    return Eigen::Matrix<S, 1, 1>(a[0]);
+  } else if constexpr (N == 2) {
+    return vec_of<S>(a[0], a[1]);
+  } else {
+    static_assert(N == 3, "rollkin: to_vec is for 1- to 3-vectors");
+    return vec_of<S>(a[0], a[1], a[2]);
+  }
 }
 
 /// Whether `mul_add` fuses for S: where the target has a fused multiply-add instruction, which a
