@@ -85,44 +85,50 @@ __attribute__((target("avx"))) std::ptrdiff_t moment_add_rows_avx(double* s, con
 inline bool moment_avx() { return rollkin::detail::vex_encoding(); }
 #endif
 
+/// moment_add_rows' loop in Eigen packets (two SSE2 packets, or one AVX packet, per four
+/// vectors; square roots included). Returns the vectors done (a multiple of 4).
+template <int N>
+inline std::ptrdiff_t moment_add_rows_packets(double* s, const double* a, std::ptrdiff_t stride, std::ptrdiff_t n) {
+  using P = Eigen::Array4d;
+  constexpr std::size_t uN = N;
+  P sum[uN], mag = P::Zero(), mag2 = P::Zero();
+  for (std::size_t c = 0; c < uN; ++c) sum[c].setZero();
+  std::ptrdiff_t k = 0;
+  for (; k + 4 <= n; k += 4) {
+    P m2 = P::Zero(), x1 = P::Zero();
+    for (std::size_t c = 0; c < uN; ++c) {
+      const P x = P::Map(a + static_cast<std::ptrdiff_t>(c) * stride + k);
+      sum[c] += x;
+      m2 += x * x;
+      x1 = x;
+    }
+    if constexpr (N == 1)
+      mag += x1.abs();  // as moment_add: |v|, not √(v²)
+    else
+      mag += m2.sqrt();
+    mag2 += m2;
+  }
+  for (std::size_t c = 0; c < uN; ++c) s[1 + c] += sum[c].sum();
+  s[N + 1] += mag.sum();
+  s[N + 2] += mag2.sum();
+  s[0] += static_cast<double>(k);
+  return k;
+}
+
 /// Adds n N-vectors given as N rows (SoA: component c of vector k at a[c * stride + k]) to the
 /// sums s, as n calls of moment_add would: the same terms (|v|² as moment_add's, in the same
-/// order), in one pass, four vectors at a time in Eigen packets (vectorised, square roots
-/// included), so summed in another order: equal to rounding. On a CPU with AVX (x86-64 builds
-/// without -mavx), moment_add_rows_avx: the same bits (`avx = false`: the SSE2 code alone).
+/// order), in one pass, four vectors at a time (moment_add_rows_packets), so summed in another
+/// order: equal to rounding. On a CPU with AVX (x86-64 builds without -mavx),
+/// moment_add_rows_avx: the same bits (`avx = false`: the SSE2 code alone).
 template <int N>
 inline void moment_add_rows(double* s, const double* a, std::ptrdiff_t stride, std::ptrdiff_t n, bool avx = true) {
-  std::ptrdiff_t k = 0;
-  bool done = false;
 #if DEM_MOMENT_AVX
-  if (avx && moment_avx()) k = moment_add_rows_avx<N>(s, a, stride, n), done = true;
+  std::ptrdiff_t k = avx && moment_avx() ? moment_add_rows_avx<N>(s, a, stride, n)
+                                         : moment_add_rows_packets<N>(s, a, stride, n);
 #else
   (void)avx;
+  std::ptrdiff_t k = moment_add_rows_packets<N>(s, a, stride, n);
 #endif
-  if (!done) {
-    using P = Eigen::Array4d;  // four vectors' values: two SSE2 packets, one AVX packet
-    constexpr std::size_t uN = N;
-    P sum[uN], mag = P::Zero(), mag2 = P::Zero();
-    for (std::size_t c = 0; c < uN; ++c) sum[c].setZero();
-    for (; k + 4 <= n; k += 4) {
-      P m2 = P::Zero(), x1 = P::Zero();
-      for (std::size_t c = 0; c < uN; ++c) {
-        const P x = P::Map(a + static_cast<std::ptrdiff_t>(c) * stride + k);
-        sum[c] += x;
-        m2 += x * x;
-        x1 = x;
-      }
-      if constexpr (N == 1)
-        mag += x1.abs();  // as moment_add: |v|, not √(v²)
-      else
-        mag += m2.sqrt();
-      mag2 += m2;
-    }
-    for (std::size_t c = 0; c < uN; ++c) s[1 + c] += sum[c].sum();
-    s[N + 1] += mag.sum();
-    s[N + 2] += mag2.sum();
-    s[0] += static_cast<double>(k);
-  }
   double v[static_cast<std::size_t>(N)];
   for (; k < n; ++k) {  // the last n mod 4
     for (std::size_t c = 0; c < static_cast<std::size_t>(N); ++c) v[c] = a[static_cast<std::ptrdiff_t>(c) * stride + k];

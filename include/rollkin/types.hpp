@@ -101,20 +101,16 @@ ROLLKIN_INLINE Eigen::Matrix<S, 3, 1> vec_of(S x, S y, S z) {
 template <class S>
 ROLLKIN_INLINE Eigen::Matrix<S, 4, 1> vec_of(S x, S y, S z, S w) {
   Eigen::Matrix<S, 4, 1> v;
-#if defined(ROLLKIN_VEC_PACKETS) && defined(EIGEN_VECTORIZE_AVX)
+#if defined(ROLLKIN_VEC_PACKETS)
   if constexpr (std::is_same_v<S, double>) {
+#if defined(EIGEN_VECTORIZE_AVX)
     _mm256_storeu_pd(v.data(), _mm256_set_pd(w, z, y, x));
-    return v;
-  }
-#elif defined(ROLLKIN_VEC_PACKETS)
-  if constexpr (std::is_same_v<S, double>) {
+#else
     _mm_storeu_pd(v.data(), _mm_set_pd(y, x));
     _mm_storeu_pd(v.data() + 2, _mm_set_pd(w, z));
-    return v;
-  }
 #endif
-#if defined(ROLLKIN_VEC_PACKETS)
-  if constexpr (std::is_same_v<S, float>) {
+    return v;
+  } else if constexpr (std::is_same_v<S, float>) {
     _mm_storeu_ps(v.data(), _mm_set_ps(w, z, y, x));
     return v;
   }

@@ -113,12 +113,15 @@ struct BlockOps {
     gather_columns<S, R>(in.omega.data, in.omega.item_stride, iq, nb, bl.wq, path);
   }
   /// The block's particle indices and radii (the vector paths' gathers), and the next block's q
-  /// rows asked for (`prefetch_q_rows`; with `prefetch`), which also keeps this loop scalar (GCC
-  /// vectorised it into lane extracts and inserts).
+  /// rows asked for (`prefetch_q_rows`; with `only_if_q_rows_apart`, only when they are
+  /// `q_rows_apart`), which also keeps this loop scalar (GCC vectorised it into lane extracts and
+  /// inserts).
   static ROLLKIN_INLINE void indices_and_radii(const SphereBatch<S, D, I>& in, std::ptrdiff_t k0, std::ptrdiff_t nb,
                                                std::ptrdiff_t* ip, std::ptrdiff_t* iq, Block& bl,
-                                               bool prefetch = true) {
-    const std::ptrdiff_t k_next = k0 + nb, n_next = prefetch ? std::min(nb, in.count - k_next) : 0;
+                                               bool only_if_q_rows_apart = false) {
+    const std::ptrdiff_t k_next = k0 + nb;
+    std::ptrdiff_t n_next = std::min(nb, in.count - k_next);
+    if (only_if_q_rows_apart && !q_rows_apart(in, k_next, n_next)) n_next = 0;
     for (std::ptrdiff_t b = 0; b < nb; ++b) {
       ip[b] = static_cast<std::ptrdiff_t>(in.p(0, k0 + b));
       iq[b] = static_cast<std::ptrdiff_t>(in.q(0, k0 + b));
@@ -311,7 +314,7 @@ struct BlockOps {
       return;
     }
     std::ptrdiff_t ip[kBatchBlock], iq[kBatchBlock];
-    indices_and_radii(in, k0, nb, ip, iq, bl, q_rows_apart(in, k0 + nb, std::min(nb, in.count - k0 - nb)));
+    indices_and_radii(in, k0, nb, ip, iq, bl, true);
     gather_columns_shared<S, D, R>(in.x.data, in.v.data, in.omega.data, stride, ip, nb, bl.xp, bl.vp, bl.wp, path);
     gather_columns_shared<S, D, R>(in.x.data, in.v.data, in.omega.data, stride, iq, nb, bl.xq, bl.vq, bl.wq, path);
     if constexpr (R < 2) {  // 2D: ω_z alone
