@@ -10,8 +10,8 @@
 /// Use: link the CMake target `rollkin::instantiations` (option ROLLKIN_EXTERN_TEMPLATES; it
 /// compiles <rollkin/instantiate.hpp> and defines ROLLKIN_EXTERN_TEMPLATES for you, so that
 /// rollkin.hpp includes this header), or by hand: include this header in every TU and
-/// <rollkin/instantiate.hpp> in exactly one. Without either nothing changes: the library stays
-/// header-only.
+/// <rollkin/instantiate.hpp> in exactly one (or its four parts in four TUs, as the target does:
+/// see instantiate.hpp). Without either nothing changes: the library stays header-only.
 ///
 /// The calls are the same functions; only where their code is generated moves: results are
 /// bitwise the same when the instantiating TU is compiled with the same flags as the others

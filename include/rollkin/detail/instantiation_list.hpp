@@ -2,7 +2,9 @@
 /// @file detail/instantiation_list.hpp
 /// @brief Internal (`detail`): the list of the explicit instantiations of <rollkin/extern.hpp>
 /// (declared there and, the general path's, in <rollkin/general.hpp>; defined by
-/// <rollkin/instantiate.hpp>), as macros of X (`extern` or empty) and the scalar S. The unit
+/// <rollkin/instantiate.hpp>, whole or in four parts: ROLLKIN_INSTANTIATIONS and
+/// ROLLKIN_INSTANTIATIONS_BATCHES of float and of double), as macros of X (`extern` or empty)
+/// and the scalar S. The unit
 /// tests reuse ROLLKIN_INSTANTIATIONS (tests/support/instantiations.hpp).
 // The headers of the general path's functions (not general.hpp nor the umbrella, which include
 // this list under ROLLKIN_EXTERN_TEMPLATES). Not batch_measures.hpp: where the batch's lines
