@@ -88,16 +88,22 @@ endif()
 
 if(ROLLKIN_BUILD_TESTS)
   enable_testing()
+  # Compile cost: the test files of one executable that share their support headers compile as
+  # one unity TU per group (tests/CMakeLists.txt, examples/CMakeLists.txt); OFF: each file alone.
+  option(ROLLKIN_TEST_UNITY "Compile the test files in unity groups" ON)
 endif()
 
-if(ROLLKIN_BUILD_TESTS)
-  add_subdirectory(tests)
-endif()
+# Build order: Ninja starts the jobs that are ready in the order of build.ninja, that is of the
+# directories below. The examples and the Python module (a few large TUs) come first, the tests
+# last (their many small TUs, the header checks, fill both cores at the end of the build).
 if(ROLLKIN_BUILD_EXAMPLES)
   add_subdirectory(examples)
 endif()
 if(ROLLKIN_BUILD_PYTHON)
   add_subdirectory(python)
+endif()
+if(ROLLKIN_BUILD_TESTS)
+  add_subdirectory(tests)
 endif()
 if(ROLLKIN_BUILD_BENCH)
   add_subdirectory(bench)

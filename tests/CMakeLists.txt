@@ -55,14 +55,16 @@ target_compile_options(rollkin_unit_tests PRIVATE ${ROLLKIN_TEST_OPTIMIZATION})
 # Compile cost: test files that share their support headers (and so most of what they
 # instantiate: the seeded geometries, the toolkit, Eigen's fixed-size products) are compiled
 # together, one unity TU per group below; the others are compiled alone. The library's kernels
-# are instantiated once, apart (support/instantiations.hpp). ROLLKIN_TEST_UNITY=OFF compiles
-# every file alone.
-option(ROLLKIN_TEST_UNITY "Compile the unit-test files in the unity groups below" ON)
+# are instantiated once, apart (support/instantiations.hpp).
+# ROLLKIN_TEST_UNITY=OFF (the top-level CMakeLists.txt) compiles every file alone.
 if(ROLLKIN_TEST_UNITY)
   set_target_properties(rollkin_unit_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
+  # The autodiff files are the costliest: two groups (modes, rows), so that two jobs share them.
   set_source_files_properties(unit/test_autodiff_modes_double.cpp unit/test_autodiff_modes_float.cpp
-    unit/test_autodiff_rows_double.cpp unit/test_autodiff_rows_float.cpp unit/test_bad_input.cpp
-    unit/test_batch.cpp PROPERTIES UNITY_GROUP autodiff_bad_input)
+    PROPERTIES UNITY_GROUP autodiff_modes)
+  set_source_files_properties(unit/test_autodiff_rows_double.cpp unit/test_autodiff_rows_float.cpp
+    PROPERTIES UNITY_GROUP autodiff_rows)
+  set_source_files_properties(unit/test_bad_input.cpp unit/test_batch.cpp PROPERTIES UNITY_GROUP bad_input)
   set_source_files_properties(unit/test_relabel.cpp unit/test_contact.cpp unit/test_rolling.cpp
     unit/test_closed_forms.cpp unit/test_embedding.cpp unit/test_spheres.cpp
     unit/test_theory_overlap.cpp unit/test_overlap_travel.cpp PROPERTIES UNITY_GROUP geometry)
