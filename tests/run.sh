@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Full local/CI check: installs missing Debian packages, then runs the `ci` workflow (g++,
-# Release, -Werror, tests + examples + packaging tests, bench built) and the `asan` workflow
-# (clang, ASan + UBSan). Works from any directory. Exits nonzero if anything fails.
+# Release, -Werror, tests + examples + packaging tests) and the `asan` preset's configure, build
+# and tests (clang, ASan + UBSan; built during the ci tests). Works from
+# any directory. Exits nonzero if anything fails.
 # ROLLKIN_BUILD_SUFFIX=-x puts the build trees in build-x/<preset> instead of build/<preset>.
 set -euo pipefail
 
@@ -29,18 +30,51 @@ if ((${#missing[@]})); then
 fi
 
 start=$SECONDS
-summary=()
-failed=0
-for preset in ci asan; do
-  t0=$SECONDS
-  echo "run.sh: cmake --workflow --preset $preset"
-  if cmake --workflow --preset "$preset"; then
-    summary+=("$preset ok ($((SECONDS - t0))s)")
-  else
-    summary+=("$preset FAILED ($((SECONDS - t0))s)")
-    failed=1
-  fi
-done
+# The two presets' steps (= cmake --workflow --preset ci, then asan), scheduled for two cores:
+# the configures together; the ci build; the ci tests (about one core: the LAMMPS runs hold
+# both ctest slots) with the asan build in the background at the lowest priority (nice 19: the
+# cycles the tests leave idle; at equal priority the tests took twice as long), its output
+# printed after the tests'; the asan tests.
+logs=$(mktemp -d)
+trap 'rm -rf "$logs"' EXIT
+step() {  # step <log> <command...>: run, output to <log>, exit status to <log>.rc
+  local log=$1
+  shift
+  if "$@" >"$log" 2>&1; then echo 0 >"$log.rc"; else echo 1 >"$log.rc"; fi
+}
+ok() { [[ $(cat "$1.rc") == 0 ]]; }
+say() { echo "run.sh [$((SECONDS - start)) s]: $*"; }
+say "cmake --preset ci; cmake --preset asan"
+step "$logs/asan_configure" cmake --preset asan &
+step "$logs/ci_configure" cmake --preset ci
+wait
+cat "$logs/ci_configure" "$logs/asan_configure"
+ci_ok=0 asan_ok=0
+ok "$logs/ci_configure" && ci_ok=1
+ok "$logs/asan_configure" && asan_ok=1
+if ((ci_ok)); then
+  say "cmake --build --preset ci"
+  cmake --build --preset ci || ci_ok=0
+fi
+if ((asan_ok)); then
+  say "cmake --build --preset asan (in the background, nice 19)"
+  step "$logs/asan_build" nice -n 19 cmake --build --preset asan &
+fi
+if ((ci_ok)); then
+  say "ctest --preset ci"
+  ctest --preset ci || ci_ok=0
+fi
+wait
+if ((asan_ok)); then
+  say "cmake --build --preset asan: its output"
+  cat "$logs/asan_build"
+  ok "$logs/asan_build" || asan_ok=0
+fi
+if ((asan_ok)); then
+  say "ctest --preset asan"
+  ctest --preset asan || asan_ok=0
+fi
 
-echo "run.sh: ${summary[*]}; total $((SECONDS - start))s"
-exit "$failed"
+summary=("ci $( ((ci_ok)) && echo ok || echo FAILED)" "asan $( ((asan_ok)) && echo ok || echo FAILED)")
+say "${summary[*]}"
+((ci_ok && asan_ok))
