@@ -13,7 +13,8 @@
 // argv[5] = R > 0 (current law only): after the digest, time R rounds of 20 steps of `run_law`
 // on a copy of the pairs (the thread's CPU time around each step, the motion between steps
 // untimed) and print the median, lowest and highest ns per contact evaluation of the rounds
-// (bench/contact_law_time.sh runs two builds interleaved).
+// (bench/contact_law_time.sh runs two builds interleaved). Built with -DSLIDING_ONLY: the law
+// with its rolling and twisting arithmetic compiled out (rollkin::sliding_only; "off" only).
 #include "contact_law.hpp"
 
 #include <algorithm>
@@ -68,6 +69,12 @@ std::vector<Pair<Dim>> pairs(std::size_t n) {
 
 volatile double sink;  // keeps the results alive
 
+#if defined(SLIDING_ONLY)
+constexpr bool kOff = true;
+#else
+constexpr bool kOff = false;
+#endif
+
 /// The law on every pair, `steps` times (callgrind counts this function only).
 template <int Dim, class Law>
 __attribute__((noinline)) void run_law(std::vector<Pair<Dim>>& ps, const Law& law, double dt,
@@ -112,11 +119,11 @@ __attribute__((noinline)) void run_law(std::vector<Pair<Dim>>& ps, const Law& la
 #else
       if constexpr (Dim == 3) {
         if (given)
-          contact_force<3>(p.l, p.ri, p.rj, p.dv, p.wi, p.wj, p.qi, p.qj, p.meff, law, dt, p.h, c);
+          contact_force<3, kOff>(p.l, p.ri, p.rj, p.dv, p.wi, p.wj, p.qi, p.qj, p.meff, law, dt, p.h, c);
         else
-          contact_force<3>(p.l, p.ri, p.rj, p.dv, p.wi, p.wj, p.meff, law, dt, p.h, c);
+          contact_force<3, kOff>(p.l, p.ri, p.rj, p.dv, p.wi, p.wj, p.meff, law, dt, p.h, c);
       } else {
-        contact_force<Dim>(p.l, p.ri, p.rj, p.dv, p.wi, p.wj, p.meff, law, dt, p.h, c);
+        contact_force<Dim, kOff>(p.l, p.ri, p.rj, p.dv, p.wi, p.wj, p.meff, law, dt, p.h, c);
       }
 #endif
       acc += c.f(0) + c.ti(0) + c.tj(Dim == 3 ? 2 : 0);
@@ -163,6 +170,10 @@ int run(bool on, const char* transport, bool given, int rounds) {
   std::vector<Pair<Dim>> ps = pairs<Dim>(4096);
   ContactLaw law{1e5, 1e5, 0.5, 200, 100};
 #if !defined(OLD_LAW) && !defined(OLD_LANES)
+  if (on && kOff) {
+    std::fprintf(stderr, "built with SLIDING_ONLY: rolling and twisting off only\n");
+    return 2;
+  }
   if (on) {
     law.kr = 1e5;
     law.gamma_r = 50;

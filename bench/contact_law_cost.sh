@@ -14,7 +14,8 @@
 # the ratios to the old law. Then the current law once more from a build with -mavx (the VEX
 # encoding, three-operand SSE, no FMA: the same floating-point operations, fewer register
 # copies), with each run's digest of the final histories compared to the plain build's (equal:
-# the same bits). Needs g++, Eigen and valgrind.
+# the same bits), and built with -DSLIDING_ONLY (rolling and twisting off, their arithmetic compiled
+# out: rollkin::sliding_only), its digests compared likewise. Needs g++, Eigen and valgrind.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 old="${1:-b3aecdb}"
@@ -28,6 +29,8 @@ done
 cxx=(g++ -std=c++17 -O3 -DNDEBUG -fno-math-errno -isystem /usr/include/eigen3 -I "$root/include")
 "${cxx[@]}" -I "$root/examples/dem" "$root/bench/contact_law_cost.cpp" -o "$work/new"
 "${cxx[@]}" -mavx -mno-fma -I "$root/examples/dem" "$root/bench/contact_law_cost.cpp" -o "$work/vex"
+"${cxx[@]}" -DSLIDING_ONLY -I "$root/examples/dem" "$root/bench/contact_law_cost.cpp" -o "$work/tag"
+"${cxx[@]}" -DSLIDING_ONLY -mavx -mno-fma -I "$root/examples/dem" "$root/bench/contact_law_cost.cpp" -o "$work/tagvex"
 "${cxx[@]}" -I "$work/old" -DOLD_LAW "$root/bench/contact_law_cost.cpp" -o "$work/old1"
 "${cxx[@]}" -I "$work/old" -DOLD_LANES "$root/bench/contact_law_cost.cpp" -o "$work/old2"
 count() {  # binary, args...: Ir per evaluation
@@ -65,6 +68,18 @@ for dim in 2 3; do
     line+=" $mode $(count "$work/vex" $dim $mode)"
     if cmp -s "$work/digest.new.$dim $mode" "$work/digest.vex.$dim $mode"; then line+=" (same bits),"
     else line+=" (DIGESTS DIFFER),"; fi
+  done
+  echo "${line%,}"
+done
+echo "Rolling and twisting compiled out (-DSLIDING_ONLY: rollkin::sliding_only), exact, off:"
+for dim in 2 3; do
+  line="${dim}D:"
+  for b in tag tagvex; do
+    ref=new
+    [[ $b == tagvex ]] && ref=vex
+    line+=" $b $(count "$work/$b" $dim off)"
+    if cmp -s "$work/digest.$ref.$dim off" "$work/digest.$b.$dim off"; then line+=" (the bits of $ref off),"
+    else line+=" (DIGESTS DIFFER from $ref off),"; fi
   done
   echo "${line%,}"
 done

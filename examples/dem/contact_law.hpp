@@ -91,7 +91,9 @@ DEM_INLINE rollkin::Status contact_force_by(const Vec<Dim>& l, double ri, double
 }
 }  // namespace detail
 
-/// One contact evaluation (rollkin::spring_update_unchecked), updating the history in place. The
+/// One contact evaluation (rollkin::spring_update_unchecked), updating the history in place;
+/// `Off`: the law's rolling and twisting are off (kr = ktw = 0) and compiled out (the library's
+/// `sliding_only` tag: the same results bitwise). The
 /// law takes the step's finite motion and the contact at the end of the step (the current
 /// positions): i's centre fixed (only relative motion enters), j's moved by dv dt, the
 /// rotations w dt, with the mid-step velocities of velocity Verlet. dv dt is the step's change
@@ -102,7 +104,7 @@ DEM_INLINE rollkin::Status contact_force_by(const Vec<Dim>& l, double ri, double
 /// @param dv  v_j + L x_j(image) - (v_i + L x_i): relative velocity of the centres
 /// @param wi, wj angular velocities
 /// @param meff m_i m_j / (m_i + m_j)
-template <int Dim>
+template <int Dim, bool Off = false>
 DEM_INLINE rollkin::Status contact_force(const Vec<Dim>& l, double ri, double rj,
                                          const Vec<Dim>& dv, const Rot<Dim>& wi,
                                          const Rot<Dim>& wj, double meff,
@@ -112,15 +114,18 @@ DEM_INLINE rollkin::Status contact_force(const Vec<Dim>& l, double ri, double rj
   // a non-finite step or history comes back as non_finite_result
   return detail::contact_force_by<Dim>(
       l, ri, rj, dv, wi, wj, dt, h, out, [&](const auto& c, const auto& step, auto& r) DEM_LAMBDA_INLINE {
-        return rollkin::spring_update_unchecked<double, Dim>(law, c, step, dt, meff, h.s, r);
+        if constexpr (Off)
+          return rollkin::spring_update_unchecked<double, Dim>(rollkin::sliding_only, law, c, step, dt, meff, h.s, r);
+        else
+          return rollkin::spring_update_unchecked<double, Dim>(law, c, step, dt, meff, h.s, r);
       });
 }
 
 /// `contact_force` with the two bodies' step rotations given: `qi = rollkin::step_rotation(wi *
 /// dt)`, `qj` likewise, computed once per particle and step for all of its contacts
 /// (System::compute_forces) instead of both per contact; the same results bitwise (the
-/// library's overload of spring_update_unchecked, theory §10).
-template <int Dim>
+/// library's overload of spring_update_unchecked, theory §10); `Off` as above.
+template <int Dim, bool Off = false>
 DEM_INLINE rollkin::Status contact_force(const Vec<Dim>& l, double ri, double rj,
                                          const Vec<Dim>& dv, const Rot<Dim>& wi,
                                          const Rot<Dim>& wj,
@@ -130,7 +135,11 @@ DEM_INLINE rollkin::Status contact_force(const Vec<Dim>& l, double ri, double rj
                                          History<Dim>& h, ContactForce<Dim>& out) {
   return detail::contact_force_by<Dim>(
       l, ri, rj, dv, wi, wj, dt, h, out, [&](const auto& c, const auto& step, auto& r) DEM_LAMBDA_INLINE {
-        return rollkin::spring_update_unchecked<double, Dim>(law, c, step, qi, qj, dt, meff, h.s, r);
+        if constexpr (Off)
+          return rollkin::spring_update_unchecked<double, Dim>(rollkin::sliding_only, law, c, step, qi, qj, dt,
+                                                               meff, h.s, r);
+        else
+          return rollkin::spring_update_unchecked<double, Dim>(law, c, step, qi, qj, dt, meff, h.s, r);
       });
 }
 

@@ -32,6 +32,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <type_traits>
 
 #include "config.hpp"
 #include "contact.hpp"
@@ -97,7 +98,27 @@ struct SpringResponse {
   bool twisting_limited = false;   ///< the twisting moment is at μ_tw F_n a
 };
 
+/// @brief `spring_update_unchecked`'s tag for a law with rolling and twisting off (`kr = 0`,
+/// `ktw = 0`; debug builds assert it): the law's rolling and twisting arithmetic compiled out, the
+/// same results bitwise as the call without the tag. A DEM loop tests the law once and runs a loop
+/// of its own with the tag (docs/api.md).
+struct SlidingOnly {
+  template <class S>
+  static constexpr bool rolling(const SpringLaw<S>&) { return false; }
+  template <class S>
+  static constexpr bool twisting(const SpringLaw<S>&) { return false; }
+};
+inline constexpr SlidingOnly sliding_only{};
+
 namespace detail {
+
+/// The law's modes as its stiffnesses set them at run time (rolling: kr > 0, twisting: ktw > 0).
+struct ModesOfLaw {
+  template <class S>
+  static ROLLKIN_INLINE bool rolling(const SpringLaw<S>& l) { return l.kr > S(0); }
+  template <class S>
+  static ROLLKIN_INLINE bool twisting(const SpringLaw<S>& l) { return l.ktw > S(0); }
+};
 
 /// The input check of `spring_update`: one quick test, the specific status only when it fails.
 /// A stored normal must be zero (a new contact) or unit as `make_contact` wants it,
@@ -136,10 +157,11 @@ bool spring_unchecked_precondition(const SpringLaw<S>& law, S dt, S m_eff, const
 /// The law's arithmetic (theory §13) on the end-of-step geometry: normal n, lever arms r_p, r_q,
 /// overlap δ, R_eff, and the rolling measure `roll` of the path. `a_p`, `a_q` are the arms of the
 /// `project` transport's rates (the spheres path: the radii ρp n, −ρq n, as LAMMPS's `vtr`).
-/// `rotations` gives the step quaternions (`spring_carry`). No input checks
+/// `rotations` gives the step quaternions (`spring_carry`), `Modes` the modes on (`ModesOfLaw`, or
+/// `SlidingOnly` at compile time: the same expressions with their branches known). No input checks
 /// (`spring_input_status`: the checked entries make them first). @return ok (`out` and `h`
 /// updated), or `opposite_normals` / `non_finite_result` (`out` the zero response, `h` unchanged).
-template <class S, int D, class Rolling, class Rotations>
+template <class S, int D, class Rolling, class Rotations, class Modes = ModesOfLaw>
 ROLLKIN_INLINE Status spring_kernel(const SpringLaw<S>& law, const Vec<S, D>& n, const Vec<S, D>& r_p,
                                     const Vec<S, D>& r_q, S delta, S r_eff, const Rolling& roll,
                                     const PairMotion<S, D>& m, const Rotations& rotations, S dt, S m_eff,
@@ -149,7 +171,7 @@ ROLLKIN_INLINE Status spring_kernel(const SpringLaw<S>& law, const Vec<S, D>& n,
   using std::abs;
   using std::max;
   using std::sqrt;
-  const bool rolling_on = law.kr > S(0), twisting_on = D == 3 && law.ktw > S(0);
+  const bool rolling_on = Modes::rolling(law), twisting_on = D == 3 && Modes::twisting(law);
   SpringFrame<S, D> fr;
   const bool project = law.transport == HistoryTransport::project;
   const Status s = spring_carry<S, D>(law.transport, n, project ? a_p : r_p, project ? a_q : r_q, m, rotations,
@@ -255,17 +277,21 @@ ROLLKIN_INLINE Checked<SpringResponse<S, D>> spring_law(const SpringLaw<S>& law,
   return r;
 }
 
-/// The spheres path of `spring_update_unchecked`, the step quaternions from `rotations`.
-template <class S, int D, class Rotations>
+/// The spheres path of `spring_update_unchecked`, the step quaternions from `rotations`, the modes
+/// from `Modes`.
+template <class S, int D, class Rotations, class Modes = ModesOfLaw>
 ROLLKIN_INLINE Status sphere_spring_kernel(const SpringLaw<S>& law, const SphereContact<S, D>& c,
                                            const PairMotion<S, D>& step, const Rotations& rotations, S dt,
                                            S m_eff, SpringHistory<S, D>& h, SpringResponse<S, D>& out) {
   ROLLKIN_ASSERT(spring_unchecked_precondition(law, dt, m_eff, h),
                  "rollkin::spring_update_unchecked: invalid law, dt, m_eff or stored normal");
+  ROLLKIN_ASSERT((std::is_same_v<Modes, ModesOfLaw> || (!(law.kr > S(0)) && !(law.ktw > S(0)))),
+                 "rollkin::spring_update_unchecked(sliding_only, ...): the law's rolling or twisting is on");
   const SphereRolling<S, D> roll{c.effective_radius(), c.sliding_coupling(), law.rolling};
   const Vec<S, D> n = c.n();
-  return spring_kernel<S, D>(law, n, c.r_p(), c.r_q(), c.overlap(), c.effective_radius(), roll, step, rotations,
-                             dt, m_eff, h, Vec<S, D>(c.rho_p() * n), Vec<S, D>(-c.rho_q() * n), out);
+  return spring_kernel<S, D, SphereRolling<S, D>, Rotations, Modes>(
+      law, n, c.r_p(), c.r_q(), c.overlap(), c.effective_radius(), roll, step, rotations, dt, m_eff, h,
+      Vec<S, D>(c.rho_p() * n), Vec<S, D>(-c.rho_q() * n), out);
 }
 
 /// The checked spheres path: `spring_input_status`, then `sphere_spring_kernel`.
@@ -329,6 +355,29 @@ ROLLKIN_INLINE Status spring_update_unchecked(const SpringLaw<S>& law, const Sph
                  "rollkin::spring_update_unchecked: rot_p, rot_q are not the step rotations of step.dth_p, dth_q");
   return detail::sphere_spring_kernel<S, D>(law, c, step, detail::GivenRotations<S, D>{rot_p, rot_q}, dt, m_eff, h,
                                             out);
+}
+
+/// @brief `spring_update_unchecked` for a law with rolling and twisting off (`law.kr = 0`,
+/// `law.ktw = 0`; debug builds assert it), tagged `sliding_only`: their arithmetic compiled out,
+/// the same results bitwise as the call without the tag.
+template <class S, int D>
+ROLLKIN_INLINE Status spring_update_unchecked(SlidingOnly, const SpringLaw<S>& law, const SphereContact<S, D>& c,
+                                              const PairMotion<S, D>& step, S dt, S m_eff,
+                                              SpringHistory<S, D>& h, SpringResponse<S, D>& out) {
+  return detail::sphere_spring_kernel<S, D, detail::RotationsOfMotion, SlidingOnly>(
+      law, c, step, detail::RotationsOfMotion{}, dt, m_eff, h, out);
+}
+
+/// @brief The same with the two bodies' step rotations given (as the untagged overload with them).
+template <class S, int D>
+ROLLKIN_INLINE Status spring_update_unchecked(SlidingOnly, const SpringLaw<S>& law, const SphereContact<S, D>& c,
+                                              const PairMotion<S, D>& step, const StepRotation<S, D>& rot_p,
+                                              const StepRotation<S, D>& rot_q, S dt, S m_eff,
+                                              SpringHistory<S, D>& h, SpringResponse<S, D>& out) {
+  ROLLKIN_ASSERT((detail::given_rotations_match<S, D>(law, step, rot_p, rot_q)),
+                 "rollkin::spring_update_unchecked: rot_p, rot_q are not the step rotations of step.dth_p, dth_q");
+  return detail::sphere_spring_kernel<S, D, detail::GivenRotations<S, D>, SlidingOnly>(
+      law, c, step, detail::GivenRotations<S, D>{rot_p, rot_q}, dt, m_eff, h, out);
 }
 
 /// @brief One step of the law for two spheres (3D) or disks (2D) (theory §13).

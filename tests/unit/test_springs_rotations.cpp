@@ -3,7 +3,9 @@
 // seeded random walks of two overlapping spheres, float and double, every transport, rolling and
 // twisting on and off, step angles from DEM size (the series of quat_of) to about π; the
 // per-body rotations stored in a raw array of 4 scalars per body and read back through
-// Eigen::Map; the checked overload the same (double); 2D (no quaternion) the same.
+// Eigen::Map; the checked overload the same (double); 2D (no quaternion) the same. And the
+// `sliding_only` overloads (rolling and twisting compiled out) against the untagged ones for a law
+// with both off, every transport, 2D and 3D, with and without the given rotations.
 #include <rollkin/rollkin.hpp>
 #include <rollkin/springs.hpp>
 #include <rollkin/testing.hpp>
@@ -123,6 +125,34 @@ int compare_walk(HistoryTransport t, bool rolling, bool twisting, double angle, 
   return limited;
 }
 
+/// The tagged (sliding_only) and untagged calls along one walk with rolling and twisting off,
+/// bitwise (with the given step rotations in 3D too); returns the steps at the sliding limit.
+template <class S, int D>
+int compare_sliding_only(HistoryTransport t, double angle, std::uint64_t seed) {
+  const auto law = law_of<S>(t, false, false);
+  rk::SpringHistory<S, D> h1, h2, h3, h4;
+  int limited = 0;
+  walk<S, D>(seed, 40, angle, [&](const rk::SphereContact<S, D>& c, const rk::PairMotion<S, D>& m) {
+    rk::SpringResponse<S, D> r1, r2, r3, r4;
+    r1.fn = S(-1), r2.fn = S(-2), r3.fn = S(-3), r4.fn = S(-4);  // overwritten
+    const rk::Status s1 = rk::spring_update_unchecked(law, c, m, S(0.01), S(0.7), h1, r1);
+    const rk::Status s2 = rk::spring_update_unchecked(rk::sliding_only, law, c, m, S(0.01), S(0.7), h2, r2);
+    CHECK(s1 == rk::Status::ok);
+    CHECK(s2 == s1);
+    CHECK(same_response(r1, r2));
+    CHECK(same_history(h1, h2));
+    const auto rot_p = rk::step_rotation(m.dth_p), rot_q = rk::step_rotation(m.dth_q);
+    const rk::Status s3 = rk::spring_update_unchecked(law, c, m, rot_p, rot_q, S(0.01), S(0.7), h3, r3);
+    const rk::Status s4 =
+        rk::spring_update_unchecked(rk::sliding_only, law, c, m, rot_p, rot_q, S(0.01), S(0.7), h4, r4);
+    CHECK(s4 == s3);
+    CHECK(same_response(r3, r4));
+    CHECK(same_history(h3, h4));
+    limited += r1.sliding;
+  });
+  return limited;
+}
+
 }  // namespace springs_rot
 }  // namespace
 
@@ -158,4 +188,17 @@ TEST_CASE("springs: the given step rotations in 2D are empty and change nothing"
   static_assert(std::is_empty<rk::StepRotation<double, 2>>::value, "2D: no quaternion");
   for (const auto t : {HistoryTransport::exact, HistoryTransport::project})
     CHECK(compare_walk<double, 2>(t, true, false, 0.03, 31) > 0);
+}
+
+TEMPLATE_TEST_CASE("springs: sliding_only gives the law's results bitwise (rolling and twisting off)", "[springs]",
+                   ROLLKIN_TEST_SCALARS) {
+  using namespace springs_rot;
+  using S = TestType;
+  for (const double angle : {2e-3, 0.03, 0.4})
+    for (const auto t : {HistoryTransport::exact, HistoryTransport::classical, HistoryTransport::project}) {
+      CAPTURE(angle, static_cast<int>(t));
+      const int limited3 = compare_sliding_only<S, 3>(t, angle, 37);
+      const int limited2 = compare_sliding_only<S, 2>(t, angle, 41);
+      if (angle < 0.1) CHECK(limited3 + limited2 > 0);
+    }
 }
