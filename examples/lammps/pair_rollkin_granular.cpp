@@ -159,12 +159,14 @@ void PairRollkinGranular::init_style() {
   // the history transfer of pair granular (every value negated) where every type pair uses it
   lammps_transfer_ = true;
   turns_ = false;
+  off_ = true;
   double knmax = 0;
   for (int i = 1; i <= ntypes_; i++)
     for (int j = i; j <= ntypes_; j++)
       if (setflag[i][j]) {
         lammps_transfer_ = lammps_transfer_ && at(i, j).transport == 2;
         turns_ = turns_ || at(i, j).transport != 2;
+        off_ = off_ && !at(i, j).rolling && at(i, j).twisting == 0;
         // hertz's normal stiffness kn a depends on the overlap: only its kt counts here
         knmax = std::max({knmax, at(i, j).normal == 0 ? at(i, j).kn : 0.0, at(i, j).kt});
       }
@@ -199,7 +201,7 @@ struct PairRollkinGranular::Work {
   rollkin::SpringResponse<double, 3> r;
 };
 
-template <bool Turns>
+template <bool Turns, bool Off>
 ROLLKIN_INLINE void PairRollkinGranular::contact(const Atoms &a, int i, int j, double rsq, Law &law, double dt,
                                                 double *hist, bool update_history, Work &w, const double *rot) {
   rollkin::SpringHistory<double, 3> &h = w.h;
@@ -222,8 +224,8 @@ ROLLKIN_INLINE void PairRollkinGranular::contact(const Atoms &a, int i, int j, d
   const bool inputs_ok = meff > 0 && meff <= std::numeric_limits<double>::max() && dt > 0 && derived_finite(law.law);
   read_history(hist, h);
   // Turns: the atoms' step rotations (p = j, q = i)
-  if (!inputs_ok || (Turns ? law_step(law.law, sc, a.step(i, j, dt), rot + 4 * j, rot + 4 * i, dt, meff, h, w.r)
-                           : law_step(law.law, sc, a.step(i, j, dt), dt, meff, h, w.r)) != rollkin::Status::ok)
+  if (!inputs_ok || (Turns ? law_step<Off>(law.law, sc, a.step(i, j, dt), rot + 4 * j, rot + 4 * i, dt, meff, h, w.r)
+                           : law_step<Off>(law.law, sc, a.step(i, j, dt), dt, meff, h, w.r)) != rollkin::Status::ok)
     contact_failed(a, i, j, law, dt, hist, false);
   if (update_history) {
     for (int d = 0; d < 3; d++) {
@@ -254,7 +256,7 @@ void PairRollkinGranular::contact_failed(const Atoms &a, int i, int j, Law &law,
                         std::to_string(a.tag[j]) + ": " + message());
 }
 
-template <bool Turns>
+template <bool Turns, bool Off>
 ROLLKIN_INLINE void PairRollkinGranular::pairs(bool update_history) {
   const Atoms a(atom, freeze_group_bit_);
   double **x = atom->x, **f = atom->f, **torque = atom->torque;
@@ -293,7 +295,7 @@ ROLLKIN_INLINE void PairRollkinGranular::pairs(bool update_history) {
         }
         continue;
       }
-      contact<Turns>(a, i, j, rsq, laws[a.type[j]], dt, hist, update_history, w, rot);  // stops the run unless ok
+      contact<Turns, Off>(a, i, j, rsq, laws[a.type[j]], dt, hist, update_history, w, rot);  // stops the run unless ok
       touch[jj] = 1;
       for (int d = 0; d < 3; d++) {
         f[i][d] += r.force[d];
@@ -314,15 +316,21 @@ void PairRollkinGranular::compute(int eflag, int vflag) {
   const bool update_history = !update->setupflag;
 #if ROLLKIN_SIMD_DISPATCH
   if (rollkin::detail::vex_encoding()) {
-    turns_ ? pairs_vex_turns(update_history) : pairs_vex(update_history);
+    if (off_) turns_ ? pairs_vex_turns_off(update_history) : pairs_vex_off(update_history);
+    else turns_ ? pairs_vex_turns(update_history) : pairs_vex(update_history);
     return;
   }
 #endif
-  turns_ ? pairs<true>(update_history) : pairs<false>(update_history);
+  if (off_) turns_ ? pairs<true, true>(update_history) : pairs<false, true>(update_history);
+  else turns_ ? pairs<true, false>(update_history) : pairs<false, false>(update_history);
 }
 
-ROLLKIN_TARGET_VEX void PairRollkinGranular::pairs_vex(bool update_history) { pairs<false>(update_history); }
-ROLLKIN_TARGET_VEX void PairRollkinGranular::pairs_vex_turns(bool update_history) { pairs<true>(update_history); }
+ROLLKIN_TARGET_VEX void PairRollkinGranular::pairs_vex(bool update_history) { pairs<false, false>(update_history); }
+ROLLKIN_TARGET_VEX void PairRollkinGranular::pairs_vex_turns(bool update_history) { pairs<true, false>(update_history); }
+ROLLKIN_TARGET_VEX void PairRollkinGranular::pairs_vex_off(bool update_history) { pairs<false, true>(update_history); }
+ROLLKIN_TARGET_VEX void PairRollkinGranular::pairs_vex_turns_off(bool update_history) {
+  pairs<true, true>(update_history);
+}
 
 void PairRollkinGranular::transfer_history(double *source, double *target) {
   // j's copy of pair (i, j), read when the list has (j, i): the sliding spring and the normal

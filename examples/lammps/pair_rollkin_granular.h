@@ -71,8 +71,9 @@ class PairRollkinGranular : public LAMMPS_NS::Pair {
   /// One contact: the law's response w.r for the overlapping pair (i, j) at squared distance
   /// rsq with history `hist` (updated when `update`; w.h its working copy), time step dt:
   /// rollkin::spring_update_unchecked's response (contact_failed stops the run unless ok), with
-  /// the atoms' step rotations from `rot` (4 doubles per atom, pair_law::step_rotations) when `Turns`.
-  template <bool Turns>
+  /// the atoms' step rotations from `rot` (4 doubles per atom, pair_law::step_rotations) when `Turns`;
+  /// `Off`: rolling and twisting off in the law, compiled out (rollkin::sliding_only, the same bits).
+  template <bool Turns, bool Off = false>
   void contact(const Atoms &a, int i, int j, double rsq, Law &law, double dt, double *hist, bool update, Work &w,
                const double *rot);
   /// The run stopped naming atoms i and j, with the checked law's message (the cold path);
@@ -85,11 +86,13 @@ class PairRollkinGranular : public LAMMPS_NS::Pair {
   /// rollkin::detail::vex_encoding), which compute() runs where the CPU has AVX. `Turns`
   /// (turns_): with every atom's step rotation computed once (pair_law::step_rotations); each
   /// loop in a function of its own, so that each has one instance of the law (docs/pair-style.md
-  /// "Cost").
-  template <bool Turns>
+  /// "Cost"). `Off` (off_): no type pair has rolling or twisting, whose arithmetic is compiled out.
+  template <bool Turns, bool Off>
   void pairs(bool update_history);
-  void pairs_vex(bool update_history);        // pairs<false>
-  void pairs_vex_turns(bool update_history);  // pairs<true>
+  void pairs_vex(bool update_history);            // pairs<false, false>
+  void pairs_vex_turns(bool update_history);      // pairs<true, false>
+  void pairs_vex_off(bool update_history);        // pairs<false, true>
+  void pairs_vex_turns_off(bool update_history);  // pairs<true, true>
 
   std::vector<GranularCoeffs> coeffs_;  // (ntypes+1)^2, [i*(ntypes+1)+j]
   std::vector<Law> laws_;               // the same indexing (set_law)
@@ -98,6 +101,7 @@ class PairRollkinGranular : public LAMMPS_NS::Pair {
   int freeze_group_bit_ = 0;
   bool lammps_transfer_ = false;  // every type pair uses transport project: pair granular's transfer
   bool turns_ = false;            // a type pair uses transport exact or classical: step_rotations
+  bool off_ = false;              // no type pair has rolling or twisting: pairs<Turns, true>
   std::vector<double> rot_;       // pair_law::step_rotations: 4 per atom, grown with atom->nmax
   GranularCoeffs &at(int i, int j) { return coeffs_[static_cast<std::size_t>(i * (ntypes_ + 1) + j)]; }
   int ntypes_ = 0;

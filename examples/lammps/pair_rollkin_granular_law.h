@@ -68,7 +68,9 @@ ROLLKIN_INLINE bool derived_finite(const rollkin::SpringLaw<double> &l) {
   return s - s == 0.0;
 }
 
-/// The law's call, with the two atoms' step rotations (4 doubles each) or without.
+/// The law's call, with the two atoms' step rotations (4 doubles each) or without; `Off`: the
+/// law's rolling and twisting are off (kr = ktw = 0), their arithmetic compiled out
+/// (rollkin::sliding_only: the same results bitwise).
 /// Built with -DROLLKIN_LAMMPS_LAW_NOINLINE it stays a function of its own, so
 /// that callgrind tells the law's instructions from the pair style's (bench/lammps/pair_cost.sh
 /// --split).
@@ -77,20 +79,24 @@ ROLLKIN_INLINE bool derived_finite(const rollkin::SpringLaw<double> &l) {
 #else
 #define ROLLKIN_LAMMPS_LAW_INLINE ROLLKIN_INLINE
 #endif
+template <bool Off>
 ROLLKIN_LAMMPS_LAW_INLINE
 rollkin::Status law_step(const rollkin::SpringLaw<double> &law, const rollkin::SphereContact<double, 3> &c,
                          const rollkin::PairMotion<double, 3> &step, double dt, double meff,
                          rollkin::SpringHistory<double, 3> &h, rollkin::SpringResponse<double, 3> &out) {
-  return rollkin::spring_update_unchecked(law, c, step, dt, meff, h, out);
+  if constexpr (Off) return rollkin::spring_update_unchecked(rollkin::sliding_only, law, c, step, dt, meff, h, out);
+  else return rollkin::spring_update_unchecked(law, c, step, dt, meff, h, out);
 }
+template <bool Off>
 ROLLKIN_LAMMPS_LAW_INLINE
 rollkin::Status law_step(const rollkin::SpringLaw<double> &law, const rollkin::SphereContact<double, 3> &c,
                          const rollkin::PairMotion<double, 3> &step, const double *rot_p, const double *rot_q,
                          double dt, double meff, rollkin::SpringHistory<double, 3> &h,
                          rollkin::SpringResponse<double, 3> &out) {
   using Map4 = Eigen::Map<const Eigen::Vector4d>;  // 4 doubles per atom: step_rotations below
-  return rollkin::spring_update_unchecked(law, c, step, rollkin::StepRotation<double, 3>{Map4(rot_p)},
-                                          rollkin::StepRotation<double, 3>{Map4(rot_q)}, dt, meff, h, out);
+  const rollkin::StepRotation<double, 3> qp{Map4(rot_p)}, qq{Map4(rot_q)};
+  if constexpr (Off) return rollkin::spring_update_unchecked(rollkin::sliding_only, law, c, step, qp, qq, dt, meff, h, out);
+  else return rollkin::spring_update_unchecked(law, c, step, qp, qq, dt, meff, h, out);
 }
 
 /// The step rotation rollkin::step_rotation(omega dt) of each of the atoms 0 .. nall - 1 (owned
