@@ -60,8 +60,9 @@ struct RowsPass {
   /// both in entry order. Ellipses, ellipsoids and ovals: each pair whose bounding circles
   /// (spheres) overlap goes to the contact solver (shapes/ellipse_law.hpp, oval_law.hpp; ovals
   /// when `ovals` is set); a compile-time choice, so that
-  /// the disks' and spheres' loop is the same code as without it.
-  template <bool Diag, bool OnlyCandidates, bool Ellipses = false>
+  /// the disks' and spheres' loop is the same code as without it. `Off`: the law's rolling and
+  /// twisting are off and compiled out (contact_law.hpp; disks and spheres).
+  template <bool Diag, bool OnlyCandidates, bool Ellipses = false, bool Off = false>
   void run(std::size_t i0, std::size_t i1, const M& L, const V* shift, BlockSums& out) {
     M sig = M::Zero();
     double fc = 0;
@@ -123,10 +124,10 @@ struct RowsPass {
           } else {
             rollkin::Status st;
             if constexpr (Dim == 3)  // the two bodies' step rotations, once per particle
-              st = contact_force<3>(l, ri, rad_[j], dv, ws[i], ws[j], rot[i], rot[j], e.meff, lw,
-                                    step, e.h, c);
+              st = contact_force<3, Off>(l, ri, rad_[j], dv, ws[i], ws[j], rot[i], rot[j], e.meff,
+                                         lw, step, e.h, c);
             else
-              st = contact_force<2>(l, ri, rad_[j], dv, ws[i], ws[j], e.meff, lw, step, e.h, c);
+              st = contact_force<2, Off>(l, ri, rad_[j], dv, ws[i], ws[j], e.meff, lw, step, e.h, c);
             if (st != rollkin::Status::ok && out.status == rollkin::Status::ok) {
               out.status = st;
               out.bad_i = static_cast<std::int64_t>(i);

@@ -15,28 +15,28 @@ namespace dem {
 /// RowsPass::run compiled for target "avx" (no FMA): a free function, since GCC ignores a
 /// target attribute on a member template's definition; `flatten` inlines the pass and all it
 /// calls (the law included) into this clone, so none of it runs the SSE2 copy.
-template <int Dim, bool Diag, bool OnlyCandidates, bool Ellipses>
+template <int Dim, bool Diag, bool OnlyCandidates, bool Ellipses, bool Off>
 ROLLKIN_TARGET_VEX __attribute__((flatten)) void rows_pass_vex(
     RowsPass<Dim>& pass, std::size_t i0, std::size_t i1, const Mat<Dim>& L, const Vec<Dim>* shift,
     typename RowsPass<Dim>::BlockSums& out) {
-  pass.template run<Diag, OnlyCandidates, Ellipses>(i0, i1, L, shift, out);
+  pass.template run<Diag, OnlyCandidates, Ellipses, Off>(i0, i1, L, shift, out);
 }
 
 /// Pass 1 over the rows [i0, i1): the VEX clone if `vex` (vex_encoding(), read once per
 /// evaluation), else the generic code.
-template <bool Diag, bool OnlyCandidates, bool Ellipses = false, int Dim>
+template <bool Diag, bool OnlyCandidates, bool Ellipses = false, bool Off = false, int Dim>
 inline void run_rows(RowsPass<Dim>& pass, bool vex, std::size_t i0, std::size_t i1,
                      const Mat<Dim>& L, const Vec<Dim>* shift,
                      typename RowsPass<Dim>::BlockSums& out) {
 #if ROLLKIN_SIMD_DISPATCH
   if (vex) {
-    rows_pass_vex<Dim, Diag, OnlyCandidates, Ellipses>(pass, i0, i1, L, shift, out);
+    rows_pass_vex<Dim, Diag, OnlyCandidates, Ellipses, Off>(pass, i0, i1, L, shift, out);
     return;
   }
 #else
   (void)vex;
 #endif
-  pass.template run<Diag, OnlyCandidates, Ellipses>(i0, i1, L, shift, out);
+  pass.template run<Diag, OnlyCandidates, Ellipses, Off>(i0, i1, L, shift, out);
 }
 
 }  // namespace dem

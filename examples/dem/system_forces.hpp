@@ -46,6 +46,8 @@ inline void System<Dim>::compute_forces() {
                      ovals ? ovals_.data() : nullptr, rots};
   std::vector<double> blk_fi(kBlocks, 0.0);
   const bool vex = rollkin::detail::vex_encoding();  // the VEX clone? (force_pass_vex.hpp)
+  // rolling and twisting off: the loop with their arithmetic compiled out (the same bits)
+  const bool off = !(law.kr > 0) && !(law.ktw > 0);
   // pass 1: rows (entries owned by i), accumulating i's side directly
 #pragma omp parallel for schedule(static) if (parallel())
   for (std::int64_t bb = 0; bb < static_cast<std::int64_t>(kBlocks); ++bb) {
@@ -59,11 +61,15 @@ inline void System<Dim>::compute_forces() {
     } else if (only_cand) {
       if (want_diag)
         run_rows<true, true>(pass, vex, i0, i1, L, shift, blk[b]);
+      else if (off)
+        run_rows<false, true, false, true>(pass, vex, i0, i1, L, shift, blk[b]);
       else
         run_rows<false, true>(pass, vex, i0, i1, L, shift, blk[b]);
     } else {
       if (want_diag)
         run_rows<true, false>(pass, vex, i0, i1, L, shift, blk[b]);
+      else if (off)
+        run_rows<false, false, false, true>(pass, vex, i0, i1, L, shift, blk[b]);
       else
         run_rows<false, false>(pass, vex, i0, i1, L, shift, blk[b]);
     }
