@@ -26,6 +26,7 @@
 
 #include <Eigen/Core>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstddef>
@@ -39,7 +40,8 @@ namespace dem {
 /// grown to the particle and contact counts (raw doubles: the same buffers serve 2D and 3D).
 struct InSituWork {
   std::vector<double> u;                   ///< total velocities v + L x, D per particle
-  std::vector<std::int32_t> p, q;          ///< the contact list: home pairs, then image pairs
+  std::vector<std::int32_t> p, q;          ///< the contact list's home pairs
+  std::vector<std::int32_t> pi, qi;        ///< its image pairs
   std::vector<double> shift_x, shift_v;    ///< the image pairs' shifts of q, D per pair
   std::vector<double> y;                   ///< the modes, W per contact (AoS)
   std::vector<rollkin::Status> status;     ///< the batched kernels' statuses
@@ -47,6 +49,7 @@ struct InSituWork {
   std::vector<shapes::Ellipsoid<2>> ellipses;  ///< shapes (2D): each particle's pose, once per evaluation
   std::vector<shapes::Ellipsoid<3>> ellipsoids;  ///< shapes (3D): the same
   std::vector<shapes::Oval> ovals;         ///< ovals: each particle's outline
+  bool rooms = false;  ///< walk in the threads' rooms (one per block of rows) on one thread too (tests)
 
   /// The shapes' buffer of dimension Dim.
   template <int Dim>
@@ -140,13 +143,23 @@ ShapedRowSums measure_shaped_rows(const System<Dim>& s, std::size_t i0, std::siz
 
 }  // namespace detail
 
+/// Whether the probe walks only the force loop's candidates of s: they are those of its last
+/// force evaluation, on its current list (else it walks every entry).
+template <int Dim>
+bool walks_candidates(const System<Dim>& s) {
+  const Candidates<Dim>& c = s.cand;
+  return c.recorded && c.builds == s.list.builds && c.entries == s.list.entries.size() &&
+         c.end.size() == s.size() && c.k.size() >= c.entries;
+}
+
 /// Decomposes the relative motion of every touching pair of s (see the file comment), with the
-/// buffers w. Disks and spheres: the pairs are gathered block by block of rows (in parallel,
-/// each block at its place in one contact list: the home pairs first, then those with an image
-/// shift), then decomposed by one `rollkin::batch::decompose` over the home pairs, straight on the
-/// driver's arrays, and one over the image pairs with their shifts, on the CPU's vector path;
-/// then one reduction of the modes in a fixed order of fixed column ranges, so the sums do not
-/// depend on the thread count. Shapes pair by pair, blocks summed in a fixed order.
+/// buffers w. Disks and spheres: the pairs are gathered in one walk per block of rows, over the
+/// force loop's candidates when they are current (with threads each block into a room of its
+/// own, then moved together), into one contact list: the home pairs, then those with an image
+/// shift; then one `rollkin::batch::decompose` over the home pairs, straight on the driver's
+/// arrays, and one over the image pairs with their shifts, on the CPU's vector path; then one
+/// reduction of the modes in a fixed order of fixed column ranges, so the sums do not depend on
+/// the thread count. Shapes pair by pair, blocks summed in a fixed order.
 template <int Dim>
 InSituSums measure_every_contact(const System<Dim>& s, InSituWork& w) {
   using V = Vec<Dim>;
@@ -165,24 +178,11 @@ InSituSums measure_every_contact(const System<Dim>& s, InSituWork& w) {
   w.home.resize(kBlocks + 1);
   w.image.resize(kBlocks + 1);
   const auto first_row = [n](std::size_t b) { return n * b / kBlocks; };
-  // the total velocities and each block's count of touching pairs, home and image
-#pragma omp parallel for schedule(static) if (s.parallel())
-  for (std::int64_t bb = 0; bb < static_cast<std::int64_t>(kBlocks); ++bb) {
-    const auto b = static_cast<std::size_t>(bb);
-    std::size_t nh = 0, ni = 0;
-    for (std::size_t i = first_row(b); i < first_row(b + 1); ++i) {
-      Eigen::Map<V>(u + Dim * i) = s.v[i] + L * s.x[i];
-      const auto kend = static_cast<std::size_t>(s.list.row[i + 1]);
-      for (auto k = static_cast<std::size_t>(s.list.row[i]); k < kend; ++k) {
-        const Entry<Dim>& e = s.list.entries[k];
-        if (!e.h.touching) continue;
-        ++(e.code == home ? nh : ni);
-      }
-    }
-    w.home[b + 1] = nh;
-    w.image[b + 1] = ni;
-  }
   if (s.ellipses) {
+#pragma omp parallel for schedule(static) if (s.parallel())
+    for (std::int64_t bb = 0; bb < static_cast<std::int64_t>(kBlocks); ++bb)
+      for (std::size_t i = first_row(static_cast<std::size_t>(bb)); i < first_row(static_cast<std::size_t>(bb) + 1); ++i)
+        Eigen::Map<V>(u + Dim * i) = s.v[i] + L * s.x[i];
     std::vector<shapes::Ellipsoid<Dim>>& bodies = w.bodies<Dim>();  // the shapes, once per particle
     bodies.resize(n);
     std::vector<shapes::Oval>& ovals = w.ovals;
@@ -211,42 +211,83 @@ InSituSums measure_every_contact(const System<Dim>& s, InSituWork& w) {
     out.steps = 1;
     return out;
   }
-  // each block's place in the contact list: home pairs at [home[b], home[b + 1]), image pairs
-  // at mh + [image[b], image[b + 1])
-  w.home[0] = w.image[0] = 0;
-  for (std::size_t b = 0; b < kBlocks; ++b) {
-    w.home[b + 1] += w.home[b];
-    w.image[b + 1] += w.image[b];
-  }
-  const std::size_t mh = w.home[kBlocks], m = mh + w.image[kBlocks];
-  w.p.resize(m);
-  w.q.resize(m);
-  w.shift_x.resize(Dim * (m - mh));
-  w.shift_v.resize(Dim * (m - mh));
-  w.y.resize(W * m);
-  w.status.resize(m);
+  // One walk per block of rows: the total velocities, and the touching pairs, home pairs into
+  // p, q, image pairs with their shifts into pi, qi, shift_x, shift_v. Only the force loop's
+  // candidates are walked when they are this step's (candidates.hpp: every touching entry is
+  // one, in entry order), so the pairs come in the same order as over every entry.
+  const std::size_t ne = s.list.entries.size();
+  const bool by_cand = walks_candidates(s);
+  w.p.resize(ne);
+  w.q.resize(ne);
+  w.pi.resize(ne);
+  w.qi.resize(ne);
+  w.shift_x.resize(Dim * ne);
+  w.shift_v.resize(Dim * ne);
+  std::int32_t *const ph = w.p.data(), *const qh = w.q.data(), *const pim = w.pi.data(),
+                     *const qim = w.qi.data();
   double *const dx = w.shift_x.data(), *const dv = w.shift_v.data();
-#pragma omp parallel for schedule(static) if (s.parallel())
-  for (std::int64_t bb = 0; bb < static_cast<std::int64_t>(kBlocks); ++bb) {
-    const auto b = static_cast<std::size_t>(bb);
-    std::size_t kh = w.home[b], ki = w.image[b];
-    for (std::size_t i = first_row(b); i < first_row(b + 1); ++i) {
-      const auto kend = static_cast<std::size_t>(s.list.row[i + 1]);
-      for (auto k = static_cast<std::size_t>(s.list.row[i]); k < kend; ++k) {
-        const Entry<Dim>& e = s.list.entries[k];
+  // block b's rows, its pairs from kh (home) and ki (image) on, which it advances
+  const auto walk_rows = [&](std::size_t b, std::size_t& kh, std::size_t& ki) {
+    const std::size_t i1 = first_row(b + 1);
+    for (std::size_t i = first_row(b); i < i1; ++i) {
+      Eigen::Map<V>(u + Dim * i) = s.v[i] + L * s.x[i];
+      const auto k0 = static_cast<std::size_t>(s.list.row[i]);
+      const auto kend = by_cand ? static_cast<std::size_t>(s.cand.end[i]) : static_cast<std::size_t>(s.list.row[i + 1]);
+      for (auto c = k0; c < kend; ++c) {
+        const Entry<Dim>& e = s.list.entries[by_cand ? static_cast<std::size_t>(s.cand.k[c]) : c];
         if (!e.h.touching) continue;
         if (e.code == home) {
-          w.p[kh] = static_cast<std::int32_t>(i);
-          w.q[kh++] = e.j;
+          ph[kh] = static_cast<std::int32_t>(i);
+          qh[kh++] = e.j;
         } else {
-          w.p[mh + ki] = static_cast<std::int32_t>(i);
-          w.q[mh + ki] = e.j;
+          pim[ki] = static_cast<std::int32_t>(i);
+          qim[ki] = e.j;
           Eigen::Map<V>(dx + Dim * ki) = shift[e.code];
           Eigen::Map<V>(dv + Dim * ki++) = shift_v[e.code];
         }
       }
     }
+  };
+  w.home[0] = w.image[0] = 0;
+  if (s.parallel() || w.rooms) {
+    // each block into its own room, from its rows' first entry (room for all their entries) ...
+#pragma omp parallel for schedule(static) if (s.parallel())
+    for (std::int64_t bb = 0; bb < static_cast<std::int64_t>(kBlocks); ++bb) {
+      const auto b = static_cast<std::size_t>(bb);
+      const auto room = static_cast<std::size_t>(s.list.row[first_row(b)]);
+      std::size_t kh = room, ki = room;
+      walk_rows(b, kh, ki);
+      w.home[b + 1] = kh - room;
+      w.image[b + 1] = ki - room;
+    }
+    // ... then the blocks' pairs moved together, in block order
+    for (std::size_t b = 0; b < kBlocks; ++b) {
+      const auto room = static_cast<std::size_t>(s.list.row[first_row(b)]);
+      const std::size_t nh = w.home[b + 1], ni = w.image[b + 1];
+      w.home[b + 1] = w.home[b] + nh;
+      w.image[b + 1] = w.image[b] + ni;
+      if (room != w.home[b]) {  // the room's start is never below the pairs' place
+        std::copy(ph + room, ph + room + nh, ph + w.home[b]);
+        std::copy(qh + room, qh + room + nh, qh + w.home[b]);
+      }
+      if (room != w.image[b]) {
+        std::copy(pim + room, pim + room + ni, pim + w.image[b]);
+        std::copy(qim + room, qim + room + ni, qim + w.image[b]);
+        std::copy(dx + Dim * room, dx + Dim * (room + ni), dx + Dim * w.image[b]);
+        std::copy(dv + Dim * room, dv + Dim * (room + ni), dv + Dim * w.image[b]);
+      }
+    }
+  } else {  // one thread: each block's pairs right after the previous block's (the same list)
+    std::size_t kh = 0, ki = 0;
+    for (std::size_t b = 0; b < kBlocks; ++b) {
+      walk_rows(b, kh, ki);
+      w.home[b + 1] = kh;
+      w.image[b + 1] = ki;
+    }
   }
+  const std::size_t mh = w.home[kBlocks], m = mh + w.image[kBlocks];
+  w.y.resize(W * m);
+  w.status.resize(m);
   InSituSums out;
   out.steps = 1;
   if (m == 0) return out;
@@ -269,8 +310,8 @@ InSituSums measure_every_contact(const System<Dim>& s, InSituWork& w) {
   if (m > mh) {
     auto image_pairs = home_pairs.with_shifts(rollkin::aos<Dim>(static_cast<const double*>(dx)),
                                               rollkin::aos<Dim>(static_cast<const double*>(dv)));
-    image_pairs.p.data += mh;
-    image_pairs.q.data += mh;
+    image_pairs.p = rollkin::aos<1>(static_cast<const std::int32_t*>(pim));
+    image_pairs.q = rollkin::aos<1>(static_cast<const std::int32_t*>(qim));
     image_pairs.count = static_cast<std::ptrdiff_t>(m - mh);
     rollkin::batch::decompose(image_pairs,
                               Eigen::Map<Y>(w.y.data() + W * mh, W, static_cast<Eigen::Index>(m - mh)),

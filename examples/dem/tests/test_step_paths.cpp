@@ -17,6 +17,7 @@
 #include <omp.h>
 #endif
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -399,6 +400,35 @@ TEMPLATE_TEST_CASE_SIG("the in-situ probe decomposes every touching pair and cha
   CHECK(twice.work.p.data() == p0);
   CHECK(twice.measured == 2 * last.measured);
   CHECK(twice.sum_abs == 2 * last.sum_abs);
+  // it walked the force loop's candidates only; over every entry it finds the same pairs in the
+  // same order: the same contact list and sums, bitwise
+  REQUIRE(walks_candidates(b.sys));
+  System<Dim> every = b.sys;
+  every.cand.recorded = false;
+  REQUIRE_FALSE(walks_candidates(every));
+  InSituSums all;
+  probe_every_contact(every, all);
+  const std::size_t mh = last.work.home.back(), mi = last.work.image.back();
+  REQUIRE(all.work.home.back() == mh);
+  REQUIRE(all.work.image.back() == mi);
+  CHECK(std::equal(all.work.p.begin(), all.work.p.begin() + static_cast<std::ptrdiff_t>(mh), last.work.p.begin()));
+  CHECK(std::equal(all.work.q.begin(), all.work.q.begin() + static_cast<std::ptrdiff_t>(mh), last.work.q.begin()));
+  CHECK(std::equal(all.work.qi.begin(), all.work.qi.begin() + static_cast<std::ptrdiff_t>(mi), last.work.qi.begin()));
+  CHECK(all.measured == last.measured);
+  CHECK(all.sum_abs == last.sum_abs);
+  // the threads' walk (each block of rows into a room of its own, then moved together) gives
+  // the one thread's list too
+  REQUIRE_FALSE(b.sys.parallel());
+  InSituSums rooms;
+  rooms.work.rooms = true;
+  probe_every_contact(b.sys, rooms);
+  CHECK(rooms.work.home == last.work.home);
+  CHECK(rooms.work.image == last.work.image);
+  CHECK(std::equal(rooms.work.q.begin(), rooms.work.q.begin() + static_cast<std::ptrdiff_t>(mh), last.work.q.begin()));
+  CHECK(std::equal(rooms.work.pi.begin(), rooms.work.pi.begin() + static_cast<std::ptrdiff_t>(mi), last.work.pi.begin()));
+  CHECK(std::equal(rooms.work.shift_v.begin(), rooms.work.shift_v.begin() + static_cast<std::ptrdiff_t>(Dim * mi),
+                   last.work.shift_v.begin()));
+  CHECK(rooms.sum_abs == last.sum_abs);
   // and its checksum is that of the per-pair spheres path on the same pairs, with the image's
   // total velocity formed as v_j + L (x_j + shift) (the probe: (v_j + L x_j) + L shift)
   const System<Dim>& s = b.sys;
