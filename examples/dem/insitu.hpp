@@ -226,27 +226,36 @@ InSituSums measure_every_contact(const System<Dim>& s, InSituWork& w) {
   std::int32_t *const ph = w.p.data(), *const qh = w.q.data(), *const pim = w.pi.data(),
                      *const qim = w.qi.data();
   double *const dx = w.shift_x.data(), *const dv = w.shift_v.data();
-  // block b's rows, its pairs from kh (home) and ki (image) on, which it advances
-  const auto walk_rows = [&](std::size_t b, std::size_t& kh, std::size_t& ki) {
+  // block b's rows, its pairs from kh (home) and ki (image) on, which it advances (its counts
+  // and the arrays in locals: no store-to-load chain through the references)
+  const auto walk_rows = [&](std::size_t b, std::size_t& kh_out, std::size_t& ki_out) {
+    std::size_t kh = kh_out, ki = ki_out;
+    const Entry<Dim>* const ent = s.list.entries.data();
+    const std::int32_t *const row = s.list.row.data(), *const ck = s.cand.k.data(), *const cend = s.cand.end.data();
+    const bool cand = by_cand;
+    std::int32_t *const p_h = ph, *const q_h = qh, *const p_i = pim, *const q_i = qim;
+    double *const sx = dx, *const sv = dv, *const ut = u;
     const std::size_t i1 = first_row(b + 1);
     for (std::size_t i = first_row(b); i < i1; ++i) {
-      Eigen::Map<V>(u + Dim * i) = s.v[i] + L * s.x[i];
-      const auto k0 = static_cast<std::size_t>(s.list.row[i]);
-      const auto kend = by_cand ? static_cast<std::size_t>(s.cand.end[i]) : static_cast<std::size_t>(s.list.row[i + 1]);
+      Eigen::Map<V>(ut + Dim * i) = s.v[i] + L * s.x[i];
+      const auto k0 = static_cast<std::size_t>(row[i]);
+      const auto kend = static_cast<std::size_t>(cand ? cend[i] : row[i + 1]);
       for (auto c = k0; c < kend; ++c) {
-        const Entry<Dim>& e = s.list.entries[by_cand ? static_cast<std::size_t>(s.cand.k[c]) : c];
+        const Entry<Dim>& e = ent[cand ? static_cast<std::size_t>(ck[c]) : c];
         if (!e.h.touching) continue;
         if (e.code == home) {
-          ph[kh] = static_cast<std::int32_t>(i);
-          qh[kh++] = e.j;
+          p_h[kh] = static_cast<std::int32_t>(i);
+          q_h[kh++] = e.j;
         } else {
-          pim[ki] = static_cast<std::int32_t>(i);
-          qim[ki] = e.j;
-          Eigen::Map<V>(dx + Dim * ki) = shift[e.code];
-          Eigen::Map<V>(dv + Dim * ki++) = shift_v[e.code];
+          p_i[ki] = static_cast<std::int32_t>(i);
+          q_i[ki] = e.j;
+          Eigen::Map<V>(sx + Dim * ki) = shift[e.code];
+          Eigen::Map<V>(sv + Dim * ki++) = shift_v[e.code];
         }
       }
     }
+    kh_out = kh;
+    ki_out = ki;
   };
   w.home[0] = w.image[0] = 0;
   if (s.parallel() || w.rooms) {
