@@ -19,7 +19,8 @@ message(STATUS "rollkin: LAMMPS ${LAMMPS_VERSION} found; building rollkin-lmp an
 
 # The measuring half of the driver's analysis (examples/dem/measure.hpp), no engine, no OpenMP.
 add_library(rollkin_lammps_style OBJECT compute_rollkin_contacts.cpp compute_rollkin_contacts_comm.cpp
-            pair_rollkin_granular.cpp pair_rollkin_granular_coeffs.cpp)
+            pair_rollkin_granular.cpp pair_rollkin_granular_coeffs.cpp
+            pair_rollkin_granular_setup.cpp)
 # the compute's arguments, init and registration (no rollkin kernels: a light TU)
 target_sources(rollkin_lammps_style PRIVATE compute_rollkin_contacts_style.cpp)
 target_include_directories(rollkin_lammps_style PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
