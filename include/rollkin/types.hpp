@@ -11,8 +11,6 @@
 
 #include "config.hpp"
 
-#include "detail/vec_packets.hpp"  // ROLLKIN_VEC_PACKETS
-
 ROLLKIN_BEGIN_NAMESPACE
 
 /// Number of rotational degrees of freedom of one body: 1 in 2D, 3 in 3D.
@@ -60,6 +58,11 @@ ROLLKIN_INLINE bool all_finite(const Eigen::MatrixBase<Derived>& m) {
   return (m - m).sum() == S(0);
 }
 
+/// vec_of's packets: g++ with Eigen's SSE2 code. Clang keeps such vectors in registers by itself
+/// (with the packets its pair style was 4 % slower; docs/contact-law.md, Speed).
+#if defined(EIGEN_VECTORIZE_SSE2) && !defined(__clang__)
+#define ROLLKIN_VEC_PACKETS 1
+#endif
 /// The vector (x, y[, z[, w]]), stored the way Eigen's SSE2 code reads it: in double its entries
 /// two by two as packets built in registers (and a float 4-vector as one). g++ writes a vector
 /// built entry by entry with one 8-byte store per entry, and the 16-byte packet load of Eigen's
@@ -133,13 +136,6 @@ ROLLKIN_INLINE Vec<Scalar, 2> perp(const Vec<Scalar, 2>& a) {
 /// doubles; a float 3-vector is not packed) left to right, other sums as a + (b + c).
 template <class Scalar>
 ROLLKIN_INLINE Vec<Scalar, 3> cross3(const Vec<Scalar, 3>& a, const Vec<Scalar, 3>& b) {
-#if defined(ROLLKIN_VEC_PACKETS)
-  if constexpr (std::is_same_v<Scalar, double>) {  // (x, y) in one packet, the same per lane
-    Vec<double, 3> v;
-    p3_store(v.data(), p3_cross(p3_load(a.data()), p3_load(b.data())));
-    return v;
-  }
-#endif
   return vec_of<Scalar>(a(1) * b(2) - a(2) * b(1), a(2) * b(0) - a(0) * b(2), a(0) * b(1) - a(1) * b(0));
 }
 /// a · b (N ≤ 3).
@@ -151,11 +147,7 @@ ROLLKIN_INLINE Scalar dot_of(const Eigen::Matrix<Scalar, N, 1>& a, const Eigen::
   } else if constexpr (N == 2) {
     return a(0) * b(0) + a(1) * b(1);
   } else if constexpr (std::is_same_v<Scalar, double>) {
-#if defined(ROLLKIN_VEC_PACKETS)
-    return _mm_cvtsd_f64(p3_dot(p3_load(a.data()), p3_load(b.data())));  // a0 b0, a1 b1 in one packet
-#else
     return (a(0) * b(0) + a(1) * b(1)) + a(2) * b(2);
-#endif
   } else {
     return a(0) * b(0) + (a(1) * b(1) + a(2) * b(2));
   }
@@ -165,12 +157,6 @@ ROLLKIN_INLINE Scalar dot_of(const Eigen::Matrix<Scalar, N, 1>& a, const Eigen::
 template <class Scalar, int N>
 ROLLKIN_INLINE Scalar norm2(const Eigen::Matrix<Scalar, N, 1>& a) {
   if constexpr (N == 4) {
-#if defined(ROLLKIN_VEC_PACKETS)
-    if constexpr (std::is_same_v<Scalar, double>) {  // the packets (a0, a1), (a2, a3)
-      const P4 q = p4_load(a.data());
-      return _mm_cvtsd_f64(p2_hsum(_mm_add_pd(_mm_mul_pd(q.wx, q.wx), _mm_mul_pd(q.yz, q.yz))));
-    }
-#endif
     if constexpr (std::is_same_v<Scalar, double> || std::is_same_v<Scalar, float>)
       return (a(0) * a(0) + a(2) * a(2)) + (a(1) * a(1) + a(3) * a(3));
     else
@@ -187,17 +173,6 @@ ROLLKIN_INLINE Eigen::Matrix<Scalar, N, 1> mat_apply(const Eigen::Matrix<Scalar,
   if constexpr (N == 2) {
     return vec_of<Scalar>(R(0, 0) * v(0) + R(0, 1) * v(1), R(1, 0) * v(0) + R(1, 1) * v(1));
   } else if constexpr (std::is_same_v<Scalar, double>) {
-#if defined(ROLLKIN_VEC_PACKETS)
-    // rows 0 and 1 as packets of the columns' first two entries: (c0 v0 + c1 v1) + c2 v2
-    const double* c = R.data();
-    const __m128d xy = _mm_add_pd(_mm_add_pd(_mm_mul_pd(_mm_loadu_pd(c), _mm_load1_pd(v.data())),
-                                             _mm_mul_pd(_mm_loadu_pd(c + 3), _mm_load1_pd(v.data() + 1))),
-                                  _mm_mul_pd(_mm_loadu_pd(c + 6), _mm_load1_pd(v.data() + 2)));
-    Vec<double, 3> out;
-    _mm_storeu_pd(out.data(), xy);
-    out(2) = R(2, 0) * v(0) + (R(2, 1) * v(1) + R(2, 2) * v(2));
-    return out;
-#endif
     return vec_of<Scalar>((R(0, 0) * v(0) + R(0, 1) * v(1)) + R(0, 2) * v(2),
                           (R(1, 0) * v(0) + R(1, 1) * v(1)) + R(1, 2) * v(2),
                           R(2, 0) * v(0) + (R(2, 1) * v(1) + R(2, 2) * v(2)));

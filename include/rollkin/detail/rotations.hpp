@@ -42,7 +42,8 @@ ROLLKIN_INLINE Vec<S, 3> quat_vec(const Eigen::Matrix<S, 4, 1>& q) {
 #if defined(ROLLKIN_VEC_PACKETS)
   if constexpr (std::is_same_v<S, double>) {
     Vec<double, 3> v;
-    p3_store(v.data(), p4_vec(p4_load(q.data())));
+    _mm_storeu_pd(v.data(), _mm_shuffle_pd(_mm_loadu_pd(q.data()), _mm_loadu_pd(q.data() + 2), 1));
+    v(2) = q(3);
     return v;
   }
 #endif
@@ -57,20 +58,8 @@ ROLLKIN_INLINE Vec<S, 3> rotvec_of(Eigen::Matrix<S, 4, 1> q) {
   const Vec<S, 3> v = quat_vec<S>(q);
   const S s2 = norm2<S, 3>(v);
   if (s2 < S(1e-4)) {  // 2 atan(x)/x v/w, x = s/w: the series to x⁶ (relative error below x⁸/9 < 1.2e-17)
-    const S w = q(0);
-    S x2, h;  // x², 2/w
-#if defined(ROLLKIN_VEC_PACKETS)
-    if constexpr (std::is_same_v<S, double>) {  // the two divisions in one packet
-      const __m128d d = _mm_div_pd(_mm_set_pd(2.0, s2), _mm_set_pd(w, w * w));
-      x2 = _mm_cvtsd_f64(d);
-      h = _mm_cvtsd_f64(_mm_unpackhi_pd(d, d));
-    } else
-#endif
-    {
-      x2 = s2 / (w * w);
-      h = S(2) / w;
-    }
-    return h * (S(1) - x2 * (S(1.0 / 3) - x2 * (S(1.0 / 5) - x2 * S(1.0 / 7)))) * v;
+    const S w = q(0), x2 = s2 / (w * w);
+    return (S(2) / w) * (S(1) - x2 * (S(1.0 / 3) - x2 * (S(1.0 / 5) - x2 * S(1.0 / 7)))) * v;
   }
   const S s = sqrt(s2);
   return (S(2) * atan2(s, q(0)) / s) * v;
@@ -78,17 +67,6 @@ ROLLKIN_INLINE Vec<S, 3> rotvec_of(Eigen::Matrix<S, 4, 1> q) {
 /// Hamilton product a ⊗ b.
 template <class S>
 ROLLKIN_INLINE Eigen::Matrix<S, 4, 1> quat_mul(const Eigen::Matrix<S, 4, 1>& a, const Eigen::Matrix<S, 4, 1>& b) {
-#if defined(ROLLKIN_VEC_PACKETS)
-  if constexpr (std::is_same_v<S, double>) {  // (a0 b0 − a·b, (a0 b + b0 a) + a × b) on the packets
-    const P4 pa = p4_load(a.data()), pb = p4_load(b.data());
-    const P3 va = p4_vec(pa), vb = p4_vec(pb);
-    const __m128d a0 = p_bcast(pa.wx), b0 = p_bcast(pb.wx);
-    const P3 v = p3_add(p3_add(p3_scale(a0, vb), p3_scale(b0, va)), p3_cross(va, vb));
-    Eigen::Matrix<double, 4, 1> r;
-    p4_store(r.data(), p4_of(_mm_sub_sd(_mm_mul_sd(a0, b0), p3_dot(va, vb)), v));
-    return r;
-  }
-#endif
   // per component (Eigen's 3-vector packets cost shuffles here; docs/contact-law.md, Speed)
   return vec_of<S>(a(0) * b(0) - (a(1) * b(1) + a(2) * b(2) + a(3) * b(3)),
                    a(0) * b(1) + b(0) * a(1) + (a(2) * b(3) - a(3) * b(2)),
@@ -108,17 +86,6 @@ ROLLKIN_INLINE Mat<S, 3> quat_matrix(const Eigen::Matrix<S, 4, 1>& q, S s = S(2)
   const S twx = tx * w, twy = ty * w, twz = tz * w, txx = tx * x, txy = ty * x, txz = tz * x;
   const S tyy = ty * y, tyz = tz * y, tzz = tz * z;
   Mat<S, 3> R;
-#if defined(ROLLKIN_VEC_PACKETS)
-  if constexpr (std::is_same_v<S, double>) {  // the columns' first two entries as packets (mat_apply)
-    _mm_storeu_pd(R.data(), _mm_set_pd(txy + twz, S(1) - (tyy + tzz)));
-    _mm_storeu_pd(R.data() + 3, _mm_set_pd(S(1) - (txx + tzz), txy - twz));
-    _mm_storeu_pd(R.data() + 6, _mm_set_pd(tyz - twx, txz + twy));
-    R(2, 0) = txz - twy;
-    R(2, 1) = tyz + twx;
-    R(2, 2) = S(1) - (txx + tyy);
-    return R;
-  }
-#endif
   R(0, 0) = S(1) - (tyy + tzz);
   R(0, 1) = txy - twz;
   R(0, 2) = txz + twy;
@@ -150,16 +117,6 @@ ROLLKIN_INLINE Mat<S, 2> least_rotation(const Vec<S, 2>& a, const Vec<S, 2>& b) 
 /// `q v q*`: v rotated by the unit quaternion q (w, u): `v + 2w (u × v) + 2 u × (u × v)`.
 template <class S>
 ROLLKIN_INLINE Vec<S, 3> quat_rotate(const Eigen::Matrix<S, 4, 1>& q, const Vec<S, 3>& v) {
-#if defined(ROLLKIN_VEC_PACKETS)
-  if constexpr (std::is_same_v<S, double>) {  // v + 2 (w (u × v) + u × (u × v)) on the packets
-    const P4 pq = p4_load(q.data());
-    const P3 u = p4_vec(pq), pv = p3_load(v.data()), a = p3_cross(u, pv);
-    const P3 t = p3_add(p3_scale(p_bcast(pq.wx), a), p3_cross(u, a));
-    Vec<double, 3> out;
-    p3_store(out.data(), p3_add(pv, p3_scale(_mm_set1_pd(2.0), t)));
-    return out;
-  }
-#endif
   const S w = q(0), x = q(1), y = q(2), z = q(3);
   const S a = y * v(2) - z * v(1), b = z * v(0) - x * v(2), c = x * v(1) - y * v(0);  // u × v
   return vec_of<S>(v(0) + S(2) * (w * a + (y * c - z * b)), v(1) + S(2) * (w * b + (z * a - x * c)),
@@ -193,19 +150,6 @@ ROLLKIN_INLINE Eigen::Matrix<S, 4, 1> quat_mean_dir(const Eigen::Matrix<S, 4, 1>
 template <class S>
 ROLLKIN_INLINE Eigen::Matrix<S, 4, 1> least_after(const Eigen::Matrix<S, 4, 1>& M, const Vec<S, 3>& a, const Vec<S, 3>& b) {
   // t = b̂ ⊗ M = (−b·u, w b + b × u), M = (w, u)
-#if defined(ROLLKIN_VEC_PACKETS)
-  if constexpr (std::is_same_v<S, double>) {  // M − t ⊗ â = (w + t_v·a, u − (t0 a + t_v × a)) on the packets
-    const P4 pm = p4_load(M.data());
-    const P3 u = p4_vec(pm), pa = p3_load(a.data()), pb = p3_load(b.data());
-    const __m128d w2 = p_bcast(pm.wx);
-    const __m128d t0 = p_bcast(_mm_xor_pd(p3_dot(pb, u), _mm_set1_pd(-0.0)));  // −(b·u)
-    const P3 tv = p3_add(p3_scale(w2, pb), p3_cross(pb, u));
-    const P3 v = p3_sub(u, p3_add(p3_scale(t0, pa), p3_cross(tv, pa)));
-    Eigen::Matrix<double, 4, 1> r;
-    p4_store(r.data(), p4_of(_mm_add_sd(pm.wx, p3_dot(tv, pa)), v));
-    return r;
-  }
-#endif
   const S w = M(0), x = M(1), y = M(2), z = M(3);
   const S t0 = -(b(0) * x + b(1) * y + b(2) * z);
   const S t1 = w * b(0) + (b(1) * z - b(2) * y), t2 = w * b(1) + (b(2) * x - b(0) * z),
@@ -249,15 +193,6 @@ ROLLKIN_INLINE Vec<S, 2> turned_back_displacement(S a, const Vec<S, 2>& r) {
 /// end of the step (as the 2D overload; without the cancellation of r − ΔRᵀ r).
 template <class S>
 ROLLKIN_INLINE Vec<S, 3> turned_back_displacement(const Eigen::Matrix<S, 4, 1>& q, const Vec<S, 3>& r) {
-#if defined(ROLLKIN_VEC_PACKETS)
-  if constexpr (std::is_same_v<S, double>) {  // 2 (w (u × r) − u × (u × r)) on the packets
-    const P4 pq = p4_load(q.data());
-    const P3 u = p4_vec(pq), a = p3_cross(u, p3_load(r.data()));
-    Vec<double, 3> out;
-    p3_store(out.data(), p3_scale(_mm_set1_pd(2.0), p3_sub(p3_scale(p_bcast(pq.wx), a), p3_cross(u, a))));
-    return out;
-  }
-#endif
   const S w = q(0), x = q(1), y = q(2), z = q(3);
   const S a = y * r(2) - z * r(1), b = z * r(0) - x * r(2), c = x * r(1) - y * r(0);  // u × r
   return vec_of<S>(S(2) * (w * a - (y * c - z * b)), S(2) * (w * b - (z * a - x * c)),
