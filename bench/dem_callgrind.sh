@@ -4,16 +4,19 @@
 # binaries from the same checkpoint.
 #
 #   bash bench/dem_callgrind.sh [--preset seed-3d|seed-2d|quick] [--dim 2|3] [--steps N] \
-#       [--keep DIR] [--extra "ARGS"] CKDIR BIN [BIN ...]
+#       [--keep DIR] [--extra "ARGS"] [--rolling] CKDIR BIN [BIN ...]
 #
 # CKDIR is the output folder of `BIN --preset P --threads 1 --no-analysis -o CKDIR
 # --max-loading-steps 0` (a checkpoint at the start of loading; all BINs must read its format).
 # Each BIN resumes it on one thread and runs N loading steps (default 200) under callgrind,
 # collecting only inside Run<Dim>::load() (the loading loop: steps, servo, history rows); the
 # count divided by N x particles is printed. --extra passes more driver options (e.g.
-# "--measure-every-step"); --keep DIR keeps the callgrind.out files (for callgrind_annotate).
+# "--measure-every-step"); --rolling adds the rolling and twisting resistance of
+# `lammps_baseline.sh --rolling` (3D; CKDIR made with them); --keep DIR keeps the callgrind.out files (for callgrind_annotate).
 # --dim picks the dimension of a preset with both (quick; default 3, seed-2d: 2) and passes it on.
 set -euo pipefail
+# shellcheck source=bench/rolling_options.sh
+source "$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)/rolling_options.sh"
 preset=seed-3d
 dim=""
 steps=200
@@ -26,8 +29,9 @@ while (($#)); do
     --dim) dim="$2"; shift 2 ;;
     --steps) steps="$2"; shift 2 ;;
     --keep) keep="$2"; shift 2 ;;
-    --extra) extra="$2"; shift 2 ;;
-    -h|--help) sed -n '2,15p' "$0"; exit 0 ;;
+    --extra) extra="$extra $2"; shift 2 ;;
+    --rolling) extra="$extra ${rolling_options[*]}"; shift ;;
+    -h|--help) sed -n '2,16p' "$0"; exit 0 ;;
     *) args+=("$1"); shift ;;
   esac
 done

@@ -30,6 +30,8 @@
 # Needs `apt-get install lammps` (installed if missing, as root).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+# shellcheck source=bench/rolling_options.sh
+source "$here/rolling_options.sh"
 steps=4000
 reps=3
 ckdir=""
@@ -66,7 +68,7 @@ lvars=()
 if ((rolling)); then
   [[ $dim == 3 ]] || { echo "--rolling: 3D only (LAMMPS's twisting marshall)" >&2; exit 2; }
   input=in.triaxial_rolling
-  extra+=(--mu-roll 0.1 --k-roll 1e5 --gamma-roll 50 --mu-twist 0.1 --k-twist 100 --gamma-twist 1)
+  extra+=("${rolling_options[@]}")
   if [[ $preset == quick ]]; then erate=-1e-2; else erate=-2e-3; fi
   lvars=(-var kroll 1e5 -var groll 50 -var muroll 0.1 -var erate "$erate")
 fi
