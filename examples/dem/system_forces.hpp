@@ -1,9 +1,9 @@
 #pragma once
 // The driver's force loop (System<Dim>::compute_forces, declared in system.hpp): each sphere's
 // step rotation computed once (fill_step_rotations), pass 1 over the list's rows
-// (force_pass.hpp; its VEX clone, force_pass_vex.hpp) in a fixed block partition, the contact
-// law's and the shape solvers' refusals named, pass 2 gathering each particle's j sides; the
-// stress and diagnostics.
+// (force_pass.hpp; its VEX and EVEX clones, force_pass_vex.hpp) in a fixed block partition,
+// the contact law's and the shape solvers' refusals named, pass 2 gathering each particle's j
+// sides; the stress and diagnostics.
 #include "force_pass_vex.hpp"
 #include "system.hpp"
 
@@ -45,7 +45,7 @@ inline void System<Dim>::compute_forces() {
                      ellipses && !ovals ? bodies_.data() : nullptr,
                      ovals ? ovals_.data() : nullptr, rots};
   std::vector<double> blk_fi(kBlocks, 0.0);
-  const bool vex = rollkin::detail::vex_encoding();  // the VEX clone? (force_pass_vex.hpp)
+  const PassEncoding enc = pass_encoding();  // the VEX or EVEX clone? (force_pass_vex.hpp)
   // rolling and twisting off: the loop with their arithmetic compiled out (the same bits)
   const bool off = !(law.kr > 0) && !(law.ktw > 0);
   // pass 1: rows (entries owned by i), accumulating i's side directly
@@ -55,23 +55,23 @@ inline void System<Dim>::compute_forces() {
     const std::size_t i0 = n * b / kBlocks, i1 = n * (b + 1) / kBlocks;
     if (ellipses) {
       if (want_diag)
-        run_rows<true, false, true>(pass, vex, i0, i1, L, shift, blk[b]);
+        run_rows<true, false, true>(pass, enc, i0, i1, L, shift, blk[b]);
       else
-        run_rows<false, false, true>(pass, vex, i0, i1, L, shift, blk[b]);
+        run_rows<false, false, true>(pass, enc, i0, i1, L, shift, blk[b]);
     } else if (only_cand) {
       if (want_diag)
-        run_rows<true, true>(pass, vex, i0, i1, L, shift, blk[b]);
+        run_rows<true, true>(pass, enc, i0, i1, L, shift, blk[b]);
       else if (off)
-        run_rows<false, true, false, true>(pass, vex, i0, i1, L, shift, blk[b]);
+        run_rows<false, true, false, true>(pass, enc, i0, i1, L, shift, blk[b]);
       else
-        run_rows<false, true>(pass, vex, i0, i1, L, shift, blk[b]);
+        run_rows<false, true>(pass, enc, i0, i1, L, shift, blk[b]);
     } else {
       if (want_diag)
-        run_rows<true, false>(pass, vex, i0, i1, L, shift, blk[b]);
+        run_rows<true, false>(pass, enc, i0, i1, L, shift, blk[b]);
       else if (off)
-        run_rows<false, false, false, true>(pass, vex, i0, i1, L, shift, blk[b]);
+        run_rows<false, false, false, true>(pass, enc, i0, i1, L, shift, blk[b]);
       else
-        run_rows<false, false>(pass, vex, i0, i1, L, shift, blk[b]);
+        run_rows<false, false>(pass, enc, i0, i1, L, shift, blk[b]);
     }
   }
   for (const auto& b : blk)  // the law refused a pair (bad input): stop, naming it

@@ -287,7 +287,7 @@ TEST_CASE("3D: the force loop's step rotations, once per sphere, give the law's 
 }
 
 #if ROLLKIN_SIMD_DISPATCH
-TEMPLATE_TEST_CASE_SIG("pass 1's VEX clone gives the generic code's bits", "[dem][vex]",
+TEMPLATE_TEST_CASE_SIG("pass 1's VEX and EVEX clones give the generic code's bits", "[dem][vex]",
                        ((int Dim), Dim), 2, 3) {
   if (!rollkin::detail::SimdPaths::get().avx) return;  // the clone needs AVX (force_pass_vex.hpp)
   System<Dim> s = loaded_cloud<Dim>(500, Dim == 3 ? 7.5 : 24.0, 11);
@@ -297,7 +297,7 @@ TEMPLATE_TEST_CASE_SIG("pass 1's VEX clone gives the generic code's bits", "[dem
   const Mat<Dim> L = s.Hdot * s.H.inverse();
   Vec<Dim> shift[kImages<Dim>];
   for (int c = 0; c < kImages<Dim>; ++c) shift[c] = s.H * image_of_code<Dim>(c);
-  auto pass1 = [&](System<Dim>& q, bool vex) {
+  auto pass1 = [&](System<Dim>& q, PassEncoding e) {
     q.cand.prepare_full(q.size(), q.list.entries.size());
     std::vector<rollkin::StepRotation<double, Dim>> rots(q.size());  // as compute_forces fills them
     if constexpr (Dim == 3)
@@ -305,27 +305,31 @@ TEMPLATE_TEST_CASE_SIG("pass 1's VEX clone gives the generic code's bits", "[dem
     RowsPass<Dim> pass{q.x, q.v, q.w, q.rad, q.f, q.t, q.list, q.cand, q.law.spring(), q.dt,
                        nullptr, nullptr, rots.data()};
     typename RowsPass<Dim>::BlockSums out;
-    run_rows<true, false>(pass, vex, 0, q.size(), L, shift, out);
+    run_rows<true, false>(pass, e, 0, q.size(), L, shift, out);
     return out;
   };
-  System<Dim> a = s, b = s;
-  const auto oa = pass1(a, false), ob = pass1(b, true);
-  REQUIRE(oa.nc > 200);
-  CHECK(oa.nc == ob.nc);
-  CHECK(oa.sig == ob.sig);
-  CHECK(oa.fc == ob.fc);
-  CHECK(a.f == b.f);
-  CHECK(a.t == b.t);
-  bool same_j = a.list.jside.size() == b.list.jside.size();
-  for (std::size_t k = 0; same_j && k < a.list.jside.size(); ++k)
-    same_j = a.list.jside[k].f == b.list.jside[k].f && a.list.jside[k].t == b.list.jside[k].t;
-  CHECK(same_j);
-  for (int k = 0; k < 20; ++k) {  // the histories too: the clone's run continues bitwise
-    pass1(a, false);
-    pass1(b, true);
+  // the VEX clone, and the EVEX one where this build, the CPU and ROLLKIN_SIMD give it
+  for (const PassEncoding enc : {PassEncoding::vex, pass_encoding()}) {
+    CAPTURE(enc == PassEncoding::evex);
+    System<Dim> a = s, b = s;
+    const auto oa = pass1(a, PassEncoding::generic), ob = pass1(b, enc);
+    REQUIRE(oa.nc > 200);
+    CHECK(oa.nc == ob.nc);
+    CHECK(oa.sig == ob.sig);
+    CHECK(oa.fc == ob.fc);
+    CHECK(a.f == b.f);
+    CHECK(a.t == b.t);
+    bool same_j = a.list.jside.size() == b.list.jside.size();
+    for (std::size_t k = 0; same_j && k < a.list.jside.size(); ++k)
+      same_j = a.list.jside[k].f == b.list.jside[k].f && a.list.jside[k].t == b.list.jside[k].t;
+    CHECK(same_j);
+    for (int k = 0; k < 20; ++k) {  // the histories too: the clone's run continues bitwise
+      pass1(a, PassEncoding::generic);
+      pass1(b, enc);
+    }
+    CHECK(a.f == b.f);
+    CHECK(a.t == b.t);
   }
-  CHECK(a.f == b.f);
-  CHECK(a.t == b.t);
 }
 #endif
 
