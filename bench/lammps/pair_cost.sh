@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # pair_style rollkin/granular against pair granular with the same sub-models, and against
-# gran/hooke/history with rolling and twisting off, on the same packing (overlapping polydisperse
-# spheres on a jiggled cubic lattice, compressed by fix deform) in one run of this script.
+# gran/hooke/history with rolling and twisting off (with the exact transport, and with `transport
+# project`, gran/hooke/history's own, as the compatible mode's sliding), on the same packing
+# (overlapping polydisperse spheres on a jiggled cubic lattice, compressed by fix deform) in one
+# run of this script.
 #
 # Instructions (callgrind Ir) per particle-step in the pair styles' compute() (1,000 spheres,
 # 200 steps, 1 rank):
@@ -86,6 +88,8 @@ printf 'pair_style rollkin/granular\npair_coeff * * %s %s %s\n' "$k" "$t" "$rt" 
 printf 'pair_style granular\npair_coeff * * %s limit_damping %s\n' "$k" "$t" > "$work/granular_off"
 printf 'pair_style gran/hooke/history 1000 800 5 2.5 0.5 1\npair_coeff * *\n' > "$work/hooke_history"
 printf 'pair_style rollkin/granular\npair_coeff * * %s %s\n' "$k" "$t" > "$work/default_off"
+# rolling and twisting off with pair granular's own transport: the compatible mode's sliding
+printf 'pair_style rollkin/granular\npair_coeff * * %s %s transport project\n' "$k" "$t" > "$work/compatible_off"
 r() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.2fx", a / b }'; }
 mpi=(mpirun --allow-run-as-root -np "$np")
 
@@ -101,7 +105,7 @@ if ((time)); then
     awk -v n=$((atoms * steps)) -v np="$np" '$1 == "Pair" && $2 == "|" {
       printf "%.1f %.1f\n", 1e9 * $7 / n, 1e9 * np * $5 * $11 / 100 / n; exit }' "$log"
   }
-  refs=(granular hooke_history) ours=(compatible default default_off)
+  refs=(granular hooke_history) ours=(compatible default default_off compatible_off)
   for ((rep = 0; rep < reps; rep++)); do
     for s in "${refs[@]}"; do pairtime "$s" 0 "$rep" >> "$work/t.$s.0"; done
     for s in "${ours[@]}"; do
@@ -117,13 +121,14 @@ if ((time)); then
     ((c == 2)) && echo && echo "CPU (the ranks' Pair CPU time summed; unlike the wall time, not lengthened by other processes on the vCPU):"
     gm=$(awk -v c=$c '{ print $c }' "$work/t.granular.0" | med)
     hm=$(awk -v c=$c '{ print $c }' "$work/t.hooke_history.0" | med)
-    echo "| binary | pair granular | compatible | default | gran/hooke/history | rolling and twisting off |"
-    echo "|---|---:|---:|---:|---:|---:|"
+    echo "| binary | pair granular | compatible | default | gran/hooke/history | rolling and twisting off | off, compatible |"
+    echo "|---|---:|---:|---:|---:|---:|---:|"
     for b in "${!bins[@]}"; do
       cm=$(awk -v c=$c '{ print $c }' "$work/t.compatible.$b" | med)
       dm=$(awk -v c=$c '{ print $c }' "$work/t.default.$b" | med)
       om=$(awk -v c=$c '{ print $c }' "$work/t.default_off.$b" | med)
-      echo "| ${bins[b]#$root/} | $gm | $cm ($(r "$cm" "$gm")) | $dm ($(r "$dm" "$gm")) | $hm | $om ($(r "$om" "$hm")) |"
+      pm=$(awk -v c=$c '{ print $c }' "$work/t.compatible_off.$b" | med)
+      echo "| ${bins[b]#$root/} | $gm | $cm ($(r "$cm" "$gm")) | $dm ($(r "$dm" "$gm")) | $hm | $om ($(r "$om" "$hm")) | $pm ($(r "$pm" "$hm")) |"
     done
   done
   echo
@@ -158,9 +163,9 @@ if ((split)); then
   exit 0
 fi
 g=$(count granular); c=$(count compatible); d=$(count default)
-h=$(count hooke_history); go=$(count granular_off); o=$(count default_off)
+h=$(count hooke_history); go=$(count granular_off); o=$(count default_off); co=$(count compatible_off)
 echo "Ir per particle-step in compute() (callgrind; $atoms spheres, $steps steps, $np rank(s); $(basename "$lmp"))"
 echo "| sub-models | pair granular | rollkin/granular compatible | rollkin/granular default | gran/hooke/history |"
 echo "|---|---:|---:|---:|---:|"
 echo "| hooke, linear_history, rolling sds, twisting marshall | $g | $c ($(r $c $g)) | $d ($(r $d $g)) | |"
-echo "| hooke, linear_history | $go | | $o ($(r $o $go); $(r $o $h) of gran/hooke/history) | $h |"
+echo "| hooke, linear_history | $go | $co ($(r $co $go); $(r $co $h) of gran/hooke/history) | $o ($(r $o $go); $(r $o $h) of gran/hooke/history) | $h |"
