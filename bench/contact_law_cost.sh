@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Instructions (callgrind Ir) per contact evaluation of the DEM driver's contact law against an
-# earlier revision's law, in the same run (docs/contact-law.md, "Speed"):
+# earlier revision's law, in the same run (docs/contact-law.md, "Speed"; the details in docs/contact-law-speed.md):
 #
 #   bash bench/contact_law_cost.sh [OLD_REV]      (default OLD_REV: b3aecdb, the last driver
 #                                                  with its own Cayley-transport law)

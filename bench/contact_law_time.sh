@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Time (ns) per contact evaluation of the library's contact law, two revisions side by side
-# (docs/contact-law.md, "Speed"):
+# (docs/contact-law.md, "Speed"; the details in docs/contact-law-speed.md):
 #
 #   [CXX=clang++] bash bench/contact_law_time.sh [BEFORE_REV] [REPS]     (defaults: HEAD, 5)
 #
