@@ -114,10 +114,8 @@ DEM_INLINE rollkin::Status contact_force(const Vec<Dim>& l, double ri, double rj
   // a non-finite step or history comes back as non_finite_result
   return detail::contact_force_by<Dim>(
       l, ri, rj, dv, wi, wj, dt, h, out, [&](const auto& c, const auto& step, auto& r) DEM_LAMBDA_INLINE {
-        if constexpr (Off)
-          return rollkin::spring_update_unchecked<double, Dim>(rollkin::sliding_only, law, c, step, dt, meff, h.s, r);
-        else
-          return rollkin::spring_update_unchecked<double, Dim>(law, c, step, dt, meff, h.s, r);
+        return rollkin::spring_update_unchecked<double, Dim>(rollkin::SpringModes<Off>{}, law, c, step, dt, meff,
+                                                             h.s, r);
       });
 }
 
@@ -135,11 +133,8 @@ DEM_INLINE rollkin::Status contact_force(const Vec<Dim>& l, double ri, double rj
                                          History<Dim>& h, ContactForce<Dim>& out) {
   return detail::contact_force_by<Dim>(
       l, ri, rj, dv, wi, wj, dt, h, out, [&](const auto& c, const auto& step, auto& r) DEM_LAMBDA_INLINE {
-        if constexpr (Off)
-          return rollkin::spring_update_unchecked<double, Dim>(rollkin::sliding_only, law, c, step, qi, qj, dt,
-                                                               meff, h.s, r);
-        else
-          return rollkin::spring_update_unchecked<double, Dim>(law, c, step, qi, qj, dt, meff, h.s, r);
+        return rollkin::spring_update_unchecked<double, Dim>(rollkin::SpringModes<Off>{}, law, c, step, qi, qj, dt,
+                                                             meff, h.s, r);
       });
 }
 

@@ -84,8 +84,7 @@ ROLLKIN_LAMMPS_LAW_INLINE
 rollkin::Status law_step(const rollkin::SpringLaw<double> &law, const rollkin::SphereContact<double, 3> &c,
                          const rollkin::PairMotion<double, 3> &step, double dt, double meff,
                          rollkin::SpringHistory<double, 3> &h, rollkin::SpringResponse<double, 3> &out) {
-  if constexpr (Off) return rollkin::spring_update_unchecked(rollkin::sliding_only, law, c, step, dt, meff, h, out);
-  else return rollkin::spring_update_unchecked(law, c, step, dt, meff, h, out);
+  return rollkin::spring_update_unchecked(rollkin::SpringModes<Off>{}, law, c, step, dt, meff, h, out);
 }
 template <bool Off>
 ROLLKIN_LAMMPS_LAW_INLINE
@@ -95,8 +94,7 @@ rollkin::Status law_step(const rollkin::SpringLaw<double> &law, const rollkin::S
                          rollkin::SpringResponse<double, 3> &out) {
   using Map4 = Eigen::Map<const Eigen::Vector4d>;  // 4 doubles per atom: step_rotations below
   const rollkin::StepRotation<double, 3> qp{Map4(rot_p)}, qq{Map4(rot_q)};
-  if constexpr (Off) return rollkin::spring_update_unchecked(rollkin::sliding_only, law, c, step, qp, qq, dt, meff, h, out);
-  else return rollkin::spring_update_unchecked(law, c, step, qp, qq, dt, meff, h, out);
+  return rollkin::spring_update_unchecked(rollkin::SpringModes<Off>{}, law, c, step, qp, qq, dt, meff, h, out);
 }
 
 /// The step rotation rollkin::step_rotation(omega dt) of each of the atoms 0 .. nall - 1 (owned

@@ -25,11 +25,8 @@
 using namespace LAMMPS_NS;
 
 namespace rollkin_lammps {
-namespace {
 using pair_fix::kDummyId;
 using pair_fix::kFixId;
-using pair_fix::view;
-}  // namespace
 
 void PairRollkinGranular::add_placeholder() {
   if (modify->find_fix(kDummyId) < 0 && modify->find_fix(kFixId) < 0)
@@ -58,7 +55,7 @@ void PairRollkinGranular::init_style() {
   if (ifix < 0 || std::strcmp(modify->fix[ifix]->style, "NEIGH_HISTORY") != 0)
     error_all("could not create its fix NEIGH_HISTORY");
   fix_history_ = modify->fix[ifix];
-  view(fix_history_)->pair = this;
+  pair_fix::view(fix_history_)->pair = this;
 
   for (int i = 0; i < modify->nfix; i++)
     if (modify->fix[i]->rigid_flag) error_all("does not support rigid bodies (fix rigid)");

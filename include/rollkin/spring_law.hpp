@@ -1,10 +1,11 @@
 #pragma once
 /// @file spring_law.hpp
 /// @brief The parameters of springs.hpp's contact law (`SpringLaw`, `validate`), what it returns
-/// for a contact (`SpringResponse`), and the tag `sliding_only` of its entry point for laws with
-/// rolling and twisting off (theory §13). Include springs.hpp for the law itself.
+/// for a contact (`SpringResponse`), and the tags of its entry point's modes (`sliding_only` for
+/// laws with rolling and twisting off, `modes_of_law`; theory §13). Include springs.hpp for the law itself.
 
 #include <algorithm>
+#include <type_traits>
 
 #include "config.hpp"
 #include "status.hpp"
@@ -78,16 +79,24 @@ struct SlidingOnly {
 };
 inline constexpr SlidingOnly sliding_only{};
 
-namespace detail {
-
-/// The law's modes as its stiffnesses set them at run time (rolling: kr > 0, twisting: ktw > 0).
+/// @brief `spring_update_unchecked`'s tag for the law's modes as its stiffnesses set them at run
+/// time (rolling: kr > 0, twisting: ktw > 0): the call without a tag.
 struct ModesOfLaw {
   template <class S>
   static ROLLKIN_INLINE bool rolling(const SpringLaw<S>& l) { return l.kr > S(0); }
   template <class S>
   static ROLLKIN_INLINE bool twisting(const SpringLaw<S>& l) { return l.ktw > S(0); }
 };
+inline constexpr ModesOfLaw modes_of_law{};
 
+/// @brief The tag of a loop compiled for either case: `SlidingOnly` when `Sliding`, else
+/// `ModesOfLaw` (`spring_update_unchecked(SpringModes<Off>{}, law, ...)`).
+template <bool Sliding>
+using SpringModes = std::conditional_t<Sliding, SlidingOnly, ModesOfLaw>;
+
+namespace detail {
+template <class M>
+inline constexpr bool is_spring_modes = std::is_same_v<M, SlidingOnly> || std::is_same_v<M, ModesOfLaw>;
 }  // namespace detail
 
 ROLLKIN_END_NAMESPACE

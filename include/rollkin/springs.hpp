@@ -259,53 +259,49 @@ bool given_rotations_match(const SpringLaw<S>& law, const PairMotion<S, D>& step
 /// response written to `out` (no `Checked`). For a law checked once by `validate`, a positive
 /// `dt` and `m_eff`, and a history this law wrote (or a zero one); debug builds assert them
 /// (`detail::spring_unchecked_precondition`). A non-finite step or history comes back as
-/// `non_finite_result`.
+/// `non_finite_result`. `modes`: `modes_of_law` (the call without it), or `sliding_only` for a
+/// law with rolling and twisting off (`law.kr = 0`, `law.ktw = 0`; debug builds assert it), their
+/// arithmetic compiled out with the same results bitwise; `SpringModes<Off>{}` picks either.
 /// @return ok; or `opposite_normals` / `non_finite_result` with `out` zero and `h` unchanged.
-template <class S, int D>
-ROLLKIN_INLINE Status spring_update_unchecked(const SpringLaw<S>& law, const SphereContact<S, D>& c,
+template <class S, int D, class Modes, std::enable_if_t<detail::is_spring_modes<Modes>, int> = 0>
+ROLLKIN_INLINE Status spring_update_unchecked(Modes, const SpringLaw<S>& law, const SphereContact<S, D>& c,
                                               const PairMotion<S, D>& step, S dt, S m_eff,
                                               SpringHistory<S, D>& h, SpringResponse<S, D>& out) {
-  return detail::sphere_spring_kernel<S, D>(law, c, step, detail::RotationsOfMotion{}, dt, m_eff, h, out);
-}
-
-/// @brief `spring_update_unchecked` with the two bodies' step rotations given: `rot_p =
-/// step_rotation(step.dth_p)`, `rot_q = step_rotation(step.dth_q)`, computed once per body and
-/// step for all of its contacts (the exact and classical transports turn by them, theory §10;
-/// `project` and 2D do not use them). The results are bitwise those of the call without them
-/// when they were computed with the same floating-point contractions (debug builds assert that
-/// they match dθ to a few ulps).
-template <class S, int D>
-ROLLKIN_INLINE Status spring_update_unchecked(const SpringLaw<S>& law, const SphereContact<S, D>& c,
-                                              const PairMotion<S, D>& step, const StepRotation<S, D>& rot_p,
-                                              const StepRotation<S, D>& rot_q, S dt, S m_eff,
-                                              SpringHistory<S, D>& h, SpringResponse<S, D>& out) {
-  ROLLKIN_ASSERT((detail::given_rotations_match<S, D>(law, step, rot_p, rot_q)),
-                 "rollkin::spring_update_unchecked: rot_p, rot_q are not the step rotations of step.dth_p, dth_q");
-  return detail::sphere_spring_kernel<S, D>(law, c, step, detail::GivenRotations<S, D>{rot_p, rot_q}, dt, m_eff, h,
-                                            out);
-}
-
-/// @brief `spring_update_unchecked` for a law with rolling and twisting off (`law.kr = 0`,
-/// `law.ktw = 0`; debug builds assert it), tagged `sliding_only`: their arithmetic compiled out,
-/// the same results bitwise as the call without the tag.
-template <class S, int D>
-ROLLKIN_INLINE Status spring_update_unchecked(SlidingOnly, const SpringLaw<S>& law, const SphereContact<S, D>& c,
-                                              const PairMotion<S, D>& step, S dt, S m_eff,
-                                              SpringHistory<S, D>& h, SpringResponse<S, D>& out) {
-  return detail::sphere_spring_kernel<S, D, detail::RotationsOfMotion, SlidingOnly>(
+  return detail::sphere_spring_kernel<S, D, detail::RotationsOfMotion, Modes>(
       law, c, step, detail::RotationsOfMotion{}, dt, m_eff, h, out);
 }
 
-/// @brief The same with the two bodies' step rotations given (as the untagged overload with them).
-template <class S, int D>
-ROLLKIN_INLINE Status spring_update_unchecked(SlidingOnly, const SpringLaw<S>& law, const SphereContact<S, D>& c,
+/// @brief The same with the two bodies' step rotations given: `rot_p = step_rotation(step.dth_p)`,
+/// `rot_q = step_rotation(step.dth_q)`, computed once per body and step for all of its contacts
+/// (the exact and classical transports turn by them, theory §10; `project` and 2D do not use
+/// them). The results are bitwise those of the call without them when they were computed with
+/// the same floating-point contractions (debug builds assert that they match dθ to a few ulps).
+template <class S, int D, class Modes, std::enable_if_t<detail::is_spring_modes<Modes>, int> = 0>
+ROLLKIN_INLINE Status spring_update_unchecked(Modes, const SpringLaw<S>& law, const SphereContact<S, D>& c,
                                               const PairMotion<S, D>& step, const StepRotation<S, D>& rot_p,
                                               const StepRotation<S, D>& rot_q, S dt, S m_eff,
                                               SpringHistory<S, D>& h, SpringResponse<S, D>& out) {
   ROLLKIN_ASSERT((detail::given_rotations_match<S, D>(law, step, rot_p, rot_q)),
                  "rollkin::spring_update_unchecked: rot_p, rot_q are not the step rotations of step.dth_p, dth_q");
-  return detail::sphere_spring_kernel<S, D, detail::GivenRotations<S, D>, SlidingOnly>(
+  return detail::sphere_spring_kernel<S, D, detail::GivenRotations<S, D>, Modes>(
       law, c, step, detail::GivenRotations<S, D>{rot_p, rot_q}, dt, m_eff, h, out);
+}
+
+/// @brief The call without a tag: `spring_update_unchecked(modes_of_law, ...)`.
+template <class S, int D>
+ROLLKIN_INLINE Status spring_update_unchecked(const SpringLaw<S>& law, const SphereContact<S, D>& c,
+                                              const PairMotion<S, D>& step, S dt, S m_eff,
+                                              SpringHistory<S, D>& h, SpringResponse<S, D>& out) {
+  return spring_update_unchecked<S, D>(modes_of_law, law, c, step, dt, m_eff, h, out);
+}
+
+/// @brief The call without a tag, the step rotations given: `spring_update_unchecked(modes_of_law, ...)`.
+template <class S, int D>
+ROLLKIN_INLINE Status spring_update_unchecked(const SpringLaw<S>& law, const SphereContact<S, D>& c,
+                                              const PairMotion<S, D>& step, const StepRotation<S, D>& rot_p,
+                                              const StepRotation<S, D>& rot_q, S dt, S m_eff,
+                                              SpringHistory<S, D>& h, SpringResponse<S, D>& out) {
+  return spring_update_unchecked<S, D>(modes_of_law, law, c, step, rot_p, rot_q, dt, m_eff, h, out);
 }
 
 /// @brief One step of the law for two spheres (3D) or disks (2D) (theory §13).

@@ -4,8 +4,8 @@
 // twisting on and off, step angles from DEM size (the series of quat_of) to about π; the
 // per-body rotations stored in a raw array of 4 scalars per body and read back through
 // Eigen::Map; the checked overload the same (double); 2D (no quaternion) the same. And the
-// `sliding_only` overloads (rolling and twisting compiled out) against the untagged ones for a law
-// with both off, every transport, 2D and 3D, with and without the given rotations.
+// `sliding_only` overloads (rolling and twisting compiled out; also as `SpringModes<true>`) against
+// the untagged ones for a law with both off, every transport, 2D and 3D, with and without the given rotations.
 #include <rollkin/rollkin.hpp>
 #include <rollkin/springs.hpp>
 #include <rollkin/testing.hpp>
@@ -125,7 +125,11 @@ int compare_walk(HistoryTransport t, bool rolling, bool twisting, double angle, 
   return limited;
 }
 
-/// The tagged (sliding_only) and untagged calls along one walk with rolling and twisting off,
+static_assert(std::is_same_v<rk::SpringModes<true>, rk::SlidingOnly>);
+static_assert(std::is_same_v<rk::SpringModes<false>, rk::ModesOfLaw>);
+
+/// The tagged (sliding_only, as SpringModes<true> and by name) and untagged calls along one walk
+/// with rolling and twisting off,
 /// bitwise (with the given step rotations in 3D too); returns the steps at the sliding limit.
 template <class S, int D>
 int compare_sliding_only(HistoryTransport t, double angle, std::uint64_t seed) {
@@ -136,7 +140,7 @@ int compare_sliding_only(HistoryTransport t, double angle, std::uint64_t seed) {
     rk::SpringResponse<S, D> r1, r2, r3, r4;
     r1.fn = S(-1), r2.fn = S(-2), r3.fn = S(-3), r4.fn = S(-4);  // overwritten
     const rk::Status s1 = rk::spring_update_unchecked(law, c, m, S(0.01), S(0.7), h1, r1);
-    const rk::Status s2 = rk::spring_update_unchecked(rk::sliding_only, law, c, m, S(0.01), S(0.7), h2, r2);
+    const rk::Status s2 = rk::spring_update_unchecked(rk::SpringModes<true>{}, law, c, m, S(0.01), S(0.7), h2, r2);
     CHECK(s1 == rk::Status::ok);
     CHECK(s2 == s1);
     CHECK(same_response(r1, r2));
