@@ -6,7 +6,7 @@
 // whether this rank keeps it. Every evaluation then tests the candidates for touching in one
 // branch-free loop over contiguous arrays, i's position, radius and count in registers along its
 // row. (A test four candidates at a time with AVX2 gathers halved the walk's instructions but
-// took more time on this machine's Zen 5: not kept, docs/performance.md.)
+// took more time on this machine's Zen 5: not kept, docs/performance-history.md.)
 #pragma once
 
 #include "lmptype.h"
