@@ -1,7 +1,7 @@
 #pragma once
 // An ellipse (2D) or ellipsoid (3D) with its pose, and what the contact solver needs of it: the
 // support function h(n), the surface point whose outward normal is n, and the tensor of the
-// principal radii of curvature there (docs/shapes.md). Mass and body-frame inertia for the
+// principal radii of curvature there (docs/shapes-details.md). Mass and body-frame inertia for the
 // rigid-body integrator (rigid_body.hpp).
 #include <Eigen/Core>
 #include <Eigen/Geometry>

@@ -1,8 +1,8 @@
 #pragma once
 // Contact detection between two ellipses (2D) or ellipsoids (3D): the common normal found by
 // maximising the separating-axis gap over the unit normal, by safeguarded Newton steps on the
-// circle/sphere (docs/shapes.md has the formulation, why it was chosen, the tolerance and the
-// caveats). The result gives what rollkin::make_contact takes: normal n out of p into q,
+// circle/sphere (docs/shapes-details.md has the formulation, why it was chosen and the tolerance;
+// docs/shapes.md the statuses and the caveats). The result gives what rollkin::make_contact takes: normal n out of p into q,
 // contact point, and K^p, K^q from the library's curvature helper (theory §1).
 #include <Eigen/Core>
 #include <Eigen/LU>
@@ -113,7 +113,7 @@ Vec<Dim> move_on_sphere(const Vec<Dim>& n, const Vec<Dim>& t) {
   return (std::cos(a) * n + (std::sin(a) / a) * t).normalized();
 }
 
-/// The gap along a trial normal n and its gradient on the sphere (docs/shapes.md):
+/// The gap along a trial normal n and its gradient on the sphere (docs/shapes-details.md):
 /// `g(n) = n·(c^q − c^p) − h^p(n) − h^q(−n) = n·(x^q − x^p)`, `∇g = P (x^q − x^p)`.
 template <int Dim>
 struct GapAt {
@@ -138,7 +138,7 @@ GapAt<Dim> gap_at(const Ellipsoid<Dim>& p, const Mat<Dim>& Bp, const Ellipsoid<D
 
 }  // namespace detail
 
-/// The contact of ellipsoids p and q (docs/shapes.md): maximise the gap g(n) over unit n by
+/// The contact of ellipsoids p and q (docs/shapes-details.md): maximise the gap g(n) over unit n by
 /// Newton steps on the sphere (the modified step `(Ρ^p + Ρ^q)⁻¹ ∇g` where the Hessian is not
 /// safely definite), with a backtracking line search that never lets g decrease, from `warm`
 /// (the last step's normal; zero: the centre line). A pair whose bounding spheres do not

@@ -1,4 +1,4 @@
-// Issue 18 item 5's travel check in a run (docs/shapes.md): two spinning ellipses (2D) or
+// Issue 18 item 5's travel check in a run (docs/shapes-details.md): two spinning ellipses (2D) or
 // spheroids (3D) rolling over each other through the driver's step (System::step, the shapes'
 // law with friction). The contact
 // point's travel over each surface, measured between steps from the contact solver in each

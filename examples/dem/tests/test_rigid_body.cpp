@@ -102,7 +102,7 @@ namespace {
 
 /// Two bodies of density 1 with a frictionless linear normal spring k δ at the contact point:
 /// the potential ½ k δ² (δ the overlap along the common normal) makes the force on q k δ n and
-/// its torque (x^c − c^q) × k δ n (docs/shapes.md). Velocity Verlet with the rotor splitting.
+/// its torque (x^c − c^q) × k δ n (docs/shapes-details.md). Velocity Verlet with the rotor splitting.
 template <int Dim>
 struct Pair {
   RigidBody<Dim> body[2];
