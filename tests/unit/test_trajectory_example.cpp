@@ -1,4 +1,4 @@
-// The complete example of docs/unit-checking.md, "Incremental laws: objectivity over time": a
+// The complete example of docs/unit-checking-details.md, "Incremental laws in full": a
 // user's own tangential spring law, checked over time (kept in step with the page).
 #include <rollkin/rollkin.hpp>
 #include <rollkin/testing/catch2_trajectory.hpp>
@@ -8,7 +8,7 @@
 #include "support/catch.hpp"
 
 namespace {
-// ---- begin example (docs/unit-checking.md)
+// ---- begin example (docs/unit-checking-details.md)
 // A Cundall–Strack tangential spring, written against rollkin's types. `Transport` chooses how
 // the stored spring is carried into the new tangent plane.
 enum class Transport { rollkin, projection };

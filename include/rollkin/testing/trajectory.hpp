@@ -1,7 +1,7 @@
 #pragma once
 /// @file testing/trajectory.hpp
 /// @brief Objectivity over time: the trajectory checker for incremental contact laws
-/// (docs/unit-checking.md, "Incremental laws"; docs/objectivity-audit.md). Framework neutral;
+/// (docs/unit-checking-details.md, "Incremental laws in full"; objectivity-audit.md). Framework neutral;
 /// Catch2 and GoogleTest adapters in testing/catch2_trajectory.hpp and
 /// testing/gtest_trajectory.hpp; the trajectories and observers it drives the model along in
 /// testing/contact_trajectories.hpp.
