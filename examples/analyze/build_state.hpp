@@ -2,7 +2,7 @@
 // From the analyser's input (particles of one or two snapshots, contact pairs) to the driver's
 // measured-state struct (examples/dem/snapshot.hpp), which the driver's analysis
 // (analysis.hpp: measure.hpp per contact, statistics, CSV, VTK) then handles as it handles the
-// driver's own states. Conventions (docs/lammps.md, "Conventions of rollkin-analyze"):
+// driver's own states. Conventions (docs/lammps-details.md, "rollkin-analyze reference"):
 // - rates (one snapshot): du = v and dθ = ω per particle. With --velocities fluctuating (for
 //   fix deform remap x, whose v lacks the affine part) each centre moves at v + L x, L = Ḣ H⁻¹,
 //   so that a branch vector changes at dl/dt = Δv + L l. With --velocities full (remap v, or no

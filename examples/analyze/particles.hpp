@@ -1,7 +1,7 @@
 #pragma once
 // The analyser's input, whatever its source: the particles of one snapshot and the contact
 // pairs, read from LAMMPS dumps or from the generic CSV pair. Column names, conventions and the
-// checks are in docs/lammps.md ("rollkin-analyze").
+// checks are in docs/lammps-details.md ("rollkin-analyze reference", "Bad input").
 #include "csv_table.hpp"
 #include "lammps_dump.hpp"
 #include "text_input.hpp"
