@@ -1,10 +1,10 @@
 #pragma once
 /// @file detail/batch_transpose.hpp
 /// @brief Internal (`detail`): the gather of a block of the batched kernels from AoS particle
-/// arrays and the scatter of its AoS output (batch_runner.hpp), on each vector path
-/// (batch_simd.hpp): one value at a time on `generic`, 4 × 4 register transposes of masked
-/// vector loads on `avx2`, two such tiles side by side on `avx512`. Data movement only: every
-/// path gives the same bits.
+/// arrays (batch_gather.hpp) and the scatter of its AoS output (batch_scatter.hpp), on each
+/// vector path (batch_simd.hpp): one value at a time on `generic`, 4 × 4 register transposes of
+/// masked vector loads on `avx2`, two such tiles side by side on `avx512`. Data movement only:
+/// every path gives the same bits.
 
 #include <cstddef>
 #include <type_traits>
@@ -16,7 +16,7 @@
 ROLLKIN_BEGIN_NAMESPACE
 namespace detail {
 
-/// The gather of a block (batch_runner.hpp): cols[c][b] = rows[b][c], c < N, b0 ≤ b < nb, where
+/// The gather of a block (batch_gather.hpp): cols[c][b] = rows[b][c], c < N, b0 ≤ b < nb, where
 /// row b is data + idx[b]·stride (N contiguous values of particle idx[b]). `generic`: one value
 /// at a time (and the vector paths' last few). Data movement only: every path gives the same bits.
 template <class S, int N>
