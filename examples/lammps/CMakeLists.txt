@@ -41,7 +41,8 @@ set_target_properties(rollkin_lmp PROPERTIES OUTPUT_NAME rollkin-lmp)
 add_library(rollkin_lammps MODULE)
 target_link_libraries(rollkin_lammps PRIVATE rollkin_lammps_style)
 
-# ---- Tests (ctest lammps.*): examples/lammps/tests/lammps_tests.py (helpers and fixture runs in
+# ---- Tests (ctest lammps.*): examples/lammps/tests/lammps_tests.py (the cases in
+# compute_cases.py, analyze_cases.py and periodic_pair_case.py; helpers and fixture runs in
 # lammps_fixture.py), one case per test; the fixture runs setup3d and setup2d write the dumps
 # and data the other cases read.
 if(ROLLKIN_BUILD_TESTS)
@@ -93,7 +94,8 @@ if(ROLLKIN_BUILD_TESTS)
     set_tests_properties(lammps.ghosts PROPERTIES TIMEOUT 120 PROCESSORS 2
                          FIXTURES_REQUIRED lammps3d)
     rollkin_lammps_test(broken_cli REQUIRES lammps3d)
-    # pair_style rollkin/granular: tests/pair_tests.py, one case per test
+    # pair_style rollkin/granular: tests/pair_tests.py (the cases in tests/pair_*_cases.py, their
+    # shared inputs in tests/pair_inputs.py), one case per test
     foreach(_case pair_faithful pair_restart pair_errors pair_objectivity pair_slip pair_with_compute pair_single pair_size_ratio pair_hertz)
       add_test(NAME lammps.${_case}
                COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/tests/pair_tests.py ${_case}
