@@ -16,6 +16,9 @@
 // (bench/contact_law_time.sh runs two builds interleaved). Built with -DSLIDING_ONLY: the law
 // with its rolling and twisting arithmetic compiled out (rollkin::sliding_only; "off" only).
 #include "contact_law.hpp"
+#if defined(LANES)
+#include <rollkin/springs_lanes.hpp>
+#endif
 
 #include <algorithm>
 #include <cmath>
@@ -110,6 +113,37 @@ __attribute__((noinline)) void run_law(std::vector<Pair<Dim>>& ps, const Law& la
         }
       }
       continue;
+    }
+#endif
+#if defined(LANES)
+    if constexpr (Dim == 3) {
+      if (given) {  // the pairs in blocks of kBlock, the law two by two in lanes (spring_update_lanes)
+        constexpr std::size_t kBlock = 16;
+        rollkin::SpringLaneContact<double> b[kBlock];
+        rollkin::SpringResponse<double, 3> r[kBlock];
+        rollkin::Status st[kBlock];
+        for (std::size_t k0 = 0; k0 < ps.size(); k0 += kBlock) {
+          const std::size_t nb = std::min(kBlock, ps.size() - k0);
+          for (std::size_t u = 0; u < nb; ++u) {
+            Pair<3>& p = ps[k0 + u];
+            if (!p.h.touching) p.h.s = rollkin::SpringHistory<double, 3>{};
+            b[u].c = rollkin::SphereContact<double, 3>::unchecked(Vec<3>::Zero(), p.l, p.ri, p.rj);
+            b[u].step = rollkin::PairMotion<double, 3>{Vec<3>::Zero(), p.dv * dt, p.wi * dt, p.wj * dt};
+            b[u].rot_p = &p.qi;
+            b[u].rot_q = &p.qj;
+            b[u].m_eff = p.meff;
+            b[u].h = &p.h.s;
+            b[u].out = &r[u];
+          }
+          rollkin::spring_update_lanes(rollkin::SpringModes<kOff>{}, law, b, nb, dt, st);
+          for (std::size_t u = 0; u < nb; ++u) {
+            ContactForce<3> c;
+            if (st[u] == rollkin::Status::ok) take_response<3>(r[u], ps[k0 + u].h, c);
+            acc += c.f(0) + c.ti(0) + c.tj(2);
+          }
+        }
+        continue;
+      }
     }
 #endif
     for (Pair<Dim>& p : ps) {

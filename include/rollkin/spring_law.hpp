@@ -62,9 +62,10 @@ struct SpringResponse {
   Rot<Scalar, Dim> torque_p = Rot<Scalar, Dim>::Zero();  ///< on p, about its reference point
   Rot<Scalar, Dim> torque_q = Rot<Scalar, Dim>::Zero();  ///< on q, about its reference point
   Scalar fn = Scalar(0);                                 ///< normal force magnitude
-  bool sliding = false;            ///< the tangential force is at μ F_n
-  bool rolling_limited = false;    ///< the rolling force is at μ_r F_n
-  bool twisting_limited = false;   ///< the twisting moment is at μ_tw F_n a
+  // (bool for a scalar; the lanes' mask inside the block entry, springs_lanes.hpp)
+  detail::lane_mask_t<Scalar> sliding = false;           ///< the tangential force is at μ F_n
+  detail::lane_mask_t<Scalar> rolling_limited = false;   ///< the rolling force is at μ_r F_n
+  detail::lane_mask_t<Scalar> twisting_limited = false;  ///< the twisting moment is at μ_tw F_n a
 };
 
 /// @brief `spring_update_unchecked`'s tag for a law with rolling and twisting off (`kr = 0`,

@@ -82,6 +82,16 @@ bool spring_unchecked_precondition(const SpringLaw<S>& law, S dt, S m_eff, const
   return law_ok(law) && dt > S(0) && is_finite(dt) && m_eff > S(0) && is_finite(m_eff) && n_ok;
 }
 
+/// Whether the law's results are finite: x − x is 0 for finite x, NaN otherwise (lanes: per lane).
+template <class S, int D>
+ROLLKIN_INLINE lane_mask_t<S> spring_result_finite(const Vec<S, D>& f, const Vec<S, D>& tangential,
+                                                   const Vec<S, D>& rolling, const Rot<S, D>& t_p,
+                                                   const Rot<S, D>& t_q, S twist) {
+  return ((f - f) + (tangential - tangential) + (rolling - rolling)).sum() + ((t_p - t_p) + (t_q - t_q)).sum() +
+             (twist - twist) ==
+         S(0);
+}
+
 /// The law's arithmetic (theory §13) on the end-of-step geometry: normal n, lever arms r_p, r_q,
 /// overlap δ, R_eff, and the rolling measure `roll` of the path. `a_p`, `a_q` are the arms of the
 /// `project` transport's rates (the spheres path: the radii ρp n, −ρq n, as LAMMPS's `vtr`).
@@ -90,7 +100,7 @@ bool spring_unchecked_precondition(const SpringLaw<S>& law, S dt, S m_eff, const
 /// (`spring_input_status`: the checked entries make them first). @return ok (`out` and `h`
 /// updated), or `opposite_normals` / `non_finite_result` (`out` the zero response, `h` unchanged).
 template <class S, int D, class Rolling, class Rotations, class Modes = ModesOfLaw>
-ROLLKIN_INLINE Status spring_kernel(const SpringLaw<S>& law, const Vec<S, D>& n, const Vec<S, D>& r_p,
+ROLLKIN_INLINE Status spring_kernel(const SpringLaw<lane_base_t<S>>& law, const Vec<S, D>& n, const Vec<S, D>& r_p,
                                     const Vec<S, D>& r_q, S delta, S r_eff, const Rolling& roll,
                                     const PairMotion<S, D>& m, const Rotations& rotations, S dt, S m_eff,
                                     SpringHistory<S, D>& h, const Vec<S, D>& a_p, const Vec<S, D>& a_q,
@@ -124,7 +134,7 @@ ROLLKIN_INLINE Status spring_kernel(const SpringLaw<S>& law, const Vec<S, D>& n,
   const V slide = fr.d - dn * n;
   V ft, damp_t;
   tangent_spring<S, D>(n, fr.xi, slide, law.kt, law.gamma_t * rate, tangential, damp_t, ft);
-  bool sliding = false, rolling_limited = false, twisting_limited = false;
+  lane_mask_t<S> sliding = false, rolling_limited = false, twisting_limited = false;
   if constexpr (!caps_last) sliding = coulomb_cap(ft, tangential, law.kt, damp_t, law.mu * fn);
   V f_r = V::Zero(), damp_r = V::Zero();
   if (rolling_on) {
@@ -153,9 +163,9 @@ ROLLKIN_INLINE Status spring_kernel(const SpringLaw<S>& law, const Vec<S, D>& n,
       const S mt_max = law.mu_tw * fn * a;
       if (law.twist_cap == TwistCap::rate_sign) {
         twisting_limited = abs(mt) > mt_max;
-        if (twisting_limited) {
-          mt = -mt_max * S((dtw > S(0)) - (dtw < S(0)));
-          tw = law.ktw > S(0) ? -(mt + damp_w) / law.ktw : S(0);
+        if (any(twisting_limited)) {
+          mt = select(twisting_limited, S(-mt_max * sign_of(dtw)), mt);
+          tw = select(twisting_limited, law.ktw > lane_base_t<S>(0) ? S(-(mt + damp_w) / law.ktw) : S(0), tw);
         }
       } else {
         twisting_limited = coulomb_cap(mt, tw, law.ktw, damp_w, mt_max);
@@ -167,10 +177,8 @@ ROLLKIN_INLINE Status spring_kernel(const SpringLaw<S>& law, const Vec<S, D>& n,
   const V f = fn * n + ft;
   const Rot<S, D> t_q = vec_cross<S, D>(r_q, f) + couple;
   const Rot<S, D> t_p = vec_cross<S, D>(f, r_p) - couple;  // r_p × (−f)
-  const bool finite = ((f - f) + (tangential - tangential) + (rolling - rolling)).sum() +
-                          ((t_p - t_p) + (t_q - t_q)).sum() + (twist - twist) ==
-                      S(0);
-  if (!finite) {
+  // (lanes: those that fail go to the scalar law, springs_lanes.hpp, which tests them likewise)
+  if (rare_exit(!spring_result_finite<S, D>(f, tangential, rolling, t_p, t_q, twist))) {
     out = SpringResponse<S, D>{};
     return Status::non_finite_result;
   }
@@ -208,13 +216,15 @@ ROLLKIN_INLINE Checked<SpringResponse<S, D>> spring_law(const SpringLaw<S>& law,
 /// The spheres path of `spring_update_unchecked`, the step quaternions from `rotations`, the modes
 /// from `Modes`.
 template <class S, int D, class Rotations, class Modes = ModesOfLaw>
-ROLLKIN_INLINE Status sphere_spring_kernel(const SpringLaw<S>& law, const SphereContact<S, D>& c,
+ROLLKIN_INLINE Status sphere_spring_kernel(const SpringLaw<lane_base_t<S>>& law, const SphereContact<S, D>& c,
                                            const PairMotion<S, D>& step, const Rotations& rotations, S dt,
                                            S m_eff, SpringHistory<S, D>& h, SpringResponse<S, D>& out) {
-  ROLLKIN_ASSERT(spring_unchecked_precondition(law, dt, m_eff, h),
-                 "rollkin::spring_update_unchecked: invalid law, dt, m_eff or stored normal");
-  ROLLKIN_ASSERT((std::is_same_v<Modes, ModesOfLaw> || (!(law.kr > S(0)) && !(law.ktw > S(0)))),
-                 "rollkin::spring_update_unchecked(sliding_only, ...): the law's rolling or twisting is on");
+  if constexpr (!is_lanes<S>) {  // (lanes: the block entry asserts it of each contact)
+    ROLLKIN_ASSERT(spring_unchecked_precondition(law, dt, m_eff, h),
+                   "rollkin::spring_update_unchecked: invalid law, dt, m_eff or stored normal");
+    ROLLKIN_ASSERT((std::is_same_v<Modes, ModesOfLaw> || (!(law.kr > S(0)) && !(law.ktw > S(0)))),
+                   "rollkin::spring_update_unchecked(sliding_only, ...): the law's rolling or twisting is on");
+  }
   const SphereRolling<S, D> roll{c.effective_radius(), c.sliding_coupling(), law.rolling};
   const Vec<S, D> n = c.n();
   return spring_kernel<S, D, SphereRolling<S, D>, Rotations, Modes>(

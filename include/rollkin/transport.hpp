@@ -54,7 +54,7 @@ namespace detail {
 
 /// The rotation taking n_old to n_new is not unique: n_new ≈ −n_old (`Status::opposite_normals`).
 template <class S, int D>
-ROLLKIN_INLINE bool opposite(const Vec<S, D>& n_old, const Vec<S, D>& n_new) {
+ROLLKIN_INLINE lane_mask_t<S> opposite(const Vec<S, D>& n_old, const Vec<S, D>& n_new) {
   return S(1) + dot_of<S, D>(n_old, n_new) <= S(Tolerance<S>::unit());
 }
 /// The step-rotation frame (theory §10) as a matrix: the geodesic mean `M = ΔR^p exp(φ/2)` of the
@@ -65,9 +65,9 @@ template <class S>
 ROLLKIN_INLINE Status step_frame_matrix(const Vec<S, 3>& n_old, const Vec<S, 3>& n_new, const Eigen::Matrix<S, 4, 1>& qp,
                                         const Eigen::Matrix<S, 4, 1>& qq, Mat<S, 3>& R) {
   const Eigen::Matrix<S, 4, 1> m = quat_mean_dir<S>(qp, qq);
-  const Eigen::Matrix<S, 4, 1> q = least_after<S>(m, n_old, n_new);
+  Eigen::Matrix<S, 4, 1> q = least_after<S>(m, n_old, n_new);
   const S q2 = norm2<S, 4>(q);  // 2 ‖m‖² (1 + c): `opposite` of M n_old and n_new
-  if (q2 <= S(2) * S(Tolerance<S>::unit()) * norm2<S, 4>(m)) return Status::opposite_normals;
+  if (rare_exit(q2 <= S(2) * S(Tolerance<S>::unit()) * norm2<S, 4>(m), q)) return Status::opposite_normals;
   R = quat_matrix<S>(q, S(2) / q2);
   return Status::ok;
 }
@@ -155,7 +155,8 @@ template <class S>
 S frame_spin(const Vec<S, 3>& n_old, const Vec<S, 3>& n_new, const PairMotion<S, 3>& m) {
   using std::sqrt;
   const Vec<S, 3> mid = n_old + n_new;
-  return (m.dth_p + m.dth_q).dot(mid) / (S(2) * sqrt(mid.squaredNorm()));
+  // dot_of, norm2: Eigen's sums in double (types.hpp), also for lanes of doubles
+  return detail::dot_of<S, 3>(Vec<S, 3>(m.dth_p + m.dth_q), mid) / (S(2) * sqrt(detail::norm2<S, 3>(mid)));
 }
 
 /// @brief The rotation matrix `exp([φ]×)` of a rotation vector φ (3D; 2D: the rotation by the

@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <limits>
 #include <type_traits>
 
 #include "config.hpp"
@@ -32,6 +33,91 @@ namespace detail {
 template <int Dim>
 constexpr void check_dim() {
   static_assert(Dim == 2 || Dim == 3, "rollkin: Dim must be 2 (disks, planar curves) or 3");
+}
+
+/// The scalar of each lane of S and what its comparisons give: S itself and bool for a scalar;
+/// for N contacts side by side (`DoubleLanes`, detail/lanes.hpp) double and its `LaneMask`. The
+/// contact law's templates (springs.hpp) are written once for both: where the scalar code
+/// branches on data it uses the forms below (`select`, `any`, `rare_exit`, `in_range`), which
+/// for a scalar are the plain branch.
+template <class S, class = void>
+struct LaneTraits {
+  using base = S;
+  using mask = bool;
+};
+template <class S>
+struct LaneTraits<S, std::void_t<typename S::LaneBase>> {
+  using base = typename S::LaneBase;
+  using mask = typename S::Mask;
+};
+template <class S>
+using lane_base_t = typename LaneTraits<S>::base;
+template <class S>
+using lane_mask_t = typename LaneTraits<S>::mask;
+template <class S>
+inline constexpr bool is_lanes = !std::is_same_v<lane_base_t<S>, S>;
+
+/// Whether c holds in any lane (a scalar: c).
+ROLLKIN_INLINE bool any(bool c) { return c; }
+/// `c ? a : b` (lanes: per lane, lanes.hpp).
+template <class T>
+ROLLKIN_INLINE T select(bool c, const T& a, const T& b) {
+  return c ? a : b;
+}
+/// x = v in the lanes where c holds, after the caller has left where c holds in no lane
+/// (`if (!any(c)) return;`): for a scalar c then holds, and x = v.
+template <class M, class X, class E>
+ROLLKIN_INLINE void assign_where(M c, X& x, const E& v) {
+  if constexpr (std::is_same_v<M, bool>) {
+    (void)c;
+    x = v;
+  } else {
+    x = select(c, X(v), x);
+  }
+}
+/// x set to NaN in the lanes where c holds (a scalar or an Eigen vector of lanes).
+template <class M, class X>
+ROLLKIN_INLINE void poison_where(M c, X& x) {
+  if constexpr (std::is_base_of_v<Eigen::MatrixBase<X>, X>) {
+    x = select(c, X(X::Constant(std::numeric_limits<lane_base_t<typename X::Scalar>>::quiet_NaN())), x);
+  } else {
+    x = select(c, X(std::numeric_limits<lane_base_t<X>>::quiet_NaN()), x);
+  }
+}
+/// A rare condition c on which the scalar code returns early with a status
+/// (`if (rare_exit(c, x...)) return status;`): for a scalar, c. Lanes go on (false), with every
+/// x set to NaN in the lanes where c holds: the NaN reaches the law's finite test, and the block
+/// entry gives the lanes that fail it to the scalar law (springs_lanes.hpp).
+template <class M, class... X>
+ROLLKIN_INLINE bool rare_exit(M c, X&... x) {
+  if constexpr (std::is_same_v<M, bool>) {
+    ((void)x, ...);
+    return c;
+  } else {
+    (poison_where(c, x), ...);
+    return false;
+  }
+}
+/// A series' range `if (in_range(c, x...)) { series } else { ... }`: for a scalar, c. Lanes all
+/// take the series (true), with every x set to NaN in the lanes outside the range (as `rare_exit`).
+template <class M, class... X>
+ROLLKIN_INLINE bool in_range(M c, X&... x) {
+  if constexpr (std::is_same_v<M, bool>) {
+    ((void)x, ...);
+    return c;
+  } else {
+    (poison_where(!c, x), ...);
+    return true;
+  }
+}
+/// sign(x) as −1, 0 or 1 (0 for ±0 and NaN).
+template <class S>
+ROLLKIN_INLINE S sign_of(S x) {
+  if constexpr (is_lanes<S>) {
+    return select(x > S(0), S(1), select(x < S(0), S(-1), S(0)));
+  } else {
+    return S((x > S(0)) - (x < S(0)));
+  }
 }
 
 /// T, as a parameter type that takes no part in deduction (C++20's std::type_identity_t): the
@@ -146,7 +232,7 @@ ROLLKIN_INLINE Scalar dot_of(const Eigen::Matrix<Scalar, N, 1>& a, const Eigen::
     return a(0) * b(0);
   } else if constexpr (N == 2) {
     return a(0) * b(0) + a(1) * b(1);
-  } else if constexpr (std::is_same_v<Scalar, double>) {
+  } else if constexpr (std::is_same_v<lane_base_t<Scalar>, double>) {
     return (a(0) * b(0) + a(1) * b(1)) + a(2) * b(2);
   } else {
     return a(0) * b(0) + (a(1) * b(1) + a(2) * b(2));
@@ -157,7 +243,7 @@ ROLLKIN_INLINE Scalar dot_of(const Eigen::Matrix<Scalar, N, 1>& a, const Eigen::
 template <class Scalar, int N>
 ROLLKIN_INLINE Scalar norm2(const Eigen::Matrix<Scalar, N, 1>& a) {
   if constexpr (N == 4) {
-    if constexpr (std::is_same_v<Scalar, double> || std::is_same_v<Scalar, float>)
+    if constexpr (std::is_same_v<lane_base_t<Scalar>, double> || std::is_same_v<Scalar, float>)
       return (a(0) * a(0) + a(2) * a(2)) + (a(1) * a(1) + a(3) * a(3));
     else
       return (a(0) * a(0) + a(1) * a(1)) + (a(2) * a(2) + a(3) * a(3));
@@ -172,7 +258,7 @@ ROLLKIN_INLINE Eigen::Matrix<Scalar, N, 1> mat_apply(const Eigen::Matrix<Scalar,
   static_assert(N == 2 || N == 3, "rollkin: mat_apply is for 2x2 and 3x3");
   if constexpr (N == 2) {
     return vec_of<Scalar>(R(0, 0) * v(0) + R(0, 1) * v(1), R(1, 0) * v(0) + R(1, 1) * v(1));
-  } else if constexpr (std::is_same_v<Scalar, double>) {
+  } else if constexpr (std::is_same_v<lane_base_t<Scalar>, double>) {
     return vec_of<Scalar>((R(0, 0) * v(0) + R(0, 1) * v(1)) + R(0, 2) * v(2),
                           (R(1, 0) * v(0) + R(1, 1) * v(1)) + R(1, 2) * v(2),
                           R(2, 0) * v(0) + (R(2, 1) * v(1) + R(2, 2) * v(2)));

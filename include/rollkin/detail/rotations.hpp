@@ -21,10 +21,11 @@ ROLLKIN_INLINE Eigen::Matrix<S, 4, 1> quat_of(const Vec<S, 3>& phi) {
   using std::cos;
   using std::sin;
   using std::sqrt;
-  const S a2 = norm2<S, 3>(phi);
+  S a2 = norm2<S, 3>(phi);
   S w, k;  // q = (cos(a/2), sin(a/2)/a φ)
-  if (a2 < S(1e-4)) {  // DEM steps (a = |ω| dt < 0.01): series to a⁴, error below a⁶/46080
-    // (< 2.2e-17: a fifth of w's ulp, 0.03 of k's; products with the reciprocals, no division)
+  // DEM steps (a = |ω| dt < 0.01): series to a⁴, error below a⁶/46080 (< 2.2e-17: a fifth of
+  // w's ulp, 0.03 of k's; products with the reciprocals, no division); lanes outside: NaN
+  if (in_range(a2 < S(1e-4), a2)) {
     w = S(1) - a2 * S(1.0 / 8) * (S(1) - a2 * S(1.0 / 48));
     k = S(0.5) - a2 * S(1.0 / 48) * (S(1) - a2 * S(1.0 / 80));
   } else {
@@ -54,10 +55,12 @@ template <class S>
 ROLLKIN_INLINE Vec<S, 3> rotvec_of(Eigen::Matrix<S, 4, 1> q) {
   using std::atan2;
   using std::sqrt;
-  if (q(0) < S(0)) q = -q;
+  const auto negative = q(0) < S(0);
+  if (any(negative)) q = select(negative, Eigen::Matrix<S, 4, 1>(-q), q);
   const Vec<S, 3> v = quat_vec<S>(q);
-  const S s2 = norm2<S, 3>(v);
-  if (s2 < S(1e-4)) {  // 2 atan(x)/x v/w, x = s/w: the series to x⁶ (relative error below x⁸/9 < 1.2e-17)
+  S s2 = norm2<S, 3>(v);
+  // 2 atan(x)/x v/w, x = s/w: the series to x⁶ (relative error below x⁸/9 < 1.2e-17); lanes outside: NaN
+  if (in_range(s2 < S(1e-4), s2)) {
     const S w = q(0), x2 = s2 / (w * w);
     return (S(2) / w) * (S(1) - x2 * (S(1.0 / 3) - x2 * (S(1.0 / 5) - x2 * S(1.0 / 7)))) * v;
   }
@@ -130,7 +133,8 @@ ROLLKIN_INLINE Vec<S, 3> quat_rotate(const Eigen::Matrix<S, 4, 1>& q, const Vec<
 template <class S>
 ROLLKIN_INLINE Eigen::Matrix<S, 4, 1> relative_quat(const Eigen::Matrix<S, 4, 1>& qp, const Eigen::Matrix<S, 4, 1>& qq) {
   Eigen::Matrix<S, 4, 1> qr = quat_mul<S>(quat_conj<S>(qp), qq);
-  if (qr(0) < S(0)) qr = -qr;
+  const auto negative = qr(0) < S(0);
+  if (any(negative)) qr = select(negative, Eigen::Matrix<S, 4, 1>(-qr), qr);
   return qr;
 }
 /// The geodesic mean of the two step rotations, `ΔR^p (ΔR^pᵀ ΔR^q)^½` (theory §10), up to its
@@ -140,7 +144,10 @@ ROLLKIN_INLINE Eigen::Matrix<S, 4, 1> relative_quat(const Eigen::Matrix<S, 4, 1>
 template <class S>
 ROLLKIN_INLINE Eigen::Matrix<S, 4, 1> quat_mean_dir(const Eigen::Matrix<S, 4, 1>& qp, const Eigen::Matrix<S, 4, 1>& qq) {
   const S d = qp(0) * qq(0) + qp(1) * qq(1) + (qp(2) * qq(2) + qp(3) * qq(3));
-  return d < S(0) ? Eigen::Matrix<S, 4, 1>(qp - qq) : Eigen::Matrix<S, 4, 1>(qp + qq);
+  const auto negative = d < S(0);
+  Eigen::Matrix<S, 4, 1> r = qp + qq;
+  if (any(negative)) r = select(negative, Eigen::Matrix<S, 4, 1>(qp - qq), r);
+  return r;
 }
 /// The least rotation from `M a` onto b composed with M, `L ⊗ M`, for any quaternion M ≠ 0 and
 /// unit a, b, up to the length: `M − b̂ ⊗ M ⊗ â` (â, b̂ the pure quaternions of a, b; from

@@ -114,7 +114,10 @@ ROLLKIN_INLINE Vec<S, D> project_rescale(const Vec<S, D>& h, const Vec<S, D>& n)
   const S mag2 = norm2<S, D>(h);
   const Vec<S, D> p = h - dot_of<S, D>(h, n) * n;
   const S p2 = norm2<S, D>(p);
-  return p2 > S(0) ? Vec<S, D>(p * sqrt(mag2 / p2)) : Vec<S, D>::Zero();
+  const auto nonzero = p2 > S(0);
+  Vec<S, D> r = Vec<S, D>::Zero();
+  if (any(nonzero)) r = select(nonzero, Vec<S, D>(p * sqrt(mag2 / p2)), r);
+  return r;
 }
 
 /// Carries the stored springs of h from h.n (n itself for a new contact) to n and computes the
@@ -140,8 +143,8 @@ ROLLKIN_INLINE Status spring_carry(HistoryTransport transport, const Vec<S, D>& 
     out.rho = rolling ? project_rescale<S, D>(h.rolling, n) : Vec<S, D>::Zero();
     return Status::ok;
   }
-  const Vec<S, D> n_old = norm2<S, D>(h.n) == S(0) ? n : h.n;
-  if (opposite<S, D>(n_old, n)) return Status::opposite_normals;
+  Vec<S, D> n_old = select(norm2<S, D>(h.n) == S(0), n, h.n);
+  if (rare_exit(opposite<S, D>(n_old, n), n_old)) return Status::opposite_normals;
   if constexpr (D == 2) {
     (void)rotation;
     (void)rotations;
@@ -180,18 +183,22 @@ ROLLKIN_INLINE Status spring_carry(HistoryTransport transport, const Vec<S, D>& 
 /// The Coulomb-type cap with LAMMPS's rescale of the stored spring: if the spring-dashpot force
 /// `f = −k s − damp` exceeds `fmax`, f is scaled to fmax and the spring set so that
 /// `−k s − damp = f` (`pair granular`'s `history = −(Fcrit f/|f| + damp)/k`; s = 0 when k = 0).
-/// Vectors and scalars alike. @return true when capped.
+/// Vectors and scalars alike; lanes cap the lanes over their limit (the arithmetic only when
+/// any is). @return true (lanes: the lanes) where capped.
 template <class T, class S>
-ROLLKIN_INLINE bool coulomb_cap(T& f, T& spring, S k, const T& damp, S fmax) {
+ROLLKIN_INLINE lane_mask_t<S> coulomb_cap(T& f, T& spring, lane_base_t<S> k, const T& damp, S fmax) {
   using std::sqrt;
+  using B = lane_base_t<S>;
   S f2;
   if constexpr (std::is_same_v<T, S>) f2 = f * f;
   else f2 = norm2(f);
-  if (!(f2 > fmax * fmax)) return false;
-  f = f * (fmax / sqrt(f2));
-  if (k > S(0)) spring = (f + damp) * (S(-1) / k);
-  else spring = f * S(0);
-  return true;
+  const auto capped = f2 > fmax * fmax;
+  if (!any(capped)) return lane_mask_t<S>(false);
+  assign_where(capped, f, f * (fmax / sqrt(f2)));
+  if (k > B(0)) assign_where(capped, spring, (f + damp) * S(B(-1) / k));
+  else assign_where(capped, spring, f * S(0));
+  if constexpr (is_lanes<S>) return capped;
+  else return true;
 }
 
 /// One tangent-plane spring mode of the law before its cap (theory §13, steps 1–2): the carried

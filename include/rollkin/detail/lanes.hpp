@@ -1,0 +1,160 @@
+#pragma once
+/// @file detail/lanes.hpp
+/// @brief Internal (`detail`): `DoubleLanes<N>`, N doubles side by side (the GCC/Clang vector
+/// extension: one SSE2 register for N = 2), a scalar type the contact law's templates
+/// (springs.hpp) are instantiated for, so that one source computes N contacts at once. Every
+/// operation is the IEEE operation of each lane (no FMA: the lanes' products and sums are
+/// rounded as the scalar code's), so lane u computes bitwise what the code computes for a
+/// double. Comparisons give a `LaneMask<N>`; where the scalar code branches on data it uses the
+/// forms of types.hpp that work for both (`select`, `any`, `rare_exit`, `in_range`).
+/// Without the GCC/Clang vector extension on x86-64 (`ROLLKIN_HAVE_LANES` 0) there are no lanes:
+/// the block entry (springs_lanes.hpp) runs the scalar law per contact.
+
+#include <Eigen/Core>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+
+#include "../config.hpp"
+#include "../types.hpp"
+
+#if defined(__GNUC__) && defined(__x86_64__) && defined(__SSE2__) && !defined(ROLLKIN_NO_LANES)
+#define ROLLKIN_HAVE_LANES 1
+#else
+#define ROLLKIN_HAVE_LANES 0
+#endif
+
+#if ROLLKIN_HAVE_LANES
+ROLLKIN_BEGIN_NAMESPACE
+namespace detail {
+
+/// The vector-extension types of N lanes (doubles, and 64-bit integers for the masks).
+template <int N>
+struct LaneVectors;
+template <>
+struct LaneVectors<2> {
+  typedef double D __attribute__((vector_size(16)));
+  typedef std::int64_t I __attribute__((vector_size(16)));
+};
+
+/// N lanes of a comparison: each all ones (true) or zero.
+template <int N>
+struct LaneMask {
+  using V = typename LaneVectors<N>::I;
+  V m;
+  LaneMask() = default;
+  /// every lane `b` (the scalar code's constant flags: `bool sliding = false`)
+  LaneMask(bool b) : m(V{} - V{} + (b ? -1 : 0)) {}  // NOLINT: implicit, as a bool
+  explicit LaneMask(V v) : m(v) {}
+  friend ROLLKIN_INLINE LaneMask operator!(LaneMask a) { return LaneMask(~a.m); }
+  friend ROLLKIN_INLINE LaneMask operator&(LaneMask a, LaneMask b) { return LaneMask(a.m & b.m); }
+  friend ROLLKIN_INLINE LaneMask operator|(LaneMask a, LaneMask b) { return LaneMask(a.m | b.m); }
+  /// lane u holds
+  ROLLKIN_INLINE bool lane(int u) const { return m[u] != 0; }
+};
+
+/// N doubles, each operation per lane (see the file comment).
+template <int N>
+struct DoubleLanes {
+  static_assert(N == 2, "rollkin: DoubleLanes has two lanes (SSE2)");
+  using LaneBase = double;     ///< the scalar of each lane (types.hpp's lane_base_t)
+  using Mask = LaneMask<N>;    ///< what a comparison gives (types.hpp's lane_mask_t)
+  static constexpr int lanes = N;
+  using V = typename LaneVectors<N>::D;
+  V v;
+  DoubleLanes() = default;
+  /// every lane x (the scalar code's constants and the law's coefficients)
+  DoubleLanes(double x) : v(V{} + x) {}  // NOLINT: implicit, as a double
+  explicit DoubleLanes(V x) : v(x) {}
+  ROLLKIN_INLINE double lane(int u) const { return v[u]; }
+  ROLLKIN_INLINE void set_lane(int u, double x) { v[u] = x; }
+
+  friend ROLLKIN_INLINE DoubleLanes operator+(DoubleLanes a, DoubleLanes b) { return DoubleLanes(a.v + b.v); }
+  friend ROLLKIN_INLINE DoubleLanes operator-(DoubleLanes a, DoubleLanes b) { return DoubleLanes(a.v - b.v); }
+  friend ROLLKIN_INLINE DoubleLanes operator*(DoubleLanes a, DoubleLanes b) { return DoubleLanes(a.v * b.v); }
+  friend ROLLKIN_INLINE DoubleLanes operator/(DoubleLanes a, DoubleLanes b) { return DoubleLanes(a.v / b.v); }
+  friend ROLLKIN_INLINE DoubleLanes operator-(DoubleLanes a) { return DoubleLanes(-a.v); }
+  ROLLKIN_INLINE DoubleLanes& operator+=(DoubleLanes b) { v += b.v; return *this; }
+  ROLLKIN_INLINE DoubleLanes& operator-=(DoubleLanes b) { v -= b.v; return *this; }
+  ROLLKIN_INLINE DoubleLanes& operator*=(DoubleLanes b) { v *= b.v; return *this; }
+  ROLLKIN_INLINE DoubleLanes& operator/=(DoubleLanes b) { v /= b.v; return *this; }
+  friend ROLLKIN_INLINE Mask operator<(DoubleLanes a, DoubleLanes b) { return Mask(a.v < b.v); }
+  friend ROLLKIN_INLINE Mask operator>(DoubleLanes a, DoubleLanes b) { return Mask(a.v > b.v); }
+  friend ROLLKIN_INLINE Mask operator<=(DoubleLanes a, DoubleLanes b) { return Mask(a.v <= b.v); }
+  friend ROLLKIN_INLINE Mask operator>=(DoubleLanes a, DoubleLanes b) { return Mask(a.v >= b.v); }
+  friend ROLLKIN_INLINE Mask operator==(DoubleLanes a, DoubleLanes b) { return Mask(a.v == b.v); }
+  friend ROLLKIN_INLINE Mask operator!=(DoubleLanes a, DoubleLanes b) { return Mask(a.v != b.v); }
+
+  /// `c ? a : b` per lane, bit for bit
+  friend ROLLKIN_INLINE DoubleLanes select(Mask c, DoubleLanes a, DoubleLanes b) {
+    typedef typename Mask::V I;
+    return DoubleLanes(reinterpret_cast<V>((c.m & reinterpret_cast<I>(a.v)) | (~c.m & reinterpret_cast<I>(b.v))));
+  }
+  /// std::max(a, b) = (a < b) ? b : a per lane (the same lane for NaN and ±0)
+  friend ROLLKIN_INLINE DoubleLanes max(DoubleLanes a, DoubleLanes b) { return select(a < b, b, a); }
+  /// |x|: the sign bit cleared, as fabs
+  friend ROLLKIN_INLINE DoubleLanes abs(DoubleLanes x) {
+    typedef typename Mask::V I;
+    return DoubleLanes(reinterpret_cast<V>(reinterpret_cast<I>(x.v) & (I{} - I{} + INT64_MAX)));
+  }
+  /// correctly rounded, as std::sqrt (sqrtpd)
+  friend ROLLKIN_INLINE DoubleLanes sqrt(DoubleLanes x) { return DoubleLanes(__builtin_ia32_sqrtpd(x.v)); }
+  // The functions of the law's rare paths (outside its series ranges, which send a lane to the
+  // scalar law: rotations.hpp): per lane, std's.
+  friend DoubleLanes cos(DoubleLanes x) { return per_lane(x, [](double a) { return std::cos(a); }); }
+  friend DoubleLanes sin(DoubleLanes x) { return per_lane(x, [](double a) { return std::sin(a); }); }
+  friend DoubleLanes atan2(DoubleLanes y, DoubleLanes x) {
+    DoubleLanes r;
+    for (int u = 0; u < N; ++u) r.v[u] = std::atan2(y.v[u], x.v[u]);
+    return r;
+  }
+
+ private:
+  template <class F>
+  static DoubleLanes per_lane(DoubleLanes x, F f) {
+    DoubleLanes r;
+    for (int u = 0; u < N; ++u) r.v[u] = f(x.v[u]);
+    return r;
+  }
+};
+
+/// The lanes f(0), f(1), ... as one DoubleLanes.
+template <int N, class F>
+ROLLKIN_INLINE DoubleLanes<N> gather_lanes(F f) {
+  return DoubleLanes<N>(typename DoubleLanes<N>::V{f(0), f(1)});
+}
+
+/// any lane holds
+template <int N>
+ROLLKIN_INLINE bool any(LaneMask<N> c) {
+  return (c.m[0] | c.m[1]) != 0;
+}
+
+/// `c ? a : b` per lane on Eigen vectors of lanes (one mask for every entry).
+template <int N, int R>
+ROLLKIN_INLINE Eigen::Matrix<DoubleLanes<N>, R, 1> select(LaneMask<N> c, const Eigen::Matrix<DoubleLanes<N>, R, 1>& a,
+                                                         const Eigen::Matrix<DoubleLanes<N>, R, 1>& b) {
+  Eigen::Matrix<DoubleLanes<N>, R, 1> r;
+  for (int i = 0; i < R; ++i) r(i) = select(c, a(i), b(i));
+  return r;
+}
+
+}  // namespace detail
+ROLLKIN_END_NAMESPACE
+
+namespace Eigen {
+template <int N>
+struct NumTraits<rollkin::detail::DoubleLanes<N>> : GenericNumTraits<double> {
+  using L = rollkin::detail::DoubleLanes<N>;
+  using Real = L;
+  using NonInteger = L;
+  using Literal = L;
+  using Nested = L;
+  enum { IsComplex = 0, IsInteger = 0, IsSigned = 1, RequireInitialization = 0, ReadCost = 1, AddCost = 1, MulCost = 1 };
+  static inline L epsilon() { return L(std::numeric_limits<double>::epsilon()); }
+  static inline L dummy_precision() { return L(1e-12); }
+  static inline L highest() { return L(std::numeric_limits<double>::max()); }
+  static inline L lowest() { return L(std::numeric_limits<double>::lowest()); }
+};
+}  // namespace Eigen
+#endif

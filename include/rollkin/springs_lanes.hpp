@@ -1,0 +1,139 @@
+#pragma once
+/// @file springs_lanes.hpp
+/// @brief springs.hpp's contact law on a block of sphere contacts at once (3D, double, the step
+/// rotations given; theory §13): `spring_update_lanes` evaluates the contacts two by two in SSE2
+/// lanes, each lane bitwise `spring_update_unchecked(modes, law, c, step, rot_p, rot_q, dt,
+/// m_eff, h, out)`. The lanes run the same templates as the scalar call (`sphere_spring_kernel`
+/// instantiated for `detail::DoubleLanes`, detail/lanes.hpp); a lane whose contact takes a rare
+/// path of the law (a rotation outside the series of `quat_of` / `rotvec_of`, opposite normals,
+/// a non-finite result) is evaluated again by the scalar call, whose status it returns.
+/// Without lanes (`ROLLKIN_HAVE_LANES` 0: not GCC/Clang on x86-64) every contact is the scalar
+/// call.
+
+#include <cstddef>
+
+#include "config.hpp"
+#include "springs.hpp"
+#include "detail/lanes.hpp"
+
+ROLLKIN_BEGIN_NAMESPACE
+
+/// @brief One contact of a block for `spring_update_lanes`: the arguments of the scalar
+/// `spring_update_unchecked` with the step rotations given (the history and the response by
+/// pointer: the law updates `*h` and writes `*out`).
+template <class Scalar>
+struct SpringLaneContact {
+  SphereContact<Scalar, 3> c;         ///< the contact at the end of the step
+  PairMotion<Scalar, 3> step;         ///< the step's motion
+  const StepRotation<Scalar, 3>* rot_p = nullptr;  ///< `step_rotation(step.dth_p)`
+  const StepRotation<Scalar, 3>* rot_q = nullptr;  ///< `step_rotation(step.dth_q)`
+  Scalar m_eff = Scalar(1);           ///< m_p m_q / (m_p + m_q)
+  SpringHistory<Scalar, 3>* h = nullptr;   ///< the contact's springs, updated
+  SpringResponse<Scalar, 3>* out = nullptr;  ///< the response
+};
+
+namespace detail {
+
+/// The scalar call on one contact of a block.
+template <class Modes>
+ROLLKIN_INLINE Status spring_lane_scalar(Modes modes, const SpringLaw<double>& law, const SpringLaneContact<double>& k,
+                                         double dt) {
+  return spring_update_unchecked<double, 3>(modes, law, k.c, k.step, *k.rot_p, *k.rot_q, dt, k.m_eff, *k.h, *k.out);
+}
+
+#if ROLLKIN_HAVE_LANES
+/// Contacts b[0], b[1] in the two lanes: gathered, `sphere_spring_kernel` on the lanes, the
+/// lanes whose result is finite scattered (bitwise the scalar call's), the others given to the
+/// scalar call (their history still the stored one).
+template <class Modes>
+ROLLKIN_INLINE void spring_lanes2(Modes, const SpringLaw<double>& law, const SpringLaneContact<double>* b, double dt,
+                                  Status* status) {
+  constexpr int N = 2;
+  using L = DoubleLanes<N>;
+  using V = Vec<L, 3>;
+  const auto lanes = [&](auto get) { return gather_lanes<N>([&](int u) { return get(b[u]); }); };
+  const auto lanes3 = [&](auto get) {
+    V v;
+    for (int d = 0; d < 3; ++d) v(d) = lanes([&](const SpringLaneContact<double>& k) { return get(k)(d); });
+    return v;
+  };
+  SphereGeometry<L, 3> g;
+  for (std::size_t d = 0; d < 3; ++d) {
+    g.x_p[d] = lanes([&](const auto& k) { return k.c.geometry().x_p[d]; });
+    g.x_q[d] = lanes([&](const auto& k) { return k.c.geometry().x_q[d]; });
+    g.n[d] = lanes([&](const auto& k) { return k.c.geometry().n[d]; });
+    g.r_p[d] = lanes([&](const auto& k) { return k.c.geometry().r_p[d]; });
+    g.r_q[d] = lanes([&](const auto& k) { return k.c.geometry().r_q[d]; });
+  }
+  g.rho_p = lanes([](const auto& k) { return k.c.geometry().rho_p; });
+  g.rho_q = lanes([](const auto& k) { return k.c.geometry().rho_q; });
+  g.ell = lanes([](const auto& k) { return k.c.geometry().ell; });
+  g.reff = lanes([](const auto& k) { return k.c.geometry().reff; });
+  g.coupling = lanes([](const auto& k) { return k.c.geometry().coupling; });
+  PairMotion<L, 3> m;
+  m.du_p = lanes3([](const auto& k) -> const auto& { return k.step.du_p; });
+  m.du_q = lanes3([](const auto& k) -> const auto& { return k.step.du_q; });
+  m.dth_p = lanes3([](const auto& k) -> const auto& { return k.step.dth_p; });
+  m.dth_q = lanes3([](const auto& k) -> const auto& { return k.step.dth_q; });
+  StepRotation<L, 3> rp, rq;
+  for (int i = 0; i < 4; ++i) {
+    rp.q(i) = lanes([&](const auto& k) { return k.rot_p->q(i); });
+    rq.q(i) = lanes([&](const auto& k) { return k.rot_q->q(i); });
+  }
+  SpringHistory<L, 3> h;
+  h.tangential = lanes3([](const auto& k) -> const auto& { return k.h->tangential; });
+  h.rolling = lanes3([](const auto& k) -> const auto& { return k.h->rolling; });
+  h.twist = lanes([](const auto& k) { return k.h->twist; });
+  h.n = lanes3([](const auto& k) -> const auto& { return k.h->n; });
+  SpringResponse<L, 3> o;
+  sphere_spring_kernel<L, 3, GivenRotations<L, 3>, Modes>(law, SphereContact<L, 3>::from_geometry(g), m,
+                                                           GivenRotations<L, 3>{rp, rq}, L(dt),
+                                                           lanes([](const auto& k) { return k.m_eff; }), h, o);
+  const LaneMask<N> ok = spring_result_finite<L, 3>(o.force, h.tangential, h.rolling, o.torque_p, o.torque_q, h.twist);
+  for (int u = 0; u < N; ++u) {
+    const SpringLaneContact<double>& k = b[u];
+    if (!ok.lane(u)) {
+      status[u] = spring_lane_scalar(Modes{}, law, k, dt);
+      continue;
+    }
+    for (int d = 0; d < 3; ++d) {
+      k.out->force(d) = o.force(d).lane(u);
+      k.out->torque_p(d) = o.torque_p(d).lane(u);
+      k.out->torque_q(d) = o.torque_q(d).lane(u);
+      k.h->tangential(d) = h.tangential(d).lane(u);
+      k.h->rolling(d) = h.rolling(d).lane(u);
+      k.h->n(d) = h.n(d).lane(u);
+    }
+    k.out->fn = o.fn.lane(u);
+    k.out->sliding = o.sliding.lane(u);
+    k.out->rolling_limited = o.rolling_limited.lane(u);
+    k.out->twisting_limited = o.twisting_limited.lane(u);
+    k.h->twist = h.twist.lane(u);
+    status[u] = Status::ok;
+  }
+}
+#endif
+
+}  // namespace detail
+
+/// @brief `spring_update_unchecked(modes, law, b[i].c, b[i].step, *b[i].rot_p, *b[i].rot_q, dt,
+/// b[i].m_eff, *b[i].h, *b[i].out)` for i < count, two contacts at a time in SSE2 lanes: every
+/// output and history bitwise the scalar call's, `status[i]` its status (theory §13; the law's
+/// equations as springs.hpp cites them). The contacts' histories must be distinct objects.
+/// The preconditions of `spring_update_unchecked` (debug builds assert them per contact).
+template <class Modes, std::enable_if_t<detail::is_spring_modes<Modes>, int> = 0>
+ROLLKIN_INLINE void spring_update_lanes(Modes modes, const SpringLaw<double>& law, const SpringLaneContact<double>* b,
+                                        std::size_t count, double dt, Status* status) {
+  std::size_t i = 0;
+#if ROLLKIN_HAVE_LANES
+  for (; i + 2 <= count; i += 2) {
+    ROLLKIN_ASSERT((detail::spring_unchecked_precondition(law, dt, b[i].m_eff, *b[i].h) &&
+                    detail::spring_unchecked_precondition(law, dt, b[i + 1].m_eff, *b[i + 1].h)),
+                   "rollkin::spring_update_lanes: invalid law, dt, m_eff or stored normal");
+    detail::spring_lanes2(modes, law, b + i, dt, status + i);
+  }
+#endif
+  for (; i < count; ++i) status[i] = detail::spring_lane_scalar(modes, law, b[i], dt);
+}
+
+ROLLKIN_END_NAMESPACE

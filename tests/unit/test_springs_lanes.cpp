@@ -1,0 +1,160 @@
+// springs_lanes.hpp: the contact law on blocks of sphere contacts, two at a time in SSE2 lanes
+// (3D, double, the step rotations given; theory §13): every output (force, torques, fn, the three
+// limit flags), every history and every status bitwise the scalar spring_update_unchecked's,
+// along seeded random walks of many contacts at once: rolling and twisting on and off (and
+// `sliding_only`), every transport, sliding/rolling/twisting at their limits and not, contacts
+// that start anew (zero history), lanes that take the rare paths the scalar law re-runs (step
+// rotations outside the series of rotvec_of, opposite normals, a non-finite motion), and block
+// sizes odd and even (the last contact alone).
+#include <rollkin/springs_lanes.hpp>
+#include <rollkin/testing.hpp>
+
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <vector>
+
+#include "support/catch.hpp"
+
+namespace {
+namespace springs_lanes {
+namespace rk = rollkin;
+using rk::HistoryTransport;
+using V3 = rk::Vec<double, 3>;
+
+template <class T>
+bool same_bits(const T& a, const T& b) {
+  return std::memcmp(&a, &b, sizeof(T)) == 0;
+}
+bool same_response(const rk::SpringResponse<double, 3>& a, const rk::SpringResponse<double, 3>& b) {
+  return same_bits(a.force, b.force) && same_bits(a.torque_p, b.torque_p) && same_bits(a.torque_q, b.torque_q) &&
+         same_bits(a.fn, b.fn) && a.sliding == b.sliding && a.rolling_limited == b.rolling_limited &&
+         a.twisting_limited == b.twisting_limited;
+}
+bool same_history(const rk::SpringHistory<double, 3>& a, const rk::SpringHistory<double, 3>& b) {
+  return same_bits(a.tangential, b.tangential) && same_bits(a.rolling, b.rolling) && same_bits(a.twist, b.twist) &&
+         same_bits(a.n, b.n);
+}
+
+/// Limits the walks reach (some contacts slide, roll or twist at their limit, others stick).
+rk::SpringLaw<double> law_of(HistoryTransport t, bool on, rk::TwistCap cap) {
+  rk::SpringLaw<double> l;
+  l.kn = 50, l.gamma_n = 0.3, l.kt = 20, l.gamma_t = 0.2, l.mu = 0.4;
+  l.kr = on ? 10 : 0, l.gamma_r = 0.1, l.mu_r = 0.3;
+  l.ktw = on ? 2 : 0, l.gamma_tw = 0.05, l.mu_tw = 0.5;
+  l.transport = t;
+  l.twist_cap = cap;
+  return l;
+}
+
+/// One contact's walk: two overlapping spheres, translations about 0.01 and step rotations about
+/// `angle` per step.
+struct Walk {
+  V3 xp, xq;
+  double rp, rq, angle, m_eff;
+  rk::SpringHistory<double, 3> h_scalar, h_lanes;
+};
+
+struct Stats {
+  long evaluations = 0, not_ok = 0, capped = 0, rare_angle = 0;
+};
+
+/// `steps` steps of `walks.size()` contacts: every contact evaluated by the scalar call and by
+/// spring_update_lanes on the block, compared bit by bit.
+template <class Modes>
+void run(Modes modes, const rk::SpringLaw<double>& law, std::size_t count, std::uint64_t seed, int steps, Stats& st) {
+  rk::check::Random r(seed);
+  std::vector<Walk> walks(count);
+  for (std::size_t i = 0; i < count; ++i) {
+    Walk& w = walks[i];
+    w.xp = r.vector<V3>();
+    V3 dir = r.vector<V3>();
+    dir /= dir.norm();
+    w.rp = 1.0 + 0.2 * r.uniform();
+    w.rq = 0.5 + 0.1 * r.uniform();
+    w.xq = w.xp + (w.rp + w.rq - 0.02) * dir;
+    w.angle = i % 5 == 3 ? 0.05 : 0.002;  // every fifth outside the series of rotvec_of
+    w.m_eff = 0.2 + 0.1 * r.uniform();
+  }
+  const double dt = 0.01;
+  std::vector<rk::SpringLaneContact<double>> block(count);
+  std::vector<rk::StepRotation<double, 3>> rot_p(count), rot_q(count);
+  std::vector<rk::SpringResponse<double, 3>> out_lanes(count);
+  std::vector<rk::Status> status(count);
+  for (int k = 0; k < steps; ++k) {
+    for (std::size_t i = 0; i < count; ++i) {
+      Walk& w = walks[i];
+      const V3 du_p = 0.01 * r.vector<V3>(), du_q = 0.01 * r.vector<V3>();
+      const V3 dth_p = w.angle * r.vector<V3>(), dth_q = w.angle * r.vector<V3>();
+      w.xp += du_p;
+      const V3 l = w.xq + du_q - w.xp;
+      const V3 xq_new = w.xp + (w.rp + w.rq - 0.02 - 0.01 * std::sin(0.3 * k + double(i))) * l / l.norm();
+      rk::SpringLaneContact<double>& b = block[i];
+      b.c = rk::SphereContact<double, 3>::unchecked(w.xp, xq_new, w.rp, w.rq);
+      b.step = rk::PairMotion<double, 3>{du_p, V3(xq_new - w.xq), dth_p, dth_q};
+      w.xq = xq_new;
+      if ((k + int(i)) % 17 == 0) w.h_scalar = w.h_lanes = rk::SpringHistory<double, 3>{};  // anew
+      if (k == 5 && i % 7 == 2) w.h_scalar.n = w.h_lanes.n = -b.c.n();  // opposite normals
+      if (k == 6 && i % 11 == 4) b.step.du_q(1) = std::numeric_limits<double>::quiet_NaN();
+      rot_p[i] = rk::step_rotation(b.step.dth_p);
+      rot_q[i] = rk::step_rotation(b.step.dth_q);
+      b.rot_p = &rot_p[i];
+      b.rot_q = &rot_q[i];
+      b.m_eff = w.m_eff;
+      b.h = &w.h_lanes;
+      b.out = &out_lanes[i];
+      out_lanes[i] = rk::SpringResponse<double, 3>{};
+    }
+    rk::spring_update_lanes(modes, law, block.data(), count, dt, status.data());
+    for (std::size_t i = 0; i < count; ++i) {
+      Walk& w = walks[i];
+      const rk::SpringLaneContact<double>& b = block[i];
+      rk::SpringResponse<double, 3> o;
+      const rk::Status s =
+          rk::spring_update_unchecked(modes, law, b.c, b.step, rot_p[i], rot_q[i], dt, w.m_eff, w.h_scalar, o);
+      INFO("contact " << i << " of " << count << ", step " << k << ", status " << rk::status_name(s));
+      REQUIRE(status[i] == s);
+      REQUIRE(same_response(out_lanes[i], o));
+      REQUIRE(same_history(w.h_lanes, w.h_scalar));
+      ++st.evaluations;
+      st.not_ok += s != rk::Status::ok;
+      st.capped += o.sliding || o.rolling_limited || o.twisting_limited;
+      st.rare_angle += w.angle > 0.01;
+      if (s != rk::Status::ok) w.h_scalar = w.h_lanes = rk::SpringHistory<double, 3>{};  // as a driver would
+    }
+  }
+}
+
+TEST_CASE("the law in lanes: bitwise the scalar call, every output, history and status", "[springs][lanes]") {
+  Stats st;
+  std::uint64_t seed = 20261225;
+  for (const HistoryTransport t : {HistoryTransport::exact, HistoryTransport::classical, HistoryTransport::project}) {
+    for (const rk::TwistCap cap : {rk::TwistCap::moment, rk::TwistCap::rate_sign}) {
+      for (const std::size_t count : {std::size_t{2}, std::size_t{37}, std::size_t{64}}) {
+        INFO("transport " << int(t) << ", twist cap " << int(cap) << ", " << count << " contacts");
+        run(rk::modes_of_law, law_of(t, true, cap), count, ++seed, 40, st);
+        run(rk::modes_of_law, law_of(t, false, cap), count, ++seed, 40, st);
+        run(rk::sliding_only, law_of(t, false, cap), count, ++seed, 40, st);
+      }
+    }
+  }
+  // the walks reached what the lanes must get right
+  CHECK(st.capped > st.evaluations / 20);
+  CHECK(st.capped < st.evaluations - st.evaluations / 20);
+  CHECK(st.not_ok > 0);
+  CHECK(st.rare_angle > st.evaluations / 10);
+}
+
+TEST_CASE("the law in lanes: an empty block and one contact", "[springs][lanes]") {
+  rk::Status s = rk::Status::ok;
+  rk::spring_update_lanes(rk::modes_of_law, law_of(HistoryTransport::exact, true, rk::TwistCap::moment), nullptr, 0,
+                          0.01, &s);
+  CHECK(s == rk::Status::ok);
+  Stats st;
+  run(rk::modes_of_law, law_of(HistoryTransport::exact, true, rk::TwistCap::moment), 1, 7, 20, st);
+  CHECK(st.evaluations == 20);
+}
+
+}  // namespace springs_lanes
+}  // namespace
