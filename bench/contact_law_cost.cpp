@@ -79,6 +79,12 @@ constexpr bool kOff = false;
 #endif
 
 /// The law on every pair, `steps` times (callgrind counts this function only).
+#if defined(LANES)
+/// Built with -DLANES: 3D with the step rotations given runs spring_update_lanes when the
+/// environment has ROLLKIN_BENCH_LANES=1 (the same binary runs both: contact_law_time.sh LANES=1).
+const bool kLanes = std::getenv("ROLLKIN_BENCH_LANES") != nullptr && std::getenv("ROLLKIN_BENCH_LANES")[0] == '1';
+#endif
+
 template <int Dim, class Law>
 __attribute__((noinline)) void run_law(std::vector<Pair<Dim>>& ps, const Law& law, double dt,
                                        int steps, bool given) {
@@ -117,7 +123,7 @@ __attribute__((noinline)) void run_law(std::vector<Pair<Dim>>& ps, const Law& la
 #endif
 #if defined(LANES)
     if constexpr (Dim == 3) {
-      if (given) {  // the pairs in blocks of kBlock, the law two by two in lanes (spring_update_lanes)
+      if (given && kLanes) {  // the pairs in blocks of kBlock, the law two by two in lanes (spring_update_lanes)
         constexpr std::size_t kBlock = 16;
         rollkin::SpringLaneContact<double> b[kBlock];
         rollkin::SpringResponse<double, 3> r[kBlock];

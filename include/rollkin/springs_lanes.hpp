@@ -14,6 +14,7 @@
 
 #include "config.hpp"
 #include "springs.hpp"
+#include "detail/batch_simd.hpp"
 #include "detail/lanes.hpp"
 
 ROLLKIN_BEGIN_NAMESPACE
@@ -42,13 +43,12 @@ ROLLKIN_INLINE Status spring_lane_scalar(Modes modes, const SpringLaw<double>& l
 }
 
 #if ROLLKIN_HAVE_LANES
-/// Contacts b[0], b[1] in the two lanes: gathered, `sphere_spring_kernel` on the lanes, the
+/// Contacts b[0 .. N) in N lanes: gathered, `sphere_spring_kernel` on the lanes, the
 /// lanes whose result is finite scattered (bitwise the scalar call's), the others given to the
 /// scalar call (their history still the stored one).
-template <class Modes>
-ROLLKIN_INLINE void spring_lanes2(Modes, const SpringLaw<double>& law, const SpringLaneContact<double>* b, double dt,
-                                  Status* status) {
-  constexpr int N = 2;
+template <int N, class Modes>
+ROLLKIN_INLINE void spring_lanes(Modes, const SpringLaw<double>& law, const SpringLaneContact<double>* b, double dt,
+                                 Status* status) {
   using L = DoubleLanes<N>;
   using V = Vec<L, 3>;
   const auto lanes = [&](auto get) { return gather_lanes<N>([&](int u) { return get(b[u]); }); };
@@ -112,6 +112,31 @@ ROLLKIN_INLINE void spring_lanes2(Modes, const SpringLaw<double>& law, const Spr
     status[u] = Status::ok;
   }
 }
+
+/// The block two contacts at a time (SSE2).
+template <class Modes>
+ROLLKIN_INLINE void spring_block_sse2(Modes modes, const SpringLaw<double>& law, const SpringLaneContact<double>* b,
+                                      std::size_t count, double dt, Status* status) {
+  std::size_t i = 0;
+  for (; i + 2 <= count; i += 2) spring_lanes<2>(modes, law, b + i, dt, status + i);
+  for (; i < count; ++i) status[i] = spring_lane_scalar(modes, law, b[i], dt);
+}
+
+#if ROLLKIN_SIMD_DISPATCH
+/// The block four contacts at a time, in one function compiled for AVX2 without FMA (nothing to
+/// contract into: the lanes' bits stay the scalar call's); the rest two at a time and alone.
+/// Not ROLLKIN_INLINE: Clang rejects an always-inline function with target features called from
+/// one without them.
+template <class Modes>
+__attribute__((target("avx2"), flatten)) inline void spring_block_avx2(Modes modes, const SpringLaw<double>& law,
+                                                                const SpringLaneContact<double>* b,
+                                                                std::size_t count, double dt, Status* status) {
+  std::size_t i = 0;
+  for (; i + 4 <= count; i += 4) spring_lanes<4>(modes, law, b + i, dt, status + i);
+  for (; i + 2 <= count; i += 2) spring_lanes<2>(modes, law, b + i, dt, status + i);
+  for (; i < count; ++i) status[i] = spring_lane_scalar(modes, law, b[i], dt);
+}
+#endif
 #endif
 
 }  // namespace detail
@@ -123,17 +148,24 @@ ROLLKIN_INLINE void spring_lanes2(Modes, const SpringLaw<double>& law, const Spr
 /// The preconditions of `spring_update_unchecked` (debug builds assert them per contact).
 template <class Modes, std::enable_if_t<detail::is_spring_modes<Modes>, int> = 0>
 ROLLKIN_INLINE void spring_update_lanes(Modes modes, const SpringLaw<double>& law, const SpringLaneContact<double>* b,
-                                        std::size_t count, double dt, Status* status) {
-  std::size_t i = 0;
+                                        std::size_t count, double dt, Status* status,
+                                        SimdPath path = SimdPath::automatic) {
 #if ROLLKIN_HAVE_LANES
-  for (; i + 2 <= count; i += 2) {
-    ROLLKIN_ASSERT((detail::spring_unchecked_precondition(law, dt, b[i].m_eff, *b[i].h) &&
-                    detail::spring_unchecked_precondition(law, dt, b[i + 1].m_eff, *b[i + 1].h)),
+  for (std::size_t i = 0; i < count; ++i)
+    ROLLKIN_ASSERT((detail::spring_unchecked_precondition(law, dt, b[i].m_eff, *b[i].h)),
                    "rollkin::spring_update_lanes: invalid law, dt, m_eff or stored normal");
-    detail::spring_lanes2(modes, law, b + i, dt, status + i);
+#if ROLLKIN_SIMD_DISPATCH
+  if (detail::resolve_simd_path(path) != SimdPath::generic) {
+    detail::spring_block_avx2(modes, law, b, count, dt, status);
+    return;
   }
 #endif
-  for (; i < count; ++i) status[i] = detail::spring_lane_scalar(modes, law, b[i], dt);
+  (void)path;
+  detail::spring_block_sse2(modes, law, b, count, dt, status);
+#else
+  (void)path;
+  for (std::size_t i = 0; i < count; ++i) status[i] = detail::spring_lane_scalar(modes, law, b[i], dt);
+#endif
 }
 
 ROLLKIN_END_NAMESPACE

@@ -1,5 +1,5 @@
 // springs_lanes.hpp: the contact law on blocks of sphere contacts, two at a time in SSE2 lanes
-// (3D, double, the step rotations given; theory §13): every output (force, torques, fn, the three
+// and four in AVX2 lanes where the CPU has them (3D, double, the step rotations given; theory §13): every output (force, torques, fn, the three
 // limit flags), every history and every status bitwise the scalar spring_update_unchecked's,
 // along seeded random walks of many contacts at once: rolling and twisting on and off (and
 // `sliding_only`), every transport, sliding/rolling/twisting at their limits and not, contacts
@@ -63,7 +63,8 @@ struct Stats {
 /// `steps` steps of `walks.size()` contacts: every contact evaluated by the scalar call and by
 /// spring_update_lanes on the block, compared bit by bit.
 template <class Modes>
-void run(Modes modes, const rk::SpringLaw<double>& law, std::size_t count, std::uint64_t seed, int steps, Stats& st) {
+void run(Modes modes, const rk::SpringLaw<double>& law, std::size_t count, std::uint64_t seed, int steps, Stats& st,
+         rk::SimdPath path) {
   rk::check::Random r(seed);
   std::vector<Walk> walks(count);
   for (std::size_t i = 0; i < count; ++i) {
@@ -106,7 +107,7 @@ void run(Modes modes, const rk::SpringLaw<double>& law, std::size_t count, std::
       b.out = &out_lanes[i];
       out_lanes[i] = rk::SpringResponse<double, 3>{};
     }
-    rk::spring_update_lanes(modes, law, block.data(), count, dt, status.data());
+    rk::spring_update_lanes(modes, law, block.data(), count, dt, status.data(), path);
     for (std::size_t i = 0; i < count; ++i) {
       Walk& w = walks[i];
       const rk::SpringLaneContact<double>& b = block[i];
@@ -129,13 +130,17 @@ void run(Modes modes, const rk::SpringLaw<double>& law, std::size_t count, std::
 TEST_CASE("the law in lanes: bitwise the scalar call, every output, history and status", "[springs][lanes]") {
   Stats st;
   std::uint64_t seed = 20261225;
-  for (const HistoryTransport t : {HistoryTransport::exact, HistoryTransport::classical, HistoryTransport::project}) {
-    for (const rk::TwistCap cap : {rk::TwistCap::moment, rk::TwistCap::rate_sign}) {
-      for (const std::size_t count : {std::size_t{2}, std::size_t{37}, std::size_t{64}}) {
-        INFO("transport " << int(t) << ", twist cap " << int(cap) << ", " << count << " contacts");
-        run(rk::modes_of_law, law_of(t, true, cap), count, ++seed, 40, st);
-        run(rk::modes_of_law, law_of(t, false, cap), count, ++seed, 40, st);
-        run(rk::sliding_only, law_of(t, false, cap), count, ++seed, 40, st);
+  // generic: two lanes (SSE2); avx2: four where the CPU has AVX2 (else generic again)
+  for (const rk::SimdPath path : {rk::SimdPath::generic, rk::SimdPath::avx2}) {
+    for (const HistoryTransport t : {HistoryTransport::exact, HistoryTransport::classical, HistoryTransport::project}) {
+      for (const rk::TwistCap cap : {rk::TwistCap::moment, rk::TwistCap::rate_sign}) {
+        for (const std::size_t count : {std::size_t{2}, std::size_t{4}, std::size_t{39}, std::size_t{64}}) {
+          INFO("path " << int(path) << ", transport " << int(t) << ", twist cap " << int(cap) << ", " << count
+                       << " contacts");
+          run(rk::modes_of_law, law_of(t, true, cap), count, ++seed, 30, st, path);
+          run(rk::modes_of_law, law_of(t, false, cap), count, ++seed, 30, st, path);
+          run(rk::sliding_only, law_of(t, false, cap), count, ++seed, 30, st, path);
+        }
       }
     }
   }
@@ -148,12 +153,14 @@ TEST_CASE("the law in lanes: bitwise the scalar call, every output, history and 
 
 TEST_CASE("the law in lanes: an empty block and one contact", "[springs][lanes]") {
   rk::Status s = rk::Status::ok;
-  rk::spring_update_lanes(rk::modes_of_law, law_of(HistoryTransport::exact, true, rk::TwistCap::moment), nullptr, 0,
-                          0.01, &s);
-  CHECK(s == rk::Status::ok);
-  Stats st;
-  run(rk::modes_of_law, law_of(HistoryTransport::exact, true, rk::TwistCap::moment), 1, 7, 20, st);
-  CHECK(st.evaluations == 20);
+  for (const rk::SimdPath path : {rk::SimdPath::generic, rk::SimdPath::avx2}) {
+    rk::spring_update_lanes(rk::modes_of_law, law_of(HistoryTransport::exact, true, rk::TwistCap::moment), nullptr,
+                            0, 0.01, &s, path);
+    CHECK(s == rk::Status::ok);
+    Stats st;
+    run(rk::modes_of_law, law_of(HistoryTransport::exact, true, rk::TwistCap::moment), 1, 7, 20, st, path);
+    CHECK(st.evaluations == 20);
+  }
 }
 
 }  // namespace springs_lanes

@@ -1,7 +1,8 @@
 #pragma once
 /// @file detail/lanes.hpp
 /// @brief Internal (`detail`): `DoubleLanes<N>`, N doubles side by side (the GCC/Clang vector
-/// extension: one SSE2 register for N = 2), a scalar type the contact law's templates
+/// extension: one SSE2 register for N = 2, one AVX register for N = 4 in a function compiled for
+/// AVX2, springs_lanes.hpp), a scalar type the contact law's templates
 /// (springs.hpp) are instantiated for, so that one source computes N contacts at once. Every
 /// operation is the IEEE operation of each lane (no FMA: the lanes' products and sums are
 /// rounded as the scalar code's), so lane u computes bitwise what the code computes for a
@@ -36,6 +37,11 @@ struct LaneVectors<2> {
   typedef double D __attribute__((vector_size(16)));
   typedef std::int64_t I __attribute__((vector_size(16)));
 };
+template <>
+struct LaneVectors<4> {
+  typedef double D __attribute__((vector_size(32)));
+  typedef std::int64_t I __attribute__((vector_size(32)));
+};
 
 /// N lanes of a comparison: each all ones (true) or zero.
 template <int N>
@@ -45,10 +51,10 @@ struct LaneMask {
   LaneMask() = default;
   /// every lane `b` (the scalar code's constant flags: `bool sliding = false`)
   LaneMask(bool b) : m(V{} - V{} + (b ? -1 : 0)) {}  // NOLINT: implicit, as a bool
-  explicit LaneMask(V v) : m(v) {}
-  friend ROLLKIN_INLINE LaneMask operator!(LaneMask a) { return LaneMask(~a.m); }
-  friend ROLLKIN_INLINE LaneMask operator&(LaneMask a, LaneMask b) { return LaneMask(a.m & b.m); }
-  friend ROLLKIN_INLINE LaneMask operator|(LaneMask a, LaneMask b) { return LaneMask(a.m | b.m); }
+  explicit LaneMask(const V& v) : m(v) {}
+  friend ROLLKIN_INLINE LaneMask operator!(const LaneMask& a) { return LaneMask(~a.m); }
+  friend ROLLKIN_INLINE LaneMask operator&(const LaneMask& a, const LaneMask& b) { return LaneMask(a.m & b.m); }
+  friend ROLLKIN_INLINE LaneMask operator|(const LaneMask& a, const LaneMask& b) { return LaneMask(a.m | b.m); }
   /// lane u holds
   ROLLKIN_INLINE bool lane(int u) const { return m[u] != 0; }
 };
@@ -56,7 +62,7 @@ struct LaneMask {
 /// N doubles, each operation per lane (see the file comment).
 template <int N>
 struct DoubleLanes {
-  static_assert(N == 2, "rollkin: DoubleLanes has two lanes (SSE2)");
+  static_assert(N == 2 || N == 4, "rollkin: DoubleLanes has two lanes (SSE2) or four (AVX2)");
   using LaneBase = double;     ///< the scalar of each lane (types.hpp's lane_base_t)
   using Mask = LaneMask<N>;    ///< what a comparison gives (types.hpp's lane_mask_t)
   static constexpr int lanes = N;
@@ -65,45 +71,58 @@ struct DoubleLanes {
   DoubleLanes() = default;
   /// every lane x (the scalar code's constants and the law's coefficients)
   DoubleLanes(double x) : v(V{} + x) {}  // NOLINT: implicit, as a double
-  explicit DoubleLanes(V x) : v(x) {}
+  explicit DoubleLanes(const V& x) : v(x) {}
   ROLLKIN_INLINE double lane(int u) const { return v[u]; }
   ROLLKIN_INLINE void set_lane(int u, double x) { v[u] = x; }
 
-  friend ROLLKIN_INLINE DoubleLanes operator+(DoubleLanes a, DoubleLanes b) { return DoubleLanes(a.v + b.v); }
-  friend ROLLKIN_INLINE DoubleLanes operator-(DoubleLanes a, DoubleLanes b) { return DoubleLanes(a.v - b.v); }
-  friend ROLLKIN_INLINE DoubleLanes operator*(DoubleLanes a, DoubleLanes b) { return DoubleLanes(a.v * b.v); }
-  friend ROLLKIN_INLINE DoubleLanes operator/(DoubleLanes a, DoubleLanes b) { return DoubleLanes(a.v / b.v); }
-  friend ROLLKIN_INLINE DoubleLanes operator-(DoubleLanes a) { return DoubleLanes(-a.v); }
-  ROLLKIN_INLINE DoubleLanes& operator+=(DoubleLanes b) { v += b.v; return *this; }
-  ROLLKIN_INLINE DoubleLanes& operator-=(DoubleLanes b) { v -= b.v; return *this; }
-  ROLLKIN_INLINE DoubleLanes& operator*=(DoubleLanes b) { v *= b.v; return *this; }
-  ROLLKIN_INLINE DoubleLanes& operator/=(DoubleLanes b) { v /= b.v; return *this; }
-  friend ROLLKIN_INLINE Mask operator<(DoubleLanes a, DoubleLanes b) { return Mask(a.v < b.v); }
-  friend ROLLKIN_INLINE Mask operator>(DoubleLanes a, DoubleLanes b) { return Mask(a.v > b.v); }
-  friend ROLLKIN_INLINE Mask operator<=(DoubleLanes a, DoubleLanes b) { return Mask(a.v <= b.v); }
-  friend ROLLKIN_INLINE Mask operator>=(DoubleLanes a, DoubleLanes b) { return Mask(a.v >= b.v); }
-  friend ROLLKIN_INLINE Mask operator==(DoubleLanes a, DoubleLanes b) { return Mask(a.v == b.v); }
-  friend ROLLKIN_INLINE Mask operator!=(DoubleLanes a, DoubleLanes b) { return Mask(a.v != b.v); }
+  friend ROLLKIN_INLINE DoubleLanes operator+(const DoubleLanes& a, const DoubleLanes& b) { return DoubleLanes(a.v + b.v); }
+  friend ROLLKIN_INLINE DoubleLanes operator-(const DoubleLanes& a, const DoubleLanes& b) { return DoubleLanes(a.v - b.v); }
+  friend ROLLKIN_INLINE DoubleLanes operator*(const DoubleLanes& a, const DoubleLanes& b) { return DoubleLanes(a.v * b.v); }
+  friend ROLLKIN_INLINE DoubleLanes operator/(const DoubleLanes& a, const DoubleLanes& b) { return DoubleLanes(a.v / b.v); }
+  friend ROLLKIN_INLINE DoubleLanes operator-(const DoubleLanes& a) { return DoubleLanes(-a.v); }
+  ROLLKIN_INLINE DoubleLanes& operator+=(const DoubleLanes& b) { v += b.v; return *this; }
+  ROLLKIN_INLINE DoubleLanes& operator-=(const DoubleLanes& b) { v -= b.v; return *this; }
+  ROLLKIN_INLINE DoubleLanes& operator*=(const DoubleLanes& b) { v *= b.v; return *this; }
+  ROLLKIN_INLINE DoubleLanes& operator/=(const DoubleLanes& b) { v /= b.v; return *this; }
+  friend ROLLKIN_INLINE Mask operator<(const DoubleLanes& a, const DoubleLanes& b) { return Mask(a.v < b.v); }
+  friend ROLLKIN_INLINE Mask operator>(const DoubleLanes& a, const DoubleLanes& b) { return Mask(a.v > b.v); }
+  friend ROLLKIN_INLINE Mask operator<=(const DoubleLanes& a, const DoubleLanes& b) { return Mask(a.v <= b.v); }
+  friend ROLLKIN_INLINE Mask operator>=(const DoubleLanes& a, const DoubleLanes& b) { return Mask(a.v >= b.v); }
+  friend ROLLKIN_INLINE Mask operator==(const DoubleLanes& a, const DoubleLanes& b) { return Mask(a.v == b.v); }
+  friend ROLLKIN_INLINE Mask operator!=(const DoubleLanes& a, const DoubleLanes& b) { return Mask(a.v != b.v); }
 
   /// `c ? a : b` per lane, bit for bit
-  friend ROLLKIN_INLINE DoubleLanes select(Mask c, DoubleLanes a, DoubleLanes b) {
+  friend ROLLKIN_INLINE DoubleLanes select(const Mask& c, const DoubleLanes& a, const DoubleLanes& b) {
     typedef typename Mask::V I;
     return DoubleLanes(reinterpret_cast<V>((c.m & reinterpret_cast<I>(a.v)) | (~c.m & reinterpret_cast<I>(b.v))));
   }
   /// std::max(a, b) = (a < b) ? b : a per lane (the same lane for NaN and ±0)
-  friend ROLLKIN_INLINE DoubleLanes max(DoubleLanes a, DoubleLanes b) { return select(a < b, b, a); }
+  friend ROLLKIN_INLINE DoubleLanes max(const DoubleLanes& a, const DoubleLanes& b) { return select(a < b, b, a); }
   /// |x|: the sign bit cleared, as fabs
-  friend ROLLKIN_INLINE DoubleLanes abs(DoubleLanes x) {
+  friend ROLLKIN_INLINE DoubleLanes abs(const DoubleLanes& x) {
     typedef typename Mask::V I;
     return DoubleLanes(reinterpret_cast<V>(reinterpret_cast<I>(x.v) & (I{} - I{} + INT64_MAX)));
   }
-  /// correctly rounded, as std::sqrt (sqrtpd)
-  friend ROLLKIN_INLINE DoubleLanes sqrt(DoubleLanes x) { return DoubleLanes(__builtin_ia32_sqrtpd(x.v)); }
+  /// correctly rounded, as std::sqrt: sqrtpd (four lanes: on each half, the SSE2 builtin, which
+  /// needs no target attribute here)
+  friend ROLLKIN_INLINE DoubleLanes sqrt(const DoubleLanes& x) {
+    if constexpr (N == 2) {
+      return DoubleLanes(__builtin_ia32_sqrtpd(x.v));
+    } else {
+      typename LaneVectors<2>::D h[2];
+      __builtin_memcpy(h, &x.v, sizeof h);
+      h[0] = __builtin_ia32_sqrtpd(h[0]);
+      h[1] = __builtin_ia32_sqrtpd(h[1]);
+      DoubleLanes r;
+      __builtin_memcpy(&r.v, h, sizeof h);
+      return r;
+    }
+  }
   // The functions of the law's rare paths (outside its series ranges, which send a lane to the
   // scalar law: rotations.hpp): per lane, std's.
-  friend DoubleLanes cos(DoubleLanes x) { return per_lane(x, [](double a) { return std::cos(a); }); }
-  friend DoubleLanes sin(DoubleLanes x) { return per_lane(x, [](double a) { return std::sin(a); }); }
-  friend DoubleLanes atan2(DoubleLanes y, DoubleLanes x) {
+  friend DoubleLanes cos(const DoubleLanes& x) { return per_lane(x, [](double a) { return std::cos(a); }); }
+  friend DoubleLanes sin(const DoubleLanes& x) { return per_lane(x, [](double a) { return std::sin(a); }); }
+  friend DoubleLanes atan2(const DoubleLanes& y, const DoubleLanes& x) {
     DoubleLanes r;
     for (int u = 0; u < N; ++u) r.v[u] = std::atan2(y.v[u], x.v[u]);
     return r;
@@ -111,7 +130,7 @@ struct DoubleLanes {
 
  private:
   template <class F>
-  static DoubleLanes per_lane(DoubleLanes x, F f) {
+  static DoubleLanes per_lane(const DoubleLanes& x, F f) {
     DoubleLanes r;
     for (int u = 0; u < N; ++u) r.v[u] = f(x.v[u]);
     return r;
@@ -121,18 +140,26 @@ struct DoubleLanes {
 /// The lanes f(0), f(1), ... as one DoubleLanes.
 template <int N, class F>
 ROLLKIN_INLINE DoubleLanes<N> gather_lanes(F f) {
-  return DoubleLanes<N>(typename DoubleLanes<N>::V{f(0), f(1)});
+  if constexpr (N == 2) {
+    return DoubleLanes<N>(typename DoubleLanes<N>::V{f(0), f(1)});
+  } else {
+    return DoubleLanes<N>(typename DoubleLanes<N>::V{f(0), f(1), f(2), f(3)});
+  }
 }
 
 /// any lane holds
 template <int N>
-ROLLKIN_INLINE bool any(LaneMask<N> c) {
-  return (c.m[0] | c.m[1]) != 0;
+ROLLKIN_INLINE bool any(const LaneMask<N>& c) {
+  if constexpr (N == 2) {
+    return (c.m[0] | c.m[1]) != 0;
+  } else {
+    return ((c.m[0] | c.m[1]) | (c.m[2] | c.m[3])) != 0;
+  }
 }
 
 /// `c ? a : b` per lane on Eigen vectors of lanes (one mask for every entry).
 template <int N, int R>
-ROLLKIN_INLINE Eigen::Matrix<DoubleLanes<N>, R, 1> select(LaneMask<N> c, const Eigen::Matrix<DoubleLanes<N>, R, 1>& a,
+ROLLKIN_INLINE Eigen::Matrix<DoubleLanes<N>, R, 1> select(const LaneMask<N>& c, const Eigen::Matrix<DoubleLanes<N>, R, 1>& a,
                                                          const Eigen::Matrix<DoubleLanes<N>, R, 1>& b) {
   Eigen::Matrix<DoubleLanes<N>, R, 1> r;
   for (int i = 0; i < R; ++i) r(i) = select(c, a(i), b(i));
@@ -156,5 +183,13 @@ struct NumTraits<rollkin::detail::DoubleLanes<N>> : GenericNumTraits<double> {
   static inline L highest() { return L(std::numeric_limits<double>::max()); }
   static inline L lowest() { return L(std::numeric_limits<double>::lowest()); }
 };
+namespace internal {
+/// Fixed-size vectors of lanes take no alignment of Eigen's: each entry is aligned as its vector
+/// type (Eigen's 16 would be below the 32 of four lanes, which Clang rejects).
+template <int N, int Size>
+struct compute_default_alignment<rollkin::detail::DoubleLanes<N>, Size> {
+  enum { value = 0 };
+};
+}  // namespace internal
 }  // namespace Eigen
 #endif
