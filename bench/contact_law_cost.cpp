@@ -133,7 +133,10 @@ __attribute__((noinline)) void run_law(std::vector<Pair<Dim>>& ps, const Law& la
           for (std::size_t u = 0; u < nb; ++u) {
             Pair<3>& p = ps[k0 + u];
             if (!p.h.touching) p.h.s = rollkin::SpringHistory<double, 3>{};
-            b[u].c = rollkin::SphereContact<double, 3>::unchecked(Vec<3>::Zero(), p.l, p.ri, p.rj);
+            b[u].x_p = Vec<3>::Zero();
+            b[u].x_q = p.l;
+            b[u].rho_p = p.ri;
+            b[u].rho_q = p.rj;
             b[u].step = rollkin::PairMotion<double, 3>{Vec<3>::Zero(), p.dv * dt, p.wi * dt, p.wj * dt};
             b[u].rot_p = &p.qi;
             b[u].rot_q = &p.qj;

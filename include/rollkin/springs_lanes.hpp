@@ -20,11 +20,16 @@
 ROLLKIN_BEGIN_NAMESPACE
 
 /// @brief One contact of a block for `spring_update_lanes`: the arguments of the scalar
-/// `spring_update_unchecked` with the step rotations given (the history and the response by
-/// pointer: the law updates `*h` and writes `*out`).
+/// `spring_update_unchecked` with the step rotations given, the contact as the arguments of
+/// `SphereContact::unchecked` (computed in the lanes), the history and the response by pointer
+/// (the law updates `*h` and writes `*out`).
 template <class Scalar>
 struct SpringLaneContact {
-  SphereContact<Scalar, 3> c;         ///< the contact at the end of the step
+  Vec<Scalar, 3> x_p = Vec<Scalar, 3>::Zero();  ///< centre of p at the end of the step
+  Vec<Scalar, 3> x_q = Vec<Scalar, 3>::UnitX(); ///< centre of q at the end of the step
+  Scalar rho_p = Scalar(0.5), rho_q = Scalar(0.5);  ///< radii
+  /// `SphereContact<Scalar, 3>::unchecked(x_p, x_q, rho_p, rho_q)`
+  SphereContact<Scalar, 3> contact() const { return SphereContact<Scalar, 3>::unchecked(x_p, x_q, rho_p, rho_q); }
   PairMotion<Scalar, 3> step;         ///< the step's motion
   const StepRotation<Scalar, 3>* rot_p = nullptr;  ///< `step_rotation(step.dth_p)`
   const StepRotation<Scalar, 3>* rot_q = nullptr;  ///< `step_rotation(step.dth_q)`
@@ -39,7 +44,8 @@ namespace detail {
 template <class Modes>
 ROLLKIN_INLINE Status spring_lane_scalar(Modes modes, const SpringLaw<double>& law, const SpringLaneContact<double>& k,
                                          double dt) {
-  return spring_update_unchecked<double, 3>(modes, law, k.c, k.step, *k.rot_p, *k.rot_q, dt, k.m_eff, *k.h, *k.out);
+  return spring_update_unchecked<double, 3>(modes, law, k.contact(), k.step, *k.rot_p, *k.rot_q, dt, k.m_eff, *k.h,
+                                            *k.out);
 }
 
 #if ROLLKIN_HAVE_LANES
@@ -57,19 +63,13 @@ ROLLKIN_INLINE void spring_lanes(Modes, const SpringLaw<double>& law, const Spri
     for (int d = 0; d < 3; ++d) v(d) = lanes([&](const SpringLaneContact<double>& k) { return get(k)(d); });
     return v;
   };
-  SphereGeometry<L, 3> g;
+  Arr<L, 3> xp, xq;  // the geometry in the lanes: SphereContact::unchecked's arithmetic
   for (std::size_t d = 0; d < 3; ++d) {
-    g.x_p[d] = lanes([&](const auto& k) { return k.c.geometry().x_p[d]; });
-    g.x_q[d] = lanes([&](const auto& k) { return k.c.geometry().x_q[d]; });
-    g.n[d] = lanes([&](const auto& k) { return k.c.geometry().n[d]; });
-    g.r_p[d] = lanes([&](const auto& k) { return k.c.geometry().r_p[d]; });
-    g.r_q[d] = lanes([&](const auto& k) { return k.c.geometry().r_q[d]; });
+    xp[d] = lanes([&](const auto& k) { return k.x_p(Eigen::Index(d)); });
+    xq[d] = lanes([&](const auto& k) { return k.x_q(Eigen::Index(d)); });
   }
-  g.rho_p = lanes([](const auto& k) { return k.c.geometry().rho_p; });
-  g.rho_q = lanes([](const auto& k) { return k.c.geometry().rho_q; });
-  g.ell = lanes([](const auto& k) { return k.c.geometry().ell; });
-  g.reff = lanes([](const auto& k) { return k.c.geometry().reff; });
-  g.coupling = lanes([](const auto& k) { return k.c.geometry().coupling; });
+  const SphereGeometry<L, 3> g = sphere_geometry<L, 3>(xp, xq, lanes([](const auto& k) { return k.rho_p; }),
+                                                       lanes([](const auto& k) { return k.rho_q; }));
   PairMotion<L, 3> m;
   m.du_p = lanes3([](const auto& k) -> const auto& { return k.step.du_p; });
   m.du_q = lanes3([](const auto& k) -> const auto& { return k.step.du_q; });
@@ -141,7 +141,7 @@ __attribute__((target("avx2"), flatten)) inline void spring_block_avx2(Modes mod
 
 }  // namespace detail
 
-/// @brief `spring_update_unchecked(modes, law, b[i].c, b[i].step, *b[i].rot_p, *b[i].rot_q, dt,
+/// @brief `spring_update_unchecked(modes, law, b[i].contact(), b[i].step, *b[i].rot_p, *b[i].rot_q, dt,
 /// b[i].m_eff, *b[i].h, *b[i].out)` for i < count, two contacts at a time in SSE2 lanes: every
 /// output and history bitwise the scalar call's, `status[i]` its status (theory §13; the law's
 /// equations as springs.hpp cites them). The contacts' histories must be distinct objects.

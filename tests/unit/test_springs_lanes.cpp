@@ -92,11 +92,15 @@ void run(Modes modes, const rk::SpringLaw<double>& law, std::size_t count, std::
       const V3 l = w.xq + du_q - w.xp;
       const V3 xq_new = w.xp + (w.rp + w.rq - 0.02 - 0.01 * std::sin(0.3 * k + double(i))) * l / l.norm();
       rk::SpringLaneContact<double>& b = block[i];
-      b.c = rk::SphereContact<double, 3>::unchecked(w.xp, xq_new, w.rp, w.rq);
+      b.x_p = w.xp;
+      b.x_q = xq_new;
+      b.rho_p = w.rp;
+      b.rho_q = w.rq;
+      const auto c = rk::SphereContact<double, 3>::unchecked(w.xp, xq_new, w.rp, w.rq);
       b.step = rk::PairMotion<double, 3>{du_p, V3(xq_new - w.xq), dth_p, dth_q};
       w.xq = xq_new;
       if ((k + int(i)) % 17 == 0) w.h_scalar = w.h_lanes = rk::SpringHistory<double, 3>{};  // anew
-      if (k == 5 && i % 7 == 2) w.h_scalar.n = w.h_lanes.n = -b.c.n();  // opposite normals
+      if (k == 5 && i % 7 == 2) w.h_scalar.n = w.h_lanes.n = -c.n();  // opposite normals
       if (k == 6 && i % 11 == 4) b.step.du_q(1) = std::numeric_limits<double>::quiet_NaN();
       rot_p[i] = rk::step_rotation(b.step.dth_p);
       rot_q[i] = rk::step_rotation(b.step.dth_q);
@@ -112,8 +116,9 @@ void run(Modes modes, const rk::SpringLaw<double>& law, std::size_t count, std::
       Walk& w = walks[i];
       const rk::SpringLaneContact<double>& b = block[i];
       rk::SpringResponse<double, 3> o;
-      const rk::Status s =
-          rk::spring_update_unchecked(modes, law, b.c, b.step, rot_p[i], rot_q[i], dt, w.m_eff, w.h_scalar, o);
+      const rk::Status s = rk::spring_update_unchecked(
+          modes, law, rk::SphereContact<double, 3>::unchecked(b.x_p, b.x_q, b.rho_p, b.rho_q), b.step, rot_p[i],
+          rot_q[i], dt, w.m_eff, w.h_scalar, o);
       INFO("contact " << i << " of " << count << ", step " << k << ", status " << rk::status_name(s));
       REQUIRE(status[i] == s);
       REQUIRE(same_response(out_lanes[i], o));
