@@ -15,7 +15,11 @@
 # encoding, three-operand SSE, no FMA: the same floating-point operations, fewer register
 # copies), with each run's digest of the final histories compared to the plain build's (equal:
 # the same bits), and built with -DSLIDING_ONLY (rolling and twisting off, their arithmetic compiled
-# out: rollkin::sliding_only), its digests compared likewise. Needs g++, Eigen and valgrind.
+# out: rollkin::sliding_only), its digests compared likewise. Last, 3D with the step rotations
+# given (as the driver passes them): one pair at a time, and the same pairs in blocks through
+# spring_update_lanes (-DLANES, ROLLKIN_BENCH_LANES=1: four in AVX2 lanes, and with
+# ROLLKIN_SIMD=generic two in SSE2 lanes), each digest compared with the one-at-a-time run's.
+# Needs g++, Eigen and valgrind.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 old="${1:-b3aecdb}"
@@ -31,6 +35,8 @@ cxx=(g++ -std=c++17 -O3 -DNDEBUG -fno-math-errno -isystem /usr/include/eigen3 -I
 "${cxx[@]}" -mavx -mno-fma -I "$root/examples/dem" "$root/bench/contact_law_cost.cpp" -o "$work/vex"
 "${cxx[@]}" -DSLIDING_ONLY -I "$root/examples/dem" "$root/bench/contact_law_cost.cpp" -o "$work/tag"
 "${cxx[@]}" -DSLIDING_ONLY -mavx -mno-fma -I "$root/examples/dem" "$root/bench/contact_law_cost.cpp" -o "$work/tagvex"
+"${cxx[@]}" -DLANES -I "$root/examples/dem" "$root/bench/contact_law_cost.cpp" -o "$work/lanes"
+"${cxx[@]}" -DLANES -DSLIDING_ONLY -I "$root/examples/dem" "$root/bench/contact_law_cost.cpp" -o "$work/lanestag"
 "${cxx[@]}" -I "$work/old" -DOLD_LAW "$root/bench/contact_law_cost.cpp" -o "$work/old1"
 "${cxx[@]}" -I "$work/old" -DOLD_LANES "$root/bench/contact_law_cost.cpp" -o "$work/old2"
 count() {  # binary, args...: Ir per evaluation
@@ -82,4 +88,22 @@ for dim in 2 3; do
     else line+=" (DIGESTS DIFFER from $ref off),"; fi
   done
   echo "${line%,}"
+done
+echo "3D exact, the step rotations given: one pair at a time, and in blocks in lanes (spring_update_lanes):"
+for mode in off on tag; do
+  b=lanes
+  args=(3 off exact given)
+  [[ $mode == on ]] && args=(3 on exact given)
+  [[ $mode == tag ]] && b=lanestag
+  one=$(count "$work/$b" "${args[@]}")
+  cp "$work/digest.$b.${args[*]}" "$work/digest.one"
+  line="$mode: one at a time $one"
+  for path in avx2 generic; do
+    ir=$(ROLLKIN_BENCH_LANES=1 ROLLKIN_SIMD=$path count "$work/$b" "${args[@]}")
+    same=$(cmp -s "$work/digest.one" "$work/digest.$b.${args[*]}" && echo "same bits" || echo "DIGESTS DIFFER")
+    lanes=4
+    [[ $path == generic ]] && lanes=2
+    line+=", $lanes lanes $ir ($same)"
+  done
+  echo "$line"
 done

@@ -114,10 +114,7 @@ ROLLKIN_INLINE Vec<S, D> project_rescale(const Vec<S, D>& h, const Vec<S, D>& n)
   const S mag2 = norm2<S, D>(h);
   const Vec<S, D> p = h - dot_of<S, D>(h, n) * n;
   const S p2 = norm2<S, D>(p);
-  const auto nonzero = p2 > S(0);
-  Vec<S, D> r = Vec<S, D>::Zero();
-  if (any(nonzero)) r = select(nonzero, Vec<S, D>(p * sqrt(mag2 / p2)), r);
-  return r;
+  return select(p2 > S(0), Vec<S, D>(p * sqrt(mag2 / p2)), Vec<S, D>(Vec<S, D>::Zero()));
 }
 
 /// Carries the stored springs of h from h.n (n itself for a new contact) to n and computes the
@@ -143,8 +140,9 @@ ROLLKIN_INLINE Status spring_carry(HistoryTransport transport, const Vec<S, D>& 
     out.rho = rolling ? project_rescale<S, D>(h.rolling, n) : Vec<S, D>::Zero();
     return Status::ok;
   }
-  Vec<S, D> n_old = select(norm2<S, D>(h.n) == S(0), n, h.n);
-  if (rare_exit(opposite<S, D>(n_old, n), n_old)) return Status::opposite_normals;
+  const Vec<S, D> n_old = select(norm2<S, D>(h.n) == S(0), n, h.n);
+  const auto opposite_lanes = opposite<S, D>(n_old, n);
+  if (rare_exit(opposite_lanes)) return Status::opposite_normals;  // (lanes: below)
   if constexpr (D == 2) {
     (void)rotation;
     (void)rotations;
@@ -177,6 +175,7 @@ ROLLKIN_INLINE Status spring_carry(HistoryTransport transport, const Vec<S, D>& 
     out.xi = mat_apply<S, 3>(R, h.tangential);
     out.rho = rolling ? mat_apply<S, 3>(R, h.rolling) : Vec<S, 3>::Zero();
   }
+  rare_exit(opposite_lanes, out.d);  // lanes with opposite normals: d is NaN
   return Status::ok;
 }
 
