@@ -114,7 +114,10 @@ ROLLKIN_INLINE Vec<S, D> project_rescale(const Vec<S, D>& h, const Vec<S, D>& n)
   const S mag2 = norm2<S, D>(h);
   const Vec<S, D> p = h - dot_of<S, D>(h, n) * n;
   const S p2 = norm2<S, D>(p);
-  return select(p2 > S(0), Vec<S, D>(p * sqrt(mag2 / p2)), Vec<S, D>(Vec<S, D>::Zero()));
+  const auto nonzero = p2 > S(0);
+  Vec<S, D> r = Vec<S, D>::Zero();
+  if (any(nonzero)) r = select(nonzero, Vec<S, D>(p * sqrt(mag2 / p2)), r);
+  return r;
 }
 
 /// Carries the stored springs of h from h.n (n itself for a new contact) to n and computes the
