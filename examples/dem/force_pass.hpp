@@ -2,13 +2,17 @@
 // Pass 1 of the driver's force loop (System::compute_forces, system_forces.hpp): the rows of the
 // neighbour list, each touching pair's force computed once by the row owner (contact_law.hpp:
 // rollkin's spring_update_unchecked, one pair at a time; 3D spheres with the two bodies' step
-// rotations of System's buffer), i's side summed directly, j's side written to its slot.
+// rotations of System's buffer, the touching pairs queued and evaluated in blocks in lanes by
+// rollkin::spring_update_lanes: the same bits), i's side summed, j's side written to its slot,
+// every sum in the order of the entries.
 #include "candidates.hpp"
 #include "contact_law.hpp"
 #include "neighbour_list.hpp"
 #include "shapes/ellipse_law.hpp"
 #include "shapes/oval_law.hpp"
 #include "types.hpp"
+
+#include <rollkin/springs_lanes.hpp>
 
 #include <cmath>
 #include <cstddef>
@@ -64,6 +68,24 @@ struct RowsPass {
   /// twisting are off and compiled out (contact_law.hpp; disks and spheres).
   template <bool Diag, bool OnlyCandidates, bool Ellipses = false, bool Off = false>
   void run(std::size_t i0, std::size_t i1, const M& L, const V* shift, BlockSums& out) {
+    // 3D spheres: the touching pairs queued (the walk as below), the law in lanes on the queue
+    // (flushed after a row once it holds kFlush pairs, and when full), then each pair's result
+    // applied in the queue's order: the entries' order, so every sum the same bits
+    constexpr bool kQueued = Dim == 3 && !Ellipses;
+    constexpr std::size_t kCap = kQueued ? 64 : 1, kFlush = 32;
+    struct Queued {
+      Entry<Dim>* e;
+      std::size_t i;
+      V l;
+    };
+    Queued queue[kCap];
+    rollkin::SpringLaneContact<double> lane[kCap];
+    rollkin::SpringResponse<double, 3> resp[kCap];
+    rollkin::Status lane_status[kCap];
+    std::size_t nq = 0;
+    std::size_t acc_row = i0;  // the first row whose sums are not written yet (queued)
+    V acc_f = V::Zero();
+    R acc_t = R::Zero();
     M sig = M::Zero();
     double fc = 0;
     std::size_t nc = 0;
@@ -84,6 +106,48 @@ struct RowsPass {
     const shapes::Ellipsoid<Dim>* const shape = bodies;
     const shapes::OvalBody* const oval = ovals;
     const rollkin::StepRotation<double, Dim>* const rot = rots;
+    // a touching pair's result taken into the sums: j's side, i's side (fi_, ti_), the stress
+    auto apply = [&](Entry<Dim>& e, const ContactForce<Dim>& c, const V& l, V& fi_, R& ti_) DEM_LAMBDA_INLINE {
+      JSide<Dim>& js = jsides[static_cast<std::size_t>(e.slot)];
+      js.f = c.f;
+      js.t = c.tj;
+      fi_ -= c.f;
+      ti_ += c.ti;
+      sig.noalias() += c.f * l.transpose();
+      if constexpr (Diag) fc += c.f.norm();
+      ++nc;
+    };
+    auto refused = [&](rollkin::Status st, std::size_t i_, std::size_t j_) DEM_LAMBDA_INLINE {
+      if (st != rollkin::Status::ok && out.status == rollkin::Status::ok) {
+        out.status = st;
+        out.bad_i = static_cast<std::int64_t>(i_);
+        out.bad_j = static_cast<std::int64_t>(j_);
+      }
+    };
+    // the queue evaluated in lanes and applied in its order; the rows before `upto` complete
+    auto flush = [&](std::size_t upto) {
+      if constexpr (kQueued) {
+        rollkin::spring_update_lanes(rollkin::SpringModes<Off>{}, lw, lane, nq, step, lane_status);
+        for (std::size_t u = 0; u < nq; ++u) {
+          const Queued& q = queue[u];
+          for (; acc_row < q.i; ++acc_row, acc_f = V::Zero(), acc_t = R::Zero()) {
+            fs[acc_row] = acc_f;
+            ts[acc_row] = acc_t;
+          }
+          ContactForce<Dim> c;  // as contact_force: zero when the law refuses
+          if (lane_status[u] == rollkin::Status::ok) take_response<Dim>(resp[u], q.e->h, c);
+          refused(lane_status[u], q.i, static_cast<std::size_t>(q.e->j));
+          apply(*q.e, c, q.l, acc_f, acc_t);
+        }
+        nq = 0;
+        for (; acc_row < upto; ++acc_row, acc_f = V::Zero(), acc_t = R::Zero()) {
+          fs[acc_row] = acc_f;
+          ts[acc_row] = acc_t;
+        }
+      } else {
+        (void)upto;
+      }
+    };
     for (std::size_t i = i0; i < i1; ++i) {
       V fi = V::Zero();
       R ti = R::Zero();
@@ -121,27 +185,26 @@ struct RowsPass {
               out.bad_i = static_cast<std::int64_t>(i);
               out.bad_j = static_cast<std::int64_t>(j);
             }
+          } else if constexpr (kQueued) {  // contact_force's arguments, queued (the two bodies'
+            if (nq == kCap) flush(i);        // step rotations, once per particle)
+            if (!e.h.touching) e.h.s = rollkin::SpringHistory<double, Dim>{};
+            rollkin::SpringLaneContact<double>& q = lane[nq];
+            q.x_p = V::Zero();
+            q.x_q = l;
+            q.rho_p = ri;
+            q.rho_q = rad_[j];
+            q.step = rollkin::PairMotion<double, Dim>{V::Zero(), dv * step, ws[i] * step, ws[j] * step};
+            q.rot_p = &rot[i];
+            q.rot_q = &rot[j];
+            q.m_eff = e.meff;
+            q.h = &e.h.s;
+            q.out = &resp[nq];
+            queue[nq++] = Queued{&e, i, l};
+            return !(r2 >= (rs + cs) * (rs + cs));
           } else {
-            rollkin::Status st;
-            if constexpr (Dim == 3)  // the two bodies' step rotations, once per particle
-              st = contact_force<3, Off>(l, ri, rad_[j], dv, ws[i], ws[j], rot[i], rot[j], e.meff,
-                                         lw, step, e.h, c);
-            else
-              st = contact_force<2, Off>(l, ri, rad_[j], dv, ws[i], ws[j], e.meff, lw, step, e.h, c);
-            if (st != rollkin::Status::ok && out.status == rollkin::Status::ok) {
-              out.status = st;
-              out.bad_i = static_cast<std::int64_t>(i);
-              out.bad_j = static_cast<std::int64_t>(j);
-            }
+            refused(contact_force<2, Off>(l, ri, rad_[j], dv, ws[i], ws[j], e.meff, lw, step, e.h, c), i, j);
           }
-          JSide<Dim>& js = jsides[static_cast<std::size_t>(e.slot)];
-          js.f = c.f;
-          js.t = c.tj;
-          fi -= c.f;
-          ti += c.ti;
-          sig.noalias() += c.f * l.transpose();
-          if constexpr (Diag) fc += c.f.norm();
-          ++nc;
+          apply(e, c, l, fi, ti);
         }
         return !(r2 >= (rs + cs) * (rs + cs));  // as the touching test (a NaN is kept)
       };
@@ -161,9 +224,14 @@ struct RowsPass {
         }
         cend[i] = static_cast<std::int32_t>(m);
       }
-      fs[i] = fi;
-      ts[i] = ti;
+      if constexpr (kQueued) {
+        if (nq >= kFlush) flush(i + 1);
+      } else {
+        fs[i] = fi;
+        ts[i] = ti;
+      }
     }
+    flush(i1);
     out.sig = sig;
     out.fc = fc;
     out.nc = nc;

@@ -19,6 +19,11 @@
 
 namespace {
 namespace springs_lanes {
+#if defined(ROLLKIN_TEST_SANITIZED) && ROLLKIN_TEST_SANITIZED
+constexpr int kSteps = 8;  // the asan preset: a quarter of the walks' steps (every case still met)
+#else
+constexpr int kSteps = 30;
+#endif
 namespace rk = rollkin;
 using rk::HistoryTransport;
 using V3 = rk::Vec<double, 3>;
@@ -142,9 +147,9 @@ TEST_CASE("the law in lanes: bitwise the scalar call, every output, history and 
         for (const std::size_t count : {std::size_t{2}, std::size_t{4}, std::size_t{39}, std::size_t{64}}) {
           INFO("path " << int(path) << ", transport " << int(t) << ", twist cap " << int(cap) << ", " << count
                        << " contacts");
-          run(rk::modes_of_law, law_of(t, true, cap), count, ++seed, 30, st, path);
-          run(rk::modes_of_law, law_of(t, false, cap), count, ++seed, 30, st, path);
-          run(rk::sliding_only, law_of(t, false, cap), count, ++seed, 30, st, path);
+          run(rk::modes_of_law, law_of(t, true, cap), count, ++seed, kSteps, st, path);
+          run(rk::modes_of_law, law_of(t, false, cap), count, ++seed, kSteps, st, path);
+          run(rk::sliding_only, law_of(t, false, cap), count, ++seed, kSteps, st, path);
         }
       }
     }
