@@ -1,8 +1,9 @@
 #pragma once
 /// @file springs_lanes.hpp
 /// @brief springs.hpp's contact law on a block of sphere contacts at once (3D, double, the step
-/// rotations given; theory §13): `spring_update_lanes` evaluates the contacts two by two in SSE2
-/// lanes, each lane bitwise `spring_update_unchecked(modes, law, c, step, rot_p, rot_q, dt,
+/// rotations given; theory §13): `spring_update_lanes` evaluates the contacts eight at a time in
+/// AVX-512 lanes (g++), four in AVX2 lanes or two in SSE2 lanes, as the CPU and ROLLKIN_SIMD
+/// allow, each lane bitwise `spring_update_unchecked(modes, law, c, step, rot_p, rot_q, dt,
 /// m_eff, h, out)`. The lanes run the same templates as the scalar call (`sphere_spring_kernel`
 /// instantiated for `detail::DoubleLanes`, detail/lanes.hpp); a lane whose contact takes a rare
 /// path of the law (a rotation outside the series of `quat_of` / `rotvec_of`, opposite normals,
@@ -136,13 +137,32 @@ __attribute__((target("avx2"), flatten)) inline void spring_block_avx2(Modes mod
   for (; i + 2 <= count; i += 2) spring_lanes<2>(modes, law, b + i, dt, status + i);
   for (; i < count; ++i) status[i] = spring_lane_scalar(modes, law, b[i], dt);
 }
+#if defined(__GNUC__) && !defined(__clang__)
+#define ROLLKIN_LANES_AVX512 1
+/// The block eight contacts at a time (g++ only), compiled for AVX-512 with contraction off:
+/// AVX-512F brings FMA, and g++ decides contraction per function after inlining (Clang
+/// contracts in its front end); the rest four, two at a time and alone.
+template <class Modes>
+__attribute__((target("avx512f,avx512vl,avx512dq,avx2"), flatten, optimize("fp-contract=off"))) inline void
+spring_block_avx512(Modes modes, const SpringLaw<double>& law, const SpringLaneContact<double>* b, std::size_t count,
+                    double dt, Status* status) {
+  std::size_t i = 0;
+  for (; i + 8 <= count; i += 8) spring_lanes<8>(modes, law, b + i, dt, status + i);
+  for (; i + 4 <= count; i += 4) spring_lanes<4>(modes, law, b + i, dt, status + i);
+  for (; i + 2 <= count; i += 2) spring_lanes<2>(modes, law, b + i, dt, status + i);
+  for (; i < count; ++i) status[i] = spring_lane_scalar(modes, law, b[i], dt);
+}
+#else
+#define ROLLKIN_LANES_AVX512 0
+#endif
 #endif
 #endif
 
 }  // namespace detail
 
 /// @brief `spring_update_unchecked(modes, law, b[i].contact(), b[i].step, *b[i].rot_p, *b[i].rot_q, dt,
-/// b[i].m_eff, *b[i].h, *b[i].out)` for i < count, two contacts at a time in SSE2 lanes: every
+/// b[i].m_eff, *b[i].h, *b[i].out)` for i < count, several contacts at a time in lanes (8 with
+/// AVX-512 built by g++, 4 with AVX2, else 2 with SSE2; `path` or ROLLKIN_SIMD narrows it): every
 /// output and history bitwise the scalar call's, `status[i]` its status (theory §13; the law's
 /// equations as springs.hpp cites them). The contacts' histories must be distinct objects.
 /// The preconditions of `spring_update_unchecked` (debug builds assert them per contact).
@@ -155,7 +175,14 @@ ROLLKIN_INLINE void spring_update_lanes(Modes modes, const SpringLaw<double>& la
     ROLLKIN_ASSERT((detail::spring_unchecked_precondition(law, dt, b[i].m_eff, *b[i].h)),
                    "rollkin::spring_update_lanes: invalid law, dt, m_eff or stored normal");
 #if ROLLKIN_SIMD_DISPATCH
-  if (detail::resolve_simd_path(path) != SimdPath::generic) {
+  const SimdPath p = detail::resolve_simd_path(path);
+#if ROLLKIN_LANES_AVX512
+  if (p == SimdPath::avx512) {
+    detail::spring_block_avx512(modes, law, b, count, dt, status);
+    return;
+  }
+#endif
+  if (p != SimdPath::generic) {
     detail::spring_block_avx2(modes, law, b, count, dt, status);
     return;
   }

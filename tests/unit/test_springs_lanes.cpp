@@ -1,5 +1,5 @@
-// springs_lanes.hpp: the contact law on blocks of sphere contacts, two at a time in SSE2 lanes
-// and four in AVX2 lanes where the CPU has them (3D, double, the step rotations given; theory §13): every output (force, torques, fn, the three
+// springs_lanes.hpp: the contact law on blocks of sphere contacts, two at a time in SSE2 lanes,
+// four in AVX2 and eight in AVX-512 lanes (g++) where the CPU has them (3D, double, the step rotations given; theory §13): every output (force, torques, fn, the three
 // limit flags), every history and every status bitwise the scalar spring_update_unchecked's,
 // along seeded random walks of many contacts at once: rolling and twisting on and off (and
 // `sliding_only`), every transport, sliding/rolling/twisting at their limits and not, contacts
@@ -140,8 +140,9 @@ void run(Modes modes, const rk::SpringLaw<double>& law, std::size_t count, std::
 TEST_CASE("the law in lanes: bitwise the scalar call, every output, history and status", "[springs][lanes]") {
   Stats st;
   std::uint64_t seed = 20261225;
-  // generic: two lanes (SSE2); avx2: four where the CPU has AVX2 (else generic again)
-  for (const rk::SimdPath path : {rk::SimdPath::generic, rk::SimdPath::avx2}) {
+  // generic: two lanes (SSE2); avx2: four where the CPU has AVX2; avx512: eight (g++) where it has
+  // AVX-512 (else the widest below)
+  for (const rk::SimdPath path : {rk::SimdPath::generic, rk::SimdPath::avx2, rk::SimdPath::avx512}) {
     for (const HistoryTransport t : {HistoryTransport::exact, HistoryTransport::classical, HistoryTransport::project}) {
       for (const rk::TwistCap cap : {rk::TwistCap::moment, rk::TwistCap::rate_sign}) {
         for (const std::size_t count : {std::size_t{2}, std::size_t{4}, std::size_t{39}, std::size_t{64}}) {

@@ -1,8 +1,8 @@
 #pragma once
 /// @file detail/lanes.hpp
 /// @brief Internal (`detail`): `DoubleLanes<N>`, N doubles side by side (the GCC/Clang vector
-/// extension: one SSE2 register for N = 2, one AVX register for N = 4 in a function compiled for
-/// AVX2, springs_lanes.hpp), a scalar type the contact law's templates
+/// extension: one SSE2 register for N = 2, one AVX register for N = 4 and one AVX-512 register for
+/// N = 8 in functions compiled for those, springs_lanes.hpp), a scalar type the contact law's templates
 /// (springs.hpp) are instantiated for, so that one source computes N contacts at once. Every
 /// operation is the IEEE operation of each lane (no FMA: the lanes' products and sums are
 /// rounded as the scalar code's), so lane u computes bitwise what the code computes for a
@@ -13,6 +13,7 @@
 
 #include <Eigen/Core>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 
@@ -42,6 +43,11 @@ struct LaneVectors<4> {
   typedef double D __attribute__((vector_size(32)));
   typedef std::int64_t I __attribute__((vector_size(32)));
 };
+template <>
+struct LaneVectors<8> {
+  typedef double D __attribute__((vector_size(64)));
+  typedef std::int64_t I __attribute__((vector_size(64)));
+};
 
 /// N lanes of a comparison: each all ones (true) or zero.
 template <int N>
@@ -62,7 +68,7 @@ struct LaneMask {
 /// N doubles, each operation per lane (see the file comment).
 template <int N>
 struct DoubleLanes {
-  static_assert(N == 2 || N == 4, "rollkin: DoubleLanes has two lanes (SSE2) or four (AVX2)");
+  static_assert(N == 2 || N == 4 || N == 8, "rollkin: DoubleLanes has 2 lanes (SSE2), 4 (AVX2) or 8 (AVX-512)");
   using LaneBase = double;     ///< the scalar of each lane (types.hpp's lane_base_t)
   using Mask = LaneMask<N>;    ///< what a comparison gives (types.hpp's lane_mask_t)
   static constexpr int lanes = N;
@@ -109,10 +115,9 @@ struct DoubleLanes {
     if constexpr (N == 2) {
       return DoubleLanes(__builtin_ia32_sqrtpd(x.v));
     } else {
-      typename LaneVectors<2>::D h[2];
+      typename LaneVectors<2>::D h[std::size_t(N / 2)];
       __builtin_memcpy(h, &x.v, sizeof h);
-      h[0] = __builtin_ia32_sqrtpd(h[0]);
-      h[1] = __builtin_ia32_sqrtpd(h[1]);
+      for (std::size_t i = 0; i < std::size_t(N / 2); ++i) h[i] = __builtin_ia32_sqrtpd(h[i]);
       DoubleLanes r;
       __builtin_memcpy(&r.v, h, sizeof h);
       return r;
@@ -142,8 +147,10 @@ template <int N, class F>
 ROLLKIN_INLINE DoubleLanes<N> gather_lanes(F f) {
   if constexpr (N == 2) {
     return DoubleLanes<N>(typename DoubleLanes<N>::V{f(0), f(1)});
-  } else {
+  } else if constexpr (N == 4) {
     return DoubleLanes<N>(typename DoubleLanes<N>::V{f(0), f(1), f(2), f(3)});
+  } else {
+    return DoubleLanes<N>(typename DoubleLanes<N>::V{f(0), f(1), f(2), f(3), f(4), f(5), f(6), f(7)});
   }
 }
 
@@ -152,8 +159,10 @@ template <int N>
 ROLLKIN_INLINE bool any(const LaneMask<N>& c) {
   if constexpr (N == 2) {
     return (c.m[0] | c.m[1]) != 0;
-  } else {
+  } else if constexpr (N == 4) {
     return ((c.m[0] | c.m[1]) | (c.m[2] | c.m[3])) != 0;
+  } else {
+    return (((c.m[0] | c.m[1]) | (c.m[2] | c.m[3])) | ((c.m[4] | c.m[5]) | (c.m[6] | c.m[7]))) != 0;
   }
 }
 
