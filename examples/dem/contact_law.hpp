@@ -13,6 +13,7 @@
 
 #include <rollkin/spheres.hpp>
 #include <rollkin/springs.hpp>
+#include <rollkin/springs_lanes.hpp>
 
 #include <cstdint>
 
@@ -69,6 +70,14 @@ DEM_INLINE void take_response(const rollkin::SpringResponse<double, Dim>& o, His
   h.touching = 1;
 }
 
+/// The step's finite motion of the pair as the law takes it: i's centre fixed (only relative
+/// motion enters), j's moved by dv dt, the rotations w dt (contact_force below).
+template <int Dim>
+DEM_INLINE rollkin::PairMotion<double, Dim> pair_step(const Vec<Dim>& dv, const Rot<Dim>& wi, const Rot<Dim>& wj,
+                                                      double dt) {
+  return {Vec<Dim>::Zero(), dv * dt, wi * dt, wj * dt};
+}
+
 namespace detail {
 /// The body of both `contact_force`s: the pair as the library's contact and step, the law's
 /// call `update(c, step, r)`, its response taken into the driver's force and history.
@@ -79,7 +88,7 @@ DEM_INLINE rollkin::Status contact_force_by(const Vec<Dim>& l, double ri, double
                                             ContactForce<Dim>& out, const Update& update) {
   if (!h.touching) h.s = rollkin::SpringHistory<double, Dim>{};
   const auto c = rollkin::SphereContact<double, Dim>::unchecked(Vec<Dim>::Zero(), l, ri, rj);
-  const rollkin::PairMotion<double, Dim> step{Vec<Dim>::Zero(), dv * dt, wi * dt, wj * dt};
+  const rollkin::PairMotion<double, Dim> step = pair_step<Dim>(dv, wi, wj, dt);
   rollkin::SpringResponse<double, Dim> r;
   const rollkin::Status st = update(c, step, r);
   if (st != rollkin::Status::ok) {
@@ -136,6 +145,28 @@ DEM_INLINE rollkin::Status contact_force(const Vec<Dim>& l, double ri, double rj
         return rollkin::spring_update_unchecked<double, Dim>(rollkin::SpringModes<Off>{}, law, c, step, qi, qj, dt,
                                                              meff, h.s, r);
       });
+}
+
+/// The 3D pair as one contact of a block for rollkin::spring_update_lanes (the driver's force
+/// pass queues its touching pairs and evaluates them in lanes): the arguments of the
+/// `contact_force` above, p = i at the origin and q = j at l, the history reset for a new contact,
+/// the response to `r`; after the call, `take_response(r, h, out)` when the status is ok (as
+/// `contact_force`: the same bits, springs_lanes.hpp).
+DEM_INLINE void lane_contact(const Vec<3>& l, double ri, double rj, const Vec<3>& dv, const Rot<3>& wi,
+                             const Rot<3>& wj, const rollkin::StepRotation<double, 3>& qi,
+                             const rollkin::StepRotation<double, 3>& qj, double meff, double dt, History<3>& h,
+                             rollkin::SpringResponse<double, 3>& r, rollkin::SpringLaneContact<double>& k) {
+  if (!h.touching) h.s = rollkin::SpringHistory<double, 3>{};
+  k.x_p = Vec<3>::Zero();
+  k.x_q = l;
+  k.rho_p = ri;
+  k.rho_q = rj;
+  k.step = pair_step<3>(dv, wi, wj, dt);
+  k.rot_p = &qi;
+  k.rot_q = &qj;
+  k.m_eff = meff;
+  k.h = &h.s;
+  k.out = &r;
 }
 
 }  // namespace dem

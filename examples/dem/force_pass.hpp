@@ -58,20 +58,21 @@ struct RowsPass {
     std::int64_t bad_i = -1, bad_j = -1;             ///< and its pair (of either)
   };
 
-  /// Pass 1 over the rows [i0, i1), each touching pair evaluated when found and applied in
-  /// entry order, so every sum is in the order of the entries. Walk: only the candidates of
+  /// Pass 1 over the rows [i0, i1), each touching pair evaluated (3D spheres: queued and
+  /// evaluated in lanes, `lane_contact`; `PerPair`: one at a time, the test's reference) and
+  /// applied in entry order, so every sum is in the order of the entries. Walk: only the candidates of
   /// each row (Candidates::usable), or every entry, recording the candidates (candidates.hpp),
   /// both in entry order. Ellipses, ellipsoids and ovals: each pair whose bounding circles
   /// (spheres) overlap goes to the contact solver (shapes/ellipse_law.hpp, oval_law.hpp; ovals
   /// when `ovals` is set); a compile-time choice, so that
   /// the disks' and spheres' loop is the same code as without it. `Off`: the law's rolling and
   /// twisting are off and compiled out (contact_law.hpp; disks and spheres).
-  template <bool Diag, bool OnlyCandidates, bool Ellipses = false, bool Off = false>
+  template <bool Diag, bool OnlyCandidates, bool Ellipses = false, bool Off = false, bool PerPair = false>
   void run(std::size_t i0, std::size_t i1, const M& L, const V* shift, BlockSums& out) {
     // 3D spheres: the touching pairs queued (the walk as below), the law in lanes on the queue
     // (flushed after a row once it holds kFlush pairs, and when full), then each pair's result
     // applied in the queue's order: the entries' order, so every sum the same bits
-    constexpr bool kQueued = Dim == 3 && !Ellipses;
+    constexpr bool kQueued = Dim == 3 && !Ellipses && !PerPair;
     constexpr std::size_t kCap = kQueued ? 64 : 1, kFlush = 32;
     struct Queued {
       Entry<Dim>* e;
@@ -185,22 +186,14 @@ struct RowsPass {
               out.bad_i = static_cast<std::int64_t>(i);
               out.bad_j = static_cast<std::int64_t>(j);
             }
-          } else if constexpr (kQueued) {  // contact_force's arguments, queued (the two bodies'
-            if (nq == kCap) flush(i);        // step rotations, once per particle)
-            if (!e.h.touching) e.h.s = rollkin::SpringHistory<double, Dim>{};
-            rollkin::SpringLaneContact<double>& q = lane[nq];
-            q.x_p = V::Zero();
-            q.x_q = l;
-            q.rho_p = ri;
-            q.rho_q = rad_[j];
-            q.step = rollkin::PairMotion<double, Dim>{V::Zero(), dv * step, ws[i] * step, ws[j] * step};
-            q.rot_p = &rot[i];
-            q.rot_q = &rot[j];
-            q.m_eff = e.meff;
-            q.h = &e.h.s;
-            q.out = &resp[nq];
+          } else if constexpr (kQueued) {  // queued, the two bodies' step rotations once per particle
+            if (nq == kCap) flush(i);
+            lane_contact(l, ri, rad_[j], dv, ws[i], ws[j], rot[i], rot[j], e.meff, step, e.h, resp[nq], lane[nq]);
             queue[nq++] = Queued{&e, i, l};
             return !(r2 >= (rs + cs) * (rs + cs));
+          } else if constexpr (Dim == 3) {  // PerPair: one pair at a time, the same bits (the test's reference)
+            refused(contact_force<3, Off>(l, ri, rad_[j], dv, ws[i], ws[j], rot[i], rot[j], e.meff, lw, step, e.h, c),
+                    i, j);
           } else {
             refused(contact_force<2, Off>(l, ri, rad_[j], dv, ws[i], ws[j], e.meff, lw, step, e.h, c), i, j);
           }

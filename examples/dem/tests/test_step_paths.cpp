@@ -286,6 +286,54 @@ TEST_CASE("3D: the force loop's step rotations, once per sphere, give the law's 
   }
 }
 
+TEST_CASE("pass 1's spheres in lanes give the one-pair law's bits", "[dem][lanes]") {
+  // the queue, the lanes (springs_lanes.hpp) and the sums in entry order against contact_force
+  // one pair at a time, over 20 passes (the histories carried), rolling and twisting on, and off
+  // (compiled out: sliding_only)
+  for (const bool on : {true, false}) {
+    CAPTURE(on);
+    System<3> s = loaded_cloud<3>(500, 7.5, 11);
+    if (on) rolling_and_twisting_on(s);
+    s.prepare();
+    for (int k = 0; k < 40; ++k) s.step();
+    const Mat<3> L = s.Hdot * s.H.inverse();
+    Vec<3> shift[kImages<3>];
+    for (int c = 0; c < kImages<3>; ++c) shift[c] = s.H * image_of_code<3>(c);
+    auto pass1 = [&](System<3>& q, bool per_pair) {
+      q.cand.prepare_full(q.size(), q.list.entries.size());
+      std::vector<rollkin::StepRotation<double, 3>> rots(q.size());
+      for (std::size_t i = 0; i < q.size(); ++i) rots[i] = rollkin::step_rotation(q.w[i] * q.dt);
+      RowsPass<3> pass{q.x, q.v, q.w, q.rad, q.f, q.t, q.list, q.cand, q.law.spring(), q.dt,
+                       nullptr, nullptr, rots.data()};
+      typename RowsPass<3>::BlockSums out;
+      if (per_pair && on) pass.run<true, false, false, false, true>(0, q.size(), L, shift, out);
+      if (per_pair && !on) pass.run<true, false, false, true, true>(0, q.size(), L, shift, out);
+      if (!per_pair && on) pass.run<true, false>(0, q.size(), L, shift, out);
+      if (!per_pair && !on) pass.run<true, false, false, true>(0, q.size(), L, shift, out);  // sliding_only
+      return out;
+    };
+    System<3> a = s, b = s;
+    for (int k = 0; k < 20; ++k) {
+      const auto oa = pass1(a, false), ob = pass1(b, true);
+      REQUIRE(oa.nc > 200);
+      CHECK(oa.nc == ob.nc);
+      CHECK(oa.sig == ob.sig);
+      CHECK(oa.fc == ob.fc);
+    }
+    CHECK(a.f == b.f);
+    CHECK(a.t == b.t);
+    bool same = a.list.jside.size() == b.list.jside.size();
+    for (std::size_t k = 0; same && k < a.list.jside.size(); ++k)
+      same = a.list.jside[k].f == b.list.jside[k].f && a.list.jside[k].t == b.list.jside[k].t;
+    for (std::size_t k = 0; same && k < a.list.entries.size(); ++k)
+      same = a.list.entries[k].h.s.tangential == b.list.entries[k].h.s.tangential &&
+             a.list.entries[k].h.s.rolling == b.list.entries[k].h.s.rolling &&
+             a.list.entries[k].h.s.twist == b.list.entries[k].h.s.twist &&
+             a.list.entries[k].h.sliding == b.list.entries[k].h.sliding;
+    CHECK(same);
+  }
+}
+
 #if ROLLKIN_SIMD_DISPATCH
 TEMPLATE_TEST_CASE_SIG("pass 1's VEX and EVEX clones give the generic code's bits", "[dem][vex]",
                        ((int Dim), Dim), 2, 3) {
