@@ -4,7 +4,7 @@
 // pass_encoding() (rollkin::detail::vex_encoding(): the CPU has AVX and ROLLKIN_SIMD is not
 // `generic`; EVEX: the CPU has AVX-512 and ROLLKIN_SIMD is unset or `avx512`), as the LAMMPS
 // pair style's compute() does (docs/pair-style.md "Cost"). The same operations in the same
-// order, so the same bits (docs/contact-law-speed.md, "The driver's step").
+// order, so the same bits (docs/performance-history.md, "contact-law-speed.md before the law in lanes", "The driver's step").
 #include "force_pass.hpp"
 
 #include <rollkin/detail/batch_simd.hpp>

@@ -128,7 +128,7 @@ ROLLKIN_INLINE Status spring_kernel(const SpringLaw<lane_base_t<S>>& law, const 
   // 3D: every mode's spring and force first, then their caps. Whether a mode is at its limit is
   // known only at the end of the contact's arithmetic and changes unpredictably from contact to
   // contact, so no mode's arithmetic waits behind another's cap (3D on: 0.87 x the time; 2D, whose
-  // modes are short, is faster with each cap after its mode; docs/contact-law.md, Speed)
+  // modes are short, is faster with each cap after its mode; docs/performance-history.md, contact-law-speed.md before the law in lanes)
   constexpr bool caps_last = D == 3;
   // sliding: the tangential part of eq. (1), added to the carried spring
   const V slide = fr.d - dn * n;

@@ -145,7 +145,7 @@ ROLLKIN_INLINE bool all_finite(const Eigen::MatrixBase<Derived>& m) {
 }
 
 /// vec_of's packets: g++ with Eigen's SSE2 code. Clang keeps such vectors in registers by itself
-/// (with the packets its pair style was 4 % slower; docs/contact-law.md, Speed).
+/// (with the packets its pair style was 4 % slower; docs/performance-history.md, contact-law-speed.md before the law in lanes).
 #if defined(EIGEN_VECTORIZE_SSE2) && !defined(__clang__)
 #define ROLLKIN_VEC_PACKETS 1
 #endif
@@ -153,7 +153,7 @@ ROLLKIN_INLINE bool all_finite(const Eigen::MatrixBase<Derived>& m) {
 /// two by two as packets built in registers (and a float 4-vector as one). g++ writes a vector
 /// built entry by entry with one 8-byte store per entry, and the 16-byte packet load of Eigen's
 /// next expression on it cannot be forwarded from two stores: the load waits until the stores
-/// reach the cache (a store-to-load forwarding stall, docs/contact-law.md, Speed). Only how the
+/// reach the cache (a store-to-load forwarding stall, docs/performance-history.md, contact-law-speed.md before the law in lanes). Only how the
 /// entries are stored differs: the values are the same bits on every path; without
 /// `ROLLKIN_VEC_PACKETS` (or for other scalars) the entries are stored one by one.
 template <class S>
@@ -217,7 +217,7 @@ ROLLKIN_INLINE Vec<Scalar, 2> perp(const Vec<Scalar, 2>& a) {
 /// a × b in 3D, per component. This helper and the three below do the arithmetic of Eigen's
 /// `cross`, `dot`, `squaredNorm` and `R * v` on fixed sizes, which a compiler does not always
 /// inline into a large loop body (there the calls cost more than the products;
-/// docs/contact-law.md, Speed), and sum in the order of Eigen's SSE2 code, so that their results are
+/// docs/performance-history.md, contact-law-speed.md before the law in lanes), and sum in the order of Eigen's SSE2 code, so that their results are
 /// bitwise those of the Eigen expressions on x86-64: the entries that one packet holds (two
 /// doubles; a float 3-vector is not packed) left to right, other sums as a + (b + c).
 template <class Scalar>

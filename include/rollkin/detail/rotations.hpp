@@ -70,7 +70,7 @@ ROLLKIN_INLINE Vec<S, 3> rotvec_of(Eigen::Matrix<S, 4, 1> q) {
 /// Hamilton product a ⊗ b.
 template <class S>
 ROLLKIN_INLINE Eigen::Matrix<S, 4, 1> quat_mul(const Eigen::Matrix<S, 4, 1>& a, const Eigen::Matrix<S, 4, 1>& b) {
-  // per component (Eigen's 3-vector packets cost shuffles here; docs/contact-law.md, Speed)
+  // per component (Eigen's 3-vector packets cost shuffles here; docs/performance-history.md, contact-law-speed.md before the law in lanes)
   return vec_of<S>(a(0) * b(0) - (a(1) * b(1) + a(2) * b(2) + a(3) * b(3)),
                    a(0) * b(1) + b(0) * a(1) + (a(2) * b(3) - a(3) * b(2)),
                    a(0) * b(2) + b(0) * a(2) + (a(3) * b(1) - a(1) * b(3)),
