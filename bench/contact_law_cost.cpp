@@ -10,7 +10,7 @@
 // classical or project (current law only); argv[4] = "given" to pass each pair's two step
 // rotations, computed once before the steps (3D; the driver's force loop computes them once per
 // sphere and step: the same bits), "self" (default) for the law to compute them per contact;
-// argv[5] = R > 0 (current law only): after the digest, time R rounds of 20 steps of `run_law`
+// argv[5] = R > 0: after the digest (current law only), time R rounds of 20 steps of `run_law`
 // on a copy of the pairs (the thread's CPU time around each step, the motion between steps
 // untimed) and print the median, lowest and highest ns per contact evaluation of the rounds
 // (bench/contact_law_time.sh runs two builds interleaved). Built with -DSLIDING_ONLY: the law
@@ -244,8 +244,8 @@ int run(bool on, const char* transport, bool given, int rounds) {
     p.qj = rollkin::step_rotation(p.wj * dt);
   }
 #else
-  if (given || rounds > 0) {
-    std::fprintf(stderr, "the old law takes no step rotations and is not timed\n");
+  if (given) {
+    std::fprintf(stderr, "the old law takes no step rotations\n");
     return 2;
   }
 #endif
@@ -273,6 +273,8 @@ int run(bool on, const char* transport, bool given, int rounds) {
   mix(&last, sizeof(last));
   std::printf("digest %016llx\n", static_cast<unsigned long long>(hash));
   if (rounds > 0) time_law<Dim>(ps, lw, dt, given, rounds);
+#else
+  if (rounds > 0) time_law<Dim>(ps, law, dt, given, rounds);  // the earlier law's time, for the ratio
 #endif
   return 0;
 }
