@@ -8,21 +8,23 @@ add_executable(classic_contacts classic_contacts.cpp)
 target_link_libraries(classic_contacts PRIVATE rollkin::rollkin)
 target_compile_features(classic_contacts PRIVATE cxx_std_17)
 
-# The driver's headers (engine, protocol, analysis), shared by the driver and its tests.
-add_library(rollkin_dem INTERFACE)
-target_include_directories(rollkin_dem INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/dem)
-target_link_libraries(rollkin_dem INTERFACE rollkin::rollkin ZLIB::ZLIB)
-target_compile_features(rollkin_dem INTERFACE cxx_std_17)
+# The driver's headers (engine, protocol, analysis), shared by the driver and its tests, and its
+# force loop compiled once for each Dim (system_forces.hpp: the build's heaviest code, not
+# compiled again by every program that steps a System).
+add_library(rollkin_dem STATIC dem/system_forces_2d.cpp dem/system_forces_3d.cpp)
+target_include_directories(rollkin_dem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/dem)
+target_link_libraries(rollkin_dem PUBLIC rollkin::rollkin ZLIB::ZLIB)
+target_compile_features(rollkin_dem PUBLIC cxx_std_17)
 if(OpenMP_CXX_FOUND)
-  target_link_libraries(rollkin_dem INTERFACE OpenMP::OpenMP_CXX)
+  target_link_libraries(rollkin_dem PUBLIC OpenMP::OpenMP_CXX)
 endif()
 # sqrt without the errno branch (portable; no -march/-ffast-math)
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  target_compile_options(rollkin_dem INTERFACE -fno-math-errno)
+  target_compile_options(rollkin_dem PUBLIC -fno-math-errno)
 endif()
 # g++'s note on the ABI of the law's lanes passed by value (springs_lanes.hpp, all inlined): silenced
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  target_compile_options(rollkin_dem INTERFACE -Wno-psabi)
+  target_compile_options(rollkin_dem PUBLIC -Wno-psabi)
 endif()
 
 add_executable(rollkin_dem_driver dem/main.cpp)

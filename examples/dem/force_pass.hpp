@@ -21,6 +21,21 @@
 
 namespace dem {
 
+/// The law on a block of queued 3D sphere pairs in lanes (rollkin::spring_update_lanes), a
+/// function of its own: pass 1's VEX and EVEX clones (force_pass_vex.hpp) `flatten` what they
+/// call, and would each get a copy of the lanes (build time); the lanes choose their own ISA.
+/// Called once per flush of the queue.
+template <bool Off>
+[[gnu::noinline]] void law_in_lanes(const rollkin::SpringLaw<double>& law, const rollkin::SpringLaneContact<double>* b,
+                                    std::size_t count, double dt, rollkin::Status* status) {
+  rollkin::spring_update_lanes(rollkin::SpringModes<Off>{}, law, b, count, dt, status);
+}
+// compiled once, in system_forces_3d.cpp
+extern template void law_in_lanes<false>(const rollkin::SpringLaw<double>&, const rollkin::SpringLaneContact<double>*,
+                                         std::size_t, double, rollkin::Status*);
+extern template void law_in_lanes<true>(const rollkin::SpringLaw<double>&, const rollkin::SpringLaneContact<double>*,
+                                        std::size_t, double, rollkin::Status*);
+
 /// The system's arrays that pass 1 reads and writes (System's own, by reference).
 template <int Dim>
 struct RowsPass {
@@ -128,7 +143,7 @@ struct RowsPass {
     // the queue evaluated in lanes and applied in its order; the rows before `upto` complete
     auto flush = [&](std::size_t upto) {
       if constexpr (kQueued) {
-        rollkin::spring_update_lanes(rollkin::SpringModes<Off>{}, lw, lane, nq, step, lane_status);
+        law_in_lanes<Off>(lw, lane, nq, step, lane_status);
         for (std::size_t u = 0; u < nq; ++u) {
           const Queued& q = queue[u];
           for (; acc_row < q.i; ++acc_row, acc_f = V::Zero(), acc_t = R::Zero()) {

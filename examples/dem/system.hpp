@@ -2,7 +2,9 @@
 // The integrator of the driver: the particle system in its homogeneously deforming periodic
 // cell (its state, the shapes' state, the list's upkeep). One code for Dim = 2 (disks, or
 // ellipses and ovals: docs/shapes.md) and 3 (spheres, or ellipsoids). Its force loop is in
-// system_forces.hpp, its velocity-Verlet step in system_verlet.hpp (both included at the end).
+// system_forces.hpp, compiled once for each Dim (system_forces_2d.cpp, system_forces_3d.cpp:
+// the driver's library, rollkin_dem); its velocity-Verlet step in system_verlet.hpp (included
+// at the end).
 //
 // Conventions (see docs/driver.md):
 // - Particle j's image touching i sits at x[j] + H * image (periodic_cell.hpp).
@@ -307,5 +309,4 @@ Vec<Dim> law_normal(const System<Dim>& s, const Entry<Dim>& e, const Vec<Dim>& l
 
 }  // namespace dem
 
-#include "system_forces.hpp"
 #include "system_verlet.hpp"

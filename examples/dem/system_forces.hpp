@@ -3,7 +3,9 @@
 // step rotation computed once (fill_step_rotations), pass 1 over the list's rows
 // (force_pass.hpp; its VEX and EVEX clones, force_pass_vex.hpp) in a fixed block partition,
 // the contact law's and the shape solvers' refusals named, pass 2 gathering each particle's j
-// sides; the stress and diagnostics.
+// sides; the stress and diagnostics. Compiled once for each Dim, in system_forces_2d.cpp and
+// system_forces_3d.cpp (build time: the pass's clones and the law's lanes are the driver's
+// heaviest code); every other file calls the compiled System<Dim>::compute_forces.
 #include "force_pass_vex.hpp"
 #include "system.hpp"
 
@@ -15,7 +17,7 @@
 namespace dem {
 
 template <int Dim>
-inline void System<Dim>::compute_forces() {
+void System<Dim>::compute_forces() {
   const std::size_t n = size();
   const M L = Hdot * H.inverse();
   const bool want_diag = diag;
@@ -120,7 +122,7 @@ inline void System<Dim>::compute_forces() {
 }
 
 template <int Dim>
-inline void System<Dim>::fill_step_rotations() {
+void System<Dim>::fill_step_rotations() {
   const std::size_t n = size();
   if (law.transport == rollkin::HistoryTransport::project) {  // the law does not turn by them
     rot_.assign(n, rollkin::StepRotation<double, Dim>{});

@@ -6,6 +6,7 @@
 // the same bytes for the same run.
 #include "analysis.hpp"
 #include "driver_test_support.hpp"
+#include "force_pass_vex.hpp"
 #include "insitu.hpp"
 #include "measured_state.hpp"
 #include "params_validate.hpp"
