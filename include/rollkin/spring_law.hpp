@@ -81,12 +81,19 @@ struct SlidingOnly {
 inline constexpr SlidingOnly sliding_only{};
 
 /// @brief `spring_update_unchecked`'s tag for the law's modes as its stiffnesses set them at run
-/// time (rolling: kr > 0, twisting: ktw > 0): the call without a tag.
+/// time (rolling: kr > 0, twisting: ktw > 0): the call without a tag. (A law of lanes,
+/// springs_lanes.hpp: on in any lane; the block entry gives every lane the same modes.)
 struct ModesOfLaw {
   template <class S>
-  static ROLLKIN_INLINE bool rolling(const SpringLaw<S>& l) { return l.kr > S(0); }
+  static ROLLKIN_INLINE bool rolling(const SpringLaw<S>& l) {
+    using detail::any;
+    return any(l.kr > S(0));
+  }
   template <class S>
-  static ROLLKIN_INLINE bool twisting(const SpringLaw<S>& l) { return l.ktw > S(0); }
+  static ROLLKIN_INLINE bool twisting(const SpringLaw<S>& l) {
+    using detail::any;
+    return any(l.ktw > S(0));
+  }
 };
 inline constexpr ModesOfLaw modes_of_law{};
 

@@ -96,11 +96,13 @@ ROLLKIN_INLINE lane_mask_t<S> spring_result_finite(const Vec<S, D>& f, const Vec
 /// overlap δ, R_eff, and the rolling measure `roll` of the path. `a_p`, `a_q` are the arms of the
 /// `project` transport's rates (the spheres path: the radii ρp n, −ρq n, as LAMMPS's `vtr`).
 /// `rotations` gives the step quaternions (`spring_carry`), `Modes` the modes on (`ModesOfLaw`, or
-/// `SlidingOnly` at compile time: the same expressions with their branches known). No input checks
+/// `SlidingOnly` at compile time: the same expressions with their branches known). The law's
+/// coefficients C are scalars, or lanes (each lane its contact's, springs_lanes.hpp; the modes on
+/// the same in every lane). No input checks
 /// (`spring_input_status`: the checked entries make them first). @return ok (`out` and `h`
 /// updated), or `opposite_normals` / `non_finite_result` (`out` the zero response, `h` unchanged).
-template <class S, int D, class Rolling, class Rotations, class Modes = ModesOfLaw>
-ROLLKIN_INLINE Status spring_kernel(const SpringLaw<lane_base_t<S>>& law, const Vec<S, D>& n, const Vec<S, D>& r_p,
+template <class S, int D, class Rolling, class Rotations, class Modes = ModesOfLaw, class C = lane_base_t<S>>
+ROLLKIN_INLINE Status spring_kernel(const SpringLaw<C>& law, const Vec<S, D>& n, const Vec<S, D>& r_p,
                                     const Vec<S, D>& r_q, S delta, S r_eff, const Rolling& roll,
                                     const PairMotion<S, D>& m, const Rotations& rotations, S dt, S m_eff,
                                     SpringHistory<S, D>& h, const Vec<S, D>& a_p, const Vec<S, D>& a_q,
@@ -165,7 +167,10 @@ ROLLKIN_INLINE Status spring_kernel(const SpringLaw<lane_base_t<S>>& law, const 
         twisting_limited = abs(mt) > mt_max;
         if (any(twisting_limited)) {
           mt = select(twisting_limited, S(-mt_max * sign_of(dtw)), mt);
-          tw = select(twisting_limited, law.ktw > lane_base_t<S>(0) ? S(-(mt + damp_w) / law.ktw) : S(0), tw);
+          S held;  // the spring that gives the capped moment (0 when ktw = 0)
+          if constexpr (is_lanes<C>) held = select(law.ktw > C(0), S(-(mt + damp_w) / law.ktw), S(0));
+          else held = law.ktw > C(0) ? S(-(mt + damp_w) / law.ktw) : S(0);
+          tw = select(twisting_limited, held, tw);
         }
       } else {
         twisting_limited = coulomb_cap(mt, tw, law.ktw, damp_w, mt_max);
@@ -214,9 +219,9 @@ ROLLKIN_INLINE Checked<SpringResponse<S, D>> spring_law(const SpringLaw<S>& law,
 }
 
 /// The spheres path of `spring_update_unchecked`, the step quaternions from `rotations`, the modes
-/// from `Modes`.
-template <class S, int D, class Rotations, class Modes = ModesOfLaw>
-ROLLKIN_INLINE Status sphere_spring_kernel(const SpringLaw<lane_base_t<S>>& law, const SphereContact<S, D>& c,
+/// from `Modes`, the coefficients C as `spring_kernel`'s.
+template <class S, int D, class Rotations, class Modes = ModesOfLaw, class C = lane_base_t<S>>
+ROLLKIN_INLINE Status sphere_spring_kernel(const SpringLaw<C>& law, const SphereContact<S, D>& c,
                                            const PairMotion<S, D>& step, const Rotations& rotations, S dt,
                                            S m_eff, SpringHistory<S, D>& h, SpringResponse<S, D>& out) {
   if constexpr (!is_lanes<S>) {  // (lanes: the block entry asserts it of each contact)
@@ -227,7 +232,7 @@ ROLLKIN_INLINE Status sphere_spring_kernel(const SpringLaw<lane_base_t<S>>& law,
   }
   const SphereRolling<S, D> roll{c.effective_radius(), c.sliding_coupling(), law.rolling};
   const Vec<S, D> n = c.n();
-  return spring_kernel<S, D, SphereRolling<S, D>, Rotations, Modes>(
+  return spring_kernel<S, D, SphereRolling<S, D>, Rotations, Modes, C>(
       law, n, c.r_p(), c.r_q(), c.overlap(), c.effective_radius(), roll, step, rotations, dt, m_eff, h,
       Vec<S, D>(c.rho_p() * n), Vec<S, D>(-c.rho_q() * n), out);
 }

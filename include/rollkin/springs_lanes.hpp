@@ -37,16 +37,29 @@ struct SpringLaneContact {
   Scalar m_eff = Scalar(1);           ///< m_p m_q / (m_p + m_q)
   SpringHistory<Scalar, 3>* h = nullptr;   ///< the contact's springs, updated
   SpringResponse<Scalar, 3>* out = nullptr;  ///< the response
+  /// This contact's law (nullptr: the block's): its coefficients go to its lane. A law whose
+  /// transport, rolling measure, twist arm, twist cap or modes on (kr > 0, ktw > 0) differ from
+  /// the block law's is evaluated by the scalar call alone (the same results, more slowly).
+  const SpringLaw<Scalar>* law = nullptr;
 };
 
 namespace detail {
 
-/// The scalar call on one contact of a block.
+/// The scalar call on one contact of a block (with its own law, if it has one).
 template <class Modes>
 ROLLKIN_INLINE Status spring_lane_scalar(Modes modes, const SpringLaw<double>& law, const SpringLaneContact<double>& k,
                                          double dt) {
-  return spring_update_unchecked<double, 3>(modes, law, k.contact(), k.step, *k.rot_p, *k.rot_q, dt, k.m_eff, *k.h,
-                                            *k.out);
+  return spring_update_unchecked<double, 3>(modes, k.law ? *k.law : law, k.contact(), k.step, *k.rot_p, *k.rot_q, dt,
+                                            k.m_eff, *k.h, *k.out);
+}
+
+/// Whether a contact's law can share the block law's lanes: the same transport, rolling measure,
+/// twist arm, twist cap and modes on.
+template <class Modes>
+ROLLKIN_INLINE bool spring_lane_kind(const SpringLaw<double>& a, const SpringLaw<double>& b) {
+  return a.transport == b.transport && a.rolling == b.rolling && a.twist_arm == b.twist_arm &&
+         a.twist_cap == b.twist_cap && Modes::rolling(a) == Modes::rolling(b) &&
+         Modes::twisting(a) == Modes::twisting(b);
 }
 
 #if ROLLKIN_HAVE_LANES
@@ -58,7 +71,25 @@ ROLLKIN_INLINE void spring_lanes(Modes, const SpringLaw<double>& law, const Spri
                                  Status* status) {
   using L = DoubleLanes<N>;
   using V = Vec<L, 3>;
+  using Law = SpringLaw<double>;
   const auto lanes = [&](auto get) { return gather_lanes<N>([&](int u) { return get(b[u]); }); };
+  // each lane's coefficients: its contact's law, or the block's (none, or another kind: then the
+  // scalar call below); broadcast when every lane has the same law
+  const Law* laws[std::size_t(N)];
+  bool alone[std::size_t(N)], same = true;
+  for (int u = 0; u < N; ++u) {
+    alone[u] = b[u].law && !spring_lane_kind<Modes>(*b[u].law, law);
+    laws[u] = b[u].law && !alone[u] ? b[u].law : &law;
+    same = same && laws[u] == laws[0];
+  }
+  SpringLaw<L> lw;
+  const auto coeff = [&](L& to, double Law::*c) {
+    to = same ? L(laws[0]->*c) : gather_lanes<N>([&](int u) { return laws[u]->*c; });
+  };
+  coeff(lw.kn, &Law::kn), coeff(lw.gamma_n, &Law::gamma_n), coeff(lw.kt, &Law::kt), coeff(lw.gamma_t, &Law::gamma_t);
+  coeff(lw.mu, &Law::mu), coeff(lw.kr, &Law::kr), coeff(lw.gamma_r, &Law::gamma_r), coeff(lw.mu_r, &Law::mu_r);
+  coeff(lw.ktw, &Law::ktw), coeff(lw.gamma_tw, &Law::gamma_tw), coeff(lw.mu_tw, &Law::mu_tw);
+  lw.transport = law.transport, lw.rolling = law.rolling, lw.twist_arm = law.twist_arm, lw.twist_cap = law.twist_cap;
   const auto lanes3 = [&](auto get) {
     V v;
     for (int d = 0; d < 3; ++d) v(d) = lanes([&](const SpringLaneContact<double>& k) { return get(k)(d); });
@@ -87,13 +118,13 @@ ROLLKIN_INLINE void spring_lanes(Modes, const SpringLaw<double>& law, const Spri
   h.twist = lanes([](const auto& k) { return k.h->twist; });
   h.n = lanes3([](const auto& k) -> const auto& { return k.h->n; });
   SpringResponse<L, 3> o;
-  sphere_spring_kernel<L, 3, GivenRotations<L, 3>, Modes>(law, SphereContact<L, 3>::from_geometry(g), m,
+  sphere_spring_kernel<L, 3, GivenRotations<L, 3>, Modes>(lw, SphereContact<L, 3>::from_geometry(g), m,
                                                            GivenRotations<L, 3>{rp, rq}, L(dt),
                                                            lanes([](const auto& k) { return k.m_eff; }), h, o);
   const LaneMask<N> ok = spring_result_finite<L, 3>(o.force, h.tangential, h.rolling, o.torque_p, o.torque_q, h.twist);
   for (int u = 0; u < N; ++u) {
     const SpringLaneContact<double>& k = b[u];
-    if (!ok.lane(u)) {
+    if (alone[u] || !ok.lane(u)) {
       status[u] = spring_lane_scalar(Modes{}, law, k, dt);
       continue;
     }
@@ -160,8 +191,8 @@ spring_block_avx512(Modes modes, const SpringLaw<double>& law, const SpringLaneC
 
 }  // namespace detail
 
-/// @brief `spring_update_unchecked(modes, law, b[i].contact(), b[i].step, *b[i].rot_p, *b[i].rot_q, dt,
-/// b[i].m_eff, *b[i].h, *b[i].out)` for i < count, several contacts at a time in lanes (8 with
+/// @brief `spring_update_unchecked(modes, b[i].law ? *b[i].law : law, b[i].contact(), b[i].step, *b[i].rot_p,
+/// *b[i].rot_q, dt, b[i].m_eff, *b[i].h, *b[i].out)` for i < count, several contacts at a time in lanes (8 with
 /// AVX-512 built by g++, 4 with AVX2, else 2 with SSE2; `path` or ROLLKIN_SIMD narrows it): every
 /// output and history bitwise the scalar call's, `status[i]` its status (theory §13; the law's
 /// equations as springs.hpp cites them). The contacts' histories must be distinct objects.
@@ -171,9 +202,13 @@ ROLLKIN_INLINE void spring_update_lanes(Modes modes, const SpringLaw<double>& la
                                         std::size_t count, double dt, Status* status,
                                         SimdPath path = SimdPath::automatic) {
 #if ROLLKIN_HAVE_LANES
-  for (std::size_t i = 0; i < count; ++i)
-    ROLLKIN_ASSERT((detail::spring_unchecked_precondition(law, dt, b[i].m_eff, *b[i].h)),
+  for (std::size_t i = 0; i < count; ++i) {
+    [[maybe_unused]] const SpringLaw<double>& l = b[i].law ? *b[i].law : law;
+    ROLLKIN_ASSERT((detail::spring_unchecked_precondition(l, dt, b[i].m_eff, *b[i].h)),
                    "rollkin::spring_update_lanes: invalid law, dt, m_eff or stored normal");
+    ROLLKIN_ASSERT((std::is_same_v<Modes, ModesOfLaw> || (!(l.kr > 0) && !(l.ktw > 0))),
+                   "rollkin::spring_update_lanes(sliding_only, ...): a law's rolling or twisting is on");
+  }
 #if ROLLKIN_SIMD_DISPATCH
   const SimdPath p = detail::resolve_simd_path(path);
 #if ROLLKIN_LANES_AVX512

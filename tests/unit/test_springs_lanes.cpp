@@ -5,7 +5,9 @@
 // `sliding_only`), every transport, sliding/rolling/twisting at their limits and not, contacts
 // that start anew (zero history), lanes that take the rare paths the scalar law re-runs (step
 // rotations outside the series of rotvec_of, opposite normals, a non-finite motion), and block
-// sizes odd and even (the last contact alone).
+// sizes odd and even (the last contact alone); and blocks whose contacts carry laws of their
+// own (SpringLaneContact::law): other coefficients per lane (a zero stiffness in some lanes), one
+// other law for every lane, and laws of another kind (transport, modes on) that go alone.
 #include <rollkin/springs_lanes.hpp>
 #include <rollkin/testing.hpp>
 
@@ -13,6 +15,7 @@
 #include <cstdint>
 #include <cstring>
 #include <limits>
+#include <type_traits>
 #include <vector>
 
 #include "support/catch.hpp"
@@ -62,14 +65,36 @@ struct Walk {
 };
 
 struct Stats {
-  long evaluations = 0, not_ok = 0, capped = 0, rare_angle = 0;
+  long evaluations = 0, not_ok = 0, capped = 0, rare_angle = 0, own_law = 0, other_kind = 0, zero_kt_capped = 0;
 };
+
+/// What the contacts' own laws are (SpringLaneContact::law).
+enum class OwnLaws { none, per_contact, shared };
+
+/// Contact i's own law at a step: the block's with every coefficient scaled (the modes on and
+/// off kept, unless `kinds`: then some contacts change their transport or rolling/twisting on
+/// and off, which the block sends to the scalar call), some with kt = 0; nullptr for every sixth.
+const rk::SpringLaw<double>* own_law(OwnLaws own, const rk::SpringLaw<double>& law, std::size_t i, bool kinds,
+                                     rk::check::Random& r, rk::SpringLaw<double>& l) {
+  if (own == OwnLaws::none || (own == OwnLaws::per_contact && i % 6 == 0)) return nullptr;
+  l = law;
+  for (double* c : {&l.kn, &l.gamma_n, &l.kt, &l.gamma_t, &l.mu, &l.kr, &l.gamma_r, &l.mu_r, &l.ktw, &l.gamma_tw,
+                    &l.mu_tw})
+    *c *= 1.0 + 0.5 * r.uniform();  // uniform() is in [-1, 1]
+  if (own == OwnLaws::shared) return &l;
+  if (i % 13 == 5) l.kt = 0;
+  if (kinds && i % 10 == 7) l.transport = law.transport == HistoryTransport::exact ? HistoryTransport::classical
+                                                                                  : HistoryTransport::exact;
+  if (kinds && i % 9 == 4) l.kr = law.kr > 0 ? 0.0 : 3.0;
+  if (kinds && i % 8 == 3) l.ktw = law.ktw > 0 ? 0.0 : 1.0;
+  return &l;
+}
 
 /// `steps` steps of `walks.size()` contacts: every contact evaluated by the scalar call and by
 /// spring_update_lanes on the block, compared bit by bit.
 template <class Modes>
 void run(Modes modes, const rk::SpringLaw<double>& law, std::size_t count, std::uint64_t seed, int steps, Stats& st,
-         rk::SimdPath path) {
+         rk::SimdPath path, OwnLaws own = OwnLaws::none) {
   rk::check::Random r(seed);
   std::vector<Walk> walks(count);
   for (std::size_t i = 0; i < count; ++i) {
@@ -88,7 +113,10 @@ void run(Modes modes, const rk::SpringLaw<double>& law, std::size_t count, std::
   std::vector<rk::StepRotation<double, 3>> rot_p(count), rot_q(count);
   std::vector<rk::SpringResponse<double, 3>> out_lanes(count);
   std::vector<rk::Status> status(count);
+  std::vector<rk::SpringLaw<double>> laws(count);
+  rk::SpringLaw<double> shared;
   for (int k = 0; k < steps; ++k) {
+    if (own == OwnLaws::shared) own_law(own, law, 0, false, r, shared);
     for (std::size_t i = 0; i < count; ++i) {
       Walk& w = walks[i];
       const V3 du_p = 0.01 * r.vector<V3>(), du_q = 0.01 * r.vector<V3>();
@@ -115,14 +143,17 @@ void run(Modes modes, const rk::SpringLaw<double>& law, std::size_t count, std::
       b.h = &w.h_lanes;
       b.out = &out_lanes[i];
       out_lanes[i] = rk::SpringResponse<double, 3>{};
+      b.law = own == OwnLaws::shared ? &shared
+                                     : own_law(own, law, i, std::is_same_v<Modes, rk::ModesOfLaw>, r, laws[i]);
     }
     rk::spring_update_lanes(modes, law, block.data(), count, dt, status.data(), path);
     for (std::size_t i = 0; i < count; ++i) {
       Walk& w = walks[i];
       const rk::SpringLaneContact<double>& b = block[i];
       rk::SpringResponse<double, 3> o;
+      const rk::SpringLaw<double>& lc = b.law ? *b.law : law;
       const rk::Status s = rk::spring_update_unchecked(
-          modes, law, rk::SphereContact<double, 3>::unchecked(b.x_p, b.x_q, b.rho_p, b.rho_q), b.step, rot_p[i],
+          modes, lc, rk::SphereContact<double, 3>::unchecked(b.x_p, b.x_q, b.rho_p, b.rho_q), b.step, rot_p[i],
           rot_q[i], dt, w.m_eff, w.h_scalar, o);
       INFO("contact " << i << " of " << count << ", step " << k << ", status " << rk::status_name(s));
       REQUIRE(status[i] == s);
@@ -132,6 +163,9 @@ void run(Modes modes, const rk::SpringLaw<double>& law, std::size_t count, std::
       st.not_ok += s != rk::Status::ok;
       st.capped += o.sliding || o.rolling_limited || o.twisting_limited;
       st.rare_angle += w.angle > 0.01;
+      st.own_law += b.law != nullptr;
+      st.other_kind += lc.transport != law.transport || (lc.kr > 0) != (law.kr > 0) || (lc.ktw > 0) != (law.ktw > 0);
+      st.zero_kt_capped += lc.kt == 0 && o.sliding;
       if (s != rk::Status::ok) w.h_scalar = w.h_lanes = rk::SpringHistory<double, 3>{};  // as a driver would
     }
   }
@@ -160,6 +194,31 @@ TEST_CASE("the law in lanes: bitwise the scalar call, every output, history and 
   CHECK(st.capped < st.evaluations - st.evaluations / 20);
   CHECK(st.not_ok > 0);
   CHECK(st.rare_angle > st.evaluations / 10);
+}
+
+TEST_CASE("the law in lanes: each contact with a law of its own, bitwise its scalar call", "[springs][lanes]") {
+  Stats st;
+  std::uint64_t seed = 20261226;
+  for (const rk::SimdPath path : {rk::SimdPath::generic, rk::SimdPath::avx2, rk::SimdPath::avx512}) {
+    for (const HistoryTransport t : {HistoryTransport::exact, HistoryTransport::project}) {
+      for (const rk::TwistCap cap : {rk::TwistCap::moment, rk::TwistCap::rate_sign}) {
+        for (const std::size_t count : {std::size_t{4}, std::size_t{39}, std::size_t{64}}) {
+          for (const OwnLaws own : {OwnLaws::per_contact, OwnLaws::shared}) {
+            INFO("path " << int(path) << ", transport " << int(t) << ", twist cap " << int(cap) << ", " << count
+                         << " contacts, own laws " << int(own));
+            run(rk::modes_of_law, law_of(t, true, cap), count, ++seed, kSteps, st, path, own);
+            run(rk::modes_of_law, law_of(t, false, cap), count, ++seed, kSteps, st, path, own);
+            run(rk::sliding_only, law_of(t, false, cap), count, ++seed, kSteps, st, path, own);
+          }
+        }
+      }
+    }
+  }
+  CHECK(st.own_law > st.evaluations / 2);
+  CHECK(st.other_kind > st.evaluations / 20);
+  CHECK(st.zero_kt_capped > 0);
+  CHECK(st.capped > st.evaluations / 20);
+  CHECK(st.not_ok > 0);
 }
 
 TEST_CASE("the law in lanes: an empty block and one contact", "[springs][lanes]") {

@@ -186,19 +186,24 @@ ROLLKIN_INLINE Status spring_carry(HistoryTransport transport, const Vec<S, D>& 
 /// `f = −k s − damp` exceeds `fmax`, f is scaled to fmax and the spring set so that
 /// `−k s − damp = f` (`pair granular`'s `history = −(Fcrit f/|f| + damp)/k`; s = 0 when k = 0).
 /// Vectors and scalars alike; lanes cap the lanes over their limit (the arithmetic only when
-/// any is). @return true (lanes: the lanes) where capped.
-template <class T, class S>
-ROLLKIN_INLINE lane_mask_t<S> coulomb_cap(T& f, T& spring, lane_base_t<S> k, const T& damp, S fmax) {
+/// any is). k is a scalar, or lanes (a stiffness per lane: the k > 0 test per lane).
+/// @return true (lanes: the lanes) where capped.
+template <class T, class S, class K>
+ROLLKIN_INLINE lane_mask_t<S> coulomb_cap(T& f, T& spring, K k, const T& damp, S fmax) {
   using std::sqrt;
-  using B = lane_base_t<S>;
   S f2;
   if constexpr (std::is_same_v<T, S>) f2 = f * f;
   else f2 = norm2(f);
   const auto capped = f2 > fmax * fmax;
   if (!any(capped)) return lane_mask_t<S>(false);
   assign_where(capped, f, f * (fmax / sqrt(f2)));
-  if (k > B(0)) assign_where(capped, spring, (f + damp) * S(B(-1) / k));
-  else assign_where(capped, spring, f * S(0));
+  if constexpr (is_lanes<K>) {
+    assign_where(capped, spring, select(k > K(0), T((f + damp) * S(K(-1) / k)), T(f * S(0))));
+  } else if (k > K(0)) {
+    assign_where(capped, spring, (f + damp) * S(K(-1) / k));
+  } else {
+    assign_where(capped, spring, f * S(0));
+  }
   if constexpr (is_lanes<S>) return capped;
   else return true;
 }
