@@ -3,8 +3,6 @@
 // of a run (init_style) and the registration in pair_rollkin_granular_setup.cpp.
 #include "pair_rollkin_granular.h"
 
-#include <rollkin/detail/batch_simd.hpp>
-
 #include "pair_rollkin_granular_fix.h"
 #include "pair_rollkin_granular_law.h"
 
@@ -113,40 +111,144 @@ struct PairRollkinGranular::Work {
   rollkin::SpringResponse<double, 3> r;
 };
 
-template <bool Turns, bool Off>
-ROLLKIN_INLINE void PairRollkinGranular::contact(const Atoms &a, int i, int j, double rsq, Law &law, double dt,
-                                                double *hist, bool update_history, Work &w, const double *rot) {
-  rollkin::SpringHistory<double, 3> &h = w.h;
-  // The checks of make_sphere_contact in three comparisons (positive radii; centres apart, which
-  // a NaN fails); contact_failed tells which failed.
+/// pairs()'s touching pairs, queued for the law in lanes (queue_contact) and applied in entry
+/// order (flush): up to kCap, flushed after a row once kFlush are queued. Each lane's contact
+/// points at its own history copy, response and law here (set once).
+struct PairRollkinGranular::Queue {
+  static constexpr std::size_t kCap = 64, kFlush = 32;
+  struct Entry {
+    int i, j;
+    double *hist;  // fix NEIGH_HISTORY's storage (written back by flush when updating)
+    Law *law;
+    double del[3];  // x_i - x_j (ev_tally_xyz)
+  };
+  Entry e[kCap];
+  rollkin::SpringLaneContact<double> k[kCap];
+  rollkin::SpringLaw<double> law[kCap];
+  rollkin::SpringHistory<double, 3> h[kCap];
+  rollkin::SpringResponse<double, 3> r[kCap];
+  rollkin::Status status[kCap];
+  std::size_t n = 0;
+  Queue() {
+    static const rollkin::StepRotation<double, 3> kNoTurn{};  // transport project turns by none
+    for (std::size_t u = 0; u < kCap; u++) {
+      k[u].h = &h[u];
+      k[u].out = &r[u];
+      k[u].law = &law[u];
+      k[u].rot_p = k[u].rot_q = &kNoTurn;
+    }
+  }
+};
+
+namespace {
+
+/// What the checks of an overlapping pair found (pair_law_of).
+enum class Checks { ok, geometry, inputs };
+
+/// The checks of the overlapping pair (i, j) at squared distance rsq and its law: the checks of
+/// make_sphere_contact in three comparisons (positive radii; centres apart, which a NaN fails),
+/// then m_eff and the law's per-contact coefficients (law_of on a copy of the type pair's law
+/// `tl`), and the law's inputs. The law runs without its input checks (spring_update_unchecked),
+/// which this style guarantees: the coefficients are finite and >= 0 (pair_coeff, init_one), and
+/// so is the law built from them for a finite m_eff > 0 (tested here, derived_finite for an
+/// overflowing product or quotient); dt > 0 (init_style checks the time step; tested here for
+/// its setup fraction); the history is zero (a new neighbour of fix NEIGH_HISTORY) or this law's
+/// (a unit normal), transferred with signs or read back from a restart file. A non-finite
+/// position fails the geometry; a non-finite velocity or spin comes back from the law as
+/// non_finite_result. On any failure contact_failed stops the run naming the pair.
+template <class A, class TL>
+ROLLKIN_INLINE Checks pair_law_of(const A &a, int i, int j, double rsq, const TL &tl, double dt,
+                                  rollkin::SpringLaw<double> &law, double &meff) {
   const double radi = a.radius[i], radj = a.radius[j];
   const double tol = rollkin::Tolerance<double>::coincident() * (radi + radj);
-  if (!(radi > 0 && radj > 0 && rsq > tol * tol)) contact_failed(a, i, j, law, dt, hist, true);
-  const auto sc = rollkin::SphereContact<double, 3>::unchecked(Map3(a.x[j]), Map3(a.x[i]), radj, radi);
-  const double meff = a.meff(i, j);
-  law_of(law.law, law.c, meff, sc.effective_radius(), sc.overlap());
-  // The law without its input checks (spring_update_unchecked), which this style guarantees:
-  // the coefficients are finite and >= 0 (pair_coeff, init_one), and so is the law built from
-  // them for a finite m_eff > 0 (tested here, derived_finite for an overflowing product or
-  // quotient); dt > 0 (init_style checks the time step; tested here for its setup fraction); the
-  // history is zero (a new neighbour of fix NEIGH_HISTORY) or this law's (a unit normal),
-  // transferred with signs or read back from a restart file. A non-finite position fails the
-  // test above; a non-finite velocity or spin comes back as non_finite_result. On any failure
-  // (h is unchanged) contact_failed stops the run naming the pair.
-  const bool inputs_ok = meff > 0 && meff <= std::numeric_limits<double>::max() && dt > 0 && derived_finite(law.law);
-  read_history(hist, h);
-  // Turns: the atoms' step rotations (p = j, q = i)
-  if (!inputs_ok || (Turns ? law_step<Off>(law.law, sc, a.step(i, j, dt), rot + 4 * j, rot + 4 * i, dt, meff, h, w.r)
-                           : law_step<Off>(law.law, sc, a.step(i, j, dt), dt, meff, h, w.r)) != rollkin::Status::ok)
-    contact_failed(a, i, j, law, dt, hist, false);
-  if (update_history) {
-    for (int d = 0; d < 3; d++) {
-      hist[d] = h.tangential[d];
-      hist[3 + d] = h.rolling[d];
-      hist[7 + d] = h.n[d];
-    }
-    hist[6] = h.twist;
+  if (!(radi > 0 && radj > 0 && rsq > tol * tol)) return Checks::geometry;
+  meff = a.meff(i, j);
+  law = tl.law;
+  double reff = 0, delta = 0;  // law_of reads them only for the contact radius (the lanes compute the rest)
+  if (tl.c.needs_arm()) {
+    const auto sc = rollkin::SphereContact<double, 3>::unchecked(Map3(a.x[j]), Map3(a.x[i]), radj, radi);
+    reff = sc.effective_radius();
+    delta = sc.overlap();
   }
+  law_of(law, tl.c, meff, reff, delta);
+  const bool inputs_ok = meff > 0 && meff <= std::numeric_limits<double>::max() && dt > 0 && derived_finite(law);
+  return inputs_ok ? Checks::ok : Checks::inputs;
+}
+
+}  // namespace
+
+void PairRollkinGranular::contact(const Atoms &a, int i, int j, double rsq, Law &law, double dt, const double *hist,
+                                  Work &w) {
+  rollkin::SpringLaw<double> lw;
+  double meff = 0;
+  const Checks checks = pair_law_of(a, i, j, rsq, law, dt, lw, meff);
+  if (checks != Checks::ok) contact_failed(a, i, j, law, dt, hist, checks == Checks::geometry);
+  read_history(hist, w.h);
+  const auto sc = rollkin::SphereContact<double, 3>::unchecked(Map3(a.x[j]), Map3(a.x[i]), a.radius[j], a.radius[i]);
+  if (law_step<false>(lw, sc, a.step(i, j, dt), dt, meff, w.h, w.r) != rollkin::Status::ok)
+    contact_failed(a, i, j, law, dt, hist, false);
+}
+
+template <bool Turns, bool Off>
+ROLLKIN_INLINE void PairRollkinGranular::queue_contact(Queue &q, const Atoms &a, int i, int j, double rsq, Law &law,
+                                                      double dt, double *hist,
+                                                      const rollkin::StepRotation<double, 3> *rot,
+                                                      const double *del) {
+  const std::size_t u = q.n;
+  rollkin::SpringLaneContact<double> &k = q.k[u];
+  const Checks checks = pair_law_of(a, i, j, rsq, law, dt, q.law[u], k.m_eff);
+  if (checks != Checks::ok) {
+    flush<Off>(q, a, dt, false);  // the entries before it first: the run stops at the first failing
+    contact_failed(a, i, j, law, dt, hist, checks == Checks::geometry);
+  }
+  read_history(hist, q.h[u]);
+  k.x_p = Map3(a.x[j]);  // p = j, q = i
+  k.x_q = Map3(a.x[i]);
+  k.rho_p = a.radius[j];
+  k.rho_q = a.radius[i];
+  k.step = a.step(i, j, dt);
+  if constexpr (Turns) {  // the atoms' step rotations
+    k.rot_p = rot + j;
+    k.rot_q = rot + i;
+  }
+  q.e[u] = Queue::Entry{i, j, hist, &law, {del[0], del[1], del[2]}};
+  q.n = u + 1;
+}
+
+template <bool Off>
+void PairRollkinGranular::flush(Queue &q, const Atoms &a, double dt, bool write_history) {
+  if (q.n == 0) return;
+  pair_law::law_step_lanes<Off>(q.law[0], q.k, q.n, dt, q.status);
+  double **f = atom->f, **torque = atom->torque;
+  const int nlocal = atom->nlocal, newton_pair = force->newton_pair;
+  for (std::size_t u = 0; u < q.n; u++) {
+    const Queue::Entry &e = q.e[u];
+    const int i = e.i, j = e.j;
+    if (q.status[u] != rollkin::Status::ok) contact_failed(a, i, j, *e.law, dt, e.hist, false);
+    if (write_history) {
+      const rollkin::SpringHistory<double, 3> &h = q.h[u];
+      for (int d = 0; d < 3; d++) {
+        e.hist[d] = h.tangential[d];
+        e.hist[3 + d] = h.rolling[d];
+        e.hist[7 + d] = h.n[d];
+      }
+      e.hist[6] = h.twist;
+    }
+    const rollkin::SpringResponse<double, 3> &r = q.r[u];
+    for (int d = 0; d < 3; d++) {
+      f[i][d] += r.force[d];
+      torque[i][d] += r.torque_q[d];
+    }
+    if (newton_pair || j < nlocal)
+      for (int d = 0; d < 3; d++) {
+        f[j][d] -= r.force[d];
+        torque[j][d] += r.torque_p[d];
+      }
+    if (evflag)
+      ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, r.force[0], r.force[1], r.force[2], e.del[0], e.del[1],
+                   e.del[2]);
+  }
+  q.n = 0;
 }
 
 void PairRollkinGranular::contact_failed(const Atoms &a, int i, int j, Law &law, double dt, const double *hist,
@@ -171,9 +273,9 @@ void PairRollkinGranular::contact_failed(const Atoms &a, int i, int j, Law &law,
 template <bool Turns, bool Off>
 ROLLKIN_INLINE void PairRollkinGranular::pairs(bool update_history) {
   const Atoms a(atom, freeze_group_bit_);
-  double **x = atom->x, **f = atom->f, **torque = atom->torque;
+  double **x = atom->x;
   const double *radius = atom->radius;
-  const int nlocal = atom->nlocal, newton_pair = force->newton_pair, stride = ntypes_ + 1;
+  const int stride = ntypes_ + 1;
   const int inum = list->inum;
   int *ilist = list->ilist, *numneigh = list->numneigh, **firstneigh = list->firstneigh;
   int **firsttouch = view(fix_history_)->firstflag;
@@ -182,10 +284,9 @@ ROLLKIN_INLINE void PairRollkinGranular::pairs(bool update_history) {
   // vanishing step, dt 2^-64, the dashpots' rates unchanged
   const double dt = update_history ? update->dt : std::ldexp(update->dt, -64);
   // every atom's step rotation, as the law would compute it (Turns: transport exact or classical)
-  const double *rot =
+  const rollkin::StepRotation<double, 3> *rot =
       Turns ? pair_law::step_rotations(rot_, atom->nmax, a.omega, atom->nlocal + atom->nghost, dt) : nullptr;
-  Work w;
-  const rollkin::SpringResponse<double, 3> &r = w.r;
+  Queue q;
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
     int *touch = firsttouch[i], *jlist = firstneigh[i];
@@ -196,8 +297,9 @@ ROLLKIN_INLINE void PairRollkinGranular::pairs(bool update_history) {
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
       double *hist = &allhistory[kHistory * jj];
-      const double dx = xi - x[j][0], dy = yi - x[j][1], dz = zi - x[j][2], radsum = radi + radius[j];
-      const double rsq = dx * dx + dy * dy + dz * dz;
+      const double del[3] = {xi - x[j][0], yi - x[j][1], zi - x[j][2]};
+      const double radsum = radi + radius[j];
+      const double rsq = del[0] * del[0] + del[1] * del[1] + del[2] * del[2];
       if (rsq >= radsum * radsum) {
         // fix NEIGH_HISTORY gives new neighbours zero history and touch 0, and this loop zeroes
         // the history where touch goes to 0: untouched histories are zero already
@@ -207,41 +309,20 @@ ROLLKIN_INLINE void PairRollkinGranular::pairs(bool update_history) {
         }
         continue;
       }
-      contact<Turns, Off>(a, i, j, rsq, laws[a.type[j]], dt, hist, update_history, w, rot);  // stops the run unless ok
+      if (q.n == Queue::kCap) flush<Off>(q, a, dt, update_history);
+      queue_contact<Turns, Off>(q, a, i, j, rsq, laws[a.type[j]], dt, hist, rot, del);  // stops the run unless ok
       touch[jj] = 1;
-      for (int d = 0; d < 3; d++) {
-        f[i][d] += r.force[d];
-        torque[i][d] += r.torque_q[d];
-      }
-      if (newton_pair || j < nlocal)
-        for (int d = 0; d < 3; d++) {
-          f[j][d] -= r.force[d];
-          torque[j][d] += r.torque_p[d];
-        }
-      if (evflag) ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, r.force[0], r.force[1], r.force[2], dx, dy, dz);
     }
+    if (q.n >= Queue::kFlush) flush<Off>(q, a, dt, update_history);
   }
+  flush<Off>(q, a, dt, update_history);  // stops the run at the first failing contact
 }
 
 void PairRollkinGranular::compute(int eflag, int vflag) {
   ev_init(eflag, vflag);
   const bool update_history = !update->setupflag;
-#if ROLLKIN_SIMD_DISPATCH
-  if (rollkin::detail::vex_encoding()) {
-    if (off_) turns_ ? pairs_vex_turns_off(update_history) : pairs_vex_off(update_history);
-    else turns_ ? pairs_vex_turns(update_history) : pairs_vex(update_history);
-    return;
-  }
-#endif
   if (off_) turns_ ? pairs<true, true>(update_history) : pairs<false, true>(update_history);
   else turns_ ? pairs<true, false>(update_history) : pairs<false, false>(update_history);
-}
-
-ROLLKIN_TARGET_VEX void PairRollkinGranular::pairs_vex(bool update_history) { pairs<false, false>(update_history); }
-ROLLKIN_TARGET_VEX void PairRollkinGranular::pairs_vex_turns(bool update_history) { pairs<true, false>(update_history); }
-ROLLKIN_TARGET_VEX void PairRollkinGranular::pairs_vex_off(bool update_history) { pairs<false, true>(update_history); }
-ROLLKIN_TARGET_VEX void PairRollkinGranular::pairs_vex_turns_off(bool update_history) {
-  pairs<true, true>(update_history);
 }
 
 void PairRollkinGranular::transfer_history(double *source, double *target) {
@@ -276,8 +357,8 @@ double PairRollkinGranular::single(int i, int j, int /*itype*/, int /*jtype*/, d
   const Atoms atoms(atom, freeze_group_bit_);
   Work w;
   const rollkin::SpringResponse<double, 3> &r = w.r;
-  contact<false>(atoms, i, j, rsq, laws_[static_cast<std::size_t>(atom->type[i] * (ntypes_ + 1) + atom->type[j])],
-          std::ldexp(update->dt, -64), hist, false, w, nullptr);  // stops the run unless ok
+  contact(atoms, i, j, rsq, laws_[static_cast<std::size_t>(atom->type[i] * (ntypes_ + 1) + atom->type[j])],
+          std::ldexp(update->dt, -64), hist, w);  // stops the run unless ok
   double **x = atom->x;
   const V3 del(x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]);
   const double dist = std::sqrt(rsq);

@@ -9,6 +9,8 @@
 
 #include "pair.h"
 
+#include <rollkin/spring_law.hpp>  // rollkin::StepRotation
+
 namespace LAMMPS_NS {
 class Fix;
 }
@@ -68,31 +70,34 @@ class PairRollkinGranular : public LAMMPS_NS::Pair {
   struct Law;    // a type pair's law; its per-contact coefficients set for each contact
   struct Atoms;  // the per-atom arrays a contact reads, fetched once per compute()
   struct Work;   // one contact's history and response, reused from contact to contact
-  /// One contact: the law's response w.r for the overlapping pair (i, j) at squared distance
-  /// rsq with history `hist` (updated when `update`; w.h its working copy), time step dt:
-  /// rollkin::spring_update_unchecked's response (contact_failed stops the run unless ok), with
-  /// the atoms' step rotations from `rot` (4 doubles per atom, pair_law::step_rotations) when `Turns`;
-  /// `Off`: rolling and twisting off in the law, compiled out (rollkin::sliding_only, the same bits).
-  template <bool Turns, bool Off = false>
-  void contact(const Atoms &a, int i, int j, double rsq, Law &law, double dt, double *hist, bool update, Work &w,
-               const double *rot);
+  struct Queue;  // pairs()'s touching pairs, evaluated in lanes in blocks
+  /// One contact (single()): the law's response w.r for the overlapping pair (i, j) at squared
+  /// distance rsq with history `hist` (not written; w.h its working copy), time step dt:
+  /// rollkin::spring_update_unchecked's response (contact_failed stops the run unless ok).
+  void contact(const Atoms &a, int i, int j, double rsq, Law &law, double dt, const double *hist, Work &w);
+  /// Queues the touching pair (i, j) for the law in lanes: the geometry's checks and the law's
+  /// coefficients (law_of) now, in entry order (a failure stops the run after the entries queued
+  /// before it: contact_failed, the first failing entry named).
+  template <bool Turns, bool Off>
+  void queue_contact(Queue &q, const Atoms &a, int i, int j, double rsq, Law &law, double dt, double *hist,
+                     const rollkin::StepRotation<double, 3> *rot, const double *del);
+  /// The queued pairs through the law in lanes, then applied in entry order: force and torque on
+  /// i and j (j's when newton or owned), ev_tally_xyz, the history written when `write_history`.
+  template <bool Off>
+  void flush(Queue &q, const Atoms &a, double dt, bool write_history);
   /// The run stopped naming atoms i and j, with the checked law's message (the cold path);
   /// `geometry`: the radii or the centres failed, else the law's inputs or result.
   [[noreturn]] void contact_failed(const Atoms &a, int i, int j, Law &law, double dt, const double *hist,
                                    bool geometry);
   /// laws_ of the type pairs (i, j) and (j, i) from their coefficients (init_one, after mixing).
   void set_law(int i, int j);
-  /// compute()'s loop over the neighbour list, and its VEX clones (bitwise the same results:
-  /// rollkin::detail::vex_encoding), which compute() runs where the CPU has AVX. `Turns`
-  /// (turns_): with every atom's step rotation computed once (pair_law::step_rotations); each
-  /// loop in a function of its own, so that each has one instance of the law (docs/pair-style.md
-  /// "Cost"). `Off` (off_): no type pair has rolling or twisting, whose arithmetic is compiled out.
+  /// compute()'s loop over the neighbour list: the touching pairs queued (queue_contact) and
+  /// evaluated in blocks by rollkin::spring_update_lanes (flush), bitwise the law one contact at a
+  /// time. `Turns` (turns_): with every atom's step rotation computed once
+  /// (pair_law::step_rotations; else the identity, which transport project does not use). `Off`
+  /// (off_): no type pair has rolling or twisting, whose arithmetic is compiled out.
   template <bool Turns, bool Off>
   void pairs(bool update_history);
-  void pairs_vex(bool update_history);            // pairs<false, false>
-  void pairs_vex_turns(bool update_history);      // pairs<true, false>
-  void pairs_vex_off(bool update_history);        // pairs<false, true>
-  void pairs_vex_turns_off(bool update_history);  // pairs<true, true>
 
   std::vector<GranularCoeffs> coeffs_;  // (ntypes+1)^2, [i*(ntypes+1)+j]
   std::vector<Law> laws_;               // the same indexing (set_law)
@@ -102,7 +107,7 @@ class PairRollkinGranular : public LAMMPS_NS::Pair {
   bool lammps_transfer_ = false;  // every type pair uses transport project: pair granular's transfer
   bool turns_ = false;            // a type pair uses transport exact or classical: step_rotations
   bool off_ = false;              // no type pair has rolling or twisting: pairs<Turns, true> (g++ builds)
-  std::vector<double> rot_;       // pair_law::step_rotations: 4 per atom, grown with atom->nmax
+  std::vector<rollkin::StepRotation<double, 3>> rot_;  // pair_law::step_rotations, grown with atom->nmax
   GranularCoeffs &at(int i, int j) { return coeffs_[static_cast<std::size_t>(i * (ntypes_ + 1) + j)]; }
   int ntypes_ = 0;
 };

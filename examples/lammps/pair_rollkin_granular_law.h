@@ -3,6 +3,7 @@
 #pragma once
 
 #include <rollkin/springs.hpp>
+#include <rollkin/springs_lanes.hpp>
 
 #include <Eigen/Core>
 
@@ -24,6 +25,7 @@ using Map3 = Eigen::Map<const Eigen::Vector3d>;
 /// sds` and `twisting sds` are per velocity (no m_eff), `twisting sds`'s limit has no arm, and
 /// `twisting marshall` takes kt a²/2, γ_t a²/2, 2μ/3. `l` holds the coefficients that do not
 /// depend on the contact (base_law, once per type pair); this overwrites the others in place.
+/// reff and δ enter only through a (`c.needs_arm()`; otherwise any values give the same law).
 ROLLKIN_INLINE void law_of(rollkin::SpringLaw<double> &l, const GranularCoeffs &c, double meff, double reff,
                            double delta) {
   const double a2 = reff * delta, a = c.needs_arm() ? std::sqrt(a2) : 0.0;
@@ -68,9 +70,10 @@ ROLLKIN_INLINE bool derived_finite(const rollkin::SpringLaw<double> &l) {
   return s - s == 0.0;
 }
 
-/// The law's call, with the two atoms' step rotations (4 doubles each) or without; `Off`: the
-/// law's rolling and twisting are off (kr = ktw = 0), their arithmetic compiled out
-/// (rollkin::sliding_only: the same results bitwise).
+/// The law's call on one contact (single()), without the step rotations; `Off`: the law's
+/// rolling and twisting are off (kr = ktw = 0), their arithmetic compiled out
+/// (rollkin::sliding_only: the same results bitwise). compute() runs the law in lanes
+/// (pair_rollkin_granular.cpp, flush).
 /// Built with -DROLLKIN_LAMMPS_LAW_NOINLINE it stays a function of its own, so
 /// that callgrind tells the law's instructions from the pair style's (bench/lammps/pair_cost.sh
 /// --split).
@@ -86,27 +89,27 @@ rollkin::Status law_step(const rollkin::SpringLaw<double> &law, const rollkin::S
                          rollkin::SpringHistory<double, 3> &h, rollkin::SpringResponse<double, 3> &out) {
   return rollkin::spring_update_unchecked(rollkin::SpringModes<Off>{}, law, c, step, dt, meff, h, out);
 }
+
+/// The law on the block k[0 .. n) of contacts in lanes (rollkin::spring_update_lanes, each
+/// contact with its own law from law_of, `block` the first's): every result bitwise law_step's
+/// with the step rotations given. A function of its own: one instance per `Off` for every loop
+/// (compile time), called once per block (bench/lammps/pair_cost.sh --split counts it as the law).
 template <bool Off>
-ROLLKIN_LAMMPS_LAW_INLINE
-rollkin::Status law_step(const rollkin::SpringLaw<double> &law, const rollkin::SphereContact<double, 3> &c,
-                         const rollkin::PairMotion<double, 3> &step, const double *rot_p, const double *rot_q,
-                         double dt, double meff, rollkin::SpringHistory<double, 3> &h,
-                         rollkin::SpringResponse<double, 3> &out) {
-  using Map4 = Eigen::Map<const Eigen::Vector4d>;  // 4 doubles per atom: step_rotations below
-  const rollkin::StepRotation<double, 3> qp{Map4(rot_p)}, qq{Map4(rot_q)};
-  return rollkin::spring_update_unchecked(rollkin::SpringModes<Off>{}, law, c, step, qp, qq, dt, meff, h, out);
+[[gnu::noinline]] inline void law_step_lanes(const rollkin::SpringLaw<double> &block,
+                                             const rollkin::SpringLaneContact<double> *k, std::size_t n, double dt,
+                                             rollkin::Status *status) {
+  rollkin::spring_update_lanes(rollkin::SpringModes<Off>{}, block, k, n, dt, status);
 }
 
 /// The step rotation rollkin::step_rotation(omega dt) of each of the atoms 0 .. nall - 1 (owned
-/// and ghost) into rot, 4 doubles each (grown to nmax atoms, so not reallocated once grown), once
-/// per compute() instead of twice per contact; returns rot's data. Inlined into pairs(), so into
-/// the same clone as the law's own (no other contraction; the same product omega dt as
-/// Atoms::step): the law's results bitwise.
-ROLLKIN_INLINE const double *step_rotations(std::vector<double> &rot, int nmax, double *const *omega, int nall,
-                                            double dt) {
-  if (rot.size() < 4 * static_cast<std::size_t>(nmax)) rot.resize(4 * static_cast<std::size_t>(nmax));
-  for (int k = 0; k < nall; k++)
-    Eigen::Map<Eigen::Vector4d>(rot.data() + 4 * k) = rollkin::step_rotation(Map3(omega[k]) * dt).q;
+/// and ghost) into rot (grown to nmax atoms, so not reallocated once grown), once per compute()
+/// instead of twice per contact; returns rot's data. In pairs(), compiled as the law's scalar
+/// call (no contraction; the same product omega dt as Atoms::step): the law's results bitwise.
+ROLLKIN_INLINE const rollkin::StepRotation<double, 3> *step_rotations(std::vector<rollkin::StepRotation<double, 3>> &rot,
+                                                                     int nmax, double *const *omega, int nall,
+                                                                     double dt) {
+  if (rot.size() < static_cast<std::size_t>(nmax)) rot.resize(static_cast<std::size_t>(nmax));
+  for (int k = 0; k < nall; k++) rot[static_cast<std::size_t>(k)] = rollkin::step_rotation(Map3(omega[k]) * dt);
   return rot.data();
 }
 

@@ -106,7 +106,7 @@ void PairRollkinGranular::init_style() {
 }
 
 double PairRollkinGranular::memory_usage() {
-  return static_cast<double>(coeffs_.capacity() * sizeof(GranularCoeffs) + rot_.capacity() * sizeof(double));
+  return static_cast<double>(coeffs_.capacity() * sizeof(GranularCoeffs) + rot_.capacity() * sizeof(rollkin::StepRotation<double, 3>));
 }
 
 namespace {

@@ -94,8 +94,8 @@ def case_restart():
 
 def case_with_compute():
     """The trajectory is bitwise the same with and without compute rollkin/contacts (evaluated
-    and dumped every step), 1 and 2 ranks; and with compute()'s plain loop (ROLLKIN_SIMD=generic)
-    instead of its VEX clone (the default where the CPU has AVX)."""
+    and dumped every step), 1 and 2 ranks; and with compute()'s law in two lanes
+    (ROLLKIN_SIMD=generic: SSE2) and four (avx2) instead of the widest the CPU has."""
     d = workdir("pair_with_compute")
     extra = ("compute rk all rollkin/contacts\nthermo_style custom step c_rk[1] c_rk[4]\nthermo 1\n"
              "dump dl all local 1 pairs.dump c_rk[*]\n")
@@ -110,13 +110,13 @@ def case_with_compute():
         check(a == b, "np %d: the trajectory changes with compute rollkin/contacts" % np)
         check(os.path.getsize(os.path.join(d, "pairs.dump")) > 0, "no dump local written")
         print("pair_with_compute np %d: 200 steps, bitwise the same with the compute every step" % np)
-    env = dict(os.environ, ROLLKIN_SIMD="generic")
     with open(os.path.join(d, "in.plain"), "w") as f:
         f.write(header() + DEFAULT + MOTION + "run 200\n" + DUMP.format(out="plain.dump"))
-    lammps("in.plain", d, env=env)
-    check(open(os.path.join(d, "plain.dump")).read() == open(os.path.join(d, "without_np1.dump")).read(),
-          "the VEX clone of compute() changes the trajectory")
-    print("pair_with_compute: bitwise the same with the plain loop (ROLLKIN_SIMD=generic)")
+    for simd in ("generic", "avx2"):
+        lammps("in.plain", d, env=dict(os.environ, ROLLKIN_SIMD=simd))
+        check(open(os.path.join(d, "plain.dump")).read() == open(os.path.join(d, "without_np1.dump")).read(),
+              "the law's lanes of ROLLKIN_SIMD=%s change the trajectory" % simd)
+        print("pair_with_compute: bitwise the same with ROLLKIN_SIMD=%s" % simd)
 
 
 HERTZ_COEFF = ("hertz 5000 30 tangential linear_history 800 0.5 0.5 rolling sds 500 10 0.2 "
