@@ -12,12 +12,8 @@
 #   bash bench/lammps/pair_cost.sh --np 2 [rollkin-lmp]   (the same on 2 ranks, newton on: Ir of
 #                                                   both ranks' compute() per particle-step)
 #   bash bench/lammps/pair_cost.sh --split rollkin-lmp
-#       the pair style's compute() split into the law (rollkin::spring_update_unchecked) and the pair
-#       style's own walk, for a rollkin-lmp built with -DROLLKIN_LAMMPS_LAW_NOINLINE, e.g.
-#       cmake -S . -B build/split -G Ninja -DCMAKE_BUILD_TYPE=Release \
-#         "-DCMAKE_CXX_FLAGS_RELEASE=-O3 -DNDEBUG -DROLLKIN_LAMMPS_LAW_NOINLINE" -DROLLKIN_BUILD_TESTS=OFF
-#       cmake --build build/split --target rollkin_lmp
-#       (the law's own call costs a few Ir more there than inlined)
+#       the pair style's compute() split into the law (pair_law::law_step_lanes: rollkin::spring_update_lanes
+#       on a block of contacts, a function of its own in every build) and the pair style's own walk
 #
 # Time: the "Pair" row of LAMMPS's "MPI task timing breakdown" (timer full) in ns per
 # particle-step: its wall time (on 2 ranks the slowest rank's) and its CPU time summed over the
@@ -150,13 +146,13 @@ count() {  # Ir per particle-step inside the pair style's compute(), summed over
 }
 if ((split)); then
   echo "Ir per particle-step in compute() and in the law (callgrind; $atoms spheres, $steps steps, 1 rank)"
-  echo "| mode | compute() | the law (spring_update_unchecked) | the pair style's own walk | law share |"
+  echo "| mode | compute() | the law (law_step_lanes) | the pair style's own walk | law share |"
   echo "|---|---:|---:|---:|---:|"
   for m in compatible default; do
     all=$(count $m)
     law=$(callgrind_annotate --inclusive=yes "$work/cg.$m" 2> /dev/null | grep 'law_step' | head -1 |
           awk '{ gsub(",", "", $1); print $1 }')
-    [[ -n "$law" ]] || { echo "no law_step in the profile: build with -DROLLKIN_LAMMPS_LAW_NOINLINE" >&2; exit 1; }
+    [[ -n "$law" ]] || { echo "no law_step_lanes in the profile" >&2; exit 1; }
     awk -v a="$all" -v l="$law" -v n=$((atoms * (steps + 1))) -v m=$m \
       'BEGIN { printf "| %s | %.0f | %.0f | %.0f | %.0f%% |\n", m, a, l / n, a - l / n, 100 * l / n / a }'
   done

@@ -73,17 +73,9 @@ ROLLKIN_INLINE bool derived_finite(const rollkin::SpringLaw<double> &l) {
 /// The law's call on one contact (single()), without the step rotations; `Off`: the law's
 /// rolling and twisting are off (kr = ktw = 0), their arithmetic compiled out
 /// (rollkin::sliding_only: the same results bitwise). compute() runs the law in lanes
-/// (pair_rollkin_granular.cpp, flush).
-/// Built with -DROLLKIN_LAMMPS_LAW_NOINLINE it stays a function of its own, so
-/// that callgrind tells the law's instructions from the pair style's (bench/lammps/pair_cost.sh
-/// --split).
-#ifdef ROLLKIN_LAMMPS_LAW_NOINLINE
-#define ROLLKIN_LAMMPS_LAW_INLINE [[gnu::noinline]] inline
-#else
-#define ROLLKIN_LAMMPS_LAW_INLINE ROLLKIN_INLINE
-#endif
+/// (law_step_lanes below).
 template <bool Off>
-ROLLKIN_LAMMPS_LAW_INLINE
+ROLLKIN_INLINE
 rollkin::Status law_step(const rollkin::SpringLaw<double> &law, const rollkin::SphereContact<double, 3> &c,
                          const rollkin::PairMotion<double, 3> &step, double dt, double meff,
                          rollkin::SpringHistory<double, 3> &h, rollkin::SpringResponse<double, 3> &out) {
