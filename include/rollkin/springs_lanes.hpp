@@ -1,13 +1,13 @@
 #pragma once
 /// @file springs_lanes.hpp
-/// @brief springs.hpp's contact law on a block of sphere contacts at once (3D, double, the step
-/// rotations given; theory §13): `spring_update_lanes` evaluates the contacts eight at a time in
+/// @brief springs.hpp's contact law on a block of sphere (3D) or disk (2D) contacts at once
+/// (double, the step rotations given; theory §13): `spring_update_lanes` evaluates the contacts eight at a time in
 /// AVX-512 lanes (g++), four in AVX2 lanes or two in SSE2 lanes, as the CPU and ROLLKIN_SIMD
 /// allow, each lane bitwise `spring_update_unchecked(modes, law, c, step, rot_p, rot_q, dt,
 /// m_eff, h, out)`. The lanes run the same templates as the scalar call (`sphere_spring_kernel`
 /// instantiated for `detail::DoubleLanes`, detail/lanes.hpp); a lane whose contact takes a rare
-/// path of the law (a rotation outside the series of `quat_of` / `rotvec_of`, opposite normals,
-/// a non-finite result) is evaluated again by the scalar call, whose status it returns.
+/// path of the law (a rotation outside the series of `quat_of` / `rotvec_of`, 2D
+/// `angle_sin_versine`, opposite normals, a non-finite result) is evaluated again by the scalar call, whose status it returns.
 /// Without lanes (`ROLLKIN_HAVE_LANES` 0: not GCC/Clang on x86-64) every contact is the scalar
 /// call.
 
@@ -23,87 +23,98 @@ ROLLKIN_BEGIN_NAMESPACE
 /// @brief One contact of a block for `spring_update_lanes`: the arguments of the scalar
 /// `spring_update_unchecked` with the step rotations given, the contact as the arguments of
 /// `SphereContact::unchecked` (computed in the lanes), the history and the response by pointer
-/// (the law updates `*h` and writes `*out`).
-template <class Scalar>
+/// (the law updates `*h` and writes `*out`). `Dim` 3 (spheres) or 2 (disks).
+template <class Scalar, int Dim = 3>
 struct SpringLaneContact {
-  Vec<Scalar, 3> x_p = Vec<Scalar, 3>::Zero();  ///< centre of p at the end of the step
-  Vec<Scalar, 3> x_q = Vec<Scalar, 3>::UnitX(); ///< centre of q at the end of the step
+  Vec<Scalar, Dim> x_p = Vec<Scalar, Dim>::Zero();  ///< centre of p at the end of the step
+  Vec<Scalar, Dim> x_q = Vec<Scalar, Dim>::UnitX(); ///< centre of q at the end of the step
   Scalar rho_p = Scalar(0.5), rho_q = Scalar(0.5);  ///< radii
-  /// `SphereContact<Scalar, 3>::unchecked(x_p, x_q, rho_p, rho_q)`
-  SphereContact<Scalar, 3> contact() const { return SphereContact<Scalar, 3>::unchecked(x_p, x_q, rho_p, rho_q); }
-  PairMotion<Scalar, 3> step;         ///< the step's motion
-  const StepRotation<Scalar, 3>* rot_p = nullptr;  ///< `step_rotation(step.dth_p)`
-  const StepRotation<Scalar, 3>* rot_q = nullptr;  ///< `step_rotation(step.dth_q)`
+  /// `SphereContact<Scalar, Dim>::unchecked(x_p, x_q, rho_p, rho_q)`
+  SphereContact<Scalar, Dim> contact() const { return SphereContact<Scalar, Dim>::unchecked(x_p, x_q, rho_p, rho_q); }
+  PairMotion<Scalar, Dim> step;         ///< the step's motion
+  /// 3D: `step_rotation(step.dth_p)`, `step_rotation(step.dth_q)`; 2D: unused (may be null: the
+  /// 2D law takes none)
+  const StepRotation<Scalar, Dim>* rot_p = nullptr;
+  const StepRotation<Scalar, Dim>* rot_q = nullptr;
   Scalar m_eff = Scalar(1);           ///< m_p m_q / (m_p + m_q)
-  SpringHistory<Scalar, 3>* h = nullptr;   ///< the contact's springs, updated
-  SpringResponse<Scalar, 3>* out = nullptr;  ///< the response
+  SpringHistory<Scalar, Dim>* h = nullptr;   ///< the contact's springs, updated
+  SpringResponse<Scalar, Dim>* out = nullptr;  ///< the response
 };
 
 namespace detail {
 
-/// The scalar call on one contact of a block.
-template <class Modes>
-ROLLKIN_INLINE Status spring_lane_scalar(Modes modes, const SpringLaw<double>& law, const SpringLaneContact<double>& k,
-                                         double dt) {
-  return spring_update_unchecked<double, 3>(modes, law, k.contact(), k.step, *k.rot_p, *k.rot_q, dt, k.m_eff, *k.h,
-                                            *k.out);
+/// The scalar call on one contact of a block (2D: with the empty step rotations).
+template <class Modes, int D>
+ROLLKIN_INLINE Status spring_lane_scalar(Modes modes, const SpringLaw<double>& law,
+                                         const SpringLaneContact<double, D>& k, double dt) {
+  if constexpr (D == 2) {
+    const StepRotation<double, 2> none;
+    return spring_update_unchecked<double, 2>(modes, law, k.contact(), k.step, none, none, dt, k.m_eff, *k.h, *k.out);
+  } else {
+    return spring_update_unchecked<double, 3>(modes, law, k.contact(), k.step, *k.rot_p, *k.rot_q, dt, k.m_eff,
+                                              *k.h, *k.out);
+  }
 }
 
 #if ROLLKIN_HAVE_LANES
 /// Contacts b[0 .. N) in N lanes: gathered, `sphere_spring_kernel` on the lanes, the
 /// lanes whose result is finite scattered (bitwise the scalar call's), the others given to the
 /// scalar call (their history still the stored one).
-template <int N, class Modes>
-ROLLKIN_INLINE void spring_lanes(Modes, const SpringLaw<double>& law, const SpringLaneContact<double>* b, double dt,
-                                 Status* status) {
+template <int N, int D, class Modes>
+ROLLKIN_INLINE void spring_lanes(Modes, const SpringLaw<double>& law, const SpringLaneContact<double, D>* b,
+                                 double dt, Status* status) {
   using L = DoubleLanes<N>;
-  using V = Vec<L, 3>;
+  using K = SpringLaneContact<double, D>;
   const auto lanes = [&](auto get) { return gather_lanes<N>([&](int u) { return get(b[u]); }); };
-  const auto lanes3 = [&](auto get) {
-    V v;
-    for (int d = 0; d < 3; ++d) v(d) = lanes([&](const SpringLaneContact<double>& k) { return get(k)(d); });
+  const auto lanes3 = [&](auto get) {  // a vector (or 2D rotation) of the contacts: its entries in lanes
+    Eigen::Matrix<L, std::decay_t<decltype(get(b[0]))>::RowsAtCompileTime, 1> v;
+    for (int d = 0; d < v.rows(); ++d) v(d) = lanes([&](const K& k) { return get(k)(d); });
     return v;
   };
-  Arr<L, 3> xp, xq;  // the geometry in the lanes: SphereContact::unchecked's arithmetic
-  for (std::size_t d = 0; d < 3; ++d) {
+  Arr<L, D> xp, xq;  // the geometry in the lanes: SphereContact::unchecked's arithmetic
+  for (std::size_t d = 0; d < std::size_t(D); ++d) {
     xp[d] = lanes([&](const auto& k) { return k.x_p(Eigen::Index(d)); });
     xq[d] = lanes([&](const auto& k) { return k.x_q(Eigen::Index(d)); });
   }
-  const SphereGeometry<L, 3> g = sphere_geometry<L, 3>(xp, xq, lanes([](const auto& k) { return k.rho_p; }),
+  const SphereGeometry<L, D> g = sphere_geometry<L, D>(xp, xq, lanes([](const auto& k) { return k.rho_p; }),
                                                        lanes([](const auto& k) { return k.rho_q; }));
-  PairMotion<L, 3> m;
+  PairMotion<L, D> m;
   m.du_p = lanes3([](const auto& k) -> const auto& { return k.step.du_p; });
   m.du_q = lanes3([](const auto& k) -> const auto& { return k.step.du_q; });
   m.dth_p = lanes3([](const auto& k) -> const auto& { return k.step.dth_p; });
   m.dth_q = lanes3([](const auto& k) -> const auto& { return k.step.dth_q; });
-  StepRotation<L, 3> rp, rq;
-  for (int i = 0; i < 4; ++i) {
-    rp.q(i) = lanes([&](const auto& k) { return k.rot_p->q(i); });
-    rq.q(i) = lanes([&](const auto& k) { return k.rot_q->q(i); });
+  StepRotation<L, D> rp, rq;  // (2D: none)
+  if constexpr (D == 3) {
+    for (int i = 0; i < 4; ++i) {
+      rp.q(i) = lanes([&](const auto& k) { return k.rot_p->q(i); });
+      rq.q(i) = lanes([&](const auto& k) { return k.rot_q->q(i); });
+    }
   }
-  SpringHistory<L, 3> h;
+  SpringHistory<L, D> h;
   h.tangential = lanes3([](const auto& k) -> const auto& { return k.h->tangential; });
   h.rolling = lanes3([](const auto& k) -> const auto& { return k.h->rolling; });
   h.twist = lanes([](const auto& k) { return k.h->twist; });
   h.n = lanes3([](const auto& k) -> const auto& { return k.h->n; });
-  SpringResponse<L, 3> o;
-  sphere_spring_kernel<L, 3, GivenRotations<L, 3>, Modes>(law, SphereContact<L, 3>::from_geometry(g), m,
-                                                           GivenRotations<L, 3>{rp, rq}, L(dt),
+  SpringResponse<L, D> o;
+  sphere_spring_kernel<L, D, GivenRotations<L, D>, Modes>(law, SphereContact<L, D>::from_geometry(g), m,
+                                                           GivenRotations<L, D>{rp, rq}, L(dt),
                                                            lanes([](const auto& k) { return k.m_eff; }), h, o);
-  const LaneMask<N> ok = spring_result_finite<L, 3>(o.force, h.tangential, h.rolling, o.torque_p, o.torque_q, h.twist);
+  const LaneMask<N> ok = spring_result_finite<L, D>(o.force, h.tangential, h.rolling, o.torque_p, o.torque_q, h.twist);
   for (int u = 0; u < N; ++u) {
-    const SpringLaneContact<double>& k = b[u];
+    const K& k = b[u];
     if (!ok.lane(u)) {
       status[u] = spring_lane_scalar(Modes{}, law, k, dt);
       continue;
     }
-    for (int d = 0; d < 3; ++d) {
+    for (int d = 0; d < D; ++d) {
       k.out->force(d) = o.force(d).lane(u);
-      k.out->torque_p(d) = o.torque_p(d).lane(u);
-      k.out->torque_q(d) = o.torque_q(d).lane(u);
       k.h->tangential(d) = h.tangential(d).lane(u);
       k.h->rolling(d) = h.rolling(d).lane(u);
       k.h->n(d) = h.n(d).lane(u);
+    }
+    for (int d = 0; d < rot_dim(D); ++d) {
+      k.out->torque_p(d) = o.torque_p(d).lane(u);
+      k.out->torque_q(d) = o.torque_q(d).lane(u);
     }
     k.out->fn = o.fn.lane(u);
     k.out->sliding = o.sliding.lane(u);
@@ -115,8 +126,8 @@ ROLLKIN_INLINE void spring_lanes(Modes, const SpringLaw<double>& law, const Spri
 }
 
 /// The block two contacts at a time (SSE2).
-template <class Modes>
-ROLLKIN_INLINE void spring_block_sse2(Modes modes, const SpringLaw<double>& law, const SpringLaneContact<double>* b,
+template <class Modes, int D>
+ROLLKIN_INLINE void spring_block_sse2(Modes modes, const SpringLaw<double>& law, const SpringLaneContact<double, D>* b,
                                       std::size_t count, double dt, Status* status) {
   std::size_t i = 0;
   for (; i + 2 <= count; i += 2) spring_lanes<2>(modes, law, b + i, dt, status + i);
@@ -128,9 +139,9 @@ ROLLKIN_INLINE void spring_block_sse2(Modes modes, const SpringLaw<double>& law,
 /// contract into: the lanes' bits stay the scalar call's); the rest two at a time and alone.
 /// Not ROLLKIN_INLINE: Clang rejects an always-inline function with target features called from
 /// one without them.
-template <class Modes>
+template <class Modes, int D>
 __attribute__((target("avx2"), flatten)) inline void spring_block_avx2(Modes modes, const SpringLaw<double>& law,
-                                                                const SpringLaneContact<double>* b,
+                                                                const SpringLaneContact<double, D>* b,
                                                                 std::size_t count, double dt, Status* status) {
   std::size_t i = 0;
   for (; i + 4 <= count; i += 4) spring_lanes<4>(modes, law, b + i, dt, status + i);
@@ -142,9 +153,9 @@ __attribute__((target("avx2"), flatten)) inline void spring_block_avx2(Modes mod
 /// The block eight contacts at a time (g++ only), compiled for AVX-512 with contraction off:
 /// AVX-512F brings FMA, and g++ decides contraction per function after inlining (Clang
 /// contracts in its front end); the rest four, two at a time and alone.
-template <class Modes>
+template <class Modes, int D>
 __attribute__((target("avx512f,avx512vl,avx512dq,avx2"), flatten, optimize("fp-contract=off"))) inline void
-spring_block_avx512(Modes modes, const SpringLaw<double>& law, const SpringLaneContact<double>* b, std::size_t count,
+spring_block_avx512(Modes modes, const SpringLaw<double>& law, const SpringLaneContact<double, D>* b, std::size_t count,
                     double dt, Status* status) {
   std::size_t i = 0;
   for (; i + 8 <= count; i += 8) spring_lanes<8>(modes, law, b + i, dt, status + i);
@@ -166,8 +177,9 @@ spring_block_avx512(Modes modes, const SpringLaw<double>& law, const SpringLaneC
 /// output and history bitwise the scalar call's, `status[i]` its status (theory §13; the law's
 /// equations as springs.hpp cites them). The contacts' histories must be distinct objects.
 /// The preconditions of `spring_update_unchecked` (debug builds assert them per contact).
-template <class Modes, std::enable_if_t<detail::is_spring_modes<Modes>, int> = 0>
-ROLLKIN_INLINE void spring_update_lanes(Modes modes, const SpringLaw<double>& law, const SpringLaneContact<double>* b,
+/// Spheres (`SpringLaneContact<double>`, 3D) or disks (`SpringLaneContact<double, 2>`, 2D).
+template <class Modes, int D, std::enable_if_t<detail::is_spring_modes<Modes>, int> = 0>
+ROLLKIN_INLINE void spring_update_lanes(Modes modes, const SpringLaw<double>& law, const SpringLaneContact<double, D>* b,
                                         std::size_t count, double dt, Status* status,
                                         SimdPath path = SimdPath::automatic) {
 #if ROLLKIN_HAVE_LANES

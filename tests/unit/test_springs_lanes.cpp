@@ -1,10 +1,12 @@
-// springs_lanes.hpp: the contact law on blocks of sphere contacts, two at a time in SSE2 lanes,
-// four in AVX2 and eight in AVX-512 lanes (g++) where the CPU has them (3D, double, the step rotations given; theory §13): every output (force, torques, fn, the three
+// springs_lanes.hpp: the contact law on blocks of sphere (3D) and disk (2D) contacts, two at a
+// time in SSE2 lanes, four in AVX2 and eight in AVX-512 lanes (g++) where the CPU has them
+// (double, the step rotations given; theory §13): every output (force, torques, fn, the three
 // limit flags), every history and every status bitwise the scalar spring_update_unchecked's,
 // along seeded random walks of many contacts at once: rolling and twisting on and off (and
 // `sliding_only`), every transport, sliding/rolling/twisting at their limits and not, contacts
 // that start anew (zero history), lanes that take the rare paths the scalar law re-runs (step
-// rotations outside the series of rotvec_of, opposite normals, a non-finite motion), and block
+// rotations outside the series of rotvec_of, 2D angles outside that of angle_sin_versine,
+// opposite normals, a non-finite motion), and block
 // sizes odd and even (the last contact alone).
 #include <rollkin/springs_lanes.hpp>
 #include <rollkin/testing.hpp>
@@ -26,18 +28,19 @@ constexpr int kSteps = 30;
 #endif
 namespace rk = rollkin;
 using rk::HistoryTransport;
-using V3 = rk::Vec<double, 3>;
 
 template <class T>
 bool same_bits(const T& a, const T& b) {
   return std::memcmp(&a, &b, sizeof(T)) == 0;
 }
-bool same_response(const rk::SpringResponse<double, 3>& a, const rk::SpringResponse<double, 3>& b) {
+template <int Dim>
+bool same_response(const rk::SpringResponse<double, Dim>& a, const rk::SpringResponse<double, Dim>& b) {
   return same_bits(a.force, b.force) && same_bits(a.torque_p, b.torque_p) && same_bits(a.torque_q, b.torque_q) &&
          same_bits(a.fn, b.fn) && a.sliding == b.sliding && a.rolling_limited == b.rolling_limited &&
          a.twisting_limited == b.twisting_limited;
 }
-bool same_history(const rk::SpringHistory<double, 3>& a, const rk::SpringHistory<double, 3>& b) {
+template <int Dim>
+bool same_history(const rk::SpringHistory<double, Dim>& a, const rk::SpringHistory<double, Dim>& b) {
   return same_bits(a.tangential, b.tangential) && same_bits(a.rolling, b.rolling) && same_bits(a.twist, b.twist) &&
          same_bits(a.n, b.n);
 }
@@ -53,12 +56,13 @@ rk::SpringLaw<double> law_of(HistoryTransport t, bool on, rk::TwistCap cap) {
   return l;
 }
 
-/// One contact's walk: two overlapping spheres, translations about 0.01 and step rotations about
-/// `angle` per step.
+/// One contact's walk: two overlapping spheres (disks), translations about 0.01 and step
+/// rotations about `angle` per step.
+template <int Dim>
 struct Walk {
-  V3 xp, xq;
+  rk::Vec<double, Dim> xp, xq;
   double rp, rq, angle, m_eff;
-  rk::SpringHistory<double, 3> h_scalar, h_lanes;
+  rk::SpringHistory<double, Dim> h_scalar, h_lanes;
 };
 
 struct Stats {
@@ -67,62 +71,64 @@ struct Stats {
 
 /// `steps` steps of `walks.size()` contacts: every contact evaluated by the scalar call and by
 /// spring_update_lanes on the block, compared bit by bit.
-template <class Modes>
+template <int Dim, class Modes>
 void run(Modes modes, const rk::SpringLaw<double>& law, std::size_t count, std::uint64_t seed, int steps, Stats& st,
          rk::SimdPath path) {
+  using V3 = rk::Vec<double, Dim>;  // (2D: a 2-vector)
+  using R = rk::Rot<double, Dim>;
   rk::check::Random r(seed);
-  std::vector<Walk> walks(count);
+  std::vector<Walk<Dim>> walks(count);
   for (std::size_t i = 0; i < count; ++i) {
-    Walk& w = walks[i];
+    Walk<Dim>& w = walks[i];
     w.xp = r.vector<V3>();
     V3 dir = r.vector<V3>();
     dir /= dir.norm();
     w.rp = 1.0 + 0.2 * r.uniform();
     w.rq = 0.5 + 0.1 * r.uniform();
     w.xq = w.xp + (w.rp + w.rq - 0.02) * dir;
-    w.angle = i % 5 == 3 ? 0.05 : 0.002;  // every fifth outside the series of rotvec_of
+    w.angle = i % 5 == 3 ? 0.05 : 0.002;  // every fifth outside the series (3D: rotvec_of, 2D: mostly)
     w.m_eff = 0.2 + 0.1 * r.uniform();
   }
   const double dt = 0.01;
-  std::vector<rk::SpringLaneContact<double>> block(count);
-  std::vector<rk::StepRotation<double, 3>> rot_p(count), rot_q(count);
-  std::vector<rk::SpringResponse<double, 3>> out_lanes(count);
+  std::vector<rk::SpringLaneContact<double, Dim>> block(count);
+  std::vector<rk::StepRotation<double, Dim>> rot_p(count), rot_q(count);
+  std::vector<rk::SpringResponse<double, Dim>> out_lanes(count);
   std::vector<rk::Status> status(count);
   for (int k = 0; k < steps; ++k) {
     for (std::size_t i = 0; i < count; ++i) {
-      Walk& w = walks[i];
+      Walk<Dim>& w = walks[i];
       const V3 du_p = 0.01 * r.vector<V3>(), du_q = 0.01 * r.vector<V3>();
-      const V3 dth_p = w.angle * r.vector<V3>(), dth_q = w.angle * r.vector<V3>();
+      const R dth_p = w.angle * r.vector<R>(), dth_q = w.angle * r.vector<R>();
       w.xp += du_p;
       const V3 l = w.xq + du_q - w.xp;
       const V3 xq_new = w.xp + (w.rp + w.rq - 0.02 - 0.01 * std::sin(0.3 * k + double(i))) * l / l.norm();
-      rk::SpringLaneContact<double>& b = block[i];
+      rk::SpringLaneContact<double, Dim>& b = block[i];
       b.x_p = w.xp;
       b.x_q = xq_new;
       b.rho_p = w.rp;
       b.rho_q = w.rq;
-      const auto c = rk::SphereContact<double, 3>::unchecked(w.xp, xq_new, w.rp, w.rq);
-      b.step = rk::PairMotion<double, 3>{du_p, V3(xq_new - w.xq), dth_p, dth_q};
+      const auto c = rk::SphereContact<double, Dim>::unchecked(w.xp, xq_new, w.rp, w.rq);
+      b.step = rk::PairMotion<double, Dim>{du_p, V3(xq_new - w.xq), dth_p, dth_q};
       w.xq = xq_new;
-      if ((k + int(i)) % 17 == 0) w.h_scalar = w.h_lanes = rk::SpringHistory<double, 3>{};  // anew
+      if ((k + int(i)) % 17 == 0) w.h_scalar = w.h_lanes = rk::SpringHistory<double, Dim>{};  // anew
       if (k == 5 && i % 7 == 2) w.h_scalar.n = w.h_lanes.n = -c.n();  // opposite normals
       if (k == 6 && i % 11 == 4) b.step.du_q(1) = std::numeric_limits<double>::quiet_NaN();
       rot_p[i] = rk::step_rotation(b.step.dth_p);
       rot_q[i] = rk::step_rotation(b.step.dth_q);
-      b.rot_p = &rot_p[i];
-      b.rot_q = &rot_q[i];
+      b.rot_p = Dim == 3 ? &rot_p[i] : nullptr;  // 2D: unused (the law takes none)
+      b.rot_q = Dim == 3 ? &rot_q[i] : nullptr;
       b.m_eff = w.m_eff;
       b.h = &w.h_lanes;
       b.out = &out_lanes[i];
-      out_lanes[i] = rk::SpringResponse<double, 3>{};
+      out_lanes[i] = rk::SpringResponse<double, Dim>{};
     }
     rk::spring_update_lanes(modes, law, block.data(), count, dt, status.data(), path);
     for (std::size_t i = 0; i < count; ++i) {
-      Walk& w = walks[i];
-      const rk::SpringLaneContact<double>& b = block[i];
-      rk::SpringResponse<double, 3> o;
+      Walk<Dim>& w = walks[i];
+      const rk::SpringLaneContact<double, Dim>& b = block[i];
+      rk::SpringResponse<double, Dim> o;
       const rk::Status s = rk::spring_update_unchecked(
-          modes, law, rk::SphereContact<double, 3>::unchecked(b.x_p, b.x_q, b.rho_p, b.rho_q), b.step, rot_p[i],
+          modes, law, rk::SphereContact<double, Dim>::unchecked(b.x_p, b.x_q, b.rho_p, b.rho_q), b.step, rot_p[i],
           rot_q[i], dt, w.m_eff, w.h_scalar, o);
       INFO("contact " << i << " of " << count << ", step " << k << ", status " << rk::status_name(s));
       REQUIRE(status[i] == s);
@@ -131,13 +137,14 @@ void run(Modes modes, const rk::SpringLaw<double>& law, std::size_t count, std::
       ++st.evaluations;
       st.not_ok += s != rk::Status::ok;
       st.capped += o.sliding || o.rolling_limited || o.twisting_limited;
-      st.rare_angle += w.angle > 0.01;
-      if (s != rk::Status::ok) w.h_scalar = w.h_lanes = rk::SpringHistory<double, 3>{};  // as a driver would
+      st.rare_angle += std::abs(b.step.dth_p(0)) > 0.01;
+      if (s != rk::Status::ok) w.h_scalar = w.h_lanes = rk::SpringHistory<double, Dim>{};  // as a driver would
     }
   }
 }
 
-TEST_CASE("the law in lanes: bitwise the scalar call, every output, history and status", "[springs][lanes]") {
+TEMPLATE_TEST_CASE_SIG("the law in lanes: bitwise the scalar call, every output, history and status",
+                       "[springs][lanes]", ((int Dim), Dim), 3, 2) {
   Stats st;
   std::uint64_t seed = 20261225;
   // generic: two lanes (SSE2); avx2: four where the CPU has AVX2; avx512: eight (g++) where it has
@@ -145,12 +152,13 @@ TEST_CASE("the law in lanes: bitwise the scalar call, every output, history and 
   for (const rk::SimdPath path : {rk::SimdPath::generic, rk::SimdPath::avx2, rk::SimdPath::avx512}) {
     for (const HistoryTransport t : {HistoryTransport::exact, HistoryTransport::classical, HistoryTransport::project}) {
       for (const rk::TwistCap cap : {rk::TwistCap::moment, rk::TwistCap::rate_sign}) {
+        if (Dim == 2 && cap == rk::TwistCap::rate_sign) continue;  // no twist in 2D
         for (const std::size_t count : {std::size_t{2}, std::size_t{4}, std::size_t{39}, std::size_t{64}}) {
           INFO("path " << int(path) << ", transport " << int(t) << ", twist cap " << int(cap) << ", " << count
                        << " contacts");
-          run(rk::modes_of_law, law_of(t, true, cap), count, ++seed, kSteps, st, path);
-          run(rk::modes_of_law, law_of(t, false, cap), count, ++seed, kSteps, st, path);
-          run(rk::sliding_only, law_of(t, false, cap), count, ++seed, kSteps, st, path);
+          run<Dim>(rk::modes_of_law, law_of(t, true, cap), count, ++seed, kSteps, st, path);
+          run<Dim>(rk::modes_of_law, law_of(t, false, cap), count, ++seed, kSteps, st, path);
+          run<Dim>(rk::sliding_only, law_of(t, false, cap), count, ++seed, kSteps, st, path);
         }
       }
     }
@@ -162,14 +170,16 @@ TEST_CASE("the law in lanes: bitwise the scalar call, every output, history and 
   CHECK(st.rare_angle > st.evaluations / 10);
 }
 
-TEST_CASE("the law in lanes: an empty block and one contact", "[springs][lanes]") {
+TEMPLATE_TEST_CASE_SIG("the law in lanes: an empty block and one contact", "[springs][lanes]", ((int Dim), Dim), 3,
+                       2) {
   rk::Status s = rk::Status::ok;
   for (const rk::SimdPath path : {rk::SimdPath::generic, rk::SimdPath::avx2}) {
-    rk::spring_update_lanes(rk::modes_of_law, law_of(HistoryTransport::exact, true, rk::TwistCap::moment), nullptr,
-                            0, 0.01, &s, path);
+    const rk::SpringLaneContact<double, Dim>* none = nullptr;
+    rk::spring_update_lanes(rk::modes_of_law, law_of(HistoryTransport::exact, true, rk::TwistCap::moment), none, 0,
+                            0.01, &s, path);
     CHECK(s == rk::Status::ok);
     Stats st;
-    run(rk::modes_of_law, law_of(HistoryTransport::exact, true, rk::TwistCap::moment), 1, 7, 20, st, path);
+    run<Dim>(rk::modes_of_law, law_of(HistoryTransport::exact, true, rk::TwistCap::moment), 1, 7, 20, st, path);
     CHECK(st.evaluations == 20);
   }
 }

@@ -166,12 +166,13 @@ ROLLKIN_INLINE Eigen::Matrix<S, 4, 1> least_after(const Eigen::Matrix<S, 4, 1>& 
                    y - (t0 * a(1) + (t3 * a(0) - t1 * a(2))), z - (t0 * a(2) + (t1 * a(1) - t2 * a(0))));
 }
 /// 2D: sin a and the versine `1 − cos a` of a rotation angle (a DEM step's: series below
-/// |a| = 0.01, to a⁷, error below a⁸/40320; the versine without the cancellation of 1 − cos).
+/// |a| = 0.01, to a⁷, error below a⁸/40320; the versine without the cancellation of 1 − cos;
+/// lanes outside the series: NaN).
 template <class S>
 ROLLKIN_INLINE void angle_sin_versine(S a, S& s, S& v) {
   using std::sin;
-  const S a2 = a * a;
-  if (a2 < S(1e-4)) {  // (products with the reciprocals: no division in a step)
+  S a2 = a * a;
+  if (in_range(a2 < S(1e-4), a2)) {  // (products with the reciprocals: no division in a step)
     v = a2 * S(0.5) * (S(1) - a2 * S(1.0 / 12) * (S(1) - a2 * S(1.0 / 30)));
     s = a * (S(1) - a2 * S(1.0 / 6) * (S(1) - a2 * S(1.0 / 20) * (S(1) - a2 * S(1.0 / 42))));
   } else {
