@@ -80,7 +80,7 @@ constexpr bool kOff = false;
 
 /// The law on every pair, `steps` times (callgrind counts this function only).
 #if defined(LANES)
-/// Built with -DLANES: 3D with the step rotations given runs spring_update_lanes when the
+/// Built with -DLANES: 3D with the step rotations given, and 2D, run spring_update_lanes when the
 /// environment has ROLLKIN_BENCH_LANES=1 (the same binary runs both: contact_law_time.sh LANES=1).
 const bool kLanes = std::getenv("ROLLKIN_BENCH_LANES") != nullptr && std::getenv("ROLLKIN_BENCH_LANES")[0] == '1';
 #endif
@@ -122,33 +122,33 @@ __attribute__((noinline)) void run_law(std::vector<Pair<Dim>>& ps, const Law& la
     }
 #endif
 #if defined(LANES)
-    if constexpr (Dim == 3) {
-      if (given && kLanes) {  // the pairs in blocks of kBlock, the law two by two in lanes (spring_update_lanes)
+    {
+      if ((given || Dim == 2) && kLanes) {  // the pairs in blocks of kBlock, the law in lanes (spring_update_lanes)
         constexpr std::size_t kBlock = 16;
-        rollkin::SpringLaneContact<double> b[kBlock];
-        rollkin::SpringResponse<double, 3> r[kBlock];
+        rollkin::SpringLaneContact<double, Dim> b[kBlock];
+        rollkin::SpringResponse<double, Dim> r[kBlock];
         rollkin::Status st[kBlock];
         for (std::size_t k0 = 0; k0 < ps.size(); k0 += kBlock) {
           const std::size_t nb = std::min(kBlock, ps.size() - k0);
           for (std::size_t u = 0; u < nb; ++u) {
-            Pair<3>& p = ps[k0 + u];
-            if (!p.h.touching) p.h.s = rollkin::SpringHistory<double, 3>{};
-            b[u].x_p = Vec<3>::Zero();
+            Pair<Dim>& p = ps[k0 + u];
+            if (!p.h.touching) p.h.s = rollkin::SpringHistory<double, Dim>{};
+            b[u].x_p = Vec<Dim>::Zero();
             b[u].x_q = p.l;
             b[u].rho_p = p.ri;
             b[u].rho_q = p.rj;
-            b[u].step = rollkin::PairMotion<double, 3>{Vec<3>::Zero(), p.dv * dt, p.wi * dt, p.wj * dt};
-            b[u].rot_p = &p.qi;
-            b[u].rot_q = &p.qj;
+            b[u].step = rollkin::PairMotion<double, Dim>{Vec<Dim>::Zero(), p.dv * dt, p.wi * dt, p.wj * dt};
+            b[u].rot_p = Dim == 3 ? &p.qi : nullptr;  // (2D: none)
+            b[u].rot_q = Dim == 3 ? &p.qj : nullptr;
             b[u].m_eff = p.meff;
             b[u].h = &p.h.s;
             b[u].out = &r[u];
           }
           rollkin::spring_update_lanes(rollkin::SpringModes<kOff>{}, law, b, nb, dt, st);
           for (std::size_t u = 0; u < nb; ++u) {
-            ContactForce<3> c;
-            if (st[u] == rollkin::Status::ok) take_response<3>(r[u], ps[k0 + u].h, c);
-            acc += c.f(0) + c.ti(0) + c.tj(2);
+            ContactForce<Dim> c;
+            if (st[u] == rollkin::Status::ok) take_response<Dim>(r[u], ps[k0 + u].h, c);
+            acc += c.f(0) + c.ti(0) + c.tj(Dim == 3 ? 2 : 0);
           }
         }
         continue;

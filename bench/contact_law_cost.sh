@@ -16,7 +16,7 @@
 # copies), with each run's digest of the final histories compared to the plain build's (equal:
 # the same bits), and built with -DSLIDING_ONLY (rolling and twisting off, their arithmetic compiled
 # out: rollkin::sliding_only), its digests compared likewise. Last, 3D with the step rotations
-# given (as the driver passes them): one pair at a time, and the same pairs in blocks through
+# given (as the driver passes them), and 2D: one pair at a time, and the same pairs in blocks through
 # spring_update_lanes (-DLANES, ROLLKIN_BENCH_LANES=1: four in AVX2 lanes, and with
 # ROLLKIN_SIMD=generic two in SSE2 lanes), each digest compared with the one-at-a-time run's.
 # Needs g++, Eigen and valgrind.
@@ -89,12 +89,14 @@ for dim in 2 3; do
   done
   echo "${line%,}"
 done
-echo "3D exact, the step rotations given: one pair at a time, and in blocks in lanes (spring_update_lanes):"
-for mode in off on tag; do
+echo "3D exact, the step rotations given, and 2D exact: one pair at a time, and in blocks in lanes (spring_update_lanes):"
+for mode in off on tag 2d-off 2d-on 2d-tag; do
   b=lanes
   args=(3 off exact given)
   [[ $mode == on ]] && args=(3 on exact given)
-  [[ $mode == tag ]] && b=lanestag
+  [[ $mode == 2d-off || $mode == 2d-tag ]] && args=(2 off exact self)
+  [[ $mode == 2d-on ]] && args=(2 on exact self)
+  [[ $mode == tag || $mode == 2d-tag ]] && b=lanestag
   one=$(count "$work/$b" "${args[@]}")
   cp "$work/digest.$b.${args[*]}" "$work/digest.one"
   line="$mode: one at a time $one"
