@@ -109,11 +109,20 @@ struct DoubleLanes {
     typedef typename Mask::V I;
     return DoubleLanes(reinterpret_cast<V>(reinterpret_cast<I>(x.v) & (I{} - I{} + INT64_MAX)));
   }
-  /// correctly rounded, as std::sqrt: sqrtpd (four lanes: on each half, the SSE2 builtin, which
-  /// needs no target attribute here)
+  /// correctly rounded, as std::sqrt: sqrtpd; g++, four and eight lanes: vsqrtpd on the whole
+  /// register (they exist only inside springs_lanes.hpp's AVX2 and AVX-512 block functions, into
+  /// which this is inlined; the halves through memory cost a store-forwarding stall: 2D law
+  /// 0.86 x, 3D 0.91 x the time); Clang, which checks a builtin's target where it is written: on
+  /// each half, the SSE2 builtin
   friend ROLLKIN_INLINE DoubleLanes sqrt(const DoubleLanes& x) {
     if constexpr (N == 2) {
       return DoubleLanes(__builtin_ia32_sqrtpd(x.v));
+#if defined(__GNUC__) && !defined(__clang__)
+    } else if constexpr (N == 4) {
+      return DoubleLanes(__builtin_ia32_sqrtpd256(x.v));
+    } else if constexpr (N == 8) {
+      return DoubleLanes(__builtin_ia32_sqrtpd512_mask(x.v, x.v, char(-1), 4));  // all lanes, current rounding
+#endif
     } else {
       typename LaneVectors<2>::D h[std::size_t(N / 2)];
       __builtin_memcpy(h, &x.v, sizeof h);
