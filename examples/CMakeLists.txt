@@ -33,7 +33,8 @@ if(ROLLKIN_BUILD_TESTS)
   include("${PROJECT_SOURCE_DIR}/cmake/rollkinCatch2.cmake")
   # engine and protocol tests
   add_executable(dem_tests dem/tests/test_engine.cpp dem/tests/test_protocol.cpp
-                         dem/tests/test_step_paths.cpp dem/tests/test_ellipse_driver.cpp
+                         dem/tests/test_step_paths.cpp dem/tests/test_lane_paths.cpp
+                         dem/tests/test_ellipse_driver.cpp
                          dem/tests/test_ellipse_measures.cpp dem/tests/test_ellipse_travel.cpp
                          dem/tests/test_ellipsoid_driver.cpp dem/tests/test_triaxial_driver.cpp
                          dem/tests/test_run_objectivity.cpp dem/tests/test_oval_contact.cpp

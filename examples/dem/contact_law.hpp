@@ -147,23 +147,25 @@ DEM_INLINE rollkin::Status contact_force(const Vec<Dim>& l, double ri, double rj
       });
 }
 
-/// The 3D pair as one contact of a block for rollkin::spring_update_lanes (the driver's force
-/// pass queues its touching pairs and evaluates them in lanes): the arguments of the
-/// `contact_force` above, p = i at the origin and q = j at l, the history reset for a new contact,
-/// the response to `r`; after the call, `take_response(r, h, out)` when the status is ok (as
-/// `contact_force`: the same bits, springs_lanes.hpp).
-DEM_INLINE void lane_contact(const Vec<3>& l, double ri, double rj, const Vec<3>& dv, const Rot<3>& wi,
-                             const Rot<3>& wj, const rollkin::StepRotation<double, 3>& qi,
-                             const rollkin::StepRotation<double, 3>& qj, double meff, double dt, History<3>& h,
-                             rollkin::SpringResponse<double, 3>& r, rollkin::SpringLaneContact<double>& k) {
-  if (!h.touching) h.s = rollkin::SpringHistory<double, 3>{};
-  k.x_p = Vec<3>::Zero();
+/// The pair as one contact of a block for rollkin::spring_update_lanes (the driver's force
+/// pass queues its touching disk or sphere pairs and evaluates them in lanes): the arguments of
+/// the `contact_force` above, p = i at the origin and q = j at l, the history reset for a new
+/// contact, the response to `r`; after the call, `take_response(r, h, out)` when the status is ok
+/// (as `contact_force`: the same bits, springs_lanes.hpp). `qi`, `qj`: 3D, the two bodies' step
+/// rotations; 2D, null (the 2D law takes none).
+template <int Dim>
+DEM_INLINE void lane_contact(const Vec<Dim>& l, double ri, double rj, const Vec<Dim>& dv, const Rot<Dim>& wi,
+                             const Rot<Dim>& wj, const rollkin::StepRotation<double, Dim>* qi,
+                             const rollkin::StepRotation<double, Dim>* qj, double meff, double dt, History<Dim>& h,
+                             rollkin::SpringResponse<double, Dim>& r, rollkin::SpringLaneContact<double, Dim>& k) {
+  if (!h.touching) h.s = rollkin::SpringHistory<double, Dim>{};
+  k.x_p = Vec<Dim>::Zero();
   k.x_q = l;
   k.rho_p = ri;
   k.rho_q = rj;
-  k.step = pair_step<3>(dv, wi, wj, dt);
-  k.rot_p = &qi;
-  k.rot_q = &qj;
+  k.step = pair_step<Dim>(dv, wi, wj, dt);
+  k.rot_p = qi;
+  k.rot_q = qj;
   k.m_eff = meff;
   k.h = &h.s;
   k.out = &r;

@@ -1,8 +1,8 @@
 #pragma once
 // Pass 1 of the driver's force loop (System::compute_forces, system_forces.hpp): the rows of the
 // neighbour list, each touching pair's force computed once by the row owner (contact_law.hpp:
-// rollkin's spring_update_unchecked, one pair at a time; 3D spheres with the two bodies' step
-// rotations of System's buffer, the touching pairs queued and evaluated in blocks in lanes by
+// rollkin's spring_update_unchecked; disks and spheres (3D: with the two bodies' step rotations
+// of System's buffer) the touching pairs queued and evaluated in blocks in lanes by
 // rollkin::spring_update_lanes: the same bits), i's side summed, j's side written to its slot,
 // every sum in the order of the entries.
 #include "candidates.hpp"
@@ -58,7 +58,7 @@ struct RowsPass {
     std::int64_t bad_i = -1, bad_j = -1;             ///< and its pair (of either)
   };
 
-  /// Pass 1 over the rows [i0, i1), each touching pair evaluated (3D spheres: queued and
+  /// Pass 1 over the rows [i0, i1), each touching pair evaluated (disks and spheres: queued and
   /// evaluated in lanes, `lane_contact`; `PerPair`: one at a time, the test's reference) and
   /// applied in entry order, so every sum is in the order of the entries. Walk: only the candidates of
   /// each row (Candidates::usable), or every entry, recording the candidates (candidates.hpp),
@@ -69,10 +69,10 @@ struct RowsPass {
   /// twisting are off and compiled out (contact_law.hpp; disks and spheres).
   template <bool Diag, bool OnlyCandidates, bool Ellipses = false, bool Off = false, bool PerPair = false>
   void run(std::size_t i0, std::size_t i1, const M& L, const V* shift, BlockSums& out) {
-    // 3D spheres: the touching pairs queued (the walk as below), the law in lanes on the queue
-    // (flushed after a row once it holds kFlush pairs, and when full), then each pair's result
-    // applied in the queue's order: the entries' order, so every sum the same bits
-    constexpr bool kQueued = Dim == 3 && !Ellipses && !PerPair;
+    // disks and spheres: the touching pairs queued (the walk as below), the law in lanes on the
+    // queue (flushed after a row once it holds kFlush pairs, and when full), then each pair's
+    // result applied in the queue's order: the entries' order, so every sum the same bits
+    constexpr bool kQueued = !Ellipses && !PerPair;
     constexpr std::size_t kCap = kQueued ? 64 : 1, kFlush = 32;
     struct Queued {
       Entry<Dim>* e;
@@ -80,8 +80,11 @@ struct RowsPass {
       V l;
     };
     Queued queue[kCap];
-    rollkin::SpringLaneContact<double> lane[kCap];
-    rollkin::SpringResponse<double, 3> resp[kCap];
+    // the lanes' entries, each set in full (lane_contact, the law) before it is read: one buffer per
+    // thread, not default-initialised at every call (64 entries per block of rows cost more than
+    // the law on a block of 1,200 disks' rows)
+    static thread_local rollkin::SpringLaneContact<double, Dim> lane[kCap];
+    static thread_local rollkin::SpringResponse<double, Dim> resp[kCap];
     rollkin::Status lane_status[kCap];
     std::size_t nq = 0;
     std::size_t acc_row = i0;  // the first row whose sums are not written yet (queued)
@@ -186,9 +189,10 @@ struct RowsPass {
               out.bad_i = static_cast<std::int64_t>(i);
               out.bad_j = static_cast<std::int64_t>(j);
             }
-          } else if constexpr (kQueued) {  // queued, the two bodies' step rotations once per particle
+          } else if constexpr (kQueued) {  // queued; 3D: the two bodies' step rotations once per particle
             if (nq == kCap) flush(i);
-            lane_contact(l, ri, rad_[j], dv, ws[i], ws[j], rot[i], rot[j], e.meff, step, e.h, resp[nq], lane[nq]);
+            lane_contact<Dim>(l, ri, rad_[j], dv, ws[i], ws[j], Dim == 3 ? rot + i : nullptr,
+                              Dim == 3 ? rot + j : nullptr, e.meff, step, e.h, resp[nq], lane[nq]);
             queue[nq++] = Queued{&e, i, l};
             return !(r2 >= (rs + cs) * (rs + cs));
           } else if constexpr (Dim == 3) {  // PerPair: one pair at a time, the same bits (the test's reference)

@@ -1,12 +1,12 @@
 // Tests of the driver's fast paths and probes: the thread-count independence of the 3D step
-// (with rolling and twisting resistance on), the spheres' step rotations computed once per
-// particle (the law's per-pair results), the walk over the
+// (with rolling and twisting resistance on), the walk over the
 // touching candidates only (candidates.hpp) against every entry, the --measure-every-step
 // probe (insitu.hpp) on disks, spheres, ellipses, ovals and ellipsoids, and checkpoints that are
-// the same bytes for the same run.
+// the same bytes for the same run (pass 1's step rotations, lanes and VEX clones: test_lane_paths.cpp).
 #include "analysis.hpp"
 #include "driver_test_support.hpp"
 #include "insitu.hpp"
+#include "loaded_cloud.hpp"
 #include "measured_state.hpp"
 #include "params_validate.hpp"
 #include "protocol.hpp"
@@ -28,45 +28,11 @@
 #include <vector>
 
 using namespace dem;
+using dem_test::loaded_cloud;
+using dem_test::rolling_and_twisting_on;
+using dem_test::uniform;
 
 namespace {
-
-double uniform(std::mt19937_64& g, double a, double b) {
-  return a + (b - a) * std::uniform_real_distribution<double>(0.0, 1.0)(g);
-}
-
-template <class T>
-bool same_bytes(const T& a, const T& b) {
-  return std::memcmp(&a, &b, sizeof(T)) == 0;
-}
-
-/// A cloud of n disks or spheres in a square or cube of side `side` with friction and damping,
-/// compressed along the last axis.
-template <int Dim>
-System<Dim> loaded_cloud(int n, double side, std::uint64_t seed) {
-  System<Dim> s;
-  s.H = Mat<Dim>::Identity() * side;
-  std::mt19937_64 g(seed);
-  for (int k = 0; k < n; ++k) {
-    Vec<Dim> x;
-    for (int d = 0; d < Dim; ++d) x(d) = uniform(g, 0, side);
-    s.add(x, uniform(g, 0.3, 0.7), 1.0);
-  }
-  s.law = {1e5, 1e5, 0.5, 200, 100};
-  s.dt = 1e-5;
-  s.Hdot(Dim - 1, Dim - 1) = -0.05 * side;
-  return s;
-}
-
-/// Rolling and twisting resistance on (springs, a rolling dashpot, both limits).
-template <int Dim>
-void rolling_and_twisting_on(System<Dim>& s) {
-  s.law.kr = 1e5;
-  s.law.gamma_r = 50;
-  s.law.mu_r = 0.1;
-  s.law.ktw = 500;
-  s.law.mu_tw = 0.1;
-}
 
 /// True if a and b have bitwise the same state, forces and contact histories.
 template <int Dim>
@@ -234,150 +200,6 @@ TEST_CASE("3D results do not depend on the number of threads (bitwise)", "[dem][
   CHECK(a.cand.walks > 0);  // the candidates' walk (candidates.hpp) was threaded too
   CHECK(a.cand.walks == b.cand.walks);
   CHECK(a.cand.records == b.cand.records);
-}
-#endif
-
-TEST_CASE("3D: the force loop's step rotations, once per sphere, give the law's per-pair results (bitwise)",
-          "[dem][rotations]") {
-  // each touching pair's history and j side after System::compute_forces (the bodies' step
-  // rotations from its buffer) against the plain contact_force (the law computes both per pair),
-  // pair by pair from the same state; spins up to 2,000 (|w| dt up to 0.035: both branches of
-  // the rotation's series), across the periodic images, with every transport
-  using rollkin::HistoryTransport;
-  for (const HistoryTransport tr :
-       {HistoryTransport::exact, HistoryTransport::classical, HistoryTransport::project}) {
-    System<3> s = loaded_cloud<3>(400, 7.0, 13);
-    rolling_and_twisting_on(s);
-    s.law.transport = tr;
-    s.prepare();
-    for (int k = 0; k < 40; ++k) s.step();  // histories loaded
-    std::mt19937_64 g(17);
-    for (auto& w : s.w)
-      for (int d = 0; d < 3; ++d) w(d) = uniform(g, -2000, 2000) / std::sqrt(3.0);
-    System<3> ref = s;
-    s.compute_forces();
-    const Mat<3> L = ref.Hdot * ref.H.inverse();
-    std::size_t touching = 0, images = 0, mismatched = 0;
-    for (std::size_t i = 0; i < ref.size(); ++i)
-      for (auto k = static_cast<std::size_t>(ref.list.row[i]);
-           k < static_cast<std::size_t>(ref.list.row[i + 1]); ++k) {
-        Entry<3>& e = ref.list.entries[k];
-        const auto j = static_cast<std::size_t>(e.j);
-        const Vec<3> l = ref.x[j] + ref.H * e.image() - ref.x[i];
-        if (!(l.norm() < ref.rad[i] + ref.rad[j])) continue;
-        ContactForce<3> c;
-        REQUIRE(contact_force<3>(l, ref.rad[i], ref.rad[j], ref.v[j] - ref.v[i] + L * l, ref.w[i],
-                                 ref.w[j], e.meff, ref.law.spring(), ref.dt, e.h, c) ==
-                rollkin::Status::ok);
-        const History<3>& h = s.list.entries[k].h;
-        const JSide<3>& js = s.list.jside[static_cast<std::size_t>(e.slot)];
-        if (!(h.s.tangential == e.h.s.tangential && h.s.rolling == e.h.s.rolling &&
-              h.s.twist == e.h.s.twist && h.s.n == e.h.s.n && h.touching == 1 &&
-              h.sliding == e.h.sliding && js.f == c.f && js.t == c.tj))
-          ++mismatched;
-        ++touching;
-        if (e.code != code_of_image<3>(Vec<3>::Zero())) ++images;
-      }
-    CAPTURE(static_cast<int>(tr));
-    CHECK(touching == s.n_contacts);
-    CHECK(touching > 300);
-    CHECK(images > 20);
-    CHECK(mismatched == 0);
-  }
-}
-
-TEST_CASE("pass 1's spheres in lanes give the one-pair law's bits", "[dem][lanes]") {
-  // the queue, the lanes (springs_lanes.hpp) and the sums in entry order against contact_force
-  // one pair at a time, over 20 passes (the histories carried), rolling and twisting on, and off
-  // (compiled out: sliding_only)
-  for (const bool on : {true, false}) {
-    CAPTURE(on);
-    System<3> s = loaded_cloud<3>(500, 7.5, 11);
-    if (on) rolling_and_twisting_on(s);
-    s.prepare();
-    for (int k = 0; k < 40; ++k) s.step();
-    const Mat<3> L = s.Hdot * s.H.inverse();
-    Vec<3> shift[kImages<3>];
-    for (int c = 0; c < kImages<3>; ++c) shift[c] = s.H * image_of_code<3>(c);
-    auto pass1 = [&](System<3>& q, bool per_pair) {
-      q.cand.prepare_full(q.size(), q.list.entries.size());
-      std::vector<rollkin::StepRotation<double, 3>> rots(q.size());
-      for (std::size_t i = 0; i < q.size(); ++i) rots[i] = rollkin::step_rotation(q.w[i] * q.dt);
-      RowsPass<3> pass{q.x, q.v, q.w, q.rad, q.f, q.t, q.list, q.cand, q.law.spring(), q.dt,
-                       nullptr, nullptr, rots.data()};
-      typename RowsPass<3>::BlockSums out;
-      if (per_pair && on) pass.run<true, false, false, false, true>(0, q.size(), L, shift, out);
-      if (per_pair && !on) pass.run<true, false, false, true, true>(0, q.size(), L, shift, out);
-      if (!per_pair && on) pass.run<true, false>(0, q.size(), L, shift, out);
-      if (!per_pair && !on) pass.run<true, false, false, true>(0, q.size(), L, shift, out);  // sliding_only
-      return out;
-    };
-    System<3> a = s, b = s;
-    for (int k = 0; k < 20; ++k) {
-      const auto oa = pass1(a, false), ob = pass1(b, true);
-      REQUIRE(oa.nc > 200);
-      CHECK(oa.nc == ob.nc);
-      CHECK(oa.sig == ob.sig);
-      CHECK(oa.fc == ob.fc);
-    }
-    CHECK(a.f == b.f);
-    CHECK(a.t == b.t);
-    bool same = a.list.jside.size() == b.list.jside.size();
-    for (std::size_t k = 0; same && k < a.list.jside.size(); ++k)
-      same = a.list.jside[k].f == b.list.jside[k].f && a.list.jside[k].t == b.list.jside[k].t;
-    for (std::size_t k = 0; same && k < a.list.entries.size(); ++k)
-      same = a.list.entries[k].h.s.tangential == b.list.entries[k].h.s.tangential &&
-             a.list.entries[k].h.s.rolling == b.list.entries[k].h.s.rolling &&
-             a.list.entries[k].h.s.twist == b.list.entries[k].h.s.twist &&
-             a.list.entries[k].h.sliding == b.list.entries[k].h.sliding;
-    CHECK(same);
-  }
-}
-
-#if ROLLKIN_SIMD_DISPATCH
-TEMPLATE_TEST_CASE_SIG("pass 1's VEX and EVEX clones give the generic code's bits", "[dem][vex]",
-                       ((int Dim), Dim), 2, 3) {
-  if (!rollkin::detail::SimdPaths::get().avx) return;  // the clone needs AVX (force_pass_vex.hpp)
-  System<Dim> s = loaded_cloud<Dim>(500, Dim == 3 ? 7.5 : 24.0, 11);
-  rolling_and_twisting_on(s);
-  s.prepare();
-  for (int k = 0; k < 40; ++k) s.step();
-  const Mat<Dim> L = s.Hdot * s.H.inverse();
-  Vec<Dim> shift[kImages<Dim>];
-  for (int c = 0; c < kImages<Dim>; ++c) shift[c] = s.H * image_of_code<Dim>(c);
-  auto pass1 = [&](System<Dim>& q, PassEncoding e) {
-    q.cand.prepare_full(q.size(), q.list.entries.size());
-    std::vector<rollkin::StepRotation<double, Dim>> rots(q.size());  // as compute_forces fills them
-    if constexpr (Dim == 3)
-      for (std::size_t i = 0; i < q.size(); ++i) rots[i] = rollkin::step_rotation(q.w[i] * q.dt);
-    RowsPass<Dim> pass{q.x, q.v, q.w, q.rad, q.f, q.t, q.list, q.cand, q.law.spring(), q.dt,
-                       nullptr, nullptr, rots.data()};
-    typename RowsPass<Dim>::BlockSums out;
-    run_rows<true, false>(pass, e, 0, q.size(), L, shift, out);
-    return out;
-  };
-  // the VEX clone, and the EVEX one where this build, the CPU and ROLLKIN_SIMD give it
-  for (const PassEncoding enc : {PassEncoding::vex, pass_encoding()}) {
-    CAPTURE(enc == PassEncoding::evex);
-    System<Dim> a = s, b = s;
-    const auto oa = pass1(a, PassEncoding::generic), ob = pass1(b, enc);
-    REQUIRE(oa.nc > 200);
-    CHECK(oa.nc == ob.nc);
-    CHECK(oa.sig == ob.sig);
-    CHECK(oa.fc == ob.fc);
-    CHECK(a.f == b.f);
-    CHECK(a.t == b.t);
-    bool same_j = a.list.jside.size() == b.list.jside.size();
-    for (std::size_t k = 0; same_j && k < a.list.jside.size(); ++k)
-      same_j = a.list.jside[k].f == b.list.jside[k].f && a.list.jside[k].t == b.list.jside[k].t;
-    CHECK(same_j);
-    for (int k = 0; k < 20; ++k) {  // the histories too: the clone's run continues bitwise
-      pass1(a, PassEncoding::generic);
-      pass1(b, enc);
-    }
-    CHECK(a.f == b.f);
-    CHECK(a.t == b.t);
-  }
 }
 #endif
 
