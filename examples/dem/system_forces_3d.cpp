@@ -4,8 +4,6 @@
 
 namespace dem {
 template void System<3>::compute_forces();
-template void law_in_lanes<false>(const rollkin::SpringLaw<double>&, const rollkin::SpringLaneContact<double>*,
-                                  std::size_t, double, rollkin::Status*);
-template void law_in_lanes<true>(const rollkin::SpringLaw<double>&, const rollkin::SpringLaneContact<double>*,
-                                 std::size_t, double, rollkin::Status*);
+DEM_LAW_IN_LANES(, 3, false);
+DEM_LAW_IN_LANES(, 3, true);
 }  // namespace dem
