@@ -52,30 +52,25 @@ inline PassEncoding pass_encoding() {
   return PassEncoding::vex;
 }
 
-/// Pass 1 over the rows [i0, i1) in encoding `enc` (pass_encoding(), or a narrower one); disks in
-/// the generic encoding only (their law runs in lanes, which pick their own ISA: springs_lanes.hpp).
+/// Pass 1 over the rows [i0, i1) in encoding `enc` (pass_encoding(), or a narrower one).
 template <bool Diag, bool OnlyCandidates, bool Ellipses = false, bool Off = false, int Dim>
 inline void run_rows(RowsPass<Dim>& pass, PassEncoding enc, std::size_t i0, std::size_t i1,
                      const Mat<Dim>& L, const Vec<Dim>* shift,
                      typename RowsPass<Dim>::BlockSums& out) {
-  if constexpr (Dim == 2 && !Ellipses) {
-    (void)enc;
-  } else {
 #if DEM_PASS_EVEX
-    if (enc == PassEncoding::evex) {
-      rows_pass_evex<Dim, Diag, OnlyCandidates, Ellipses, Off>(pass, i0, i1, L, shift, out);
-      return;
-    }
+  if (enc == PassEncoding::evex) {
+    rows_pass_evex<Dim, Diag, OnlyCandidates, Ellipses, Off>(pass, i0, i1, L, shift, out);
+    return;
+  }
 #endif
 #if ROLLKIN_SIMD_DISPATCH
-    if (enc != PassEncoding::generic) {
-      rows_pass_vex<Dim, Diag, OnlyCandidates, Ellipses, Off>(pass, i0, i1, L, shift, out);
-      return;
-    }
-#else
-    (void)enc;
-#endif
+  if (enc != PassEncoding::generic) {
+    rows_pass_vex<Dim, Diag, OnlyCandidates, Ellipses, Off>(pass, i0, i1, L, shift, out);
+    return;
   }
+#else
+  (void)enc;
+#endif
   pass.template run<Diag, OnlyCandidates, Ellipses, Off>(i0, i1, L, shift, out);
 }
 

@@ -102,13 +102,7 @@ ROLLKIN_INLINE bool rare_exit(M c, X&... x) {
 /// take the series (true), with every x set to NaN in the lanes outside the range (as `rare_exit`).
 template <class M, class... X>
 ROLLKIN_INLINE bool in_range(M c, X&... x) {
-  if constexpr (std::is_same_v<M, bool>) {
-    ((void)x, ...);
-    return c;
-  } else {
-    (poison_where(!c, x), ...);
-    return true;
-  }
+  return !rare_exit(!c, x...);
 }
 /// sign(x) as −1, 0 or 1 (0 for ±0 and NaN).
 template <class S>

@@ -1,8 +1,8 @@
 // Tests of pass 1's paths that must give the one-pair code's bits: the spheres' step rotations
 // computed once per particle (System::compute_forces), the disks' and spheres' law in lanes (the
 // queue, rollkin::spring_update_lanes, the results applied in entry order) against
-// contact_force one pair at a time, and the VEX and EVEX clones of the spheres' pass
-// (force_pass_vex.hpp; disks run no clone) against the generic code. One set-up
+// contact_force one pair at a time, and the VEX and EVEX clones of the disks' and spheres' pass
+// (force_pass_vex.hpp) against the generic code. One set-up
 // (loaded_cloud.hpp's Pass1Case).
 #include "loaded_cloud.hpp"
 #include "support/catch.hpp"
@@ -101,16 +101,16 @@ TEMPLATE_TEST_CASE_SIG("pass 1's disks and spheres in lanes give the one-pair la
 }
 
 #if ROLLKIN_SIMD_DISPATCH
-TEST_CASE("pass 1's VEX and EVEX clones give the generic code's bits (spheres)", "[dem][vex]") {
+TEMPLATE_TEST_CASE_SIG("pass 1's VEX and EVEX clones give the generic code's bits", "[dem][vex]", ((int Dim), Dim), 2, 3) {
   if (!rollkin::detail::SimdPaths::get().avx) return;  // the clone needs AVX (force_pass_vex.hpp)
-  const Pass1Case<3> k(true);
+  const Pass1Case<Dim> k(true);
   auto in = [&](PassEncoding e) {
-    return [&k, e](RowsPass<3>& pass, auto& out) { run_rows<true, false>(pass, e, 0, pass.x.size(), k.L, k.shift, out); };
+    return [&k, e](RowsPass<Dim>& pass, auto& out) { run_rows<true, false>(pass, e, 0, pass.x.size(), k.L, k.shift, out); };
   };
   // the VEX clone, and the EVEX one where this build, the CPU and ROLLKIN_SIMD give it
   for (const PassEncoding enc : {PassEncoding::vex, pass_encoding()}) {
     CAPTURE(enc == PassEncoding::evex);
-    System<3> a = k.s, b = k.s;
+    System<Dim> a = k.s, b = k.s;
     const auto oa = k.pass1(a, in(PassEncoding::generic)), ob = k.pass1(b, in(enc));
     REQUIRE(oa.nc > 200);
     CHECK(oa.nc == ob.nc);
