@@ -5,7 +5,6 @@
 // the same bytes for the same run (pass 1's step rotations, lanes and VEX clones: test_lane_paths.cpp).
 #include "analysis.hpp"
 #include "driver_test_support.hpp"
-#include "force_pass_vex.hpp"
 #include "insitu.hpp"
 #include "loaded_cloud.hpp"
 #include "measured_state.hpp"
