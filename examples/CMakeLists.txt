@@ -22,10 +22,6 @@ endif()
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(rollkin_dem PUBLIC -fno-math-errno)
 endif()
-# g++'s note on the ABI of the law's lanes passed by value (springs_lanes.hpp, all inlined): silenced
-if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  target_compile_options(rollkin_dem PUBLIC -Wno-psabi)
-endif()
 
 add_executable(rollkin_dem_driver dem/main.cpp)
 target_link_libraries(rollkin_dem_driver PRIVATE rollkin_dem CLI11::CLI11)

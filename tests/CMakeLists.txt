@@ -21,11 +21,6 @@ option(ROLLKIN_TEST_FLOAT "Typed unit tests also instantiated for float" ON)
 option(ROLLKIN_TEST_SANITIZED "Lighter test set for the sanitizer build" OFF)
 
 file(GLOB _rollkin_unit_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp")
-# g++ notes that passing the law's 32- and 64-byte lanes by value changed ABI in GCC 4.6
-# (springs_lanes.hpp; inlined, nothing crosses a library boundary): not a warning, silenced
-if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  set_source_files_properties("${CMAKE_CURRENT_SOURCE_DIR}/unit/test_springs_lanes.cpp" PROPERTIES COMPILE_OPTIONS -Wno-psabi)
-endif()
 if(NOT ROLLKIN_TEST_FLOAT)
   list(FILTER _rollkin_unit_sources EXCLUDE REGEX "_float\\.cpp$")
 endif()

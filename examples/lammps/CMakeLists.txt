@@ -32,11 +32,6 @@ target_include_directories(rollkin_lammps_style PRIVATE ${CMAKE_CURRENT_SOURCE_D
 target_link_libraries(rollkin_lammps_style PUBLIC LAMMPS::lammps PRIVATE rollkin::rollkin)
 target_compile_features(rollkin_lammps_style PUBLIC cxx_std_17)
 set_target_properties(rollkin_lammps_style PROPERTIES POSITION_INDEPENDENT_CODE ON)
-# g++'s note on the ABI of the law's lanes passed by value (the pair style's law in lanes,
-# springs_lanes.hpp, all inlined): silenced
-if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  set_source_files_properties(pair_rollkin_granular.cpp PROPERTIES COMPILE_OPTIONS -Wno-psabi)
-endif()
 # LAMMPS's include directory comes in as -isystem (imported target), so its warnings are silent.
 
 add_executable(rollkin_lmp main.cpp)

@@ -20,6 +20,16 @@
 #include "../config.hpp"
 #include "../types.hpp"
 
+// g++ warns (-Wpsabi) that the lanes' AVX and AVX-512 vectors, returned by value from these
+// always-inline functions, would change the ABI in a translation unit built without -mavx: they
+// never cross a function boundary that is not inlined into code compiled for that target
+// (springs_lanes.hpp). Silenced here, so that a user's -Werror build of springs_lanes.hpp passes
+// (g++'s one-per-TU note on 64-byte parameters is not a warning and not silenceable here).
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wpsabi"
+#endif
+
 #if defined(__GNUC__) && defined(__x86_64__) && defined(__SSE2__) && !defined(ROLLKIN_NO_LANES)
 #define ROLLKIN_HAVE_LANES 1
 #else
@@ -210,4 +220,8 @@ struct compute_default_alignment<rollkin::detail::DoubleLanes<N>, Size> {
 };
 }  // namespace internal
 }  // namespace Eigen
+#endif
+
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
 #endif
