@@ -29,7 +29,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <string>
 
 using namespace LAMMPS_NS;
@@ -71,38 +70,38 @@ Eigen::Vector3d to3(const dem::Vec<Dim> &v) {
 }  // namespace
 
 namespace {
-/// The batch of the contact list: particle arrays as the evaluation used them (x: `x0`, the
-/// velocities with their affine part and the spins: the compute's copies), AoS, 3 per atom.
+/// The batch of the contact list: the particles' state as the evaluation used it (the
+/// compute's rows of x, v with its affine part, omega: kStateStride per atom).
 template <int Dim>
-rollkin::SphereBatch<double, Dim, int> contact_batch(const double *x0, const double *vel,
-                                                     const double *spin, const double *radius,
-                                                     const std::vector<int> &p,
-                                                     const std::vector<int> &q, std::size_t m) {
+rollkin::SphereBatch<double, Dim, int> contact_batch(const double *state, const double *radius,
+                                                     const int *p, const int *q, std::size_t m) {
+  constexpr std::ptrdiff_t st = ComputeRollkinContacts::kStateStride;
   rollkin::SphereBatch<double, Dim, int> in;
-  in.x = rollkin::aos<Dim>(x0, 3);
-  in.v = rollkin::aos<Dim>(vel, 3);
-  in.omega = rollkin::aos<rollkin::rot_dim(Dim)>(spin + (Dim == 2 ? 2 : 0), 3);  // 2D: omega_z
+  in.x = rollkin::aos<Dim>(state, st);
+  in.v = rollkin::aos<Dim>(state + 3, st);
+  in.omega = rollkin::aos<rollkin::rot_dim(Dim)>(state + (Dim == 2 ? 8 : 6), st);  // 2D: omega_z
   in.radius = rollkin::aos<1>(radius, 1);
-  in.p = rollkin::aos<1>(p.data(), 1);
-  in.q = rollkin::aos<1>(q.data(), 1);
+  in.p = rollkin::aos<1>(p, 1);
+  in.q = rollkin::aos<1>(q, 1);
   in.count = static_cast<std::ptrdiff_t>(m);
   return in;
 }
 /// Contact (p, q) again through measure_contact, the per-contact path with its statuses (and
-/// NaN for what it could not compute), on the arrays of contact_batch.
+/// NaN for what it could not compute), on the state rows of contact_batch.
 template <int Dim>
-dem::ContactMeasures<Dim> measure_again(const double *x0, const double *vel, const double *spin,
-                                        const double *radius, int p, int q, bool modes) {
-  const auto sp = 3 * static_cast<std::size_t>(p), sq = 3 * static_cast<std::size_t>(q);
+dem::ContactMeasures<Dim> measure_again(const double *state, const double *radius, int p, int q,
+                                        bool modes) {
+  const double *sp = state + ComputeRollkinContacts::kStateStride * static_cast<std::size_t>(p);
+  const double *sq = state + ComputeRollkinContacts::kStateStride * static_cast<std::size_t>(q);
   dem::ContactInput<Dim> in;
-  in.x_p = head<Dim>(x0 + sp);
-  in.x_q = head<Dim>(x0 + sq);
+  in.x_p = head<Dim>(sp);
+  in.x_q = head<Dim>(sq);
   in.r_p = radius[p];
   in.r_q = radius[q];
-  in.du_p = head<Dim>(vel + sp);
-  in.du_q = head<Dim>(vel + sq);
-  in.dtheta_p = rotation<Dim>(spin + sp);
-  in.dtheta_q = rotation<Dim>(spin + sq);
+  in.du_p = head<Dim>(sp + 3);
+  in.du_q = head<Dim>(sq + 3);
+  in.dtheta_p = rotation<Dim>(sp + 6);
+  in.dtheta_q = rotation<Dim>(sq + 6);
   dem::MeasureOptions opt;
   opt.type2 = false;  // not reported here
   opt.modes = modes;
@@ -115,14 +114,14 @@ void ComputeRollkinContacts::fill_rows() {
   const std::size_t m = work_->m, ncols = static_cast<std::size_t>(size_local_cols);
   grow(rows_, m * ncols);
   grow(row_ptr_, m);
-  const double *x0 = positions(), *radius = atom->radius;
+  const double *x0 = state_.data(), *radius = atom->radius;
   const tagint *tag = atom->tag;
   for (std::size_t k = 0; k < m; ++k) {
     double *row = &rows_[k * ncols];
     row_ptr_[k] = row;
     const int p = work_->p[k], q = work_->q[k];
-    const dem::Vec<Dim> l = head<Dim>(x0 + 3 * static_cast<std::size_t>(q)) -
-                            head<Dim>(x0 + 3 * static_cast<std::size_t>(p));
+    const dem::Vec<Dim> l = head<Dim>(x0 + kStateStride * static_cast<std::size_t>(q)) -
+                            head<Dim>(x0 + kStateStride * static_cast<std::size_t>(p));
     row[0] = static_cast<double>(tag[p]);
     row[1] = static_cast<double>(tag[q]);
     for (int a = 0; a < 3; ++a) row[2 + a] = a < Dim ? l(a) : 0.0;
@@ -140,13 +139,12 @@ void ComputeRollkinContacts::fill_rows() {
   out.rolling_type3 = {r0 + 14, stride, 1};
   if (modes_) out.modes = {r0 + kBaseColumns, stride, 1};
   std::vector<rollkin::Status> &status = work_->status;
-  rollkin::batch::measures(
-      contact_batch<Dim>(x0, vel_.data(), spin_.data(), radius, work_->p, work_->q, m), out,
+  rollkin::batch::measures(contact_batch<Dim>(x0, radius, work_->p.data(), work_->q.data(), m), out,
       status.data());
   for (std::size_t k = 0; k < m; ++k) {
     if (status[k] == rollkin::Status::ok) continue;
-    const dem::ContactMeasures<Dim> c = measure_again<Dim>(
-        x0, vel_.data(), spin_.data(), radius, work_->p[k], work_->q[k], modes_);
+    const dem::ContactMeasures<Dim> c =
+        measure_again<Dim>(x0, radius, work_->p[k], work_->q[k], modes_);
     double *row = &rows_[k * ncols];
     const Eigen::Vector3d dt = to3<Dim>(c.def_t), t1 = to3<Dim>(c.type1_x_n),
                           t3 = to3<Dim>(c.type3);
@@ -172,30 +170,36 @@ void ComputeRollkinContacts::evaluate() {
                                   "list yet (invoke the compute during or after a run)"));
   const int nlocal = atom->nlocal;
   const int nall = nlocal + atom->nghost;
-  const auto nall3 = 3 * static_cast<std::size_t>(nall);
-  const auto nlocal3 = 3 * static_cast<std::size_t>(nlocal);
   const double *radius = atom->radius;
   const int *mask = atom->mask;
 
-  // Velocities and spins of the ghosts, current at this point of the step. At the end of a step
+  // The state of every owned and ghost atom, current at this point of the step, in rows of
+  // kStateStride (x, v, omega: what a contact's gather reads, together). At the end of a step
   // the ghosts still hold what the force computation used: half-step velocities and, if a fix
   // changed the box since (ghost_positions_stale), positions of the old box. So the compute
   // communicates its own copy of v and omega, and of x when they are stale, with the image
   // shift and, under fix deform remap v, the image velocity, as LAMMPS's ghost communication
-  // does; otherwise the ghosts' x are current and used as they are. atom->x, v and omega are
+  // does; otherwise the ghosts' x are current and copied as they are. atom->x, v and omega are
   // not touched.
   forward_x_ = ghost_positions_stale();
-  grow(vel_, nall3);
-  grow(spin_, nall3);
+  grow(state_, kStateStride * static_cast<std::size_t>(nall));
   grow(count_, static_cast<std::size_t>(nall));
-  if (forward_x_) grow(pos_, nall3);
-  if (nlocal > 0) {  // LAMMPS's per-atom arrays are contiguous (x[i] = x[0] + 3 i)
-    std::memcpy(vel_.data(), atom->v[0], nlocal3 * sizeof(double));
-    std::memcpy(spin_.data(), atom->omega[0], nlocal3 * sizeof(double));
-    if (forward_x_) std::memcpy(pos_.data(), atom->x[0], nlocal3 * sizeof(double));
+  double *state = state_.data();
+  if (nall > 0) {  // LAMMPS's per-atom arrays are contiguous (x[i] = x[0] + 3 i)
+    const double *x = atom->x[0], *vel = atom->v[0], *spin = atom->omega[0];
+    for (std::size_t i = 0; i < static_cast<std::size_t>(nlocal); ++i) {
+      double *r = state + kStateStride * i;
+      for (std::size_t a = 0; a < 3; ++a) {
+        r[a] = x[3 * i + a];
+        r[3 + a] = vel[3 * i + a];
+        r[6 + a] = spin[3 * i + a];
+      }
+    }
+    if (!forward_x_)
+      for (auto i = static_cast<std::size_t>(nlocal); i < static_cast<std::size_t>(nall); ++i)
+        for (std::size_t a = 0; a < 3; ++a) state[kStateStride * i + a] = x[3 * i + a];
   }
   comm->forward_comm_compute(this);
-  const double *x0 = positions();
 
   // Affine velocity gradient L = dH/dt H^-1 (affine yes: every centre moves at v + L x), added
   // to the copy of the velocities once per atom.
@@ -203,9 +207,9 @@ void ComputeRollkinContacts::evaluate() {
     const Eigen::Matrix3d H = voigt_upper(domain->h), Hdot = voigt_upper(domain->h_rate);
     const Eigen::Matrix<double, Dim, Dim> L = (Hdot * H.inverse()).topLeftCorner<Dim, Dim>();
     for (int k = 0; k < nall; ++k) {
-      double *vk = &vel_[3 * static_cast<std::size_t>(k)];
-      const dem::Vec<Dim> u = head<Dim>(vk) + L * head<Dim>(x0 + 3 * static_cast<std::size_t>(k));
-      for (int a = 0; a < Dim; ++a) vk[a] = u(a);
+      double *r = state + kStateStride * static_cast<std::size_t>(k);
+      const dem::Vec<Dim> u = head<Dim>(r + 3) + L * head<Dim>(r);
+      for (int a = 0; a < Dim; ++a) r[3 + a] = u(a);
     }
   }
 
@@ -218,56 +222,64 @@ void ComputeRollkinContacts::evaluate() {
   grow(w.p, w.walk.size());
   grow(w.q, w.walk.size());
   std::fill(count_.begin(), count_.begin() + nall, 0);
-  const std::size_t m = w.walk.touching(x0, radius, count_.data(), w.p.data(), w.q.data());
+  const std::size_t m =
+      w.walk.touching<kStateStride>(state, radius, count_.data(), w.p.data(), w.q.data());
   w.m = m;
-
-  // The measures of the statistics in one batched pass, SoA (one row of m values per
-  // component): Type 3, Type 1 x n and (3D) the twist, W rows.
-  constexpr int W = 2 * Dim + (Dim == 3 ? 1 : 0);
-  const auto sm = static_cast<std::ptrdiff_t>(m);
-  grow(w.values, m * static_cast<std::size_t>(W));
-  grow(w.status, m);
-  double *v = w.values.data();
-  rollkin::batch::Outputs<double, Dim> out;
-  out.rolling_type3 = {v, 1, sm};
-  out.rolling_type1_cross_n = {v + Dim * m, 1, sm};
-  if constexpr (Dim == 3) out.twist = {v + 2 * Dim * m, 1, sm};
-  if (modes_) {  // their statuses count in not_ok (the values are the local array's)
-    grow(w.modes, m * static_cast<std::size_t>(dem::mode_count<Dim>));
-    out.modes = {w.modes.data(), dem::mode_count<Dim>, 1};
-  }
-  rollkin::batch::measures(contact_batch<Dim>(x0, vel_.data(), spin_.data(), radius, w.p, w.q, m),
-                           out, w.status.data());
 
   // Contacts per atom: the ghosts' counts go to their owners (newton on only; see above).
   if (force->newton_pair) comm->reverse_comm_compute(this);
 
-  // The statistics' partial sums on this rank, reduced over the ranks in one call. A contact
-  // with a status other than ok is taken out of the batched values (set to 0, which adds
-  // nothing, and out of the counts) and put in again with what measure_contact computed.
+  // The statistics' partial sums on this rank, reduced over the ranks in one call (below).
   constexpr std::size_t S1 = dem::moment_size<Dim>, S3 = dem::moment_size<1>;
   enum { kContacts, kParticles, kEffective, kDiameters, kNotOk, kType3, kType1 = kType3 + S1,
          kTwist = kType1 + S1, kSums = kTwist + S3 };
   double sums[kSums] = {};
   double *t3 = sums + kType3, *t1 = sums + kType1, *tw = sums + kTwist;
   double not_ok = 0;
-  int failed = 0;  // one vectorised pass; the loop below only if some contact failed
-  for (std::size_t k = 0; k < m; ++k) failed |= static_cast<int>(w.status[k]) ^ static_cast<int>(rollkin::Status::ok);
-  for (std::size_t k = 0; failed && k < m; ++k) {
-    if (w.status[k] == rollkin::Status::ok) continue;
-    for (int r = 0; r < W; ++r) v[static_cast<std::size_t>(r) * m + k] = 0.0;
-    t3[0] -= 1, t1[0] -= 1, tw[0] -= Dim == 3;
-    const dem::ContactMeasures<Dim> c =
-        measure_again<Dim>(x0, vel_.data(), spin_.data(), radius, w.p[k], w.q[k], modes_);
-    not_ok += !c.ok();
-    if (!c.geometry_ok) continue;
-    if constexpr (Dim == 3) dem::moment_add<1>(tw, &c.twist);
-    dem::moment_add<Dim>(t1, c.type1_x_n.data());
-    if (c.type3_ok) dem::moment_add<Dim>(t3, c.type3.data());
+
+  // The measures of the statistics, kChunk contacts at a time: one batched pass per chunk, SoA
+  // (one row of n values per component: Type 3, Type 1 x n and (3D) the twist, W rows), then
+  // their sums, while the chunk's rows are still in the cache (one pass over all m contacts
+  // wrote W m doubles, 1 MB at 18,000 contacts, and read them back from memory). A contact with
+  // a status other than ok is taken out of the batched values (set to 0, which adds nothing,
+  // and out of the counts) and put in again with what measure_contact computed.
+  constexpr int W = 2 * Dim + (Dim == 3 ? 1 : 0);
+  constexpr std::size_t kChunk = 1024;
+  grow(w.values, kChunk * static_cast<std::size_t>(W));
+  grow(w.status, m);
+  if (modes_) grow(w.modes, kChunk * static_cast<std::size_t>(dem::mode_count<Dim>));
+  double *v = w.values.data();
+  for (std::size_t k0 = 0; k0 < m; k0 += kChunk) {
+    const std::size_t n = std::min(kChunk, m - k0);
+    const auto sn = static_cast<std::ptrdiff_t>(n);
+    rollkin::Status *status = w.status.data() + k0;
+    rollkin::batch::Outputs<double, Dim> out;
+    out.rolling_type3 = {v, 1, sn};
+    out.rolling_type1_cross_n = {v + Dim * n, 1, sn};
+    if constexpr (Dim == 3) out.twist = {v + 2 * Dim * n, 1, sn};
+    // their statuses count in not_ok (the values are the local array's)
+    if (modes_) out.modes = {w.modes.data(), dem::mode_count<Dim>, 1};
+    rollkin::batch::measures(
+        contact_batch<Dim>(state, radius, w.p.data() + k0, w.q.data() + k0, n), out, status);
+    int failed = 0;  // one vectorised pass; the loop below only if some contact failed
+    for (std::size_t k = 0; k < n; ++k)
+      failed |= static_cast<int>(status[k]) ^ static_cast<int>(rollkin::Status::ok);
+    for (std::size_t k = 0; failed && k < n; ++k) {
+      if (status[k] == rollkin::Status::ok) continue;
+      for (int r = 0; r < W; ++r) v[static_cast<std::size_t>(r) * n + k] = 0.0;
+      t3[0] -= 1, t1[0] -= 1, tw[0] -= Dim == 3;
+      const dem::ContactMeasures<Dim> c =
+          measure_again<Dim>(state, radius, w.p[k0 + k], w.q[k0 + k], modes_);
+      not_ok += !c.ok();
+      if (!c.geometry_ok) continue;
+      if constexpr (Dim == 3) dem::moment_add<1>(tw, &c.twist);
+      dem::moment_add<Dim>(t1, c.type1_x_n.data());
+      if (c.type3_ok) dem::moment_add<Dim>(t3, c.type3.data());
+    }
+    dem::moment_add_rows<Dim>(t3, v, sn, sn);
+    dem::moment_add_rows<Dim>(t1, v + Dim * n, sn, sn);
+    if constexpr (Dim == 3) dem::moment_add_rows<1>(tw, v + 2 * Dim * n, sn, sn);
   }
-  dem::moment_add_rows<Dim>(t3, v, sm, sm);
-  dem::moment_add_rows<Dim>(t1, v + Dim * m, sm, sm);
-  if constexpr (Dim == 3) dem::moment_add_rows<1>(tw, v + 2 * Dim * m, sm, sm);
   sums[kContacts] = static_cast<double>(m);
   sums[kNotOk] = not_ok;
   // the per-atom sums in registers (sums[] is in memory, as MPI's buffer: adding to it in the

@@ -42,13 +42,14 @@ class ComputeRollkinContacts : public LAMMPS_NS::Compute {
 
   /// Global vector entries (1-based in LAMMPS, c_ID[k]).
   static constexpr int kVectorSize = 13;
+  /// Doubles per atom in the compute's copy of the state: x, v, omega (state_).
+  static constexpr std::size_t kStateStride = 9;
 
  private:
   template <int Dim>
   void evaluate();  // walks the contacts: the contact list and the vector
   template <int Dim>
   void fill_rows();  // the local array of the contact list
-  const double *positions() const;  // x of owned and ghost atoms as the evaluation used them
   bool ghost_positions_stale() const;  // a fix changed the box since LAMMPS's ghost communication
   void ensure_current();
   void fill_vector_timing();
@@ -63,10 +64,10 @@ class ComputeRollkinContacts : public LAMMPS_NS::Compute {
   LAMMPS_NS::bigint rows_step_ = -1;       // step of the local array
   double seconds_ = 0;                     // time spent evaluating, this rank
 
-  // v and omega of owned and ghost atoms (own forward comm); x too when the box changed since
-  // LAMMPS's ghost communication (forward_x_), else the ghosts' atom->x are current and used as
-  // they are
-  std::vector<double> pos_, vel_, spin_;
+  // x, v and omega of owned and ghost atoms as the evaluation used them, kStateStride per atom:
+  // the ghosts' v and omega by the compute's own forward comm, and their x too when the box
+  // changed since LAMMPS's ghost communication (forward_x_), else copied from atom->x (current)
+  std::vector<double> state_;
   bool forward_x_ = false;
   std::vector<int> count_;          // contacts per owned and ghost atom (reverse comm)
   std::vector<double> rows_;        // local array storage, ncols per contact

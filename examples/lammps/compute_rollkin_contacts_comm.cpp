@@ -7,6 +7,7 @@
 #include "atom.h"
 #include "domain.h"
 
+#include <algorithm>
 #include <cstddef>
 
 using namespace LAMMPS_NS;
@@ -31,31 +32,47 @@ int ComputeRollkinContacts::pack_forward_comm(int n, int *list, double *buf, int
     dv[1] = pbc[1] * r[1] + pbc[3] * r[3];
     dv[2] = pbc[2] * r[2];
   }
+  // One loop per case (no test per atom in the common ones): rows of the compute's state_
+  // (x, v, omega), kStateStride apart, into 9 (forward_x_) or 6 values per atom.
   const int *mask = atom->mask;
-  int m = 0;
-  for (int k = 0; k < n; ++k) {
-    const int j = list[k];
-    const auto s = 3 * static_cast<std::size_t>(j);
-    if (forward_x_)
-      for (int a = 0; a < 3; ++a) buf[m++] = pos_[s + static_cast<std::size_t>(a)] + dx[a];
-    if (shift && (mask[j] & domain->deform_groupbit))
-      for (int a = 0; a < 3; ++a) buf[m++] = vel_[s + static_cast<std::size_t>(a)] + dv[a];
-    else  // as LAMMPS's own pack_comm_vel: the velocity as it is
-      for (int a = 0; a < 3; ++a) buf[m++] = vel_[s + static_cast<std::size_t>(a)];
-    for (int a = 0; a < 3; ++a) buf[m++] = spin_[s + static_cast<std::size_t>(a)];
+  const double *state = state_.data();
+  constexpr std::size_t st = kStateStride;
+  double *out = buf;
+  if (shift) {  // fix deform remap v: the image velocity of the atoms in its group
+    for (int k = 0; k < n; ++k) {
+      const int j = list[k];
+      const double *r = state + st * static_cast<std::size_t>(j);
+      const bool dvj = (mask[j] & domain->deform_groupbit) != 0;
+      if (forward_x_)
+        for (int a = 0; a < 3; ++a) *out++ = r[a] + dx[a];
+      for (int a = 0; a < 3; ++a) *out++ = dvj ? r[3 + a] + dv[a] : r[3 + a];
+      for (int a = 0; a < 3; ++a) *out++ = r[6 + a];
+    }
+  } else if (forward_x_) {  // as LAMMPS's own pack_comm_vel: the velocity as it is
+    for (int k = 0; k < n; ++k, out += 9) {
+      const double *r = state + st * static_cast<std::size_t>(list[k]);
+      for (int a = 0; a < 3; ++a) out[a] = r[a] + dx[a];
+      for (int a = 3; a < 9; ++a) out[a] = r[a];
+    }
+  } else {
+    for (int k = 0; k < n; ++k, out += 6) {
+      const double *r = state + st * static_cast<std::size_t>(list[k]);
+      for (int a = 0; a < 6; ++a) out[a] = r[3 + a];
+    }
   }
-  return m;
+  return static_cast<int>(out - buf);
 }
 
 void ComputeRollkinContacts::unpack_forward_comm(int n, int first, double *buf) {
-  int m = 0;
-  for (int i = first; i < first + n; ++i) {
-    const auto s = 3 * static_cast<std::size_t>(i);
-    if (forward_x_)
-      for (int a = 0; a < 3; ++a) pos_[s + static_cast<std::size_t>(a)] = buf[m++];
-    for (int a = 0; a < 3; ++a) vel_[s + static_cast<std::size_t>(a)] = buf[m++];
-    for (int a = 0; a < 3; ++a) spin_[s + static_cast<std::size_t>(a)] = buf[m++];
+  static_assert(kStateStride == 9, "a row of state_ is what pack_forward_comm sends with x");
+  double *r = state_.data() + kStateStride * static_cast<std::size_t>(first);
+  const auto un = static_cast<std::size_t>(n);
+  if (forward_x_) {  // the rows first ... first + n - 1 whole: one contiguous copy
+    std::copy(buf, buf + kStateStride * un, r);
+    return;
   }
+  for (std::size_t k = 0; k < un; ++k)
+    for (std::size_t a = 0; a < 6; ++a) r[kStateStride * k + 3 + a] = buf[6 * k + a];
 }
 
 int ComputeRollkinContacts::pack_reverse_comm(int n, int first, double *buf) {

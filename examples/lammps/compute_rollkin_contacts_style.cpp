@@ -172,14 +172,9 @@ void ComputeRollkinContacts::fill_vector_timing() {
   vec_[kVectorSize] = t;
 }
 
-const double *ComputeRollkinContacts::positions() const {
-  if (forward_x_) return pos_.data();
-  return atom->nlocal + atom->nghost > 0 ? atom->x[0] : nullptr;
-}
-
 double ComputeRollkinContacts::memory_usage() {
   return static_cast<double>(
-      (pos_.capacity() + vel_.capacity() + spin_.capacity() + rows_.capacity()) * sizeof(double) +
+      (state_.capacity() + rows_.capacity()) * sizeof(double) +
       count_.capacity() * sizeof(int) +
       row_ptr_.capacity() * sizeof(double *) + work_->memory());
 }

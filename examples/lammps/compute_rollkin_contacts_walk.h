@@ -76,19 +76,20 @@ class ContactWalk {
 
   std::size_t size() const { return js_.size(); }
 
-  /// The touching candidates at positions x (3 per atom; |x_i - x_j| < r_i + r_j, LAMMPS's
-  /// test): this rank's contacts into p, q (size() elements of room each), the contacts of each
-  /// atom added to count. Returns the number of contacts.
+  /// The touching candidates at positions x (atom k's at x + Stride k; |x_i - x_j| < r_i + r_j,
+  /// LAMMPS's test): this rank's contacts into p, q (size() elements of room each), the contacts
+  /// of each atom added to count. Returns the number of contacts.
+  template <std::size_t Stride>
   std::size_t touching(const double *x, const double *radius, int *count, int *p, int *q) const {
-    if (all_counted_kept_) return touching_kept(x, radius, count, p, q);
+    if (all_counted_kept_) return touching_kept<Stride>(x, radius, count, p, q);
     std::size_t m = 0, k = 0;
     for (const Row &r : rows_) {
       const int i = r.i;
-      const double *xi = x + 3 * static_cast<std::size_t>(i);
+      const double *xi = x + Stride * static_cast<std::size_t>(i);
       for (; k < r.end; ++k) {
         const int j = js_[k];
         const unsigned char f = flags_[k];
-        const double *xj = x + 3 * static_cast<std::size_t>(j);
+        const double *xj = x + Stride * static_cast<std::size_t>(j);
         // no branch on the test (about half the candidates touch): the others add nothing
         const bool touch = touches(xi, xj, radius[i] + radius[j]);
         bool keep = (f & kKeep) != 0;
@@ -120,17 +121,18 @@ class ContactWalk {
   }
   /// touching() when every candidate is counted for both atoms and kept (newton_pair on, or no
   /// pair shared with another rank): the same contacts and counts without the flags.
+  template <std::size_t Stride>
   std::size_t touching_kept(const double *x, const double *radius, int *count, int *p, int *q) const {
     std::size_t m = 0, k = 0;
     const int *js = js_.data();
     for (const Row &r : rows_) {
       const int i = r.i;
-      const double *xi = x + 3 * static_cast<std::size_t>(i);
+      const double *xi = x + Stride * static_cast<std::size_t>(i);
       const double ri = radius[i];  // xi's values stay in registers too (the stores are ints)
       int ci = 0;  // i's contacts in this row, in a register (no store-to-load chain on count[i])
       for (; k < r.end; ++k) {
         const int j = js[k];
-        const bool touch = touches(xi, x + 3 * static_cast<std::size_t>(j), ri + radius[j]);
+        const bool touch = touches(xi, x + Stride * static_cast<std::size_t>(j), ri + radius[j]);
         ci += touch;
         count[static_cast<std::size_t>(j)] += touch;
         p[m] = j;
