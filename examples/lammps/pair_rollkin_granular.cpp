@@ -40,8 +40,10 @@ using pair_law::read_history;
 }  // namespace
 
 struct PairRollkinGranular::Law {
-  rollkin::SpringLaw<double> law;  // base_law(c), its per-contact coefficients set by law_of
+  rollkin::SpringLaw<double> law;  // base_law(c); per_contact: its per-contact coefficients set by law_of
   GranularCoeffs c;
+  bool per_contact = true;  // c.per_contact(); else law is law_of's already, every contact's
+  bool finite = true;       // !per_contact: derived_finite(law)
 };
 
 struct PairRollkinGranular::Atoms {
@@ -85,7 +87,12 @@ PairRollkinGranular::~PairRollkinGranular() {
 
 void PairRollkinGranular::set_law(int i, int j) {
   laws_.resize(coeffs_.size());
-  const Law l{base_law(at(i, j)), at(i, j)};
+  Law l{base_law(at(i, j)), at(i, j)};
+  l.per_contact = l.c.per_contact();
+  if (!l.per_contact) {  // law_of reads no m_eff, R_eff or overlap here: the law of every contact
+    law_of(l.law, l.c, 1.0, 0.0, 0.0);
+    l.finite = derived_finite(l.law);
+  }
   laws_[static_cast<std::size_t>(i * (ntypes_ + 1) + j)] = l;
   laws_[static_cast<std::size_t>(j * (ntypes_ + 1) + i)] = l;
 }
@@ -124,7 +131,7 @@ struct PairRollkinGranular::Queue {
   };
   Entry e[kCap];
   rollkin::SpringLaneContact<double> k[kCap];
-  rollkin::SpringLaw<double> law[kCap];
+  rollkin::SpringLaw<double> law[kCap];  // the per-contact laws (Law::per_contact)
   rollkin::SpringHistory<double, 3> h[kCap];
   rollkin::SpringResponse<double, 3> r[kCap];
   rollkin::Status status[kCap];
@@ -134,7 +141,7 @@ struct PairRollkinGranular::Queue {
     for (std::size_t u = 0; u < kCap; u++) {
       k[u].h = &h[u];
       k[u].out = &r[u];
-      k[u].law = &law[u];
+      k[u].law = &law[u];  // queue_contact<Turns, true> may point it at the type pair's law
       k[u].rot_p = k[u].rot_q = &kNoTurn;
     }
   }
@@ -145,23 +152,33 @@ namespace {
 /// What the checks of an overlapping pair found (pair_law_of).
 enum class Checks { ok, geometry, inputs };
 
-/// The checks of the overlapping pair (i, j) at squared distance rsq and its law: the checks of
-/// make_sphere_contact in three comparisons (positive radii; centres apart, which a NaN fails),
-/// then m_eff and the law's per-contact coefficients (law_of on a copy of the type pair's law
-/// `tl`), and the law's inputs. The law runs without its input checks (spring_update_unchecked),
-/// which this style guarantees: the coefficients are finite and >= 0 (pair_coeff, init_one), and
-/// so is the law built from them for a finite m_eff > 0 (tested here, derived_finite for an
+/// The checks of make_sphere_contact on the overlapping pair (i, j) at squared distance rsq in
+/// three comparisons (positive radii; centres apart, which a NaN fails).
+ROLLKIN_INLINE bool geometry_ok(double radi, double radj, double rsq) {
+  const double tol = rollkin::Tolerance<double>::coincident() * (radi + radj);
+  return radi > 0 && radj > 0 && rsq > tol * tol;
+}
+
+/// The law's inputs, which it runs without checking (spring_update_unchecked) and this style
+/// guarantees: the coefficients are finite and >= 0 (pair_coeff, init_one), and so is the law
+/// built from them for a finite m_eff > 0 (tested here; `finite`: derived_finite for an
 /// overflowing product or quotient); dt > 0 (init_style checks the time step; tested here for
 /// its setup fraction); the history is zero (a new neighbour of fix NEIGH_HISTORY) or this law's
 /// (a unit normal), transferred with signs or read back from a restart file. A non-finite
 /// position fails the geometry; a non-finite velocity or spin comes back from the law as
 /// non_finite_result. On any failure contact_failed stops the run naming the pair.
+ROLLKIN_INLINE Checks inputs_ok(double meff, double dt, bool finite) {
+  return meff > 0 && meff <= std::numeric_limits<double>::max() && dt > 0 && finite ? Checks::ok : Checks::inputs;
+}
+
+/// The checks of the overlapping pair (i, j) and its law, the type pair's `tl` with the
+/// coefficients that depend on the contact (tl.per_contact): m_eff and law_of on a copy of
+/// tl.law (`law`), then the law's inputs.
 template <class A, class TL>
 ROLLKIN_INLINE Checks pair_law_of(const A &a, int i, int j, double rsq, const TL &tl, double dt,
                                   rollkin::SpringLaw<double> &law, double &meff) {
   const double radi = a.radius[i], radj = a.radius[j];
-  const double tol = rollkin::Tolerance<double>::coincident() * (radi + radj);
-  if (!(radi > 0 && radj > 0 && rsq > tol * tol)) return Checks::geometry;
+  if (!geometry_ok(radi, radj, rsq)) return Checks::geometry;
   meff = a.meff(i, j);
   law = tl.law;
   double reff = 0, delta = 0;  // law_of reads them only for the contact radius (the lanes compute the rest)
@@ -171,21 +188,30 @@ ROLLKIN_INLINE Checks pair_law_of(const A &a, int i, int j, double rsq, const TL
     delta = sc.overlap();
   }
   law_of(law, tl.c, meff, reff, delta);
-  const bool inputs_ok = meff > 0 && meff <= std::numeric_limits<double>::max() && dt > 0 && derived_finite(law);
-  return inputs_ok ? Checks::ok : Checks::inputs;
+  return inputs_ok(meff, dt, derived_finite(law));
+}
+
+/// pair_law_of for a type pair whose law is every contact's (!tl.per_contact: tl.law itself).
+template <class A, class TL>
+ROLLKIN_INLINE Checks pair_checks(const A &a, int i, int j, double rsq, const TL &tl, double dt, double &meff) {
+  if (!geometry_ok(a.radius[i], a.radius[j], rsq)) return Checks::geometry;
+  meff = a.meff(i, j);
+  return inputs_ok(meff, dt, tl.finite);
 }
 
 }  // namespace
 
 void PairRollkinGranular::contact(const Atoms &a, int i, int j, double rsq, Law &law, double dt, const double *hist,
                                   Work &w) {
-  rollkin::SpringLaw<double> lw;
+  rollkin::SpringLaw<double> own;
   double meff = 0;
-  const Checks checks = pair_law_of(a, i, j, rsq, law, dt, lw, meff);
+  const Checks checks =
+      law.per_contact ? pair_law_of(a, i, j, rsq, law, dt, own, meff) : pair_checks(a, i, j, rsq, law, dt, meff);
+  const rollkin::SpringLaw<double> *lw = law.per_contact ? &own : &law.law;
   if (checks != Checks::ok) contact_failed(a, i, j, law, dt, hist, checks == Checks::geometry);
   read_history(hist, w.h);
   const auto sc = rollkin::SphereContact<double, 3>::unchecked(Map3(a.x[j]), Map3(a.x[i]), a.radius[j], a.radius[i]);
-  if (law_step<false>(lw, sc, a.step(i, j, dt), dt, meff, w.h, w.r) != rollkin::Status::ok)
+  if (law_step<false>(*lw, sc, a.step(i, j, dt), dt, meff, w.h, w.r) != rollkin::Status::ok)
     contact_failed(a, i, j, law, dt, hist, false);
 }
 
@@ -196,7 +222,17 @@ ROLLKIN_INLINE void PairRollkinGranular::queue_contact(Queue &q, const Atoms &a,
                                                       const double *del) {
   const std::size_t u = q.n;
   rollkin::SpringLaneContact<double> &k = q.k[u];
-  const Checks checks = pair_law_of(a, i, j, rsq, law, dt, q.law[u], k.m_eff);
+  // the contact's own law (k.law = &q.law[u], as set by Queue's constructor), or with no
+  // rolling or twisting (their dampings are per m_eff) and no coefficient that depends on the
+  // contact the type pair's
+  Checks checks;
+  if constexpr (Off) {
+    k.law = law.per_contact ? &q.law[u] : &law.law;
+    checks = law.per_contact ? pair_law_of(a, i, j, rsq, law, dt, q.law[u], k.m_eff)
+                             : pair_checks(a, i, j, rsq, law, dt, k.m_eff);
+  } else {
+    checks = pair_law_of(a, i, j, rsq, law, dt, q.law[u], k.m_eff);
+  }
   if (checks != Checks::ok) {
     flush<Off>(q, a, dt, false);  // the entries before it first: the run stops at the first failing
     contact_failed(a, i, j, law, dt, hist, checks == Checks::geometry);
@@ -218,13 +254,23 @@ ROLLKIN_INLINE void PairRollkinGranular::queue_contact(Queue &q, const Atoms &a,
 template <bool Off>
 void PairRollkinGranular::flush(Queue &q, const Atoms &a, double dt, bool write_history) {
   if (q.n == 0) return;
-  pair_law::law_step_lanes<Off>(q.law[0], q.k, q.n, dt, q.status);
+  pair_law::law_step_lanes<Off>(*q.k[0].law, q.k, q.n, dt, q.status);
   double **f = atom->f, **torque = atom->torque;
   const int nlocal = atom->nlocal, newton_pair = force->newton_pair;
+  // i's force and torque summed in registers over its run of entries (a row of the list: no
+  // entry of the run has i as its j), in the same order: the same bits as adding to f[i] each time
+  int run = -1;
+  double fi[3] = {0, 0, 0}, ti[3] = {0, 0, 0};
   for (std::size_t u = 0; u < q.n; u++) {
     const Queue::Entry &e = q.e[u];
     const int i = e.i, j = e.j;
     if (q.status[u] != rollkin::Status::ok) contact_failed(a, i, j, *e.law, dt, e.hist, false);
+    if (i != run) {
+      if (run >= 0)
+        for (int d = 0; d < 3; d++) f[run][d] = fi[d], torque[run][d] = ti[d];
+      run = i;
+      for (int d = 0; d < 3; d++) fi[d] = f[i][d], ti[d] = torque[i][d];
+    }
     if (write_history) {
       const rollkin::SpringHistory<double, 3> &h = q.h[u];
       for (int d = 0; d < 3; d++) {
@@ -236,8 +282,8 @@ void PairRollkinGranular::flush(Queue &q, const Atoms &a, double dt, bool write_
     }
     const rollkin::SpringResponse<double, 3> &r = q.r[u];
     for (int d = 0; d < 3; d++) {
-      f[i][d] += r.force[d];
-      torque[i][d] += r.torque_q[d];
+      fi[d] += r.force[d];
+      ti[d] += r.torque_q[d];
     }
     if (newton_pair || j < nlocal)
       for (int d = 0; d < 3; d++) {
@@ -248,6 +294,7 @@ void PairRollkinGranular::flush(Queue &q, const Atoms &a, double dt, bool write_
       ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, r.force[0], r.force[1], r.force[2], e.del[0], e.del[1],
                    e.del[2]);
   }
+  for (int d = 0; d < 3; d++) f[run][d] = fi[d], torque[run][d] = ti[d];
   q.n = 0;
 }
 

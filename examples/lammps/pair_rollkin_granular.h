@@ -39,6 +39,9 @@ struct GranularCoeffs {
   std::string words() const;            // the pair_coeff words after "I J" (write_data)
   /// the contact radius a = √(R_eff δ) enters (hertz, viscoelastic, any twisting)
   bool needs_arm() const { return normal == 1 || damping == 2 || twisting != 0; }
+  /// a coefficient of the law depends on the contact (law_of: hertz's kn, a damping by m_eff or
+  /// a, rolling's and twisting's)
+  bool per_contact() const { return needs_arm() || damping != 0 || rolling != 0; }
 };
 
 /// The pair style "rollkin/granular".

@@ -83,7 +83,8 @@ rollkin::Status law_step(const rollkin::SpringLaw<double> &law, const rollkin::S
 }
 
 /// The law on the block k[0 .. n) of contacts in lanes (rollkin::spring_update_lanes, each
-/// contact with its own law from law_of, `block` the first's): every result bitwise law_step's
+/// contact with its own law from law_of, or where no coefficient depends on the contact its type
+/// pair's, shared; `block` the first's): every result bitwise law_step's
 /// with the step rotations given. A function of its own: one instance per `Off` for every loop
 /// (compile time), called once per block (bench/lammps/pair_cost.sh --split counts it as the law).
 template <bool Off>
