@@ -42,6 +42,10 @@ struct SpringLaneContact {
   /// This contact's law (nullptr: the block's): its coefficients go to its lane. A law whose
   /// transport, rolling measure, twist arm, twist cap or modes on (kr > 0, ktw > 0) differ from
   /// the block law's is evaluated by the scalar call alone (the same results, more slowly).
+  /// Contacts that point at one law object (e.g. a type pair's, where no coefficient depends on
+  /// the contact) share it: broadcast to their lanes, not gathered; the block law itself (this
+  /// pointer equal to `&law`, or null) is not tested for its kind. Laws that vary per contact
+  /// (Hertz's kn, dampings per m_eff) each go to their own lane.
   const SpringLaw<Scalar>* law = nullptr;
 };
 
@@ -83,13 +87,18 @@ ROLLKIN_INLINE void spring_lanes(Modes, const SpringLaw<double>& law, const Spri
   using Law = SpringLaw<double>;
   const auto lanes = [&](auto get) { return gather_lanes<N>([&](int u) { return get(b[u]); }); };
   // each lane's coefficients: its contact's law, or the block's (none, or another kind: then the
-  // scalar call below); broadcast when every lane has the same law
+  // scalar call below); broadcast when every lane has the same law, whose kind is not tested if
+  // it is the block's (the same pointer)
   const Law* laws[std::size_t(N)];
   bool alone[std::size_t(N)], same = true;
   for (int u = 0; u < N; ++u) {
-    alone[u] = b[u].law && !spring_lane_kind<Modes>(*b[u].law, law);
-    laws[u] = b[u].law && !alone[u] ? b[u].law : &law;
+    laws[u] = b[u].law ? b[u].law : &law;
     same = same && laws[u] == laws[0];
+  }
+  const bool block = same && laws[0] == &law;
+  for (int u = 0; u < N; ++u) {
+    alone[u] = !block && !spring_lane_kind<Modes>(*laws[u], law);
+    if (alone[u]) laws[u] = &law;
   }
   SpringLaw<L> lw;
   const auto coeff = [&](L& to, double Law::*c) {

@@ -72,14 +72,16 @@ struct Stats {
   long evaluations = 0, not_ok = 0, capped = 0, rare_angle = 0, own_law = 0, other_kind = 0, zero_kt_capped = 0;
 };
 
-/// What the contacts' own laws are (SpringLaneContact::law).
-enum class OwnLaws { none, per_contact, shared };
+/// What the contacts' own laws are (SpringLaneContact::law); `block`: the block's law itself (by
+/// pointer, whose kind the lanes do not test), none for every fifth.
+enum class OwnLaws { none, per_contact, shared, block };
 
 /// Contact i's own law at a step: the block's with every coefficient scaled (the modes on and
 /// off kept, unless `kinds`: then some contacts change their transport or rolling/twisting on
 /// and off, which the block sends to the scalar call), some with kt = 0; nullptr for every sixth.
 const rk::SpringLaw<double>* own_law(OwnLaws own, const rk::SpringLaw<double>& law, std::size_t i, bool kinds,
                                      rk::check::Random& r, rk::SpringLaw<double>& l) {
+  if (own == OwnLaws::block) return i % 5 == 1 ? nullptr : &law;
   if (own == OwnLaws::none || (own == OwnLaws::per_contact && i % 6 == 0)) return nullptr;
   l = law;
   for (double* c : {&l.kn, &l.gamma_n, &l.kt, &l.gamma_t, &l.mu, &l.kr, &l.gamma_r, &l.mu_r, &l.ktw, &l.gamma_tw,
@@ -212,7 +214,7 @@ TEMPLATE_TEST_CASE_SIG("the law in lanes: each contact with a law of its own, bi
     for (const HistoryTransport t : {HistoryTransport::exact, HistoryTransport::project}) {
       for (const rk::TwistCap cap : {rk::TwistCap::moment, rk::TwistCap::rate_sign}) {
         for (const std::size_t count : {std::size_t{4}, std::size_t{39}, std::size_t{64}}) {
-          for (const OwnLaws own : {OwnLaws::per_contact, OwnLaws::shared}) {
+          for (const OwnLaws own : {OwnLaws::per_contact, OwnLaws::shared, OwnLaws::block}) {
             INFO("path " << int(path) << ", transport " << int(t) << ", twist cap " << int(cap) << ", " << count
                          << " contacts, own laws " << int(own));
             run<Dim>(rk::modes_of_law, law_of(t, true, cap), count, ++seed, kSteps, st, path, own);
