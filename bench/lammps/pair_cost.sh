@@ -13,7 +13,8 @@
 #                                                   both ranks' compute() per particle-step)
 #   bash bench/lammps/pair_cost.sh --split rollkin-lmp
 #       the pair style's compute() split into the law (pair_law::law_step_lanes: rollkin::spring_update_lanes
-#       on a block of contacts, a function of its own in every build) and the pair style's own walk
+#       on a block of contacts, a function of its own in every build) and the pair style's own walk,
+#       in the modes compatible, default and both with rolling and twisting off
 #
 # Time: the "Pair" row of LAMMPS's "MPI task timing breakdown" (timer full) in ns per
 # particle-step: its wall time (on 2 ranks the slowest rank's) and its CPU time summed over the
@@ -148,7 +149,7 @@ if ((split)); then
   echo "Ir per particle-step in compute() and in the law (callgrind; $atoms spheres, $steps steps, 1 rank)"
   echo "| mode | compute() | the law (law_step_lanes) | the pair style's own walk | law share |"
   echo "|---|---:|---:|---:|---:|"
-  for m in compatible default; do
+  for m in compatible default default_off compatible_off; do
     all=$(count $m)
     law=$(callgrind_annotate --inclusive=yes "$work/cg.$m" 2> /dev/null | grep 'law_step' | head -1 |
           awk '{ gsub(",", "", $1); print $1 }')
