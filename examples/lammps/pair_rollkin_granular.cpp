@@ -237,7 +237,14 @@ ROLLKIN_INLINE void PairRollkinGranular::queue_contact(Queue &q, const Atoms &a,
     flush<Off>(q, a, dt, false);  // the entries before it first: the run stops at the first failing
     contact_failed(a, i, j, law, dt, hist, checks == Checks::geometry);
   }
-  read_history(hist, q.h[u]);
+  // rolling and twisting off (sliding_only): the law reads no rolling or twist spring and returns
+  // both 0, which q.h[u] holds from its construction or its last contact
+  if constexpr (Off) {
+    q.h[u].tangential = Map3(hist);
+    q.h[u].n = Map3(hist + 7);
+  } else {
+    read_history(hist, q.h[u]);
+  }
   k.x_p = Map3(a.x[j]);  // p = j, q = i
   k.x_q = Map3(a.x[i]);
   k.rho_p = a.radius[j];
@@ -275,10 +282,10 @@ void PairRollkinGranular::flush(Queue &q, const Atoms &a, double dt, bool write_
       const rollkin::SpringHistory<double, 3> &h = q.h[u];
       for (int d = 0; d < 3; d++) {
         e.hist[d] = h.tangential[d];
-        e.hist[3 + d] = h.rolling[d];
+        e.hist[3 + d] = Off ? 0.0 : h.rolling[d];  // Off: the law's 0 (queue_contact)
         e.hist[7 + d] = h.n[d];
       }
-      e.hist[6] = h.twist;
+      e.hist[6] = Off ? 0.0 : h.twist;
     }
     const rollkin::SpringResponse<double, 3> &r = q.r[u];
     for (int d = 0; d < 3; d++) {
