@@ -109,7 +109,7 @@ class PairRollkinGranular : public LAMMPS_NS::Pair {
   int freeze_group_bit_ = 0;
   bool lammps_transfer_ = false;  // every type pair uses transport project: pair granular's transfer
   bool turns_ = false;            // a type pair uses transport exact or classical: step_rotations
-  bool off_ = false;              // no type pair has rolling or twisting: pairs<Turns, true> (g++ builds)
+  bool off_ = false;              // no type pair has rolling or twisting: pairs<Turns, true>
   std::vector<rollkin::StepRotation<double, 3>> rot_;  // pair_law::step_rotations, grown with atom->nmax
   GranularCoeffs &at(int i, int j) { return coeffs_[static_cast<std::size_t>(i * (ntypes_ + 1) + j)]; }
   int ntypes_ = 0;

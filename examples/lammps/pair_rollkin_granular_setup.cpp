@@ -79,13 +79,9 @@ void PairRollkinGranular::init_style() {
   // the history transfer of pair granular (every value negated) where every type pair uses it
   lammps_transfer_ = true;
   turns_ = false;
-  // clang's loop with rolling and twisting compiled out was 1.02x the time of its loop with them
-  // tested (g++'s 0.96x; docs/pair-style.md "Cost"): clang runs the runtime-flag loop
-#if defined(__clang__)
-  off_ = false;
-#else
+  // no type pair with rolling or twisting: the loop with their arithmetic compiled out (g++ and
+  // clang; clang's in lanes 0.82x its loop that tests them, docs/pair-style.md "Cost")
   off_ = true;
-#endif
   double knmax = 0;
   for (int i = 1; i <= ntypes_; i++)
     for (int j = i; j <= ntypes_; j++)
