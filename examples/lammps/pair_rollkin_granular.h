@@ -39,6 +39,9 @@ struct GranularCoeffs {
   std::string words() const;            // the pair_coeff words after "I J" (write_data)
   /// the contact radius a = √(R_eff δ) enters (hertz, viscoelastic, any twisting)
   bool needs_arm() const { return normal == 1 || damping == 2 || twisting != 0; }
+  /// a coefficient of the law depends on the contact (law_of: hertz's kn, a damping by m_eff or
+  /// a, rolling's and twisting's)
+  bool per_contact() const { return needs_arm() || damping != 0 || rolling != 0; }
 };
 
 /// The pair style "rollkin/granular".
@@ -106,7 +109,7 @@ class PairRollkinGranular : public LAMMPS_NS::Pair {
   int freeze_group_bit_ = 0;
   bool lammps_transfer_ = false;  // every type pair uses transport project: pair granular's transfer
   bool turns_ = false;            // a type pair uses transport exact or classical: step_rotations
-  bool off_ = false;              // no type pair has rolling or twisting: pairs<Turns, true> (g++ builds)
+  bool off_ = false;              // no type pair has rolling or twisting: pairs<Turns, true>
   std::vector<rollkin::StepRotation<double, 3>> rot_;  // pair_law::step_rotations, grown with atom->nmax
   GranularCoeffs &at(int i, int j) { return coeffs_[static_cast<std::size_t>(i * (ntypes_ + 1) + j)]; }
   int ntypes_ = 0;
