@@ -11,6 +11,7 @@
 /// Without lanes (`ROLLKIN_HAVE_LANES` 0: not GCC/Clang on x86-64) every contact is the scalar
 /// call.
 
+#include <array>
 #include <cstddef>
 
 #include "config.hpp"
@@ -71,6 +72,34 @@ ROLLKIN_INLINE bool spring_lane_kind(const SpringLaw<double>& a, const SpringLaw
          Modes::twisting(a) == Modes::twisting(b);
 }
 
+/// Whether the block entry, history, response and step rotation lay their doubles out as with
+/// Eigen's default alignment, so that `spring_lanes` gathers and scatters them four at a time:
+/// x_p, x_q, rho_p, rho_q and step (du_p, du_q, dth_p, dth_q) contiguous (2D 12 doubles, 3D 20);
+/// the history's tangential, rolling, twist contiguous from 0, n after twist (2D at 48, after
+/// the padding; 3D at 56); the response's force, torque_p, torque_q (3D, and fn) contiguous from 0.
+template <int D>
+constexpr bool lane_rows() {
+  using K = SpringLaneContact<double, D>;
+  using M = PairMotion<double, D>;
+  using H = SpringHistory<double, D>;
+  using R = SpringResponse<double, D>;
+  constexpr std::size_t v = 8 * D, r = 8 * rot_dim(D);  // the bytes of a vector, of a rotation
+  const bool common = offsetof(K, x_p) == 0 && offsetof(K, x_q) == v && offsetof(K, rho_p) == 2 * v &&
+                      offsetof(K, rho_q) == 2 * v + 8 && offsetof(K, step) == 2 * v + 16 && offsetof(M, du_p) == 0 &&
+                      offsetof(M, du_q) == v && offsetof(M, dth_p) == 2 * v && offsetof(M, dth_q) == 2 * v + r &&
+                      sizeof(M) == 2 * v + 2 * r && offsetof(H, tangential) == 0 && offsetof(H, rolling) == v &&
+                      offsetof(H, twist) == 2 * v && offsetof(R, force) == 0 && offsetof(R, torque_p) == v &&
+                      offsetof(R, torque_q) == v + r;
+  if constexpr (D == 2) {
+    return common && offsetof(H, n) == 48 && sizeof(H) == 64;
+  } else {
+    using Q = StepRotation<double, 3>;
+    return common && offsetof(H, n) == 56 && offsetof(R, fn) == 72 && offsetof(Q, q) == 0 && sizeof(Q) == 32;
+  }
+}
+template <int D>
+constexpr bool kLaneRows = lane_rows<D>();
+
 #if ROLLKIN_HAVE_LANES
 /// Contacts b[0 .. N) in N lanes: gathered, `sphere_spring_kernel` on the lanes, the
 /// lanes whose result is finite scattered (bitwise the scalar call's), the others given to the
@@ -105,55 +134,125 @@ ROLLKIN_INLINE void spring_lanes(Modes, const SpringLaw<double>& law, const Spri
     return v;
   };
   Arr<L, D> xp, xq;  // the geometry in the lanes: SphereContact::unchecked's arithmetic
-  for (std::size_t d = 0; d < std::size_t(D); ++d) {
-    xp[d] = lanes([&](const auto& k) { return k.x_p(Eigen::Index(d)); });
-    xq[d] = lanes([&](const auto& k) { return k.x_q(Eigen::Index(d)); });
-  }
-  const SphereGeometry<L, D> g = sphere_geometry<L, D>(xp, xq, lanes([](const auto& k) { return k.rho_p; }),
-                                                       lanes([](const auto& k) { return k.rho_q; }));
+  L rho_p, rho_q;
   PairMotion<L, D> m;
-  m.du_p = lanes3([](const auto& k) -> const auto& { return k.step.du_p; });
-  m.du_q = lanes3([](const auto& k) -> const auto& { return k.step.du_q; });
-  m.dth_p = lanes3([](const auto& k) -> const auto& { return k.step.dth_p; });
-  m.dth_q = lanes3([](const auto& k) -> const auto& { return k.step.dth_q; });
+  SpringHistory<L, D> h;
   StepRotation<L, D> rp, rq;  // (2D: none)
-  if constexpr (D == 3) {
-    for (int i = 0; i < 4; ++i) {
-      rp.q(i) = lanes([&](const auto& k) { return k.rot_p->q(i); });
-      rq.q(i) = lanes([&](const auto& k) { return k.rot_q->q(i); });
+  [[maybe_unused]] L pad;  // (2D rows: the history's padding after twist, stored back as read)
+  const auto at = [](const auto* p, std::size_t offset) { return reinterpret_cast<const char*>(p) + offset; };
+  [[maybe_unused]] L c[4];  // a row of four doubles of each contact, in lanes (lanes_of_rows)
+  if constexpr (kLaneRows<D> && D == 2) {
+    lanes_of_rows<N>([&](int u) { return at(b + u, 0); }, c);
+    xp[0] = c[0], xp[1] = c[1], xq[0] = c[2], xq[1] = c[3];
+    lanes_of_rows<N>([&](int u) { return at(b + u, 32); }, c);
+    rho_p = c[0], rho_q = c[1], m.du_p(0) = c[2], m.du_p(1) = c[3];
+    lanes_of_rows<N>([&](int u) { return at(b + u, 64); }, c);
+    m.du_q(0) = c[0], m.du_q(1) = c[1], m.dth_p(0) = c[2], m.dth_q(0) = c[3];
+    lanes_of_rows<N>([&](int u) { return at(b[u].h, 0); }, c);
+    h.tangential(0) = c[0], h.tangential(1) = c[1], h.rolling(0) = c[2], h.rolling(1) = c[3];
+    lanes_of_rows<N>([&](int u) { return at(b[u].h, 32); }, c);
+    h.twist = c[0], pad = c[1], h.n(0) = c[2], h.n(1) = c[3];
+  } else if constexpr (kLaneRows<D>) {
+    lanes_of_rows<N>([&](int u) { return at(b + u, 0); }, c);
+    xp[0] = c[0], xp[1] = c[1], xp[2] = c[2], xq[0] = c[3];
+    lanes_of_rows<N>([&](int u) { return at(b + u, 32); }, c);
+    xq[1] = c[0], xq[2] = c[1], rho_p = c[2], rho_q = c[3];
+    lanes_of_rows<N>([&](int u) { return at(b + u, 64); }, c);
+    m.du_p(0) = c[0], m.du_p(1) = c[1], m.du_p(2) = c[2], m.du_q(0) = c[3];
+    lanes_of_rows<N>([&](int u) { return at(b + u, 96); }, c);
+    m.du_q(1) = c[0], m.du_q(2) = c[1], m.dth_p(0) = c[2], m.dth_p(1) = c[3];
+    lanes_of_rows<N>([&](int u) { return at(b + u, 128); }, c);
+    m.dth_p(2) = c[0], m.dth_q(0) = c[1], m.dth_q(1) = c[2], m.dth_q(2) = c[3];
+    lanes_of_rows<N>([&](int u) { return at(b[u].rot_p, 0); }, c);
+    rp.q(0) = c[0], rp.q(1) = c[1], rp.q(2) = c[2], rp.q(3) = c[3];
+    lanes_of_rows<N>([&](int u) { return at(b[u].rot_q, 0); }, c);
+    rq.q(0) = c[0], rq.q(1) = c[1], rq.q(2) = c[2], rq.q(3) = c[3];
+    lanes_of_rows<N>([&](int u) { return at(b[u].h, 0); }, c);
+    h.tangential(0) = c[0], h.tangential(1) = c[1], h.tangential(2) = c[2], h.rolling(0) = c[3];
+    lanes_of_rows<N>([&](int u) { return at(b[u].h, 32); }, c);
+    h.rolling(1) = c[0], h.rolling(2) = c[1], h.twist = c[2], h.n(0) = c[3];
+    h.n(1) = lanes([](const auto& k) { return k.h->n(1); });
+    h.n(2) = lanes([](const auto& k) { return k.h->n(2); });
+  } else {
+    for (std::size_t d = 0; d < std::size_t(D); ++d) {
+      xp[d] = lanes([&](const auto& k) { return k.x_p(Eigen::Index(d)); });
+      xq[d] = lanes([&](const auto& k) { return k.x_q(Eigen::Index(d)); });
+    }
+    rho_p = lanes([](const auto& k) { return k.rho_p; });
+    rho_q = lanes([](const auto& k) { return k.rho_q; });
+    m.du_p = lanes3([](const auto& k) -> const auto& { return k.step.du_p; });
+    m.du_q = lanes3([](const auto& k) -> const auto& { return k.step.du_q; });
+    m.dth_p = lanes3([](const auto& k) -> const auto& { return k.step.dth_p; });
+    m.dth_q = lanes3([](const auto& k) -> const auto& { return k.step.dth_q; });
+    h.tangential = lanes3([](const auto& k) -> const auto& { return k.h->tangential; });
+    h.rolling = lanes3([](const auto& k) -> const auto& { return k.h->rolling; });
+    h.twist = lanes([](const auto& k) { return k.h->twist; });
+    h.n = lanes3([](const auto& k) -> const auto& { return k.h->n; });
+    if constexpr (D == 3) {
+      for (int i = 0; i < 4; ++i) {
+        rp.q(i) = lanes([&](const auto& k) { return k.rot_p->q(i); });
+        rq.q(i) = lanes([&](const auto& k) { return k.rot_q->q(i); });
+      }
     }
   }
-  SpringHistory<L, D> h;
-  h.tangential = lanes3([](const auto& k) -> const auto& { return k.h->tangential; });
-  h.rolling = lanes3([](const auto& k) -> const auto& { return k.h->rolling; });
-  h.twist = lanes([](const auto& k) { return k.h->twist; });
-  h.n = lanes3([](const auto& k) -> const auto& { return k.h->n; });
+  const SphereGeometry<L, D> g = sphere_geometry<L, D>(xp, xq, rho_p, rho_q);
   SpringResponse<L, D> o;
   sphere_spring_kernel<L, D, GivenRotations<L, D>, Modes>(lw, SphereContact<L, D>::from_geometry(g), m,
                                                            GivenRotations<L, D>{rp, rq}, L(dt),
                                                            lanes([](const auto& k) { return k.m_eff; }), h, o);
   const LaneMask<N> ok = spring_result_finite<L, D>(o.force, h.tangential, h.rolling, o.torque_p, o.torque_q, h.twist);
+  // the results as rows of four doubles (LaneRows): 2D the response's force and torques, the
+  // history's springs, its twist, padding and n; 3D the response's and the history's first eight
+  [[maybe_unused]] const auto rows = [&] {
+    if constexpr (kLaneRows<D> && D == 2) {
+      return std::array<LaneRows<N>, 3>{LaneRows<N>(o.force(0), o.force(1), o.torque_p(0), o.torque_q(0)),
+                                        LaneRows<N>(h.tangential(0), h.tangential(1), h.rolling(0), h.rolling(1)),
+                                        LaneRows<N>(h.twist, pad, h.n(0), h.n(1))};
+    } else if constexpr (kLaneRows<D>) {
+      return std::array<LaneRows<N>, 4>{LaneRows<N>(o.force(0), o.force(1), o.force(2), o.torque_p(0)),
+                                        LaneRows<N>(o.torque_p(1), o.torque_p(2), o.torque_q(0), o.torque_q(1)),
+                                        LaneRows<N>(h.tangential(0), h.tangential(1), h.tangential(2), h.rolling(0)),
+                                        LaneRows<N>(h.rolling(1), h.rolling(2), h.twist, h.n(0))};
+    } else {
+      return 0;
+    }
+  }();
   for (int u = 0; u < N; ++u) {
     const K& k = b[u];
     if (alone[u] || !ok.lane(u)) {
       status[u] = spring_lane_scalar(Modes{}, law, k, dt);
       continue;
     }
-    for (int d = 0; d < D; ++d) {
-      k.out->force(d) = o.force(d).lane(u);
-      k.h->tangential(d) = h.tangential(d).lane(u);
-      k.h->rolling(d) = h.rolling(d).lane(u);
-      k.h->n(d) = h.n(d).lane(u);
-    }
-    for (int d = 0; d < rot_dim(D); ++d) {
-      k.out->torque_p(d) = o.torque_p(d).lane(u);
-      k.out->torque_q(d) = o.torque_q(d).lane(u);
+    const auto to = [](auto* p, std::size_t offset) { return reinterpret_cast<char*>(p) + offset; };
+    if constexpr (kLaneRows<D> && D == 2) {
+      rows[0].store(u, k.out);
+      rows[1].store(u, k.h);
+      rows[2].store(u, to(k.h, 32));
+    } else if constexpr (kLaneRows<D>) {
+      rows[0].store(u, k.out);
+      rows[1].store(u, to(k.out, 32));
+      k.out->torque_q(2) = o.torque_q(2).lane(u);
+      rows[2].store(u, k.h);
+      rows[3].store(u, to(k.h, 32));
+      k.h->n(1) = h.n(1).lane(u);
+      k.h->n(2) = h.n(2).lane(u);
+    } else {
+      for (int d = 0; d < D; ++d) {
+        k.out->force(d) = o.force(d).lane(u);
+        k.h->tangential(d) = h.tangential(d).lane(u);
+        k.h->rolling(d) = h.rolling(d).lane(u);
+        k.h->n(d) = h.n(d).lane(u);
+      }
+      for (int d = 0; d < rot_dim(D); ++d) {
+        k.out->torque_p(d) = o.torque_p(d).lane(u);
+        k.out->torque_q(d) = o.torque_q(d).lane(u);
+      }
+      k.h->twist = h.twist.lane(u);
     }
     k.out->fn = o.fn.lane(u);
     k.out->sliding = o.sliding.lane(u);
     k.out->rolling_limited = o.rolling_limited.lane(u);
     k.out->twisting_limited = o.twisting_limited.lane(u);
-    k.h->twist = h.twist.lane(u);
     status[u] = Status::ok;
   }
 }

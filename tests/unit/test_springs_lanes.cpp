@@ -179,6 +179,8 @@ void run(Modes modes, const rk::SpringLaw<double>& law, std::size_t count, std::
 
 TEMPLATE_TEST_CASE_SIG("the law in lanes: bitwise the scalar call, every output, history and status",
                        "[springs][lanes]", ((int Dim), Dim), 3, 2) {
+  // the blocks gather and scatter as rows of four doubles (the layout of Eigen's default alignment)
+  STATIC_REQUIRE(rk::detail::kLaneRows<Dim>);
   Stats st;
   std::uint64_t seed = 20261225;
   // generic: two lanes (SSE2); avx2: four where the CPU has AVX2; avx512: eight (g++) where it has

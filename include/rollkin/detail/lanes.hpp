@@ -163,6 +163,92 @@ ROLLKIN_INLINE DoubleLanes<N> gather_lanes(F f) {
   }
 }
 
+/// The 4 × 4 transpose of each four lanes of z[0..4) (N = 4: of the vectors; N = 8: of each
+/// half; N = 2: of the halves of z[0], z[1] and of z[2], z[3], as 2 × 2 blocks): lane 4h + u of
+/// z[i] swapped with lane 4h + i of z[u]. Its own inverse.
+template <int N>
+ROLLKIN_INLINE void transpose4(typename LaneVectors<N>::D (&z)[4]) {
+  typename LaneVectors<N>::D t[4];
+  if constexpr (N == 2) {
+    for (int i = 0; i < 4; i += 2) {
+      t[i] = __builtin_shufflevector(z[i], z[i + 1], 0, 2);
+      t[i + 1] = __builtin_shufflevector(z[i], z[i + 1], 1, 3);
+    }
+    for (int i = 0; i < 4; ++i) z[i] = t[i];
+  } else if constexpr (N == 4) {
+    t[0] = __builtin_shufflevector(z[0], z[1], 0, 4, 2, 6);
+    t[1] = __builtin_shufflevector(z[0], z[1], 1, 5, 3, 7);
+    t[2] = __builtin_shufflevector(z[2], z[3], 0, 4, 2, 6);
+    t[3] = __builtin_shufflevector(z[2], z[3], 1, 5, 3, 7);
+    z[0] = __builtin_shufflevector(t[0], t[2], 0, 1, 4, 5);
+    z[1] = __builtin_shufflevector(t[1], t[3], 0, 1, 4, 5);
+    z[2] = __builtin_shufflevector(t[0], t[2], 2, 3, 6, 7);
+    z[3] = __builtin_shufflevector(t[1], t[3], 2, 3, 6, 7);
+  } else {
+    t[0] = __builtin_shufflevector(z[0], z[1], 0, 8, 2, 10, 4, 12, 6, 14);
+    t[1] = __builtin_shufflevector(z[0], z[1], 1, 9, 3, 11, 5, 13, 7, 15);
+    t[2] = __builtin_shufflevector(z[2], z[3], 0, 8, 2, 10, 4, 12, 6, 14);
+    t[3] = __builtin_shufflevector(z[2], z[3], 1, 9, 3, 11, 5, 13, 7, 15);
+    z[0] = __builtin_shufflevector(t[0], t[2], 0, 1, 8, 9, 4, 5, 12, 13);
+    z[1] = __builtin_shufflevector(t[1], t[3], 0, 1, 8, 9, 4, 5, 12, 13);
+    z[2] = __builtin_shufflevector(t[0], t[2], 2, 3, 10, 11, 6, 7, 14, 15);
+    z[3] = __builtin_shufflevector(t[1], t[3], 2, 3, 10, 11, 6, 7, 14, 15);
+  }
+}
+
+/// Four doubles at each of N addresses (`row(u)`, 32 bytes each) as four lane vectors: lane u of
+/// c[i] is the i-th double at row(u): vector loads and transposes instead of N inserts per
+/// double (springs_lanes.hpp's gather of contiguous fields).
+template <int N, class F>
+ROLLKIN_INLINE void lanes_of_rows(F row, DoubleLanes<N> (&c)[4]) {
+  typename LaneVectors<N>::D z[4];
+  if constexpr (N == 2) {  // z[u], z[2 + u]: row u's halves
+    for (int u = 0; u < 2; ++u) {
+      __builtin_memcpy(&z[u], row(u), sizeof z[u]);
+      __builtin_memcpy(&z[2 + u], static_cast<const char*>(row(u)) + sizeof z[u], sizeof z[u]);
+    }
+  } else {
+    using V4 = typename LaneVectors<4>::D;
+    for (int u = 0; u < 4; ++u) {
+      V4 lo;
+      __builtin_memcpy(&lo, row(u), sizeof lo);
+      if constexpr (N == 4) {
+        z[u] = lo;
+      } else {
+        V4 hi;
+        __builtin_memcpy(&hi, row(u + 4), sizeof hi);
+        z[u] = __builtin_shufflevector(lo, hi, 0, 1, 2, 3, 4, 5, 6, 7);
+      }
+    }
+  }
+  transpose4<N>(z);
+  for (int i = 0; i < 4; ++i) c[i] = DoubleLanes<N>(z[i]);
+}
+
+/// The inverse of `lanes_of_rows`: four lane vectors transposed once, then each lane's four
+/// doubles stored where the caller wants them (`store(u, to)`: lane u of a, b, c, d at to[0..4)).
+template <int N>
+struct LaneRows {
+  typename LaneVectors<N>::D z[4];
+  ROLLKIN_INLINE LaneRows(const DoubleLanes<N>& a, const DoubleLanes<N>& b, const DoubleLanes<N>& c,
+                          const DoubleLanes<N>& d)
+      : z{a.v, b.v, c.v, d.v} {
+    transpose4<N>(z);
+  }
+  ROLLKIN_INLINE void store(int u, void* to) const {
+    if constexpr (N == 2) {  // z[0], z[1]: lane u's first two doubles; z[2], z[3]: the next two
+      __builtin_memcpy(to, &z[u], sizeof z[u]);
+      __builtin_memcpy(static_cast<char*>(to) + sizeof z[u], &z[2 + u], sizeof z[u]);
+    } else if constexpr (N == 4) {
+      __builtin_memcpy(to, &z[u], sizeof z[u]);
+    } else {
+      const typename LaneVectors<4>::D r = u < 4 ? __builtin_shufflevector(z[u], z[u], 0, 1, 2, 3)
+                                                 : __builtin_shufflevector(z[u - 4], z[u - 4], 4, 5, 6, 7);
+      __builtin_memcpy(to, &r, sizeof r);
+    }
+  }
+};
+
 /// any lane holds
 template <int N>
 ROLLKIN_INLINE bool any(const LaneMask<N>& c) {
